@@ -1,0 +1,106 @@
+// The exact, validated description of a serial manipulator, as read from a robot file.
+//
+// Every number here is an exact GiNaC constant: a rational (decimal strings such as "0.0825"
+// become 33/400), or a rational multiple of pi for angles.  Floating point never enters the
+// model; the symbolic derivation relies on that (cos(pi/2) must be 0, not 6e-17).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dyngen::model {
+
+/// Where a value came from in the robot file (1-based line and column; 0 when unknown).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+using ExVec3 = std::array<GiNaC::ex, 3>;
+using ExMat3 = std::array<ExVec3, 3>;  // row-major: m[row][col]
+
+enum class JointType { kRevolute, kPrismatic };
+
+/// How the joint's frame is given in the file.
+enum class FrameConvention {
+  kStandardDH,  ///< A_i = Rz(theta_i + q_i) Tz(d_i) Tx(a_i) Rx(alpha_i)   (Siciliano et al.)
+  kModifiedDH,  ///< A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i + q_i) Tz(d_i)   (Craig)
+  kGeneral,     ///< A_i = Trans(xyz) RPY(rpy) Motion(axis, q_i)   (URDF style)
+};
+
+/// Denavit-Hartenberg numbers of one joint. For modified DH, `a` and `alpha` are a_{i-1}, alpha_{i-1}.
+/// `theta` is the offset added to q_i for a revolute joint (the constant angle for a prismatic one);
+/// `d` is the constant offset (added to q_i for a prismatic joint).
+struct DhParameters {
+  GiNaC::ex a = 0, alpha = 0, d = 0, theta = 0;
+};
+
+/// A fixed transform given as a translation and roll-pitch-yaw angles (R = Rz(yaw) Ry(pitch) Rx(roll)).
+struct OriginXyzRpy {
+  ExVec3 xyz{0, 0, 0};
+  ExVec3 rpy{0, 0, 0};
+};
+
+/// Mass properties of one link, in its link frame (frame i).
+struct LinkInertial {
+  GiNaC::ex mass = 0;       ///< kg, > 0
+  ExVec3 com{0, 0, 0};      ///< m, centre of mass in the link frame
+  ExMat3 inertia{};         ///< kg m^2, tensor about the COM with link-frame axes (symmetric, realizable)
+};
+
+/// The motor driving a joint, mounted on the previous link (seed 000, "Motore i"):
+/// omega_m = omega_{i-1} + k_r qd_i z_m.
+struct Motor {
+  GiNaC::ex gear_ratio = 0;          ///< k_r (sign kept: it matters for the rotor/link coupling)
+  GiNaC::ex inertia = 0;             ///< I_m, kg m^2, rotor inertia about its spin axis
+  GiNaC::ex mass = 0;                ///< m_m, kg
+  GiNaC::ex transverse_inertia = 0;  ///< rotor inertia about an axis orthogonal to the spin axis
+  std::optional<ExVec3> position;    ///< rotor centre in the parent link frame; default: the joint origin
+  std::optional<ExVec3> axis;        ///< unit spin axis in the parent link frame; default: the joint axis
+};
+
+/// tau_f = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0).
+/// A symmetric Coulomb friction F_s sgn(qd) has coulomb_negative = -coulomb_positive.
+struct Friction {
+  GiNaC::ex viscous = 0;
+  GiNaC::ex coulomb_positive = 0;
+  GiNaC::ex coulomb_negative = 0;
+};
+
+struct Limits {
+  std::optional<GiNaC::ex> lower, upper;  ///< rad or m
+  std::optional<GiNaC::ex> velocity;      ///< rad/s or m/s, > 0
+  std::optional<GiNaC::ex> effort;        ///< N m or N, > 0
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  FrameConvention convention = FrameConvention::kStandardDH;
+  DhParameters dh;         ///< used by kStandardDH and kModifiedDH
+  OriginXyzRpy origin;     ///< used by kGeneral
+  ExVec3 axis{0, 0, 1};    ///< used by kGeneral: unit axis in the joint frame
+  LinkInertial link;       ///< the link this joint moves
+  std::optional<Motor> motor;
+  Friction friction;
+  Limits limits;
+  SourceLocation location;  ///< where the joint entry starts
+};
+
+struct RobotModel {
+  std::string name;          ///< a C++ identifier; the stem of the file in robots/
+  std::string source_file;   ///< as given on the command line (for messages)
+  std::string source_sha256; ///< of the file's bytes (for the generated banner)
+  ExVec3 gravity{0, 0, 0};   ///< m/s^2, gravitational acceleration in the base frame
+  std::vector<Joint> joints;
+  std::optional<OriginXyzRpy> tool;  ///< tool frame in the last link frame
+
+  int dof() const { return static_cast<int>(joints.size()); }
+};
+
+}  // namespace dyngen::model

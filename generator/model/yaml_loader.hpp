@@ -1,0 +1,18 @@
+// Reading and validating robot.yaml (format: docs/robot-format.md).
+#pragma once
+
+#include <string>
+
+#include "model/input_error.hpp"
+#include "model/robot_model.hpp"
+
+namespace dyngen::model {
+
+/// Parses and validates a robot file. Throws InputError (file, line, column, field, expectation)
+/// for anything malformed or physically impossible; never returns a partially valid model.
+RobotModel load_robot_yaml(const std::string& path);
+
+/// Same, from text already in memory; `display_name` is used in messages.
+RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name);
+
+}  // namespace dyngen::model

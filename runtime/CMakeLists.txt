@@ -1,0 +1,9 @@
+# dyngen_runtime: numeric algorithms over a Chain or a generated model. Eigen only, no GiNaC.
+file(GLOB DYNGEN_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(dyngen_runtime ${DYNGEN_RUNTIME_SOURCES})
+add_library(dyngen::runtime ALIAS dyngen_runtime)
+target_include_directories(dyngen_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen PRIVATE dyngen_warnings)
+set_target_properties(dyngen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
