@@ -13,7 +13,9 @@ namespace dyngen::model {
 /// NaN and infinities are never accepted.
 std::optional<GiNaC::ex> parse_exact_number(const std::string& text);
 
-/// The nearest double of an exact constant (rationals, Pi, sqrt(2), cos(1/3), ...).
+/// The double nearest to an exact constant (rationals, Pi, sqrt(2), cos(1/3), ...), evaluated
+/// with 50 significant digits before rounding. Throws std::invalid_argument if `value` is not a
+/// real constant (contains symbols). Defined in exact_to_double.cpp.
 double to_double(const GiNaC::ex& value);
 
 }  // namespace dyngen::model
