@@ -1,0 +1,128 @@
+// dyngen: robot description -> closed-form C++ model.
+//
+// Exit status: 0 success; 1 bad robot file (message names file:line:column, field, expectation);
+// 2 bad command line; 3 the output could not be written; 4 internal error (a bug: please report).
+// Nothing is written into the output folder unless everything succeeded: the header is written
+// to a temporary file next to its destination and renamed at the end.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "emit/header_emitter.hpp"
+#include "emit/template_renderer.hpp"
+#include "model/input_error.hpp"
+#include "model/yaml_loader.hpp"
+
+namespace {
+
+constexpr int kExitInputError = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitOutputError = 3;
+constexpr int kExitInternalError = 4;
+
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void write_atomically(const std::filesystem::path& directory, const std::string& file_name,
+                      const std::string& text) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error)
+    throw OutputError(fmt::format("cannot create output folder {}: {}", directory.string(),
+                                  error.message()));
+  const std::filesystem::path target = directory / file_name;
+  const std::filesystem::path temporary =
+      directory / fmt::format(".{}.tmp.{}", file_name, static_cast<long>(getpid()));
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(temporary, error);
+      throw OutputError(fmt::format("cannot write {}", temporary.string()));
+    }
+  }
+  std::filesystem::rename(temporary, target, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw OutputError(fmt::format("cannot move the header into place as {}", target.string()));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "dyngen " DYNGEN_VERSION
+      " - derives the closed-form kinematic and dynamic model of a serial manipulator exactly\n"
+      "(GiNaC, exact rationals) and writes it as a dependency-free C++ header.\n\n"
+      "Exit status: 0 success, 1 bad robot file, 2 bad command line, 3 output not writable,\n"
+      "4 internal error.",
+      "dyngen"};
+  std::string robot_file;
+  std::string output_directory;
+  std::string template_directory;
+  bool quiet = false;
+  app.add_option("robot", robot_file, "Robot description (robot.yaml, see docs/robot-format.md)")
+      ->required();
+  app.add_option("-o,--output", output_directory,
+                 "Folder for <robot-name>.hpp (created if missing; untouched on error)")
+      ->required();
+  app.add_option("--templates", template_directory,
+                 "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
+                 "$DYNGEN_TEMPLATE_DIR)");
+  app.add_flag("-q,--quiet", quiet, "No progress on stderr");
+  app.set_version_flag("--version", DYNGEN_VERSION);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : kExitUsage;
+  }
+
+  const auto log = [&](const std::string& line) {
+    if (!quiet) std::cerr << line << '\n';
+  };
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    const dyngen::model::RobotModel robot = dyngen::model::load_robot_yaml(robot_file);
+    log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                    robot.name, robot.dof()));
+    dyngen::emit::EmitOptions options;
+    options.template_directory =
+        template_directory.empty() ? dyngen::emit::default_template_directory() : template_directory;
+    const dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(
+        robot, options, [&](const std::string& stage, double seconds) {
+          log(fmt::format("dyngen: {:<24} {:8.3f} s", stage, seconds));
+        });
+    write_atomically(output_directory, header.file_name, header.text);
+    const std::filesystem::path target = std::filesystem::path(output_directory) / header.file_name;
+    log(fmt::format("dyngen: emitted {} functions into {} ({} bytes):", header.functions.size(),
+                    target.string(), header.text.size()));
+    for (const auto& f : header.functions)
+      log(fmt::format("dyngen:   {:<20} {:>8} ops ({} mul, {} add, {} trig)", f.name,
+                      f.ops.total(), f.ops.multiplications, f.ops.additions, f.ops.trig));
+    log(fmt::format("dyngen: total {:.3f} s",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+    std::cout << target.string() << '\n';
+    return 0;
+  } catch (const dyngen::model::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitInputError;
+  } catch (const OutputError& e) {
+    std::cerr << "dyngen: error: " << e.what() << '\n';
+    return kExitOutputError;
+  } catch (const std::exception& e) {
+    std::cerr << "dyngen: internal error: " << e.what() << '\n';
+    return kExitInternalError;
+  }
+}

@@ -1,0 +1,327 @@
+#include "emit/header_emitter.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "emit/template_renderer.hpp"
+#include "model/exact_number.hpp"
+#include "symbolic/dynamics.hpp"
+#include "symbolic/kinematics.hpp"
+
+namespace dyngen::emit {
+
+using GiNaC::ex;
+using symbolic::StraightLineProgram;
+
+namespace {
+
+void collect_symbol_names(const ex& e, std::set<std::string>& names) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    names.insert(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) collect_symbol_names(e.op(i), names);
+}
+
+/// Everything one generated function needs to know about the robot's symbols.
+class FunctionWriter {
+ public:
+  FunctionWriter(const model::RobotModel& robot, const symbolic::SymbolTable& symbols)
+      : robot_(robot), symbols_(symbols), printer_(symbol_names(symbols)) {}
+
+  /// The body of a function computing `program`'s outputs into `out` (row-major). With
+  /// `symmetric_n` > 0 the outputs are an n x n symmetric matrix: only the upper triangle is
+  /// computed, the lower one is copied.
+  std::string body(const StraightLineProgram& program, const std::string& out,
+                   const std::vector<std::string>& parameters, OpCount& ops,
+                   int symmetric_n = 0) const {
+    const std::vector<ex>& outputs = program.outputs();
+    std::set<std::string> used;
+    for (size_t k = 0; k < outputs.size(); ++k)
+      if (!is_lower(k, symmetric_n)) collect_symbol_names(outputs[k], used);
+    const auto& assignments = program.assignments();
+    std::vector<bool> live(assignments.size(), false);
+    for (size_t a = assignments.size(); a-- > 0;) {
+      if (!used.count(assignments[a].name.get_name())) continue;
+      live[a] = true;
+      collect_symbol_names(assignments[a].value, used);
+    }
+
+    std::string code;
+    code += trig_preamble(used, ops);
+    for (const std::string& p : parameters)
+      if (!parameter_used(p, used)) code += fmt::format("  (void){};\n", p);
+    std::string statements;
+    for (size_t a = 0; a < assignments.size(); ++a) {
+      if (!live[a]) continue;
+      ops += CppPrinter::count(assignments[a].value);
+      statements += fmt::format("  const T {} = {};\n", assignments[a].name.get_name(),
+                                printer_.print(assignments[a].value));
+    }
+    for (size_t k = 0; k < outputs.size(); ++k) {
+      if (is_lower(k, symmetric_n)) {
+        const size_t i = k / static_cast<size_t>(symmetric_n), j = k % static_cast<size_t>(symmetric_n);
+        statements += fmt::format("  {}[{}] = {}[{}];\n", out, k, out, j * static_cast<size_t>(symmetric_n) + i);
+        continue;
+      }
+      ops += CppPrinter::count(outputs[k]);
+      statements += fmt::format("  {}[{}] = {};\n", out, k, printer_.print(outputs[k]));
+    }
+    return code + ops_comment(ops) + statements;
+  }
+
+  static std::string ops_comment(const OpCount& ops) {
+    return fmt::format("  // Total ops: {} ({} mul, {} add, {} div, {} trig)\n", ops.total(),
+                       ops.multiplications, ops.additions, ops.divisions, ops.trig);
+  }
+
+ private:
+  static bool is_lower(size_t k, int n) {
+    if (n <= 0) return false;
+    return k / static_cast<size_t>(n) > k % static_cast<size_t>(n);
+  }
+
+  static std::map<std::string, std::string> symbol_names(const symbolic::SymbolTable& symbols) {
+    std::map<std::string, std::string> names;
+    for (int i = 0; i < symbols.dof(); ++i) {
+      const symbolic::JointSymbols& js = symbols.joint(i);
+      names[js.q.get_name()] = fmt::format("q[{}]", i);
+      names[js.qd.get_name()] = fmt::format("qd[{}]", i);
+      names[js.qdd.get_name()] = fmt::format("qdd[{}]", i);
+    }
+    return names;
+  }
+
+  bool parameter_used(const std::string& parameter, const std::set<std::string>& used) const {
+    for (int i = 0; i < symbols_.dof(); ++i) {
+      const symbolic::JointSymbols& js = symbols_.joint(i);
+      if (parameter == "q" && (used.count(js.q.get_name()) || used.count(js.s.get_name()) ||
+                               used.count(js.c.get_name())))
+        return true;
+      if (parameter == "qd" && used.count(js.qd.get_name())) return true;
+      if (parameter == "qdd" && used.count(js.qdd.get_name())) return true;
+    }
+    return false;
+  }
+
+  // sin and cos of each joint angle are computed once, and only where used.
+  std::string trig_preamble(const std::set<std::string>& used, OpCount& ops) const {
+    std::string decl;
+    for (int i = 0; i < symbols_.dof(); ++i) {
+      const symbolic::JointSymbols& js = symbols_.joint(i);
+      if (!js.revolute) continue;
+      if (used.count(js.s.get_name())) {
+        decl += fmt::format("  const T {} = sin(q[{}]);\n", js.s.get_name(), i);
+        ++ops.trig;
+      }
+      if (used.count(js.c.get_name())) {
+        decl += fmt::format("  const T {} = cos(q[{}]);\n", js.c.get_name(), i);
+        ++ops.trig;
+      }
+    }
+    if (decl.empty()) return decl;
+    return "  using std::cos;\n  using std::sin;\n" + decl;
+  }
+
+  const model::RobotModel& robot_;
+  const symbolic::SymbolTable& symbols_;
+  CppPrinter printer_;
+};
+
+std::string function_text(const std::string& doc, const std::string& signature,
+                          const std::string& body) {
+  return fmt::format("{}template <class T>\nvoid {} {{\n{}}}\n\n", doc, signature, body);
+}
+
+std::string double_array(const std::vector<double>& values) {
+  std::string s;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) s += ", ";
+    const double v = values[i];
+    s += std::isinf(v) ? (v < 0 ? "-HUGE_VAL" : "HUGE_VAL") : CppPrinter::number(v);
+  }
+  return s;
+}
+
+std::string traits_text(const model::RobotModel& robot) {
+  const int n = robot.dof();
+  std::vector<double> lower, upper, velocity, effort;
+  std::string names;
+  for (const model::Joint& j : robot.joints) {
+    const auto value = [](const std::optional<ex>& v, double fallback) {
+      return v ? model::to_double(*v) : fallback;
+    };
+    lower.push_back(value(j.limits.lower, -HUGE_VAL));
+    upper.push_back(value(j.limits.upper, HUGE_VAL));
+    velocity.push_back(value(j.limits.velocity, HUGE_VAL));
+    effort.push_back(value(j.limits.effort, HUGE_VAL));
+    names += (names.empty() ? "\"" : ", \"") + j.name + "\"";
+  }
+  std::string joint_types;
+  for (const model::Joint& j : robot.joints)
+    joint_types += std::string(joint_types.empty() ? "" : ", ") +
+                   (j.type == model::JointType::kRevolute ? "'R'" : "'P'");
+  return fmt::format(
+      "/// Joint metadata (HUGE_VAL where the robot file gives no limit).\n"
+      "constexpr int kDof = {0};\n"
+      "constexpr const char* kRobotName = \"{1}\";\n"
+      "constexpr const char* kJointNames[kDof] = {{{2}}};\n"
+      "constexpr char kJointTypes[kDof] = {{{3}}};  // 'R' revolute, 'P' prismatic\n"
+      "constexpr double kPositionLower[kDof] = {{{4}}};\n"
+      "constexpr double kPositionUpper[kDof] = {{{5}}};\n"
+      "constexpr double kVelocityLimit[kDof] = {{{6}}};\n"
+      "constexpr double kEffortLimit[kDof] = {{{7}}};\n\n"
+      "/// Sizes for generic code: Traits::kDof.\n"
+      "struct Traits {{\n"
+      "  static constexpr int kDof = {0};\n"
+      "}};\n",
+      n, robot.name, names, joint_types, double_array(lower), double_array(upper),
+      double_array(velocity), double_array(effort));
+}
+
+std::string friction_body(const model::RobotModel& robot, OpCount& ops) {
+  std::string body;
+  bool any = false;
+  for (int i = 0; i < robot.dof(); ++i) {
+    const model::Friction& f = robot.joints[static_cast<size_t>(i)].friction;
+    std::string term;
+    if (!f.viscous.is_zero()) {
+      term = fmt::format("{}*qd[{}]", CppPrinter::literal(model::to_double(f.viscous)), i);
+      ++ops.multiplications;
+    }
+    if (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero()) {
+      if (!term.empty()) {
+        term += " + ";
+        ++ops.additions;
+      }
+      term += fmt::format("(qd[{0}] > T(0) ? {1} : (qd[{0}] < T(0) ? {2} : T(0)))", i,
+                          CppPrinter::literal(model::to_double(f.coulomb_positive)),
+                          CppPrinter::literal(model::to_double(f.coulomb_negative)));
+    }
+    if (term.empty())
+      term = "T(0)";
+    else
+      any = true;
+    body += fmt::format("  tau_f[{}] = {};\n", i, term);
+  }
+  return (any ? "" : "  (void)qd;\n") + FunctionWriter::ops_comment(ops) + body;
+}
+
+std::string inverse_dynamics_body(int n, OpCount& ops) {
+  ops.multiplications = 2L * n * n;
+  ops.additions = 2L * n * n + n;
+  return fmt::format(
+      "  T B[{0} * {0}], C[{0} * {0}], g[{0}], tau_f[{0}];\n"
+      "  mass_matrix(q, B);\n"
+      "  coriolis_matrix(q, qd, C);\n"
+      "  gravity(q, g);\n"
+      "  friction(qd, tau_f);\n"
+      "{1}"
+      "  for (int i = 0; i < {0}; ++i) {{\n"
+      "    T sum = g[i] + tau_f[i];\n"
+      "    for (int j = 0; j < {0}; ++j) sum += B[i * {0} + j] * qdd[j] + C[i * {0} + j] * qd[j];\n"
+      "    tau[i] = sum;\n"
+      "  }}\n",
+      n, FunctionWriter::ops_comment(ops) +
+             "  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)\n");
+}
+
+class StageClock {
+ public:
+  explicit StageClock(const StageObserver& observer) : observer_(observer) {}
+  void done(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    if (observer_) observer_(stage, std::chrono::duration<double>(now - start_).count());
+    start_ = now;
+  }
+
+ private:
+  const StageObserver& observer_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOptions& options,
+                                const StageObserver& on_stage) {
+  StageClock clock(on_stage);
+  const symbolic::SymbolTable symbols(robot);
+  const FunctionWriter writer(robot, symbols);
+  const int n = robot.dof();
+  GeneratedHeader out;
+  out.file_name = robot.name + ".hpp";
+  std::string functions;
+  auto add = [&](const std::string& name, const std::string& doc, const std::string& signature,
+                 const std::string& body, const OpCount& ops) {
+    functions += function_text(doc, signature, body);
+    out.functions.push_back({name, ops});
+  };
+
+  OpCount ops;
+  const StraightLineProgram fk = symbolic::forward_kinematics_program(robot, symbols);
+  add("forward_kinematics",
+      "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
+      "forward_kinematics(const T* q, T* pose)", writer.body(fk, "pose", {"q"}, ops = {}), ops);
+  const StraightLineProgram jac = symbolic::jacobian_program(robot, symbols);
+  add("jacobian",
+      "/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5\n"
+      "/// angular velocity, base-frame components.\n",
+      "jacobian(const T* q, T* J)", writer.body(jac, "J", {"q"}, ops = {}), ops);
+  clock.done("kinematics");
+
+  const symbolic::JointSpaceDynamics dynamics(robot, symbols);
+  clock.done("dynamics (B, g, dB/dq)");
+
+  StraightLineProgram mass;
+  {
+    std::vector<ex> b;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) b.push_back(dynamics.inertia(i, j));
+    mass.set_outputs(b);
+  }
+  add("mass_matrix", "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
+      "mass_matrix(const T* q, T* B)", writer.body(mass, "B", {"q"}, ops = {}, n), ops);
+  const StraightLineProgram coriolis = dynamics.coriolis_program();
+  add("coriolis_matrix",
+      "/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols\n"
+      "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i).\n",
+      "coriolis_matrix(const T* q, const T* qd, T* C)",
+      writer.body(coriolis, "C", {"q", "qd"}, ops = {}), ops);
+  StraightLineProgram grav;
+  {
+    std::vector<ex> g;
+    for (int i = 0; i < n; ++i) g.push_back(dynamics.gravity(i));
+    grav.set_outputs(g);
+  }
+  add("gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "gravity(const T* q, T* g)",
+      writer.body(grav, "g", {"q"}, ops = {}), ops);
+  add("friction",
+      "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.\n",
+      "friction(const T* qd, T* tau_f)", friction_body(robot, ops = {}), ops);
+  add("inverse_dynamics",
+      "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
+      "inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau)",
+      inverse_dynamics_body(n, ops = {}), ops);
+  clock.done("code generation");
+
+  const std::map<std::string, std::string> values{
+      {"version", DYNGEN_VERSION},
+      {"source", std::filesystem::path(robot.source_file).filename().string()},
+      {"sha256", robot.source_sha256},
+      {"name", robot.name},
+      {"dof", std::to_string(n)},
+      {"traits", traits_text(robot)},
+      {"functions", functions},
+  };
+  out.text = render_template(options.template_directory, "model.hpp.in", values);
+  clock.done("render");
+  return out;
+}
+
+}  // namespace dyngen::emit

@@ -1,0 +1,35 @@
+// Turns a robot model into the generated header: derives every quantity symbolically, prints it
+// as straight-line C++ and fills templates/model.hpp.in.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "emit/cpp_printer.hpp"
+#include "model/robot_model.hpp"
+
+namespace dyngen::emit {
+
+struct EmitOptions {
+  std::string template_directory;
+};
+
+struct FunctionSummary {
+  std::string name;
+  OpCount ops;
+};
+
+struct GeneratedHeader {
+  std::string file_name;  ///< <robot name>.hpp
+  std::string text;
+  std::vector<FunctionSummary> functions;
+};
+
+/// Called once per finished stage with its name and wall-clock seconds.
+using StageObserver = std::function<void(const std::string& stage, double seconds)>;
+
+GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOptions& options,
+                                const StageObserver& on_stage);
+
+}  // namespace dyngen::emit

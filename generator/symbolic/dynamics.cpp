@@ -1,0 +1,233 @@
+#include "symbolic/dynamics.hpp"
+
+#include "model/joint_geometry.hpp"
+#include "symbolic/kinematics.hpp"
+#include "symbolic/trig_reduce.hpp"
+#include "symbolic/vector_algebra.hpp"
+
+namespace dyngen::symbolic {
+
+using GiNaC::ex;
+using model::ExMat3;
+using model::ExVec3;
+
+namespace {
+
+/// The body's inertia about the frame origin from its COM tensor (Steiner / parallel axes).
+RigidBodyInertia body_about_origin(const ex& mass, const ExVec3& com, const ExMat3& inertia_com) {
+  RigidBodyInertia b;
+  b.mass = mass;
+  b.first_moment = scale(mass, com);
+  b.inertia = add(inertia_com, scale(mass, steiner(com)));
+  return b;
+}
+
+RigidBodyInertia sum(const RigidBodyInertia& a, const RigidBodyInertia& b) {
+  RigidBodyInertia r;
+  r.mass = (a.mass + b.mass).expand();
+  r.first_moment = add(a.first_moment, b.first_moment);
+  r.inertia = add(a.inertia, b.inertia);
+  return r;
+}
+
+/// Expresses a body given in frame i in frame i-1, where A = (E, p) places frame i in frame i-1:
+/// h' = E h + m p,  I' = E I E^T + m S(p)^T S(p) - [p]x [E h]x - [E h]x [p]x.
+RigidBodyInertia to_parent(const RigidBodyInertia& body, const ExactTransform& a,
+                           const SymbolTable& symbols) {
+  RigidBodyInertia r;
+  r.mass = body.mass;
+  const ExVec3 eh = model::multiply(a.rotation, body.first_moment);
+  const ExVec3& p = a.translation;
+  r.first_moment = add(eh, scale(body.mass, p));
+  const ExMat3 rotated = model::multiply(model::multiply(a.rotation, body.inertia), transpose(a.rotation));
+  const ex pc = dot(p, eh);
+  ExMat3 cross_terms;  // -[p]x[c]x - [c]x[p]x = 2 (p.c) 1 - p c^T - c p^T
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      cross_terms[i][j] = ((i == j ? 2 * pc : ex(0)) - p[i] * eh[j] - eh[i] * p[j]).expand();
+  r.inertia = add(add(rotated, scale(body.mass, steiner(p))), cross_terms);
+  for (auto& row : r.inertia)
+    for (auto& e : row) e = trig_reduce(e, symbols);
+  for (auto& e : r.first_moment) e = trig_reduce(e, symbols);
+  return r;
+}
+
+/// A wrench (moment about the frame origin, force) acting on link i, re-expressed in frame i-1.
+struct Wrench {
+  ExVec3 moment{0, 0, 0};
+  ExVec3 force{0, 0, 0};
+};
+
+Wrench wrench_to_parent(const Wrench& w, const ExactTransform& a, const SymbolTable& symbols) {
+  Wrench r;
+  r.force = model::multiply(a.rotation, w.force);
+  r.moment = add(model::multiply(a.rotation, w.moment), cross(a.translation, r.force));
+  for (auto& e : r.force) e = trig_reduce(e, symbols);
+  for (auto& e : r.moment) e = trig_reduce(e, symbols);
+  return r;
+}
+
+ex power(const MotionAxis& s, const Wrench& w) {
+  return (dot(s.angular, w.moment) + dot(s.linear, w.force)).expand();
+}
+
+ExMat3 outer(const ExVec3& a, const ExVec3& b) {
+  ExMat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[i][j] = (a[i] * b[j]).expand();
+  return m;
+}
+
+}  // namespace
+
+RigidBodyInertia carried_body(const model::RobotModel& robot, int link_index) {
+  const model::Joint& joint = robot.joints[static_cast<size_t>(link_index)];
+  RigidBodyInertia body = body_about_origin(joint.link.mass, joint.link.com, joint.link.inertia);
+  if (link_index + 1 < robot.dof()) {
+    const model::Joint& next = robot.joints[static_cast<size_t>(link_index + 1)];
+    if (next.motor) {
+      // The rotor is axisymmetric: I_t (1 - z z^T) + I_m z z^T about its centre.
+      const ExVec3 z = model::motor_axis_in_parent(next);
+      const ExMat3 zz = outer(z, z);
+      ExMat3 tensor;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          tensor[i][j] = (next.motor->transverse_inertia * ((i == j ? 1 : 0) - zz[i][j]) +
+                          next.motor->inertia * zz[i][j])
+                             .expand();
+      body = sum(body, body_about_origin(next.motor->mass, model::motor_position_in_parent(next),
+                                         tensor));
+    }
+  }
+  return body;
+}
+
+JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols)
+    : symbols_(symbols), n_(robot.dof()) {
+  const size_t n = static_cast<size_t>(n_);
+  std::vector<ExactTransform> a(n);
+  std::vector<MotionAxis> s(n);
+  for (size_t i = 0; i < n; ++i) {
+    a[i] = link_transform(robot.joints[i], symbols.joint(static_cast<int>(i)));
+    s[i] = motion_axis_in_link(robot.joints[i]);
+  }
+
+  // Composite bodies: composite[i] = links i..n (with the rotors they carry) in frame i.
+  std::vector<RigidBodyInertia> composite(n);
+  for (size_t k = n; k-- > 0;) {
+    composite[k] = carried_body(robot, static_cast<int>(k));
+    if (k + 1 < n) composite[k] = sum(composite[k], to_parent(composite[k + 1], a[k + 1], symbols));
+  }
+
+  // CRBA: F = I^c_i S_i is the momentum of the composite moving with joint i alone; its power on
+  // S_j (after carrying it down to frame j) is b_ij.
+  b_.assign(n * n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const RigidBodyInertia& c = composite[i];
+    Wrench f;
+    const ExVec3 iw = model::multiply(c.inertia, s[i].angular);
+    f.moment = add(iw, cross(c.first_moment, s[i].linear));
+    f.force = add(scale(c.mass, s[i].linear), cross(s[i].angular, c.first_moment));
+    for (size_t j = i + 1; j-- > 0;) {
+      b_[index(static_cast<int>(j), static_cast<int>(i))] =
+          (b_[index(static_cast<int>(j), static_cast<int>(i))] + power(s[j], f)).expand();
+      if (j > 0) f = wrench_to_parent(f, a[j], symbols);
+    }
+  }
+
+  // Rotor spin (seed 000, kinetic energy of rotor i): k_r qd_i I_m z_m^T omega_{i-1} couples
+  // joint i with every joint below it, and 1/2 k_r^2 I_m qd_i^2 adds to b_ii.
+  for (size_t i = 0; i < n; ++i) {
+    const model::Joint& joint = robot.joints[i];
+    if (!joint.motor) continue;
+    const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+    b_[index(static_cast<int>(i), static_cast<int>(i))] += (k * k * im).expand();
+    if (i == 0) continue;
+    Wrench spin;
+    spin.moment = scale((k * im).expand(), model::motor_axis_in_parent(joint));
+    for (size_t j = i; j-- > 0;) {
+      const size_t ij = index(static_cast<int>(j), static_cast<int>(i));
+      b_[ij] = (b_[ij] + power(s[j], spin)).expand();
+      if (j > 0) spin = wrench_to_parent(spin, a[j], symbols);
+    }
+  }
+  for (auto& e : b_) e = trig_reduce(e, symbols);
+
+  // Gravity: g_i = -S_i . (gravity wrench on the composite i..n about o_i), g^i = E_i^T g^{i-1}.
+  g_.assign(n, 0);
+  ExVec3 gravity_in_link = robot.gravity;
+  potential_ = 0;
+  for (size_t i = 0; i < n; ++i) {
+    gravity_in_link = model::multiply(transpose(a[i].rotation), gravity_in_link);
+    for (auto& e : gravity_in_link) e = trig_reduce(e, symbols);
+    const RigidBodyInertia& c = composite[i];
+    Wrench w;
+    w.force = scale(c.mass, gravity_in_link);
+    w.moment = cross(c.first_moment, gravity_in_link);
+    g_[i] = trig_reduce(-power(s[i], w), symbols);
+  }
+  // U = -g0^T (sum of first moments in the base frame) = -g0^T (E_1 h_1 + m_1 p_1) of composite 1.
+  if (n > 0) {
+    const ExVec3 h0 = add(model::multiply(a[0].rotation, composite[0].first_moment),
+                          scale(composite[0].mass, a[0].translation));
+    potential_ = trig_reduce(-dot(robot.gravity, h0), symbols);
+  }
+
+  db_.assign(n * n * n, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j)
+      for (size_t k = 0; k < n; ++k)
+        db_[index(static_cast<int>(i), static_cast<int>(j)) * n + k] =
+            trig_reduce(symbols.diff_q(b_[index(static_cast<int>(i), static_cast<int>(j))],
+                                       static_cast<int>(k)),
+                        symbols);
+}
+
+const ex& JointSpaceDynamics::inertia_derivative(int i, int j, int k) const {
+  return db_[index(i, j) * static_cast<size_t>(n_) + static_cast<size_t>(k)];
+}
+
+ex JointSpaceDynamics::christoffel(int i, int j, int k) const {
+  return ((inertia_derivative(i, j, k) + inertia_derivative(i, k, j) - inertia_derivative(j, k, i)) / 2)
+      .expand();
+}
+
+ex JointSpaceDynamics::coriolis(int i, int j) const {
+  ex c = 0;
+  for (int k = 0; k < n_; ++k) c += christoffel(i, j, k) * symbols_.joint(k).qd;
+  return trig_reduce(c, symbols_);
+}
+
+ex JointSpaceDynamics::kinetic_energy() const {
+  ex t = 0;
+  for (int i = 0; i < n_; ++i)
+    for (int j = 0; j < n_; ++j) t += inertia(i, j) * symbols_.joint(i).qd * symbols_.joint(j).qd;
+  return trig_reduce(t / 2, symbols_);
+}
+
+StraightLineProgram JointSpaceDynamics::coriolis_program() const {
+  StraightLineProgram program;
+  std::vector<ex> c(static_cast<size_t>(n_ * n_), 0);
+  // Name each distinct derivative once; c_ijk then is a sum of three of them.
+  auto d = [&](int i, int j, int k) { return program.define(inertia_derivative(i, j, k)); };
+  for (int i = 0; i < n_; ++i)
+    for (int j = 0; j < n_; ++j) {
+      ex cij = 0;
+      for (int k = 0; k < n_; ++k) {
+        const ex cijk = ((d(i, j, k) + d(i, k, j) - d(j, k, i)) / 2).expand();
+        cij += cijk * symbols_.joint(k).qd;
+      }
+      c[static_cast<size_t>(i * n_ + j)] = cij.expand();
+    }
+  program.set_outputs(c);
+  return program;
+}
+
+std::vector<JointFriction> joint_friction(const model::RobotModel& robot) {
+  std::vector<JointFriction> f;
+  for (const model::Joint& j : robot.joints)
+    f.push_back({j.friction.viscous, j.friction.coulomb_positive, j.friction.coulomb_negative});
+  return f;
+}
+
+}  // namespace dyngen::symbolic

@@ -1,0 +1,68 @@
+// Symbolic joint-space dynamics with motor rotors (seed 000, Lagrange formulation):
+//   B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) = tau
+// B by the composite-rigid-body recursion in link frames (sparse there, reduced after each step),
+// C from Christoffel symbols of the first kind of B, g from the composite first moments.
+#pragma once
+
+#include <vector>
+
+#include "model/robot_model.hpp"
+#include "symbolic/joint_symbols.hpp"
+#include "symbolic/straight_line_program.hpp"
+
+namespace dyngen::symbolic {
+
+/// Mass properties of a rigid body in one frame: mass, first moment m c, and the inertia tensor
+/// about the frame's origin.
+struct RigidBodyInertia {
+  GiNaC::ex mass = 0;
+  model::ExVec3 first_moment{0, 0, 0};
+  model::ExMat3 inertia{};
+};
+
+/// Link i together with the rotor of joint i+1, which it carries ("insieme braccio i e rotore
+/// i+1" in seed 000), in link frame i; index 0..n-1 for links 1..n.
+RigidBodyInertia carried_body(const model::RobotModel& robot, int link_index);
+
+class JointSpaceDynamics {
+ public:
+  JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols);
+
+  int dof() const { return n_; }
+  /// b_ij in normal form (symmetric; rotors included).
+  const GiNaC::ex& inertia(int i, int j) const { return b_[index(i, j)]; }
+  /// g_i = dU/dq_i in normal form.
+  const GiNaC::ex& gravity(int i) const { return g_[static_cast<size_t>(i)]; }
+  /// d b_ij / d q_k in normal form.
+  const GiNaC::ex& inertia_derivative(int i, int j, int k) const;
+  /// c_ijk = 1/2 (d b_ij/d q_k + d b_ik/d q_j - d b_jk/d q_i)  (seed 000, Christoffel symbols).
+  GiNaC::ex christoffel(int i, int j, int k) const;
+  /// c_ij = sum_k c_ijk qd_k, expanded.
+  GiNaC::ex coriolis(int i, int j) const;
+  /// The kinetic energy 1/2 qd^T B qd and the potential energy U (zero at the base origin).
+  GiNaC::ex kinetic_energy() const;
+  const GiNaC::ex& potential_energy() const { return potential_; }
+
+  /// Outputs C row-major, with the distinct nonzero d b_ij / d q_k as named intermediates.
+  StraightLineProgram coriolis_program() const;
+
+ private:
+  size_t index(int i, int j) const {
+    return static_cast<size_t>(i <= j ? i * n_ + j : j * n_ + i);
+  }
+
+  const SymbolTable& symbols_;
+  int n_;
+  std::vector<GiNaC::ex> b_;        // n x n, upper triangle used
+  std::vector<GiNaC::ex> db_;       // (n x n) x n, upper triangle used
+  std::vector<GiNaC::ex> g_;
+  GiNaC::ex potential_;
+};
+
+/// tau_f,i = F_v qd_i + Coulomb term, as (viscous coefficient, positive, negative) per joint.
+struct JointFriction {
+  GiNaC::ex viscous, coulomb_positive, coulomb_negative;
+};
+std::vector<JointFriction> joint_friction(const model::RobotModel& robot);
+
+}  // namespace dyngen::symbolic

@@ -1,0 +1,32 @@
+#include "symbolic/joint_symbols.hpp"
+
+namespace dyngen::symbolic {
+
+SymbolTable::SymbolTable(const model::RobotModel& robot) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    const std::string n = std::to_string(i + 1);
+    JointSymbols js;
+    js.revolute = robot.joints[static_cast<size_t>(i)].type == model::JointType::kRevolute;
+    js.q = GiNaC::symbol("q" + n);
+    js.qd = GiNaC::symbol("qd" + n);
+    js.qdd = GiNaC::symbol("qdd" + n);
+    js.s = GiNaC::symbol("s" + n);
+    js.c = GiNaC::symbol("c" + n);
+    joints_.push_back(js);
+  }
+}
+
+GiNaC::ex SymbolTable::diff_q(const GiNaC::ex& expr, int i) const {
+  const JointSymbols& js = joint(i);
+  if (!js.revolute) return expr.diff(js.q);
+  return (js.c * expr.diff(js.s) - js.s * expr.diff(js.c)).expand();
+}
+
+std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> SymbolTable::sin_cos_pairs() const {
+  std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> pairs;
+  for (const JointSymbols& js : joints_)
+    if (js.revolute) pairs.emplace_back(js.s, js.c);
+  return pairs;
+}
+
+}  // namespace dyngen::symbolic

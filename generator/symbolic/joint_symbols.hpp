@@ -1,0 +1,40 @@
+// The symbols a derivation is written in. For joint i (1-based in names, as in the seeds):
+//   revolute:  s_i = sin q_i, c_i = cos q_i  (q_i itself never appears: every rotation is
+//              polynomial in s_i, c_i, reduced modulo s_i^2 + c_i^2 - 1)
+//   prismatic: q_i
+//   all:       qd_i, qdd_i
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "model/robot_model.hpp"
+
+namespace dyngen::symbolic {
+
+struct JointSymbols {
+  bool revolute = true;
+  GiNaC::symbol q, qd, qdd;  ///< q is used only for prismatic joints
+  GiNaC::symbol s, c;        ///< used only for revolute joints
+};
+
+class SymbolTable {
+ public:
+  explicit SymbolTable(const model::RobotModel& robot);
+
+  int dof() const { return static_cast<int>(joints_.size()); }
+  const JointSymbols& joint(int i) const { return joints_.at(static_cast<size_t>(i)); }
+
+  /// d expr / d q_i, using d s_i = c_i dq_i and d c_i = -s_i dq_i for a revolute joint.
+  GiNaC::ex diff_q(const GiNaC::ex& expr, int i) const;
+
+  /// Every revolute joint's (s_i, c_i), for trigonometric reduction.
+  std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> sin_cos_pairs() const;
+
+ private:
+  std::vector<JointSymbols> joints_;
+};
+
+}  // namespace dyngen::symbolic

@@ -1,0 +1,48 @@
+// Symbolic kinematics: link transforms in s_i/c_i (or q_i), the forward-kinematics chain and the
+// geometric Jacobian of the tool frame (seed 001, "Jacobiano geometrico": column i is
+// [z_{i-1} x (p_e - p_{i-1}); z_{i-1}] for a revolute joint and [z_{i-1}; 0] for a prismatic one,
+// with z_{i-1}, p_{i-1} the joint axis and a point on it).
+#pragma once
+
+#include <vector>
+
+#include "model/joint_geometry.hpp"
+#include "symbolic/joint_symbols.hpp"
+#include "symbolic/straight_line_program.hpp"
+
+namespace dyngen::symbolic {
+
+using model::ExactTransform;
+
+/// A_i(q_i) = Pre_i Motion(axis_i, q_i) Post_i, polynomial in s_i, c_i (revolute) or q_i.
+ExactTransform link_transform(const model::Joint& joint, const JointSymbols& symbols);
+
+/// Rotation by q about a unit axis (Rodrigues): c 1 + s [a]x + (1 - c) a a^T.
+model::ExMat3 axis_rotation(const model::ExVec3& axis, const GiNaC::ex& s, const GiNaC::ex& c);
+
+/// The joint's motion subspace in its link frame i: the twist (angular; linear velocity of the
+/// link-frame origin) produced by qd_i = 1. Constant: the axis is fixed in link i.
+struct MotionAxis {
+  model::ExVec3 angular;
+  model::ExVec3 linear;
+};
+MotionAxis motion_axis_in_link(const model::Joint& joint);
+
+/// Frames of the chain as named intermediates of `program`.
+struct ChainFrames {
+  std::vector<ExactTransform> link;      ///< base <- link i, i = 0..n (link[0] = identity)
+  std::vector<model::ExVec3> joint_axis;   ///< axis of joint i, base frame
+  std::vector<model::ExVec3> joint_point;  ///< a point on it (the joint-frame origin), base frame
+  ExactTransform tool;                     ///< base <- tool
+};
+ChainFrames chain_frames(const model::RobotModel& robot, const SymbolTable& symbols,
+                         StraightLineProgram& program);
+
+/// Outputs: the 4x4 row-major pose of the tool frame in the base frame.
+StraightLineProgram forward_kinematics_program(const model::RobotModel& robot,
+                                               const SymbolTable& symbols);
+
+/// Outputs: the 6 x n row-major geometric Jacobian (rows 0-2 linear, 3-5 angular, base frame).
+StraightLineProgram jacobian_program(const model::RobotModel& robot, const SymbolTable& symbols);
+
+}  // namespace dyngen::symbolic

@@ -1,0 +1,29 @@
+#include "symbolic/straight_line_program.hpp"
+
+namespace dyngen::symbolic {
+
+GiNaC::ex StraightLineProgram::define(const GiNaC::ex& value) {
+  if (GiNaC::is_a<GiNaC::numeric>(value) || GiNaC::is_a<GiNaC::symbol>(value)) return value;
+  // A negated temporary stays an expression: "-t3" costs nothing to write where it is used.
+  if (GiNaC::is_a<GiNaC::mul>(value) && value.nops() == 2 && value.op(1).is_equal(-1) &&
+      GiNaC::is_a<GiNaC::symbol>(value.op(0)))
+    return value;
+  auto found = defined_.find(value);
+  if (found != defined_.end()) return found->second;
+  GiNaC::symbol temp(prefix_ + std::to_string(assignments_.size()));
+  assignments_.push_back({temp, value});
+  defined_.emplace(value, temp);
+  return temp;
+}
+
+GiNaC::ex StraightLineProgram::inline_temporaries(const GiNaC::ex& expr) const {
+  GiNaC::exmap back;
+  // Later temporaries only refer to earlier ones, so substituting from the last to the first
+  // leaves nothing behind.
+  GiNaC::ex e = expr;
+  for (auto it = assignments_.rbegin(); it != assignments_.rend(); ++it)
+    e = e.subs(GiNaC::exmap{{it->name, it->value}});
+  return e.expand();
+}
+
+}  // namespace dyngen::symbolic

@@ -1,0 +1,42 @@
+// Straight-line code as exact expressions: named intermediates t0, t1, ... (each defined once,
+// in order, over the inputs and earlier intermediates) and numbered outputs. Naming a quantity
+// instead of expanding it is what keeps chained products (forward kinematics, Jacobians, the
+// Christoffel sums) from swelling.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace dyngen::symbolic {
+
+struct Assignment {
+  GiNaC::symbol name;
+  GiNaC::ex value;
+};
+
+class StraightLineProgram {
+ public:
+  explicit StraightLineProgram(std::string temp_prefix = "t") : prefix_(std::move(temp_prefix)) {}
+
+  /// Returns `value` itself when it is a number or a symbol; otherwise a temporary defined as
+  /// `value` (the same expression defined twice gives the same temporary).
+  GiNaC::ex define(const GiNaC::ex& value);
+
+  void set_outputs(std::vector<GiNaC::ex> outputs) { outputs_ = std::move(outputs); }
+
+  const std::vector<Assignment>& assignments() const { return assignments_; }
+  const std::vector<GiNaC::ex>& outputs() const { return outputs_; }
+
+  /// The closed form of `expr` with every temporary replaced by its definition (expanded).
+  GiNaC::ex inline_temporaries(const GiNaC::ex& expr) const;
+
+ private:
+  std::string prefix_;
+  std::vector<Assignment> assignments_;
+  GiNaC::exmap defined_;  // value -> temporary
+  std::vector<GiNaC::ex> outputs_;
+};
+
+}  // namespace dyngen::symbolic
