@@ -1,0 +1,190 @@
+// Every generated function of one robot against the runtime's numeric Newton-Euler checker, plus
+// the structural properties of the model. Compiled once per robot in robots/ (see CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <random>
+
+#include DYNGEN_MODEL_HEADER
+#include "dyngen/kinematics.hpp"
+#include "dyngen/rnea.hpp"
+#include "model/yaml_loader.hpp"
+#include "support/chain_from_model.hpp"
+
+namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
+
+namespace {
+
+constexpr int kDof = model::Traits::kDof;
+constexpr int kStates = 100;
+constexpr double kRelativeTolerance = 1e-10;
+
+using Vector = Eigen::Matrix<double, kDof, 1>;
+using Matrix = Eigen::Matrix<double, kDof, kDof, Eigen::RowMajor>;
+using Jacobian = Eigen::Matrix<double, 6, kDof, Eigen::RowMajor>;
+using Pose = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+
+/// |a - b| <= tol * |b| in the max norm over the whole quantity (absolute 1e-12 when b is 0).
+template <class A, class B>
+::testing::AssertionResult close(const A& actual, const B& expected, double tol = kRelativeTolerance) {
+  const double scale = expected.cwiseAbs().maxCoeff();
+  const double error = (actual - expected).cwiseAbs().maxCoeff();
+  if (error <= tol * scale || error <= 1e-12) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "max error " << error << " vs scale " << scale << "\nactual:\n"
+                                       << actual << "\nexpected:\n"
+                                       << expected;
+}
+
+class GeneratedModel : public ::testing::Test {
+ protected:
+  GeneratedModel()
+      : chain_(dyngen::test::chain_from_model(dyngen::model::load_robot_yaml(DYNGEN_ROBOT_FILE))) {}
+
+  /// A random state inside the position limits where they exist.
+  void random_state(Vector& q, Vector& qd, Vector& qdd) {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int i = 0; i < kDof; ++i) {
+      const bool revolute = model::kJointTypes[i] == 'R';
+      double lo = revolute ? -3.1 : -0.5, hi = revolute ? 3.1 : 0.5;
+      if (model::kPositionLower[i] > lo) lo = model::kPositionLower[i];
+      if (model::kPositionUpper[i] < hi) hi = model::kPositionUpper[i];
+      q[i] = lo + (hi - lo) * (0.5 + 0.5 * unit(rng_));
+      qd[i] = 2.0 * unit(rng_);
+      qdd[i] = 5.0 * unit(rng_);
+    }
+  }
+
+  static Matrix mass_matrix(const Vector& q) {
+    Matrix b;
+    model::mass_matrix(q.data(), b.data());
+    return b;
+  }
+
+  static Pose pose(const Vector& q) {
+    Pose p;
+    model::forward_kinematics(q.data(), p.data());
+    return p;
+  }
+
+  dyngen::Chain chain_;
+  std::mt19937 rng_{20261213};
+};
+
+TEST_F(GeneratedModel, InverseDynamicsMatchesNewtonEuler) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd, tau;
+    random_state(q, qd, qdd);
+    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_TRUE(close(tau, dyngen::inverse_dynamics(chain_, q, qd, qdd))) << "state " << s;
+  }
+}
+
+TEST_F(GeneratedModel, MassMatrixMatchesNewtonEulerColumns) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Eigen::MatrixXd expected = dyngen::mass_matrix(chain_, q);
+    EXPECT_TRUE(close(mass_matrix(q), expected)) << "state " << s;
+  }
+}
+
+TEST_F(GeneratedModel, CoriolisAndGravityMatchNewtonEulerWithZeroAcceleration) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd, g;
+    random_state(q, qd, qdd);
+    Matrix c;
+    model::coriolis_matrix(q.data(), qd.data(), c.data());
+    model::gravity(q.data(), g.data());
+    const Vector cqd_g = c * qd + g;
+    EXPECT_TRUE(close(cqd_g, dyngen::nonlinear_effects(chain_, q, qd))) << "state " << s;
+    EXPECT_TRUE(close(g, dyngen::gravity_torque(chain_, q))) << "state " << s;
+  }
+}
+
+TEST_F(GeneratedModel, FrictionMatchesChain) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd, f;
+    random_state(q, qd, qdd);
+    if (s == 0) qd.setZero();  // Coulomb friction vanishes at rest
+    model::friction(qd.data(), f.data());
+    EXPECT_TRUE(close(f, dyngen::friction_torque(chain_, qd))) << "state " << s;
+  }
+}
+
+TEST_F(GeneratedModel, ForwardKinematicsAndJacobianMatchChain) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Pose expected = dyngen::forward_kinematics(chain_, q).matrix();
+    EXPECT_TRUE(close(pose(q), expected)) << "state " << s;
+    Jacobian j;
+    model::jacobian(q.data(), j.data());
+    const Eigen::MatrixXd expected_j = dyngen::geometric_jacobian(chain_, q);
+    EXPECT_TRUE(close(j, expected_j)) << "state " << s;
+  }
+}
+
+TEST_F(GeneratedModel, MassMatrixIsSymmetricPositiveDefinite) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix b = mass_matrix(q);
+    EXPECT_TRUE(close(b, Matrix(b.transpose()), 0.0)) << "B must be exactly symmetric";
+    Eigen::LLT<Eigen::MatrixXd> llt(b);
+    EXPECT_EQ(llt.info(), Eigen::Success) << "B not positive definite at state " << s << "\n" << b;
+  }
+}
+
+// Bdot - 2C skew-symmetric (seed 000, "Anti-simmetria della matrice Bdot - 2C"), with
+// Bdot = sum_k dB/dq_k qd_k by central differences of the generated B along qd.
+TEST_F(GeneratedModel, BdotMinusTwoCIsSkewSymmetric) {
+  const double h = 1e-6;
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix bdot = (mass_matrix(q + h * qd) - mass_matrix(q - h * qd)) / (2 * h);
+    Matrix c;
+    model::coriolis_matrix(q.data(), qd.data(), c.data());
+    const Matrix n = bdot - 2 * c;
+    const double scale = bdot.cwiseAbs().maxCoeff() + c.cwiseAbs().maxCoeff() + 1.0;
+    EXPECT_LE((n + n.transpose()).cwiseAbs().maxCoeff(), 1e-7 * scale) << "state " << s;
+  }
+}
+
+// The Jacobian against central differences of forward_kinematics: linear rows are dp/dq,
+// angular rows the axial vector of dR/dq R^T.
+TEST_F(GeneratedModel, JacobianMatchesFiniteDifferencesOfForwardKinematics) {
+  const double h = 1e-6;
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    Jacobian j;
+    model::jacobian(q.data(), j.data());
+    const Pose p = pose(q);
+    Jacobian numeric;
+    for (int k = 0; k < kDof; ++k) {
+      Vector dq = Vector::Zero();
+      dq[k] = h;
+      const Pose dp = (pose(q + dq) - pose(q - dq)) / (2 * h);
+      const Eigen::Matrix3d w = dp.block<3, 3>(0, 0) * p.block<3, 3>(0, 0).transpose();
+      numeric.block<3, 1>(0, k) = dp.block<3, 1>(0, 3);
+      numeric.block<3, 1>(3, k) = Eigen::Vector3d(w(2, 1), w(0, 2), w(1, 0));
+    }
+    EXPECT_TRUE(close(j, numeric, 1e-7)) << "state " << s;
+  }
+}
+
+// The contract: the same template instantiates for float without double arithmetic.
+TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
+  Vector q, qd, qdd, tau;
+  random_state(q, qd, qdd);
+  model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+  const Eigen::Matrix<float, kDof, 1> qf = q.cast<float>(), qdf = qd.cast<float>(),
+                                      qddf = qdd.cast<float>();
+  Eigen::Matrix<float, kDof, 1> tauf;
+  model::inverse_dynamics(qf.data(), qdf.data(), qddf.data(), tauf.data());
+  EXPECT_TRUE(close(tauf.cast<double>(), tau, 1e-3));
+}
+
+}  // namespace
