@@ -21,7 +21,7 @@
 #     rne only adds G^2 Jm qdd_j. The extra terms vanish for joints 1 (omega_0 = 0) and 2
 #     (z1 is orthogonal to z0) but not from joint 3 on (e.g. z2 . omega_2 = qd2 adds Jm3 to M22
 #     and G3 Jm3 = -0.01074126 to M23): dyngen's M(q) differs from RTB's inertia() by such terms
-#     (|G Jm| <= 0.0126 kg m^2); this is where the sign of G matters.
+#     (|G_j Jm_j| <= 0.0108 kg m^2 for j >= 3); this is where the sign of G matters.
 #   - Friction converted from the motor side (RTB B, Tc) to the joint side, as RTB's rne applies it
 #     (tau_f = G^2 B qd + |G| Tc):  viscous = G^2 * B,  coulomb = [|G| * Tc+, |G| * Tc-]
 #     (Tc+ for qd > 0, Tc- for qd < 0; Puma560.py comments "[-,+]" but the code uses [+, -]).
