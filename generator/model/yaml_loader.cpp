@@ -1,0 +1,852 @@
+#include "model/yaml_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/exact_number.hpp"
+
+namespace dyngen::model {
+
+namespace {
+
+using GiNaC::ex;
+
+// ---------------------------------------------------------------------------------------------
+// SHA-256 (FIPS 180-4), for the banner of the generated files; small enough not to justify a
+// crypto dependency.
+
+class Sha256 {
+ public:
+  void update(const std::string& bytes) {
+    for (const char c : bytes) {
+      block_[block_size_++] = static_cast<std::uint8_t>(c);
+      if (block_size_ == block_.size()) {
+        compress();
+        block_size_ = 0;
+      }
+    }
+    length_bits_ += static_cast<std::uint64_t>(bytes.size()) * 8;
+  }
+
+  std::string hex_digest() {
+    const std::uint64_t length_bits = length_bits_;
+    block_[block_size_++] = 0x80;
+    if (block_size_ > 56) {
+      std::fill(block_.begin() + block_size_, block_.end(), 0);
+      compress();
+      block_size_ = 0;
+    }
+    std::fill(block_.begin() + block_size_, block_.begin() + 56, 0);
+    for (int i = 0; i < 8; ++i)
+      block_[56 + i] = static_cast<std::uint8_t>(length_bits >> (56 - 8 * i));
+    compress();
+    static const char* const kHexDigits = "0123456789abcdef";
+    std::string out;
+    for (const std::uint32_t word : state_)
+      for (int shift = 28; shift >= 0; shift -= 4) out += kHexDigits[(word >> shift) & 0xf];
+    return out;
+  }
+
+ private:
+  static std::uint32_t rotate_right(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+
+  void compress() {
+    static constexpr std::array<std::uint32_t, 64> kRoundConstants = {
+        0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4,
+        0xab1c5ed5, 0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe,
+        0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f,
+        0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7,
+        0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc,
+        0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85, 0xa2bfe8a1, 0xa81a664b,
+        0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116,
+        0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+        0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7,
+        0xc67178f2};
+    std::array<std::uint32_t, 64> w{};
+    for (int i = 0; i < 16; ++i)
+      w[i] = (std::uint32_t{block_[4 * i]} << 24) | (std::uint32_t{block_[4 * i + 1]} << 16) |
+             (std::uint32_t{block_[4 * i + 2]} << 8) | std::uint32_t{block_[4 * i + 3]};
+    for (int i = 16; i < 64; ++i) {
+      const std::uint32_t s0 =
+          rotate_right(w[i - 15], 7) ^ rotate_right(w[i - 15], 18) ^ (w[i - 15] >> 3);
+      const std::uint32_t s1 =
+          rotate_right(w[i - 2], 17) ^ rotate_right(w[i - 2], 19) ^ (w[i - 2] >> 10);
+      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
+    }
+    std::uint32_t a = state_[0], b = state_[1], c = state_[2], d = state_[3];
+    std::uint32_t e = state_[4], f = state_[5], g = state_[6], h = state_[7];
+    for (int i = 0; i < 64; ++i) {
+      const std::uint32_t s1 = rotate_right(e, 6) ^ rotate_right(e, 11) ^ rotate_right(e, 25);
+      const std::uint32_t choose = (e & f) ^ (~e & g);
+      const std::uint32_t t1 = h + s1 + choose + kRoundConstants[i] + w[i];
+      const std::uint32_t s0 = rotate_right(a, 2) ^ rotate_right(a, 13) ^ rotate_right(a, 22);
+      const std::uint32_t majority = (a & b) ^ (a & c) ^ (b & c);
+      const std::uint32_t t2 = s0 + majority;
+      h = g;
+      g = f;
+      f = e;
+      e = d + t1;
+      d = c;
+      c = b;
+      b = a;
+      a = t1 + t2;
+    }
+    state_[0] += a;
+    state_[1] += b;
+    state_[2] += c;
+    state_[3] += d;
+    state_[4] += e;
+    state_[5] += f;
+    state_[6] += g;
+    state_[7] += h;
+  }
+
+  std::array<std::uint32_t, 8> state_ = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                                         0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  std::array<std::uint8_t, 64> block_{};
+  std::size_t block_size_ = 0;
+  std::uint64_t length_bits_ = 0;
+};
+
+std::string sha256_hex(const std::string& bytes) {
+  Sha256 hash;
+  hash.update(bytes);
+  return hash.hex_digest();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Text checks, before YAML sees the bytes: yaml-cpp would otherwise report a binary file as an
+// obscure syntax error somewhere in the middle.
+
+/// The byte length of the valid UTF-8 sequence starting at `pos`, or 0 if it is not valid
+/// (overlong forms, surrogates and code points above U+10FFFF are invalid).
+std::size_t utf8_sequence_length(const std::string& text, std::size_t pos) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(pos);
+  if (lead < 0x80) return 1;
+  std::size_t length;
+  unsigned char min_second = 0x80, max_second = 0xbf;
+  if (lead >= 0xc2 && lead <= 0xdf) {
+    length = 2;
+  } else if (lead >= 0xe0 && lead <= 0xef) {
+    length = 3;
+    if (lead == 0xe0) min_second = 0xa0;  // overlong
+    if (lead == 0xed) max_second = 0x9f;  // UTF-16 surrogates
+  } else if (lead >= 0xf0 && lead <= 0xf4) {
+    length = 4;
+    if (lead == 0xf0) min_second = 0x90;  // overlong
+    if (lead == 0xf4) max_second = 0x8f;  // above U+10FFFF
+  } else {
+    return 0;
+  }
+  if (pos + length > text.size()) return 0;
+  if (byte(pos + 1) < min_second || byte(pos + 1) > max_second) return 0;
+  for (std::size_t i = 2; i < length; ++i)
+    if (byte(pos + i) < 0x80 || byte(pos + i) > 0xbf) return 0;
+  return length;
+}
+
+void check_is_text(const std::string& bytes, const std::string& file) {
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t pos = 0; pos < bytes.size();) {
+    const auto where = [&] {
+      return SourceLocation{file, line, static_cast<int>(pos - line_start) + 1};
+    };
+    if (bytes[pos] == '\0')
+      throw InputError(where(), "", "not a text file: found a NUL byte (expected UTF-8 YAML)");
+    const std::size_t length = utf8_sequence_length(bytes, pos);
+    if (length == 0) {
+      std::ostringstream message;
+      message << "not a text file: invalid UTF-8 byte 0x" << std::hex
+              << static_cast<int>(static_cast<unsigned char>(bytes[pos]))
+              << " (expected UTF-8 YAML)";
+      throw InputError(where(), "", message.str());
+    }
+    if (bytes[pos] == '\n') {
+      ++line;
+      line_start = pos + 1;
+    }
+    pos += length;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Walking the YAML tree with a field path and a position for every node.
+
+/// A node together with what a message about it needs: its field path and where to point.
+struct Field {
+  YAML::Node node;
+  std::string path;
+  YAML::Mark mark;
+};
+
+std::string joined(const std::vector<std::string>& words, const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) out += (i ? separator : "") + words[i];
+  return out;
+}
+
+std::string in_quotes(const std::string& text) {
+  constexpr std::size_t kMaxShown = 60;
+  if (text.size() <= kMaxShown) return "\"" + text + "\"";
+  return "\"" + text.substr(0, kMaxShown) + "...\"";
+}
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "an empty value";
+    case YAML::NodeType::Scalar:
+      return in_quotes(node.Scalar());
+    case YAML::NodeType::Sequence:
+      return "a list of " + std::to_string(node.size()) + (node.size() == 1 ? " item" : " items");
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
+
+std::string to_text(const ex& value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+/// Exact sign for rationals; anything else (multiples of pi, minors mixing them) is evaluated.
+int sign_of(const ex& value) {
+  if (GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_rational())
+    return GiNaC::ex_to<GiNaC::numeric>(value).csgn();
+  const double approx = to_double(value);
+  return (approx > 0) - (approx < 0);
+}
+
+bool is_cpp_keyword(const std::string& word) {
+  static const std::set<std::string> kKeywords = {
+      "alignas",       "alignof",     "and",
+      "and_eq",        "asm",         "auto",
+      "bitand",        "bitor",       "bool",
+      "break",         "case",        "catch",
+      "char",          "char8_t",     "char16_t",
+      "char32_t",      "class",       "compl",
+      "concept",       "const",       "consteval",
+      "constexpr",     "constinit",   "const_cast",
+      "continue",      "co_await",    "co_return",
+      "co_yield",      "decltype",    "default",
+      "delete",        "do",          "double",
+      "dynamic_cast",  "else",        "enum",
+      "explicit",      "export",      "extern",
+      "false",         "float",       "for",
+      "friend",        "goto",        "if",
+      "inline",        "int",         "long",
+      "mutable",       "namespace",   "new",
+      "noexcept",      "not",         "not_eq",
+      "nullptr",       "operator",    "or",
+      "or_eq",         "private",     "protected",
+      "public",        "register",    "reinterpret_cast",
+      "requires",      "return",      "short",
+      "signed",        "sizeof",      "static",
+      "static_assert", "static_cast", "struct",
+      "switch",        "template",    "this",
+      "thread_local",  "throw",       "true",
+      "try",           "typedef",     "typeid",
+      "typename",      "union",       "unsigned",
+      "using",         "virtual",     "void",
+      "volatile",      "wchar_t",     "while",
+      "xor",           "xor_eq"};
+  return kKeywords.count(word) > 0;
+}
+
+bool is_identifier(const std::string& word) {
+  if (word.empty()) return false;
+  const auto is_alpha = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+  };
+  if (!is_alpha(word[0])) return false;
+  return std::all_of(word.begin(), word.end(),
+                     [&](char c) { return is_alpha(c) || (c >= '0' && c <= '9'); });
+}
+
+/// A number as read: its exact value and the text the user wrote (shown in messages).
+struct Number {
+  ex value;
+  std::string text;
+};
+
+class Reader;
+
+/// The keys of one mapping, checked against the allowed set (unknown and duplicate keys are
+/// errors), in file order.
+class Mapping {
+ public:
+  Mapping(const Reader& reader, Field field) : reader_(reader), field_(std::move(field)) {}
+
+  const Field& field() const { return field_; }
+  bool has(const std::string& key) const { return find(key) != nullptr; }
+  /// The value of a key that must be present; a missing key is reported at the mapping.
+  Field required(const std::string& key, const std::string& hint = "") const;
+  std::optional<Field> optional(const std::string& key) const;
+  /// Where the key itself is written (for conflicts between keys).
+  YAML::Mark key_mark(const std::string& key) const { return find(key)->key.Mark(); }
+
+ private:
+  struct Entry {
+    std::string name;
+    YAML::Node key;
+    YAML::Node value;
+  };
+  friend class Reader;
+
+  const Entry* find(const std::string& key) const {
+    for (const Entry& entry : entries_)
+      if (entry.name == key) return &entry;
+    return nullptr;
+  }
+  Field child(const Entry& entry) const {
+    const std::string path = field_.path.empty() ? entry.name : field_.path + "." + entry.name;
+    // An empty value has no text to point at; yaml-cpp marks it at the next token, so point at
+    // its key instead.
+    return {entry.value, path, entry.value.IsNull() ? entry.key.Mark() : entry.value.Mark()};
+  }
+
+  const Reader& reader_;
+  Field field_;
+  std::vector<Entry> entries_;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  SourceLocation location(const YAML::Mark& mark) const {
+    if (mark.is_null() || mark.line < 0) return {file_, 1, 1};
+    return {file_, mark.line + 1, mark.column + 1};
+  }
+
+  [[noreturn]] void fail(const Field& field, const std::string& message) const {
+    throw InputError(location(field.mark), field.path, message);
+  }
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path,
+                         const std::string& message) const {
+    throw InputError(location(mark), path, message);
+  }
+
+  /// `field` as a mapping whose keys are all among `allowed`; `what` describes the expected
+  /// mapping for the type error (e.g. "a mapping {a, alpha, d, theta}").
+  Mapping mapping(const Field& field, const std::vector<std::string>& allowed,
+                  const std::string& what) const {
+    if (!field.node.IsMap()) fail(field, "expected " + what + ", got " + describe(field.node));
+    Mapping result(*this, field);
+    for (const auto& item : field.node) {
+      const YAML::Node& key = item.first;
+      if (!key.IsScalar())
+        fail(key.Mark(), field.path, "expected a key name, got " + describe(key) + " as a key");
+      const std::string name = key.Scalar();
+      const std::string path = field.path.empty() ? name : field.path + "." + name;
+      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+        fail(key.Mark(), path,
+             "unknown key " + in_quotes(name) + " (allowed keys: " + joined(allowed, ", ") + ")");
+      if (const Mapping::Entry* first = result.find(name))
+        fail(key.Mark(), path,
+             "duplicate key " + in_quotes(name) + " (first given at line " +
+                 std::to_string(location(first->key.Mark()).line) + ")");
+      result.entries_.push_back({name, key, item.second});
+    }
+    return result;
+  }
+
+  /// `field` as a list; with `expected_size`, of exactly that many items.
+  std::vector<Field> sequence(const Field& field, const std::string& what,
+                              std::optional<std::size_t> expected_size = std::nullopt) const {
+    if (!field.node.IsSequence() || (expected_size && field.node.size() != *expected_size))
+      fail(field, "expected " + what + ", got " + describe(field.node));
+    std::vector<Field> items;
+    for (std::size_t i = 0; i < field.node.size(); ++i) {
+      const YAML::Node item = field.node[i];
+      items.push_back({item, field.path + "[" + std::to_string(i) + "]",
+                       item.IsNull() ? field.mark : item.Mark()});
+    }
+    return items;
+  }
+
+  std::string scalar(const Field& field, const std::string& what) const {
+    if (!field.node.IsScalar()) fail(field, "expected " + what + ", got " + describe(field.node));
+    return field.node.Scalar();
+  }
+
+  Number number(const Field& field) const {
+    const std::string kWhat =
+        "a number (integer, decimal, fraction such as 1/3, or multiple of pi such as 3*pi/4)";
+    const std::string text = scalar(field, kWhat);
+    if (const std::optional<ex> value = parse_exact_number(text)) return {*value, text};
+    if (is_nan_or_infinity(text))
+      fail(field,
+           "expected a finite number, got " + text + " (NaN and infinities are not allowed)");
+    if (const std::size_t slash = text.rfind('/'); slash != std::string::npos) {
+      const std::optional<ex> denominator = parse_exact_number(text.substr(slash + 1));
+      if (denominator && denominator->is_zero())
+        fail(field, "expected a number, got " + text + " (division by zero)");
+    }
+    fail(field, "expected " + kWhat + ", got " + in_quotes(text));
+  }
+
+  Number positive(const Field& field, const std::string& unit) const {
+    const Number n = number(field);
+    if (sign_of(n.value) <= 0)
+      fail(field, "expected a positive number (" + unit + "), got " + n.text);
+    return n;
+  }
+
+  Number non_negative(const Field& field, const std::string& unit) const {
+    const Number n = number(field);
+    if (sign_of(n.value) < 0)
+      fail(field, "expected a non-negative number (" + unit + "), got " + n.text);
+    return n;
+  }
+
+  std::array<Number, 3> vector3(const Field& field, const std::string& components) const {
+    const std::vector<Field> items = sequence(field, "a list of 3 numbers " + components, 3);
+    return {number(items[0]), number(items[1]), number(items[2])};
+  }
+
+  static ExVec3 values(const std::array<Number, 3>& numbers) {
+    return {numbers[0].value, numbers[1].value, numbers[2].value};
+  }
+
+  /// An exactly unit vector: the model's rotations rely on it without normalizing.
+  ExVec3 unit_vector(const Field& field) const {
+    const std::array<Number, 3> v = vector3(field, "[x, y, z]");
+    const std::string shown = "[" + v[0].text + ", " + v[1].text + ", " + v[2].text + "]";
+    if (v[0].value.is_zero() && v[1].value.is_zero() && v[2].value.is_zero())
+      fail(field, "expected a unit vector, got the zero vector " + shown);
+    const ex squared_norm =
+        (v[0].value * v[0].value + v[1].value * v[1].value + v[2].value * v[2].value).expand();
+    if (!(squared_norm - 1).is_zero())
+      fail(field, "expected a unit vector (x^2 + y^2 + z^2 == 1 exactly), got " + shown +
+                      " with x^2 + y^2 + z^2 = " + to_text(squared_norm));
+    return values(v);
+  }
+
+  std::string identifier(const Field& field) const {
+    const std::string kWhat = "a C++ identifier ([A-Za-z_][A-Za-z0-9_]*)";
+    const std::string word = scalar(field, kWhat);
+    if (!is_identifier(word)) fail(field, "expected " + kWhat + ", got " + in_quotes(word));
+    if (is_cpp_keyword(word))
+      fail(field, "expected a C++ identifier, got the C++ keyword " + in_quotes(word));
+    return word;
+  }
+
+ private:
+  static bool is_nan_or_infinity(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (!text.empty() && (text[0] == '+' || text[0] == '-')) text.erase(0, 1);
+    if (!text.empty() && text[0] == '.') text.erase(0, 1);
+    return text == "nan" || text == "inf" || text == "infinity";
+  }
+
+  std::string file_;
+};
+
+Field Mapping::required(const std::string& key, const std::string& hint) const {
+  const Entry* entry = find(key);
+  if (!entry) {
+    const std::string path = field_.path.empty() ? key : field_.path + "." + key;
+    reader_.fail(
+        field_.mark, path,
+        "missing required key " + in_quotes(key) + (hint.empty() ? "" : " (" + hint + ")"));
+  }
+  return child(*entry);
+}
+
+std::optional<Field> Mapping::optional(const std::string& key) const {
+  const Entry* entry = find(key);
+  if (!entry) return std::nullopt;
+  return child(*entry);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Physical checks of an inertia tensor.
+
+const char* const kAxisNames[3] = {"x", "y", "z"};
+
+/// The principal minors of a symmetric 3x3 matrix, each with the index set it is taken over.
+std::vector<std::pair<std::vector<int>, ex>> principal_minors(const ExMat3& m) {
+  std::vector<std::pair<std::vector<int>, ex>> minors;
+  for (int i = 0; i < 3; ++i) minors.push_back({{i}, m[i][i]});
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      minors.push_back({{i, j}, (m[i][i] * m[j][j] - m[i][j] * m[j][i]).expand()});
+  const ex determinant = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  minors.push_back({{0, 1, 2}, determinant.expand()});
+  return minors;
+}
+
+/// The first negative principal minor, if any (a symmetric matrix is positive semi-definite iff
+/// all of its principal minors, not just the leading ones, are >= 0).
+std::optional<std::pair<std::vector<int>, ex>> negative_principal_minor(const ExMat3& m) {
+  for (const auto& minor : principal_minors(m))
+    if (sign_of(minor.second) < 0) return minor;
+  return std::nullopt;
+}
+
+std::string describe_minor(const std::vector<int>& indices, const ex& value) {
+  std::vector<std::string> names;
+  for (const int i : indices) names.push_back(std::string(kAxisNames[i]) + kAxisNames[i]);
+  std::string out = "the principal minor over {" + joined(names, ", ") + "} is " + to_text(value);
+  if (!(GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_integer())) {
+    std::ostringstream approx;
+    approx << to_double(value);
+    out += " (about " + approx.str() + ")";
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The robot file, section by section (docs/robot-format.md).
+
+class RobotParser {
+ public:
+  explicit RobotParser(const std::string& file) : in_(file) {}
+
+  RobotModel parse(const YAML::Node& document) {
+    RobotModel robot;
+    const Field root{document, "", document.Mark()};
+    const Mapping top =
+        in_.mapping(root, {"name", "gravity", "joints", "tool"},
+                    "a mapping with keys name, gravity, joints (and optional tool)");
+    robot.name = in_.identifier(top.required("name"));
+    robot.gravity = Reader::values(in_.vector3(top.required("gravity"), "[gx, gy, gz] (m/s^2)"));
+
+    const Field joints_field = top.required("joints");
+    const std::vector<Field> joint_fields =
+        in_.sequence(joints_field, "a non-empty list of joints");
+    if (joint_fields.empty())
+      in_.fail(joints_field, "expected a non-empty list of joints, got an empty list");
+    std::vector<Field> name_fields;
+    for (const Field& joint_field : joint_fields) {
+      robot.joints.push_back(joint(joint_field));
+      name_fields.push_back(last_joint_name_);
+      for (std::size_t earlier = 0; earlier + 1 < robot.joints.size(); ++earlier) {
+        if (robot.joints[earlier].name == robot.joints.back().name)
+          in_.fail(name_fields.back(),
+                   "duplicate joint name " + in_quotes(robot.joints.back().name) +
+                       " (already used by joints[" + std::to_string(earlier) + "] at line " +
+                       std::to_string(in_.location(name_fields[earlier].mark).line) + ")");
+      }
+    }
+
+    if (const std::optional<Field> tool = top.optional("tool"))
+      robot.tool = origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+    return robot;
+  }
+
+ private:
+  Joint joint(const Field& field) {
+    Joint joint;
+    joint.location = in_.location(field.mark);
+    const Mapping keys = in_.mapping(
+        field,
+        {"name", "type", "dh", "mdh", "origin", "axis", "link", "motor", "friction", "limits"},
+        "a joint mapping {name, type, dh | mdh | origin + axis, link, ...}");
+    last_joint_name_ = keys.required("name");
+    joint.name = in_.identifier(last_joint_name_);
+
+    const Field type = keys.required("type", "revolute or prismatic");
+    const std::string type_name = in_.scalar(type, "revolute or prismatic");
+    if (type_name == "revolute")
+      joint.type = JointType::kRevolute;
+    else if (type_name == "prismatic")
+      joint.type = JointType::kPrismatic;
+    else
+      in_.fail(type, "expected revolute or prismatic, got " + in_quotes(type_name));
+
+    frame(keys, joint);
+    joint.link = link(keys.required("link"));
+    if (const std::optional<Field> motor_field = keys.optional("motor"))
+      joint.motor = motor(*motor_field);
+    if (const std::optional<Field> friction_field = keys.optional("friction"))
+      joint.friction = friction(*friction_field);
+    if (const std::optional<Field> limits_field = keys.optional("limits"))
+      joint.limits = limits(*limits_field);
+    return joint;
+  }
+
+  /// Exactly one of dh, mdh, origin + axis.
+  void frame(const Mapping& keys, Joint& joint) {
+    // Each convention is a group of keys; the first key of a second group is the conflict.
+    const std::vector<std::pair<std::string, std::vector<std::string>>> groups = {
+        {"dh", {"dh"}}, {"mdh", {"mdh"}}, {"origin + axis", {"origin", "axis"}}};
+    std::vector<std::string> present_groups;
+    std::optional<std::pair<std::string, YAML::Mark>> conflict;
+    for (const auto& [group_name, group_keys] : groups) {
+      for (const std::string& key : group_keys) {
+        if (!keys.has(key)) continue;
+        if (!present_groups.empty() && present_groups.back() != group_name && !conflict)
+          conflict = {key, keys.key_mark(key)};
+        if (present_groups.empty() || present_groups.back() != group_name)
+          present_groups.push_back(group_name);
+      }
+    }
+    const std::string kExpected = "expected exactly one of dh, mdh or origin + axis";
+    if (present_groups.empty()) in_.fail(keys.field(), kExpected + ", found none");
+    if (present_groups.size() > 1)
+      in_.fail(conflict->second, keys.field().path + "." + conflict->first,
+               kExpected + ", found " + joined(present_groups, " and "));
+
+    if (keys.has("dh")) {
+      joint.convention = FrameConvention::kStandardDH;
+      joint.dh = dh(keys.required("dh"));
+    } else if (keys.has("mdh")) {
+      joint.convention = FrameConvention::kModifiedDH;
+      joint.dh = dh(keys.required("mdh"));
+    } else {
+      joint.convention = FrameConvention::kGeneral;
+      const Field origin_field =
+          keys.required("origin", "origin + axis go together; write origin: {} for the identity");
+      const Field axis_field = keys.required("axis", "origin + axis go together");
+      joint.origin = origin(origin_field, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+      joint.axis = in_.unit_vector(axis_field);
+    }
+  }
+
+  DhParameters dh(const Field& field) {
+    const Mapping keys =
+        in_.mapping(field, {"a", "alpha", "d", "theta"}, "a mapping {a, alpha, d, theta}");
+    const std::string kHint = "all four of a, alpha, d, theta are required; write 0 explicitly";
+    DhParameters params;
+    params.a = in_.number(keys.required("a", kHint)).value;
+    params.alpha = in_.number(keys.required("alpha", kHint)).value;
+    params.d = in_.number(keys.required("d", kHint)).value;
+    params.theta = in_.number(keys.required("theta", kHint)).value;
+    return params;
+  }
+
+  OriginXyzRpy origin(const Field& field, const std::string& what) {
+    const Mapping keys = in_.mapping(field, {"xyz", "rpy"}, what);
+    OriginXyzRpy result;
+    if (const std::optional<Field> xyz = keys.optional("xyz"))
+      result.xyz = Reader::values(in_.vector3(*xyz, "[x, y, z] (m)"));
+    if (const std::optional<Field> rpy = keys.optional("rpy"))
+      result.rpy = Reader::values(in_.vector3(*rpy, "[roll, pitch, yaw] (rad)"));
+    return result;
+  }
+
+  LinkInertial link(const Field& field) {
+    const Mapping keys =
+        in_.mapping(field, {"mass", "com", "inertia"}, "a mapping {mass, com, inertia}");
+    LinkInertial result;
+    result.mass = in_.positive(keys.required("mass"), "kg").value;
+    result.com = Reader::values(in_.vector3(keys.required("com"), "[x, y, z] (m)"));
+    result.inertia = inertia(keys.required("inertia"));
+    return result;
+  }
+
+  ExMat3 inertia(const Field& field) {
+    const std::string kWhat =
+        "an inertia tensor: a mapping {xx, yy, zz, xy, xz, yz} or a 3x3 nested list";
+    ExMat3 m;
+    if (field.node.IsMap()) {
+      const Mapping keys = in_.mapping(field, {"xx", "yy", "zz", "xy", "xz", "yz"}, kWhat);
+      const std::string kHint = "the moments xx, yy, zz are required; omitted products are 0";
+      m[0][0] = in_.number(keys.required("xx", kHint)).value;
+      m[1][1] = in_.number(keys.required("yy", kHint)).value;
+      m[2][2] = in_.number(keys.required("zz", kHint)).value;
+      const auto product = [&](const char* key) {
+        const std::optional<Field> value = keys.optional(key);
+        return value ? in_.number(*value).value : ex(0);
+      };
+      m[0][1] = m[1][0] = product("xy");
+      m[0][2] = m[2][0] = product("xz");
+      m[1][2] = m[2][1] = product("yz");
+    } else if (field.node.IsSequence()) {
+      const std::vector<Field> rows = in_.sequence(field, "a 3x3 nested list (3 rows)", 3);
+      std::array<std::array<Number, 3>, 3> entries;
+      for (int i = 0; i < 3; ++i) {
+        const std::vector<Field> row = in_.sequence(rows[i], "a row of 3 numbers", 3);
+        for (int j = 0; j < 3; ++j) {
+          entries[i][j] = in_.number(row[j]);
+          m[i][j] = entries[i][j].value;
+        }
+      }
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < i; ++j)
+          if (!(m[i][j] - m[j][i]).is_zero()) {
+            const Field lower = in_.sequence(rows[i], "a row of 3 numbers", 3)[j];
+            in_.fail(lower, "expected a symmetric tensor, got [" + std::to_string(i) + "][" +
+                                std::to_string(j) + "] = " + entries[i][j].text + " but [" +
+                                std::to_string(j) + "][" + std::to_string(i) +
+                                "] = " + entries[j][i].text);
+          }
+    } else {
+      in_.fail(field, "expected " + kWhat + ", got " + describe(field.node));
+    }
+
+    if (const auto minor = negative_principal_minor(m))
+      in_.fail(field, "expected a positive semi-definite tensor, but " +
+                          describe_minor(minor->first, minor->second));
+    // A tensor is the inertia of some mass distribution iff its second moment
+    // Sigma = tr(I)/2 * E - I is positive semi-definite; for the principal moments this is
+    // I1 + I2 >= I3 for every ordering.
+    const ex half_trace = ((m[0][0] + m[1][1] + m[2][2]) / 2).expand();
+    ExMat3 second_moment;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        second_moment[i][j] = ((i == j ? half_trace : 0) - m[i][j]).expand();
+    if (const auto minor = negative_principal_minor(second_moment)) {
+      std::string detail;
+      const bool diagonal = m[0][1].is_zero() && m[0][2].is_zero() && m[1][2].is_zero();
+      if (diagonal && minor->first.size() == 1) {
+        const int k = minor->first[0], a = (k + 1) % 3, b = (k + 2) % 3;
+        const auto name = [](int i) { return std::string(kAxisNames[i]) + kAxisNames[i]; };
+        detail = name(std::min(a, b)) + " + " + name(std::max(a, b)) + " >= " + name(k) +
+                 " fails: " + to_text(m[std::min(a, b)][std::min(a, b)]) + " + " +
+                 to_text(m[std::max(a, b)][std::max(a, b)]) + " < " + to_text(m[k][k]);
+      } else {
+        detail = "tr(I)/2 * E - I is not positive semi-definite: " +
+                 describe_minor(minor->first, minor->second);
+      }
+      in_.fail(field,
+               "expected principal moments satisfying the triangle inequality I1 + I2 >= I3 "
+               "(no mass distribution has this inertia), but " +
+                   detail);
+    }
+    return m;
+  }
+
+  Motor motor(const Field& field) {
+    const Mapping keys = in_.mapping(
+        field, {"gear_ratio", "inertia", "mass", "transverse_inertia", "position", "axis"},
+        "a mapping {gear_ratio, inertia, mass, transverse_inertia, position, axis}");
+    Motor result;
+    const Field gear_ratio = keys.required("gear_ratio");
+    const Number ratio = in_.number(gear_ratio);
+    if (ratio.value.is_zero())
+      in_.fail(gear_ratio, "expected a non-zero number (gear ratio k_r), got " + ratio.text);
+    result.gear_ratio = ratio.value;
+    result.inertia = in_.non_negative(keys.required("inertia"), "kg m^2").value;
+    if (const std::optional<Field> mass = keys.optional("mass"))
+      result.mass = in_.non_negative(*mass, "kg").value;
+    if (const std::optional<Field> transverse = keys.optional("transverse_inertia"))
+      result.transverse_inertia = in_.non_negative(*transverse, "kg m^2").value;
+    if (const std::optional<Field> position = keys.optional("position"))
+      result.position = Reader::values(in_.vector3(*position, "[x, y, z] (m)"));
+    if (const std::optional<Field> axis = keys.optional("axis"))
+      result.axis = in_.unit_vector(*axis);
+    return result;
+  }
+
+  Friction friction(const Field& field) {
+    const Mapping keys = in_.mapping(field, {"viscous", "coulomb"}, "a mapping {viscous, coulomb}");
+    Friction result;
+    if (const std::optional<Field> viscous = keys.optional("viscous"))
+      result.viscous = in_.non_negative(*viscous, "N m s/rad").value;
+    if (const std::optional<Field> coulomb = keys.optional("coulomb")) {
+      if (coulomb->node.IsSequence()) {
+        const std::vector<Field> pair =
+            in_.sequence(*coulomb, "a number or a list [F_pos, F_neg]", 2);
+        result.coulomb_positive = in_.non_negative(pair[0], "friction for qd > 0").value;
+        const Number negative = in_.number(pair[1]);
+        if (sign_of(negative.value) > 0)
+          in_.fail(pair[1],
+                   "expected a non-positive number (friction for qd < 0), got " + negative.text);
+        result.coulomb_negative = negative.value;
+      } else if (coulomb->node.IsScalar()) {
+        const ex symmetric = in_.non_negative(*coulomb, "N m").value;
+        result.coulomb_positive = symmetric;
+        result.coulomb_negative = -symmetric;
+      } else {
+        in_.fail(*coulomb,
+                 "expected a number or a list [F_pos, F_neg], got " + describe(coulomb->node));
+      }
+    }
+    return result;
+  }
+
+  Limits limits(const Field& field) {
+    const Mapping keys = in_.mapping(field, {"lower", "upper", "velocity", "effort"},
+                                     "a mapping {lower, upper, velocity, effort}");
+    Limits result;
+    std::optional<Number> lower, upper;
+    if (const std::optional<Field> f = keys.optional("lower")) lower = in_.number(*f);
+    if (const std::optional<Field> f = keys.optional("upper")) upper = in_.number(*f);
+    if (lower && upper && sign_of((upper->value - lower->value).expand()) <= 0)
+      in_.fail(*keys.optional("upper"),
+               "expected lower < upper, got lower = " + lower->text + ", upper = " + upper->text);
+    if (lower) result.lower = lower->value;
+    if (upper) result.upper = upper->value;
+    if (const std::optional<Field> f = keys.optional("velocity"))
+      result.velocity = in_.positive(*f, "rad/s or m/s").value;
+    if (const std::optional<Field> f = keys.optional("effort"))
+      result.effort = in_.positive(*f, "N m or N").value;
+    return result;
+  }
+
+  Reader in_;
+  Field last_joint_name_;
+};
+
+}  // namespace
+
+RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name) {
+  check_is_text(text, display_name);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& error) {
+    const SourceLocation where =
+        error.mark.is_null()
+            ? SourceLocation{display_name, 1, 1}
+            : SourceLocation{display_name, error.mark.line + 1, error.mark.column + 1};
+    throw InputError(where, "", "invalid YAML: " + error.msg);
+  }
+  if (documents.empty())
+    throw InputError({display_name, 1, 1}, "",
+                     "expected a mapping with keys name, gravity, joints (and optional tool), got "
+                     "an empty document");
+  if (documents.size() > 1)
+    throw InputError(Reader(display_name).location(documents[1].Mark()), "",
+                     "expected a single YAML document, found " + std::to_string(documents.size()));
+
+  RobotModel robot = RobotParser(display_name).parse(documents.front());
+  robot.source_file = display_name;
+  robot.source_sha256 = sha256_hex(text);
+  return robot;
+}
+
+RobotModel load_robot_yaml(const std::string& path) {
+  const SourceLocation whole_file{path, 0, 0};
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(whole_file, "", "cannot read the robot file: it is a directory");
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream)
+    throw InputError(whole_file, "",
+                     std::string("cannot open the robot file: ") + std::strerror(errno));
+  std::string bytes{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
+  if (stream.bad())
+    throw InputError(whole_file, "",
+                     std::string("cannot read the robot file: ") + std::strerror(errno));
+  return parse_robot_yaml(bytes, path);
+}
+
+}  // namespace dyngen::model
