@@ -1,0 +1,70 @@
+#include "support/chain_from_model.hpp"
+
+#include <utility>
+
+#include "model/exact_number.hpp"
+#include "model/joint_geometry.hpp"
+
+namespace dyngen {
+
+namespace {
+
+Eigen::Vector3d to_vector(const model::ExVec3& v) {
+  return {model::to_double(v[0]), model::to_double(v[1]), model::to_double(v[2])};
+}
+
+Eigen::Matrix3d to_matrix(const model::ExMat3& m) {
+  Eigen::Matrix3d r;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) r(row, col) = model::to_double(m[row][col]);
+  return r;
+}
+
+Eigen::Isometry3d to_isometry(const model::ExactTransform& t) {
+  Eigen::Isometry3d r = Eigen::Isometry3d::Identity();
+  r.linear() = to_matrix(t.rotation);
+  r.translation() = to_vector(t.translation);
+  return r;
+}
+
+}  // namespace
+
+Chain chain_from_model(const model::RobotModel& model) {
+  Chain chain;
+  chain.gravity = to_vector(model.gravity);
+  chain.tool =
+      model.tool ? to_isometry(model::from_origin(*model.tool)) : Eigen::Isometry3d::Identity();
+  chain.joints.reserve(model.joints.size());
+  for (const model::Joint& joint : model.joints) {
+    ChainJoint out;
+    out.name = joint.name;
+    out.kind =
+        joint.type == model::JointType::kRevolute ? JointKind::kRevolute : JointKind::kPrismatic;
+    const model::JointGeometry geometry = model::joint_geometry(joint);
+    out.pre = to_isometry(geometry.pre);
+    out.axis = to_vector(geometry.axis);
+    out.post = to_isometry(geometry.post);
+
+    out.mass = model::to_double(joint.link.mass);
+    out.com = to_vector(joint.link.com);
+    out.inertia = to_matrix(joint.link.inertia);
+
+    if (joint.motor) {
+      const model::Motor& motor = *joint.motor;
+      out.rotor.gear_ratio = model::to_double(motor.gear_ratio);
+      out.rotor.inertia = model::to_double(motor.inertia);
+      out.rotor.mass = model::to_double(motor.mass);
+      out.rotor.transverse_inertia = model::to_double(motor.transverse_inertia);
+      out.rotor.position = to_vector(model::motor_position_in_parent(joint));
+      out.rotor.axis = to_vector(model::motor_axis_in_parent(joint));
+    }
+
+    out.viscous = model::to_double(joint.friction.viscous);
+    out.coulomb_positive = model::to_double(joint.friction.coulomb_positive);
+    out.coulomb_negative = model::to_double(joint.friction.coulomb_negative);
+    chain.joints.push_back(std::move(out));
+  }
+  return chain;
+}
+
+}  // namespace dyngen
