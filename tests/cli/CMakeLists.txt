@@ -1,0 +1,19 @@
+# Command-line behaviour on bad input: for every file in tests/data/bad/ the real `dyngen`
+# executable must fail cleanly - exit status 1, the located message on stderr, nothing written.
+set(DYNGEN_CHECK_BAD_INPUT ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input.cmake)
+set(DYNGEN_CLI_WORK_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+
+file(GLOB DYNGEN_BAD_INPUTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/bad/*.yaml)
+foreach(input IN LISTS DYNGEN_BAD_INPUTS)
+  get_filename_component(stem ${input} NAME_WLE)
+  add_test(NAME cli_bad_input.${stem}
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DINPUT=${input}
+            -DWORK_DIR=${DYNGEN_CLI_WORK_DIR}/${stem} -P ${DYNGEN_CHECK_BAD_INPUT})
+endforeach()
+
+# Inputs that cannot live in the repository: they are made by the check script itself.
+foreach(mode IN ITEMS missing_file directory binary_file invalid_utf8)
+  add_test(NAME cli_bad_input.${mode}
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DMODE=${mode}
+            -DWORK_DIR=${DYNGEN_CLI_WORK_DIR}/${mode} -P ${DYNGEN_CHECK_BAD_INPUT})
+endforeach()

@@ -1,0 +1,92 @@
+# Runs `dyngen <input> -o <empty dir>` on one bad input and checks that it fails cleanly:
+# exit status 1; stderr names the file, gives "<file>:<line>:<column>: error: " and contains the
+# expected message; the output directory is still there and still empty.
+#
+#   cmake -DDYNGEN=<exe> -DWORK_DIR=<scratch dir> -DINPUT=<tests/data/bad/x.yaml> -P this
+#     the expected message is the first line of the input: "# expect: <substring>"
+#   cmake -DDYNGEN=<exe> -DWORK_DIR=<scratch dir> -DMODE=<mode> -P this
+#     the input is made here: missing_file, directory, binary_file (a copy of the dyngen
+#     executable) or invalid_utf8 (Latin-1 text)
+foreach(required IN ITEMS DYNGEN WORK_DIR)
+  if(NOT DEFINED ${required})
+    message(FATAL_ERROR "check_bad_input.cmake: -D${required}=... is required")
+  endif()
+endforeach()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(out_dir "${WORK_DIR}/out")
+file(MAKE_DIRECTORY "${out_dir}")
+
+set(needs_line TRUE)
+if(DEFINED INPUT)
+  # Not file(STRINGS): it would escape the ';' some messages contain.
+  file(READ "${INPUT}" head LIMIT 4096)
+  string(FIND "${head}" "\n" end_of_first_line)
+  string(SUBSTRING "${head}" 0 ${end_of_first_line} first_line)
+  if(NOT first_line MATCHES "^# expect: (.+)$")
+    message(FATAL_ERROR "${INPUT}: the first line must be \"# expect: <part of the message>\"")
+  endif()
+  set(expected "${CMAKE_MATCH_1}")
+elseif(MODE STREQUAL "missing_file")
+  set(INPUT "${WORK_DIR}/no_such_robot.yaml")
+  set(expected "cannot open the robot file")
+  set(needs_line FALSE)  # there is no line in a file that does not exist
+elseif(MODE STREQUAL "directory")
+  set(INPUT "${WORK_DIR}/robot_dir.yaml")
+  file(MAKE_DIRECTORY "${INPUT}")
+  set(expected "cannot read the robot file")
+  set(needs_line FALSE)
+elseif(MODE STREQUAL "binary_file")
+  set(INPUT "${WORK_DIR}/binary.yaml")
+  file(COPY_FILE "${DYNGEN}" "${INPUT}")
+  set(expected "not a text file")
+elseif(MODE STREQUAL "invalid_utf8")
+  set(INPUT "${WORK_DIR}/latin1.yaml")
+  string(ASCII 233 latin1_e_acute)
+  file(WRITE "${INPUT}" "name: caf${latin1_e_acute}\ngravity: [0, 0, -9.81]\n")
+  set(expected "not a text file: invalid UTF-8 byte 0xe9")
+else()
+  message(FATAL_ERROR "check_bad_input.cmake: give -DINPUT=<file> or a known -DMODE")
+endif()
+
+execute_process(
+  COMMAND "${DYNGEN}" "${INPUT}" -o "${out_dir}"
+  RESULT_VARIABLE status
+  OUTPUT_VARIABLE stdout
+  ERROR_VARIABLE stderr
+  TIMEOUT 60)
+
+set(problems "")
+if(NOT status STREQUAL "1")
+  list(APPEND problems "exit status is \"${status}\", expected 1")
+endif()
+string(FIND "${stderr}" "${INPUT}" file_at)
+if(file_at EQUAL -1)
+  list(APPEND problems "stderr does not name the file ${INPUT}")
+elseif(needs_line)
+  string(LENGTH "${INPUT}" file_name_length)
+  math(EXPR after_file "${file_at} + ${file_name_length}")
+  string(SUBSTRING "${stderr}" ${after_file} -1 after_file_name)
+  if(NOT after_file_name MATCHES "^:[0-9]+:[0-9]+: error: ")
+    list(APPEND problems "stderr does not locate the error as <file>:<line>:<column>: error: ")
+  endif()
+endif()
+string(FIND "${stderr}" "${expected}" expected_at)
+if(expected_at EQUAL -1)
+  list(APPEND problems "stderr does not contain the expected message: ${expected}")
+endif()
+if(NOT IS_DIRECTORY "${out_dir}")
+  list(APPEND problems "the output directory ${out_dir} was removed")
+else()
+  file(GLOB_RECURSE written LIST_DIRECTORIES true "${out_dir}/*")
+  if(written)
+    list(APPEND problems "files were written into the output directory: ${written}")
+  endif()
+endif()
+
+if(problems)
+  list(JOIN problems "\n  " problem_lines)
+  message(FATAL_ERROR "dyngen ${INPUT} -o ${out_dir}\n  ${problem_lines}\n"
+                      "--- stderr ---\n${stderr}--- stdout ---\n${stdout}")
+endif()
+file(REMOVE_RECURSE "${WORK_DIR}")

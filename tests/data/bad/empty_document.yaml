@@ -1,0 +1,2 @@
+# expect: got an empty document
+# (nothing but comments)

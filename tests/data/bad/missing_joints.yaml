@@ -1,0 +1,3 @@
+# expect: joints: missing required key "joints"
+name: arm
+gravity: [0, 0, -9.81]
