@@ -2,6 +2,20 @@
 
 #include "dyngen/kinematics.hpp"
 
+// Where this departs from the seed's standard-DH recursion, and why (see the comments at each
+// equation):
+//  * z_0, the joint axis in frame i-1, becomes R_pre axis; in frame i it is the constant
+//    R_post^T axis.
+//  * (7.109), revolute: the seed rotates link i about o_{i-1}, which for standard DH lies on the
+//    joint axis. With pre != I (modified DH, URDF-style joints) the axis passes through the
+//    joint-frame origin o_J = o_{i-1} + pre_origin, a point fixed in link i-1; the acceleration
+//    of o_J is propagated first, then o_i is rotated about o_J.
+//  * (7.114), revolute: mu_i (about o_{i-1}, as in the seed) is moved to o_J before projecting on
+//    the axis.
+//  * The body of (7.110)-(7.113) is kept in first-moment form (m_i r_{i,Ci} and the inertia about
+//    o_i), equivalent to the seed's COM form but defined for a massless body.
+//  * The terminal wrench is the tool's, moved from the tool origin to o_n.
+
 namespace dyngen {
 
 namespace detail {
@@ -70,7 +84,8 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
 
     // (7.111) rotor i, on link i-1: omegadot_mi = omegadot_{i-1} + k_ri qdd_i z_mi
     //         + k_ri qd_i omega_{i-1} x z_mi (frame i-1); (7.114) its share k_ri I_mi
-    //         omegadot_mi^T z_mi of tau_i.
+    //         omegadot_mi^T z_mi of tau_i. (The last term of (7.111) is orthogonal to z_mi and so
+    //         never reaches tau_i; it is kept to mirror the seed.)
     const RotorParameters& rotor = joint.rotor;
     if (rotor.gear_ratio != 0.0 && rotor.inertia != 0.0) {
       const Eigen::Vector3d rotor_omega_dot =
@@ -106,10 +121,13 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
       // (7.107), (7.108), prismatic: omega_i = R^T omega_{i-1}, omegadot_i = R^T omegadot_{i-1}.
       link.omega = omega_parent_i;
       link.omega_dot = omega_dot_parent_i;
-      // (7.109), prismatic, with z_0 -> R_pre axis (any direction): o_i = o_{i-1} + r_{i-1,i}(q_i)
-      // with r_{i-1,i} = pre_origin + R_pre (axis q_i + p_post) fixed in link i-1 but for the
-      // sliding, so pdd_i = pdd_{i-1} + qdd_i z + 2 qd_i omega_i x z + omegadot_i x r_{i-1,i}
-      // + omega_i x (omega_i x r_{i-1,i}) holds as in the seed (omega_i = omega_{i-1}).
+      // (7.109), prismatic, with z_0 -> z = R_pre axis (any direction; a translation has no
+      // "point on the axis", so pre_origin needs no special treatment): o_i = o_{i-1} + r_{i-1,i}
+      // with r_{i-1,i} = pre_origin + R_pre (axis q_i + p_post), constant in link i-1 but for the
+      // sliding q_i z. Differentiating twice in the base frame (omega_i = omega_{i-1}):
+      //   pdd_i = pdd_{i-1} + qdd_i z + 2 qd_i omega_i x z              (Coriolis)
+      //           + omegadot_i x r_{i-1,i} + omega_i x (omega_i x r_{i-1,i}),
+      // the seed's equation, now with the full r_{i-1,i} and z in frame i = R_post^T axis.
       link.acceleration = rotation_t * (acc_parent + qdd[i] * axis_parent) +
                           2.0 * qd[i] * link.omega.cross(link.axis) +
                           link.omega_dot.cross(link.r_parent) +
@@ -161,8 +179,9 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
     // (7.112) f_i = R_{i+1}^i f_{i+1} + m_i pdd_Ci.
     const Eigen::Vector3d force = force_child + body_force;
     // (7.113) mu_i (about o_{i-1}) = -f_i x (r_{i-1,i} + r_{i,Ci}) + R mu_{i+1}
-    //   + R f_{i+1} x r_{i,Ci} + bar I_i omegadot_i + omega_i x (bar I_i omega_i) + spin terms,
-    // regrouped with the body moment about o_i computed above.
+    //   + R f_{i+1} x r_{i,Ci} + bar I_i omegadot_i + omega_i x (bar I_i omega_i) + spin terms;
+    // by (7.112), -f_i x r_{i,Ci} + R f_{i+1} x r_{i,Ci} = r_{i,Ci} x m_i pdd_Ci, so this is
+    //   mu_i = R mu_{i+1} + r_{i-1,i} x f_i + (body moment about o_i) + spin terms.
     const Eigen::Vector3d moment = moment_child + link.r_parent.cross(force) + body_moment;
 
     // (7.114) tau_i = f_i^T z (prismatic) or mu_i^T z (revolute), + k_ri I_mi omegadot_mi^T z_mi.

@@ -64,7 +64,7 @@ TEST(RuntimeLagrange, InverseDynamicsMatchesLagrangeByFiniteDifferences) {
                             qdd = rng.vector(chain.dof(), 3.0);
       SCOPED_TRACE(::testing::Message() << pattern << " #" << k);
       EXPECT_TRUE(near_relative(inverse_dynamics(chain, q, qd, qdd, without_friction()),
-                                lagrange_torques(chain, q, qd, qdd), 1e-7));
+                                lagrange_torques(chain, q, qd, qdd), 1e-9));
     }
   }
 }
@@ -219,6 +219,53 @@ TEST(RuntimeLagrange, RotorOnTheBaseOnlySpins) {
         inverse_dynamics(chain, Eigen::VectorXd::Constant(1, 0.7),
                          Eigen::VectorXd::Constant(1, 1.3), Eigen::VectorXd::Constant(1, qdd));
     EXPECT_NEAR(tau[0], inertia * qdd, 1e-12);
+  }
+}
+
+TEST(RuntimeLagrange, TiltedRotorClosedForm) {
+  // Link 1 turns about z_0; the rotor of joint 2 sits on link 1 at (r, 0, h), spinning about
+  // u = (0, sin b, cos b) (frame 1), tilted by b from the link's rotation axis; link 2 is massless.
+  // With I_rotor = I_t (1 - u u^T) + I_m u u^T and omega_m2 = qd_1 z + k_r2 qd_2 u:
+  //   b11 = I_1zz + m_1 c^2 + k_r1^2 I_m1 + m_m2 r^2 + I_t2 sin^2 b + I_m2 cos^2 b,
+  //   b12 = k_r2 I_m2 cos b,  b22 = k_r2^2 I_m2.
+  const double c = 0.4, r = 0.7, h = 0.2, b = 0.6, m1 = 3, i1 = 0.2, kr1 = 30, im1 = 1e-3,
+               kr2 = -45, im2 = 2e-3, it2 = 0.05, mm2 = 1.5;
+  Chain chain;
+  chain.gravity.setZero();
+  ChainJoint j1;
+  j1.mass = m1;
+  j1.com = Eigen::Vector3d(c, 0, 0);
+  j1.inertia = Eigen::Vector3d(0.1, 0.15, i1).asDiagonal();
+  j1.rotor.gear_ratio = kr1;
+  j1.rotor.inertia = im1;
+  j1.rotor.transverse_inertia = 0.3;  // on the base, about z_0: invisible
+  j1.rotor.mass = 2;
+  chain.joints.push_back(j1);
+  ChainJoint j2;
+  j2.pre = translation(r, 0, h) *
+           rotation(Eigen::AngleAxisd(-b, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  j2.mass = 0;
+  j2.rotor.gear_ratio = kr2;
+  j2.rotor.inertia = im2;
+  j2.rotor.transverse_inertia = it2;
+  j2.rotor.mass = mm2;
+  j2.rotor.position = Eigen::Vector3d(r, 0, h);
+  j2.rotor.axis = Eigen::Vector3d(0, std::sin(b), std::cos(b));
+  chain.joints.push_back(j2);
+
+  Eigen::Matrix2d expected;
+  expected(0, 0) = i1 + m1 * c * c + kr1 * kr1 * im1 + mm2 * r * r +
+                   it2 * std::sin(b) * std::sin(b) + im2 * std::cos(b) * std::cos(b);
+  expected(0, 1) = expected(1, 0) = kr2 * im2 * std::cos(b);
+  expected(1, 1) = kr2 * kr2 * im2;
+  Random rng(18);
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::VectorXd q = rng.vector(2, kPi), qd = rng.vector(2, 2.0);
+    EXPECT_TRUE(near_relative(mass_matrix(chain, q), expected, 1e-13));
+    EXPECT_TRUE(near_relative(kinetic_energy(chain, q, qd), 0.5 * qd.dot(expected * qd), 1e-13));
+    // Constant B and no gravity: tau = B qdd, whatever qd.
+    const Eigen::VectorXd qdd = rng.vector(2, 3.0);
+    EXPECT_TRUE(near_relative(inverse_dynamics(chain, q, qd, qdd), expected * qdd, 1e-12));
   }
 }
 
