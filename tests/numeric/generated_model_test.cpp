@@ -39,7 +39,7 @@ template <class A, class B>
 class GeneratedModel : public ::testing::Test {
  protected:
   GeneratedModel()
-      : chain_(dyngen::test::chain_from_model(dyngen::model::load_robot_yaml(DYNGEN_ROBOT_FILE))) {}
+      : chain_(dyngen::chain_from_model(dyngen::model::load_robot_yaml(DYNGEN_ROBOT_FILE))) {}
 
   /// A random state inside the position limits where they exist.
   void random_state(Vector& q, Vector& qd, Vector& qdd) {
