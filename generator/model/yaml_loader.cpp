@@ -542,18 +542,7 @@ class RobotParser {
         in_.sequence(joints_field, "a non-empty list of joints");
     if (joint_fields.empty())
       in_.fail(joints_field, "expected a non-empty list of joints, got an empty list");
-    std::vector<Field> name_fields;
-    for (const Field& joint_field : joint_fields) {
-      robot.joints.push_back(joint(joint_field));
-      name_fields.push_back(last_joint_name_);
-      for (std::size_t earlier = 0; earlier + 1 < robot.joints.size(); ++earlier) {
-        if (robot.joints[earlier].name == robot.joints.back().name)
-          in_.fail(name_fields.back(),
-                   "duplicate joint name " + in_quotes(robot.joints.back().name) +
-                       " (already used by joints[" + std::to_string(earlier) + "] at line " +
-                       std::to_string(in_.location(name_fields[earlier].mark).line) + ")");
-      }
-    }
+    for (const Field& joint_field : joint_fields) robot.joints.push_back(joint(joint_field));
 
     if (const std::optional<Field> tool = top.optional("tool"))
       robot.tool = origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
@@ -568,8 +557,15 @@ class RobotParser {
         field,
         {"name", "type", "dh", "mdh", "origin", "axis", "link", "motor", "friction", "limits"},
         "a joint mapping {name, type, dh | mdh | origin + axis, link, ...}");
-    last_joint_name_ = keys.required("name");
-    joint.name = in_.identifier(last_joint_name_);
+    const Field name = keys.required("name");
+    joint.name = in_.identifier(name);
+    // Joint names become C++ names in the generated code, so they must be unique.
+    for (std::size_t earlier = 0; earlier < joint_names_.size(); ++earlier)
+      if (joint_names_[earlier].node.Scalar() == joint.name)
+        in_.fail(name, "duplicate joint name " + in_quotes(joint.name) +
+                           " (already used by joints[" + std::to_string(earlier) + "] at line " +
+                           std::to_string(in_.location(joint_names_[earlier].mark).line) + ")");
+    joint_names_.push_back(name);
 
     const Field type = keys.required("type", "revolute or prismatic");
     const std::string type_name = in_.scalar(type, "revolute or prismatic");
@@ -680,22 +676,23 @@ class RobotParser {
       m[1][2] = m[2][1] = product("yz");
     } else if (field.node.IsSequence()) {
       const std::vector<Field> rows = in_.sequence(field, "a 3x3 nested list (3 rows)", 3);
+      std::array<std::vector<Field>, 3> elements;
       std::array<std::array<Number, 3>, 3> entries;
       for (int i = 0; i < 3; ++i) {
-        const std::vector<Field> row = in_.sequence(rows[i], "a row of 3 numbers", 3);
+        elements[i] = in_.sequence(rows[i], "a row of 3 numbers", 3);
         for (int j = 0; j < 3; ++j) {
-          entries[i][j] = in_.number(row[j]);
+          entries[i][j] = in_.number(elements[i][j]);
           m[i][j] = entries[i][j].value;
         }
       }
+      // Reported at the element below the diagonal: the second of the pair in reading order.
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < i; ++j)
           if (!(m[i][j] - m[j][i]).is_zero()) {
-            const Field lower = in_.sequence(rows[i], "a row of 3 numbers", 3)[j];
-            in_.fail(lower, "expected a symmetric tensor, got [" + std::to_string(i) + "][" +
-                                std::to_string(j) + "] = " + entries[i][j].text + " but [" +
-                                std::to_string(j) + "][" + std::to_string(i) +
-                                "] = " + entries[j][i].text);
+            in_.fail(elements[i][j], "expected a symmetric tensor, got [" + std::to_string(i) +
+                                         "][" + std::to_string(j) + "] = " + entries[i][j].text +
+                                         " but [" + std::to_string(j) + "][" + std::to_string(i) +
+                                         "] = " + entries[j][i].text);
           }
     } else {
       in_.fail(field, "expected " + kWhat + ", got " + describe(field.node));
@@ -802,7 +799,7 @@ class RobotParser {
   }
 
   Reader in_;
-  Field last_joint_name_;
+  std::vector<Field> joint_names_;  ///< of the joints read so far, in order
 };
 
 }  // namespace
@@ -838,14 +835,12 @@ RobotModel load_robot_yaml(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
     throw InputError(whole_file, "", "cannot read the robot file: it is a directory");
+  const auto reason = [] { return std::string(errno ? std::strerror(errno) : "unknown error"); };
+  errno = 0;
   std::ifstream stream(path, std::ios::binary);
-  if (!stream)
-    throw InputError(whole_file, "",
-                     std::string("cannot open the robot file: ") + std::strerror(errno));
+  if (!stream) throw InputError(whole_file, "", "cannot open the robot file: " + reason());
   std::string bytes{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
-  if (stream.bad())
-    throw InputError(whole_file, "",
-                     std::string("cannot read the robot file: ") + std::strerror(errno));
+  if (stream.bad()) throw InputError(whole_file, "", "cannot read the robot file: " + reason());
   return parse_robot_yaml(bytes, path);
 }
 
