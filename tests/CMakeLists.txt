@@ -12,20 +12,20 @@ target_compile_definitions(dyngen_test_support PUBLIC DYNGEN_SOURCE_DIR="${PROJE
 file(GLOB DYNGEN_MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model_*.cpp)
 add_executable(test_model ${DYNGEN_MODEL_TESTS})
 target_link_libraries(test_model PRIVATE dyngen_test_support GTest::gtest_main dyngen_warnings)
-gtest_discover_tests(test_model WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_model TEST_PREFIX "model." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Unit tests of the runtime (Newton-Euler checker against the seeds' closed forms).
 file(GLOB DYNGEN_RUNTIME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/runtime_*.cpp)
 add_executable(test_runtime ${DYNGEN_RUNTIME_TESTS})
 target_link_libraries(test_runtime PRIVATE dyngen_test_support GTest::gtest_main dyngen_warnings)
-gtest_discover_tests(test_runtime WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_runtime TEST_PREFIX "runtime." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Unit tests of the symbolic layer (exact checks against the seeds).
 file(GLOB DYNGEN_SYMBOLIC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/symbolic_*.cpp)
 if(DYNGEN_SYMBOLIC_TESTS)
   add_executable(test_symbolic ${DYNGEN_SYMBOLIC_TESTS})
   target_link_libraries(test_symbolic PRIVATE dyngen_test_support GTest::gtest_main dyngen_warnings)
-  gtest_discover_tests(test_symbolic WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_symbolic TEST_PREFIX "symbolic." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endif()
 
 # Command-line behaviour: error paths, exit codes, nothing written on failure.
