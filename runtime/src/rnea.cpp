@@ -198,6 +198,18 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
   }
 }
 
+void add_friction(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                  Eigen::Ref<Eigen::VectorXd> tau) {
+  for (int i = 0; i < chain.dof(); ++i) {
+    const ChainJoint& joint = chain.joints[i];
+    // tau_f = F_v qd + f_s(qd) (seed 000, "Forze non conservative"), f_s with its own value for
+    // each sign of qd and none at rest.
+    const double coulomb =
+        qd[i] > 0.0 ? joint.coulomb_positive : (qd[i] < 0.0 ? joint.coulomb_negative : 0.0);
+    tau[i] += joint.viscous * qd[i] + coulomb;
+  }
+}
+
 }  // namespace detail
 
 Eigen::VectorXd inverse_dynamics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -233,7 +245,7 @@ Eigen::VectorXd inverse_dynamics(const Chain& chain, const Eigen::Ref<const Eige
 
   Eigen::VectorXd tau(n);
   detail::newton_euler_backward(chain, qd, qdd, links, force, moment, tau);
-  if (options.include_friction) tau += friction_torque(chain, qd);
+  if (options.include_friction) detail::add_friction(chain, qd, tau);
   return tau;
 }
 
@@ -274,13 +286,8 @@ Eigen::VectorXd gravity_torque(const Chain& chain, const Eigen::Ref<const Eigen:
 
 Eigen::VectorXd friction_torque(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& qd) {
   detail::check_size(chain, qd, "qd");
-  Eigen::VectorXd tau(chain.dof());
-  for (int i = 0; i < chain.dof(); ++i) {
-    const ChainJoint& joint = chain.joints[i];
-    const double coulomb =
-        qd[i] > 0.0 ? joint.coulomb_positive : (qd[i] < 0.0 ? joint.coulomb_negative : 0.0);
-    tau[i] = joint.viscous * qd[i] + coulomb;
-  }
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(chain.dof());
+  detail::add_friction(chain, qd, tau);
   return tau;
 }
 

@@ -101,6 +101,10 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
                            const Eigen::Vector3d& terminal_force,
                            const Eigen::Vector3d& terminal_moment, Eigen::Ref<Eigen::VectorXd> tau);
 
+/// tau += friction_torque(chain, qd), in place (sizes not checked).
+void add_friction(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                  Eigen::Ref<Eigen::VectorXd> tau);
+
 }  // namespace detail
 
 }  // namespace dyngen
