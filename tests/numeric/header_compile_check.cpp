@@ -1,0 +1,22 @@
+// Compiled (never run) for every sample robot with the contract's strictest host flags:
+// C++11, -Wall -Wextra -Wpedantic -Wconversion -Werror. Instantiates every generated function for
+// float and double, so a warning or a C++14 construct in the emitted code fails the build.
+#include DYNGEN_MODEL_HEADER
+
+namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
+
+template <class T>
+void instantiate_all() {
+  T q[model::kDof] = {}, qd[model::kDof] = {}, qdd[model::kDof] = {}, out[model::kDof] = {};
+  T pose[16], jac[6 * model::kDof], matrix[model::kDof * model::kDof];
+  model::forward_kinematics(q, pose);
+  model::jacobian(q, jac);
+  model::mass_matrix(q, matrix);
+  model::coriolis_matrix(q, qd, matrix);
+  model::gravity(q, out);
+  model::friction(qd, out);
+  model::inverse_dynamics(q, qd, qdd, out);
+}
+
+template void instantiate_all<float>();
+template void instantiate_all<double>();
