@@ -33,6 +33,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 
+# generated/ is current and generation is deterministic.
+add_subdirectory(golden)
+
 # Every generated function of every sample robot against the Newton-Euler checker.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/numeric/CMakeLists.txt)
   add_subdirectory(numeric)
