@@ -40,3 +40,14 @@ add_subdirectory(golden)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/numeric/CMakeLists.txt)
   add_subdirectory(numeric)
 endif()
+
+# Sources follow .clang-format (generated/ is printed by dyngen's own printer and exempt).
+find_program(DYNGEN_CLANG_FORMAT clang-format)
+if(DYNGEN_CLANG_FORMAT)
+  file(GLOB_RECURSE DYNGEN_FORMATTED_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/generator/*.cpp ${PROJECT_SOURCE_DIR}/generator/*.hpp
+    ${PROJECT_SOURCE_DIR}/runtime/*.cpp ${PROJECT_SOURCE_DIR}/runtime/*.hpp
+    ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+  add_test(NAME style.clang_format
+    COMMAND ${DYNGEN_CLANG_FORMAT} --dry-run --Werror ${DYNGEN_FORMATTED_SOURCES})
+endif()

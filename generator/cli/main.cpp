@@ -4,10 +4,10 @@
 // 2 bad command line; 3 the output could not be written; 4 internal error (a bug: please report).
 // Nothing is written into the output folder unless everything succeeded: the header is written
 // to a temporary file next to its destination and renamed at the end.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -35,8 +35,8 @@ void write_atomically(const std::filesystem::path& directory, const std::string&
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error)
-    throw OutputError(fmt::format("cannot create output folder {}: {}", directory.string(),
-                                  error.message()));
+    throw OutputError(
+        fmt::format("cannot create output folder {}: {}", directory.string(), error.message()));
   const std::filesystem::path target = directory / file_name;
   const std::filesystem::path temporary =
       directory / fmt::format(".{}.tmp.{}", file_name, static_cast<long>(getpid()));
@@ -98,8 +98,9 @@ int main(int argc, char** argv) {
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                     robot.name, robot.dof()));
     dyngen::emit::EmitOptions options;
-    options.template_directory =
-        template_directory.empty() ? dyngen::emit::default_template_directory() : template_directory;
+    options.template_directory = template_directory.empty()
+                                     ? dyngen::emit::default_template_directory()
+                                     : template_directory;
     const dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(
         robot, options, [&](const std::string& stage, double seconds) {
           log(fmt::format("dyngen: {:<24} {:8.3f} s", stage, seconds));
@@ -109,10 +110,11 @@ int main(int argc, char** argv) {
     log(fmt::format("dyngen: emitted {} functions into {} ({} bytes):", header.functions.size(),
                     target.string(), header.text.size()));
     for (const auto& f : header.functions)
-      log(fmt::format("dyngen:   {:<20} {:>8} ops ({} mul, {} add, {} trig)", f.name,
-                      f.ops.total(), f.ops.multiplications, f.ops.additions, f.ops.trig));
-    log(fmt::format("dyngen: total {:.3f} s",
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+      log(fmt::format("dyngen:   {:<20} {:>8} ops ({} mul, {} add, {} trig)", f.name, f.ops.total(),
+                      f.ops.multiplications, f.ops.additions, f.ops.trig));
+    log(fmt::format(
+        "dyngen: total {:.3f} s",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
     std::cout << target.string() << '\n';
     return 0;
   } catch (const dyngen::model::InputError& e) {

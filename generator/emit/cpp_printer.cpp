@@ -40,7 +40,8 @@ namespace {
 bool is_small_integer_power(const ex& e, long& exponent) {
   if (!GiNaC::is_a<GiNaC::power>(e)) return false;
   const ex n = e.op(1);
-  if (!GiNaC::is_a<GiNaC::numeric>(n) || !GiNaC::ex_to<GiNaC::numeric>(n).is_integer()) return false;
+  if (!GiNaC::is_a<GiNaC::numeric>(n) || !GiNaC::ex_to<GiNaC::numeric>(n).is_integer())
+    return false;
   exponent = GiNaC::ex_to<GiNaC::numeric>(n).to_long();
   return true;
 }
@@ -60,7 +61,8 @@ std::string CppPrinter::print_factor(const ex& e) const {
     if (exponent < 0) return "(T(1)/(" + product + "))";
     return product;
   }
-  if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::mul>(e) || is_constant(e)) return print(e);
+  if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::mul>(e) || is_constant(e))
+    return print(e);
   throw std::logic_error("cpp_printer: unsupported expression in generated code");
 }
 

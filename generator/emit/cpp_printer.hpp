@@ -17,7 +17,7 @@ struct OpCount {
   long multiplications = 0;
   long additions = 0;  ///< additions and subtractions
   long divisions = 0;
-  long trig = 0;       ///< sin/cos calls
+  long trig = 0;  ///< sin/cos calls
   long total() const { return multiplications + additions + divisions + trig; }
   OpCount& operator+=(const OpCount& o);
 };

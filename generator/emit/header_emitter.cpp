@@ -66,8 +66,10 @@ class FunctionWriter {
     }
     for (size_t k = 0; k < outputs.size(); ++k) {
       if (is_lower(k, symmetric_n)) {
-        const size_t i = k / static_cast<size_t>(symmetric_n), j = k % static_cast<size_t>(symmetric_n);
-        statements += fmt::format("  {}[{}] = {}[{}];\n", out, k, out, j * static_cast<size_t>(symmetric_n) + i);
+        const size_t i = k / static_cast<size_t>(symmetric_n),
+                     j = k % static_cast<size_t>(symmetric_n);
+        statements += fmt::format("  {}[{}] = {}[{}];\n", out, k, out,
+                                  j * static_cast<size_t>(symmetric_n) + i);
         continue;
       }
       ops += CppPrinter::count(outputs[k]);
@@ -228,8 +230,9 @@ std::string inverse_dynamics_body(int n, OpCount& ops) {
       "    for (int j = 0; j < {0}; ++j) sum += B[i * {0} + j] * qdd[j] + C[i * {0} + j] * qd[j];\n"
       "    tau[i] = sum;\n"
       "  }}\n",
-      n, FunctionWriter::ops_comment(ops) +
-             "  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)\n");
+      n,
+      FunctionWriter::ops_comment(ops) +
+          "  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)\n");
 }
 
 class StageClock {
@@ -265,8 +268,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
 
   OpCount ops;
   const StraightLineProgram fk = symbolic::forward_kinematics_program(robot, symbols);
-  add("forward_kinematics",
-      "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
+  add("forward_kinematics", "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
       "forward_kinematics(const T* q, T* pose)", writer.body(fk, "pose", {"q"}, ops = {}), ops);
   const StraightLineProgram jac = symbolic::jacobian_program(robot, symbols);
   add("jacobian",
@@ -304,8 +306,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   add("friction",
       "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.\n",
       "friction(const T* qd, T* tau_f)", friction_body(robot, ops = {}), ops);
-  add("inverse_dynamics",
-      "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
+  add("inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
       "inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau)",
       inverse_dynamics_body(n, ops = {}), ops);
   clock.done("code generation");

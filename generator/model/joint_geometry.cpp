@@ -26,7 +26,8 @@ ExMat3 rotation_rpy(const ExVec3& rpy) {
 ExMat3 multiply(const ExMat3& a, const ExMat3& b) {
   ExMat3 r;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = (a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]).expand();
+    for (int j = 0; j < 3; ++j)
+      r[i][j] = (a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]).expand();
   return r;
 }
 

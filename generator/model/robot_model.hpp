@@ -33,14 +33,15 @@ enum class FrameConvention {
   kGeneral,     ///< A_i = Trans(xyz) RPY(rpy) Motion(axis, q_i)   (URDF style)
 };
 
-/// Denavit-Hartenberg numbers of one joint. For modified DH, `a` and `alpha` are a_{i-1}, alpha_{i-1}.
-/// `theta` is the offset added to q_i for a revolute joint (the constant angle for a prismatic one);
-/// `d` is the constant offset (added to q_i for a prismatic joint).
+/// Denavit-Hartenberg numbers of one joint. For modified DH, `a` and `alpha` are a_{i-1},
+/// alpha_{i-1}. `theta` is the offset added to q_i for a revolute joint (the constant angle for a
+/// prismatic one); `d` is the constant offset (added to q_i for a prismatic joint).
 struct DhParameters {
   GiNaC::ex a = 0, alpha = 0, d = 0, theta = 0;
 };
 
-/// A fixed transform given as a translation and roll-pitch-yaw angles (R = Rz(yaw) Ry(pitch) Rx(roll)).
+/// A fixed transform given as a translation and roll-pitch-yaw angles (R = Rz(yaw) Ry(pitch)
+/// Rx(roll)).
 struct OriginXyzRpy {
   ExVec3 xyz{0, 0, 0};
   ExVec3 rpy{0, 0, 0};
@@ -48,9 +49,9 @@ struct OriginXyzRpy {
 
 /// Mass properties of one link, in its link frame (frame i).
 struct LinkInertial {
-  GiNaC::ex mass = 0;       ///< kg, > 0
-  ExVec3 com{0, 0, 0};      ///< m, centre of mass in the link frame
-  ExMat3 inertia{};         ///< kg m^2, tensor about the COM with link-frame axes (symmetric, realizable)
+  GiNaC::ex mass = 0;   ///< kg, > 0
+  ExVec3 com{0, 0, 0};  ///< m, centre of mass in the link frame
+  ExMat3 inertia{};  ///< kg m^2, tensor about the COM with link-frame axes (symmetric, realizable)
 };
 
 /// The motor driving a joint, mounted on the previous link (seed 000, "Motore i"):
@@ -60,8 +61,9 @@ struct Motor {
   GiNaC::ex inertia = 0;             ///< I_m, kg m^2, rotor inertia about its spin axis
   GiNaC::ex mass = 0;                ///< m_m, kg
   GiNaC::ex transverse_inertia = 0;  ///< rotor inertia about an axis orthogonal to the spin axis
-  std::optional<ExVec3> position;    ///< rotor centre in the parent link frame; default: the joint origin
-  std::optional<ExVec3> axis;        ///< unit spin axis in the parent link frame; default: the joint axis
+  std::optional<ExVec3>
+      position;                ///< rotor centre in the parent link frame; default: the joint origin
+  std::optional<ExVec3> axis;  ///< unit spin axis in the parent link frame; default: the joint axis
 };
 
 /// tau_f = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0).
@@ -82,10 +84,10 @@ struct Joint {
   std::string name;
   JointType type = JointType::kRevolute;
   FrameConvention convention = FrameConvention::kStandardDH;
-  DhParameters dh;         ///< used by kStandardDH and kModifiedDH
-  OriginXyzRpy origin;     ///< used by kGeneral
-  ExVec3 axis{0, 0, 1};    ///< used by kGeneral: unit axis in the joint frame
-  LinkInertial link;       ///< the link this joint moves
+  DhParameters dh;       ///< used by kStandardDH and kModifiedDH
+  OriginXyzRpy origin;   ///< used by kGeneral
+  ExVec3 axis{0, 0, 1};  ///< used by kGeneral: unit axis in the joint frame
+  LinkInertial link;     ///< the link this joint moves
   std::optional<Motor> motor;
   Friction friction;
   Limits limits;
@@ -93,10 +95,10 @@ struct Joint {
 };
 
 struct RobotModel {
-  std::string name;          ///< a C++ identifier; the stem of the file in robots/
-  std::string source_file;   ///< as given on the command line (for messages)
-  std::string source_sha256; ///< of the file's bytes (for the generated banner)
-  ExVec3 gravity{0, 0, 0};   ///< m/s^2, gravitational acceleration in the base frame
+  std::string name;           ///< a C++ identifier; the stem of the file in robots/
+  std::string source_file;    ///< as given on the command line (for messages)
+  std::string source_sha256;  ///< of the file's bytes (for the generated banner)
+  ExVec3 gravity{0, 0, 0};    ///< m/s^2, gravitational acceleration in the base frame
   std::vector<Joint> joints;
   std::optional<OriginXyzRpy> tool;  ///< tool frame in the last link frame
 

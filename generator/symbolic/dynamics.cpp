@@ -39,7 +39,8 @@ RigidBodyInertia to_parent(const RigidBodyInertia& body, const ExactTransform& a
   const ExVec3 eh = model::multiply(a.rotation, body.first_moment);
   const ExVec3& p = a.translation;
   r.first_moment = add(eh, scale(body.mass, p));
-  const ExMat3 rotated = model::multiply(model::multiply(a.rotation, body.inertia), transpose(a.rotation));
+  const ExMat3 rotated =
+      model::multiply(model::multiply(a.rotation, body.inertia), transpose(a.rotation));
   const ex pc = dot(p, eh);
   ExMat3 cross_terms;  // -[p]x[c]x - [c]x[p]x = 2 (p.c) 1 - p c^T - c p^T
   for (int i = 0; i < 3; ++i)
@@ -95,8 +96,8 @@ RigidBodyInertia carried_body(const model::RobotModel& robot, int link_index) {
           tensor[i][j] = (next.motor->transverse_inertia * ((i == j ? 1 : 0) - zz[i][j]) +
                           next.motor->inertia * zz[i][j])
                              .expand();
-      body = sum(body, body_about_origin(next.motor->mass, model::motor_position_in_parent(next),
-                                         tensor));
+      body = sum(
+          body, body_about_origin(next.motor->mass, model::motor_position_in_parent(next), tensor));
     }
   }
   return body;
@@ -188,7 +189,9 @@ const ex& JointSpaceDynamics::inertia_derivative(int i, int j, int k) const {
 }
 
 ex JointSpaceDynamics::christoffel(int i, int j, int k) const {
-  return ((inertia_derivative(i, j, k) + inertia_derivative(i, k, j) - inertia_derivative(j, k, i)) / 2)
+  return ((inertia_derivative(i, j, k) + inertia_derivative(i, k, j) -
+           inertia_derivative(j, k, i)) /
+          2)
       .expand();
 }
 

@@ -47,14 +47,12 @@ class JointSpaceDynamics {
   StraightLineProgram coriolis_program() const;
 
  private:
-  size_t index(int i, int j) const {
-    return static_cast<size_t>(i <= j ? i * n_ + j : j * n_ + i);
-  }
+  size_t index(int i, int j) const { return static_cast<size_t>(i <= j ? i * n_ + j : j * n_ + i); }
 
   const SymbolTable& symbols_;
   int n_;
-  std::vector<GiNaC::ex> b_;        // n x n, upper triangle used
-  std::vector<GiNaC::ex> db_;       // (n x n) x n, upper triangle used
+  std::vector<GiNaC::ex> b_;   // n x n, upper triangle used
+  std::vector<GiNaC::ex> db_;  // (n x n) x n, upper triangle used
   std::vector<GiNaC::ex> g_;
   GiNaC::ex potential_;
 };

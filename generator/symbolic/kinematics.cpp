@@ -70,7 +70,8 @@ ChainFrames chain_frames(const model::RobotModel& robot, const SymbolTable& symb
     const model::Joint& joint = robot.joints[static_cast<size_t>(i)];
     const model::JointGeometry g = model::joint_geometry(joint);
     const ExactTransform joint_frame = model::compose(frames.link.back(), g.pre);
-    frames.joint_axis.push_back(define_vector(model::multiply(joint_frame.rotation, g.axis), program));
+    frames.joint_axis.push_back(
+        define_vector(model::multiply(joint_frame.rotation, g.axis), program));
     frames.joint_point.push_back(define_vector(joint_frame.translation, program));
     const ExactTransform a = link_transform(joint, symbols.joint(i));
     frames.link.push_back(define_transform(model::compose(frames.link.back(), a), program));

@@ -30,7 +30,7 @@ MotionAxis motion_axis_in_link(const model::Joint& joint);
 
 /// Frames of the chain as named intermediates of `program`.
 struct ChainFrames {
-  std::vector<ExactTransform> link;      ///< base <- link i, i = 0..n (link[0] = identity)
+  std::vector<ExactTransform> link;        ///< base <- link i, i = 0..n (link[0] = identity)
   std::vector<model::ExVec3> joint_axis;   ///< axis of joint i, base frame
   std::vector<model::ExVec3> joint_point;  ///< a point on it (the joint-frame origin), base frame
   ExactTransform tool;                     ///< base <- tool

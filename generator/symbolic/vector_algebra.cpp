@@ -21,7 +21,9 @@ ExVec3 cross(const ExVec3& a, const ExVec3& b) {
           (a[0] * b[1] - a[1] * b[0]).expand()};
 }
 
-ex dot(const ExVec3& a, const ExVec3& b) { return (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]).expand(); }
+ex dot(const ExVec3& a, const ExVec3& b) {
+  return (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]).expand();
+}
 
 ExMat3 transpose(const ExMat3& m) {
   ExMat3 t;

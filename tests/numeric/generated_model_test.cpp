@@ -27,13 +27,15 @@ using Pose = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
 
 /// |a - b| <= tol * |b| in the max norm over the whole quantity (absolute 1e-12 when b is 0).
 template <class A, class B>
-::testing::AssertionResult close(const A& actual, const B& expected, double tol = kRelativeTolerance) {
+::testing::AssertionResult close(const A& actual, const B& expected,
+                                 double tol = kRelativeTolerance) {
   const double scale = expected.cwiseAbs().maxCoeff();
   const double error = (actual - expected).cwiseAbs().maxCoeff();
   if (error <= tol * scale || error <= 1e-12) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "max error " << error << " vs scale " << scale << "\nactual:\n"
-                                       << actual << "\nexpected:\n"
-                                       << expected;
+  return ::testing::AssertionFailure()
+         << "max error " << error << " vs scale " << scale << "\nactual:\n"
+         << actual << "\nexpected:\n"
+         << expected;
 }
 
 class GeneratedModel : public ::testing::Test {

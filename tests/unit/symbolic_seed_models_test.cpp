@@ -62,7 +62,8 @@ TEST(SymbolicSeedModels, PlanarTwoLinkArmWithMotors) {
   EXPECT_TRUE(zero(dyn.coriolis(1, 0) + h * qd1));
   EXPECT_TRUE(zero(dyn.coriolis(1, 1)));
 
-  EXPECT_TRUE(zero(dyn.gravity(0) - ((ml1 * l1 + mm2 * a1 + ml2 * a1) * g * c1 + ml2 * l2 * g * c12)))
+  EXPECT_TRUE(
+      zero(dyn.gravity(0) - ((ml1 * l1 + mm2 * a1 + ml2 * a1) * g * c1 + ml2 * l2 * g * c12)))
       << dyn.gravity(0);
   EXPECT_TRUE(zero(dyn.gravity(1) - ml2 * l2 * g * c12)) << dyn.gravity(1);
 }
@@ -111,7 +112,8 @@ TEST(SymbolicSeedModels, CartesianTwoLinkArm) {
   EXPECT_TRUE((dyn.inertia(0, 0) - (ml1 + mm2 + kr1 * kr1 * im1 + ml2)).expand().is_zero())
       << dyn.inertia(0, 0);
   EXPECT_TRUE(dyn.inertia(0, 1).is_zero()) << dyn.inertia(0, 1);
-  EXPECT_TRUE((dyn.inertia(1, 1) - (ml2 + kr2 * kr2 * im2)).expand().is_zero()) << dyn.inertia(1, 1);
+  EXPECT_TRUE((dyn.inertia(1, 1) - (ml2 + kr2 * kr2 * im2)).expand().is_zero())
+      << dyn.inertia(1, 1);
   EXPECT_TRUE((dyn.gravity(0) - (ml1 + mm2 + ml2) * g).expand().is_zero()) << dyn.gravity(0);
   EXPECT_TRUE(dyn.gravity(1).is_zero()) << dyn.gravity(1);
 }

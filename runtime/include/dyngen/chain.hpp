@@ -10,7 +10,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <string>
 #include <vector>
 
@@ -32,12 +31,12 @@ struct ChainJoint {
   std::string name;
   JointKind kind = JointKind::kRevolute;
   Eigen::Isometry3d pre = Eigen::Isometry3d::Identity();   ///< parent link frame <- joint frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();          ///< unit, joint frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< unit, joint frame
   Eigen::Isometry3d post = Eigen::Isometry3d::Identity();  ///< moved joint frame <- link frame
 
-  double mass = 0.0;                                        ///< link mass, kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();            ///< link COM, link frame, m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();        ///< about the COM, link-frame axes
+  double mass = 0.0;                                  ///< link mass, kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< link COM, link frame, m
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, link-frame axes
 
   RotorParameters rotor;
 
