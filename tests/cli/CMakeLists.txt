@@ -17,3 +17,11 @@ foreach(mode IN ITEMS missing_file directory binary_file invalid_utf8)
     COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DMODE=${mode}
             -DWORK_DIR=${DYNGEN_CLI_WORK_DIR}/${mode} -P ${DYNGEN_CHECK_BAD_INPUT})
 endforeach()
+
+# The rest of the command-line contract: --help, usage errors, unwritable output, success.
+foreach(case IN ITEMS help usage output success)
+  add_test(NAME cli.${case}
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DCASE=${case}
+            -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_behaviour.cmake)
+endforeach()
