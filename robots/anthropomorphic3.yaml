@@ -1,5 +1,5 @@
 # Anthropomorphic arm: "Manipolatore antropomorfo" of the differential-kinematics notes,
-# /work/shared/seeds/001_fe1eb79e7de75f45.txt (dyngen's source document, seed 001), second worked
+# ../shared/seeds/001_fe1eb79e7de75f45.txt (dyngen's source document, seed 001), second worked
 # Jacobian, and "Singolarita' di struttura portante": det(J_P) = -a2 a3 s3 (a2 c2 + a3 c23).
 # Kinematics as in the seed (standard DH, the classic anthropomorphic arm table):
 #   link 1: a1 = 0, alpha1 = pi/2, d1 = 0, theta1 = q1

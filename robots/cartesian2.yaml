@@ -1,5 +1,5 @@
 # Cartesian two-link arm with motors: "Manipolatore cartesiano a due bracci" of the dynamics notes,
-# /work/shared/seeds/000_7d89ecbd34722b01.txt (dyngen's source document, seed 000).
+# ../shared/seeds/000_7d89ecbd34722b01.txt (dyngen's source document, seed 000).
 # What the seed fixes (and this file reproduces):
 #   - two prismatic joints; joint 1 along the vertical z0 (J_P^(l1) = [0 0; 0 0; 1 0]), joint 2
 #     horizontal along x0 (J_P^(l2) = [0 1; 0 0; 1 0]);

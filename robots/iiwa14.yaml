@@ -1,7 +1,7 @@
 # KUKA LBR iiwa 14 R820, general (URDF-style) frames.
-# Source: /work/shared/urdf/iiwa14.urdf, reduced from IFL-CAMP/iiwa_stack@011eb2d2
+# Source: ../shared/urdf/iiwa14.urdf, reduced from IFL-CAMP/iiwa_stack@011eb2d2
 #   iiwa_description/urdf/iiwa14.urdf (joint origins, axes and inertials identical to the later
-#   iiwa14.xacro; see /work/shared/urdf/SOURCES.md).
+#   iiwa14.xacro; see ../shared/urdf/SOURCES.md).
 # Mapping and choices:
 #   - Base frame = iiwa_link_0 (world_iiwa_joint is the identity). iiwa_link_0 is fixed to the
 #     world, so its inertial (5 kg) never enters the dynamics and is not listed.

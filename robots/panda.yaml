@@ -2,7 +2,7 @@
 #   C. Gaz, M. Cognetti, A. Oliva, P. Robuffo Giordano, A. De Luca, "Dynamic Identification of the
 #   Franka Emika Panda Robot With Retrieval of Feasible Parameters Using Penalty-Based
 #   Optimization", IEEE RA-L 4(4):4147-4154, 2019, doi:10.1109/LRA.2019.2931248,
-# as collected in /work/shared/reference/panda_gaz2019.yaml from
+# as collected in ../shared/reference/panda_gaz2019.yaml from
 #   marcocognetti/FrankaEmikaPandaDynModel@24d85ce4e648e2e894c832bfeee9b16711eb1a1a:
 #   kinematics  matlab/utils/Load_Franka_DH.m (table [type d theta a alpha], "Convention = modified");
 #   parameters  pdf/RA-L_2019_PandaDynIdent_SUPPLEMENTARY_MATERIAL.pdf (rev. Oct 15 2019),
@@ -38,7 +38,7 @@
 #   - No motors: Gaz et al. identify link-side parameters only (rotor inertias are absorbed).
 #   - Limits: Franka Emika's published Panda joint limits (position, velocity, torque), datasheet
 #     https://frankaemika.github.io/docs/control_parameters.html ("Limits for Panda"), identical to
-#     the <limit> tags of /work/shared/urdf/panda.urdf (Gepetto/example-robot-data@39aa9437,
+#     the <limit> tags of ../shared/urdf/panda.urdf (Gepetto/example-robot-data@39aa9437,
 #     robots/panda_description/urdf/panda.urdf). Joint 4 range [-3.0718, -0.0698] excludes q = 0.
 name: panda
 gravity: [0, 0, -9.80665]

@@ -1,5 +1,5 @@
 # Planar two-link arm with motors: "Manipolatore planare a due bracci" of the dynamics notes,
-# /work/shared/seeds/000_7d89ecbd34722b01.txt (dyngen's source document, seed 000):
+# ../shared/seeds/000_7d89ecbd34722b01.txt (dyngen's source document, seed 000):
 #   - model:   section "Manipolatore planare a due bracci" (Lagrange: Jacobians, B(q), C, g);
 #              motors "p_{m_i} = p_{i-1}, z_{m_i} = z_{i-1}" (section "Motore i": the rotor of
 #              motor i sits on link i-1 and spins at omega_{i-1} + k_ri qd_i z_{m_i});

@@ -1,5 +1,5 @@
 # Planar three-link arm: "Manipolatore planare a tre bracci" of the differential-kinematics notes,
-# /work/shared/seeds/001_fe1eb79e7de75f45.txt (dyngen's source document, seed 001), first worked
+# ../shared/seeds/001_fe1eb79e7de75f45.txt (dyngen's source document, seed 001), first worked
 # Jacobian: three revolute joints with parallel axes z0 = z1 = z2 = [0, 0, 1],
 #   p1 = [a1 c1, a1 s1, 0], p2 = p1 + [a2 c12, a2 s12, 0], p = p2 + [a3 c123, a3 s123, 0],
 # i.e. standard DH with a_i, alpha_i = 0, d_i = 0, theta_i = 0 (offset) and q = 0 stretched

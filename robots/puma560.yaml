@@ -1,5 +1,5 @@
 # Unimation PUMA 560, standard DH, with motor inertias, gear ratios and friction.
-# Source: /work/shared/reference/puma560_rtb.yaml, i.e. Peter Corke's Robotics Toolbox model
+# Source: ../shared/reference/puma560_rtb.yaml, i.e. Peter Corke's Robotics Toolbox model
 #   petercorke/robotics-toolbox-python@a9ed8d45e92aa221f85955406825e6a272151ece
 #   src/roboticstoolbox/models/DH/Puma560.py (same dynamics as robotics-toolbox-matlab@bd7a9d75
 #   models/mdl_puma560.m), whose numbers come from P. Corke, B. Armstrong-Helouvry, "A search for

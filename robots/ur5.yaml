@@ -1,5 +1,5 @@
 # Universal Robots UR5 (CB3), standard DH, manufacturer ("official") values.
-# Source: /work/shared/reference/ur5.yaml, block parameters.official: Universal Robots' article
+# Source: ../shared/reference/ur5.yaml, block parameters.official: Universal Robots' article
 #   "DH Parameters for calculations of kinematics and dynamics" (universal-robots.com), as
 #   transcribed by UR into UniversalRobots/Universal_Robots_ROS2_Description@2221ec0f720fb1af99339eb891639b499b62f1da
 #   config/ur5/default_kinematics.yaml and config/ur5/physical_parameters.yaml.
