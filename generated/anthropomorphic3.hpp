@@ -122,9 +122,58 @@ void jacobian(const T* q, T* J) {
   J[17] = T(0);
 }
 
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+template <class T>
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 208 (153 mul, 49 add, 0 div, 6 trig)
+  const T t0 = c1*c2;
+  const T t1 = -c1*s2;
+  const T t2 = T(0.5)*c1*c2;
+  const T t3 = c2*s1;
+  const T t4 = -s1*s2;
+  const T t5 = T(0.5)*c2*s1;
+  const T t6 = T(0.5)*s2;
+  const T t9 = T(0.4)*c3*t0 + T(0.4)*s3*t1 + t2;
+  const T t12 = T(0.4)*c3*t3 + T(0.4)*s3*t4 + t5;
+  const T t15 = T(0.4)*c2*s3 + T(0.4)*c3*s2 + t6;
+  const T t16 = c1*c2*qd[0] - qd[1]*s1*s2;
+  const T t17 = -c1*qd[0]*s2 - c2*qd[1]*s1;
+  const T t18 = T(0.5)*c1*c2*qd[0] - T(0.5)*qd[1]*s1*s2;
+  const T t19 = T(0.4)*c3*qd[2]*t4 + T(0.4)*c3*t16 - T(0.4)*qd[2]*s3*t3 + T(0.4)*s3*t17 + 
+      t18;
+  const T t20 = T(0.5)*c2*qd[1];
+  const T t21 = T(0.4)*c2*c3*qd[1] + T(0.4)*c2*c3*qd[2] - T(0.4)*qd[1]*s2*s3 - T(0.4)*qd[2]*s2*s3 + 
+      t20;
+  const T t22 = -c1*qd[1]*s2 - c2*qd[0]*s1;
+  const T t23 = -c1*c2*qd[1] + qd[0]*s1*s2;
+  const T t24 = -T(0.5)*c1*qd[1]*s2 - T(0.5)*c2*qd[0]*s1;
+  const T t25 = T(0.4)*c3*qd[2]*t1 + T(0.4)*c3*t22 - T(0.4)*qd[2]*s3*t0 + T(0.4)*s3*t23 + 
+      t24;
+  out[0] = -c1*qd[1]*t21 + c1*qd[2]*t20 - c1*qd[2]*t21 + qd[0]*qd[1]*s1*t15 + 
+      qd[0]*qd[2]*s1*t15 - qd[0]*qd[2]*s1*t6 - qd[0]*t19;
+  out[1] = -c1*qd[0]*qd[1]*t15 - c1*qd[0]*qd[2]*t15 + c1*qd[0]*qd[2]*t6 + qd[0]*t25 - 
+      qd[1]*s1*t21 + qd[2]*s1*t20 - qd[2]*s1*t21;
+  out[2] = c1*qd[0]*qd[1]*t12 + c1*qd[0]*qd[2]*t12 - c1*qd[0]*qd[2]*t5 + c1*qd[1]*t25 - 
+      c1*qd[2]*t24 + c1*qd[2]*t25 - qd[0]*qd[1]*s1*t9 + qd[0]*qd[2]*s1*t2 - 
+      qd[0]*qd[2]*s1*t9 + qd[1]*s1*t19 - qd[2]*s1*t18 + qd[2]*s1*t19;
+  out[3] = c1*qd[0]*qd[1] + c1*qd[0]*qd[2];
+  out[4] = qd[0]*qd[1]*s1 + qd[0]*qd[2]*s1;
+  out[5] = T(0);
+}
+
 /// Inertia matrix B(q) (n x n row-major), motor rotors included.
 template <class T>
 void mass_matrix(const T* q, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 92 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -145,9 +194,10 @@ void mass_matrix(const T* q, T* B) {
 }
 
 /// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i).
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 358 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -175,6 +225,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
+  // Formulation: expanded closed form (chosen over Newton-Euler with qd = qdd = 0: 35 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -200,18 +251,93 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  T B[3 * 3], C[3 * 3], g[3], tau_f[3];
-  mass_matrix(q, B);
-  coriolis_matrix(q, qd, C);
-  gravity(q, g);
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler: 240 ops)
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 239 (187 mul, 48 add, 0 div, 4 trig)
+  tau[0] = -T(0.31625)*qdd[0]*s3*s3 - T(0.6325)*c2*c3*qdd[0]*s2*s3 - T(0.6325)*c2*qd[0]*qd[2]*s2 - T(0.6325)*c3*qd[0]*qd[1]*s3 - 
+      T(0.6325)*c3*qd[0]*qd[2]*s3 + T(0.6325)*qdd[0]*s2*s2*s3*s3 - T(1.2)*c2*c3*qd[0]*qd[2]*s2 - T(1.2)*c2*qdd[0]*s2*s3 + 
+      T(1.2)*c3*qdd[0] - T(1.2)*c3*qdd[0]*s2*s2 - T(1.2)*qd[0]*qd[1]*s3 + T(1.2)*qd[0]*qd[2]*s2*s2*s3 - 
+      T(1.2)*qd[0]*qd[2]*s3 + T(1.265)*c2*qd[0]*qd[1]*s2*s3*s3 + T(1.265)*c2*qd[0]*qd[2]*s2*s3*s3 + T(1.265)*c3*qd[0]*qd[1]*s2*s2*s3 + 
+      T(1.265)*c3*qd[0]*qd[2]*s2*s2*s3 - T(2.4)*c2*c3*qd[0]*qd[1]*s2 + T(2.4)*qd[0]*qd[1]*s2*s2*s3 - T(2.6433333333333335)*qdd[0]*s2*s2 + 
+      T(2.703333333333333)*qdd[0] - T(5.286666666666667)*c2*qd[0]*qd[1]*s2;
+  tau[1] = T(0.31625)*c3*qd[0]*qd[0]*s3 + T(0.32375)*qdd[2] + T(0.6)*c3*qdd[2] + T(0.6)*qd[0]*qd[0]*s3 - 
+      T(0.6)*qd[2]*qd[2]*s3 - T(0.6325)*c2*qd[0]*qd[0]*s2*s3*s3 - T(0.6325)*c3*qd[0]*qd[0]*s2*s2*s3 + T(1.2)*c2*c3*qd[0]*qd[0]*s2 + 
+      T(1.2)*c3*qdd[1] - T(1.2)*qd[0]*qd[0]*s2*s2*s3 - T(1.2)*qd[1]*qd[2]*s3 + T(11.772)*c2*c3 - 
+      T(11.772)*s2*s3 + T(2.6433333333333335)*c2*qd[0]*qd[0]*s2 + T(2.6633333333333336)*qdd[1] + T(53.955)*c2;
+  tau[2] = T(0.31625)*c2*qd[0]*qd[0]*s2 + T(0.31625)*c3*qd[0]*qd[0]*s3 + T(0.32375)*qdd[1] + T(0.32375)*qdd[2] + 
+      T(0.6)*c2*c3*qd[0]*qd[0]*s2 + T(0.6)*c3*qdd[1] - T(0.6)*qd[0]*qd[0]*s2*s2*s3 + T(0.6)*qd[0]*qd[0]*s3 + 
+      T(0.6)*qd[1]*qd[1]*s3 - T(0.6325)*c2*qd[0]*qd[0]*s2*s3*s3 - T(0.6325)*c3*qd[0]*qd[0]*s2*s2*s3 + T(11.772)*c2*c3 - 
+      T(11.772)*s2*s3;
+  T tau_f[3];
   friction(qd, tau_f);
-  // Total ops: 39 (18 mul, 21 add, 0 div, 0 trig)
-  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)
-  for (int i = 0; i < 3; ++i) {
-    T sum = g[i] + tau_f[i];
-    for (int j = 0; j < 3; ++j) sum += B[i * 3 + j] * qdd[j] + C[i * 3 + j] * qd[j];
-    tau[i] = sum;
-  }
+  for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
+}
+
+/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+template <class T>
+T kinetic_energy(const T* q, const T* qd) {
+  T energy[1];
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 105 (65 mul, 36 add, 0 div, 4 trig)
+  const T t0 = T(0.5)*c2;
+  const T t2 = T(0.4)*c3;
+  const T t3 = T(0.4)*s3;
+  const T t4 = -T(1.2)*c3;
+  const T t5 = -T(1.2)*s3;
+  const T t6 = T(6)*t2 + t4;
+  const T t7 = T(6)*t3 + t5;
+  const T t8 = T(0.0075)*c3;
+  const T t9 = -T(0.32375)*s3;
+  const T t10 = T(0.0075)*s3;
+  const T t11 = T(0.32375)*c3;
+  const T t12 = T(2)*t3*t5 + T(6)*t3*t3 + c3*t8 - s3*t9;
+  const T t13 = -T(6)*t2*t3 + c3*t9 + s3*t8 - t2*t5 - 
+      t3*t4;
+  const T t14 = T(2)*t2*t4 + T(6)*t2*t2 + c3*t11 + s3*t10;
+  const T t15 = T(0.32375) + T(2)*t2*t4 + T(2)*t3*t5 + T(6)*t2*t2 + 
+      T(6)*t3*t3;
+  const T t16 = -T(2.5) + t6;
+  const T t17 = T(0.0125) + t12;
+  const T t18 = T(0.8395833333333333) + t14;
+  const T t19 = T(0.8395833333333333) + t15;
+  const T t20 = c2*t16 - s2*t7;
+  const T t26 = c2*t13 + s2*t17;
+  const T t27 = c2*t18 + s2*t13;
+  const T t30 = T(16)*t0*t0 + T(2)*t0*t20 + c2*t27 + s2*t26;
+  const T t34 = T(0.04) + t30;
+  const T t36 = T(0.5)*t16 + t19;
+  const T t37 = T(8) + t16;
+  const T t38 = T(0.5)*t37 + t36;
+  const T t42 = T(1.2)*c3;
+  const T t43 = -T(0.15625) + t2*t42 - t3*t5;
+  const T t44 = T(0.5)*t42 + t43;
+  energy[0] = T(0.161875)*qd[2]*qd[2] + T(0.5)*qd[0]*qd[0]*t34 + T(0.5)*qd[1]*qd[1]*t38 + qd[1]*qd[2]*t44;
+  return energy[0];
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+template <class T>
+T potential_energy(const T* q) {
+  T energy[1];
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 12 (5 mul, 3 add, 0 div, 4 trig)
+  energy[0] = -T(11.772) + T(11.772)*c2*s3 + T(11.772)*c3*s2 + T(53.955)*s2;
+  return energy[0];
 }
 
 

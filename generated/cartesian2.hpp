@@ -75,9 +75,25 @@ void jacobian(const T* q, T* J) {
   J[11] = T(0);
 }
 
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+template <class T>
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  (void)q;
+  (void)qd;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  out[0] = T(0);
+  out[1] = T(0);
+  out[2] = T(0);
+  out[3] = T(0);
+  out[4] = T(0);
+  out[5] = T(0);
+}
+
 /// Inertia matrix B(q) (n x n row-major), motor rotors included.
 template <class T>
 void mass_matrix(const T* q, T* B) {
+  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 0 ops)
   (void)q;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   B[0] = T(82);
@@ -87,9 +103,10 @@ void mass_matrix(const T* q, T* B) {
 }
 
 /// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i).
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
+  // Formulation: 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program (chosen over expanded Christoffel symbols: 0 ops)
   (void)q;
   (void)qd;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
@@ -102,6 +119,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
+  // Formulation: Newton-Euler with qd = qdd = 0 (chosen over expanded closed form: 0 ops)
   (void)q;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   g[0] = T(313.92);
@@ -120,18 +138,33 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  T B[2 * 2], C[2 * 2], g[2], tau_f[2];
-  mass_matrix(q, B);
-  coriolis_matrix(q, qd, C);
-  gravity(q, g);
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler: 9 ops)
+  (void)q;
+  // Total ops: 3 (2 mul, 1 add, 0 div, 0 trig)
+  tau[0] = T(313.92) + T(82)*qdd[0];
+  tau[1] = T(60)*qdd[1];
+  T tau_f[2];
   friction(qd, tau_f);
-  // Total ops: 18 (8 mul, 10 add, 0 div, 0 trig)
-  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)
-  for (int i = 0; i < 2; ++i) {
-    T sum = g[i] + tau_f[i];
-    for (int j = 0; j < 2; ++j) sum += B[i * 2 + j] * qdd[j] + C[i * 2 + j] * qd[j];
-    tau[i] = sum;
-  }
+  for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
+}
+
+/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+template <class T>
+T kinetic_energy(const T* q, const T* qd) {
+  T energy[1];
+  (void)q;
+  // Total ops: 5 (4 mul, 1 add, 0 div, 0 trig)
+  energy[0] = T(30)*qd[1]*qd[1] + T(41)*qd[0]*qd[0];
+  return energy[0];
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+template <class T>
+T potential_energy(const T* q) {
+  T energy[1];
+  // Total ops: 2 (1 mul, 1 add, 0 div, 0 trig)
+  energy[0] = T(313.92)*q[0] - T(49.05);
+  return energy[0];
 }
 
 

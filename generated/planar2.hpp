@@ -93,9 +93,33 @@ void jacobian(const T* q, T* J) {
   J[11] = T(1);
 }
 
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+template <class T>
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 42 (26 mul, 12 add, 0 div, 4 trig)
+  const T t5 = c1*c2*qd[0] + c1*c2*qd[1] + c1*qd[0] - qd[0]*s1*s2 - 
+      qd[1]*s1*s2;
+  const T t6 = -c1*qd[0]*s2 - c1*qd[1]*s2 - c2*qd[0]*s1 - c2*qd[1]*s1 - 
+      qd[0]*s1;
+  out[0] = c1*qd[0]*qd[1] - qd[0]*t5 - qd[1]*t5;
+  out[1] = qd[0]*qd[1]*s1 + qd[0]*t6 + qd[1]*t6;
+  out[2] = T(0);
+  out[3] = T(0);
+  out[4] = T(0);
+  out[5] = T(0);
+}
+
 /// Inertia matrix B(q) (n x n row-major), motor rotors included.
 template <class T>
 void mass_matrix(const T* q, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 31 ops)
   using std::cos;
   using std::sin;
   const T c2 = cos(q[1]);
@@ -107,9 +131,10 @@ void mass_matrix(const T* q, T* B) {
 }
 
 /// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i).
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 63 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -125,6 +150,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
+  // Formulation: expanded closed form (chosen over Newton-Euler with qd = qdd = 0: 31 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -148,18 +174,65 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  T B[2 * 2], C[2 * 2], g[2], tau_f[2];
-  mass_matrix(q, B);
-  coriolis_matrix(q, qd, C);
-  gravity(q, g);
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler: 82 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 45 (28 mul, 13 add, 0 div, 4 trig)
+  tau[0] = T(200.01)*qdd[0] + T(23.5)*qdd[1] + T(245.25)*c1*c2 - T(245.25)*s1*s2 + 
+      T(25)*c2*qdd[1] - T(25)*qd[1]*qd[1]*s2 + T(50)*c2*qdd[0] - T(50)*qd[0]*qd[1]*s2 + 
+      T(784.8)*c1;
+  tau[1] = T(122.5)*qdd[1] + T(23.5)*qdd[0] + T(245.25)*c1*c2 - T(245.25)*s1*s2 + 
+      T(25)*c2*qdd[0] + T(25)*qd[0]*qd[0]*s2;
+  T tau_f[2];
   friction(qd, tau_f);
-  // Total ops: 18 (8 mul, 10 add, 0 div, 0 trig)
-  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)
-  for (int i = 0; i < 2; ++i) {
-    T sum = g[i] + tau_f[i];
-    for (int j = 0; j < 2; ++j) sum += B[i * 2 + j] * qdd[j] + C[i * 2 + j] * qd[j];
-    tau[i] = sum;
-  }
+  for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
+}
+
+/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+template <class T>
+T kinetic_energy(const T* q, const T* qd) {
+  T energy[1];
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 40 (21 mul, 17 add, 0 div, 2 trig)
+  const T t0 = -T(25)*c2;
+  const T t1 = -T(25)*s2;
+  const T t2 = T(50)*c2 + t0;
+  const T t9 = T(2)*c2*t0 + T(2)*s2*t1 + T(22.5) + T(50)*c2*c2 + 
+      T(50)*s2*s2;
+  const T t10 = -T(25) + t2;
+  const T t13 = T(22.51) + t9;
+  const T t14 = t10 + t13;
+  const T t15 = T(105) + t10;
+  const T t16 = t14 + t15;
+  const T t17 = T(25)*c2;
+  const T t18 = -T(2.5) + c2*t17 - s2*t1;
+  const T t19 = t17 + t18;
+  const T t20 = T(100) + t16;
+  const T t21 = T(1) + t19;
+  energy[0] = T(0.5)*qd[0]*qd[0]*t20 + T(61.25)*qd[1]*qd[1] + qd[0]*qd[1]*t21;
+  return energy[0];
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+template <class T>
+T potential_energy(const T* q) {
+  T energy[1];
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 11 (5 mul, 2 add, 0 div, 4 trig)
+  energy[0] = T(245.25)*c1*s2 + T(245.25)*c2*s1 + T(784.8)*s1;
+  return energy[0];
 }
 
 

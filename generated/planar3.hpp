@@ -114,9 +114,47 @@ void jacobian(const T* q, T* J) {
   J[17] = T(1);
 }
 
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+template <class T>
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 130 (88 mul, 36 add, 0 div, 6 trig)
+  const T t0 = c1*c2 - s1*s2;
+  const T t1 = -c1*s2 - c2*s1;
+  const T t3 = c1*s2 + c2*s1;
+  const T t11 = -c1*qd[0]*s2 - c1*qd[1]*s2 - c2*qd[0]*s1 - c2*qd[1]*s1;
+  const T t12 = c1*c2*qd[0] + c1*c2*qd[1] - qd[0]*s1*s2 - qd[1]*s1*s2;
+  const T t13 = T(0.8)*c1*c2*qd[0] + T(0.8)*c1*c2*qd[1] - T(0.8)*qd[0]*s1*s2 - T(0.8)*qd[1]*s1*s2 + 
+      c1*qd[0];
+  const T t14 = T(0.5)*c3*qd[2]*t0 + T(0.5)*c3*t12 - T(0.5)*qd[2]*s3*t3 + T(0.5)*s3*t11 + 
+      t13;
+  const T t15 = -c1*c2*qd[0] - c1*c2*qd[1] + qd[0]*s1*s2 + qd[1]*s1*s2;
+  const T t16 = -T(0.8)*c1*qd[0]*s2 - T(0.8)*c1*qd[1]*s2 - T(0.8)*c2*qd[0]*s1 - T(0.8)*c2*qd[1]*s1 - 
+      qd[0]*s1;
+  const T t17 = T(0.5)*c3*qd[2]*t1 + T(0.5)*c3*t11 - T(0.5)*qd[2]*s3*t0 + T(0.5)*s3*t15 + 
+      t16;
+  out[0] = c1*qd[0]*qd[1] - qd[0]*t14 - qd[1]*t14 + qd[2]*t13 - 
+      qd[2]*t14;
+  out[1] = qd[0]*qd[1]*s1 + qd[0]*t17 + qd[1]*t17 - qd[2]*t16 + 
+      qd[2]*t17;
+  out[2] = T(0);
+  out[3] = T(0);
+  out[4] = T(0);
+  out[5] = T(0);
+}
+
 /// Inertia matrix B(q) (n x n row-major), motor rotors included.
 template <class T>
 void mass_matrix(const T* q, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 84 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -138,9 +176,10 @@ void mass_matrix(const T* q, T* B) {
 }
 
 /// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i).
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 308 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -170,6 +209,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
+  // Formulation: Newton-Euler with qd = qdd = 0 (chosen over expanded closed form: 65 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -178,12 +218,41 @@ void gravity(const T* q, T* g) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 65 (45 mul, 14 add, 0 div, 6 trig)
-  g[0] = T(166.77)*c1 + T(62.784)*c1*c2 - T(62.784)*s1*s2 + T(9.81)*c1*c2*c3 - 
-      T(9.81)*c1*s2*s3 - T(9.81)*c2*s1*s3 - T(9.81)*c3*s1*s2;
-  g[1] = T(62.784)*c1*c2 - T(62.784)*s1*s2 + T(9.81)*c1*c2*c3 - T(9.81)*c1*s2*s3 - 
-      T(9.81)*c2*s1*s3 - T(9.81)*c3*s1*s2;
-  g[2] = T(9.81)*c1*c2*c3 - T(9.81)*c1*s2*s3 - T(9.81)*c2*s1*s3 - T(9.81)*c3*s1*s2;
+  // Total ops: 61 (35 mul, 20 add, 0 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(9.81)*s1;
+  const T t5 = T(9.81)*c1;
+  const T t6 = -T(5)*t5;
+  const T t8 = T(10)*t5;
+  const T t9 = c2*t4 + s2*t5;
+  const T t10 = c2*t5 - s2*t4;
+  const T t11 = -T(3.2)*t10;
+  const T t12 = T(8)*t9;
+  const T t13 = T(8)*t10;
+  const T t14 = c3*t9 + s3*t10;
+  const T t15 = c3*t10 - s3*t9;
+  const T t16 = T(4)*t14;
+  const T t17 = T(4)*t15;
+  const T t18 = T(0.5)*t17 - t15;
+  const T t19 = c3*t16 - s3*t17;
+  const T t20 = c3*t17 + s3*t16;
+  const T t21 = -t15 - t19*t3 + t2*t20;
+  const T t22 = t11 + t21;
+  const T t23 = t12 + t19;
+  const T t24 = t13 + t20;
+  const T t25 = T(0.8)*t24 + t22;
+  const T t26 = c2*t23 - s2*t24;
+  const T t27 = c2*t24 + s2*t23;
+  const T t28 = t0*t27 - t1*t26 + t22;
+  const T t29 = t28 + t6;
+  const T t31 = t27 + t8;
+  const T t32 = t29 + t31;
+  g[0] = t32;
+  g[1] = t25;
+  g[2] = t18;
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -198,18 +267,162 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  T B[3 * 3], C[3 * 3], g[3], tau_f[3];
-  mass_matrix(q, B);
-  coriolis_matrix(q, qd, C);
-  gravity(q, g);
+  // Formulation: recursive Newton-Euler (chosen over expanded closed form: 258 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 176 (101 mul, 69 add, 0 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(9.81)*s1;
+  const T t5 = T(9.81)*c1;
+  const T t6 = qdd[0] + t5;
+  const T t10 = T(3.339583333333333)*qdd[0] - T(5)*t6;
+  const T t12 = T(10)*t6 - T(5)*qdd[0];
+  const T t14 = T(0.8)*qd[1];
+  const T t15 = -c2*qd[0]*t1 + qd[0]*s2 + qd[0]*s2*t0;
+  const T t16 = c2*qd[0] + c2*qd[0]*t0 + qd[0]*s2*t1;
+  const T t17 = qd[0] + qd[1];
+  const T t18 = t14 + t16;
+  const T t19 = qd[1]*t18 - t14*t17;
+  const T t20 = -qd[1]*t15;
+  const T t21 = T(0.8)*qdd[1];
+  const T t22 = -c2*qdd[0]*t1 + c2*t4 + qdd[0]*s2*t0 + s2*t6;
+  const T t23 = c2*qdd[0]*t0 + c2*t6 + qdd[0]*s2*t1 - s2*t4;
+  const T t24 = qdd[0] + qdd[1];
+  const T t25 = t21 + t23;
+  const T t26 = t19 + t22;
+  const T t27 = t20 + t25;
+  const T t29 = T(8)*t15;
+  const T t30 = -T(3.2)*t17 + T(8)*t18;
+  const T t31 = t15*t30 - t18*t29;
+  const T t32 = -t17*t30;
+  const T t33 = t17*t29;
+  const T t34 = T(1.7116666666666667)*t24 - T(3.2)*t27;
+  const T t35 = T(8)*t26;
+  const T t36 = -T(3.2)*t24 + T(8)*t27;
+  const T t37 = t31 + t34;
+  const T t38 = t32 + t35;
+  const T t39 = t33 + t36;
+  const T t40 = T(0.5)*qd[2];
+  const T t41 = c3*t15 - c3*t17*t3 + s3*t17*t2 + s3*t18;
+  const T t42 = c3*t17*t2 + c3*t18 - s3*t15 + s3*t17*t3;
+  const T t43 = qd[2] + t17;
+  const T t44 = t40 + t42;
+  const T t45 = qd[2]*t44 - t40*t43;
+  const T t46 = -qd[2]*t41;
+  const T t47 = T(0.5)*qdd[2];
+  const T t48 = -c3*t24*t3 + c3*t26 + s3*t2*t24 + s3*t27;
+  const T t49 = c3*t2*t24 + c3*t27 + s3*t24*t3 - s3*t26;
+  const T t50 = qdd[2] + t24;
+  const T t51 = t47 + t49;
+  const T t52 = t45 + t48;
+  const T t53 = t46 + t51;
+  const T t55 = T(4)*t41;
+  const T t56 = T(4)*t44 - t43;
+  const T t57 = t41*t56 - t44*t55;
+  const T t58 = -t43*t56;
+  const T t59 = t43*t55;
+  const T t60 = T(0.3358333333333333)*t50 - t53;
+  const T t61 = T(4)*t52;
+  const T t62 = T(4)*t53 - t50;
+  const T t63 = t57 + t60;
+  const T t64 = t58 + t61;
+  const T t65 = t59 + t62;
+  const T t66 = T(0.5)*t65 + t63;
+  const T t67 = c3*t64 - s3*t65;
+  const T t68 = c3*t65 + s3*t64;
+  const T t69 = t2*t68 - t3*t67 + t63;
+  const T t70 = t37 + t69;
+  const T t71 = t38 + t67;
+  const T t72 = t39 + t68;
+  const T t73 = T(0.8)*t72 + t70;
+  const T t74 = c2*t71 - s2*t72;
+  const T t75 = c2*t72 + s2*t71;
+  const T t76 = t0*t75 - t1*t74 + t70;
+  const T t77 = t10 + t76;
+  const T t79 = t12 + t75;
+  const T t80 = t77 + t79;
+  tau[0] = t80;
+  tau[1] = t73;
+  tau[2] = t66;
+  T tau_f[3];
   friction(qd, tau_f);
-  // Total ops: 39 (18 mul, 21 add, 0 div, 0 trig)
-  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)
-  for (int i = 0; i < 3; ++i) {
-    T sum = g[i] + tau_f[i];
-    for (int j = 0; j < 3; ++j) sum += B[i * 3 + j] * qdd[j] + C[i * 3 + j] * qd[j];
-    tau[i] = sum;
-  }
+  for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
+}
+
+/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+template <class T>
+T kinetic_energy(const T* q, const T* qd) {
+  T energy[1];
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 103 (58 mul, 41 add, 0 div, 4 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T t13 = T(0.3358333333333333) - T(2)*c3*t2 - T(2)*s3*t3 + T(4)*t2*t2 + 
+      T(4)*t3*t3;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - s2*t5;
+  const T t19 = c2*t5 + s2*t14;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*t0*t0 + T(12)*t1*t1 + T(2)*t0*t18 + T(2)*t1*t19 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -c2*t5 - s2*t38;
+  const T t41 = c2*t38 - s2*t5;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + c3*t2 + s3*t3;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  energy[0] = T(0.16791666666666666)*qd[2]*qd[2] + T(0.5)*qd[0]*qd[0]*t36 + T(0.5)*qd[1]*qd[1]*t39 + qd[0]*qd[1]*t43 + 
+      qd[0]*qd[2]*t49 + qd[1]*qd[2]*t45;
+  return energy[0];
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+template <class T>
+T potential_energy(const T* q) {
+  T energy[1];
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 29 (17 mul, 6 add, 0 div, 6 trig)
+  energy[0] = T(166.77)*s1 + T(62.784)*c1*s2 + T(62.784)*c2*s1 + T(9.81)*c1*c2*s3 + 
+      T(9.81)*c1*c3*s2 + T(9.81)*c2*c3*s1 - T(9.81)*s1*s2*s3;
+  return energy[0];
 }
 
 

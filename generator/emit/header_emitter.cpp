@@ -13,6 +13,7 @@
 #include "model/exact_number.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
+#include "symbolic/recursive_dynamics.hpp"
 
 namespace dyngen::emit {
 
@@ -35,23 +36,29 @@ class FunctionWriter {
   FunctionWriter(const model::RobotModel& robot, const symbolic::SymbolTable& symbols)
       : robot_(robot), symbols_(symbols), printer_(symbol_names(symbols)) {}
 
+  /// The operations `program` costs as emitted (live intermediates, computed outputs, trig).
+  OpCount cost(const StraightLineProgram& program, int symmetric_n = 0) const {
+    std::set<std::string> used;
+    const std::vector<bool> live = live_assignments(program, symmetric_n, used);
+    OpCount ops;
+    trig_preamble(used, ops);
+    for (size_t a = 0; a < live.size(); ++a)
+      if (live[a]) ops += CppPrinter::count(program.assignments()[a].value);
+    for (size_t k = 0; k < program.outputs().size(); ++k)
+      if (!is_lower(k, symmetric_n)) ops += CppPrinter::count(program.outputs()[k]);
+    return ops;
+  }
+
   /// The body of a function computing `program`'s outputs into `out` (row-major). With
   /// `symmetric_n` > 0 the outputs are an n x n symmetric matrix: only the upper triangle is
-  /// computed, the lower one is copied.
+  /// computed, the lower one is copied. `parameters` not read get a (void) cast.
   std::string body(const StraightLineProgram& program, const std::string& out,
                    const std::vector<std::string>& parameters, OpCount& ops,
                    int symmetric_n = 0) const {
     const std::vector<ex>& outputs = program.outputs();
     std::set<std::string> used;
-    for (size_t k = 0; k < outputs.size(); ++k)
-      if (!is_lower(k, symmetric_n)) collect_symbol_names(outputs[k], used);
+    const std::vector<bool> live = live_assignments(program, symmetric_n, used);
     const auto& assignments = program.assignments();
-    std::vector<bool> live(assignments.size(), false);
-    for (size_t a = assignments.size(); a-- > 0;) {
-      if (!used.count(assignments[a].name.get_name())) continue;
-      live[a] = true;
-      collect_symbol_names(assignments[a].value, used);
-    }
 
     std::string code;
     code += trig_preamble(used, ops);
@@ -66,10 +73,8 @@ class FunctionWriter {
     }
     for (size_t k = 0; k < outputs.size(); ++k) {
       if (is_lower(k, symmetric_n)) {
-        const size_t i = k / static_cast<size_t>(symmetric_n),
-                     j = k % static_cast<size_t>(symmetric_n);
-        statements += fmt::format("  {}[{}] = {}[{}];\n", out, k, out,
-                                  j * static_cast<size_t>(symmetric_n) + i);
+        const size_t n = static_cast<size_t>(symmetric_n);
+        statements += fmt::format("  {}[{}] = {}[{}];\n", out, k, out, (k % n) * n + k / n);
         continue;
       }
       ops += CppPrinter::count(outputs[k]);
@@ -84,6 +89,22 @@ class FunctionWriter {
   }
 
  private:
+  /// Which intermediates the outputs need; `used` receives every symbol read.
+  static std::vector<bool> live_assignments(const StraightLineProgram& program, int symmetric_n,
+                                            std::set<std::string>& used) {
+    const std::vector<ex>& outputs = program.outputs();
+    for (size_t k = 0; k < outputs.size(); ++k)
+      if (!is_lower(k, symmetric_n)) collect_symbol_names(outputs[k], used);
+    const auto& assignments = program.assignments();
+    std::vector<bool> live(assignments.size(), false);
+    for (size_t a = assignments.size(); a-- > 0;) {
+      if (!used.count(assignments[a].name.get_name())) continue;
+      live[a] = true;
+      collect_symbol_names(assignments[a].value, used);
+    }
+    return live;
+  }
+
   static bool is_lower(size_t k, int n) {
     if (n <= 0) return false;
     return k / static_cast<size_t>(n) > k % static_cast<size_t>(n);
@@ -135,11 +156,6 @@ class FunctionWriter {
   const symbolic::SymbolTable& symbols_;
   CppPrinter printer_;
 };
-
-std::string function_text(const std::string& doc, const std::string& signature,
-                          const std::string& body) {
-  return fmt::format("{}template <class T>\nvoid {} {{\n{}}}\n\n", doc, signature, body);
-}
 
 std::string double_array(const std::vector<double>& values) {
   std::string s;
@@ -215,26 +231,6 @@ std::string friction_body(const model::RobotModel& robot, OpCount& ops) {
   return (any ? "" : "  (void)qd;\n") + FunctionWriter::ops_comment(ops) + body;
 }
 
-std::string inverse_dynamics_body(int n, OpCount& ops) {
-  ops.multiplications = 2L * n * n;
-  ops.additions = 2L * n * n + n;
-  return fmt::format(
-      "  T B[{0} * {0}], C[{0} * {0}], g[{0}], tau_f[{0}];\n"
-      "  mass_matrix(q, B);\n"
-      "  coriolis_matrix(q, qd, C);\n"
-      "  gravity(q, g);\n"
-      "  friction(qd, tau_f);\n"
-      "{1}"
-      "  for (int i = 0; i < {0}; ++i) {{\n"
-      "    T sum = g[i] + tau_f[i];\n"
-      "    for (int j = 0; j < {0}; ++j) sum += B[i * {0} + j] * qdd[j] + C[i * {0} + j] * qd[j];\n"
-      "    tau[i] = sum;\n"
-      "  }}\n",
-      n,
-      FunctionWriter::ops_comment(ops) +
-          "  // (plus the ops of mass_matrix, coriolis_matrix, gravity and friction)\n");
-}
-
 class StageClock {
  public:
   explicit StageClock(const StageObserver& observer) : observer_(observer) {}
@@ -249,6 +245,36 @@ class StageClock {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+/// One way of computing a quantity, with the op count it would be emitted with.
+struct Formulation {
+  std::string name;
+  StraightLineProgram program;
+};
+
+/// The cheaper of the candidates (the first on a tie), and a comment recording the choice.
+const Formulation& choose(const std::vector<Formulation>& candidates, const FunctionWriter& writer,
+                          int symmetric_n, std::string& comment) {
+  size_t best = 0;
+  std::vector<long> costs;
+  for (const Formulation& f : candidates)
+    costs.push_back(writer.cost(f.program, symmetric_n).total());
+  for (size_t i = 1; i < candidates.size(); ++i)
+    if (costs[i] < costs[best]) best = i;
+  comment = "  // Formulation: " + candidates[best].name;
+  for (size_t i = 0; i < candidates.size(); ++i)
+    if (i != best)
+      comment += fmt::format(" (chosen over {}: {} ops)", candidates[i].name, costs[i]);
+  comment += "\n";
+  return candidates[best];
+}
+
+std::vector<ex> joint_symbol_vector(const symbolic::SymbolTable& symbols, bool acceleration) {
+  std::vector<ex> v;
+  for (int i = 0; i < symbols.dof(); ++i)
+    v.push_back(acceleration ? ex(symbols.joint(i).qdd) : ex(symbols.joint(i).qd));
+  return v;
+}
+
 }  // namespace
 
 GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOptions& options,
@@ -257,14 +283,19 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   const symbolic::SymbolTable symbols(robot);
   const FunctionWriter writer(robot, symbols);
   const int n = robot.dof();
+  // The fully expanded closed forms of C (and of tau through it) grow like n^5: they are only
+  // considered where they can compete with the recursive formulations.
+  const bool expanded_coriolis = n <= 4;
   GeneratedHeader out;
   out.file_name = robot.name + ".hpp";
   std::string functions;
   auto add = [&](const std::string& name, const std::string& doc, const std::string& signature,
-                 const std::string& body, const OpCount& ops) {
-    functions += function_text(doc, signature, body);
+                 const std::string& body, const OpCount& ops, const std::string& result = "void") {
+    functions +=
+        fmt::format("{}template <class T>\n{} {} {{\n{}}}\n\n", doc, result, signature, body);
     out.functions.push_back({name, ops});
   };
+  std::string chosen;
 
   OpCount ops;
   const StraightLineProgram fk = symbolic::forward_kinematics_program(robot, symbols);
@@ -275,41 +306,138 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       "/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5\n"
       "/// angular velocity, base-frame components.\n",
       "jacobian(const T* q, T* J)", writer.body(jac, "J", {"q"}, ops = {}), ops);
+  add("jacobian_dot_qd",
+      "/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,\n"
+      "/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).\n",
+      "jacobian_dot_qd(const T* q, const T* qd, T* out)",
+      writer.body(symbolic::jacobian_dot_qd_program(robot, symbols), "out", {"q", "qd"}, ops = {}),
+      ops);
   clock.done("kinematics");
 
   const symbolic::JointSpaceDynamics dynamics(robot, symbols);
-  clock.done("dynamics (B, g, dB/dq)");
+  clock.done("closed forms (B, g)");
 
-  StraightLineProgram mass;
+  std::vector<Formulation> mass;
   {
+    StraightLineProgram crba;
+    crba.set_outputs(symbolic::composite_rigid_body(crba, robot, symbols));
+    mass.push_back({"composite-rigid-body recursion", std::move(crba)});
+    StraightLineProgram expanded;
     std::vector<ex> b;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) b.push_back(dynamics.inertia(i, j));
-    mass.set_outputs(b);
+    expanded.set_outputs(b);
+    mass.push_back({"expanded closed form", std::move(expanded)});
   }
+  const Formulation& mass_choice = choose(mass, writer, n, chosen);
   add("mass_matrix", "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
-      "mass_matrix(const T* q, T* B)", writer.body(mass, "B", {"q"}, ops = {}, n), ops);
-  const StraightLineProgram coriolis = dynamics.coriolis_program();
-  add("coriolis_matrix",
-      "/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols\n"
-      "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i).\n",
-      "coriolis_matrix(const T* q, const T* qd, T* C)",
-      writer.body(coriolis, "C", {"q", "qd"}, ops = {}), ops);
-  StraightLineProgram grav;
+      "mass_matrix(const T* q, T* B)",
+      chosen + writer.body(mass_choice.program, "B", {"q"}, ops = {}, n), ops);
+
+  std::vector<Formulation> coriolis;
   {
+    StraightLineProgram recursive;
+    recursive.set_outputs(symbolic::christoffel_coriolis(recursive, robot, symbols));
+    coriolis.push_back(
+        {"1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program", std::move(recursive)});
+    if (expanded_coriolis)
+      coriolis.push_back({"expanded Christoffel symbols", dynamics.coriolis_program()});
+  }
+  add(
+      "coriolis_matrix",
+      "/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols\n"
+      "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.\n",
+      "coriolis_matrix(const T* q, const T* qd, T* C)",
+      [&] {
+        const Formulation& f = choose(coriolis, writer, 0, chosen);
+        return chosen + writer.body(f.program, "C", {"q", "qd"}, ops = {});
+      }(),
+      ops);
+
+  std::vector<Formulation> gravity;
+  {
+    StraightLineProgram recursive;
+    const std::vector<ex> zero(static_cast<size_t>(n), ex(0));
+    recursive.set_outputs(symbolic::newton_euler(recursive, robot, symbols, zero, zero, true));
+    gravity.push_back({"Newton-Euler with qd = qdd = 0", std::move(recursive)});
+    StraightLineProgram expanded;
     std::vector<ex> g;
     for (int i = 0; i < n; ++i) g.push_back(dynamics.gravity(i));
-    grav.set_outputs(g);
+    expanded.set_outputs(g);
+    gravity.push_back({"expanded closed form", std::move(expanded)});
   }
-  add("gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "gravity(const T* q, T* g)",
-      writer.body(grav, "g", {"q"}, ops = {}), ops);
+  add(
+      "gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "gravity(const T* q, T* g)",
+      [&] {
+        const Formulation& f = choose(gravity, writer, 0, chosen);
+        return chosen + writer.body(f.program, "g", {"q"}, ops = {});
+      }(),
+      ops);
   add("friction",
       "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.\n",
       "friction(const T* qd, T* tau_f)", friction_body(robot, ops = {}), ops);
-  add("inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
+
+  std::vector<Formulation> inverse;
+  {
+    StraightLineProgram recursive;
+    recursive.set_outputs(symbolic::newton_euler(recursive, robot, symbols,
+                                                 joint_symbol_vector(symbols, false),
+                                                 joint_symbol_vector(symbols, true), true));
+    inverse.push_back({"recursive Newton-Euler", std::move(recursive)});
+    if (expanded_coriolis) {
+      StraightLineProgram expanded;
+      std::vector<ex> tau;
+      for (int i = 0; i < n; ++i) {
+        ex t = dynamics.gravity(i);
+        for (int j = 0; j < n; ++j)
+          t += dynamics.inertia(i, j) * symbols.joint(j).qdd +
+               dynamics.coriolis(i, j) * symbols.joint(j).qd;
+        tau.push_back(t.expand());
+      }
+      expanded.set_outputs(tau);
+      inverse.push_back({"expanded closed form", std::move(expanded)});
+    }
+  }
+  add(
+      "inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
       "inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau)",
-      inverse_dynamics_body(n, ops = {}), ops);
-  clock.done("code generation");
+      [&] {
+        const Formulation& f = choose(inverse, writer, 0, chosen);
+        std::string body = chosen + writer.body(f.program, "tau", {"q", "qdd"}, ops = {});
+        body += fmt::format(
+            "  T tau_f[{0}];\n"
+            "  friction(qd, tau_f);\n"
+            "  for (int i = 0; i < {0}; ++i) tau[i] += tau_f[i];\n",
+            n);
+        ops.additions += n;
+        return body;
+      }(),
+      ops);
+
+  StraightLineProgram kinetic;
+  {
+    const std::vector<ex> b = symbolic::composite_rigid_body(kinetic, robot, symbols);
+    ex t = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        t += b[static_cast<size_t>(i * n + j)] * symbols.joint(i).qd * symbols.joint(j).qd;
+    kinetic.set_outputs({(t / 2).expand()});
+  }
+  add("kinetic_energy", "/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).\n",
+      "kinetic_energy(const T* q, const T* qd)",
+      "  T energy[1];\n" + writer.body(kinetic, "energy", {"q"}, ops = {}) +
+          "  return energy[0];\n",
+      ops, "T");
+  StraightLineProgram potential;
+  potential.set_outputs({dynamics.potential_energy()});
+  add("potential_energy",
+      "/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base "
+      "origin.\n",
+      "potential_energy(const T* q)",
+      "  T energy[1];\n" + writer.body(potential, "energy", {"q"}, ops = {}) +
+          "  return energy[0];\n",
+      ops, "T");
+  clock.done("recursive forms + code generation");
 
   const std::map<std::string, std::string> values{
       {"version", DYNGEN_VERSION},

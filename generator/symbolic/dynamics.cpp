@@ -172,19 +172,24 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
     const ExVec3 h0 = add(model::multiply(a[0].rotation, composite[0].first_moment),
                           scale(composite[0].mass, a[0].translation));
     potential_ = trig_reduce(-dot(robot.gravity, h0), symbols);
+    // The rotor of joint 1 sits on the base: a constant, kept so that U is the total potential.
+    if (robot.joints[0].motor)
+      potential_ -= robot.joints[0].motor->mass *
+                    dot(robot.gravity, model::motor_position_in_parent(robot.joints[0]));
   }
-
-  db_.assign(n * n * n, 0);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i; j < n; ++j)
-      for (size_t k = 0; k < n; ++k)
-        db_[index(static_cast<int>(i), static_cast<int>(j)) * n + k] =
-            trig_reduce(symbols.diff_q(b_[index(static_cast<int>(i), static_cast<int>(j))],
-                                       static_cast<int>(k)),
-                        symbols);
 }
 
 const ex& JointSpaceDynamics::inertia_derivative(int i, int j, int k) const {
+  // Computed on first use: the expanded derivatives are only needed for small robots and tests.
+  if (db_.empty()) {
+    const size_t n = static_cast<size_t>(n_);
+    db_.assign(n * n * n, 0);
+    for (int r = 0; r < n_; ++r)
+      for (int c = r; c < n_; ++c)
+        for (int q = 0; q < n_; ++q)
+          db_[index(r, c) * n + static_cast<size_t>(q)] =
+              trig_reduce(symbols_.diff_q(b_[index(r, c)], q), symbols_);
+  }
   return db_[index(i, j) * static_cast<size_t>(n_) + static_cast<size_t>(k)];
 }
 

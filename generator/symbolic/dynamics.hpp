@@ -51,8 +51,8 @@ class JointSpaceDynamics {
 
   const SymbolTable& symbols_;
   int n_;
-  std::vector<GiNaC::ex> b_;   // n x n, upper triangle used
-  std::vector<GiNaC::ex> db_;  // (n x n) x n, upper triangle used
+  std::vector<GiNaC::ex> b_;           // n x n, upper triangle used
+  mutable std::vector<GiNaC::ex> db_;  // (n x n) x n, upper triangle used; filled on first use
   std::vector<GiNaC::ex> g_;
   GiNaC::ex potential_;
 };

@@ -1,5 +1,6 @@
 #include "symbolic/kinematics.hpp"
 
+#include "symbolic/program_differentiator.hpp"
 #include "symbolic/vector_algebra.hpp"
 
 namespace dyngen::symbolic {
@@ -113,6 +114,23 @@ StraightLineProgram jacobian_program(const model::RobotModel& robot, const Symbo
     }
   }
   program.set_outputs(jac);
+  return program;
+}
+
+StraightLineProgram jacobian_dot_qd_program(const model::RobotModel& robot,
+                                            const SymbolTable& symbols) {
+  StraightLineProgram program = jacobian_program(robot, symbols);
+  const std::vector<ex> jac = program.outputs();
+  ProgramDifferentiator time(program, time_seeds(symbols));
+  const int n = robot.dof();
+  std::vector<ex> out(6, 0);
+  for (int r = 0; r < 6; ++r) {
+    ex sum = 0;
+    for (int c = 0; c < n; ++c)
+      sum += time.derivative(jac[static_cast<size_t>(r * n + c)]) * symbols.joint(c).qd;
+    out[static_cast<size_t>(r)] = sum.expand();
+  }
+  program.set_outputs(out);
   return program;
 }
 

@@ -45,4 +45,8 @@ StraightLineProgram forward_kinematics_program(const model::RobotModel& robot,
 /// Outputs: the 6 x n row-major geometric Jacobian (rows 0-2 linear, 3-5 angular, base frame).
 StraightLineProgram jacobian_program(const model::RobotModel& robot, const SymbolTable& symbols);
 
+/// Outputs: Jdot qd (6), by differentiating the Jacobian program along qd (d/dt).
+StraightLineProgram jacobian_dot_qd_program(const model::RobotModel& robot,
+                                            const SymbolTable& symbols);
+
 }  // namespace dyngen::symbolic

@@ -11,13 +11,19 @@ GiNaC::ex StraightLineProgram::define(const GiNaC::ex& value) {
   auto found = defined_.find(value);
   if (found != defined_.end()) return found->second;
   GiNaC::symbol temp(prefix_ + std::to_string(assignments_.size()));
+  index_.emplace(temp.get_name(), assignments_.size());
   assignments_.push_back({temp, value});
   defined_.emplace(value, temp);
   return temp;
 }
 
+const GiNaC::ex* StraightLineProgram::definition(const GiNaC::symbol& name) const {
+  const auto found = index_.find(name.get_name());
+  if (found == index_.end() || !assignments_[found->second].name.is_equal(name)) return nullptr;
+  return &assignments_[found->second].value;
+}
+
 GiNaC::ex StraightLineProgram::inline_temporaries(const GiNaC::ex& expr) const {
-  GiNaC::exmap back;
   // Later temporaries only refer to earlier ones, so substituting from the last to the first
   // leaves nothing behind.
   GiNaC::ex e = expr;

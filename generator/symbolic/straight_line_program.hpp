@@ -6,6 +6,7 @@
 
 #include <ginac/ginac.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,13 +30,17 @@ class StraightLineProgram {
   const std::vector<Assignment>& assignments() const { return assignments_; }
   const std::vector<GiNaC::ex>& outputs() const { return outputs_; }
 
+  /// The definition of a temporary, or nullptr if `name` is not one of this program's.
+  const GiNaC::ex* definition(const GiNaC::symbol& name) const;
+
   /// The closed form of `expr` with every temporary replaced by its definition (expanded).
   GiNaC::ex inline_temporaries(const GiNaC::ex& expr) const;
 
  private:
   std::string prefix_;
   std::vector<Assignment> assignments_;
-  GiNaC::exmap defined_;  // value -> temporary
+  GiNaC::exmap defined_;                 // value -> temporary
+  std::map<std::string, size_t> index_;  // temporary's name -> its assignment
   std::vector<GiNaC::ex> outputs_;
 };
 

@@ -177,6 +177,36 @@ TEST_F(GeneratedModel, JacobianMatchesFiniteDifferencesOfForwardKinematics) {
   }
 }
 
+TEST_F(GeneratedModel, EnergiesMatchChain) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const double t = model::kinetic_energy(q.data(), qd.data());
+    const double u = model::potential_energy(q.data());
+    const double t_ref = dyngen::kinetic_energy(chain_, q, qd);
+    const double u_ref = dyngen::potential_energy(chain_, q);
+    EXPECT_NEAR(t, t_ref, kRelativeTolerance * (std::abs(t_ref) + 1.0)) << "state " << s;
+    EXPECT_NEAR(u, u_ref, kRelativeTolerance * (std::abs(u_ref) + 1.0)) << "state " << s;
+  }
+}
+
+// Jdot qd against central differences of the generated J along qd: Jdot = dJ/dq qd.
+TEST_F(GeneratedModel, JacobianDotQdMatchesFiniteDifferences) {
+  const double h = 1e-6;
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    Jacobian plus, minus;
+    const Vector qp = q + h * qd, qm = q - h * qd;
+    model::jacobian(qp.data(), plus.data());
+    model::jacobian(qm.data(), minus.data());
+    const Eigen::Matrix<double, 6, 1> expected = (plus - minus) / (2 * h) * qd;
+    Eigen::Matrix<double, 6, 1> jdot_qd;
+    model::jacobian_dot_qd(q.data(), qd.data(), jdot_qd.data());
+    EXPECT_TRUE(close(jdot_qd, expected, 1e-7)) << "state " << s;
+  }
+}
+
 // The contract: the same template instantiates for float without double arithmetic.
 TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
   Vector q, qd, qdd, tau;

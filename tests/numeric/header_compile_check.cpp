@@ -7,7 +7,7 @@ namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
 
 template <class T>
 void instantiate_all() {
-  T q[model::kDof] = {}, qd[model::kDof] = {}, qdd[model::kDof] = {}, out[model::kDof] = {};
+  T q[model::kDof] = {}, qd[model::kDof] = {}, qdd[model::kDof] = {}, out[6 + model::kDof] = {};
   T pose[16], jac[6 * model::kDof], matrix[model::kDof * model::kDof];
   model::forward_kinematics(q, pose);
   model::jacobian(q, jac);
@@ -16,6 +16,8 @@ void instantiate_all() {
   model::gravity(q, out);
   model::friction(qd, out);
   model::inverse_dynamics(q, qd, qdd, out);
+  model::jacobian_dot_qd(q, qd, out);
+  out[0] = model::kinetic_energy(q, qd) + model::potential_energy(q);
 }
 
 template void instantiate_all<float>();

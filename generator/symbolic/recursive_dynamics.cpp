@@ -1,0 +1,179 @@
+#include "symbolic/recursive_dynamics.hpp"
+
+#include "model/joint_geometry.hpp"
+#include "symbolic/dynamics.hpp"
+#include "symbolic/kinematics.hpp"
+#include "symbolic/spatial_algebra.hpp"
+#include "symbolic/vector_algebra.hpp"
+
+namespace dyngen::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+SpatialAlgebra named_algebra(StraightLineProgram& program) {
+  return SpatialAlgebra([&program](const ex& e) { return program.define(e.expand()); });
+}
+
+SpatialInertia spatial(const RigidBodyInertia& body) {
+  SpatialInertia s;
+  s.mass = body.mass;
+  s.first_moment = body.first_moment;
+  s.inertia = body.inertia;
+  return s;
+}
+
+MotionVector motion_axis(const model::Joint& joint) {
+  const MotionAxis axis = motion_axis_in_link(joint);
+  return {axis.angular, axis.linear};
+}
+
+/// Everything the recursions need per joint, with the transforms named.
+struct ChainData {
+  std::vector<ExactTransform> transform;  // A_i: frame i in frame i-1
+  std::vector<MotionVector> axis;         // S_i in frame i
+};
+
+ChainData chain_data(const model::RobotModel& robot, const SymbolTable& symbols,
+                     const SpatialAlgebra& algebra) {
+  ChainData d;
+  for (int i = 0; i < robot.dof(); ++i) {
+    const model::Joint& joint = robot.joints[static_cast<size_t>(i)];
+    d.transform.push_back(algebra.transform(link_transform(joint, symbols.joint(i))));
+    d.axis.push_back(motion_axis(joint));
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotModel& robot,
+                             const SymbolTable& symbols, const std::vector<ex>& qd,
+                             const std::vector<ex>& qdd, bool with_gravity) {
+  const SpatialAlgebra algebra = named_algebra(program);
+  const ChainData chain = chain_data(robot, symbols, algebra);
+  const size_t n = static_cast<size_t>(robot.dof());
+
+  // Forward pass. The base accelerates upwards at -g0 so that gravity acts on every body
+  // (seed 000: initial condition pdd_0 - g_0).
+  MotionVector velocity_parent, acceleration_parent;
+  if (with_gravity) acceleration_parent.linear = scale(-1, robot.gravity);
+  std::vector<MotionVector> velocity(n), acceleration(n);
+  std::vector<ForceVector> force(n);
+  std::vector<ex> rotor_torque(n, 0);
+  std::vector<ForceVector> rotor_moment(n);  // on link i-1 from the rotor of joint i
+  for (size_t i = 0; i < n; ++i) {
+    const model::Joint& joint = robot.joints[i];
+    if (joint.motor) {
+      // Rotor of joint i on link i-1 (frame i-1): its spin k_r qd_i I_m z_m adds
+      // k_r I_m (qdd_i z_m + qd_i omega_{i-1} x z_m) to link i-1 (eq. 7.113) and
+      // k_r I_m z_m^T (omegadot_{i-1} + k_r qdd_i z_m) to tau_i (eqs. 7.111, 7.114).
+      const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+      const ExVec3 z = model::motor_axis_in_parent(joint);
+      rotor_torque[i] = program.define(
+          (k * im * (symbolic::dot(z, acceleration_parent.angular) + k * qdd[i])).expand());
+      if (i > 0)
+        rotor_moment[i].moment =
+            algebra.vec(add(scale((k * im * qdd[i]).expand(), z),
+                            scale((k * im * qd[i]).expand(), cross(velocity_parent.angular, z))));
+    }
+    const MotionVector s = chain.axis[i];
+    const MotionVector vj = algebra.scale(qd[i], s);
+    velocity[i] = algebra.add(algebra.motion_to_child(chain.transform[i], velocity_parent), vj);
+    acceleration[i] =
+        algebra.add(algebra.add(algebra.motion_to_child(chain.transform[i], acceleration_parent),
+                                algebra.scale(qdd[i], s)),
+                    algebra.cross_motion(velocity[i], vj));
+    const SpatialInertia body = spatial(carried_body(robot, static_cast<int>(i)));
+    force[i] = algebra.add(algebra.apply(body, acceleration[i]),
+                           algebra.cross_force(velocity[i], algebra.apply(body, velocity[i])));
+    velocity_parent = velocity[i];
+    acceleration_parent = acceleration[i];
+  }
+
+  // Backward pass: tau_i = S_i . f_i, f_{i-1} += X* f_i.
+  std::vector<ex> tau(n, 0);
+  for (size_t i = n; i-- > 0;) {
+    if (i + 1 < n && robot.joints[i + 1].motor)
+      force[i] = algebra.add(force[i], rotor_moment[i + 1]);
+    tau[i] = program.define((algebra.dot(chain.axis[i], force[i]) + rotor_torque[i]).expand());
+    if (i > 0)
+      force[i - 1] =
+          algebra.add(force[i - 1], algebra.force_to_parent(chain.transform[i], force[i]));
+  }
+  return tau;
+}
+
+std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::RobotModel& robot,
+                                     const SymbolTable& symbols) {
+  const SpatialAlgebra algebra = named_algebra(program);
+  const ChainData chain = chain_data(robot, symbols, algebra);
+  const size_t n = static_cast<size_t>(robot.dof());
+  std::vector<SpatialInertia> composite(n);
+  for (size_t k = n; k-- > 0;) {
+    composite[k] = spatial(carried_body(robot, static_cast<int>(k)));
+    if (k + 1 < n)
+      composite[k] = algebra.add(
+          composite[k], algebra.inertia_to_parent(chain.transform[k + 1], composite[k + 1]));
+  }
+  std::vector<ex> b(n * n, 0);
+  auto accumulate = [&](size_t i, size_t j, const ex& value) {
+    const size_t lo = std::min(i, j), hi = std::max(i, j);
+    b[lo * n + hi] = (b[lo * n + hi] + value).expand();
+  };
+  for (size_t i = 0; i < n; ++i) {
+    ForceVector f = algebra.apply(composite[i], chain.axis[i]);
+    for (size_t j = i + 1; j-- > 0;) {
+      accumulate(j, i, algebra.dot(chain.axis[j], f));
+      if (j > 0) f = algebra.force_to_parent(chain.transform[j], f);
+    }
+  }
+  // Rotor spin: k_r I_m z_m^T omega_{i-1} couples joint i to the joints below it; k_r^2 I_m on
+  // the diagonal (seed 000, kinetic energy of rotor i).
+  for (size_t i = 0; i < n; ++i) {
+    const model::Joint& joint = robot.joints[i];
+    if (!joint.motor) continue;
+    const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+    accumulate(i, i, (k * k * im).expand());
+    ForceVector spin;
+    spin.moment = scale((k * im).expand(), model::motor_axis_in_parent(joint));
+    for (size_t j = i; j-- > 0;) {
+      accumulate(j, i, algebra.dot(chain.axis[j], spin));
+      if (j > 0) spin = algebra.force_to_parent(chain.transform[j], spin);
+    }
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i; j < n; ++j) {
+      b[i * n + j] = program.define(b[i * n + j]);
+      b[j * n + i] = b[i * n + j];
+    }
+  return b;
+}
+
+std::vector<ex> christoffel_coriolis(StraightLineProgram& program, const model::RobotModel& robot,
+                                     const SymbolTable& symbols) {
+  const size_t n = static_cast<size_t>(robot.dof());
+  const std::vector<ex> b = composite_rigid_body(program, robot, symbols);
+  std::vector<ex> b_qd(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    ex sum = 0;
+    for (size_t j = 0; j < n; ++j) sum += b[i * n + j] * symbols.joint(static_cast<int>(j)).qd;
+    b_qd[i] = program.define(sum.expand());
+  }
+  ProgramDifferentiator time(program, time_seeds(symbols));
+  std::vector<ex> m(n * n, 0);  // M_ij = d (B qd)_i / d q_j
+  for (size_t j = 0; j < n; ++j) {
+    ProgramDifferentiator partial(program, partial_seeds(symbols, static_cast<int>(j)));
+    for (size_t i = 0; i < n; ++i) m[i * n + j] = partial.derivative(b_qd[i]);
+  }
+  std::vector<ex> c(n * n, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      const ex bdot = time.derivative(b[i * n + j]);
+      c[i * n + j] = program.define(((bdot + m[i * n + j] - m[j * n + i]) / 2).expand());
+    }
+  return c;
+}
+
+}  // namespace dyngen::symbolic

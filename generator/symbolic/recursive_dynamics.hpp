@@ -1,0 +1,38 @@
+// The recursive formulations of the dynamics as straight-line programs with named intermediates
+// (the form that keeps a 7-joint arm's code small), built with spatial_algebra.hpp:
+//  * inverse dynamics by the recursive Newton-Euler algorithm in link frames with the rotors of
+//    seed 000 (eqs. 7.107-7.114 in spatial-vector form: the rotor of joint i adds the moment
+//    k_ri I_mi (qdd_i z_mi + qd_i omega_{i-1} x z_mi) to link i-1 and k_ri I_mi z_mi^T
+//    omegadot_{i-1} + k_ri^2 I_mi qdd_i to tau_i);
+//  * B(q) by the composite-rigid-body algorithm;
+//  * C(q, qd) = 1/2 (Bdot + M - M^T) with M_ij = d(B qd)_i / dq_j, which is exactly the matrix of
+//    the Christoffel symbols of the first kind (c_ij = sum_k c_ijk qd_k), by differentiating the
+//    CRBA program.
+#pragma once
+
+#include <vector>
+
+#include "model/robot_model.hpp"
+#include "symbolic/joint_symbols.hpp"
+#include "symbolic/program_differentiator.hpp"
+#include "symbolic/straight_line_program.hpp"
+
+namespace dyngen::symbolic {
+
+/// tau (without friction) for joint velocities `qd` and accelerations `qdd` (expressions over the
+/// program's inputs); `with_gravity` false drops g(q).
+std::vector<GiNaC::ex> newton_euler(StraightLineProgram& program, const model::RobotModel& robot,
+                                    const SymbolTable& symbols, const std::vector<GiNaC::ex>& qd,
+                                    const std::vector<GiNaC::ex>& qdd, bool with_gravity);
+
+/// B(q), n x n row-major (both triangles filled with the same expressions).
+std::vector<GiNaC::ex> composite_rigid_body(StraightLineProgram& program,
+                                            const model::RobotModel& robot,
+                                            const SymbolTable& symbols);
+
+/// C(q, qd), n x n row-major, Christoffel-consistent.
+std::vector<GiNaC::ex> christoffel_coriolis(StraightLineProgram& program,
+                                            const model::RobotModel& robot,
+                                            const SymbolTable& symbols);
+
+}  // namespace dyngen::symbolic
