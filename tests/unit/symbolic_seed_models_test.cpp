@@ -5,6 +5,8 @@
 
 #include "model/robot_model.hpp"
 #include "symbolic/dynamics.hpp"
+#include "symbolic/kinematics.hpp"
+#include "symbolic/recursive_dynamics.hpp"
 #include "symbolic/trig_reduce.hpp"
 
 namespace dyngen::symbolic {
@@ -116,6 +118,105 @@ TEST(SymbolicSeedModels, CartesianTwoLinkArm) {
       << dyn.inertia(1, 1);
   EXPECT_TRUE((dyn.gravity(0) - (ml1 + mm2 + ml2) * g).expand().is_zero()) << dyn.gravity(0);
   EXPECT_TRUE(dyn.gravity(1).is_zero()) << dyn.gravity(1);
+}
+
+/// Seed 001's anthropomorphic arm: standard DH, alpha1 = pi/2, lengths a2, a3 (symbols).
+model::RobotModel anthropomorphic_arm(const ex& a2, const ex& a3) {
+  model::RobotModel robot;
+  robot.gravity = {0, 0, -symbol("g")};
+  const std::vector<ex> a{0, a2, a3}, alpha{GiNaC::Pi / 2, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    model::Joint j;
+    j.name = "j" + std::to_string(i + 1);
+    j.dh.a = a[static_cast<size_t>(i)];
+    j.dh.alpha = alpha[static_cast<size_t>(i)];
+    const std::string k = std::to_string(i + 1);
+    j.link.mass = symbol("m" + k);
+    j.link.com = {symbol("cx" + k), symbol("cy" + k), symbol("cz" + k)};
+    j.link.inertia = {model::ExVec3{symbol("Ixx" + k), 0, 0},
+                      model::ExVec3{0, symbol("Iyy" + k), 0},
+                      model::ExVec3{0, 0, symbol("Izz" + k)}};
+    robot.joints.push_back(j);
+  }
+  return robot;
+}
+
+// Seed 001: det(J_P) = -a2 a3 s3 (a2 c2 + a3 c23) for the anthropomorphic arm.
+TEST(SymbolicSeedModels, AnthropomorphicArmPositionJacobianDeterminant) {
+  const symbol a2("a2"), a3("a3");
+  const model::RobotModel robot = anthropomorphic_arm(a2, a3);
+  const SymbolTable symbols(robot);
+  const StraightLineProgram program = jacobian_program(robot, symbols);
+  GiNaC::matrix jp(3, 3);
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c)
+      jp(r, c) = program.inline_temporaries(program.outputs()[r * 3 + c]);
+  const ex s1 = symbols.joint(0).s, c1 = symbols.joint(0).c, s2 = symbols.joint(1).s,
+           c2 = symbols.joint(1).c, s3 = symbols.joint(2).s, c3 = symbols.joint(2).c;
+  const ex c23 = c2 * c3 - s2 * s3, s23 = s2 * c3 + c2 * s3;
+  // The seed's J_P column by column.
+  const ex expected[3][3] = {
+      {-s1 * (a2 * c2 + a3 * c23), -c1 * (a2 * s2 + a3 * s23), -a3 * c1 * s23},
+      {c1 * (a2 * c2 + a3 * c23), -s1 * (a2 * s2 + a3 * s23), -a3 * s1 * s23},
+      {0, a2 * c2 + a3 * c23, a3 * c23}};
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c)
+      EXPECT_TRUE(trig_reduce(jp(r, c) - expected[r][c], symbols).is_zero())
+          << r << "," << c << ": " << jp(r, c);
+  const ex det = trig_reduce(jp.determinant(), symbols);
+  EXPECT_TRUE(trig_reduce(det + a2 * a3 * s3 * (a2 * c2 + a3 * c23), symbols).is_zero()) << det;
+}
+
+// Bdot - 2C skew-symmetric symbolically for the anthropomorphic arm with symbolic masses,
+// centres of mass, inertias and lengths.
+TEST(SymbolicSeedModels, AnthropomorphicArmBdotMinusTwoCIsSkewSymmetric) {
+  const model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
+  const SymbolTable symbols(robot);
+  const JointSpaceDynamics dyn(robot, symbols);
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) {
+      auto n = [&](int r, int c) {
+        ex bdot = 0;
+        for (int k = 0; k < 3; ++k) bdot += dyn.inertia_derivative(r, c, k) * symbols.joint(k).qd;
+        return bdot - 2 * dyn.coriolis(r, c);
+      };
+      EXPECT_TRUE(trig_reduce(n(i, j) + n(j, i), symbols).is_zero()) << i << "," << j;
+    }
+}
+
+// The recursive formulations emitted for large robots (CRBA, Christoffel C by program
+// differentiation, Newton-Euler) equal the expanded closed forms exactly, here on the 3D
+// anthropomorphic arm with every parameter a symbol.
+TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
+  const model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
+  const SymbolTable symbols(robot);
+  const JointSpaceDynamics dyn(robot, symbols);
+  auto closed = [&](const StraightLineProgram& p, const ex& e) {
+    return trig_reduce(p.inline_temporaries(e), symbols);
+  };
+  StraightLineProgram crba, coriolis, rnea;
+  const std::vector<ex> b = composite_rigid_body(crba, robot, symbols);
+  const std::vector<ex> c = christoffel_coriolis(coriolis, robot, symbols);
+  std::vector<ex> qd, qdd;
+  for (int i = 0; i < 3; ++i) {
+    qd.push_back(symbols.joint(i).qd);
+    qdd.push_back(symbols.joint(i).qdd);
+  }
+  const std::vector<ex> tau = newton_euler(rnea, robot, symbols, qd, qdd, true);
+  for (int i = 0; i < 3; ++i) {
+    ex expected_tau = dyn.gravity(i);
+    for (int j = 0; j < 3; ++j) {
+      const size_t k = static_cast<size_t>(i * 3 + j);
+      EXPECT_TRUE(trig_reduce(closed(crba, b[k]) - dyn.inertia(i, j), symbols).is_zero()) << i << j;
+      EXPECT_TRUE(trig_reduce(closed(coriolis, c[k]) - dyn.coriolis(i, j), symbols).is_zero())
+          << i << j;
+      expected_tau += dyn.inertia(i, j) * qdd[static_cast<size_t>(j)] +
+                      dyn.coriolis(i, j) * qd[static_cast<size_t>(j)];
+    }
+    EXPECT_TRUE(
+        trig_reduce(closed(rnea, tau[static_cast<size_t>(i)]) - expected_tau, symbols).is_zero())
+        << i;
+  }
 }
 
 }  // namespace

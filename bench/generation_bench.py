@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""Generation benchmark: per sample robot, the median time of each dyngen stage over several runs,
+the op counts of every emitted function (as dyngen reports them, the same numbers the generated
+code states in its `// Total ops:` comments), the header size, and the header's compile time at
+-O2 (one translation unit instantiating every function for double).
+
+Usage: bench/generation_bench.py [--dyngen build/bin/dyngen] [--runs 5] [robots/*.yaml ...]
+Prints a Markdown report on stdout (paste into bench/RESULTS.md).
+"""
+import argparse
+import glob
+import os
+import platform
+import re
+import statistics
+import subprocess
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+STAGE = re.compile(r"^dyngen: (.+?)\s+([0-9.]+) s")
+FUNCTION = re.compile(r"^dyngen:\s+(\w+)\s+(\d+) ops \((\d+) mul, (\d+) add, (\d+) trig\)")
+INSTANTIATE = """#include "{name}.hpp"
+namespace m = dyngen_models::{name};
+template void m::forward_kinematics<double>(const double*, double*);
+template void m::jacobian<double>(const double*, double*);
+template void m::jacobian_dot_qd<double>(const double*, const double*, double*);
+template void m::mass_matrix<double>(const double*, double*);
+template void m::coriolis_matrix<double>(const double*, const double*, double*);
+template void m::gravity<double>(const double*, double*);
+template void m::friction<double>(const double*, double*);
+template void m::inverse_dynamics<double>(const double*, const double*, const double*, double*);
+template double m::kinetic_energy<double>(const double*, const double*);
+template double m::potential_energy<double>(const double*);
+"""
+
+
+def run_dyngen(dyngen, robot, out_dir):
+    start = time.perf_counter()
+    result = subprocess.run([dyngen, robot, "-o", out_dir], capture_output=True, text=True, check=True)
+    wall = time.perf_counter() - start
+    stages, functions = {}, {}
+    for line in result.stderr.splitlines():
+        f = FUNCTION.match(line)
+        if f:
+            functions[f.group(1)] = tuple(int(x) for x in f.groups()[1:])
+            continue
+        s = STAGE.match(line)
+        if s and not s.group(1).startswith("total"):
+            stages[s.group(1).strip()] = float(s.group(2))
+    return wall, stages, functions, result.stdout.strip()
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--dyngen", default=os.path.join(ROOT, "build", "bin", "dyngen"))
+    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--cxx", default="g++")
+    parser.add_argument("robots", nargs="*")
+    args = parser.parse_args()
+    robots = args.robots or sorted(glob.glob(os.path.join(ROOT, "robots", "*.yaml")))
+
+    print(f"Machine: {platform.node()}, {platform.machine()}, {os.cpu_count()} cores; "
+          f"{platform.platform()}  ")
+    print(f"Date: {time.strftime('%Y-%m-%d')}; command: `bench/generation_bench.py --runs {args.runs}`; "
+          f"compile: `{args.cxx} -std=c++17 -O2 -c` (one TU, every function for double)\n")
+    print("| robot | wall (median) | stages (median s) | header | compile -O2 |")
+    print("|---|---|---|---|---|")
+    op_rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for robot in robots:
+            name = os.path.splitext(os.path.basename(robot))[0]
+            walls, stage_runs, functions, header = [], {}, {}, ""
+            for _ in range(args.runs):
+                wall, stages, functions, header = run_dyngen(args.dyngen, robot, tmp)
+                walls.append(wall)
+                for k, v in stages.items():
+                    stage_runs.setdefault(k, []).append(v)
+            tu = os.path.join(tmp, f"{name}_instantiate.cpp")
+            with open(tu, "w") as f:
+                f.write(INSTANTIATE.format(name=name))
+            start = time.perf_counter()
+            subprocess.run([args.cxx, "-std=c++17", "-O2", "-c", tu, "-I", tmp, "-o", tu + ".o"], check=True)
+            compile_s = time.perf_counter() - start
+            stage_text = ", ".join(f"{k} {statistics.median(v):.3f}" for k, v in stage_runs.items())
+            print(f"| {name} | {statistics.median(walls):.3f} s | {stage_text} | "
+                  f"{os.path.getsize(header) / 1024:.1f} KiB | {compile_s:.1f} s |")
+            op_rows.append((name, functions))
+    names = list(op_rows[0][1].keys())
+    print("\nOps per function (multiplications + additions; trig calls in parentheses):\n")
+    print("| robot | " + " | ".join(names) + " |")
+    print("|---" * (len(names) + 1) + "|")
+    for name, functions in op_rows:
+        cells = [f"{functions[f][1] + functions[f][2]} ({functions[f][3]})" if f in functions else "-" for f in names]
+        print(f"| {name} | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main()
