@@ -19,9 +19,6 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
     DYNGEN_MODEL_HEADER="${robot}.hpp"
     DYNGEN_MODEL_NAMESPACE=${robot}
     DYNGEN_ROBOT_FILE="${robot_file}")
-  # -O0: the large models (Panda: ~100k operations in coriolis_matrix) take minutes to optimise
-  # and the checks do not depend on the optimisation level; speed is measured in bench/.
-  target_compile_options(test_generated_${robot} PRIVATE -O0)
   target_link_libraries(test_generated_${robot} PRIVATE dyngen_test_support GTest::gtest_main)
   gtest_discover_tests(test_generated_${robot} TEST_PREFIX "${robot}." DISCOVERY_TIMEOUT 60)
 
@@ -32,6 +29,6 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
     DYNGEN_MODEL_HEADER="${robot}.hpp" DYNGEN_MODEL_NAMESPACE=${robot})
   set_target_properties(header_compile_check_${robot} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
   target_compile_options(header_compile_check_${robot} PRIVATE
-    -O0 -Wall -Wextra -Wpedantic -Wconversion -Werror)
+    -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror)
   add_dependencies(test_generated_${robot} header_compile_check_${robot})
 endforeach()
