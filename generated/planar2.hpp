@@ -150,7 +150,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over Newton-Euler with qd = qdd = 0: 31 ops)
+  // Formulation: expanded closed form (chosen over link-frame Newton-Euler with qd = qdd = 0: 31 ops) (chosen over Newton-Euler with qd = qdd = 0: 31 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -174,7 +174,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: expanded closed form (chosen over recursive Newton-Euler: 82 ops)
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 56 ops) (chosen over recursive Newton-Euler, spatial form: 82 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);

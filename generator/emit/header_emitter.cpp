@@ -360,6 +360,11 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     const std::vector<ex> zero(static_cast<size_t>(n), ex(0));
     recursive.set_outputs(symbolic::newton_euler(recursive, robot, symbols, zero, zero, true));
     gravity.push_back({"Newton-Euler with qd = qdd = 0", std::move(recursive)});
+    StraightLineProgram classical;
+    classical.set_outputs(
+        symbolic::newton_euler_classical(classical, robot, symbols, zero, zero, true));
+    gravity.insert(gravity.begin(),
+                   {"link-frame Newton-Euler with qd = qdd = 0", std::move(classical)});
     StraightLineProgram expanded;
     std::vector<ex> g;
     for (int i = 0; i < n; ++i) g.push_back(dynamics.gravity(i));
@@ -383,7 +388,13 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     recursive.set_outputs(symbolic::newton_euler(recursive, robot, symbols,
                                                  joint_symbol_vector(symbols, false),
                                                  joint_symbol_vector(symbols, true), true));
-    inverse.push_back({"recursive Newton-Euler", std::move(recursive)});
+    inverse.push_back({"recursive Newton-Euler, spatial form", std::move(recursive)});
+    StraightLineProgram classical;
+    classical.set_outputs(symbolic::newton_euler_classical(
+        classical, robot, symbols, joint_symbol_vector(symbols, false),
+        joint_symbol_vector(symbols, true), true));
+    inverse.insert(inverse.begin(), {"recursive Newton-Euler, link-frame form (seed 7.107-7.114)",
+                                     std::move(classical)});
     if (expanded_coriolis) {
       StraightLineProgram expanded;
       std::vector<ex> tau;

@@ -105,6 +105,83 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
   return tau;
 }
 
+std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model::RobotModel& robot,
+                                       const SymbolTable& symbols, const std::vector<ex>& qd,
+                                       const std::vector<ex>& qdd, bool with_gravity) {
+  const SpatialAlgebra algebra = named_algebra(program);
+  const ChainData chain = chain_data(robot, symbols, algebra);
+  const size_t n = static_cast<size_t>(robot.dof());
+  auto name = [&](const ExVec3& v) { return algebra.vec(v); };
+
+  // Forward recursion (7.107-7.110): omega, omegadot and the acceleration of the origin minus g.
+  ExVec3 omega_parent{0, 0, 0}, omega_dot_parent{0, 0, 0};
+  ExVec3 acc_parent = with_gravity ? scale(-1, robot.gravity) : ExVec3{0, 0, 0};
+  std::vector<ForceVector> body_force(n);
+  std::vector<ex> rotor_torque(n, 0);
+  std::vector<ExVec3> rotor_moment(n, ExVec3{0, 0, 0});
+  for (size_t i = 0; i < n; ++i) {
+    const model::Joint& joint = robot.joints[i];
+    const model::JointGeometry g = model::joint_geometry(joint);
+    const ExactTransform& a = chain.transform[i];
+    if (joint.motor) {  // as in newton_euler(): eqs. 7.111, 7.113, 7.114
+      const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+      const ExVec3 z = model::motor_axis_in_parent(joint);
+      rotor_torque[i] =
+          program.define((k * im * (symbolic::dot(z, omega_dot_parent) + k * qdd[i])).expand());
+      if (i > 0)
+        rotor_moment[i] = name(add(scale((k * im * qdd[i]).expand(), z),
+                                   scale((k * im * qd[i]).expand(), cross(omega_parent, z))));
+    }
+    // The joint-frame origin is a point of link i-1 (the joint axis passes through it).
+    ExVec3 acc_joint = acc_parent;
+    if (!(g.pre.translation[0].is_zero() && g.pre.translation[1].is_zero() &&
+          g.pre.translation[2].is_zero()))
+      acc_joint = name(add(add(acc_parent, cross(omega_dot_parent, g.pre.translation)),
+                           cross(omega_parent, name(cross(omega_parent, g.pre.translation)))));
+    const ExMat3 et = transpose(a.rotation);
+    const ExVec3 omega_p = name(model::multiply(et, omega_parent));
+    const ExVec3 omega_dot_p = name(model::multiply(et, omega_dot_parent));
+    // r: from the joint-frame origin to o_i, in frame i.
+    ExVec3 omega = omega_p, omega_dot = omega_dot_p, acc = name(model::multiply(et, acc_joint)), r;
+    if (joint.type == model::JointType::kRevolute) {
+      const ExVec3 a_i = chain.axis[i].angular;
+      r = model::multiply(transpose(g.post.rotation), g.post.translation);
+      omega = name(add(omega_p, scale(qd[i], a_i)));
+      omega_dot =
+          name(add(add(omega_dot_p, scale(qdd[i], a_i)), scale(qd[i], cross(omega_p, a_i))));
+    } else {
+      const ExVec3 a_i = chain.axis[i].linear;
+      r = name(model::multiply(et, sub(a.translation, g.pre.translation)));
+      acc = name(add(add(acc, scale(qdd[i], a_i)), scale((2 * qd[i]).expand(), cross(omega, a_i))));
+    }
+    acc = name(add(add(acc, cross(omega_dot, r)), cross(omega, name(cross(omega, r)))));
+    const RigidBodyInertia body = carried_body(robot, static_cast<int>(i));
+    const ExVec3& h = body.first_moment;
+    ForceVector& f = body_force[i];
+    f.force = name(
+        add(add(scale(body.mass, acc), cross(omega_dot, h)), cross(omega, name(cross(omega, h)))));
+    f.moment = name(add(add(model::multiply(body.inertia, omega_dot),
+                            cross(omega, name(model::multiply(body.inertia, omega)))),
+                        cross(h, acc)));
+    omega_parent = omega;
+    omega_dot_parent = omega_dot;
+    acc_parent = acc;
+  }
+
+  // Backward recursion (7.112-7.114).
+  std::vector<ex> tau(n, 0);
+  for (size_t i = n; i-- > 0;) {
+    ForceVector& f = body_force[i];
+    if (i + 1 < n) {
+      const ForceVector child = algebra.force_to_parent(chain.transform[i + 1], body_force[i + 1]);
+      f.force = name(add(f.force, child.force));
+      f.moment = name(add(add(f.moment, child.moment), rotor_moment[i + 1]));
+    }
+    tau[i] = program.define((algebra.dot(chain.axis[i], f) + rotor_torque[i]).expand());
+  }
+  return tau;
+}
+
 std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::RobotModel& robot,
                                      const SymbolTable& symbols) {
   const SpatialAlgebra algebra = named_algebra(program);

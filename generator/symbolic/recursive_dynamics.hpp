@@ -25,6 +25,17 @@ std::vector<GiNaC::ex> newton_euler(StraightLineProgram& program, const model::R
                                     const SymbolTable& symbols, const std::vector<GiNaC::ex>& qd,
                                     const std::vector<GiNaC::ex>& qdd, bool with_gravity);
 
+/// The same torques by the classical link-frame recursion of seed 000 (eqs. 7.107-7.114):
+/// angular velocity and acceleration and the acceleration of each frame origin, bodies in
+/// first-moment form (F = m a_o + omegadot x h + omega x (omega x h), N = I_o omegadot +
+/// omega x I_o omega + h x a_o). It never needs link velocities, so it is usually cheaper than
+/// the spatial form.
+std::vector<GiNaC::ex> newton_euler_classical(StraightLineProgram& program,
+                                              const model::RobotModel& robot,
+                                              const SymbolTable& symbols,
+                                              const std::vector<GiNaC::ex>& qd,
+                                              const std::vector<GiNaC::ex>& qdd, bool with_gravity);
+
 /// B(q), n x n row-major (both triangles filled with the same expressions).
 std::vector<GiNaC::ex> composite_rigid_body(StraightLineProgram& program,
                                             const model::RobotModel& robot,

@@ -194,7 +194,7 @@ TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
   auto closed = [&](const StraightLineProgram& p, const ex& e) {
     return trig_reduce(p.inline_temporaries(e), symbols);
   };
-  StraightLineProgram crba, coriolis, rnea;
+  StraightLineProgram crba, coriolis, rnea, classical;
   const std::vector<ex> b = composite_rigid_body(crba, robot, symbols);
   const std::vector<ex> c = christoffel_coriolis(coriolis, robot, symbols);
   std::vector<ex> qd, qdd;
@@ -203,6 +203,8 @@ TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
     qdd.push_back(symbols.joint(i).qdd);
   }
   const std::vector<ex> tau = newton_euler(rnea, robot, symbols, qd, qdd, true);
+  const std::vector<ex> tau_classical =
+      newton_euler_classical(classical, robot, symbols, qd, qdd, true);
   for (int i = 0; i < 3; ++i) {
     ex expected_tau = dyn.gravity(i);
     for (int j = 0; j < 3; ++j) {
@@ -215,6 +217,10 @@ TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
     }
     EXPECT_TRUE(
         trig_reduce(closed(rnea, tau[static_cast<size_t>(i)]) - expected_tau, symbols).is_zero())
+        << i;
+    EXPECT_TRUE(trig_reduce(closed(classical, tau_classical[static_cast<size_t>(i)]) - expected_tau,
+                            symbols)
+                    .is_zero())
         << i;
   }
 }
