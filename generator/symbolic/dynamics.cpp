@@ -2,6 +2,7 @@
 
 #include "model/joint_geometry.hpp"
 #include "symbolic/kinematics.hpp"
+#include "symbolic/spatial_algebra.hpp"
 #include "symbolic/trig_reduce.hpp"
 #include "symbolic/vector_algebra.hpp"
 
@@ -20,56 +21,6 @@ RigidBodyInertia body_about_origin(const ex& mass, const ExVec3& com, const ExMa
   b.first_moment = scale(mass, com);
   b.inertia = add(inertia_com, scale(mass, steiner(com)));
   return b;
-}
-
-RigidBodyInertia sum(const RigidBodyInertia& a, const RigidBodyInertia& b) {
-  RigidBodyInertia r;
-  r.mass = (a.mass + b.mass).expand();
-  r.first_moment = add(a.first_moment, b.first_moment);
-  r.inertia = add(a.inertia, b.inertia);
-  return r;
-}
-
-/// Expresses a body given in frame i in frame i-1, where A = (E, p) places frame i in frame i-1:
-/// h' = E h + m p,  I' = E I E^T + m S(p)^T S(p) - [p]x [E h]x - [E h]x [p]x.
-RigidBodyInertia to_parent(const RigidBodyInertia& body, const ExactTransform& a,
-                           const SymbolTable& symbols) {
-  RigidBodyInertia r;
-  r.mass = body.mass;
-  const ExVec3 eh = model::multiply(a.rotation, body.first_moment);
-  const ExVec3& p = a.translation;
-  r.first_moment = add(eh, scale(body.mass, p));
-  const ExMat3 rotated =
-      model::multiply(model::multiply(a.rotation, body.inertia), transpose(a.rotation));
-  const ex pc = dot(p, eh);
-  ExMat3 cross_terms;  // -[p]x[c]x - [c]x[p]x = 2 (p.c) 1 - p c^T - c p^T
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      cross_terms[i][j] = ((i == j ? 2 * pc : ex(0)) - p[i] * eh[j] - eh[i] * p[j]).expand();
-  r.inertia = add(add(rotated, scale(body.mass, steiner(p))), cross_terms);
-  for (auto& row : r.inertia)
-    for (auto& e : row) e = trig_reduce(e, symbols);
-  for (auto& e : r.first_moment) e = trig_reduce(e, symbols);
-  return r;
-}
-
-/// A wrench (moment about the frame origin, force) acting on link i, re-expressed in frame i-1.
-struct Wrench {
-  ExVec3 moment{0, 0, 0};
-  ExVec3 force{0, 0, 0};
-};
-
-Wrench wrench_to_parent(const Wrench& w, const ExactTransform& a, const SymbolTable& symbols) {
-  Wrench r;
-  r.force = model::multiply(a.rotation, w.force);
-  r.moment = add(model::multiply(a.rotation, w.moment), cross(a.translation, r.force));
-  for (auto& e : r.force) e = trig_reduce(e, symbols);
-  for (auto& e : r.moment) e = trig_reduce(e, symbols);
-  return r;
-}
-
-ex power(const MotionAxis& s, const Wrench& w) {
-  return (dot(s.angular, w.moment) + dot(s.linear, w.force)).expand();
 }
 
 ExMat3 outer(const ExVec3& a, const ExVec3& b) {
@@ -96,8 +47,11 @@ RigidBodyInertia carried_body(const model::RobotModel& robot, int link_index) {
           tensor[i][j] = (next.motor->transverse_inertia * ((i == j ? 1 : 0) - zz[i][j]) +
                           next.motor->inertia * zz[i][j])
                              .expand();
-      body = sum(
-          body, body_about_origin(next.motor->mass, model::motor_position_in_parent(next), tensor));
+      const RigidBodyInertia rotor =
+          body_about_origin(next.motor->mass, model::motor_position_in_parent(next), tensor);
+      body.mass = (body.mass + rotor.mass).expand();
+      body.first_moment = add(body.first_moment, rotor.first_moment);
+      body.inertia = add(body.inertia, rotor.inertia);
     }
   }
   return body;
@@ -106,33 +60,34 @@ RigidBodyInertia carried_body(const model::RobotModel& robot, int link_index) {
 JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols)
     : symbols_(symbols), n_(robot.dof()) {
   const size_t n = static_cast<size_t>(n_);
+  // The closed forms: every intermediate result is reduced to the trigonometric normal form.
+  const SpatialAlgebra algebra([&symbols](const ex& e) { return trig_reduce(e, symbols); });
   std::vector<ExactTransform> a(n);
-  std::vector<MotionAxis> s(n);
+  std::vector<MotionVector> s(n);
   for (size_t i = 0; i < n; ++i) {
     a[i] = link_transform(robot.joints[i], symbols.joint(static_cast<int>(i)));
-    s[i] = motion_axis_in_link(robot.joints[i]);
+    const MotionAxis axis = motion_axis_in_link(robot.joints[i]);
+    s[i] = {axis.angular, axis.linear};
   }
 
   // Composite bodies: composite[i] = links i..n (with the rotors they carry) in frame i.
   std::vector<RigidBodyInertia> composite(n);
   for (size_t k = n; k-- > 0;) {
     composite[k] = carried_body(robot, static_cast<int>(k));
-    if (k + 1 < n) composite[k] = sum(composite[k], to_parent(composite[k + 1], a[k + 1], symbols));
+    if (k + 1 < n)
+      composite[k] =
+          algebra.add(composite[k], algebra.inertia_to_parent(a[k + 1], composite[k + 1]));
   }
 
   // CRBA: F = I^c_i S_i is the momentum of the composite moving with joint i alone; its power on
   // S_j (after carrying it down to frame j) is b_ij.
   b_.assign(n * n, 0);
   for (size_t i = 0; i < n; ++i) {
-    const RigidBodyInertia& c = composite[i];
-    Wrench f;
-    const ExVec3 iw = model::multiply(c.inertia, s[i].angular);
-    f.moment = add(iw, cross(c.first_moment, s[i].linear));
-    f.force = add(scale(c.mass, s[i].linear), cross(s[i].angular, c.first_moment));
+    ForceVector f = algebra.apply(composite[i], s[i]);
     for (size_t j = i + 1; j-- > 0;) {
       b_[index(static_cast<int>(j), static_cast<int>(i))] =
-          (b_[index(static_cast<int>(j), static_cast<int>(i))] + power(s[j], f)).expand();
-      if (j > 0) f = wrench_to_parent(f, a[j], symbols);
+          (b_[index(static_cast<int>(j), static_cast<int>(i))] + algebra.dot(s[j], f)).expand();
+      if (j > 0) f = algebra.force_to_parent(a[j], f);
     }
   }
 
@@ -144,12 +99,12 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
     const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
     b_[index(static_cast<int>(i), static_cast<int>(i))] += (k * k * im).expand();
     if (i == 0) continue;
-    Wrench spin;
+    ForceVector spin;
     spin.moment = scale((k * im).expand(), model::motor_axis_in_parent(joint));
     for (size_t j = i; j-- > 0;) {
       const size_t ij = index(static_cast<int>(j), static_cast<int>(i));
-      b_[ij] = (b_[ij] + power(s[j], spin)).expand();
-      if (j > 0) spin = wrench_to_parent(spin, a[j], symbols);
+      b_[ij] = (b_[ij] + algebra.dot(s[j], spin)).expand();
+      if (j > 0) spin = algebra.force_to_parent(a[j], spin);
     }
   }
   for (auto& e : b_) e = trig_reduce(e, symbols);
@@ -162,10 +117,10 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
     gravity_in_link = model::multiply(transpose(a[i].rotation), gravity_in_link);
     for (auto& e : gravity_in_link) e = trig_reduce(e, symbols);
     const RigidBodyInertia& c = composite[i];
-    Wrench w;
+    ForceVector w;
     w.force = scale(c.mass, gravity_in_link);
     w.moment = cross(c.first_moment, gravity_in_link);
-    g_[i] = trig_reduce(-power(s[i], w), symbols);
+    g_[i] = trig_reduce(-algebra.dot(s[i], w), symbols);
   }
   // U = -g0^T (sum of first moments in the base frame) = -g0^T (E_1 h_1 + m_1 p_1) of composite 1.
   if (n > 0) {

@@ -8,17 +8,14 @@
 
 #include "model/robot_model.hpp"
 #include "symbolic/joint_symbols.hpp"
+#include "symbolic/spatial_algebra.hpp"
 #include "symbolic/straight_line_program.hpp"
 
 namespace dyngen::symbolic {
 
 /// Mass properties of a rigid body in one frame: mass, first moment m c, and the inertia tensor
 /// about the frame's origin.
-struct RigidBodyInertia {
-  GiNaC::ex mass = 0;
-  model::ExVec3 first_moment{0, 0, 0};
-  model::ExMat3 inertia{};
-};
+using RigidBodyInertia = SpatialInertia;
 
 /// Link i together with the rotor of joint i+1, which it carries ("insieme braccio i e rotore
 /// i+1" in seed 000), in link frame i; index 0..n-1 for links 1..n.

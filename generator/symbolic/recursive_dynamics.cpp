@@ -16,14 +16,6 @@ SpatialAlgebra named_algebra(StraightLineProgram& program) {
   return SpatialAlgebra([&program](const ex& e) { return program.define(e.expand()); });
 }
 
-SpatialInertia spatial(const RigidBodyInertia& body) {
-  SpatialInertia s;
-  s.mass = body.mass;
-  s.first_moment = body.first_moment;
-  s.inertia = body.inertia;
-  return s;
-}
-
 MotionVector motion_axis(const model::Joint& joint) {
   const MotionAxis axis = motion_axis_in_link(joint);
   return {axis.angular, axis.linear};
@@ -85,7 +77,7 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
         algebra.add(algebra.add(algebra.motion_to_child(chain.transform[i], acceleration_parent),
                                 algebra.scale(qdd[i], s)),
                     algebra.cross_motion(velocity[i], vj));
-    const SpatialInertia body = spatial(carried_body(robot, static_cast<int>(i)));
+    const SpatialInertia body = carried_body(robot, static_cast<int>(i));
     force[i] = algebra.add(algebra.apply(body, acceleration[i]),
                            algebra.cross_force(velocity[i], algebra.apply(body, velocity[i])));
     velocity_parent = velocity[i];
@@ -189,7 +181,7 @@ std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::
   const size_t n = static_cast<size_t>(robot.dof());
   std::vector<SpatialInertia> composite(n);
   for (size_t k = n; k-- > 0;) {
-    composite[k] = spatial(carried_body(robot, static_cast<int>(k)));
+    composite[k] = carried_body(robot, static_cast<int>(k));
     if (k + 1 < n)
       composite[k] = algebra.add(
           composite[k], algebra.inertia_to_parent(chain.transform[k + 1], composite[k + 1]));
