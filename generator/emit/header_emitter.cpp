@@ -33,8 +33,8 @@ void collect_symbol_names(const ex& e, std::set<std::string>& names) {
 /// Everything one generated function needs to know about the robot's symbols.
 class FunctionWriter {
  public:
-  FunctionWriter(const model::RobotModel& robot, const symbolic::SymbolTable& symbols)
-      : robot_(robot), symbols_(symbols), printer_(symbol_names(symbols)) {}
+  explicit FunctionWriter(const symbolic::SymbolTable& symbols)
+      : symbols_(symbols), printer_(symbol_names(symbols)) {}
 
   /// The operations `program` costs as emitted (live intermediates, computed outputs, trig).
   OpCount cost(const StraightLineProgram& program, int symmetric_n = 0) const {
@@ -152,7 +152,6 @@ class FunctionWriter {
     return "  using std::cos;\n  using std::sin;\n" + decl;
   }
 
-  const model::RobotModel& robot_;
   const symbolic::SymbolTable& symbols_;
   CppPrinter printer_;
 };
@@ -281,7 +280,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
                                 const StageObserver& on_stage) {
   StageClock clock(on_stage);
   const symbolic::SymbolTable symbols(robot);
-  const FunctionWriter writer(robot, symbols);
+  const FunctionWriter writer(symbols);
   const int n = robot.dof();
   // The fully expanded closed forms of C (and of tau through it) grow like n^5: they are only
   // considered where they can compete with the recursive formulations.

@@ -161,13 +161,6 @@ ex JointSpaceDynamics::coriolis(int i, int j) const {
   return trig_reduce(c, symbols_);
 }
 
-ex JointSpaceDynamics::kinetic_energy() const {
-  ex t = 0;
-  for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < n_; ++j) t += inertia(i, j) * symbols_.joint(i).qd * symbols_.joint(j).qd;
-  return trig_reduce(t / 2, symbols_);
-}
-
 StraightLineProgram JointSpaceDynamics::coriolis_program() const {
   StraightLineProgram program;
   std::vector<ex> c(static_cast<size_t>(n_ * n_), 0);

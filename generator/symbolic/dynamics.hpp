@@ -36,8 +36,7 @@ class JointSpaceDynamics {
   GiNaC::ex christoffel(int i, int j, int k) const;
   /// c_ij = sum_k c_ijk qd_k, expanded.
   GiNaC::ex coriolis(int i, int j) const;
-  /// The kinetic energy 1/2 qd^T B qd and the potential energy U (zero at the base origin).
-  GiNaC::ex kinetic_energy() const;
+  /// The potential energy U (zero with every mass at the base origin).
   const GiNaC::ex& potential_energy() const { return potential_; }
 
   /// Outputs C row-major, with the distinct nonzero d b_ij / d q_k as named intermediates.
