@@ -33,6 +33,15 @@ struct Traits {
   static constexpr int kDof = 2;
 };
 
+/// The standard dynamic parameters: per link i [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz,
+/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the
+/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
+/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
+/// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumParams = 28;
+constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2"};
+constexpr double kParams[kNumParams] = {22, 0, -5, 0, 1.75, 0, 0, 0.1, 0, 1.7502, 2e-04, 10, 0, 0, -2.5, 0.825, 0, 0, 0.825, 0, 0.05, 2e-04, 0, 0, 0, 0, 0, 0};
+
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
 void forward_kinematics(const T* q, T* pose) {

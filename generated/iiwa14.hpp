@@ -33,6 +33,15 @@ struct Traits {
   static constexpr int kDof = 7;
 };
 
+/// The standard dynamic parameters: per link i [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz,
+/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the
+/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
+/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
+/// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumParams = 98;
+constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "Im3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "Im4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "Im5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6", "Im6", "m7", "mx7", "my7", "mz7", "Ixx7", "Ixy7", "Ixz7", "Iyy7", "Iyz7", "Izz7", "Im7", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5", "Fv6", "Fcp6", "Fcn6", "Fv7", "Fcp7", "Fcn7"};
+constexpr double kParams[kNumParams] = {4, 0, -0.12, 0.48, 0.1612, 0, 0, 0.1476, 0.0144, 0.0236, 0, 4, 0.0012, 0.236, 0.168, 0.07098, -7.08e-05, -5.04e-05, 0.02505636, -0.009912, 0.05792436, 0, 3, 0, 0.09, 0.39, 0.1334, 0, 0, 0.1257, -0.0117, 0.0127, 0, 2.7, 0, 0.1809, 0.0918, 0.0452415, 0, 0, 0.0131212, -0.0061506, 0.0411203, 0, 1.7, 0.00017, 0.0357, 0.1292, 0.0305689, -3.57e-06, -1.292e-05, 0.027819217, -0.0027132, 0.005749717, 0, 1.8, 0, 0.00108, 0.00072, 0.005000936, 0, 0, 0.003600288, -4.32e-07, 0.004700648, 0, 0.3, 0, 0, 0.006, 0.00112, 0, 0, 0.00112, 0, 0.001, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
 void forward_kinematics(const T* q, T* pose) {

@@ -33,6 +33,15 @@ struct Traits {
   static constexpr int kDof = 3;
 };
 
+/// The standard dynamic parameters: per link i [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz,
+/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the
+/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
+/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
+/// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumParams = 42;
+constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "Im3", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3"};
+constexpr double kParams[kNumParams] = {10, -5, 0, 0, 0.0125, 0, 0, 3.339583333333333, 0, 3.339583333333333, 0, 8, -3.2, 0, 0, 0.01, 0, 0, 1.7116666666666667, 0, 1.7116666666666667, 0, 4, -1, 0, 0, 0.005, 0, 0, 0.3358333333333333, 0, 0.3358333333333333, 0, 0.5, 0.2, -0.2, 0.5, 0.2, -0.2, 0.5, 0.2, -0.2};
+
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
 void forward_kinematics(const T* q, T* pose) {
@@ -259,9 +268,9 @@ void gravity(const T* q, T* g) {
 template <class T>
 void friction(const T* qd, T* tau_f) {
   // Total ops: 6 (3 mul, 3 add, 0 div, 0 trig)
-  tau_f[0] = T(0.5)*qd[0] + (qd[0] > T(0) ? T(0.2) : (qd[0] < T(0) ? T(-0.2) : T(0)));
-  tau_f[1] = T(0.5)*qd[1] + (qd[1] > T(0) ? T(0.2) : (qd[1] < T(0) ? T(-0.2) : T(0)));
-  tau_f[2] = T(0.5)*qd[2] + (qd[2] > T(0) ? T(0.2) : (qd[2] < T(0) ? T(-0.2) : T(0)));
+  tau_f[0] = T(0.5)*qd[0] + (qd[0] > T(0) ? T(0.2) : (qd[0] < T(0) ? -T(0.2) : T(0)));
+  tau_f[1] = T(0.5)*qd[1] + (qd[1] > T(0) ? T(0.2) : (qd[1] < T(0) ? -T(0.2) : T(0)));
+  tau_f[2] = T(0.5)*qd[2] + (qd[2] > T(0) ? T(0.2) : (qd[2] < T(0) ? -T(0.2) : T(0)));
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).

@@ -33,6 +33,15 @@ struct Traits {
   static constexpr int kDof = 6;
 };
 
+/// The standard dynamic parameters: per link i [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz,
+/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the
+/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
+/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
+/// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumParams = 84;
+constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "Im3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "Im4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "Im5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6", "Im6", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5", "Fv6", "Fcp6", "Fcn6"};
+constexpr double kParams[kNumParams] = {1, 0, 0, 0, 0.35, 0, 0, 0.35, 0, 0.3502, 2e-04, 17.4, -6.33012, 0.1044, 3.9585, 1.02118515, 0.03798072, 1.4401023, 3.717456406, -0.023751, 2.842724056, 2e-04, 4.8, -0.09744, -0.06768, 0.336, 0.100474288, -0.001373904, 0.0068208, 0.111498032, 0.0047376, 0.02546532, 2e-04, 0.82, 0, 0.01558, 0, 0.00209602, 0, 0, 0.0013, 0, 0.00212902, 3.3e-05, 0.34, 0, 0, 0, 3e-04, 0, 0, 4e-04, 0, 0.000333, 3.3e-05, 0.09, 0, 0, 0.00288, 0.00024216, 0, 0, 0.00024216, 0, 4e-05, 3.3e-05, 5.8018217679508, 24.7313845, -27.2358285, 9.496868641825, 13.58469, -7.654865, 3.9804259903722, 7.0892316, -5.6391615, 0.411645229697152, 0.85160768, -1.28501516, 0.4272830209354, 0.66600698, -1.0428835, 0.2158232532732, 0.30367656, -0.805203};
+
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
 void forward_kinematics(const T* q, T* pose) {
@@ -1180,12 +1189,12 @@ void gravity(const T* q, T* g) {
 template <class T>
 void friction(const T* qd, T* tau_f) {
   // Total ops: 12 (6 mul, 6 add, 0 div, 0 trig)
-  tau_f[0] = T(5.8018217679508)*qd[0] + (qd[0] > T(0) ? T(24.7313845) : (qd[0] < T(0) ? T(-27.2358285) : T(0)));
-  tau_f[1] = T(9.496868641825)*qd[1] + (qd[1] > T(0) ? T(13.58469) : (qd[1] < T(0) ? T(-7.654865) : T(0)));
-  tau_f[2] = T(3.9804259903722)*qd[2] + (qd[2] > T(0) ? T(7.0892316) : (qd[2] < T(0) ? T(-5.6391615) : T(0)));
-  tau_f[3] = T(0.411645229697152)*qd[3] + (qd[3] > T(0) ? T(0.85160768) : (qd[3] < T(0) ? T(-1.28501516) : T(0)));
-  tau_f[4] = T(0.4272830209354)*qd[4] + (qd[4] > T(0) ? T(0.66600698) : (qd[4] < T(0) ? T(-1.0428835) : T(0)));
-  tau_f[5] = T(0.2158232532732)*qd[5] + (qd[5] > T(0) ? T(0.30367656) : (qd[5] < T(0) ? T(-0.805203) : T(0)));
+  tau_f[0] = T(5.8018217679508)*qd[0] + (qd[0] > T(0) ? T(24.7313845) : (qd[0] < T(0) ? -T(27.2358285) : T(0)));
+  tau_f[1] = T(9.496868641825)*qd[1] + (qd[1] > T(0) ? T(13.58469) : (qd[1] < T(0) ? -T(7.654865) : T(0)));
+  tau_f[2] = T(3.9804259903722)*qd[2] + (qd[2] > T(0) ? T(7.0892316) : (qd[2] < T(0) ? -T(5.6391615) : T(0)));
+  tau_f[3] = T(0.411645229697152)*qd[3] + (qd[3] > T(0) ? T(0.85160768) : (qd[3] < T(0) ? -T(1.28501516) : T(0)));
+  tau_f[4] = T(0.4272830209354)*qd[4] + (qd[4] > T(0) ? T(0.66600698) : (qd[4] < T(0) ? -T(1.0428835) : T(0)));
+  tau_f[5] = T(0.2158232532732)*qd[5] + (qd[5] > T(0) ? T(0.30367656) : (qd[5] < T(0) ? -T(0.805203) : T(0)));
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).

@@ -33,6 +33,15 @@ struct Traits {
   static constexpr int kDof = 6;
 };
 
+/// The standard dynamic parameters: per link i [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz,
+/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the
+/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
+/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
+/// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumParams = 84;
+constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "Im3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "Im4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "Im5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6", "Im6", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5", "Fv6", "Fcp6", "Fcn6"};
+constexpr double kParams[kNumParams] = {3.7, 0, -0.094757, 0.007141, 0.01741286723333333, 0, 0, 0.01042003213, 0.00018288101, 0.01739908510333333, 0, 8.393, 1.7835125, 0, 0.95143048, 0.1229615592128, 0, -0.202178977, 0.6207364008794667, 0, 0.5128822416666666, 0, 2.33, 0.3495, 0, 0.061745, 0.0057312425, 0, -0.00926175, 0.085278046015625, 0, 0.083641803515625, 0, 1.219, 0, -0.0021942, 0.01991846, 0.002343306779733333, 0, 0, 0.0025196676364, 3.5853228e-05, 0.002017839143333333, 0, 1.219, 0, 0.0021942, 0.01991846, 0.0021604567797333333, 0, 0, 0.0025196676364, -3.5853228e-05, 0.0018349891433333332, 0, 0.1879, 0, 0, -0.0002177761, 8.087716083323332e-05, 0, 0, 8.087716083323332e-05, 0, 0.0001321171875, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
 void forward_kinematics(const T* q, T* pose) {

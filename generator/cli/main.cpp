@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   std::string output_directory;
   std::string template_directory;
   bool quiet = false;
+  bool symbolic_parameters = false;
   app.add_option("robot", robot_file, "Robot description (robot.yaml, see docs/robot-format.md)")
       ->required();
   app.add_option("-o,--output", output_directory,
@@ -78,6 +79,10 @@ int main(int argc, char** argv) {
   app.add_option("--templates", template_directory,
                  "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
                  "$DYNGEN_TEMPLATE_DIR)");
+  app.add_flag("--symbolic-params", symbolic_parameters,
+               "Keep the dynamic parameters (masses, first moments, inertias, rotor inertias,\n"
+               "friction) as symbols read from a `params` array argument (kNumParams entries,\n"
+               "order in kParamNames); overloads without it use the robot file's kParams");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.set_version_flag("--version", DYNGEN_VERSION);
 
@@ -101,6 +106,7 @@ int main(int argc, char** argv) {
     options.template_directory = template_directory.empty()
                                      ? dyngen::emit::default_template_directory()
                                      : template_directory;
+    options.symbolic_parameters = symbolic_parameters;
     const dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(
         robot, options, [&](const std::string& stage, double seconds) {
           log(fmt::format("dyngen: {:<24} {:8.3f} s", stage, seconds));

@@ -11,6 +11,7 @@
 
 #include "emit/template_renderer.hpp"
 #include "model/exact_number.hpp"
+#include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/recursive_dynamics.hpp"
@@ -33,8 +34,11 @@ void collect_symbol_names(const ex& e, std::set<std::string>& names) {
 /// Everything one generated function needs to know about the robot's symbols.
 class FunctionWriter {
  public:
-  explicit FunctionWriter(const symbolic::SymbolTable& symbols)
-      : symbols_(symbols), printer_(symbol_names(symbols)) {}
+  FunctionWriter(const symbolic::SymbolTable& symbols,
+                 const symbolic::DynamicParameters& parameters)
+      : symbols_(symbols), parameters_(parameters), printer_(symbol_names(symbols, parameters)) {}
+
+  std::string print(const ex& e) const { return printer_.print(e); }
 
   /// The operations `program` costs as emitted (live intermediates, computed outputs, trig).
   OpCount cost(const StraightLineProgram& program, int symmetric_n = 0) const {
@@ -110,8 +114,11 @@ class FunctionWriter {
     return k / static_cast<size_t>(n) > k % static_cast<size_t>(n);
   }
 
-  static std::map<std::string, std::string> symbol_names(const symbolic::SymbolTable& symbols) {
+  static std::map<std::string, std::string> symbol_names(
+      const symbolic::SymbolTable& symbols, const symbolic::DynamicParameters& parameters) {
     std::map<std::string, std::string> names;
+    for (size_t k = 0; k < parameters.symbols().size(); ++k)
+      names[parameters.symbols()[k].get_name()] = fmt::format("params[{}]", k);
     for (int i = 0; i < symbols.dof(); ++i) {
       const symbolic::JointSymbols& js = symbols.joint(i);
       names[js.q.get_name()] = fmt::format("q[{}]", i);
@@ -122,6 +129,11 @@ class FunctionWriter {
   }
 
   bool parameter_used(const std::string& parameter, const std::set<std::string>& used) const {
+    if (parameter == "params") {
+      for (const GiNaC::symbol& p : parameters_.symbols())
+        if (used.count(p.get_name())) return true;
+      return false;
+    }
     for (int i = 0; i < symbols_.dof(); ++i) {
       const symbolic::JointSymbols& js = symbols_.joint(i);
       if (parameter == "q" && (used.count(js.q.get_name()) || used.count(js.s.get_name()) ||
@@ -153,6 +165,7 @@ class FunctionWriter {
   }
 
   const symbolic::SymbolTable& symbols_;
+  const symbolic::DynamicParameters& parameters_;
   CppPrinter printer_;
 };
 
@@ -202,14 +215,15 @@ std::string traits_text(const model::RobotModel& robot) {
       double_array(velocity), double_array(effort));
 }
 
-std::string friction_body(const model::RobotModel& robot, OpCount& ops) {
+std::string friction_body(const symbolic::DynamicParameters& parameters, int n,
+                          const FunctionWriter& writer, OpCount& ops) {
   std::string body;
   bool any = false;
-  for (int i = 0; i < robot.dof(); ++i) {
-    const model::Friction& f = robot.joints[static_cast<size_t>(i)].friction;
+  for (int i = 0; i < n; ++i) {
+    const symbolic::JointFriction& f = parameters.friction(i);
     std::string term;
     if (!f.viscous.is_zero()) {
-      term = fmt::format("{}*qd[{}]", CppPrinter::literal(model::to_double(f.viscous)), i);
+      term = fmt::format("{}*qd[{}]", writer.print(f.viscous), i);
       ++ops.multiplications;
     }
     if (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero()) {
@@ -218,8 +232,7 @@ std::string friction_body(const model::RobotModel& robot, OpCount& ops) {
         ++ops.additions;
       }
       term += fmt::format("(qd[{0}] > T(0) ? {1} : (qd[{0}] < T(0) ? {2} : T(0)))", i,
-                          CppPrinter::literal(model::to_double(f.coulomb_positive)),
-                          CppPrinter::literal(model::to_double(f.coulomb_negative)));
+                          writer.print(f.coulomb_positive), writer.print(f.coulomb_negative));
     }
     if (term.empty())
       term = "T(0)";
@@ -227,7 +240,29 @@ std::string friction_body(const model::RobotModel& robot, OpCount& ops) {
       any = true;
     body += fmt::format("  tau_f[{}] = {};\n", i, term);
   }
-  return (any ? "" : "  (void)qd;\n") + FunctionWriter::ops_comment(ops) + body;
+  std::string unused = any ? "" : "  (void)qd;\n";
+  if (parameters.is_symbolic() && !any) unused += "  (void)params;\n";
+  return unused + FunctionWriter::ops_comment(ops) + body;
+}
+
+/// The standard parameter vector's names and the robot file's values (dynamic_parameters.hpp).
+std::string parameters_text(const symbolic::DynamicParameters& parameters) {
+  std::string names;
+  std::vector<double> values;
+  for (int k = 0; k < parameters.size(); ++k) {
+    names += fmt::format("{}\"{}\"", k ? ", " : "", parameters.names()[static_cast<size_t>(k)]);
+    values.push_back(model::to_double(parameters.values()[static_cast<size_t>(k)]));
+  }
+  return fmt::format(
+      "/// The standard dynamic parameters: per link i [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz,\n"
+      "/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the\n"
+      "/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin\n"
+      "/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb\n"
+      "/// torque for qd > 0 and for qd < 0). kParams: the robot file's values.\n"
+      "constexpr int kNumParams = {};\n"
+      "constexpr const char* kParamNames[kNumParams] = {{{}}};\n"
+      "constexpr double kParams[kNumParams] = {{{}}};\n",
+      parameters.size(), names, double_array(values));
 }
 
 class StageClock {
@@ -280,7 +315,11 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
                                 const StageObserver& on_stage) {
   StageClock clock(on_stage);
   const symbolic::SymbolTable symbols(robot);
-  const FunctionWriter writer(symbols);
+  const symbolic::DynamicParameters parameters =
+      options.symbolic_parameters ? symbolic::DynamicParameters::symbolic(robot)
+                                  : symbolic::DynamicParameters::from_model(robot);
+  const bool symbolic_parameters = parameters.is_symbolic();
+  const FunctionWriter writer(symbols, parameters);
   const int n = robot.dof();
   // The fully expanded closed forms of C (and of tau through it) grow like n^5: they are only
   // considered where they can compete with the recursive formulations.
@@ -288,38 +327,68 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   GeneratedHeader out;
   out.file_name = robot.name + ".hpp";
   std::string functions;
-  auto add = [&](const std::string& name, const std::string& doc, const std::string& signature,
-                 const std::string& body, const OpCount& ops, const std::string& result = "void") {
+  if (symbolic_parameters)
     functions +=
-        fmt::format("{}template <class T>\n{} {} {{\n{}}}\n\n", doc, result, signature, body);
+        "/// The robot file's parameter values as T (for the overloads without `params`).\n"
+        "template <class T>\nvoid default_parameters(T* params) {\n"
+        "  for (int k = 0; k < kNumParams; ++k) params[k] = T(kParams[k]);\n}\n\n";
+  // `arguments` is the C++ parameter list ("const T* q, T* B"). A function that depends on the
+  // dynamic parameters takes `const T* params` first when they are symbolic, plus an overload
+  // with the original signature that passes the robot file's values.
+  auto add = [&](const std::string& name, const std::string& doc, const std::string& arguments,
+                 const std::string& body, const OpCount& ops, bool dynamic,
+                 const std::string& result = "void") {
+    if (!(dynamic && symbolic_parameters)) {
+      functions += fmt::format("{}template <class T>\n{} {}({}) {{\n{}}}\n\n", doc, result, name,
+                               arguments, body);
+    } else {
+      std::string call;
+      for (size_t start = 0; start < arguments.size();) {
+        const size_t comma = std::min(arguments.find(',', start), arguments.size());
+        const std::string argument = arguments.substr(start, comma - start);
+        call += ", " + argument.substr(argument.rfind(' ') + 1);
+        start = comma + 1;
+      }
+      functions += fmt::format(
+          "{0}/// `params`: the standard parameter vector (kNumParams, see kParamNames).\n"
+          "template <class T>\n{1} {2}(const T* params, {3}) {{\n{4}}}\n\n"
+          "/// {2} with the robot file's parameters kParams.\n"
+          "template <class T>\n{1} {2}({3}) {{\n"
+          "  T params[kNumParams];\n  default_parameters(params);\n  {5}{2}(params{6});\n}}\n\n",
+          doc, result, name, arguments, body, result == "void" ? "" : "return ", call);
+    }
     out.functions.push_back({name, ops});
+  };
+  auto with = [&](std::vector<std::string> inputs) {
+    if (symbolic_parameters) inputs.push_back("params");
+    return inputs;
   };
   std::string chosen;
 
   OpCount ops;
   const StraightLineProgram fk = symbolic::forward_kinematics_program(robot, symbols);
   add("forward_kinematics", "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
-      "forward_kinematics(const T* q, T* pose)", writer.body(fk, "pose", {"q"}, ops = {}), ops);
+      "const T* q, T* pose", writer.body(fk, "pose", {"q"}, ops = {}), ops, false);
   const StraightLineProgram jac = symbolic::jacobian_program(robot, symbols);
   add("jacobian",
       "/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5\n"
       "/// angular velocity, base-frame components.\n",
-      "jacobian(const T* q, T* J)", writer.body(jac, "J", {"q"}, ops = {}), ops);
+      "const T* q, T* J", writer.body(jac, "J", {"q"}, ops = {}), ops, false);
   add("jacobian_dot_qd",
       "/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,\n"
       "/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).\n",
-      "jacobian_dot_qd(const T* q, const T* qd, T* out)",
+      "const T* q, const T* qd, T* out",
       writer.body(symbolic::jacobian_dot_qd_program(robot, symbols), "out", {"q", "qd"}, ops = {}),
-      ops);
+      ops, false);
   clock.done("kinematics");
 
-  const symbolic::JointSpaceDynamics dynamics(robot, symbols);
+  const symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
   clock.done("closed forms (B, g)");
 
   std::vector<Formulation> mass;
   {
     StraightLineProgram crba;
-    crba.set_outputs(symbolic::composite_rigid_body(crba, robot, symbols));
+    crba.set_outputs(symbolic::composite_rigid_body(crba, robot, symbols, parameters));
     mass.push_back({"composite-rigid-body recursion", std::move(crba)});
     StraightLineProgram expanded;
     std::vector<ex> b;
@@ -330,13 +399,13 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   }
   const Formulation& mass_choice = choose(mass, writer, n, chosen);
   add("mass_matrix", "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
-      "mass_matrix(const T* q, T* B)",
-      chosen + writer.body(mass_choice.program, "B", {"q"}, ops = {}, n), ops);
+      "const T* q, T* B", chosen + writer.body(mass_choice.program, "B", with({"q"}), ops = {}, n),
+      ops, true);
 
   std::vector<Formulation> coriolis;
   {
     StraightLineProgram recursive;
-    recursive.set_outputs(symbolic::christoffel_coriolis(recursive, robot, symbols));
+    recursive.set_outputs(symbolic::christoffel_coriolis(recursive, robot, symbols, parameters));
     coriolis.push_back(
         {"1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program", std::move(recursive)});
     if (expanded_coriolis)
@@ -346,24 +415,24 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       "coriolis_matrix",
       "/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols\n"
       "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.\n",
-      "coriolis_matrix(const T* q, const T* qd, T* C)",
+      "const T* q, const T* qd, T* C",
       [&] {
         const Formulation& f = choose(coriolis, writer, 0, chosen);
-        return chosen + writer.body(f.program, "C", {"q", "qd"}, ops = {});
+        return chosen + writer.body(f.program, "C", with({"q", "qd"}), ops = {});
       }(),
-      ops);
+      ops, true);
 
   std::vector<Formulation> gravity;
   {
-    StraightLineProgram recursive;
     const std::vector<ex> zero(static_cast<size_t>(n), ex(0));
-    recursive.set_outputs(symbolic::newton_euler(recursive, robot, symbols, zero, zero, true));
-    gravity.push_back({"Newton-Euler with qd = qdd = 0", std::move(recursive)});
     StraightLineProgram classical;
     classical.set_outputs(
-        symbolic::newton_euler_classical(classical, robot, symbols, zero, zero, true));
-    gravity.insert(gravity.begin(),
-                   {"link-frame Newton-Euler with qd = qdd = 0", std::move(classical)});
+        symbolic::newton_euler_classical(classical, robot, symbols, parameters, zero, zero, true));
+    gravity.push_back({"link-frame Newton-Euler with qd = qdd = 0", std::move(classical)});
+    StraightLineProgram recursive;
+    recursive.set_outputs(
+        symbolic::newton_euler(recursive, robot, symbols, parameters, zero, zero, true));
+    gravity.push_back({"Newton-Euler with qd = qdd = 0", std::move(recursive)});
     StraightLineProgram expanded;
     std::vector<ex> g;
     for (int i = 0; i < n; ++i) g.push_back(dynamics.gravity(i));
@@ -371,29 +440,29 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     gravity.push_back({"expanded closed form", std::move(expanded)});
   }
   add(
-      "gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "gravity(const T* q, T* g)",
+      "gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "const T* q, T* g",
       [&] {
         const Formulation& f = choose(gravity, writer, 0, chosen);
-        return chosen + writer.body(f.program, "g", {"q"}, ops = {});
+        return chosen + writer.body(f.program, "g", with({"q"}), ops = {});
       }(),
-      ops);
+      ops, true);
   add("friction",
       "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.\n",
-      "friction(const T* qd, T* tau_f)", friction_body(robot, ops = {}), ops);
+      "const T* qd, T* tau_f", friction_body(parameters, n, writer, ops = {}), ops, true);
 
   std::vector<Formulation> inverse;
   {
-    StraightLineProgram recursive;
-    recursive.set_outputs(symbolic::newton_euler(recursive, robot, symbols,
-                                                 joint_symbol_vector(symbols, false),
-                                                 joint_symbol_vector(symbols, true), true));
-    inverse.push_back({"recursive Newton-Euler, spatial form", std::move(recursive)});
+    const std::vector<ex> qd = joint_symbol_vector(symbols, false),
+                          qdd = joint_symbol_vector(symbols, true);
     StraightLineProgram classical;
-    classical.set_outputs(symbolic::newton_euler_classical(
-        classical, robot, symbols, joint_symbol_vector(symbols, false),
-        joint_symbol_vector(symbols, true), true));
-    inverse.insert(inverse.begin(), {"recursive Newton-Euler, link-frame form (seed 7.107-7.114)",
-                                     std::move(classical)});
+    classical.set_outputs(
+        symbolic::newton_euler_classical(classical, robot, symbols, parameters, qd, qdd, true));
+    inverse.push_back(
+        {"recursive Newton-Euler, link-frame form (seed 7.107-7.114)", std::move(classical)});
+    StraightLineProgram recursive;
+    recursive.set_outputs(
+        symbolic::newton_euler(recursive, robot, symbols, parameters, qd, qdd, true));
+    inverse.push_back({"recursive Newton-Euler, spatial form", std::move(recursive)});
     if (expanded_coriolis) {
       StraightLineProgram expanded;
       std::vector<ex> tau;
@@ -410,23 +479,23 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   }
   add(
       "inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
-      "inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau)",
+      "const T* q, const T* qd, const T* qdd, T* tau",
       [&] {
         const Formulation& f = choose(inverse, writer, 0, chosen);
-        std::string body = chosen + writer.body(f.program, "tau", {"q", "qdd"}, ops = {});
+        std::string body = chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = {});
         body += fmt::format(
             "  T tau_f[{0}];\n"
-            "  friction(qd, tau_f);\n"
+            "  friction({1}qd, tau_f);\n"
             "  for (int i = 0; i < {0}; ++i) tau[i] += tau_f[i];\n",
-            n);
+            n, symbolic_parameters ? "params, " : "");
         ops.additions += n;
         return body;
       }(),
-      ops);
+      ops, true);
 
   StraightLineProgram kinetic;
   {
-    const std::vector<ex> b = symbolic::composite_rigid_body(kinetic, robot, symbols);
+    const std::vector<ex> b = symbolic::composite_rigid_body(kinetic, robot, symbols, parameters);
     ex t = 0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
@@ -434,19 +503,19 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     kinetic.set_outputs({(t / 2).expand()});
   }
   add("kinetic_energy", "/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).\n",
-      "kinetic_energy(const T* q, const T* qd)",
-      "  T energy[1];\n" + writer.body(kinetic, "energy", {"q"}, ops = {}) +
+      "const T* q, const T* qd",
+      "  T energy[1];\n" + writer.body(kinetic, "energy", with({"q"}), ops = {}) +
           "  return energy[0];\n",
-      ops, "T");
+      ops, true, "T");
   StraightLineProgram potential;
   potential.set_outputs({dynamics.potential_energy()});
   add("potential_energy",
       "/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base "
       "origin.\n",
-      "potential_energy(const T* q)",
-      "  T energy[1];\n" + writer.body(potential, "energy", {"q"}, ops = {}) +
+      "const T* q",
+      "  T energy[1];\n" + writer.body(potential, "energy", with({"q"}), ops = {}) +
           "  return energy[0];\n",
-      ops, "T");
+      ops, true, "T");
   clock.done("recursive forms + code generation");
 
   const std::map<std::string, std::string> values{
@@ -455,7 +524,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       {"sha256", robot.source_sha256},
       {"name", robot.name},
       {"dof", std::to_string(n)},
-      {"traits", traits_text(robot)},
+      {"traits", traits_text(robot) + "\n" + parameters_text(parameters)},
       {"functions", functions},
   };
   out.text = render_template(options.template_directory, "model.hpp.in", values);

@@ -13,6 +13,9 @@ namespace dyngen::emit {
 
 struct EmitOptions {
   std::string template_directory;
+  /// Keep the standard dynamic parameters as symbols read from a `params` array argument (each
+  /// function that depends on them also gets an overload that uses the robot file's kParams).
+  bool symbolic_parameters = false;
 };
 
 struct FunctionSummary {

@@ -12,52 +12,8 @@ using GiNaC::ex;
 using model::ExMat3;
 using model::ExVec3;
 
-namespace {
-
-/// The body's inertia about the frame origin from its COM tensor (Steiner / parallel axes).
-RigidBodyInertia body_about_origin(const ex& mass, const ExVec3& com, const ExMat3& inertia_com) {
-  RigidBodyInertia b;
-  b.mass = mass;
-  b.first_moment = scale(mass, com);
-  b.inertia = add(inertia_com, scale(mass, steiner(com)));
-  return b;
-}
-
-ExMat3 outer(const ExVec3& a, const ExVec3& b) {
-  ExMat3 m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[i][j] = (a[i] * b[j]).expand();
-  return m;
-}
-
-}  // namespace
-
-RigidBodyInertia carried_body(const model::RobotModel& robot, int link_index) {
-  const model::Joint& joint = robot.joints[static_cast<size_t>(link_index)];
-  RigidBodyInertia body = body_about_origin(joint.link.mass, joint.link.com, joint.link.inertia);
-  if (link_index + 1 < robot.dof()) {
-    const model::Joint& next = robot.joints[static_cast<size_t>(link_index + 1)];
-    if (next.motor) {
-      // The rotor is axisymmetric: I_t (1 - z z^T) + I_m z z^T about its centre.
-      const ExVec3 z = model::motor_axis_in_parent(next);
-      const ExMat3 zz = outer(z, z);
-      ExMat3 tensor;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          tensor[i][j] = (next.motor->transverse_inertia * ((i == j ? 1 : 0) - zz[i][j]) +
-                          next.motor->inertia * zz[i][j])
-                             .expand();
-      const RigidBodyInertia rotor =
-          body_about_origin(next.motor->mass, model::motor_position_in_parent(next), tensor);
-      body.mass = (body.mass + rotor.mass).expand();
-      body.first_moment = add(body.first_moment, rotor.first_moment);
-      body.inertia = add(body.inertia, rotor.inertia);
-    }
-  }
-  return body;
-}
-
-JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols)
+JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols,
+                                       const DynamicParameters& parameters)
     : symbols_(symbols), n_(robot.dof()) {
   const size_t n = static_cast<size_t>(n_);
   // The closed forms: every intermediate result is reduced to the trigonometric normal form.
@@ -73,7 +29,7 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
   // Composite bodies: composite[i] = links i..n (with the rotors they carry) in frame i.
   std::vector<RigidBodyInertia> composite(n);
   for (size_t k = n; k-- > 0;) {
-    composite[k] = carried_body(robot, static_cast<int>(k));
+    composite[k] = parameters.carried_body(static_cast<int>(k));
     if (k + 1 < n)
       composite[k] =
           algebra.add(composite[k], algebra.inertia_to_parent(a[k + 1], composite[k + 1]));
@@ -96,7 +52,7 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
   for (size_t i = 0; i < n; ++i) {
     const model::Joint& joint = robot.joints[i];
     if (!joint.motor) continue;
-    const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+    const ex k = joint.motor->gear_ratio, im = parameters.rotor_inertia(static_cast<int>(i));
     b_[index(static_cast<int>(i), static_cast<int>(i))] += (k * k * im).expand();
     if (i == 0) continue;
     ForceVector spin;
@@ -177,13 +133,6 @@ StraightLineProgram JointSpaceDynamics::coriolis_program() const {
     }
   program.set_outputs(c);
   return program;
-}
-
-std::vector<JointFriction> joint_friction(const model::RobotModel& robot) {
-  std::vector<JointFriction> f;
-  for (const model::Joint& j : robot.joints)
-    f.push_back({j.friction.viscous, j.friction.coulomb_positive, j.friction.coulomb_negative});
-  return f;
 }
 
 }  // namespace dyngen::symbolic

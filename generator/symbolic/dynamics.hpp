@@ -7,23 +7,17 @@
 #include <vector>
 
 #include "model/robot_model.hpp"
+#include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/joint_symbols.hpp"
 #include "symbolic/spatial_algebra.hpp"
 #include "symbolic/straight_line_program.hpp"
 
 namespace dyngen::symbolic {
 
-/// Mass properties of a rigid body in one frame: mass, first moment m c, and the inertia tensor
-/// about the frame's origin.
-using RigidBodyInertia = SpatialInertia;
-
-/// Link i together with the rotor of joint i+1, which it carries ("insieme braccio i e rotore
-/// i+1" in seed 000), in link frame i; index 0..n-1 for links 1..n.
-RigidBodyInertia carried_body(const model::RobotModel& robot, int link_index);
-
 class JointSpaceDynamics {
  public:
-  JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols);
+  JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols,
+                     const DynamicParameters& parameters);
 
   int dof() const { return n_; }
   /// b_ij in normal form (symmetric; rotors included).
@@ -52,11 +46,5 @@ class JointSpaceDynamics {
   std::vector<GiNaC::ex> g_;
   GiNaC::ex potential_;
 };
-
-/// tau_f,i = F_v qd_i + Coulomb term, as (viscous coefficient, positive, negative) per joint.
-struct JointFriction {
-  GiNaC::ex viscous, coulomb_positive, coulomb_negative;
-};
-std::vector<JointFriction> joint_friction(const model::RobotModel& robot);
 
 }  // namespace dyngen::symbolic

@@ -41,8 +41,9 @@ ChainData chain_data(const model::RobotModel& robot, const SymbolTable& symbols,
 }  // namespace
 
 std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotModel& robot,
-                             const SymbolTable& symbols, const std::vector<ex>& qd,
-                             const std::vector<ex>& qdd, bool with_gravity) {
+                             const SymbolTable& symbols, const DynamicParameters& parameters,
+                             const std::vector<ex>& qd, const std::vector<ex>& qdd,
+                             bool with_gravity) {
   const SpatialAlgebra algebra = named_algebra(program);
   const ChainData chain = chain_data(robot, symbols, algebra);
   const size_t n = static_cast<size_t>(robot.dof());
@@ -61,7 +62,7 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
       // Rotor of joint i on link i-1 (frame i-1): its spin k_r qd_i I_m z_m adds
       // k_r I_m (qdd_i z_m + qd_i omega_{i-1} x z_m) to link i-1 (eq. 7.113) and
       // k_r I_m z_m^T (omegadot_{i-1} + k_r qdd_i z_m) to tau_i (eqs. 7.111, 7.114).
-      const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+      const ex k = joint.motor->gear_ratio, im = parameters.rotor_inertia(static_cast<int>(i));
       const ExVec3 z = model::motor_axis_in_parent(joint);
       rotor_torque[i] = program.define(
           (k * im * (symbolic::dot(z, acceleration_parent.angular) + k * qdd[i])).expand());
@@ -77,7 +78,7 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
         algebra.add(algebra.add(algebra.motion_to_child(chain.transform[i], acceleration_parent),
                                 algebra.scale(qdd[i], s)),
                     algebra.cross_motion(velocity[i], vj));
-    const SpatialInertia body = carried_body(robot, static_cast<int>(i));
+    const SpatialInertia body = parameters.carried_body(static_cast<int>(i));
     force[i] = algebra.add(algebra.apply(body, acceleration[i]),
                            algebra.cross_force(velocity[i], algebra.apply(body, velocity[i])));
     velocity_parent = velocity[i];
@@ -98,8 +99,10 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
 }
 
 std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model::RobotModel& robot,
-                                       const SymbolTable& symbols, const std::vector<ex>& qd,
-                                       const std::vector<ex>& qdd, bool with_gravity) {
+                                       const SymbolTable& symbols,
+                                       const DynamicParameters& parameters,
+                                       const std::vector<ex>& qd, const std::vector<ex>& qdd,
+                                       bool with_gravity) {
   const SpatialAlgebra algebra = named_algebra(program);
   const ChainData chain = chain_data(robot, symbols, algebra);
   const size_t n = static_cast<size_t>(robot.dof());
@@ -116,7 +119,7 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
     const model::JointGeometry g = model::joint_geometry(joint);
     const ExactTransform& a = chain.transform[i];
     if (joint.motor) {  // as in newton_euler(): eqs. 7.111, 7.113, 7.114
-      const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+      const ex k = joint.motor->gear_ratio, im = parameters.rotor_inertia(static_cast<int>(i));
       const ExVec3 z = model::motor_axis_in_parent(joint);
       rotor_torque[i] =
           program.define((k * im * (symbolic::dot(z, omega_dot_parent) + k * qdd[i])).expand());
@@ -147,7 +150,7 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
       acc = name(add(add(acc, scale(qdd[i], a_i)), scale((2 * qd[i]).expand(), cross(omega, a_i))));
     }
     acc = name(add(add(acc, cross(omega_dot, r)), cross(omega, name(cross(omega, r)))));
-    const RigidBodyInertia body = carried_body(robot, static_cast<int>(i));
+    const RigidBodyInertia body = parameters.carried_body(static_cast<int>(i));
     const ExVec3& h = body.first_moment;
     ForceVector& f = body_force[i];
     f.force = name(
@@ -175,13 +178,14 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
 }
 
 std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::RobotModel& robot,
-                                     const SymbolTable& symbols) {
+                                     const SymbolTable& symbols,
+                                     const DynamicParameters& parameters) {
   const SpatialAlgebra algebra = named_algebra(program);
   const ChainData chain = chain_data(robot, symbols, algebra);
   const size_t n = static_cast<size_t>(robot.dof());
   std::vector<SpatialInertia> composite(n);
   for (size_t k = n; k-- > 0;) {
-    composite[k] = carried_body(robot, static_cast<int>(k));
+    composite[k] = parameters.carried_body(static_cast<int>(k));
     if (k + 1 < n)
       composite[k] = algebra.add(
           composite[k], algebra.inertia_to_parent(chain.transform[k + 1], composite[k + 1]));
@@ -203,7 +207,7 @@ std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::
   for (size_t i = 0; i < n; ++i) {
     const model::Joint& joint = robot.joints[i];
     if (!joint.motor) continue;
-    const ex k = joint.motor->gear_ratio, im = joint.motor->inertia;
+    const ex k = joint.motor->gear_ratio, im = parameters.rotor_inertia(static_cast<int>(i));
     accumulate(i, i, (k * k * im).expand());
     ForceVector spin;
     spin.moment = scale((k * im).expand(), model::motor_axis_in_parent(joint));
@@ -221,9 +225,10 @@ std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::
 }
 
 std::vector<ex> christoffel_coriolis(StraightLineProgram& program, const model::RobotModel& robot,
-                                     const SymbolTable& symbols) {
+                                     const SymbolTable& symbols,
+                                     const DynamicParameters& parameters) {
   const size_t n = static_cast<size_t>(robot.dof());
-  const std::vector<ex> b = composite_rigid_body(program, robot, symbols);
+  const std::vector<ex> b = composite_rigid_body(program, robot, symbols, parameters);
   std::vector<ex> b_qd(n, 0);
   for (size_t i = 0; i < n; ++i) {
     ex sum = 0;

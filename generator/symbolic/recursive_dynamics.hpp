@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/robot_model.hpp"
+#include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/joint_symbols.hpp"
 #include "symbolic/program_differentiator.hpp"
 #include "symbolic/straight_line_program.hpp"
@@ -22,7 +23,8 @@ namespace dyngen::symbolic {
 /// tau (without friction) for joint velocities `qd` and accelerations `qdd` (expressions over the
 /// program's inputs); `with_gravity` false drops g(q).
 std::vector<GiNaC::ex> newton_euler(StraightLineProgram& program, const model::RobotModel& robot,
-                                    const SymbolTable& symbols, const std::vector<GiNaC::ex>& qd,
+                                    const SymbolTable& symbols, const DynamicParameters& parameters,
+                                    const std::vector<GiNaC::ex>& qd,
                                     const std::vector<GiNaC::ex>& qdd, bool with_gravity);
 
 /// The same torques by the classical link-frame recursion of seed 000 (eqs. 7.107-7.114):
@@ -33,17 +35,20 @@ std::vector<GiNaC::ex> newton_euler(StraightLineProgram& program, const model::R
 std::vector<GiNaC::ex> newton_euler_classical(StraightLineProgram& program,
                                               const model::RobotModel& robot,
                                               const SymbolTable& symbols,
+                                              const DynamicParameters& parameters,
                                               const std::vector<GiNaC::ex>& qd,
                                               const std::vector<GiNaC::ex>& qdd, bool with_gravity);
 
 /// B(q), n x n row-major (both triangles filled with the same expressions).
 std::vector<GiNaC::ex> composite_rigid_body(StraightLineProgram& program,
                                             const model::RobotModel& robot,
-                                            const SymbolTable& symbols);
+                                            const SymbolTable& symbols,
+                                            const DynamicParameters& parameters);
 
 /// C(q, qd), n x n row-major, Christoffel-consistent.
 std::vector<GiNaC::ex> christoffel_coriolis(StraightLineProgram& program,
                                             const model::RobotModel& robot,
-                                            const SymbolTable& symbols);
+                                            const SymbolTable& symbols,
+                                            const DynamicParameters& parameters);
 
 }  // namespace dyngen::symbolic

@@ -1,6 +1,7 @@
 #include "dyngen/rnea.hpp"
 
 #include "dyngen/kinematics.hpp"
+#include "dyngen/parameters.hpp"
 
 // Where this departs from the seed's standard-DH recursion, and why (see the comments at each
 // equation):
@@ -19,40 +20,6 @@
 namespace dyngen {
 
 namespace detail {
-
-namespace {
-
-/// S^T(r) S(r) = (r^T r) 1 - r r^T: the Steiner term m S^T(r) S(r) moves an inertia tensor from
-/// the centre of mass to a point at -r from it (seed 000, "per il teorema di Steiner").
-Eigen::Matrix3d steiner(const Eigen::Vector3d& r) {
-  return r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose();
-}
-
-/// Mass properties of the body moved by joint i: link i plus the rotor of joint i+1, which is
-/// mounted on it (seed 000, "Insieme braccio i e rotore i+1": m_i = m_li + m_m(i+1)). Kept as
-/// mass, first moment m_i r_{i,Ci} and inertia about o_i (the seed's hat I_i), all in frame i,
-/// so that a massless body needs no division by m_i.
-struct BodyInertia {
-  double mass;
-  Eigen::Vector3d first_moment;    ///< m_i r_{i,Ci}^i, kg m
-  Eigen::Matrix3d inertia_origin;  ///< hat I_i = bar I_i + m_i S^T(r_{i,Ci}) S(r_{i,Ci}), kg m^2
-};
-
-BodyInertia lumped_body(const ChainJoint& joint, const RotorParameters* next_rotor) {
-  BodyInertia body;
-  body.mass = joint.mass;
-  body.first_moment = joint.mass * joint.com;
-  body.inertia_origin = joint.inertia + joint.mass * steiner(joint.com);
-  if (next_rotor != nullptr) {
-    body.mass += next_rotor->mass;
-    body.first_moment += next_rotor->mass * next_rotor->position;
-    body.inertia_origin +=
-        rotor_inertia(*next_rotor) + next_rotor->mass * steiner(next_rotor->position);
-  }
-  return body;
-}
-
-}  // namespace
 
 void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                           const Eigen::Ref<const Eigen::VectorXd>& qd,
@@ -157,7 +124,7 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
     const NewtonEulerLink& link = links[i];
     const bool has_next = i + 1 < n;
     const RotorParameters* next_rotor = has_next ? &chain.joints[i + 1].rotor : nullptr;
-    const BodyInertia body = lumped_body(joint, next_rotor);
+    const BodyInertia body = carried_body(chain, i);
 
     // Inertial force and moment (about o_i) of the body, from (7.110) multiplied by m_i:
     //   m_i pdd_Ci = m_i pdd_i + omegadot_i x m_i r_{i,Ci} + omega_i x (omega_i x m_i r_{i,Ci}),

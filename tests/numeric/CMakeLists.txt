@@ -2,33 +2,51 @@
 # then check every generated function against the runtime's Newton-Euler checker.
 file(GLOB DYNGEN_SAMPLE_ROBOTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
 file(GLOB DYNGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
-set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# Each robot twice: with numeric parameters (the default) and with --symbolic-params, whose
+# functions read the parameter vector from an argument; the same checks run on both.
+function(dyngen_numeric_tests robot robot_file variant)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated${variant})
+  set(header ${dir}/${robot}.hpp)
+  set(flags)
+  set(defines)
+  if(variant STREQUAL "_params")
+    set(flags --symbolic-params)
+    set(defines DYNGEN_SYMBOLIC_PARAMS=1)
+  endif()
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${dir} --quiet ${flags}
+    DEPENDS dyngen ${robot_file} ${DYNGEN_TEMPLATE_FILES}
+    COMMENT "dyngen: generating ${robot}.hpp ${flags}"
+    VERBATIM)
+  set(test test_generated${variant}_${robot})
+  add_executable(${test} generated_model_test.cpp ${header})
+  target_include_directories(${test} PRIVATE ${dir})
+  target_compile_definitions(${test} PRIVATE
+    DYNGEN_MODEL_HEADER="${robot}.hpp"
+    DYNGEN_MODEL_NAMESPACE=${robot}
+    DYNGEN_ROBOT_FILE="${robot_file}" ${defines})
+  target_link_libraries(${test} PRIVATE dyngen_test_support GTest::gtest_main)
+  string(REPLACE "_" "" prefix_variant "${variant}")
+  if(prefix_variant)
+    set(prefix_variant ".${prefix_variant}")
+  endif()
+  gtest_discover_tests(${test} TEST_PREFIX "${robot}${prefix_variant}." DISCOVERY_TIMEOUT 60)
+
+  # The generated code must build warning-free as C++11 under the contract's host flags.
+  set(check header_compile_check${variant}_${robot})
+  add_library(${check} OBJECT header_compile_check.cpp ${header})
+  target_include_directories(${check} PRIVATE ${dir})
+  target_compile_definitions(${check} PRIVATE
+    DYNGEN_MODEL_HEADER="${robot}.hpp" DYNGEN_MODEL_NAMESPACE=${robot} ${defines})
+  set_target_properties(${check} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
+  target_compile_options(${check} PRIVATE -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror)
+  add_dependencies(${test} ${check})
+endfunction()
 
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
   get_filename_component(robot ${robot_file} NAME_WE)
-  set(header ${generated_dir}/${robot}.hpp)
-  add_custom_command(
-    OUTPUT ${header}
-    COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${generated_dir} --quiet
-    DEPENDS dyngen ${robot_file} ${DYNGEN_TEMPLATE_FILES}
-    COMMENT "dyngen: generating ${robot}.hpp"
-    VERBATIM)
-  add_executable(test_generated_${robot} generated_model_test.cpp ${header})
-  target_include_directories(test_generated_${robot} PRIVATE ${generated_dir})
-  target_compile_definitions(test_generated_${robot} PRIVATE
-    DYNGEN_MODEL_HEADER="${robot}.hpp"
-    DYNGEN_MODEL_NAMESPACE=${robot}
-    DYNGEN_ROBOT_FILE="${robot_file}")
-  target_link_libraries(test_generated_${robot} PRIVATE dyngen_test_support GTest::gtest_main)
-  gtest_discover_tests(test_generated_${robot} TEST_PREFIX "${robot}." DISCOVERY_TIMEOUT 60)
-
-  # The generated code must build warning-free as C++11 under the contract's host flags.
-  add_library(header_compile_check_${robot} OBJECT header_compile_check.cpp ${header})
-  target_include_directories(header_compile_check_${robot} PRIVATE ${generated_dir})
-  target_compile_definitions(header_compile_check_${robot} PRIVATE
-    DYNGEN_MODEL_HEADER="${robot}.hpp" DYNGEN_MODEL_NAMESPACE=${robot})
-  set_target_properties(header_compile_check_${robot} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
-  target_compile_options(header_compile_check_${robot} PRIVATE
-    -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror)
-  add_dependencies(test_generated_${robot} header_compile_check_${robot})
+  dyngen_numeric_tests(${robot} ${robot_file} "")
+  dyngen_numeric_tests(${robot} ${robot_file} "_params")
 endforeach()

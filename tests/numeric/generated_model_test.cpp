@@ -8,6 +8,7 @@
 
 #include DYNGEN_MODEL_HEADER
 #include "dyngen/kinematics.hpp"
+#include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
 #include "model/yaml_loader.hpp"
 #include "support/chain_from_model.hpp"
@@ -218,5 +219,53 @@ TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
   model::inverse_dynamics(qf.data(), qdf.data(), qddf.data(), tauf.data());
   EXPECT_TRUE(close(tauf.cast<double>(), tau, 1e-3));
 }
+
+// kParams is the robot file's standard parameter vector, as the runtime computes it from the chain.
+TEST_F(GeneratedModel, ParameterVectorMatchesChain) {
+  const Eigen::VectorXd expected = dyngen::standard_parameters(chain_);
+  ASSERT_EQ(model::kNumParams, expected.size());
+  const Eigen::Map<const Eigen::VectorXd> actual(model::kParams, model::kNumParams);
+  EXPECT_TRUE(close(actual, expected, 1e-15));
+}
+
+#ifdef DYNGEN_SYMBOLIC_PARAMS
+// With --symbolic-params one header serves any parameter values: a chain with every mass, first
+// moment, inertia, rotor inertia and friction coefficient changed must still agree with the
+// runtime's Newton-Euler when its parameter vector is passed.
+TEST_F(GeneratedModel, OtherParametersMatchNewtonEulerOfTheChangedChain) {
+  std::uniform_real_distribution<double> factor(0.5, 1.5), shift(-0.05, 0.05);
+  dyngen::Chain changed = chain_;
+  for (dyngen::ChainJoint& j : changed.joints) {
+    j.mass *= factor(rng_);
+    j.com += Eigen::Vector3d(shift(rng_), shift(rng_), shift(rng_));
+    const Eigen::Matrix3d spread = Eigen::Matrix3d::Random() * 0.01;
+    j.inertia = factor(rng_) * j.inertia + spread * spread.transpose();
+    j.rotor.inertia *= factor(rng_);
+    j.rotor.mass *= factor(rng_);
+    j.viscous = factor(rng_);
+    j.coulomb_positive = factor(rng_);
+    j.coulomb_negative = -factor(rng_);
+  }
+  const Eigen::VectorXd params = dyngen::standard_parameters(changed);
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd, tau, g, f;
+    random_state(q, qd, qdd);
+    model::inverse_dynamics(params.data(), q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_TRUE(close(tau, dyngen::inverse_dynamics(changed, q, qd, qdd))) << "state " << s;
+    Matrix b, c;
+    model::mass_matrix(params.data(), q.data(), b.data());
+    EXPECT_TRUE(close(b, Eigen::MatrixXd(dyngen::mass_matrix(changed, q)))) << "state " << s;
+    model::coriolis_matrix(params.data(), q.data(), qd.data(), c.data());
+    model::gravity(params.data(), q.data(), g.data());
+    EXPECT_TRUE(close(Vector(c * qd + g), dyngen::nonlinear_effects(changed, q, qd)))
+        << "state " << s;
+    model::friction(params.data(), qd.data(), f.data());
+    EXPECT_TRUE(close(f, dyngen::friction_torque(changed, qd))) << "state " << s;
+    const double t = model::kinetic_energy(params.data(), q.data(), qd.data());
+    const double t_ref = dyngen::kinetic_energy(changed, q, qd);
+    EXPECT_NEAR(t, t_ref, kRelativeTolerance * (std::abs(t_ref) + 1.0)) << "state " << s;
+  }
+}
+#endif
 
 }  // namespace

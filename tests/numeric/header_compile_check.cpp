@@ -18,6 +18,16 @@ void instantiate_all() {
   model::inverse_dynamics(q, qd, qdd, out);
   model::jacobian_dot_qd(q, qd, out);
   out[0] = model::kinetic_energy(q, qd) + model::potential_energy(q);
+#ifdef DYNGEN_SYMBOLIC_PARAMS
+  T params[model::kNumParams];
+  model::default_parameters(params);
+  model::mass_matrix(params, q, matrix);
+  model::coriolis_matrix(params, q, qd, matrix);
+  model::gravity(params, q, out);
+  model::friction(params, qd, out);
+  model::inverse_dynamics(params, q, qd, qdd, out);
+  out[0] = model::kinetic_energy(params, q, qd) + model::potential_energy(params, q);
+#endif
 }
 
 template void instantiate_all<float>();

@@ -41,7 +41,7 @@ TEST(SymbolicSeedModels, PlanarTwoLinkArmWithMotors) {
   robot.joints = {planar_joint("j1", a1, l1, ml1, il1, kr1, im1, mm1),
                   planar_joint("j2", a2, l2, ml2, il2, kr2, im2, mm2)};
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols);
+  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
   const ex c1 = symbols.joint(0).c, s1 = symbols.joint(0).s, c2 = symbols.joint(1).c,
            s2 = symbols.joint(1).s;
   const ex c12 = c1 * c2 - s1 * s2;
@@ -77,7 +77,7 @@ TEST(SymbolicSeedModels, PlanarTwoLinkBdotMinusTwoCIsSkewSymmetric) {
   robot.joints = {planar_joint("j1", a1, l1, m1, i1, k1, im1, mm1),
                   planar_joint("j2", a2, l2, m2, i2, k2, im2, mm2)};
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols);
+  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) {
       auto bdot = [&](int r, int c) {
@@ -110,7 +110,7 @@ TEST(SymbolicSeedModels, CartesianTwoLinkArm) {
   j2.motor = model::Motor{kr2, im2, mm2, 0, std::nullopt, std::nullopt};
   robot.joints = {j1, j2};
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols);
+  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
   EXPECT_TRUE((dyn.inertia(0, 0) - (ml1 + mm2 + kr1 * kr1 * im1 + ml2)).expand().is_zero())
       << dyn.inertia(0, 0);
   EXPECT_TRUE(dyn.inertia(0, 1).is_zero()) << dyn.inertia(0, 1);
@@ -172,7 +172,7 @@ TEST(SymbolicSeedModels, AnthropomorphicArmPositionJacobianDeterminant) {
 TEST(SymbolicSeedModels, AnthropomorphicArmBdotMinusTwoCIsSkewSymmetric) {
   const model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols);
+  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
   for (int i = 0; i < 3; ++i)
     for (int j = i; j < 3; ++j) {
       auto n = [&](int r, int c) {
@@ -190,21 +190,22 @@ TEST(SymbolicSeedModels, AnthropomorphicArmBdotMinusTwoCIsSkewSymmetric) {
 TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
   const model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols);
+  const DynamicParameters parameters = DynamicParameters::from_model(robot);
+  const JointSpaceDynamics dyn(robot, symbols, parameters);
   auto closed = [&](const StraightLineProgram& p, const ex& e) {
     return trig_reduce(p.inline_temporaries(e), symbols);
   };
   StraightLineProgram crba, coriolis, rnea, classical;
-  const std::vector<ex> b = composite_rigid_body(crba, robot, symbols);
-  const std::vector<ex> c = christoffel_coriolis(coriolis, robot, symbols);
+  const std::vector<ex> b = composite_rigid_body(crba, robot, symbols, parameters);
+  const std::vector<ex> c = christoffel_coriolis(coriolis, robot, symbols, parameters);
   std::vector<ex> qd, qdd;
   for (int i = 0; i < 3; ++i) {
     qd.push_back(symbols.joint(i).qd);
     qdd.push_back(symbols.joint(i).qdd);
   }
-  const std::vector<ex> tau = newton_euler(rnea, robot, symbols, qd, qdd, true);
+  const std::vector<ex> tau = newton_euler(rnea, robot, symbols, parameters, qd, qdd, true);
   const std::vector<ex> tau_classical =
-      newton_euler_classical(classical, robot, symbols, qd, qdd, true);
+      newton_euler_classical(classical, robot, symbols, parameters, qd, qdd, true);
   for (int i = 0; i < 3; ++i) {
     ex expected_tau = dyn.gravity(i);
     for (int j = 0; j < 3; ++j) {
@@ -222,6 +223,59 @@ TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
                             symbols)
                     .is_zero())
         << i;
+  }
+}
+
+// With the standard parameters as symbols (--symbolic-params) the dynamics are linear in them and,
+// with the model's values put back, identical to the dynamics derived from the values directly.
+TEST(SymbolicSeedModels, SymbolicParametersReproduceTheModelExactly) {
+  model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
+  for (size_t i = 0; i < robot.joints.size(); ++i) {
+    model::Motor motor;  // a rotor with an off-axis centre, so every rotor term is exercised
+    motor.gear_ratio = ex(50 + static_cast<int>(i));
+    motor.inertia = symbol("Irotor" + std::to_string(i));
+    motor.mass = symbol("mrotor" + std::to_string(i));
+    motor.transverse_inertia = symbol("Itrotor" + std::to_string(i));
+    motor.position = model::ExVec3{ex(1) / 10, 0, ex(1) / 20};
+    robot.joints[i].motor = motor;
+    robot.joints[i].friction.viscous = symbol("fv" + std::to_string(i));
+  }
+  const SymbolTable symbols(robot);
+  const DynamicParameters numeric = DynamicParameters::from_model(robot);
+  const DynamicParameters symbolic = DynamicParameters::symbolic(robot);
+  ASSERT_EQ(symbolic.size(), 14 * 3);
+  GiNaC::exmap values;
+  for (int k = 0; k < symbolic.size(); ++k)
+    values[symbolic.symbols()[static_cast<size_t>(k)]] = symbolic.values()[static_cast<size_t>(k)];
+  EXPECT_EQ(symbolic.names()[10], "Im1");
+  EXPECT_EQ(symbolic.names()[3 * 11 + 1], "Fcp1");
+
+  const JointSpaceDynamics expected(robot, symbols, numeric);
+  const JointSpaceDynamics parametric(robot, symbols, symbolic);
+  StraightLineProgram rnea;
+  std::vector<ex> qd, qdd;
+  for (int i = 0; i < 3; ++i) {
+    qd.push_back(symbols.joint(i).qd);
+    qdd.push_back(symbols.joint(i).qdd);
+  }
+  const std::vector<ex> tau = newton_euler(rnea, robot, symbols, symbolic, qd, qdd, true);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      EXPECT_TRUE(
+          trig_reduce(parametric.inertia(i, j).subs(values) - expected.inertia(i, j), symbols)
+              .is_zero())
+          << i << j;
+    EXPECT_TRUE(
+        trig_reduce(parametric.gravity(i).subs(values) - expected.gravity(i), symbols).is_zero());
+    ex expected_tau = expected.gravity(i);
+    for (int j = 0; j < 3; ++j)
+      expected_tau += expected.inertia(i, j) * qdd[static_cast<size_t>(j)] +
+                      expected.coriolis(i, j) * qd[static_cast<size_t>(j)];
+    const ex parametric_tau = rnea.inline_temporaries(tau[static_cast<size_t>(i)]);
+    EXPECT_TRUE(trig_reduce(parametric_tau.subs(values) - expected_tau, symbols).is_zero()) << i;
+    // Linear in the parameters: every term has degree exactly 1 in them.
+    const ex expanded = trig_reduce(parametric_tau, symbols);
+    for (const GiNaC::symbol& p : symbolic.symbols()) EXPECT_LE(expanded.degree(p), 1) << p;
   }
 }
 

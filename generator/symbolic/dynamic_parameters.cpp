@@ -1,0 +1,106 @@
+#include "symbolic/dynamic_parameters.hpp"
+
+#include "model/joint_geometry.hpp"
+#include "symbolic/vector_algebra.hpp"
+
+namespace dyngen::symbolic {
+
+using GiNaC::ex;
+using model::ExMat3;
+using model::ExVec3;
+
+namespace {
+
+/// The body's inertia about the frame origin from its COM tensor (Steiner / parallel axes).
+RigidBodyInertia body_about_origin(const ex& mass, const ExVec3& com, const ExMat3& inertia_com) {
+  RigidBodyInertia b;
+  b.mass = mass;
+  b.first_moment = scale(mass, com);
+  b.inertia = add(inertia_com, scale(mass, steiner(com)));
+  return b;
+}
+
+RigidBodyInertia link_with_next_rotor(const model::RobotModel& robot, size_t link) {
+  const model::Joint& joint = robot.joints[link];
+  RigidBodyInertia body = body_about_origin(joint.link.mass, joint.link.com, joint.link.inertia);
+  if (link + 1 >= robot.joints.size() || !robot.joints[link + 1].motor) return body;
+  const model::Joint& next = robot.joints[link + 1];
+  // The rotor is axisymmetric: I_t (1 - z z^T) + I_m z z^T about its centre.
+  const ExVec3 z = model::motor_axis_in_parent(next);
+  ExMat3 tensor;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      tensor[i][j] = (next.motor->transverse_inertia * ((i == j ? 1 : 0) - z[i] * z[j]) +
+                      next.motor->inertia * z[i] * z[j])
+                         .expand();
+  const RigidBodyInertia rotor =
+      body_about_origin(next.motor->mass, model::motor_position_in_parent(next), tensor);
+  body.mass = (body.mass + rotor.mass).expand();
+  body.first_moment = add(body.first_moment, rotor.first_moment);
+  body.inertia = add(body.inertia, rotor.inertia);
+  return body;
+}
+
+/// The 11 link entries of the standard vector, in order.
+std::vector<ex> link_entries(const RigidBodyInertia& b, const ex& rotor) {
+  const ExMat3& i = b.inertia;
+  return {b.mass,  b.first_moment[0], b.first_moment[1], b.first_moment[2], i[0][0], i[0][1],
+          i[0][2], i[1][1],           i[1][2],           i[2][2],           rotor};
+}
+
+const char* const kLinkNames[DynamicParameters::kPerLink] = {
+    "m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz", "Im"};
+const char* const kJointNames[DynamicParameters::kPerJoint] = {"Fv", "Fcp", "Fcn"};
+
+}  // namespace
+
+DynamicParameters DynamicParameters::from_model(const model::RobotModel& robot) {
+  DynamicParameters p;
+  const size_t n = robot.joints.size();
+  for (size_t i = 0; i < n; ++i) {
+    const model::Joint& joint = robot.joints[i];
+    p.bodies_.push_back(link_with_next_rotor(robot, i));
+    p.rotors_.push_back(joint.motor ? joint.motor->inertia : ex(0));
+    p.friction_.push_back(
+        {joint.friction.viscous, joint.friction.coulomb_positive, joint.friction.coulomb_negative});
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const std::vector<ex> entries = link_entries(p.bodies_[i], p.rotors_[i]);
+    for (int k = 0; k < kPerLink; ++k) {
+      p.names_.push_back(kLinkNames[k] + std::to_string(i + 1));
+      p.values_.push_back(entries[static_cast<size_t>(k)]);
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const JointFriction& f = p.friction_[i];
+    const ex entries[kPerJoint] = {f.viscous, f.coulomb_positive, f.coulomb_negative};
+    for (int k = 0; k < kPerJoint; ++k) {
+      p.names_.push_back(kJointNames[k] + std::to_string(i + 1));
+      p.values_.push_back(entries[k]);
+    }
+  }
+  return p;
+}
+
+DynamicParameters DynamicParameters::symbolic(const model::RobotModel& robot) {
+  DynamicParameters p = from_model(robot);
+  for (const std::string& name : p.names_) p.symbols_.emplace_back(name);
+  const size_t n = robot.joints.size();
+  auto sym = [&](size_t index) -> ex { return p.symbols_[index]; };
+  for (size_t i = 0; i < n; ++i) {
+    const size_t base = i * kPerLink;
+    RigidBodyInertia& b = p.bodies_[i];
+    b.mass = sym(base);
+    b.first_moment = {sym(base + 1), sym(base + 2), sym(base + 3)};
+    b.inertia = {ExVec3{sym(base + 4), sym(base + 5), sym(base + 6)},
+                 ExVec3{sym(base + 5), sym(base + 7), sym(base + 8)},
+                 ExVec3{sym(base + 6), sym(base + 8), sym(base + 9)}};
+    // A joint without a motor has no rotor term at all; its Im entry is an unused parameter.
+    p.rotors_[i] = robot.joints[i].motor ? sym(base + 10) : ex(0);
+    const size_t f = n * kPerLink + i * kPerJoint;
+    p.friction_[i] = {sym(f), sym(f + 1), sym(f + 2)};
+  }
+  return p;
+}
+
+}  // namespace dyngen::symbolic

@@ -1,0 +1,69 @@
+// The dynamic parameters the equations of motion are linear in (seed 000, "linearità nei
+// parametri dinamici"), either as the robot file's exact values or as symbols that the generated
+// code reads from a parameter array (--symbolic-params).
+//
+// The standard parameter vector, P = 14 n entries:
+//   per link i (1..n), 11 entries about the origin of link frame i, link-frame axes:
+//     m_i, mx_i, my_i, mz_i, Ixx_i, Ixy_i, Ixz_i, Iyy_i, Iyz_i, Izz_i, Im_i
+//   where (m, m l_C, I) are those of link i together with the rotor of joint i+1 that it carries
+//   ("insieme braccio i e rotore i+1"), I is the inertia *matrix* about the frame origin (so
+//   Ixy = I[0][1] = -sum m x y, the sign convention of the tensor, not of the product of inertia),
+//   and Im_i is the spin inertia of the rotor that drives joint i (before the gear ratio);
+//   then per joint i, 3 entries: Fv_i (viscous), Fcp_i and Fcn_i (Coulomb torque for qd > 0 and
+//   for qd < 0; Fcn = -Fcp for symmetric friction).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "model/robot_model.hpp"
+#include "symbolic/spatial_algebra.hpp"
+
+namespace dyngen::symbolic {
+
+/// Mass properties of a rigid body in one frame: mass, first moment m c, and the inertia tensor
+/// about the frame's origin.
+using RigidBodyInertia = SpatialInertia;
+
+/// tau_f,i = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0).
+struct JointFriction {
+  GiNaC::ex viscous, coulomb_positive, coulomb_negative;
+};
+
+class DynamicParameters {
+ public:
+  static constexpr int kPerLink = 11;
+  static constexpr int kPerJoint = 3;
+
+  /// The parameters as the model gives them (exact numbers, or whatever symbols it holds).
+  static DynamicParameters from_model(const model::RobotModel& robot);
+  /// Every standard parameter a symbol, named as in the header comment; values() holds the
+  /// model's numbers.
+  static DynamicParameters symbolic(const model::RobotModel& robot);
+
+  /// Link i with the rotor of joint i+1, in frame i (index 0..n-1).
+  const RigidBodyInertia& carried_body(int i) const { return bodies_.at(static_cast<size_t>(i)); }
+  /// Im of the rotor driving joint i (0 without a motor).
+  const GiNaC::ex& rotor_inertia(int i) const { return rotors_.at(static_cast<size_t>(i)); }
+  const JointFriction& friction(int i) const { return friction_.at(static_cast<size_t>(i)); }
+
+  bool is_symbolic() const { return !symbols_.empty(); }
+  /// The parameter symbols in vector order (empty unless symbolic()).
+  const std::vector<GiNaC::symbol>& symbols() const { return symbols_; }
+  /// Names and exact values of the standard vector, in order (always available).
+  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<GiNaC::ex>& values() const { return values_; }
+  int size() const { return static_cast<int>(values_.size()); }
+
+ private:
+  std::vector<RigidBodyInertia> bodies_;
+  std::vector<GiNaC::ex> rotors_;
+  std::vector<JointFriction> friction_;
+  std::vector<GiNaC::symbol> symbols_;
+  std::vector<std::string> names_;
+  std::vector<GiNaC::ex> values_;
+};
+
+}  // namespace dyngen::symbolic
