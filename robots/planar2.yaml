@@ -26,12 +26,14 @@
 #     Motor 1 sits on the base, so its mass does nothing; motor 2 sits on link 1 at p1 and adds
 #     m_m2 a1^2 + I_m2 to b11, k_r2 I_m2 to b12 and m_m2 a1 g c1 to g1, exactly as in the seed.
 #   - No friction and no limits (the seed's example gives none).
+#   - a1 and a2 are marked as symbols: with --symbolic-params the generated code reads them from
+#     the parameter array, and the report's entries read like the seed's (a1 s2, ...).
 name: planar2
 gravity: [0, -9.81, 0]
 joints:
   - name: joint1
     type: revolute
-    dh: {a: 1, alpha: 0, d: 0, theta: 0}
+    dh: {a: {value: 1, symbol: a1}, alpha: 0, d: 0, theta: 0}
     link:
       mass: 50
       com: [-0.5, 0, 0]
@@ -42,7 +44,7 @@ joints:
       mass: 5
   - name: joint2
     type: revolute
-    dh: {a: 1, alpha: 0, d: 0, theta: 0}
+    dh: {a: {value: 1, symbol: a2}, alpha: 0, d: 0, theta: 0}
     link:
       mass: 50
       com: [-0.5, 0, 0]

@@ -14,6 +14,8 @@
 #     0.6718299999999999). MATLAB's mdl_puma560 has d1 = 0: the dynamics are identical, only
 #     forward kinematics moves by 0.67183 m in z.
 #   - Gravity [0, 0, -9.81] (world z up, Python RTB's value).
+#   - a2, a3, d3, d4 are marked as symbols ({value, symbol}): with --symbolic-params the
+#     generated code reads them from the parameter array (the classic PUMA closed forms).
 #   - Motors: gear_ratio = G (sign kept as published: -62.6111 and -53.7063 on joints 1 and 3),
 #     inertia = Jm (at the motor side), no rotor mass, no transverse inertia, rotor at the default
 #     place (p_{j-1}, spinning about z_{j-1}). NOTE: dyngen's motor model (seed 000, "Motore i")
@@ -71,7 +73,7 @@ joints:
     limits: {lower: -8*pi/9, upper: 8*pi/9}
   - name: joint2
     type: revolute
-    dh: {a: 0.4318, alpha: 0, d: 0, theta: 0}
+    dh: {a: {value: 0.4318, symbol: a2}, alpha: 0, d: 0, theta: 0}
     link:
       mass: 17.4
       com: [-0.3638, 0.006, 0.2275]
@@ -81,7 +83,7 @@ joints:
     limits: {lower: -11*pi/18, upper: 11*pi/18}
   - name: joint3
     type: revolute
-    dh: {a: 0.0203, alpha: -pi/2, d: 0.15005, theta: 0}
+    dh: {a: {value: 0.0203, symbol: a3}, alpha: -pi/2, d: {value: 0.15005, symbol: d3}, theta: 0}
     link:
       mass: 4.8
       com: [-0.0203, -0.0141, 0.07]
@@ -91,7 +93,7 @@ joints:
     limits: {lower: -3*pi/4, upper: 3*pi/4}
   - name: joint4
     type: revolute
-    dh: {a: 0, alpha: pi/2, d: 0.4318, theta: 0}
+    dh: {a: 0, alpha: pi/2, d: {value: 0.4318, symbol: d4}, theta: 0}
     link:
       mass: 0.82
       com: [0, 0.019, 0]

@@ -81,8 +81,9 @@ int main(int argc, char** argv) {
                  "$DYNGEN_TEMPLATE_DIR)");
   app.add_flag("--symbolic-params", symbolic_parameters,
                "Keep the dynamic parameters (masses, first moments, inertias, rotor inertias,\n"
-               "friction) as symbols read from a `params` array argument (kNumParams entries,\n"
-               "order in kParamNames); overloads without it use the robot file's kParams");
+               "friction, and lengths marked {value, symbol}) as symbols read from a `params`\n"
+               "array argument (kNumParams entries, order in kParamNames); overloads without it\n"
+               "use the robot file's kParams");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.set_version_flag("--version", DYNGEN_VERSION);
 
@@ -98,7 +99,8 @@ int main(int argc, char** argv) {
   };
   try {
     const auto start = std::chrono::steady_clock::now();
-    const dyngen::model::RobotModel robot = dyngen::model::load_robot_yaml(robot_file);
+    const dyngen::model::RobotModel robot =
+        dyngen::model::load_robot_yaml(robot_file, dyngen::model::LoadOptions{symbolic_parameters});
     log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                     robot.name, robot.dof()));

@@ -258,10 +258,11 @@ std::string parameters_text(const symbolic::DynamicParameters& parameters) {
       "/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the\n"
       "/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin\n"
       "/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb\n"
-      "/// torque for qd > 0 and for qd < 0). kParams: the robot file's values.\n"
+      "/// torque for qd > 0 and for qd < 0){}. kParams: the robot file's values.\n"
       "constexpr int kNumParams = {};\n"
       "constexpr const char* kParamNames[kNumParams] = {{{}}};\n"
       "constexpr double kParams[kNumParams] = {{{}}};\n",
+      parameters.has_lengths() ? ",\n/// then the lengths the robot file marks as symbols" : "",
       parameters.size(), names, double_array(values));
 }
 
@@ -363,23 +364,29 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     if (symbolic_parameters) inputs.push_back("params");
     return inputs;
   };
+  // Kinematics reads `params` only for lengths the robot file marks as symbols.
+  const bool lengths = parameters.has_lengths();
+  auto kinematic = [&](std::vector<std::string> inputs) {
+    return lengths ? with(std::move(inputs)) : inputs;
+  };
   std::string chosen;
 
   OpCount ops;
   const StraightLineProgram fk = symbolic::forward_kinematics_program(robot, symbols);
   add("forward_kinematics", "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
-      "const T* q, T* pose", writer.body(fk, "pose", {"q"}, ops = {}), ops, false);
+      "const T* q, T* pose", writer.body(fk, "pose", kinematic({"q"}), ops = {}), ops, lengths);
   const StraightLineProgram jac = symbolic::jacobian_program(robot, symbols);
   add("jacobian",
       "/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5\n"
       "/// angular velocity, base-frame components.\n",
-      "const T* q, T* J", writer.body(jac, "J", {"q"}, ops = {}), ops, false);
+      "const T* q, T* J", writer.body(jac, "J", kinematic({"q"}), ops = {}), ops, lengths);
   add("jacobian_dot_qd",
       "/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,\n"
       "/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).\n",
       "const T* q, const T* qd, T* out",
-      writer.body(symbolic::jacobian_dot_qd_program(robot, symbols), "out", {"q", "qd"}, ops = {}),
-      ops, false);
+      writer.body(symbolic::jacobian_dot_qd_program(robot, symbols), "out", kinematic({"q", "qd"}),
+                  ops = {}),
+      ops, lengths);
   clock.done("kinematics");
 
   const symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);

@@ -94,6 +94,14 @@ struct Joint {
   SourceLocation location;  ///< where the joint entry starts
 };
 
+/// A length the robot file marks as a parameter ({value: 0.4318, symbol: a2}): with
+/// --symbolic-params the generated code reads it from the parameter array instead of folding it.
+struct LengthParameter {
+  GiNaC::symbol symbol;
+  GiNaC::ex value;  ///< exact
+  SourceLocation location;
+};
+
 struct RobotModel {
   std::string name;           ///< a C++ identifier; the stem of the file in robots/
   std::string source_file;    ///< as given on the command line (for messages)
@@ -101,6 +109,9 @@ struct RobotModel {
   ExVec3 gravity{0, 0, 0};    ///< m/s^2, gravitational acceleration in the base frame
   std::vector<Joint> joints;
   std::optional<OriginXyzRpy> tool;  ///< tool frame in the last link frame
+  /// The marked lengths, in the order of first appearance. The fields that use one hold its
+  /// symbol when the file was loaded with LoadOptions::length_symbols, its value otherwise.
+  std::vector<LengthParameter> lengths;
 
   int dof() const { return static_cast<int>(joints.size()); }
 };

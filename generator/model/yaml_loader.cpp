@@ -526,7 +526,7 @@ std::string describe_minor(const std::vector<int>& indices, const ex& value) {
 
 class RobotParser {
  public:
-  explicit RobotParser(const std::string& file) : in_(file) {}
+  RobotParser(const std::string& file, const LoadOptions& options) : in_(file), options_(options) {}
 
   RobotModel parse(const YAML::Node& document) {
     RobotModel robot;
@@ -546,6 +546,7 @@ class RobotParser {
 
     if (const std::optional<Field> tool = top.optional("tool"))
       robot.tool = origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+    robot.lengths = lengths_;
     return robot;
   }
 
@@ -630,9 +631,9 @@ class RobotParser {
         in_.mapping(field, {"a", "alpha", "d", "theta"}, "a mapping {a, alpha, d, theta}");
     const std::string kHint = "all four of a, alpha, d, theta are required; write 0 explicitly";
     DhParameters params;
-    params.a = in_.number(keys.required("a", kHint)).value;
+    params.a = length(keys.required("a", kHint));
     params.alpha = in_.number(keys.required("alpha", kHint)).value;
-    params.d = in_.number(keys.required("d", kHint)).value;
+    params.d = length(keys.required("d", kHint));
     params.theta = in_.number(keys.required("theta", kHint)).value;
     return params;
   }
@@ -640,8 +641,10 @@ class RobotParser {
   OriginXyzRpy origin(const Field& field, const std::string& what) {
     const Mapping keys = in_.mapping(field, {"xyz", "rpy"}, what);
     OriginXyzRpy result;
-    if (const std::optional<Field> xyz = keys.optional("xyz"))
-      result.xyz = Reader::values(in_.vector3(*xyz, "[x, y, z] (m)"));
+    if (const std::optional<Field> xyz = keys.optional("xyz")) {
+      const std::vector<Field> items = in_.sequence(*xyz, "a list of 3 numbers [x, y, z] (m)", 3);
+      for (size_t k = 0; k < 3; ++k) result.xyz[k] = length(items[k]);
+    }
     if (const std::optional<Field> rpy = keys.optional("rpy"))
       result.rpy = Reader::values(in_.vector3(*rpy, "[roll, pitch, yaw] (rad)"));
     return result;
@@ -798,13 +801,57 @@ class RobotParser {
     return result;
   }
 
+  /// A length: a number, or {value: <number>, symbol: <name>} to make it a parameter of the
+  /// generated code under --symbolic-params (docs/robot-format.md, "Symbolic lengths").
+  ex length(const Field& field) {
+    if (!field.node.IsMap()) return in_.number(field).value;
+    const Mapping keys =
+        in_.mapping(field, {"value", "symbol"}, "a number or a mapping {value, symbol}");
+    const Number value = in_.number(keys.required("value", "a marked length needs its value"));
+    const Field symbol_field = keys.required("symbol", "the name of the length parameter");
+    const std::string name = in_.identifier(symbol_field);
+    if (is_reserved_symbol(name))
+      in_.fail(symbol_field,
+               "expected a symbol name that is not one of dyngen's own (q1, qd1, "
+               "qdd1, s1, c1, t1, params and the standard parameter names m1, mx1, "
+               "..., Im1, Fv1, Fcp1, Fcn1), got " +
+                   in_quotes(name));
+    for (const LengthParameter& earlier : lengths_) {
+      if (earlier.symbol.get_name() != name) continue;
+      if (!(earlier.value - value.value).is_zero())
+        in_.fail(field, "symbol " + in_quotes(name) + " already stands for " +
+                            to_text(earlier.value) + " (line " +
+                            std::to_string(earlier.location.line) + "), got " + value.text);
+      return options_.length_symbols ? ex(earlier.symbol) : value.value;
+    }
+    lengths_.push_back({GiNaC::symbol(name), value.value, in_.location(field.mark)});
+    return options_.length_symbols ? ex(lengths_.back().symbol) : value.value;
+  }
+
+  static bool is_reserved_symbol(const std::string& name) {
+    static const std::vector<std::string> prefixes = {
+        "qdd", "qd",  "q",   "s",   "c",   "t",   "mx", "my", "mz",  "m",
+        "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz", "Im", "Fv", "Fcp", "Fcn"};
+    if (name == "params" || name == "T") return true;
+    for (const std::string& prefix : prefixes) {
+      if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+      if (std::all_of(name.begin() + static_cast<long>(prefix.size()), name.end(),
+                      [](unsigned char c) { return std::isdigit(c); }))
+        return true;
+    }
+    return false;
+  }
+
   Reader in_;
+  LoadOptions options_;
   std::vector<Field> joint_names_;  ///< of the joints read so far, in order
+  std::vector<LengthParameter> lengths_;
 };
 
 }  // namespace
 
-RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name) {
+RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name,
+                            const LoadOptions& options) {
   check_is_text(text, display_name);
   std::vector<YAML::Node> documents;
   try {
@@ -824,13 +871,13 @@ RobotModel parse_robot_yaml(const std::string& text, const std::string& display_
     throw InputError(Reader(display_name).location(documents[1].Mark()), "",
                      "expected a single YAML document, found " + std::to_string(documents.size()));
 
-  RobotModel robot = RobotParser(display_name).parse(documents.front());
+  RobotModel robot = RobotParser(display_name, options).parse(documents.front());
   robot.source_file = display_name;
   robot.source_sha256 = sha256_hex(text);
   return robot;
 }
 
-RobotModel load_robot_yaml(const std::string& path) {
+RobotModel load_robot_yaml(const std::string& path, const LoadOptions& options) {
   const SourceLocation whole_file{path, 0, 0};
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
@@ -841,7 +888,7 @@ RobotModel load_robot_yaml(const std::string& path) {
   if (!stream) throw InputError(whole_file, "", "cannot open the robot file: " + reason());
   std::string bytes{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
   if (stream.bad()) throw InputError(whole_file, "", "cannot read the robot file: " + reason());
-  return parse_robot_yaml(bytes, path);
+  return parse_robot_yaml(bytes, path, options);
 }
 
 }  // namespace dyngen::model

@@ -8,11 +8,17 @@
 
 namespace dyngen::model {
 
+struct LoadOptions {
+  /// Lengths marked {value, symbol} stay symbols in the model (for --symbolic-params).
+  bool length_symbols = false;
+};
+
 /// Parses and validates a robot file. Throws InputError (file, line, column, field, expectation)
 /// for anything malformed or physically impossible; never returns a partially valid model.
-RobotModel load_robot_yaml(const std::string& path);
+RobotModel load_robot_yaml(const std::string& path, const LoadOptions& options = {});
 
 /// Same, from text already in memory; `display_name` is used in messages.
-RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name);
+RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name,
+                            const LoadOptions& options = {});
 
 }  // namespace dyngen::model

@@ -100,6 +100,16 @@ DynamicParameters DynamicParameters::symbolic(const model::RobotModel& robot) {
     const size_t f = n * kPerLink + i * kPerJoint;
     p.friction_[i] = {sym(f), sym(f + 1), sym(f + 2)};
   }
+  // The marked lengths follow the standard vector; the values of the standard parameters may
+  // depend on them (a rotor placed at a joint origin), so they are evaluated with their values.
+  GiNaC::exmap length_values;
+  for (const model::LengthParameter& length : robot.lengths) {
+    length_values[length.symbol] = length.value;
+    p.symbols_.push_back(length.symbol);
+    p.names_.push_back(length.symbol.get_name());
+    p.values_.push_back(length.value);
+  }
+  for (ex& value : p.values_) value = value.subs(length_values);
   return p;
 }
 

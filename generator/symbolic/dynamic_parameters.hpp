@@ -11,6 +11,8 @@
 //   and Im_i is the spin inertia of the rotor that drives joint i (before the gear ratio);
 //   then per joint i, 3 entries: Fv_i (viscous), Fcp_i and Fcn_i (Coulomb torque for qd > 0 and
 //   for qd < 0; Fcn = -Fcp for symmetric friction).
+// With --symbolic-params, the lengths the robot file marks as symbols follow (the dynamics are
+// linear in the 14 n standard entries, not in these).
 #pragma once
 
 #include <ginac/ginac.h>
@@ -39,8 +41,8 @@ class DynamicParameters {
 
   /// The parameters as the model gives them (exact numbers, or whatever symbols it holds).
   static DynamicParameters from_model(const model::RobotModel& robot);
-  /// Every standard parameter a symbol, named as in the header comment; values() holds the
-  /// model's numbers.
+  /// Every standard parameter a symbol, named as in the header comment, then the model's marked
+  /// lengths (robot.lengths); values() holds the model's numbers.
   static DynamicParameters symbolic(const model::RobotModel& robot);
 
   /// Link i with the rotor of joint i+1, in frame i (index 0..n-1).
@@ -56,6 +58,10 @@ class DynamicParameters {
   const std::vector<std::string>& names() const { return names_; }
   const std::vector<GiNaC::ex>& values() const { return values_; }
   int size() const { return static_cast<int>(values_.size()); }
+  /// The standard entries only (14 n), without marked lengths.
+  int standard_size() const { return static_cast<int>(bodies_.size()) * (kPerLink + kPerJoint); }
+  /// True when a marked length is a parameter: then the kinematics read `params` too.
+  bool has_lengths() const { return size() > standard_size(); }
 
  private:
   std::vector<RigidBodyInertia> bodies_;

@@ -223,8 +223,8 @@ TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
 // kParams is the robot file's standard parameter vector, as the runtime computes it from the chain.
 TEST_F(GeneratedModel, ParameterVectorMatchesChain) {
   const Eigen::VectorXd expected = dyngen::standard_parameters(chain_);
-  ASSERT_EQ(model::kNumParams, expected.size());
-  const Eigen::Map<const Eigen::VectorXd> actual(model::kParams, model::kNumParams);
+  ASSERT_GE(model::kNumParams, expected.size());  // marked lengths follow with --symbolic-params
+  const Eigen::Map<const Eigen::VectorXd> actual(model::kParams, expected.size());
   EXPECT_TRUE(close(actual, expected, 1e-15));
 }
 
@@ -246,7 +246,11 @@ TEST_F(GeneratedModel, OtherParametersMatchNewtonEulerOfTheChangedChain) {
     j.coulomb_positive = factor(rng_);
     j.coulomb_negative = -factor(rng_);
   }
-  const Eigen::VectorXd params = dyngen::standard_parameters(changed);
+  // Marked lengths follow the standard entries; they keep the robot file's values.
+  const Eigen::VectorXd standard = dyngen::standard_parameters(changed);
+  Eigen::VectorXd params(model::kNumParams);
+  params << standard, Eigen::Map<const Eigen::VectorXd>(model::kParams + standard.size(),
+                                                        model::kNumParams - standard.size());
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd, tau, g, f;
     random_state(q, qd, qdd);
