@@ -18,7 +18,8 @@
 #     (com = [-a_i/2, 0, 0] in the distal frame i); link 2 mass 10 kg (xx = 1/80,
 #     yy = zz = 103/480), link 3 mass 6 kg (xx = 3/400, yy = zz = 67/800);
 #   - z0 vertical, gravity [0, 0, -9.81];
-#   - no motors, no friction, no limits.
+#   - no motors, no friction, no limits;
+#   - a2, a3 marked as symbols: with --symbolic-params the code and the report keep them.
 name: anthropomorphic3
 gravity: [0, 0, -9.81]
 joints:
@@ -31,14 +32,14 @@ joints:
       inertia: {xx: 2/25, yy: 1/25, zz: 2/25}
   - name: joint2
     type: revolute
-    dh: {a: 0.5, alpha: 0, d: 0, theta: 0}
+    dh: {a: {value: 0.5, symbol: a2}, alpha: 0, d: 0, theta: 0}
     link:
       mass: 10
       com: [-0.25, 0, 0]
       inertia: {xx: 1/80, yy: 103/480, zz: 103/480}
   - name: joint3
     type: revolute
-    dh: {a: 0.4, alpha: 0, d: 0, theta: 0}
+    dh: {a: {value: 0.4, symbol: a3}, alpha: 0, d: 0, theta: 0}
     link:
       mass: 6
       com: [-0.2, 0, 0]

@@ -13,8 +13,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "emit/header_emitter.hpp"
+#include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
 #include "model/input_error.hpp"
 #include "model/yaml_loader.hpp"
@@ -30,29 +33,41 @@ struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void write_atomically(const std::filesystem::path& directory, const std::string& file_name,
-                      const std::string& text) {
+/// Writes every file to a temporary next to its destination, then renames them all into place,
+/// so that a failure leaves no partial output.
+void write_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged;
   std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error)
-    throw OutputError(
-        fmt::format("cannot create output folder {}: {}", directory.string(), error.message()));
-  const std::filesystem::path target = directory / file_name;
-  const std::filesystem::path temporary =
-      directory / fmt::format(".{}.tmp.{}", file_name, static_cast<long>(getpid()));
-  {
+  const auto discard = [&] {
+    for (const auto& [temporary, target] : staged) std::filesystem::remove(temporary, error);
+  };
+  for (const auto& [target, text] : files) {
+    const std::filesystem::path directory =
+        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    std::filesystem::create_directories(directory, error);
+    if (error) {
+      discard();
+      throw OutputError(
+          fmt::format("cannot create output folder {}: {}", directory.string(), error.message()));
+    }
+    const std::filesystem::path temporary =
+        directory /
+        fmt::format(".{}.tmp.{}", target.filename().string(), static_cast<long>(getpid()));
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
+    staged.emplace_back(temporary, target);
     if (!out) {
-      std::filesystem::remove(temporary, error);
+      discard();
       throw OutputError(fmt::format("cannot write {}", temporary.string()));
     }
   }
-  std::filesystem::rename(temporary, target, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw OutputError(fmt::format("cannot move the header into place as {}", target.string()));
+  for (const auto& [temporary, target] : staged) {
+    std::filesystem::rename(temporary, target, error);
+    if (error) {
+      discard();
+      throw OutputError(fmt::format("cannot move the output into place as {}", target.string()));
+    }
   }
 }
 
@@ -71,11 +86,19 @@ int main(int argc, char** argv) {
   std::string template_directory;
   bool quiet = false;
   bool symbolic_parameters = false;
+  bool christoffel = false;
+  std::string report_file;
   app.add_option("robot", robot_file, "Robot description (robot.yaml, see docs/robot-format.md)")
       ->required();
   app.add_option("-o,--output", output_directory,
-                 "Folder for <robot-name>.hpp (created if missing; untouched on error)")
-      ->required();
+                 "Folder for <robot-name>.hpp (created if missing; untouched on "
+                 "error)");
+  app.add_option("--report", report_file,
+                 "Also (or, without -o, only) write a Markdown report with every "
+                 "entry of J, B, C and g in closed form (LaTeX math)");
+  app.add_flag("--christoffel", christoffel,
+               "Also emit christoffel_symbols(q, Gamma) (n^3, Gamma[(i*n + j)*n + k] = c_ijk) and "
+               "list them in the report");
   app.add_option("--templates", template_directory,
                  "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
                  "$DYNGEN_TEMPLATE_DIR)");
@@ -89,6 +112,8 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    if (output_directory.empty() && report_file.empty())
+      throw CLI::RequiredError("-o,--output or --report");
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? 0 : kExitUsage;
@@ -104,26 +129,36 @@ int main(int argc, char** argv) {
     log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                     robot.name, robot.dof()));
-    dyngen::emit::EmitOptions options;
-    options.template_directory = template_directory.empty()
-                                     ? dyngen::emit::default_template_directory()
-                                     : template_directory;
-    options.symbolic_parameters = symbolic_parameters;
-    const dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(
-        robot, options, [&](const std::string& stage, double seconds) {
-          log(fmt::format("dyngen: {:<24} {:8.3f} s", stage, seconds));
-        });
-    write_atomically(output_directory, header.file_name, header.text);
-    const std::filesystem::path target = std::filesystem::path(output_directory) / header.file_name;
-    log(fmt::format("dyngen: emitted {} functions into {} ({} bytes):", header.functions.size(),
-                    target.string(), header.text.size()));
-    for (const auto& f : header.functions)
+    const auto stage = [&](const std::string& name, double seconds) {
+      log(fmt::format("dyngen: {:<24} {:8.3f} s", name, seconds));
+    };
+    std::vector<std::pair<std::filesystem::path, std::string>> files;
+    std::vector<dyngen::emit::FunctionSummary> functions;
+    if (!output_directory.empty()) {
+      dyngen::emit::EmitOptions options;
+      options.template_directory = template_directory.empty()
+                                       ? dyngen::emit::default_template_directory()
+                                       : template_directory;
+      options.symbolic_parameters = symbolic_parameters;
+      options.christoffel = christoffel;
+      dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(robot, options, stage);
+      files.emplace_back(std::filesystem::path(output_directory) / header.file_name,
+                         std::move(header.text));
+      functions = header.functions;
+    }
+    if (!report_file.empty())
+      files.emplace_back(report_file, dyngen::emit::generate_report(
+                                          robot, {symbolic_parameters, christoffel}, stage));
+    write_atomically(files);
+    for (const auto& [path, text] : files)
+      log(fmt::format("dyngen: wrote {} ({} bytes)", path.string(), text.size()));
+    for (const auto& f : functions)
       log(fmt::format("dyngen:   {:<20} {:>8} ops ({} mul, {} add, {} trig)", f.name, f.ops.total(),
                       f.ops.multiplications, f.ops.additions, f.ops.trig));
     log(fmt::format(
         "dyngen: total {:.3f} s",
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
-    std::cout << target.string() << '\n';
+    for (const auto& [path, text] : files) std::cout << path.string() << '\n';
     return 0;
   } catch (const dyngen::model::InputError& e) {
     std::cerr << e.what() << '\n';

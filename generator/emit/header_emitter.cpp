@@ -429,6 +429,15 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       }(),
       ops, true);
 
+  if (options.christoffel) {
+    StraightLineProgram program;
+    program.set_outputs(symbolic::christoffel_symbols(program, robot, symbols, parameters));
+    add("christoffel_symbols",
+        "/// Christoffel symbols of the first kind, Gamma (n^3): Gamma[(i*n + j)*n + k] = c_ijk =\n"
+        "/// 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i); c_ikj = c_ijk; C_ij = sum_k c_ijk qd_k.\n",
+        "const T* q, T* Gamma", writer.body(program, "Gamma", with({"q"}), ops = {}), ops, true);
+  }
+
   std::vector<Formulation> gravity;
   {
     const std::vector<ex> zero(static_cast<size_t>(n), ex(0));

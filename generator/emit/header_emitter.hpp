@@ -16,6 +16,8 @@ struct EmitOptions {
   /// Keep the standard dynamic parameters as symbols read from a `params` array argument (each
   /// function that depends on them also gets an overload that uses the robot file's kParams).
   bool symbolic_parameters = false;
+  /// Also emit christoffel_symbols(q, Gamma).
+  bool christoffel = false;
 };
 
 struct FunctionSummary {

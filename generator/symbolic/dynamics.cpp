@@ -113,8 +113,10 @@ ex JointSpaceDynamics::christoffel(int i, int j, int k) const {
 
 ex JointSpaceDynamics::coriolis(int i, int j) const {
   ex c = 0;
+  // The Christoffel symbols are in normal form (c_i at most linear in every term), and so is any
+  // linear combination of them: expanding is enough.
   for (int k = 0; k < n_; ++k) c += christoffel(i, j, k) * symbols_.joint(k).qd;
-  return trig_reduce(c, symbols_);
+  return c.expand();
 }
 
 StraightLineProgram JointSpaceDynamics::coriolis_program() const {

@@ -250,4 +250,28 @@ std::vector<ex> christoffel_coriolis(StraightLineProgram& program, const model::
   return c;
 }
 
+std::vector<ex> christoffel_symbols(StraightLineProgram& program, const model::RobotModel& robot,
+                                    const SymbolTable& symbols,
+                                    const DynamicParameters& parameters) {
+  const size_t n = static_cast<size_t>(robot.dof());
+  const std::vector<ex> b = composite_rigid_body(program, robot, symbols, parameters);
+  std::vector<ex> db(n * n * n, 0);  // db[(i n + j) n + k] = d b_ij / d q_k
+  for (size_t k = 0; k < n; ++k) {
+    ProgramDifferentiator partial(program, partial_seeds(symbols, static_cast<int>(k)));
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i; j < n; ++j)
+        db[(i * n + j) * n + k] = db[(j * n + i) * n + k] = partial.derivative(b[i * n + j]);
+  }
+  std::vector<ex> c(n * n * n, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      for (size_t k = j; k < n; ++k) {
+        const ex value = program.define(
+            ((db[(i * n + j) * n + k] + db[(i * n + k) * n + j] - db[(j * n + k) * n + i]) / 2)
+                .expand());
+        c[(i * n + j) * n + k] = c[(i * n + k) * n + j] = value;
+      }
+  return c;
+}
+
 }  // namespace dyngen::symbolic

@@ -51,4 +51,12 @@ std::vector<GiNaC::ex> christoffel_coriolis(StraightLineProgram& program,
                                             const SymbolTable& symbols,
                                             const DynamicParameters& parameters);
 
+/// The Christoffel symbols of the first kind (seed 000),
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), n^3 entries at [(i n + j) n + k], from
+/// the partial derivatives of the CRBA program; c_ikj is the same expression as c_ijk.
+std::vector<GiNaC::ex> christoffel_symbols(StraightLineProgram& program,
+                                           const model::RobotModel& robot,
+                                           const SymbolTable& symbols,
+                                           const DynamicParameters& parameters);
+
 }  // namespace dyngen::symbolic

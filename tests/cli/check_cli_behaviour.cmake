@@ -1,9 +1,11 @@
 # The documented command-line contract of dyngen, one CASE per test:
 #   help        --help exits 0 and documents every option and the exit statuses
-#   usage       a missing -o is a usage error: exit 2, nothing written
+#   usage       neither -o nor --report is a usage error: exit 2, nothing written
 #   output      an output path that is a regular file: exit 3, a message naming it
 #   success     a good robot: exit 0, stdout is the header's path, exactly one file written,
 #               progress with stage timings and the function summary on stderr
+#   report      --report alone writes only the report (planar arm: the seed's c_{12}); with -o
+#               both files; on a bad robot file neither
 set(robot ${SOURCE_DIR}/tests/data/good/minimal.yaml)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -19,7 +21,8 @@ endmacro()
 if(CASE STREQUAL "help")
   execute_process(COMMAND ${DYNGEN} --help RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   expect("status EQUAL 0")
-  foreach(option -o,--output --templates -q,--quiet --version "Exit status")
+  foreach(option -o,--output --report --symbolic-params --christoffel --templates -q,--quiet
+                 --version "Exit status")
     string(FIND "${out}" "${option}" at)
     expect("NOT at EQUAL -1")
   endforeach()
@@ -49,6 +52,37 @@ elseif(CASE STREQUAL "success")
     string(FIND "${err}" "${part}" at)
     expect("NOT at EQUAL -1")
   endforeach()
+elseif(CASE STREQUAL "report")
+  set(planar ${SOURCE_DIR}/robots/planar2.yaml)
+  execute_process(COMMAND ${DYNGEN} ${planar} --report ${WORK_DIR}/only/planar2.md -q
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 0")
+  file(GLOB written ${WORK_DIR}/only/* ${WORK_DIR}/only/.*)
+  expect("\"${written}\" STREQUAL \"${WORK_DIR}/only/planar2.md\"")
+  file(READ ${WORK_DIR}/only/planar2.md report)
+  foreach(part "# planar2" "b_{11} = " "g_{2} = 245.25 c_{12}" "C_{11} = -25 s_{2} \\dot{q}_{2}")
+    string(FIND "${report}" "${part}" at)
+    expect("NOT at EQUAL -1")
+  endforeach()
+  execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/both --report ${WORK_DIR}/both/r.md
+                          --symbolic-params --christoffel
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 0")
+  expect("EXISTS ${WORK_DIR}/both/planar2.hpp AND EXISTS ${WORK_DIR}/both/r.md")
+  file(READ ${WORK_DIR}/both/r.md report)
+  foreach(part "a_{1}" "Christoffel" "\\Gamma_{" "| `Ixx1` |")
+    string(FIND "${report}" "${part}" at)
+    expect("NOT at EQUAL -1")
+  endforeach()
+  file(READ ${WORK_DIR}/both/planar2.hpp header)
+  string(FIND "${header}" "void christoffel_symbols(const T* params, const T* q, T* Gamma)" at)
+  expect("NOT at EQUAL -1")
+  execute_process(COMMAND ${DYNGEN} ${SOURCE_DIR}/tests/data/bad/axis_zero.yaml
+                          -o ${WORK_DIR}/bad --report ${WORK_DIR}/bad/r.md
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 1")
+  file(GLOB written ${WORK_DIR}/bad/* ${WORK_DIR}/bad/.*)
+  expect("\"${written}\" STREQUAL \"\"")
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()

@@ -1,4 +1,5 @@
-# generated/ holds the checked-in models of the sample robots. These tests regenerate them with
+# generated/ holds the checked-in models of the sample robots (and generated/reports/ their
+# Markdown reports). These tests regenerate them with
 # the current generator and templates and fail with a diff when they are stale (refresh with
 # scripts/update_generated.sh), and check that generation is deterministic across processes.
 file(GLOB DYNGEN_SAMPLE_ROBOTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
@@ -7,6 +8,7 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
   add_test(NAME golden.generated_is_current.${robot}
     COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DROBOT=${robot_file}
             -DEXPECTED=${PROJECT_SOURCE_DIR}/generated/${robot}.hpp
+            -DEXPECTED_REPORT=${PROJECT_SOURCE_DIR}/generated/reports/${robot}.md
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${robot}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
 endforeach()

@@ -3,16 +3,17 @@
 file(GLOB DYNGEN_SAMPLE_ROBOTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
 file(GLOB DYNGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
 
-# Each robot twice: with numeric parameters (the default) and with --symbolic-params, whose
-# functions read the parameter vector from an argument; the same checks run on both.
+# Each robot twice: with numeric parameters (the default) and with --symbolic-params
+# --christoffel, whose functions read the parameter vector from an argument; the same checks run
+# on both, and the second variant's extra functions have their own.
 function(dyngen_numeric_tests robot robot_file variant)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated${variant})
   set(header ${dir}/${robot}.hpp)
   set(flags)
   set(defines)
   if(variant STREQUAL "_params")
-    set(flags --symbolic-params)
-    set(defines DYNGEN_SYMBOLIC_PARAMS=1)
+    set(flags --symbolic-params --christoffel)
+    set(defines DYNGEN_SYMBOLIC_PARAMS=1 DYNGEN_CHRISTOFFEL=1)
   endif()
   add_custom_command(
     OUTPUT ${header}

@@ -272,4 +272,42 @@ TEST_F(GeneratedModel, OtherParametersMatchNewtonEulerOfTheChangedChain) {
 }
 #endif
 
+#ifdef DYNGEN_CHRISTOFFEL
+// christoffel_symbols: c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i) against central
+// differences of the generated B, symmetric in j, k, and C_ij = sum_k c_ijk qd_k.
+TEST_F(GeneratedModel, ChristoffelSymbolsMatchDerivativesOfB) {
+  const double h = 1e-6;
+  constexpr int n = kDof;
+  for (int s = 0; s < kStates / 10; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    std::vector<double> gamma(n * n * n);
+    model::christoffel_symbols(q.data(), gamma.data());
+    std::vector<Matrix> db(n);  // db[k] = dB/dq_k
+    for (int k = 0; k < n; ++k) {
+      Vector dq = Vector::Zero();
+      dq[k] = h;
+      db[static_cast<size_t>(k)] = (mass_matrix(q + dq) - mass_matrix(q - dq)) / (2 * h);
+    }
+    Matrix c, c_from_gamma = Matrix::Zero();
+    model::coriolis_matrix(q.data(), qd.data(), c.data());
+    double scale = 1.0, error = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          const double g = gamma[static_cast<size_t>((i * n + j) * n + k)];
+          const double expected =
+              0.5 * (db[static_cast<size_t>(k)](i, j) + db[static_cast<size_t>(j)](i, k) -
+                     db[static_cast<size_t>(i)](j, k));
+          scale = std::max(scale, std::abs(expected));
+          error = std::max(error, std::abs(g - expected));
+          EXPECT_EQ(g, gamma[static_cast<size_t>((i * n + k) * n + j)]);
+          c_from_gamma(i, j) += g * qd[k];
+        }
+    EXPECT_LE(error, 1e-7 * scale) << "state " << s;
+    EXPECT_TRUE(close(c_from_gamma, c)) << "state " << s;
+  }
+}
+#endif
+
 }  // namespace

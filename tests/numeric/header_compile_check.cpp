@@ -28,6 +28,10 @@ void instantiate_all() {
   model::inverse_dynamics(params, q, qd, qdd, out);
   out[0] = model::kinetic_energy(params, q, qd) + model::potential_energy(params, q);
 #endif
+#ifdef DYNGEN_CHRISTOFFEL
+  T gamma[model::kDof * model::kDof * model::kDof];
+  model::christoffel_symbols(q, gamma);
+#endif
 }
 
 template void instantiate_all<float>();

@@ -3,9 +3,12 @@
 // masses and inertias are GiNaC symbols here, so no numeric coincidence can hide an error.
 #include <gtest/gtest.h>
 
+#include "emit/latex_printer.hpp"
 #include "model/robot_model.hpp"
+#include "model/yaml_loader.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
+#include "symbolic/readable_trig.hpp"
 #include "symbolic/recursive_dynamics.hpp"
 #include "symbolic/trig_reduce.hpp"
 
@@ -277,6 +280,85 @@ TEST(SymbolicSeedModels, SymbolicParametersReproduceTheModelExactly) {
     const ex expanded = trig_reduce(parametric_tau, symbols);
     for (const GiNaC::symbol& p : symbolic.symbols()) EXPECT_LE(expanded.degree(p), 1) << p;
   }
+}
+
+// The report's display form: the planar arm's gravity reads like the seed's,
+// g_1 = (m_l1 l1 + m_m2 a1 + m_l2 a1) g c1 + m_l2 l2 g c12, and the display form expands back to
+// exactly the normal form.
+TEST(SymbolicSeedModels, PlanarTwoLinkGravityReadsLikeTheSeed) {
+  const symbol a1("a1"), a2("a2"), l1("l1"), l2("l2"), ml1("ml1"), ml2("ml2"), il1("Il1"),
+      il2("Il2"), kr1("kr1"), kr2("kr2"), im1("Im1"), im2("Im2"), mm1("mm1"), mm2("mm2"), g("g");
+  model::RobotModel robot;
+  robot.gravity = {0, -g, 0};
+  robot.joints = {planar_joint("j1", a1, l1, ml1, il1, kr1, im1, mm1),
+                  planar_joint("j2", a2, l2, ml2, il2, kr2, im2, mm2)};
+  const SymbolTable symbols(robot);
+  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const ReadableTrig trig(symbols);
+  const emit::LatexPrinter latex(symbols, trig);
+  const ex g1 = trig.rewrite(dyn.gravity(0)), g2 = trig.rewrite(dyn.gravity(1));
+  EXPECT_EQ(latex.print(g2), "g l_{2} m_{l,2} c_{12}");
+  EXPECT_EQ(latex.print(g1),
+            "a_{1} g m_{l,2} c_{1} + a_{1} g m_{m,2} c_{1} + g l_{1} m_{l,1} c_{1} + "
+            "g l_{2} m_{l,2} c_{12}");
+  EXPECT_TRUE((trig.normal_form(g1) - dyn.gravity(0)).is_zero());
+  EXPECT_TRUE((trig.normal_form(g2) - dyn.gravity(1)).is_zero());
+}
+
+// Seed 001's anthropomorphic Jacobian entries and det(J_P) fold to the seed's c_{23}, s_{23}.
+TEST(SymbolicSeedModels, AnthropomorphicArmJacobianReadsLikeTheSeed) {
+  const symbol a2("a2"), a3("a3");
+  const model::RobotModel robot = anthropomorphic_arm(a2, a3);
+  const SymbolTable symbols(robot);
+  const StraightLineProgram program = jacobian_program(robot, symbols);
+  const ReadableTrig trig(symbols);
+  const emit::LatexPrinter latex(symbols, trig);
+  auto entry = [&](int r, int c) {
+    return trig_reduce(
+        program.inline_temporaries(program.outputs()[static_cast<size_t>(r * 3 + c)]), symbols);
+  };
+  EXPECT_EQ(latex.print(trig.rewrite(entry(0, 0))), "-a_{2} c_{2} s_{1} - a_{3} c_{23} s_{1}");
+  EXPECT_EQ(latex.print(trig.rewrite(entry(2, 1))), "a_{2} c_{2} + a_{3} c_{23}");
+  EXPECT_EQ(latex.print(trig.rewrite(entry(1, 2))), "-a_{3} s_{1} s_{23}");
+  GiNaC::matrix jp(3, 3);
+  for (unsigned r = 0; r < 3; ++r)
+    for (unsigned c = 0; c < 3; ++c) jp(r, c) = entry(static_cast<int>(r), static_cast<int>(c));
+  const ex det = trig_reduce(jp.determinant(), symbols);
+  const ex shown = trig.rewrite(det);
+  EXPECT_EQ(latex.print(shown), "-a_{2} a_{3}^{2} c_{23} s_{3} - a_{2}^{2} a_{3} c_{2} s_{3}");
+  EXPECT_TRUE((trig.normal_form(shown) - det).is_zero());
+}
+
+// On a real 6-joint arm every entry of B, rewritten for display, still expands to exactly the
+// entry (the display form is a different spelling of the same polynomial, never a different one).
+TEST(SymbolicSeedModels, DisplayFormIsExactOnPuma560) {
+  const model::RobotModel robot =
+      model::load_robot_yaml(std::string(DYNGEN_SOURCE_DIR) + "/robots/puma560.yaml");
+  const SymbolTable symbols(robot);
+  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const ReadableTrig trig(symbols);
+  size_t folded = 0;
+  for (int i = 0; i < robot.dof(); ++i) {
+    for (int j = i; j < robot.dof(); ++j) {
+      const ex shown = trig.rewrite(dyn.inertia(i, j));
+      EXPECT_LE(term_count(shown), term_count(dyn.inertia(i, j)));
+      if (term_count(shown) < term_count(dyn.inertia(i, j))) ++folded;
+      EXPECT_TRUE((trig.normal_form(shown) - dyn.inertia(i, j)).is_zero()) << i << j;
+    }
+    const ex g = trig.rewrite(dyn.gravity(i));
+    EXPECT_TRUE((trig.normal_form(g) - dyn.gravity(i)).is_zero()) << i;
+  }
+  EXPECT_GT(folded, 0u) << "the PUMA's parallel joints 2 and 3 give c_{23} terms";
+}
+
+TEST(SymbolicSeedModels, LatexNumbersAreExactWhereShort) {
+  using emit::LatexPrinter;
+  EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(33, 400)), "0.0825");
+  EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(-7)), "-7");
+  EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(1, 3)), "\\frac{1}{3}");
+  EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(-2, 3)), "-\\frac{2}{3}");
+  EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(1, 30000)), "3.33333 \\cdot 10^{-5}");
+  EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(123456789, 1000000000)), "0.123457");
 }
 
 }  // namespace

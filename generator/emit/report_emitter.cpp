@@ -1,0 +1,208 @@
+#include "emit/report_emitter.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "emit/latex_printer.hpp"
+#include "model/exact_number.hpp"
+#include "symbolic/dynamic_parameters.hpp"
+#include "symbolic/dynamics.hpp"
+#include "symbolic/kinematics.hpp"
+#include "symbolic/readable_trig.hpp"
+#include "symbolic/trig_reduce.hpp"
+
+namespace dyngen::emit {
+
+using GiNaC::ex;
+
+namespace {
+
+constexpr size_t kAlwaysInFull = 40;       ///< entries up to this many terms are always shown
+constexpr size_t kFirstEntriesInFull = 2;  ///< of a matrix with longer entries, shown in full
+constexpr size_t kLongestShown = 400;      ///< ... if they are no longer than this
+constexpr int kTermsPerLine = 4;
+
+struct Entry {
+  std::string label;  ///< LaTeX, e.g. b_{12}
+  ex value;           ///< in the trigonometric normal form
+};
+
+std::string index_pair(int i, int j, int n) {
+  return n >= 10 ? fmt::format("{},{}", i + 1, j + 1) : fmt::format("{}{}", i + 1, j + 1);
+}
+
+class ReportWriter {
+ public:
+  ReportWriter(const symbolic::SymbolTable& symbols)
+      : symbols_(symbols), trig_(symbols), latex_(symbols, trig_) {}
+
+  /// A matrix section: every entry short enough in full, then a table of all sizes.
+  std::string matrix(const std::string& title, const std::string& intro,
+                     const std::vector<Entry>& entries, int rows, int cols) const {
+    std::string out = fmt::format("## {}\n\n{}\n\n", title, intro);
+    size_t long_shown = 0, omitted = 0;
+    std::vector<size_t> sizes;
+    for (const Entry& e : entries) {
+      // Sizes are counted in the normal form (the display form is never longer); only the
+      // entries shown are rewritten, which is what costs time for a 7-joint arm.
+      const size_t terms = symbolic::term_count(e.value);
+      sizes.push_back(terms);
+      const bool full =
+          terms <= kAlwaysInFull || (long_shown < kFirstEntriesInFull && terms <= kLongestShown);
+      if (!full) {
+        ++omitted;
+        continue;
+      }
+      if (terms > kAlwaysInFull) ++long_shown;
+      out += equation(e.label, trig_.rewrite(e.value));
+    }
+    if (omitted > 0)
+      out += fmt::format(
+          "{} further entries are longer than {} terms; their sizes are below, their values are "
+          "in the generated header.\n\n",
+          omitted, kAlwaysInFull);
+    if (rows * cols > 1) out += size_table(sizes, rows, cols);
+    return out;
+  }
+
+ private:
+  std::string equation(const std::string& label, const ex& value) const {
+    const size_t terms = symbolic::term_count(value);
+    if (terms <= static_cast<size_t>(kTermsPerLine))
+      return fmt::format("$$\n{} = {}\n$$\n\n", label, latex_.print(value));
+    return fmt::format("$$\n\\begin{{aligned}}\n{} = {{}} & {}\n\\end{{aligned}}\n$$\n\n", label,
+                       latex_.print(value, kTermsPerLine));
+  }
+
+  static std::string size_table(const std::vector<size_t>& sizes, int rows, int cols) {
+    std::string out = "Number of terms per entry (in the normal form):\n\n| |";
+    for (int c = 0; c < cols; ++c) out += fmt::format(" {} |", c + 1);
+    out += "\n|---|";
+    for (int c = 0; c < cols; ++c) out += "---:|";
+    out += "\n";
+    for (int r = 0; r < rows; ++r) {
+      out += fmt::format("| **{}** |", r + 1);
+      for (int c = 0; c < cols; ++c)
+        out += fmt::format(" {} |", sizes[static_cast<size_t>(r * cols + c)]);
+      out += "\n";
+    }
+    return out + "\n";
+  }
+
+  const symbolic::SymbolTable& symbols_;
+  symbolic::ReadableTrig trig_;
+  LatexPrinter latex_;
+};
+
+std::string parameter_table(const symbolic::DynamicParameters& parameters) {
+  std::string out =
+      "## Parameters\n\nThe entries below keep these symbols (the standard parameter vector of the "
+      "generated code, `kParamNames`; values from the robot file, `kParams`):\n\n"
+      "| symbol | name | value |\n|---|---|---:|\n";
+  const symbolic::SymbolTable none(model::RobotModel{});
+  const symbolic::ReadableTrig no_trig(none);
+  const LatexPrinter latex(none, no_trig);
+  for (int k = 0; k < parameters.size(); ++k) {
+    const size_t i = static_cast<size_t>(k);
+    out += fmt::format("| ${}$ | `{}` | {} |\n", latex.print(parameters.symbols()[i]),
+                       parameters.names()[i], model::to_double(parameters.values()[i]));
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
+                            const StageObserver& on_stage) {
+  auto start = std::chrono::steady_clock::now();
+  auto done = [&](const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    if (on_stage) on_stage(stage, std::chrono::duration<double>(now - start).count());
+    start = now;
+  };
+  const int n = robot.dof();
+  const symbolic::SymbolTable symbols(robot);
+  const symbolic::DynamicParameters parameters =
+      options.symbolic_parameters ? symbolic::DynamicParameters::symbolic(robot)
+                                  : symbolic::DynamicParameters::from_model(robot);
+  const ReportWriter writer(symbols);
+
+  std::string joints;
+  for (const model::Joint& j : robot.joints)
+    joints += fmt::format("{}{} ({})", joints.empty() ? "" : ", ", j.name,
+                          j.type == model::JointType::kRevolute ? "R" : "P");
+  std::string out = fmt::format(
+      "# {}: closed-form model\n\n"
+      "Generated by dyngen {} from `{}` (sha256 `{}`). {} joints: {}.\n\n"
+      "Notation (seed 000): $s_{{i}} = \\sin q_i$, $c_{{i}} = \\cos q_i$, and where joint angles "
+      "add, $s_{{12}} = \\sin(q_1 + q_2)$, $c_{{123}} = \\cos(q_1 + q_2 + q_3)$; $\\dot q_i$ joint "
+      "rates. {} Units: SI (m, kg, s, rad).\n\n",
+      robot.name, DYNGEN_VERSION, std::filesystem::path(robot.source_file).filename().string(),
+      robot.source_sha256, n, joints,
+      parameters.is_symbolic()
+          ? "The dynamic parameters are symbols (table below); gravity and the remaining "
+            "geometry are the robot file's exact values."
+          : "Every parameter has its robot file value: coefficients are exact where short "
+            "(integers, short decimals, small fractions), otherwise rounded to 6 significant "
+            "digits here (the generated header keeps them to double precision).");
+  if (parameters.is_symbolic()) out += parameter_table(parameters);
+
+  // J: the closed form of each entry of the Jacobian program.
+  const symbolic::StraightLineProgram jacobian = symbolic::jacobian_program(robot, symbols);
+  std::vector<Entry> j;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < n; ++c)
+      j.push_back({fmt::format("J_{{{}}}", index_pair(r, c, n)),
+                   (symbolic::trig_reduce(jacobian.inline_temporaries(
+                                              jacobian.outputs()[static_cast<size_t>(r * n + c)]),
+                                          symbols))});
+  out += writer.matrix("Geometric Jacobian J(q)",
+                       "Rows 1-3: linear velocity of the tool origin ($J_P$); rows 4-6: angular "
+                       "velocity ($J_O$); base-frame components.",
+                       j, 6, n);
+  done("report: Jacobian");
+
+  const symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
+  std::vector<Entry> b, c, g;
+  for (int r = 0; r < n; ++r)
+    for (int k = 0; k < n; ++k)
+      b.push_back({fmt::format("b_{{{}}}", index_pair(r, k, n)),
+                   r <= k ? (dynamics.inertia(r, k)) : b[static_cast<size_t>(k * n + r)].value});
+  out += writer.matrix("Inertia matrix B(q)",
+                       "Symmetric, motor rotors included ($b_{ij} = b_{ji}$; both are listed).", b,
+                       n, n);
+  done("report: B");
+  for (int r = 0; r < n; ++r)
+    for (int k = 0; k < n; ++k)
+      c.push_back({fmt::format("C_{{{}}}", index_pair(r, k, n)), (dynamics.coriolis(r, k))});
+  out += writer.matrix(
+      "Coriolis and centrifugal matrix C(q, qd)",
+      "$C_{ij} = \\sum_k \\Gamma_{ijk} \\dot q_k$ with the Christoffel symbols of the first kind "
+      "$\\Gamma_{ijk} = \\frac{1}{2}(\\partial b_{ij}/\\partial q_k + \\partial b_{ik}/\\partial "
+      "q_j - \\partial b_{jk}/\\partial q_i)$ (the seed's $c_{ijk}$), so that $\\dot B - 2C$ is "
+      "skew-symmetric.",
+      c, n, n);
+  done("report: C");
+  for (int r = 0; r < n; ++r) g.push_back({fmt::format("g_{{{}}}", r + 1), (dynamics.gravity(r))});
+  out += writer.matrix("Gravity g(q)", "$g_i = \\partial U / \\partial q_i$.", g, n, 1);
+  done("report: g");
+
+  if (options.christoffel) {
+    std::vector<Entry> gamma;
+    for (int i = 0; i < n; ++i)
+      for (int jj = 0; jj < n; ++jj)
+        for (int k = jj; k < n; ++k)
+          gamma.push_back(
+              {fmt::format("\\Gamma_{{{}{}{}}}", i + 1, n >= 10 ? "," : "", index_pair(jj, k, n)),
+               (dynamics.christoffel(i, jj, k))});
+    out += writer.matrix("Christoffel symbols",
+                         "$\\Gamma_{ijk}$ for $k \\ge j$ ($\\Gamma_{ijk} = \\Gamma_{ikj}$).", gamma,
+                         1, 1);
+    done("report: Christoffel symbols");
+  }
+  return out;
+}
+
+}  // namespace dyngen::emit

@@ -1,0 +1,21 @@
+// The readable report (dyngen --report robot.md): every entry of J, B, C and g in closed form as
+// Markdown with LaTeX math, in the seeds' notation (c_{12}, s_{23} where angles add). Entries too
+// long to read are summarized by their size; the generated header always has them all.
+#pragma once
+
+#include <string>
+
+#include "emit/header_emitter.hpp"
+#include "model/robot_model.hpp"
+
+namespace dyngen::emit {
+
+struct ReportOptions {
+  bool symbolic_parameters = false;  ///< as EmitOptions::symbolic_parameters
+  bool christoffel = false;          ///< also list the Christoffel symbols c_ijk
+};
+
+std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
+                            const StageObserver& on_stage);
+
+}  // namespace dyngen::emit
