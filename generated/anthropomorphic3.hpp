@@ -206,7 +206,7 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 358 ops)
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 358 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 201 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -234,7 +234,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over link-frame Newton-Euler with qd = qdd = 0: 35 ops) (chosen over Newton-Euler with qd = qdd = 0: 35 ops)
+  // Formulation: expanded closed form (chosen over composite first moments: 24 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 35 ops) (chosen over Newton-Euler with qd = qdd = 0: 35 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -260,84 +260,90 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 240 ops) (chosen over expanded closed form: 239 ops)
+  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 240 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 177 ops) (chosen over expanded closed form: 239 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 177 (106 mul, 67 add, 0 div, 4 trig)
+  // Total ops: 161 (95 mul, 62 add, 0 div, 4 trig)
   const T t0 = T(0.5)*c2;
   const T t2 = T(0.4)*c3;
   const T t3 = T(0.4)*s3;
-  const T t5 = T(0.04)*qdd[0];
-  const T t6 = qd[0]*s2;
-  const T t7 = c2*qd[0];
-  const T t8 = qdd[0]*s2;
-  const T t9 = c2*qdd[0];
-  const T t10 = T(9.81)*s2;
-  const T t11 = T(9.81)*c2;
-  const T t12 = qd[1]*t7 + t8;
-  const T t13 = -qd[1]*t6 + t9;
-  const T t14 = T(0.5)*qd[1];
-  const T t15 = -T(0.5)*t7;
-  const T t16 = -qd[1]*t14 + t10 + t15*t7;
-  const T t17 = T(0.5)*qdd[1] + t11 - t15*t6;
-  const T t18 = -T(0.5)*t13 + t14*t6;
-  const T t19 = -T(2.5)*qd[1];
-  const T t20 = T(2.5)*t7;
-  const T t22 = T(10)*t17 - T(2.5)*qdd[1] - t20*t6;
-  const T t23 = T(10)*t18 + T(2.5)*t13 + t19*t6;
-  const T t24 = T(0.0125)*t6;
-  const T t25 = T(0.8395833333333333)*t7;
-  const T t26 = T(0.8395833333333333)*qd[1];
-  const T t27 = T(0.0125)*t12 - qd[1]*t25 + t26*t7;
-  const T t28 = T(0.8395833333333333)*t13 + T(2.5)*t18 + qd[1]*t24 - t26*t6;
-  const T t29 = T(0.8395833333333333)*qdd[1] - T(2.5)*t17 - t24*t7 + t25*t6;
-  const T t30 = c3*t6 + s3*t7;
-  const T t31 = c3*t7 - s3*t6;
-  const T t32 = c3*t12 + s3*t13;
-  const T t33 = c3*t13 - s3*t12;
-  const T t34 = c3*t16 + s3*t17;
-  const T t35 = c3*t17 - s3*t16;
-  const T t36 = qd[1] + qd[2];
-  const T t37 = qd[2]*t31 + t32;
-  const T t38 = -qd[2]*t30 + t33;
-  const T t39 = qdd[1] + qdd[2];
-  const T t40 = T(0.4)*t36;
-  const T t41 = -T(0.4)*t31;
-  const T t42 = t31*t41 + t34 - t36*t40;
-  const T t43 = T(0.4)*t39 - t30*t41 + t35;
-  const T t44 = -T(0.4)*t38 + t18 + t30*t40;
-  const T t45 = -T(1.2)*t36;
-  const T t46 = T(1.2)*t31;
-  const T t47 = T(6)*t42 + t31*t46 - t36*t45;
-  const T t48 = -T(1.2)*t39 + T(6)*t43 - t30*t46;
-  const T t49 = T(1.2)*t38 + T(6)*t44 + t30*t45;
-  const T t50 = T(0.0075)*t30;
-  const T t51 = T(0.32375)*t31;
-  const T t52 = T(0.32375)*t36;
-  const T t53 = T(0.0075)*t37 + t31*t52 - t36*t51;
-  const T t54 = T(0.32375)*t38 + T(1.2)*t44 - t30*t52 + t36*t50;
-  const T t55 = T(0.32375)*t39 - T(1.2)*t43 + t30*t51 - t31*t50;
-  const T t56 = T(0.4)*t48 + t55;
-  const T t57 = c3*t47 - s3*t48;
-  const T t58 = c3*t48 + s3*t47;
-  const T t59 = c3*t53 - s3*t54 + t3*t49;
-  const T t60 = c3*t54 + s3*t53 - t2*t49;
-  const T t61 = t2*t58 - t3*t57 + t55;
-  const T t63 = t22 + t58;
-  const T t64 = t23 + t49;
-  const T t65 = t27 + t59;
-  const T t66 = t28 + t60;
-  const T t67 = t29 + t61;
-  const T t68 = T(0.5)*t63 + t67;
-  const T t72 = c2*t66 + s2*t65 - t0*t64;
-  const T t75 = t5 + t72;
-  tau[0] = t75;
-  tau[1] = t68;
-  tau[2] = t56;
+  const T t6 = T(0.04)*qdd[0];
+  const T t7 = qd[0]*s2;
+  const T t8 = c2*qd[0];
+  const T t9 = qdd[0]*s2;
+  const T t10 = c2*qdd[0];
+  const T t11 = T(9.81)*s2;
+  const T t12 = T(9.81)*c2;
+  const T t13 = qd[1]*t8 + t9;
+  const T t14 = -qd[1]*t7 + t10;
+  const T t15 = t7*t8;
+  const T t16 = qd[1]*t7;
+  const T t19 = t8*t8;
+  const T t20 = qd[1]*qd[1];
+  const T t21 = -t19 - t20;
+  const T t24 = qdd[1] + t15;
+  const T t27 = -t14 + t16;
+  const T t30 = T(0.5)*t21 + t11;
+  const T t31 = T(0.5)*t24 + t12;
+  const T t32 = T(0.5)*t27;
+  const T t34 = T(10)*t31 - T(2.5)*t24;
+  const T t35 = T(10)*t32 - T(2.5)*t27;
+  const T t36 = T(0.0125)*t7;
+  const T t37 = T(0.8395833333333333)*t8;
+  const T t38 = T(0.8395833333333333)*qd[1];
+  const T t39 = T(0.0125)*t13 - qd[1]*t37 + t38*t8;
+  const T t40 = T(0.8395833333333333)*t14 + T(2.5)*t32 + qd[1]*t36 - t38*t7;
+  const T t41 = T(0.8395833333333333)*qdd[1] - T(2.5)*t31 - t36*t8 + t37*t7;
+  const T t42 = c3*t7 + s3*t8;
+  const T t43 = c3*t8 - s3*t7;
+  const T t44 = c3*t13 + s3*t14;
+  const T t45 = c3*t14 - s3*t13;
+  const T t46 = c3*t30 + s3*t31;
+  const T t47 = c3*t31 - s3*t30;
+  const T t48 = qd[1] + qd[2];
+  const T t49 = qd[2]*t43 + t44;
+  const T t50 = -qd[2]*t42 + t45;
+  const T t51 = qdd[1] + qdd[2];
+  const T t52 = t42*t43;
+  const T t53 = t42*t48;
+  const T t56 = t43*t43;
+  const T t57 = t48*t48;
+  const T t58 = -t56 - t57;
+  const T t61 = t51 + t52;
+  const T t64 = -t50 + t53;
+  const T t67 = T(0.4)*t58 + t46;
+  const T t68 = T(0.4)*t61 + t47;
+  const T t69 = T(0.4)*t64 + t32;
+  const T t70 = -T(1.2)*t58 + T(6)*t67;
+  const T t71 = -T(1.2)*t61 + T(6)*t68;
+  const T t72 = -T(1.2)*t64 + T(6)*t69;
+  const T t73 = T(0.0075)*t42;
+  const T t74 = T(0.32375)*t43;
+  const T t75 = T(0.32375)*t48;
+  const T t76 = T(0.0075)*t49 + t43*t75 - t48*t74;
+  const T t77 = T(0.32375)*t50 + T(1.2)*t69 - t42*t75 + t48*t73;
+  const T t78 = T(0.32375)*t51 - T(1.2)*t68 + t42*t74 - t43*t73;
+  const T t79 = T(0.4)*t71 + t78;
+  const T t80 = c3*t70 - s3*t71;
+  const T t81 = c3*t71 + s3*t70;
+  const T t82 = c3*t76 - s3*t77 + t3*t72;
+  const T t83 = c3*t77 + s3*t76 - t2*t72;
+  const T t84 = t2*t81 - t3*t80 + t78;
+  const T t86 = t34 + t81;
+  const T t87 = t35 + t72;
+  const T t88 = t39 + t82;
+  const T t89 = t40 + t83;
+  const T t90 = t41 + t84;
+  const T t91 = T(0.5)*t86 + t90;
+  const T t95 = c2*t89 + s2*t88 - t0*t87;
+  const T t98 = t6 + t95;
+  tau[0] = t98;
+  tau[1] = t91;
+  tau[2] = t79;
   T tau_f[3];
   friction(qd, tau_f);
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];

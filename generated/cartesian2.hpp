@@ -115,7 +115,7 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program (chosen over expanded Christoffel symbols: 0 ops)
+  // Formulation: 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 0 ops) (chosen over expanded Christoffel symbols: 0 ops)
   (void)q;
   (void)qd;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
@@ -128,7 +128,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
-  // Formulation: link-frame Newton-Euler with qd = qdd = 0 (chosen over Newton-Euler with qd = qdd = 0: 0 ops) (chosen over expanded closed form: 0 ops)
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 0 ops) (chosen over Newton-Euler with qd = qdd = 0: 0 ops) (chosen over expanded closed form: 0 ops)
   (void)q;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   g[0] = T(313.92);
@@ -147,7 +147,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 9 ops) (chosen over recursive Newton-Euler, spatial form: 9 ops)
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 9 ops) (chosen over recursive Newton-Euler, spatial form: 9 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 9 ops)
   (void)q;
   // Total ops: 3 (2 mul, 1 add, 0 div, 0 trig)
   tau[0] = T(313.92) + T(82)*qdd[0];

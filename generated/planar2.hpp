@@ -143,7 +143,7 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 63 ops)
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 63 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 26 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -159,7 +159,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over link-frame Newton-Euler with qd = qdd = 0: 31 ops) (chosen over Newton-Euler with qd = qdd = 0: 31 ops)
+  // Formulation: expanded closed form (chosen over composite first moments: 22 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 31 ops) (chosen over Newton-Euler with qd = qdd = 0: 31 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -183,7 +183,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 56 ops) (chosen over recursive Newton-Euler, spatial form: 82 ops)
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 55 ops) (chosen over recursive Newton-Euler, spatial form: 82 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 67 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);

@@ -188,7 +188,7 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 308 ops)
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 308 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 164 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -218,7 +218,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
-  // Formulation: link-frame Newton-Euler with qd = qdd = 0 (chosen over Newton-Euler with qd = qdd = 0: 61 ops) (chosen over expanded closed form: 65 ops)
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 61 ops) (chosen over Newton-Euler with qd = qdd = 0: 61 ops) (chosen over expanded closed form: 65 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -227,41 +227,29 @@ void gravity(const T* q, T* g) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 61 (35 mul, 20 add, 0 div, 6 trig)
+  // Total ops: 47 (26 mul, 15 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
   const T t2 = T(0.5)*c3;
   const T t3 = T(0.5)*s3;
-  const T t4 = T(9.81)*s1;
-  const T t5 = T(9.81)*c1;
-  const T t7 = T(10)*t5;
-  const T t8 = -T(5)*t5;
-  const T t9 = c2*t4 + s2*t5;
-  const T t10 = c2*t5 - s2*t4;
-  const T t11 = T(8)*t9;
-  const T t12 = T(8)*t10;
-  const T t13 = -T(3.2)*t10;
-  const T t14 = c3*t9 + s3*t10;
-  const T t15 = c3*t10 - s3*t9;
-  const T t16 = T(4)*t14;
-  const T t17 = T(4)*t15;
-  const T t18 = T(0.5)*t17 - t15;
-  const T t19 = c3*t16 - s3*t17;
-  const T t20 = c3*t17 + s3*t16;
-  const T t21 = -t15 - t19*t3 + t2*t20;
-  const T t22 = t11 + t19;
-  const T t23 = t12 + t20;
-  const T t24 = t13 + t21;
-  const T t25 = T(0.8)*t23 + t24;
-  const T t26 = c2*t22 - s2*t23;
-  const T t27 = c2*t23 + s2*t22;
-  const T t28 = t0*t27 - t1*t26 + t24;
-  const T t30 = t27 + t7;
-  const T t31 = t28 + t8;
-  const T t32 = t30 + t31;
-  g[0] = t32;
-  g[1] = t25;
-  g[2] = t18;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T t14 = -T(3.2) + t4;
+  const T t18 = c2*t14 - s2*t5;
+  const T t19 = c2*t5 + s2*t14;
+  const T t20 = T(12)*t0 + t18;
+  const T t21 = T(12)*t1 + t19;
+  const T t30 = -T(5) + t20;
+  const T t34 = -T(9.81)*s1;
+  const T t35 = -T(9.81)*c1;
+  const T t36 = T(22)*t35 - t21*t34 + t30*t35;
+  const T t37 = c2*t34 + s2*t35;
+  const T t38 = c2*t35 - s2*t34;
+  const T t39 = T(9.6)*t38 + t14*t38 - t37*t5;
+  const T t41 = c3*t38 - s3*t37;
+  g[0] = -t36;
+  g[1] = -t39;
+  g[2] = -t41;
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -276,7 +264,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 176 ops) (chosen over expanded closed form: 258 ops)
+  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 176 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 124 ops) (chosen over expanded closed form: 258 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -285,55 +273,55 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 94 (50 mul, 38 add, 0 div, 6 trig)
+  // Total ops: 92 (48 mul, 38 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
   const T t2 = T(0.5)*c3;
   const T t3 = T(0.5)*s3;
   const T t4 = T(9.81)*s1;
   const T t5 = T(9.81)*c1;
-  const T t6 = -qd[0]*qd[0] + t4;
-  const T t7 = qdd[0] + t5;
-  const T t10 = T(10)*t7 - T(5)*qdd[0];
-  const T t12 = T(3.339583333333333)*qdd[0] - T(5)*t7;
-  const T t13 = c2*t6 + s2*t7;
-  const T t14 = c2*t7 - s2*t6;
+  const T t6 = qd[0]*qd[0];
+  const T t7 = t4 - t6;
+  const T t8 = qdd[0] + t5;
+  const T t10 = T(10)*t8 - T(5)*qdd[0];
+  const T t12 = T(3.339583333333333)*qdd[0] - T(5)*t8;
+  const T t13 = c2*t7 + s2*t8;
+  const T t14 = c2*t8 - s2*t7;
   const T t15 = qd[0] + qd[1];
   const T t16 = qdd[0] + qdd[1];
-  const T t17 = T(0.8)*t15;
-  const T t18 = t13 - t15*t17;
+  const T t17 = t15*t15;
+  const T t18 = -T(0.8)*t17 + t13;
   const T t19 = T(0.8)*t16 + t14;
-  const T t20 = -T(3.2)*t15;
-  const T t21 = T(8)*t18 - t15*t20;
-  const T t22 = -T(3.2)*t16 + T(8)*t19;
-  const T t24 = T(1.7116666666666667)*t16 - T(3.2)*t19;
-  const T t25 = c3*t18 + s3*t19;
-  const T t26 = c3*t19 - s3*t18;
-  const T t27 = qd[2] + t15;
-  const T t28 = qdd[2] + t16;
-  const T t29 = T(0.5)*t27;
-  const T t30 = t25 - t27*t29;
-  const T t31 = T(0.5)*t28 + t26;
-  const T t32 = T(4)*t30 + t27*t27;
-  const T t33 = T(4)*t31 - t28;
-  const T t35 = T(0.3358333333333333)*t28 - t31;
-  const T t36 = T(0.5)*t33 + t35;
-  const T t37 = c3*t32 - s3*t33;
-  const T t38 = c3*t33 + s3*t32;
-  const T t39 = t2*t38 - t3*t37 + t35;
+  const T t20 = T(3.2)*t17 + T(8)*t18;
+  const T t21 = -T(3.2)*t16 + T(8)*t19;
+  const T t23 = T(1.7116666666666667)*t16 - T(3.2)*t19;
+  const T t24 = c3*t18 + s3*t19;
+  const T t25 = c3*t19 - s3*t18;
+  const T t26 = qd[2] + t15;
+  const T t27 = qdd[2] + t16;
+  const T t28 = t26*t26;
+  const T t29 = -T(0.5)*t28 + t24;
+  const T t30 = T(0.5)*t27 + t25;
+  const T t31 = T(4)*t29 + t28;
+  const T t32 = T(4)*t30 - t27;
+  const T t34 = T(0.3358333333333333)*t27 - t30;
+  const T t35 = T(0.5)*t32 + t34;
+  const T t36 = c3*t31 - s3*t32;
+  const T t37 = c3*t32 + s3*t31;
+  const T t38 = t2*t37 - t3*t36 + t34;
+  const T t39 = t20 + t36;
   const T t40 = t21 + t37;
-  const T t41 = t22 + t38;
-  const T t42 = t24 + t39;
-  const T t43 = T(0.8)*t41 + t42;
-  const T t44 = c2*t40 - s2*t41;
-  const T t45 = c2*t41 + s2*t40;
-  const T t46 = t0*t45 - t1*t44 + t42;
-  const T t48 = t10 + t45;
-  const T t49 = t12 + t46;
-  const T t50 = t48 + t49;
-  tau[0] = t50;
-  tau[1] = t43;
-  tau[2] = t36;
+  const T t41 = t23 + t38;
+  const T t42 = T(0.8)*t40 + t41;
+  const T t43 = c2*t39 - s2*t40;
+  const T t44 = c2*t40 + s2*t39;
+  const T t45 = t0*t44 - t1*t43 + t41;
+  const T t47 = t10 + t44;
+  const T t48 = t12 + t45;
+  const T t49 = t47 + t48;
+  tau[0] = t49;
+  tau[1] = t42;
+  tau[2] = t35;
   T tau_f[3];
   friction(qd, tau_f);
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];

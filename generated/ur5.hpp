@@ -510,7 +510,7 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program
+  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 1999 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -523,7 +523,7 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 1999 (1271 mul, 718 add, 0 div, 10 trig)
+  // Total ops: 1462 (909 mul, 543 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
   const T t3 = -T(0.39225)*s3;
@@ -631,449 +631,361 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   const T t156 = c3*t154 - s3*t155;
   const T t157 = c3*t155 + s3*t154;
   const T t158 = c2*t156 - s2*t157;
-  const T t166 = T(0.425)*s2;
-  const T t167 = c2*t143 - s2*t144 - t12*t166;
-  const T t168 = -c2*t53 - s2*t66;
-  const T t169 = T(2)*t0*t168 + T(2)*t166*t72 + T(26.6978)*t0*t166 + c2*t77 + 
+  const T t160 = T(0.425)*s2;
+  const T t161 = -c2*t53 - s2*t66;
+  const T t162 = T(2)*t0*t161 + T(2)*t160*t72 + T(26.6978)*t0*t160 + c2*t77 + 
       c2*t79 + s2*t76 - s2*t80;
-  const T t170 = qd[0]*t169 + qd[1]*t100 + qd[2]*t115 + qd[3]*t130 + 
-      qd[4]*t167 + qd[5]*t158;
-  const T t172 = qd[0]*t115;
-  const T t173 = qd[0]*t130;
-  const T t174 = qd[0]*t167;
-  const T t175 = qd[0]*t158;
-  const T t176 = T(0.39225)*s3;
-  const T t177 = -c3*t43 - s3*t47;
-  const T t178 = -t176*t45 + t177;
-  const T t179 = c2*t62 + s2*t178;
-  const T t180 = -c3*t43 - s3*t103;
-  const T t181 = c2*t109 + s2*t180;
-  const T t182 = -c3*t120 - s3*t119;
-  const T t183 = c2*t124 + s2*t182;
-  const T t184 = -c3*t139 - s3*t138 + t12*t2;
-  const T t185 = c3*t138 - s3*t139 - t12*t176;
-  const T t186 = c2*t185 + s2*t184;
-  const T t187 = -c3*t155 - s3*t154;
-  const T t188 = c2*t156 + s2*t187;
-  const T t189 = -c3*t31 - s3*t44;
-  const T t190 = T(4.9559)*t176 + t189;
-  const T t191 = c2*t190 - s2*t52;
-  const T t192 = -c3*t40 - s3*t46;
-  const T t193 = -c3*t48 - s3*t40;
-  const T t194 = -T(2)*t2*t50 - T(4.9559)*t176*t3 - T(4.9559)*t2*t2 + c3*t193 + 
-      c3*t54 + s3*t192 - s3*t55 - t176*t51 - 
-      t189*t3;
-  const T t195 = T(2)*t2*t51 + T(2)*t3*t50 + T(9.9118)*t2*t3 + c3*t192 - 
-      c3*t55 - s3*t193 - s3*t54;
-  const T t196 = c2*t194 + s2*t195;
-  const T t197 = T(2)*t176*t50 + T(2)*t189*t2 + T(9.9118)*t176*t2 + c3*t55 + 
+  const T t163 = c2*t143 - s2*t144 - t12*t160;
+  const T t164 = T(0.39225)*s3;
+  const T t165 = -c3*t31 - s3*t44;
+  const T t166 = T(4.9559)*t164 + t165;
+  const T t167 = c2*t166 - s2*t52;
+  const T t168 = -c3*t40 - s3*t46;
+  const T t169 = -c3*t48 - s3*t40;
+  const T t170 = -T(2)*t2*t50 - T(4.9559)*t164*t3 - T(4.9559)*t2*t2 + c3*t169 + 
+      c3*t54 + s3*t168 - s3*t55 - t164*t51 - 
+      t165*t3;
+  const T t171 = T(2)*t2*t51 + T(2)*t3*t50 + T(9.9118)*t2*t3 + c3*t168 - 
+      c3*t55 - s3*t169 - s3*t54;
+  const T t172 = c2*t170 + s2*t171;
+  const T t173 = T(2)*t164*t50 + T(2)*t165*t2 + T(9.9118)*t164*t2 + c3*t55 + 
       c3*t57 + s3*t54 - s3*t58;
-  const T t198 = c2*t197 + s2*t194;
-  const T t199 = T(2)*t0*t191 + c2*t198 + s2*t196;
-  const T t200 = qd[0]*t199 + qd[1]*t179 + qd[2]*t181 + qd[3]*t183 + 
-      qd[4]*t186 + qd[5]*t188;
-  const T t201 = -c3*t105 + s3*t31;
-  const T t202 = t108*t176 - t201*t3;
-  const T t203 = -T(0.425)*t107 + t202;
-  const T t204 = -c3*t30 - s3*t118;
-  const T t205 = t123*t176 - t204*t3;
-  const T t206 = -T(0.425)*t122 + t205;
-  const T t207 = -c3*t137 - s3*t136;
-  const T t208 = t142*t176 - t207*t3;
-  const T t209 = -T(0.425)*t141 + t208;
-  const T t210 = T(2)*t176*t50 + T(2)*t189*t2 + T(2)*t2*t51 + T(2)*t3*t50 + 
-      T(9.9118)*t176*t2 + T(9.9118)*t2*t3;
-  const T t211 = -T(0.425)*t190 + t210;
-  const T t212 = -T(0.425)*t190 + t211;
-  const T t213 = qd[0]*t179 + qd[1]*t212 + qd[2]*t203 + qd[3]*t206 + 
-      qd[4]*t209;
-  const T t215 = qd[0]*t183 + qd[1]*t206;
-  const T t216 = qd[0]*t186 + qd[1]*t209;
-  const T t217 = qd[0]*t188;
-  const T t218 = c4*t28 - s4*t21;
-  const T t219 = -T(0.10915)*t118 + t218;
-  const T t220 = c3*t41 + s3*t219;
-  const T t221 = c3*t219 - s3*t41;
-  const T t222 = c2*t220 + s2*t221;
-  const T t223 = -T(0.10915)*t118 + c4*t28 - s4*t21;
-  const T t224 = -T(0.150887345)*s4 - c4*t12;
-  const T t225 = T(0.10915)*t224 + c4*t21 + s4*t28;
-  const T t226 = c3*t223 - s3*t225;
-  const T t227 = c3*t225 + s3*t223;
-  const T t228 = c2*t227 + s2*t226;
-  const T t229 = -T(0.10915)*t136 + c4*t11 - s4*t134;
-  const T t230 = -s4*t133;
-  const T t231 = T(0.10915)*t230 + c4*t134 + s4*t11;
-  const T t232 = c3*t229 - s3*t231;
-  const T t233 = c3*t231 + s3*t229;
-  const T t234 = c2*t233 + s2*t232;
-  const T t235 = -s4*t152;
-  const T t236 = c3*t235 - s3*t154;
-  const T t237 = c3*t154 + s3*t235;
-  const T t238 = c2*t237 + s2*t236;
-  const T t239 = c4*t22 - s4*t26;
-  const T t240 = c4*t29 - s4*t22;
-  const T t241 = -c4*t240 + c4*t33 + s4*t239 + s4*t35;
-  const T t242 = c4*t239 + c4*t35 + s4*t240 - s4*t33;
-  const T t243 = c3*t242 - s3*t241;
-  const T t244 = -c4*t35 + c4*t36 + s4*t33 + s4*t38;
-  const T t245 = c3*t241 - s3*t244;
-  const T t246 = c3*t245 + s3*t243 - t122*t3 - t123*t2;
-  const T t247 = T(2)*t123*t3 + c3*t243 - s3*t245;
-  const T t248 = c2*t246 + s2*t247;
-  const T t249 = c3*t241 + s3*t242;
-  const T t250 = c3*t244 + s3*t241;
-  const T t251 = T(2)*t122*t2 + c3*t250 + s3*t249;
-  const T t252 = c2*t251 + s2*t246;
-  const T t253 = T(2)*t0*t128 + c2*t252 + s2*t248;
-  const T t254 = qd[0]*t253 + qd[1]*t222 + qd[2]*t222 + qd[3]*t228 + 
-      qd[4]*t234 + qd[5]*t238;
-  const T t255 = -T(0.39225)*t118;
-  const T t256 = t122*t2 - t204*t3 + t255;
-  const T t257 = -T(0.425)*t122 + t256;
-  const T t258 = c3*t118 + s3*t224;
-  const T t259 = c3*t224 - s3*t118;
-  const T t260 = t2*t258 - t259*t3;
-  const T t261 = -T(0.425)*t258 + t260;
-  const T t262 = c3*t136 + s3*t230;
-  const T t263 = c3*t230 - s3*t136;
-  const T t264 = t2*t262 - t263*t3;
-  const T t265 = -T(0.425)*t262 + t264;
-  const T t266 = T(2)*t122*t2 + T(2)*t123*t3;
-  const T t267 = -T(0.425)*t122 + t266;
-  const T t268 = -T(0.425)*t122 + t267;
-  const T t269 = qd[0]*t222 + qd[1]*t268 + qd[2]*t257 + qd[3]*t261 + 
-      qd[4]*t265;
-  const T t270 = -T(0.39225)*t118 + t255;
-  const T t271 = -T(0.39225)*t136;
-  const T t272 = qd[0]*t222 + qd[1]*t257 + qd[2]*t270 + qd[3]*t255 + 
-      qd[4]*t271;
-  const T t274 = qd[0]*t234 + qd[1]*t265 + qd[2]*t271;
-  const T t275 = qd[0]*t238;
-  const T t276 = -s5*t10;
-  const T t277 = -T(0.001967106330833333)*c5;
-  const T t278 = c5*t14 + c5*t277 - s5*t16 + s5*t276;
-  const T t279 = -c4*t22 + s4*t278;
-  const T t280 = -T(0.10915)*t137 + t279;
-  const T t281 = c4*t278 + s4*t22;
-  const T t282 = -T(0.10915)*t136 + t281;
-  const T t283 = c3*t280 + s3*t282;
-  const T t284 = -t12*t3 + t283;
-  const T t285 = c3*t282 - s3*t280;
-  const T t286 = -t12*t2 + t285;
-  const T t287 = T(0.425)*t12 + t286;
-  const T t288 = c2*t284 + s2*t287;
-  const T t289 = T(0.39225)*t12 + t282;
-  const T t290 = c3*t289 - s3*t280;
-  const T t291 = c3*t280 + s3*t289;
-  const T t292 = c2*t291 + s2*t290;
-  const T t293 = -T(0.10915)*t136 + c4*t278 + s4*t22;
-  const T t294 = T(0.10915)*t230 - c4*t22 + s4*t278;
-  const T t295 = c3*t293 - s3*t294;
-  const T t296 = c3*t294 + s3*t293;
-  const T t297 = c2*t296 + s2*t295;
-  const T t298 = -T(0.09465)*t133 - T(3.5853228e-05)*c5 + s5*t8;
-  const T t299 = T(0.0351648539)*s5;
-  const T t300 = s4*t299;
-  const T t301 = -T(0.10915)*t300 + c4*t298;
-  const T t302 = c4*t299;
-  const T t303 = T(0.10915)*t302 + s4*t298;
-  const T t304 = c3*t301 - s3*t303 + t133*t3;
-  const T t305 = c3*t303 + s3*t301 - t133*t2;
-  const T t306 = c2*t305 + s2*t304 - t0*t133;
-  const T t307 = -T(0.0001321171875)*c5;
-  const T t308 = c4*t307;
-  const T t309 = s4*t307;
-  const T t310 = c3*t308 - s3*t309;
-  const T t311 = c3*t309 + s3*t308;
-  const T t312 = c2*t311 + s2*t310;
-  const T t313 = T(3.5853228e-05)*c5 - s5*t8;
-  const T t314 = -T(0.09465)*t133 - t313;
-  const T t315 = -c5*t16 + c5*t276 - s5*t14 - s5*t277;
-  const T t316 = c4*t315 + s4*t314;
-  const T t317 = c4*t314;
-  const T t318 = -c4*t317 + s4*t316;
-  const T t319 = T(0.2183)*t12 + c4*t316 + s4*t317;
-  const T t320 = c3*t319 - s3*t318;
-  const T t321 = -c4*t314 + s4*t315;
-  const T t322 = s4*t314;
-  const T t323 = T(0.2183)*t12 - c4*t322 + s4*t321;
-  const T t324 = c3*t318 - s3*t323;
-  const T t325 = c3*t324 + s3*t320 - t141*t3 - t142*t2;
-  const T t326 = T(2)*t142*t3 + c3*t320 - s3*t324;
-  const T t327 = c2*t325 + s2*t326;
-  const T t328 = c3*t318 + s3*t319;
-  const T t329 = c3*t323 + s3*t318;
-  const T t330 = T(2)*t141*t2 + c3*t329 + s3*t328;
-  const T t331 = c2*t330 + s2*t325;
-  const T t332 = T(2)*t0*t147 + c2*t331 + s2*t327;
-  const T t333 = qd[0]*t332 + qd[1]*t288 + qd[2]*t292 + qd[3]*t297 + 
-      qd[4]*t306 + qd[5]*t312;
-  const T t334 = c5*t16 + c5*t17 + s5*t14 - s5*t19;
-  const T t335 = -T(0.39225)*t136 + t334;
-  const T t336 = t141*t2 - t207*t3 + t335;
-  const T t337 = -T(0.425)*t141 + t336;
-  const T t338 = t2*t262 - t263*t3 + t334;
-  const T t339 = -T(0.425)*t262 + t338;
-  const T t340 = c3*t300 + s3*t302;
-  const T t341 = T(0.09465)*t299 - T(3.5853228e-05)*s5 - c5*t8;
-  const T t342 = c3*t302 - s3*t300;
-  const T t343 = t2*t340 - t3*t342 + t341;
-  const T t344 = -T(0.425)*t340 + t343;
-  const T t345 = T(2)*t141*t2 + T(2)*t142*t3 + t334;
-  const T t346 = -T(0.425)*t141 + t345;
-  const T t347 = -T(0.425)*t141 + t346;
-  const T t348 = qd[0]*t288 + qd[1]*t347 + qd[2]*t337 + qd[3]*t339 + 
-      qd[4]*t344 + qd[5]*t152;
-  const T t349 = -T(0.39225)*t136 + t335;
-  const T t350 = -T(0.39225)*t300 + t341;
-  const T t351 = qd[0]*t292 + qd[1]*t337 + qd[2]*t349 + qd[3]*t335 + 
-      qd[4]*t350 + qd[5]*t152;
-  const T t352 = qd[0]*t297 + qd[1]*t339 + qd[2]*t335 + qd[3]*t334 + 
-      qd[4]*t341 + qd[5]*t152;
-  const T t354 = qd[0]*t312 + qd[1]*t152 + qd[2]*t152 + qd[3]*t152;
-  const T t355 = -T(8.087716083323332e-05)*c6;
-  const T t356 = -s6*t355 - s6*t4;
-  const T t357 = c5*t356;
-  const T t358 = s5*t357;
-  const T t359 = c6*t355 + c6*t4;
-  const T t360 = s5*t359;
-  const T t361 = c4*t360 + s4*t358;
-  const T t362 = c4*t358 - s4*t360;
-  const T t363 = c3*t361 + s3*t362;
-  const T t364 = c3*t362 - s3*t361;
-  const T t365 = c2*t363 + s2*t364;
-  const T t366 = c6*t5 + c6*t6;
-  const T t367 = -c5*t359;
-  const T t368 = c4*t367 + s4*t366;
-  const T t369 = -c4*t366 + s4*t367;
-  const T t370 = c3*t368 - s3*t369;
-  const T t371 = c3*t369 + s3*t368;
-  const T t372 = c2*t371 + s2*t370;
-  const T t373 = c5*t359;
-  const T t374 = c5*t357;
-  const T t375 = c4*t374 - s4*t373;
-  const T t376 = -c4*t373 + s4*t366;
-  const T t377 = -c4*t376 + s4*t375;
-  const T t378 = c4*t375 + s4*t376;
-  const T t379 = c3*t378 - s3*t377;
-  const T t380 = c4*t373 + s4*t374;
-  const T t381 = -c4*t366 - s4*t373;
-  const T t382 = -c4*t381 + s4*t380;
-  const T t383 = c3*t377 - s3*t382;
-  const T t384 = c3*t383 + s3*t379;
-  const T t385 = c3*t379 - s3*t383;
-  const T t386 = c2*t384 + s2*t385;
-  const T t387 = c3*t377 + s3*t378;
-  const T t388 = c3*t382 + s3*t377;
-  const T t389 = c3*t388 + s3*t387;
-  const T t390 = c2*t389 + s2*t384;
-  const T t391 = c2*t390 + s2*t386;
-  const T t392 = qd[0]*t391 + qd[1]*t365 + qd[2]*t365 + qd[3]*t365 + 
-      qd[4]*t372;
-  const T t393 = s5*t356;
-  const T t394 = s5*t393;
-  const T t395 = -s5*t359;
-  const T t396 = qd[0]*t365 + qd[1]*t394 + qd[2]*t394 + qd[3]*t394 + 
-      qd[4]*t395;
-  const T t397 = qd[0]*t372 + qd[1]*t395 + qd[2]*t395 + qd[3]*t395 + 
-      qd[4]*t366;
-  const T t398 = T(0.425)*qd[1]*s2;
-  const T t399 = -T(0.39225)*c3*qd[2];
-  const T t400 = -T(0.0351648539)*c5*qd[4];
-  const T t401 = T(0.150887345)*qd[3]*s4 + c4*qd[3]*t12 + s4*t400;
-  const T t402 = T(0.150887345)*c4*qd[3] + c4*t400 - qd[3]*s4*t12;
-  const T t403 = c3*qd[2]*t44 + c3*t401 - qd[2]*s3*t31 + s3*t402;
-  const T t404 = T(4.9559)*t399 + t403;
-  const T t405 = T(0.39225)*qd[2]*s3;
-  const T t406 = -c3*qd[2]*t31 + c3*t402 - qd[2]*s3*t44 - s3*t401;
-  const T t407 = T(4.9559)*t405 + t406;
-  const T t408 = -c2*qd[1]*t53 + c2*t407 - qd[1]*s2*t66 - s2*t404;
-  const T t409 = -T(8.087716083323332e-05)*qd[5]*s6;
-  const T t410 = -T(8.087716083323332e-05)*c6*qd[5];
-  const T t411 = c6*qd[5]*t4 + c6*t410 - qd[5]*s6*t5 + s6*t409;
-  const T t412 = T(3.5853228e-05)*c5*qd[4] + c5*t411 - qd[4]*s5*t8;
-  const T t413 = -T(0.09465)*t400 - t412;
-  const T t414 = -c6*qd[5]*t5 + c6*t409 - qd[5]*s6*t4 - s6*t410;
-  const T t415 = c5*t414 - qd[4]*s5*t10;
-  const T t416 = -T(0.001967106330833333)*c5*qd[4];
-  const T t417 = -c5*qd[4]*t16 + c5*t415 - qd[4]*s5*t14 - s5*t416;
-  const T t418 = c4*qd[3]*t22 + c4*t417 - qd[3]*s4*t26 + s4*t413;
-  const T t419 = T(8.087716083323332e-05)*c6*qd[5];
-  const T t420 = c6*qd[5]*t6 + c6*t409 - qd[5]*s6*t4 + s6*t419;
-  const T t421 = c4*qd[3]*t29 + c4*t413 - qd[3]*s4*t22 + s4*t420;
-  const T t422 = c4*qd[3]*t33 - c4*t421 + qd[3]*s4*t35 + s4*t418;
-  const T t423 = -T(0.0351648539)*qd[4]*s5;
-  const T t424 = T(0.2183)*t423 + c4*qd[3]*t35 + c4*t418 - qd[3]*s4*t33 + 
-      s4*t421;
-  const T t425 = -c3*qd[2]*t40 + c3*t424 - qd[2]*s3*t46 - s3*t422;
-  const T t426 = c4*qd[3]*t26 - c4*t413 + qd[3]*s4*t22 + s4*t417;
-  const T t427 = c4*qd[3]*t22 - c4*t420 + qd[3]*s4*t29 + s4*t413;
-  const T t428 = T(0.2183)*t423 + c4*qd[3]*t36 - c4*t427 + qd[3]*s4*t38 + 
-      s4*t426;
-  const T t429 = -c3*qd[2]*t48 + c3*t422 - qd[2]*s3*t40 - s3*t428;
-  const T t430 = -T(4.9559)*t2*t399 - T(4.9559)*t3*t405 + c3*qd[2]*t54 + c3*t429 - 
-      qd[2]*s3*t55 + s3*t425 - t2*t403 - t3*t406 - 
-      t399*t50 - t405*t51;
-  const T t431 = T(2)*t3*t403 + T(2)*t399*t51 + T(9.9118)*t3*t399 - c3*qd[2]*t55 + 
-      c3*t425 - qd[2]*s3*t54 - s3*t429;
-  const T t432 = c2*qd[1]*t68 + c2*t430 - qd[1]*s2*t61 + s2*t431;
-  const T t433 = c3*qd[2]*t46 + c3*t422 - qd[2]*s3*t40 + s3*t424;
-  const T t434 = c3*qd[2]*t40 + c3*t428 - qd[2]*s3*t48 + s3*t422;
-  const T t435 = T(2)*t2*t406 + T(2)*t405*t50 + T(9.9118)*t2*t405 + c3*qd[2]*t57 + 
-      c3*t434 - qd[2]*s3*t58 + s3*t433;
-  const T t436 = c2*qd[1]*t61 + c2*t435 - qd[1]*s2*t70 + s2*t430;
-  const T t437 = T(2)*t0*t408 + T(2)*t398*t72 + T(26.6978)*t0*t398 + c2*qd[1]*t79 + 
-      c2*t436 - qd[1]*s2*t80 + s2*t432;
-  const T t438 = T(0.5)*t437;
-  const T t439 = c5*qd[4]*t14 + c5*t416 - qd[4]*s5*t16 + s5*t415;
-  const T t440 = T(3.5853228e-05)*qd[4]*s5 + c5*qd[4]*t8 + s5*t411;
-  const T t441 = -T(0.09465)*t423 - t440;
-  const T t442 = c4*qd[3]*t21 - c4*t441 + qd[3]*s4*t28 + s4*t439;
-  const T t443 = -T(0.10915)*t401 + t442;
-  const T t444 = c4*qd[3]*t28 + c4*t439 - qd[3]*s4*t21 + s4*t441;
-  const T t445 = -T(0.10915)*t402 + t444;
-  const T t446 = c3*qd[2]*t47 + c3*t443 - qd[2]*s3*t43 + s3*t445;
-  const T t447 = -t3*t423 - t399*t45 + t446;
-  const T t448 = -c3*qd[2]*t43 + c3*t445 - qd[2]*s3*t47 - s3*t443;
-  const T t449 = -t2*t423 - t405*t45 + t448;
-  const T t450 = T(0.425)*t423 + t449;
-  const T t451 = c2*qd[1]*t94 + c2*t447 - qd[1]*s2*t64 + s2*t450;
-  const T t452 = T(0.5)*t170 + T(0.5)*t451;
-  const T t453 = T(0.39225)*t423 + t445;
-  const T t454 = -c3*qd[2]*t43 + c3*t453 - qd[2]*s3*t103 - s3*t443;
-  const T t455 = c3*qd[2]*t103 + c3*t443 - qd[2]*s3*t43 + s3*t453;
-  const T t456 = c2*qd[1]*t109 + c2*t455 - qd[1]*s2*t110 + s2*t454;
-  const T t457 = T(0.5)*t200 + T(0.5)*t456;
-  const T t458 = -T(0.10915)*t402 + c4*qd[3]*t28 + c4*t439 - qd[3]*s4*t21 + 
-      s4*t441;
-  const T t459 = -T(0.150887345)*qd[3]*s4 - c4*qd[3]*t12 - s4*t400;
-  const T t460 = T(0.10915)*t459 + c4*qd[3]*t21 - c4*t441 + qd[3]*s4*t28 + 
-      s4*t439;
-  const T t461 = -c3*qd[2]*t120 + c3*t458 - qd[2]*s3*t119 - s3*t460;
-  const T t462 = c3*qd[2]*t119 + c3*t460 - qd[2]*s3*t120 + s3*t458;
-  const T t463 = c2*qd[1]*t124 + c2*t462 - qd[1]*s2*t125 + s2*t461;
-  const T t464 = T(0.5)*t254 + T(0.5)*t463;
-  const T t465 = -T(0.09465)*t400 - T(3.5853228e-05)*c5*qd[4] - c5*t411 + qd[4]*s5*t8;
-  const T t466 = T(0.0351648539)*qd[4]*s5;
-  const T t467 = c4*qd[3]*t133 + s4*t466;
-  const T t468 = -T(0.10915)*t467 + c4*qd[3]*t11 + c4*t465 - qd[3]*s4*t134 + 
-      s4*t420;
-  const T t469 = c4*t466 - qd[3]*s4*t133;
-  const T t470 = T(0.10915)*t469 + c4*qd[3]*t134 - c4*t420 + qd[3]*s4*t11 + 
-      s4*t465;
-  const T t471 = -c3*qd[2]*t139 + c3*t468 - qd[2]*s3*t138 - s3*t470 + 
-      t12*t399 + t3*t400;
-  const T t472 = c3*qd[2]*t138 + c3*t470 - qd[2]*s3*t139 + s3*t468 - 
-      t12*t405 - t2*t400;
-  const T t473 = c2*qd[1]*t143 + c2*t472 - qd[1]*s2*t144 + s2*t471 - 
-      t0*t400 - t12*t398;
-  const T t474 = T(0.5)*t333 + T(0.5)*t473;
-  const T t475 = -T(0.0001321171875)*c5*qd[4];
-  const T t476 = c4*t475 - qd[3]*s4*t152;
-  const T t477 = c4*qd[3]*t152 + s4*t475;
-  const T t478 = -c3*qd[2]*t155 + c3*t476 - qd[2]*s3*t154 - s3*t477;
-  const T t479 = c3*qd[2]*t154 + c3*t477 - qd[2]*s3*t155 + s3*t476;
-  const T t480 = c2*qd[1]*t156 + c2*t479 - qd[1]*s2*t157 + s2*t478;
-  const T t481 = T(0.5)*t392 + T(0.5)*t480;
-  const T t482 = -T(0.5)*t170 + T(0.5)*t451;
-  const T t483 = c5*qd[4]*t10 + s5*t414;
-  const T t484 = -T(0.001967106330833333)*qd[4]*s5;
-  const T t485 = c5*qd[4]*t17 + c5*t484 - qd[4]*s5*t19 + s5*t483;
-  const T t486 = T(2)*t2*t406 + T(2)*t3*t403 + T(2)*t399*t51 + T(2)*t405*t50 + 
-      T(9.9118)*t2*t405 + T(9.9118)*t3*t399 + t485;
-  const T t487 = -T(0.425)*t407 + t486;
-  const T t488 = -T(0.425)*t407 + t487;
-  const T t489 = T(0.5)*t488;
-  const T t490 = -c3*qd[2]*t31 + c3*t402 - qd[2]*s3*t105 - s3*t401;
-  const T t491 = -T(0.39225)*t402 + t485;
-  const T t492 = -c3*qd[2]*t105 - c3*t401 + qd[2]*s3*t31 - s3*t402;
-  const T t493 = -t107*t399 + t108*t405 + t2*t490 - t3*t492 + 
-      t491;
-  const T t494 = -T(0.425)*t490 + t493;
-  const T t495 = -T(0.5)*t172 + T(0.5)*t213 + T(0.5)*t494;
-  const T t496 = c3*qd[2]*t118 + c3*t402 - qd[2]*s3*t30 + s3*t459;
-  const T t497 = -c3*qd[2]*t30 + c3*t459 - qd[2]*s3*t118 - s3*t402;
-  const T t498 = -t122*t399 + t123*t405 + t2*t496 - t3*t497 + 
-      t485;
-  const T t499 = -T(0.425)*t496 + t498;
-  const T t500 = -T(0.5)*t173 + T(0.5)*t269 + T(0.5)*t499;
-  const T t501 = c3*qd[2]*t136 + c3*t467 - qd[2]*s3*t137 + s3*t469;
-  const T t502 = T(0.09465)*t466 - T(3.5853228e-05)*qd[4]*s5 - c5*qd[4]*t8 - s5*t411;
-  const T t503 = -c3*qd[2]*t137 + c3*t469 - qd[2]*s3*t136 - s3*t467;
-  const T t504 = -t141*t399 + t142*t405 + t2*t501 - t3*t503 + 
-      t502;
-  const T t505 = -T(0.425)*t501 + t504;
-  const T t506 = -T(0.5)*t174 + T(0.5)*t348 + T(0.5)*t505;
-  const T t507 = -T(0.0001321171875)*qd[4]*s5;
-  const T t508 = -T(0.5)*t175 + T(0.5)*t396 + T(0.5)*t507;
-  const T t509 = -T(0.5)*t200 + T(0.5)*t456;
-  const T t510 = T(0.5)*t172 - T(0.5)*t213 + T(0.5)*t494;
-  const T t511 = -T(0.39225)*t402 + t491;
-  const T t512 = T(0.5)*t511;
-  const T t513 = -T(0.5)*t215 + T(0.5)*t272 + T(0.5)*t491;
-  const T t514 = -T(0.39225)*t467 + t502;
-  const T t515 = -T(0.5)*t216 + T(0.5)*t351 + T(0.5)*t514;
-  const T t516 = -T(0.5)*t217 + T(0.5)*t396 + T(0.5)*t507;
-  const T t517 = -T(0.5)*t254 + T(0.5)*t463;
-  const T t518 = T(0.5)*t173 - T(0.5)*t269 + T(0.5)*t499;
-  const T t519 = T(0.5)*t215 - T(0.5)*t272 + T(0.5)*t491;
-  const T t520 = T(0.5)*t485;
-  const T t521 = -T(0.5)*t274 + T(0.5)*t352 + T(0.5)*t502;
-  const T t522 = -T(0.5)*t275 + T(0.5)*t396 + T(0.5)*t507;
-  const T t523 = -T(0.5)*t333 + T(0.5)*t473;
-  const T t524 = T(0.5)*t174 - T(0.5)*t348 + T(0.5)*t505;
-  const T t525 = T(0.5)*t216 - T(0.5)*t351 + T(0.5)*t514;
-  const T t526 = T(0.5)*t274 - T(0.5)*t352 + T(0.5)*t502;
-  const T t527 = T(0.5)*t420;
-  const T t528 = -T(0.5)*t354 + T(0.5)*t397;
-  const T t529 = -T(0.5)*t392 + T(0.5)*t480;
-  const T t530 = T(0.5)*t175 - T(0.5)*t396 + T(0.5)*t507;
-  const T t531 = T(0.5)*t217 - T(0.5)*t396 + T(0.5)*t507;
-  const T t532 = T(0.5)*t275 - T(0.5)*t396 + T(0.5)*t507;
-  const T t533 = T(0.5)*t354 - T(0.5)*t397;
-  C[0] = t438;
-  C[1] = t452;
-  C[2] = t457;
-  C[3] = t464;
-  C[4] = t474;
-  C[5] = t481;
-  C[6] = t482;
-  C[7] = t489;
-  C[8] = t495;
-  C[9] = t500;
-  C[10] = t506;
-  C[11] = t508;
-  C[12] = t509;
-  C[13] = t510;
-  C[14] = t512;
-  C[15] = t513;
-  C[16] = t515;
-  C[17] = t516;
-  C[18] = t517;
-  C[19] = t518;
-  C[20] = t519;
-  C[21] = t520;
-  C[22] = t521;
-  C[23] = t522;
-  C[24] = t523;
-  C[25] = t524;
-  C[26] = t525;
-  C[27] = t526;
-  C[28] = t527;
-  C[29] = t528;
-  C[30] = t529;
-  C[31] = t530;
-  C[32] = t531;
-  C[33] = t532;
-  C[34] = t533;
+  const T t174 = c2*t173 + s2*t170;
+  const T t175 = T(2)*t0*t167 + c2*t174 + s2*t172;
+  const T t176 = -c3*t43 - s3*t47;
+  const T t177 = -t164*t45 + t176;
+  const T t178 = c2*t62 + s2*t177;
+  const T t179 = -c3*t43 - s3*t103;
+  const T t180 = c2*t109 + s2*t179;
+  const T t181 = -c3*t120 - s3*t119;
+  const T t182 = c2*t124 + s2*t181;
+  const T t183 = -c3*t139 - s3*t138 + t12*t2;
+  const T t184 = c3*t138 - s3*t139 - t12*t164;
+  const T t185 = c2*t184 + s2*t183;
+  const T t186 = -c3*t155 - s3*t154;
+  const T t187 = c2*t156 + s2*t186;
+  const T t188 = T(2)*t164*t50 + T(2)*t165*t2 + T(2)*t2*t51 + T(2)*t3*t50 + 
+      T(9.9118)*t164*t2 + T(9.9118)*t2*t3;
+  const T t189 = -T(0.425)*t166 + t188;
+  const T t190 = -T(0.425)*t166 + t189;
+  const T t191 = -c3*t105 + s3*t31;
+  const T t192 = t108*t164 - t191*t3;
+  const T t193 = -T(0.425)*t107 + t192;
+  const T t194 = -c3*t30 - s3*t118;
+  const T t195 = t123*t164 - t194*t3;
+  const T t196 = -T(0.425)*t122 + t195;
+  const T t197 = -c3*t137 - s3*t136;
+  const T t198 = t142*t164 - t197*t3;
+  const T t199 = -T(0.425)*t141 + t198;
+  const T t200 = c4*t22 - s4*t26;
+  const T t201 = c4*t29 - s4*t22;
+  const T t202 = -c4*t201 + c4*t33 + s4*t200 + s4*t35;
+  const T t203 = c4*t200 + c4*t35 + s4*t201 - s4*t33;
+  const T t204 = c3*t203 - s3*t202;
+  const T t205 = -c4*t35 + c4*t36 + s4*t33 + s4*t38;
+  const T t206 = c3*t202 - s3*t205;
+  const T t207 = c3*t206 + s3*t204 - t122*t3 - t123*t2;
+  const T t208 = T(2)*t123*t3 + c3*t204 - s3*t206;
+  const T t209 = c2*t207 + s2*t208;
+  const T t210 = c3*t202 + s3*t203;
+  const T t211 = c3*t205 + s3*t202;
+  const T t212 = T(2)*t122*t2 + c3*t211 + s3*t210;
+  const T t213 = c2*t212 + s2*t207;
+  const T t214 = T(2)*t0*t128 + c2*t213 + s2*t209;
+  const T t215 = c4*t28 - s4*t21;
+  const T t216 = -T(0.10915)*t118 + t215;
+  const T t217 = c3*t41 + s3*t216;
+  const T t218 = c3*t216 - s3*t41;
+  const T t219 = c2*t217 + s2*t218;
+  const T t220 = -T(0.10915)*t118 + c4*t28 - s4*t21;
+  const T t221 = -T(0.150887345)*s4 - c4*t12;
+  const T t222 = T(0.10915)*t221 + c4*t21 + s4*t28;
+  const T t223 = c3*t220 - s3*t222;
+  const T t224 = c3*t222 + s3*t220;
+  const T t225 = c2*t224 + s2*t223;
+  const T t226 = -T(0.10915)*t136 + c4*t11 - s4*t134;
+  const T t227 = -s4*t133;
+  const T t228 = T(0.10915)*t227 + c4*t134 + s4*t11;
+  const T t229 = c3*t226 - s3*t228;
+  const T t230 = c3*t228 + s3*t226;
+  const T t231 = c2*t230 + s2*t229;
+  const T t232 = -s4*t152;
+  const T t233 = c3*t232 - s3*t154;
+  const T t234 = c3*t154 + s3*t232;
+  const T t235 = c2*t234 + s2*t233;
+  const T t236 = T(2)*t122*t2 + T(2)*t123*t3;
+  const T t237 = -T(0.425)*t122 + t236;
+  const T t238 = -T(0.425)*t122 + t237;
+  const T t239 = -T(0.39225)*t118;
+  const T t240 = t122*t2 - t194*t3 + t239;
+  const T t241 = -T(0.425)*t122 + t240;
+  const T t242 = c3*t118 + s3*t221;
+  const T t243 = c3*t221 - s3*t118;
+  const T t244 = t2*t242 - t243*t3;
+  const T t245 = -T(0.425)*t242 + t244;
+  const T t246 = c3*t136 + s3*t227;
+  const T t247 = c3*t227 - s3*t136;
+  const T t248 = t2*t246 - t247*t3;
+  const T t249 = -T(0.425)*t246 + t248;
+  const T t250 = -T(0.39225)*t118 + t239;
+  const T t251 = -T(0.39225)*t136;
+  const T t252 = T(3.5853228e-05)*c5 - s5*t8;
+  const T t253 = -T(0.09465)*t133 - t252;
+  const T t254 = -s5*t10;
+  const T t255 = -T(0.001967106330833333)*c5;
+  const T t256 = -c5*t16 + c5*t254 - s5*t14 - s5*t255;
+  const T t257 = c4*t256 + s4*t253;
+  const T t258 = c4*t253;
+  const T t259 = -c4*t258 + s4*t257;
+  const T t260 = T(0.2183)*t12 + c4*t257 + s4*t258;
+  const T t261 = c3*t260 - s3*t259;
+  const T t262 = -c4*t253 + s4*t256;
+  const T t263 = s4*t253;
+  const T t264 = T(0.2183)*t12 - c4*t263 + s4*t262;
+  const T t265 = c3*t259 - s3*t264;
+  const T t266 = c3*t265 + s3*t261 - t141*t3 - t142*t2;
+  const T t267 = T(2)*t142*t3 + c3*t261 - s3*t265;
+  const T t268 = c2*t266 + s2*t267;
+  const T t269 = c3*t259 + s3*t260;
+  const T t270 = c3*t264 + s3*t259;
+  const T t271 = T(2)*t141*t2 + c3*t270 + s3*t269;
+  const T t272 = c2*t271 + s2*t266;
+  const T t273 = T(2)*t0*t147 + c2*t272 + s2*t268;
+  const T t274 = c5*t14 + c5*t255 - s5*t16 + s5*t254;
+  const T t275 = -c4*t22 + s4*t274;
+  const T t276 = -T(0.10915)*t137 + t275;
+  const T t277 = c4*t274 + s4*t22;
+  const T t278 = -T(0.10915)*t136 + t277;
+  const T t279 = c3*t276 + s3*t278;
+  const T t280 = -t12*t3 + t279;
+  const T t281 = c3*t278 - s3*t276;
+  const T t282 = -t12*t2 + t281;
+  const T t283 = T(0.425)*t12 + t282;
+  const T t284 = c2*t280 + s2*t283;
+  const T t285 = T(0.39225)*t12 + t278;
+  const T t286 = c3*t285 - s3*t276;
+  const T t287 = c3*t276 + s3*t285;
+  const T t288 = c2*t287 + s2*t286;
+  const T t289 = -T(0.10915)*t136 + c4*t274 + s4*t22;
+  const T t290 = T(0.10915)*t227 - c4*t22 + s4*t274;
+  const T t291 = c3*t289 - s3*t290;
+  const T t292 = c3*t290 + s3*t289;
+  const T t293 = c2*t292 + s2*t291;
+  const T t294 = -T(0.09465)*t133 - T(3.5853228e-05)*c5 + s5*t8;
+  const T t295 = T(0.0351648539)*s5;
+  const T t296 = s4*t295;
+  const T t297 = -T(0.10915)*t296 + c4*t294;
+  const T t298 = c4*t295;
+  const T t299 = T(0.10915)*t298 + s4*t294;
+  const T t300 = c3*t297 - s3*t299 + t133*t3;
+  const T t301 = c3*t299 + s3*t297 - t133*t2;
+  const T t302 = c2*t301 + s2*t300 - t0*t133;
+  const T t303 = -T(0.0001321171875)*c5;
+  const T t304 = c4*t303;
+  const T t305 = s4*t303;
+  const T t306 = c3*t304 - s3*t305;
+  const T t307 = c3*t305 + s3*t304;
+  const T t308 = c2*t307 + s2*t306;
+  const T t309 = c5*t16 + c5*t17 + s5*t14 - s5*t19;
+  const T t310 = T(2)*t141*t2 + T(2)*t142*t3 + t309;
+  const T t311 = -T(0.425)*t141 + t310;
+  const T t312 = -T(0.425)*t141 + t311;
+  const T t313 = -T(0.39225)*t136 + t309;
+  const T t314 = t141*t2 - t197*t3 + t313;
+  const T t315 = -T(0.425)*t141 + t314;
+  const T t316 = t2*t246 - t247*t3 + t309;
+  const T t317 = -T(0.425)*t246 + t316;
+  const T t318 = c3*t296 + s3*t298;
+  const T t319 = T(0.09465)*t295 - T(3.5853228e-05)*s5 - c5*t8;
+  const T t320 = c3*t298 - s3*t296;
+  const T t321 = t2*t318 - t3*t320 + t319;
+  const T t322 = -T(0.425)*t318 + t321;
+  const T t323 = -T(0.39225)*t136 + t313;
+  const T t324 = -T(0.39225)*t296 + t319;
+  const T t325 = -T(8.087716083323332e-05)*c6;
+  const T t326 = c6*t325 + c6*t4;
+  const T t327 = c5*t326;
+  const T t328 = -s6*t325 - s6*t4;
+  const T t329 = c5*t328;
+  const T t330 = c5*t329;
+  const T t331 = c4*t330 - s4*t327;
+  const T t332 = c6*t5 + c6*t6;
+  const T t333 = -c4*t327 + s4*t332;
+  const T t334 = -c4*t333 + s4*t331;
+  const T t335 = c4*t331 + s4*t333;
+  const T t336 = c3*t335 - s3*t334;
+  const T t337 = c4*t327 + s4*t330;
+  const T t338 = -c4*t332 - s4*t327;
+  const T t339 = -c4*t338 + s4*t337;
+  const T t340 = c3*t334 - s3*t339;
+  const T t341 = c3*t340 + s3*t336;
+  const T t342 = c3*t336 - s3*t340;
+  const T t343 = c2*t341 + s2*t342;
+  const T t344 = c3*t334 + s3*t335;
+  const T t345 = c3*t339 + s3*t334;
+  const T t346 = c3*t345 + s3*t344;
+  const T t347 = c2*t346 + s2*t341;
+  const T t348 = c2*t347 + s2*t343;
+  const T t349 = s5*t329;
+  const T t350 = s5*t326;
+  const T t351 = c4*t350 + s4*t349;
+  const T t352 = c4*t349 - s4*t350;
+  const T t353 = c3*t351 + s3*t352;
+  const T t354 = c3*t352 - s3*t351;
+  const T t355 = c2*t353 + s2*t354;
+  const T t356 = -c5*t326;
+  const T t357 = c4*t356 + s4*t332;
+  const T t358 = -c4*t332 + s4*t356;
+  const T t359 = c3*t357 - s3*t358;
+  const T t360 = c3*t358 + s3*t357;
+  const T t361 = c2*t360 + s2*t359;
+  const T t362 = s5*t328;
+  const T t363 = s5*t362;
+  const T t364 = -s5*t326;
+  const T t365 = T(0.5)*t162;
+  const T t366 = T(0.5)*t175;
+  const T t367 = T(0.5)*t214;
+  const T t368 = T(0.5)*t273;
+  const T t369 = T(0.5)*t348;
+  const T t370 = T(0.5)*t115 + T(0.5)*t178;
+  const T t371 = T(0.5)*t130 + T(0.5)*t219;
+  const T t372 = T(0.5)*t163 + T(0.5)*t284;
+  const T t373 = T(0.5)*t158 + T(0.5)*t355;
+  const T t374 = T(0.5)*t182 + T(0.5)*t219;
+  const T t375 = T(0.5)*t185 + T(0.5)*t288;
+  const T t376 = T(0.5)*t187 + T(0.5)*t355;
+  const T t377 = T(0.5)*t231 + T(0.5)*t293;
+  const T t378 = T(0.5)*t235 + T(0.5)*t355;
+  const T t379 = T(0.5)*t308 + T(0.5)*t361;
+  const T t380 = -T(0.5)*t162;
+  const T t381 = -T(0.5)*t115 + T(0.5)*t178;
+  const T t382 = -T(0.5)*t130 + T(0.5)*t219;
+  const T t383 = -T(0.5)*t163 + T(0.5)*t284;
+  const T t384 = -T(0.5)*t158 + T(0.5)*t355;
+  const T t385 = T(0.5)*t190;
+  const T t386 = T(0.5)*t238;
+  const T t387 = T(0.5)*t312;
+  const T t388 = T(0.5)*t363;
+  const T t389 = T(0.5)*t196 + T(0.5)*t241;
+  const T t390 = T(0.5)*t199 + T(0.5)*t315;
+  const T t391 = T(0.5)*t249 + T(0.5)*t317;
+  const T t392 = T(0.5)*t152 + T(0.5)*t364;
+  const T t393 = -T(0.5)*t175;
+  const T t394 = T(0.5)*t115 - T(0.5)*t178;
+  const T t395 = -T(0.5)*t182 + T(0.5)*t219;
+  const T t396 = -T(0.5)*t185 + T(0.5)*t288;
+  const T t397 = -T(0.5)*t187 + T(0.5)*t355;
+  const T t398 = -T(0.5)*t190;
+  const T t399 = -T(0.5)*t196 + T(0.5)*t241;
+  const T t400 = -T(0.5)*t199 + T(0.5)*t315;
+  const T t401 = T(0.5)*t250;
+  const T t402 = T(0.5)*t323;
+  const T t403 = T(0.5)*t251 + T(0.5)*t313;
+  const T t404 = -T(0.5)*t214;
+  const T t405 = T(0.5)*t130 - T(0.5)*t219;
+  const T t406 = T(0.5)*t182 - T(0.5)*t219;
+  const T t407 = -T(0.5)*t231 + T(0.5)*t293;
+  const T t408 = -T(0.5)*t235 + T(0.5)*t355;
+  const T t409 = -T(0.5)*t238;
+  const T t410 = T(0.5)*t196 - T(0.5)*t241;
+  const T t411 = -T(0.5)*t249 + T(0.5)*t317;
+  const T t412 = -T(0.5)*t250;
+  const T t413 = -T(0.5)*t251 + T(0.5)*t313;
+  const T t414 = T(0.5)*t309;
+  const T t415 = -T(0.5)*t273;
+  const T t416 = T(0.5)*t163 - T(0.5)*t284;
+  const T t417 = T(0.5)*t185 - T(0.5)*t288;
+  const T t418 = T(0.5)*t231 - T(0.5)*t293;
+  const T t419 = -T(0.5)*t308 + T(0.5)*t361;
+  const T t420 = -T(0.5)*t312;
+  const T t421 = T(0.5)*t199 - T(0.5)*t315;
+  const T t422 = T(0.5)*t249 - T(0.5)*t317;
+  const T t423 = -T(0.5)*t152 + T(0.5)*t364;
+  const T t424 = -T(0.5)*t323;
+  const T t425 = T(0.5)*t251 - T(0.5)*t313;
+  const T t426 = -T(0.5)*t309;
+  const T t427 = T(0.5)*t332;
+  const T t428 = -T(0.5)*t348;
+  const T t429 = T(0.5)*t158 - T(0.5)*t355;
+  const T t430 = T(0.5)*t187 - T(0.5)*t355;
+  const T t431 = T(0.5)*t235 - T(0.5)*t355;
+  const T t432 = T(0.5)*t308 - T(0.5)*t361;
+  const T t433 = -T(0.5)*t363;
+  const T t434 = T(0.5)*t152 - T(0.5)*t364;
+  const T t435 = -T(0.5)*t332;
+  C[0] = qd[1]*t365 + qd[2]*t366 + qd[3]*t367 + qd[4]*t368 + 
+      qd[5]*t369;
+  C[1] = qd[0]*t365 + qd[1]*t100 + qd[2]*t370 + qd[3]*t371 + 
+      qd[4]*t372 + qd[5]*t373;
+  C[2] = qd[0]*t366 + qd[1]*t370 + qd[2]*t180 + qd[3]*t374 + 
+      qd[4]*t375 + qd[5]*t376;
+  C[3] = qd[0]*t367 + qd[1]*t371 + qd[2]*t374 + qd[3]*t225 + 
+      qd[4]*t377 + qd[5]*t378;
+  C[4] = qd[0]*t368 + qd[1]*t372 + qd[2]*t375 + qd[3]*t377 + 
+      qd[4]*t302 + qd[5]*t379;
+  C[5] = qd[0]*t369 + qd[1]*t373 + qd[2]*t376 + qd[3]*t378 + 
+      qd[4]*t379;
+  C[6] = qd[0]*t380 + qd[2]*t381 + qd[3]*t382 + qd[4]*t383 + 
+      qd[5]*t384;
+  C[7] = qd[2]*t385 + qd[3]*t386 + qd[4]*t387 + qd[5]*t388;
+  C[8] = qd[0]*t381 + qd[1]*t385 + qd[2]*t193 + qd[3]*t389 + 
+      qd[4]*t390 + qd[5]*t388;
+  C[9] = qd[0]*t382 + qd[1]*t386 + qd[2]*t389 + qd[3]*t245 + 
+      qd[4]*t391 + qd[5]*t388;
+  C[10] = qd[0]*t383 + qd[1]*t387 + qd[2]*t390 + qd[3]*t391 + 
+      qd[4]*t322 + qd[5]*t392;
+  C[11] = qd[0]*t384 + qd[1]*t388 + qd[2]*t388 + qd[3]*t388 + 
+      qd[4]*t392;
+  C[12] = qd[0]*t393 + qd[1]*t394 + qd[3]*t395 + qd[4]*t396 + 
+      qd[5]*t397;
+  C[13] = qd[0]*t394 + qd[1]*t398 + qd[3]*t399 + qd[4]*t400 + 
+      qd[5]*t388;
+  C[14] = qd[3]*t401 + qd[4]*t402 + qd[5]*t388;
+  C[15] = qd[0]*t395 + qd[1]*t399 + qd[2]*t401 + qd[3]*t239 + 
+      qd[4]*t403 + qd[5]*t388;
+  C[16] = qd[0]*t396 + qd[1]*t400 + qd[2]*t402 + qd[3]*t403 + 
+      qd[4]*t324 + qd[5]*t392;
+  C[17] = qd[0]*t397 + qd[1]*t388 + qd[2]*t388 + qd[3]*t388 + 
+      qd[4]*t392;
+  C[18] = qd[0]*t404 + qd[1]*t405 + qd[2]*t406 + qd[4]*t407 + 
+      qd[5]*t408;
+  C[19] = qd[0]*t405 + qd[1]*t409 + qd[2]*t410 + qd[4]*t411 + 
+      qd[5]*t388;
+  C[20] = qd[0]*t406 + qd[1]*t410 + qd[2]*t412 + qd[4]*t413 + 
+      qd[5]*t388;
+  C[21] = qd[4]*t414 + qd[5]*t388;
+  C[22] = qd[0]*t407 + qd[1]*t411 + qd[2]*t413 + qd[3]*t414 + 
+      qd[4]*t319 + qd[5]*t392;
+  C[23] = qd[0]*t408 + qd[1]*t388 + qd[2]*t388 + qd[3]*t388 + 
+      qd[4]*t392;
+  C[24] = qd[0]*t415 + qd[1]*t416 + qd[2]*t417 + qd[3]*t418 + 
+      qd[5]*t419;
+  C[25] = qd[0]*t416 + qd[1]*t420 + qd[2]*t421 + qd[3]*t422 + 
+      qd[5]*t423;
+  C[26] = qd[0]*t417 + qd[1]*t421 + qd[2]*t424 + qd[3]*t425 + 
+      qd[5]*t423;
+  C[27] = qd[0]*t418 + qd[1]*t422 + qd[2]*t425 + qd[3]*t426 + 
+      qd[5]*t423;
+  C[28] = qd[5]*t427;
+  C[29] = qd[0]*t419 + qd[1]*t423 + qd[2]*t423 + qd[3]*t423 + 
+      qd[4]*t427;
+  C[30] = qd[0]*t428 + qd[1]*t429 + qd[2]*t430 + qd[3]*t431 + 
+      qd[4]*t432;
+  C[31] = qd[0]*t429 + qd[1]*t433 + qd[2]*t433 + qd[3]*t433 + 
+      qd[4]*t434;
+  C[32] = qd[0]*t430 + qd[1]*t433 + qd[2]*t433 + qd[3]*t433 + 
+      qd[4]*t434;
+  C[33] = qd[0]*t431 + qd[1]*t433 + qd[2]*t433 + qd[3]*t433 + 
+      qd[4]*t434;
+  C[34] = qd[0]*t432 + qd[1]*t434 + qd[2]*t434 + qd[3]*t434 + 
+      qd[4]*t435;
   C[35] = T(0);
 }
 
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over link-frame Newton-Euler with qd = qdd = 0: 158 ops) (chosen over Newton-Euler with qd = qdd = 0: 158 ops)
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 158 ops) (chosen over Newton-Euler with qd = qdd = 0: 158 ops) (chosen over expanded closed form: 146 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -1084,17 +996,34 @@ void gravity(const T* q, T* g) {
   const T c4 = cos(q[3]);
   const T s5 = sin(q[4]);
   const T c5 = cos(q[4]);
-  // Total ops: 146 (109 mul, 29 add, 0 div, 8 trig)
+  // Total ops: 58 (33 mul, 17 add, 0 div, 8 trig)
+  const T t2 = -T(0.39225)*c3;
+  const T t3 = -T(0.39225)*s3;
+  const T t12 = -T(0.0351648539)*s5;
+  const T t30 = T(0.150887345)*s4 + c4*t12;
+  const T t31 = -T(0.150887345)*c4 + s4*t12;
+  const T t44 = T(0.3495) + t30;
+  const T t50 = c3*t44 - s3*t31;
+  const T t51 = c3*t31 + s3*t44;
+  const T t52 = T(4.9559)*t2 + t50;
+  const T t53 = T(4.9559)*t3 + t51;
+  const T t66 = T(1.7835125) + t52;
+  const T t94 = -T(9.81)*s2;
+  const T t95 = -T(9.81)*c2;
+  const T t96 = -T(5.6732825)*t95 - t53*t94 + t66*t95;
+  const T t97 = c3*t94 + s3*t95;
+  const T t98 = c3*t95 - s3*t94;
+  const T t99 = -T(1.943951775)*t98 - t31*t97 + t44*t98;
+  const T t100 = c4*t97 + s4*t98;
+  const T t101 = -c4*t98 + s4*t97;
+  const T t102 = T(0.150887345)*t100 - t101*t12;
+  const T t103 = c5*t100;
+  const T t105 = -T(0.0351648539)*t103;
   g[0] = T(0);
-  g[1] = -T(0.344967216759)*c2*c3*c4*s5 + T(0.344967216759)*c2*s3*s4*s5 + T(0.344967216759)*c3*s2*s4*s5 + T(0.344967216759)*c4*s2*s3*s5 + 
-      T(1.48020485445)*c2*c3*s4 + T(1.48020485445)*c2*c4*s3 + T(1.48020485445)*c3*c4*s2 - T(1.48020485445)*s2*s3*s4 - 
-      T(15.64157191275)*c2*c3 + T(15.64157191275)*s2*s3 - T(38.1586437)*c2;
-  g[2] = -T(0.344967216759)*c2*c3*c4*s5 + T(0.344967216759)*c2*s3*s4*s5 + T(0.344967216759)*c3*s2*s4*s5 + T(0.344967216759)*c4*s2*s3*s5 + 
-      T(1.48020485445)*c2*c3*s4 + T(1.48020485445)*c2*c4*s3 + T(1.48020485445)*c3*c4*s2 - T(1.48020485445)*s2*s3*s4 - 
-      T(15.64157191275)*c2*c3 + T(15.64157191275)*s2*s3;
-  g[3] = -T(0.344967216759)*c2*c3*c4*s5 + T(0.344967216759)*c2*s3*s4*s5 + T(0.344967216759)*c3*s2*s4*s5 + T(0.344967216759)*c4*s2*s3*s5 + 
-      T(1.48020485445)*c2*c3*s4 + T(1.48020485445)*c2*c4*s3 + T(1.48020485445)*c3*c4*s2 - T(1.48020485445)*s2*s3*s4;
-  g[4] = -T(0.344967216759)*c2*c3*c5*s4 - T(0.344967216759)*c2*c4*c5*s3 - T(0.344967216759)*c3*c4*c5*s2 + T(0.344967216759)*c5*s2*s3*s4;
+  g[1] = -t96;
+  g[2] = -t99;
+  g[3] = -t102;
+  g[4] = -t105;
   g[5] = T(0);
 }
 
@@ -1114,7 +1043,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 777 ops)
+  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 777 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 574 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -1127,7 +1056,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 570 (324 mul, 236 add, 0 div, 10 trig)
+  // Total ops: 526 (291 mul, 225 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
   const T t3 = -T(0.39225)*s3;
@@ -1140,195 +1069,221 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T t17 = T(9.81)*c2;
   const T t18 = qd[1]*t13 + t14;
   const T t19 = -qd[1]*t12 + t15;
-  const T t20 = -T(0.425)*qd[1];
-  const T t21 = T(0.425)*t13;
-  const T t22 = -qd[1]*t20 + t13*t21 + t16;
-  const T t23 = -T(0.425)*qdd[1] - t12*t21 + t17;
-  const T t24 = T(0.425)*t19 + t12*t20;
-  const T t25 = T(0.95143048)*t13;
-  const T t26 = -T(0.95143048)*t12 + T(1.7835125)*qd[1];
-  const T t27 = -T(1.7835125)*t13;
-  const T t29 = -T(0.95143048)*t18 + T(1.7835125)*qdd[1] + T(8.393)*t23 + qd[1]*t25 - 
-      t12*t27;
-  const T t30 = -T(1.7835125)*t19 + T(8.393)*t24 + t12*t26 - t13*t25;
-  const T t31 = T(0.1229615592128)*t12 - T(0.202178977)*qd[1];
-  const T t32 = T(0.6207364008794667)*t13;
-  const T t33 = -T(0.202178977)*t12 + T(0.5128822416666666)*qd[1];
-  const T t34 = T(0.1229615592128)*t18 - T(0.202178977)*qdd[1] - T(0.95143048)*t23 - qd[1]*t32 + 
-      t13*t33;
-  const T t35 = T(0.6207364008794667)*t19 + T(0.95143048)*t22 - T(1.7835125)*t24 + qd[1]*t31 - 
-      t12*t33;
-  const T t36 = -T(0.202178977)*t18 + T(0.5128822416666666)*qdd[1] + T(1.7835125)*t23 + t12*t32 - 
-      t13*t31;
-  const T t37 = c3*t12 + s3*t13;
-  const T t38 = c3*t13 - s3*t12;
-  const T t39 = c3*t18 + s3*t19;
-  const T t40 = c3*t19 - s3*t18;
-  const T t41 = c3*t22 + s3*t23;
-  const T t42 = c3*t23 - s3*t22;
-  const T t43 = qd[1] + qd[2];
-  const T t44 = qd[2]*t38 + t39;
-  const T t45 = -qd[2]*t37 + t40;
-  const T t46 = qdd[1] + qdd[2];
-  const T t47 = -T(0.39225)*t43;
-  const T t48 = T(0.39225)*t38;
-  const T t49 = t38*t48 + t41 - t43*t47;
-  const T t50 = -T(0.39225)*t46 - t37*t48 + t42;
-  const T t51 = T(0.39225)*t45 + t24 + t37*t47;
-  const T t52 = T(0.061745)*t38;
-  const T t53 = -T(0.061745)*t37 + T(0.3495)*t43;
-  const T t54 = -T(0.3495)*t38;
-  const T t55 = T(0.061745)*t45 + T(2.33)*t49 + t38*t54 - t43*t53;
-  const T t56 = -T(0.061745)*t44 + T(0.3495)*t46 + T(2.33)*t50 - t37*t54 + 
-      t43*t52;
-  const T t57 = -T(0.3495)*t45 + T(2.33)*t51 + t37*t53 - t38*t52;
-  const T t58 = T(0.0057312425)*t37 - T(0.00926175)*t43;
-  const T t59 = T(0.085278046015625)*t38;
-  const T t60 = -T(0.00926175)*t37 + T(0.083641803515625)*t43;
-  const T t61 = T(0.0057312425)*t44 - T(0.00926175)*t46 - T(0.061745)*t50 + t38*t60 - 
-      t43*t59;
-  const T t62 = T(0.061745)*t49 + T(0.085278046015625)*t45 - T(0.3495)*t51 - t37*t60 + 
-      t43*t58;
-  const T t63 = -T(0.00926175)*t44 + T(0.083641803515625)*t46 + T(0.3495)*t50 + t37*t59 - 
-      t38*t58;
-  const T t64 = c4*t37 + s4*t38;
-  const T t65 = -c4*t38 + s4*t37;
-  const T t66 = c4*t44 + s4*t45;
-  const T t67 = -c4*t45 + s4*t44;
-  const T t68 = c4*t49 + s4*t50;
-  const T t69 = -c4*t50 + s4*t49;
-  const T t70 = qd[3] + t43;
-  const T t71 = -qd[3]*t65 + t66;
-  const T t72 = qdd[3] + t46;
-  const T t73 = qd[3]*t64 + t67;
-  const T t74 = -T(0.10915)*t65;
-  const T t75 = T(0.10915)*t64;
-  const T t76 = -T(0.10915)*t73 + t68 + t70*t75;
-  const T t77 = t51 - t64*t75 + t65*t74;
-  const T t78 = T(0.10915)*t71 + t69 - t70*t74;
-  const T t79 = T(0.0021942)*t65 + T(0.01991846)*t70;
-  const T t80 = -T(0.01991846)*t64;
-  const T t81 = -T(0.0021942)*t64;
-  const T t82 = T(0.0021942)*t73 + T(0.01991846)*t72 + T(1.219)*t76 - t65*t80 + 
-      t70*t81;
-  const T t83 = -T(0.01991846)*t71 + T(1.219)*t77 - t64*t81 + t65*t79;
-  const T t84 = -T(0.0021942)*t71 + T(1.219)*t78 + t64*t80 - t70*t79;
-  const T t85 = T(0.002343306779733333)*t64;
-  const T t86 = T(0.0025196676364)*t70 + T(3.5853228e-05)*t65;
-  const T t87 = T(0.002017839143333333)*t65 + T(3.5853228e-05)*t70;
-  const T t88 = -T(0.0021942)*t78 + T(0.002343306779733333)*t71 - T(0.01991846)*t77 - t65*t86 + 
-      t70*t87;
-  const T t89 = T(0.0025196676364)*t72 + T(0.01991846)*t76 + T(3.5853228e-05)*t73 - t64*t87 + 
-      t65*t85;
-  const T t90 = T(0.002017839143333333)*t73 + T(0.0021942)*t76 + T(3.5853228e-05)*t72 + t64*t86 - 
-      t70*t85;
-  const T t91 = c5*t64 + s5*t70;
-  const T t92 = c5*t70 - s5*t64;
-  const T t93 = c5*t71 + s5*t72;
-  const T t94 = c5*t72 - s5*t71;
-  const T t95 = c5*t76 + s5*t77;
-  const T t96 = c5*t77 - s5*t76;
-  const T t97 = -qd[4] - t65;
-  const T t98 = qd[4]*t92 + t93;
-  const T t99 = -qdd[4] - t73;
-  const T t100 = -qd[4]*t91 + t94;
-  const T t101 = T(0.09465)*t92;
-  const T t102 = -T(0.09465)*t91;
-  const T t103 = T(0.09465)*t100 + t102*t97 + t95;
-  const T t104 = t101*t92 - t102*t91 - t78;
-  const T t105 = -T(0.09465)*t98 - t101*t97 + t96;
-  const T t106 = -T(0.0021942)*t92 + T(0.01991846)*t97;
-  const T t107 = -T(0.01991846)*t91;
-  const T t108 = T(0.0021942)*t91;
-  const T t109 = -T(0.0021942)*t100 + T(0.01991846)*t99 + T(1.219)*t103 - t107*t92 + 
-      t108*t97;
-  const T t110 = -T(0.01991846)*t98 + T(1.219)*t104 + t106*t92 - t108*t91;
-  const T t111 = T(0.0021942)*t98 + T(1.219)*t105 - t106*t97 + t107*t91;
-  const T t112 = T(0.0021604567797333333)*t91;
-  const T t113 = T(0.0025196676364)*t97 - T(3.5853228e-05)*t92;
-  const T t114 = T(0.0018349891433333332)*t92 - T(3.5853228e-05)*t97;
-  const T t115 = T(0.0021604567797333333)*t98 + T(0.0021942)*t105 - T(0.01991846)*t104 - t113*t92 + 
-      t114*t97;
-  const T t116 = T(0.0025196676364)*t99 + T(0.01991846)*t103 - T(3.5853228e-05)*t100 + t112*t92 - 
-      t114*t91;
-  const T t117 = T(0.0018349891433333332)*t100 - T(0.0021942)*t103 - T(3.5853228e-05)*t99 - t112*t97 + 
-      t113*t91;
-  const T t118 = c6*t91 + s6*t97;
-  const T t119 = c6*t97 - s6*t91;
-  const T t120 = c6*t98 + s6*t99;
-  const T t121 = c6*t99 - s6*t98;
-  const T t122 = c6*t103 + s6*t104;
-  const T t123 = c6*t104 - s6*t103;
-  const T t124 = qd[5] + t92;
-  const T t125 = qd[5]*t119 + t120;
-  const T t126 = -qd[5]*t118 + t121;
-  const T t127 = qdd[5] + t100;
-  const T t128 = T(0.0823)*t119;
-  const T t129 = -T(0.0823)*t118;
-  const T t130 = T(0.0823)*t126 + t122 - t124*t129;
-  const T t131 = -T(0.0823)*t125 + t123 + t124*t128;
-  const T t132 = t105 + t118*t129 - t119*t128;
-  const T t133 = -T(0.0002177761)*t119;
-  const T t134 = T(0.0002177761)*t118;
-  const T t135 = -T(0.0002177761)*t126 + T(0.1879)*t130 - t124*t134;
-  const T t136 = T(0.0002177761)*t125 + T(0.1879)*t131 + t124*t133;
-  const T t137 = T(0.1879)*t132 + t118*t134 - t119*t133;
-  const T t138 = T(8.087716083323332e-05)*t118;
-  const T t139 = T(8.087716083323332e-05)*t119;
-  const T t140 = T(0.0001321171875)*t124;
-  const T t141 = T(0.0002177761)*t131 + T(8.087716083323332e-05)*t125 + t119*t140 - t124*t139;
-  const T t142 = -T(0.0002177761)*t130 + T(8.087716083323332e-05)*t126 - t118*t140 + t124*t138;
-  const T t143 = T(0.0001321171875)*t127 + t118*t139 - t119*t138;
-  const T t144 = c6*t135 - s6*t136;
-  const T t145 = c6*t136 + s6*t135;
-  const T t146 = -T(0.0823)*t145 + c6*t141 - s6*t142;
-  const T t147 = T(0.0823)*t144 + c6*t142 + s6*t141;
-  const T t148 = t109 + t144;
-  const T t149 = t110 + t145;
-  const T t150 = t111 + t137;
-  const T t151 = t115 + t146;
-  const T t152 = t116 + t147;
-  const T t153 = t117 + t143;
-  const T t154 = c5*t148 - s5*t150;
-  const T t155 = c5*t150 + s5*t148;
-  const T t156 = -T(0.09465)*t155 + c5*t151 - s5*t153;
-  const T t157 = T(0.09465)*t154 + c5*t153 + s5*t151;
-  const T t158 = t154 + t82;
-  const T t159 = t155 + t83;
-  const T t160 = -t149 + t84;
-  const T t161 = t156 + t88;
-  const T t162 = t157 + t89;
-  const T t163 = -t152 + t90;
-  const T t164 = c4*t158 + s4*t160;
-  const T t165 = -c4*t160 + s4*t158;
-  const T t166 = -T(0.10915)*t165 + c4*t161 + s4*t163;
-  const T t167 = T(0.10915)*t164 - c4*t163 + s4*t161;
-  const T t168 = t164 + t55;
-  const T t169 = t165 + t56;
-  const T t170 = t159 + t57;
-  const T t171 = t166 + t61;
-  const T t172 = t167 + t62;
-  const T t173 = t162 + t63;
-  const T t174 = -T(0.39225)*t169 + t173;
-  const T t175 = c3*t168 - s3*t169;
-  const T t176 = c3*t169 + s3*t168;
-  const T t177 = c3*t171 - s3*t172 + t170*t3;
-  const T t178 = c3*t172 + s3*t171 - t170*t2;
-  const T t179 = t173 - t175*t3 + t176*t2;
-  const T t181 = t176 + t29;
-  const T t182 = t170 + t30;
-  const T t183 = t177 + t34;
-  const T t184 = t178 + t35;
-  const T t185 = t179 + t36;
-  const T t186 = -T(0.425)*t181 + t185;
-  const T t190 = c2*t184 + s2*t183 - t0*t182;
-  const T t196 = t10 + t190;
-  tau[0] = t196;
-  tau[1] = t186;
-  tau[2] = t174;
-  tau[3] = t162;
-  tau[4] = -t152;
-  tau[5] = t143;
+  const T t20 = t12*t13;
+  const T t21 = qd[1]*t12;
+  const T t22 = qd[1]*t13;
+  const T t23 = t12*t12;
+  const T t24 = t13*t13;
+  const T t25 = qd[1]*qd[1];
+  const T t26 = -t24 - t25;
+  const T t29 = qdd[1] + t20;
+  const T t31 = -t18 + t22;
+  const T t32 = -t19 + t21;
+  const T t34 = -t23 - t24;
+  const T t35 = -T(0.425)*t26 + t16;
+  const T t36 = -T(0.425)*t29 + t17;
+  const T t37 = -T(0.425)*t32;
+  const T t39 = T(0.95143048)*t31 + T(1.7835125)*t29 + T(8.393)*t36;
+  const T t40 = T(0.95143048)*t34 + T(1.7835125)*t32 + T(8.393)*t37;
+  const T t41 = T(0.1229615592128)*t12 - T(0.202178977)*qd[1];
+  const T t42 = T(0.6207364008794667)*t13;
+  const T t43 = -T(0.202178977)*t12 + T(0.5128822416666666)*qd[1];
+  const T t44 = T(0.1229615592128)*t18 - T(0.202178977)*qdd[1] - T(0.95143048)*t36 - qd[1]*t42 + 
+      t13*t43;
+  const T t45 = T(0.6207364008794667)*t19 + T(0.95143048)*t35 - T(1.7835125)*t37 + qd[1]*t41 - 
+      t12*t43;
+  const T t46 = -T(0.202178977)*t18 + T(0.5128822416666666)*qdd[1] + T(1.7835125)*t36 + t12*t42 - 
+      t13*t41;
+  const T t47 = c3*t12 + s3*t13;
+  const T t48 = c3*t13 - s3*t12;
+  const T t49 = c3*t18 + s3*t19;
+  const T t50 = c3*t19 - s3*t18;
+  const T t51 = c3*t35 + s3*t36;
+  const T t52 = c3*t36 - s3*t35;
+  const T t53 = qd[1] + qd[2];
+  const T t54 = qd[2]*t48 + t49;
+  const T t55 = -qd[2]*t47 + t50;
+  const T t56 = qdd[1] + qdd[2];
+  const T t57 = t47*t48;
+  const T t58 = t47*t53;
+  const T t59 = t48*t53;
+  const T t60 = t47*t47;
+  const T t61 = t48*t48;
+  const T t62 = t53*t53;
+  const T t63 = -t61 - t62;
+  const T t65 = t55 + t58;
+  const T t66 = t56 + t57;
+  const T t68 = -t54 + t59;
+  const T t69 = -t55 + t58;
+  const T t71 = -t60 - t61;
+  const T t72 = -T(0.39225)*t63 + t51;
+  const T t73 = -T(0.39225)*t66 + t52;
+  const T t74 = -T(0.39225)*t69 + t37;
+  const T t75 = T(0.061745)*t65 + T(0.3495)*t63 + T(2.33)*t72;
+  const T t76 = T(0.061745)*t68 + T(0.3495)*t66 + T(2.33)*t73;
+  const T t77 = T(0.061745)*t71 + T(0.3495)*t69 + T(2.33)*t74;
+  const T t78 = T(0.0057312425)*t47 - T(0.00926175)*t53;
+  const T t79 = T(0.085278046015625)*t48;
+  const T t80 = -T(0.00926175)*t47 + T(0.083641803515625)*t53;
+  const T t81 = T(0.0057312425)*t54 - T(0.00926175)*t56 - T(0.061745)*t73 + t48*t80 - 
+      t53*t79;
+  const T t82 = T(0.061745)*t72 + T(0.085278046015625)*t55 - T(0.3495)*t74 - t47*t80 + 
+      t53*t78;
+  const T t83 = -T(0.00926175)*t54 + T(0.083641803515625)*t56 + T(0.3495)*t73 + t47*t79 - 
+      t48*t78;
+  const T t84 = c4*t47 + s4*t48;
+  const T t85 = -c4*t48 + s4*t47;
+  const T t86 = c4*t54 + s4*t55;
+  const T t87 = -c4*t55 + s4*t54;
+  const T t88 = c4*t72 + s4*t73;
+  const T t89 = -c4*t73 + s4*t72;
+  const T t90 = qd[3] + t53;
+  const T t91 = -qd[3]*t85 + t86;
+  const T t92 = qdd[3] + t56;
+  const T t93 = qd[3]*t84 + t87;
+  const T t94 = t84*t90;
+  const T t95 = t84*t85;
+  const T t96 = t85*t90;
+  const T t97 = t84*t84;
+  const T t98 = t90*t90;
+  const T t99 = t85*t85;
+  const T t101 = -t93 + t94;
+  const T t102 = t92 + t95;
+  const T t104 = -t97 - t99;
+  const T t105 = -t91 + t96;
+  const T t107 = t91 + t96;
+  const T t108 = -t97 - t98;
+  const T t109 = T(0.10915)*t101 + t88;
+  const T t110 = T(0.10915)*t104 + t74;
+  const T t111 = T(0.10915)*t107 + t89;
+  const T t112 = -T(0.0021942)*t101 + T(0.01991846)*t102 + T(1.219)*t109;
+  const T t113 = -T(0.0021942)*t104 + T(0.01991846)*t105 + T(1.219)*t110;
+  const T t114 = -T(0.0021942)*t107 + T(0.01991846)*t108 + T(1.219)*t111;
+  const T t115 = T(0.002343306779733333)*t84;
+  const T t116 = T(0.0025196676364)*t90 + T(3.5853228e-05)*t85;
+  const T t117 = T(0.002017839143333333)*t85 + T(3.5853228e-05)*t90;
+  const T t118 = -T(0.0021942)*t111 + T(0.002343306779733333)*t91 - T(0.01991846)*t110 - t116*t85 + 
+      t117*t90;
+  const T t119 = T(0.0025196676364)*t92 + T(0.01991846)*t109 + T(3.5853228e-05)*t93 + t115*t85 - 
+      t117*t84;
+  const T t120 = T(0.002017839143333333)*t93 + T(0.0021942)*t109 + T(3.5853228e-05)*t92 - t115*t90 + 
+      t116*t84;
+  const T t121 = c5*t84 + s5*t90;
+  const T t122 = c5*t90 - s5*t84;
+  const T t123 = c5*t91 + s5*t92;
+  const T t124 = c5*t92 - s5*t91;
+  const T t125 = c5*t109 + s5*t110;
+  const T t126 = c5*t110 - s5*t109;
+  const T t127 = -qd[4] - t85;
+  const T t128 = qd[4]*t122 + t123;
+  const T t129 = -qdd[4] - t93;
+  const T t130 = -qd[4]*t121 + t124;
+  const T t131 = t121*t127;
+  const T t132 = t121*t122;
+  const T t133 = t122*t127;
+  const T t134 = t121*t121;
+  const T t135 = t127*t127;
+  const T t136 = t122*t122;
+  const T t138 = -t130 + t131;
+  const T t139 = t129 + t132;
+  const T t141 = -t134 - t136;
+  const T t142 = -t128 + t133;
+  const T t144 = t128 + t133;
+  const T t145 = -t134 - t135;
+  const T t146 = -T(0.09465)*t138 + t125;
+  const T t147 = -T(0.09465)*t141 - t111;
+  const T t148 = -T(0.09465)*t144 + t126;
+  const T t149 = T(0.0021942)*t138 + T(0.01991846)*t139 + T(1.219)*t146;
+  const T t150 = T(0.0021942)*t141 + T(0.01991846)*t142 + T(1.219)*t147;
+  const T t151 = T(0.0021942)*t144 + T(0.01991846)*t145 + T(1.219)*t148;
+  const T t152 = T(0.0021604567797333333)*t121;
+  const T t153 = T(0.0025196676364)*t127 - T(3.5853228e-05)*t122;
+  const T t154 = T(0.0018349891433333332)*t122 - T(3.5853228e-05)*t127;
+  const T t155 = T(0.0021604567797333333)*t128 + T(0.0021942)*t148 - T(0.01991846)*t147 - t122*t153 + 
+      t127*t154;
+  const T t156 = T(0.0025196676364)*t129 + T(0.01991846)*t146 - T(3.5853228e-05)*t130 - t121*t154 + 
+      t122*t152;
+  const T t157 = T(0.0018349891433333332)*t130 - T(0.0021942)*t146 - T(3.5853228e-05)*t129 + t121*t153 - 
+      t127*t152;
+  const T t158 = c6*t121 + s6*t127;
+  const T t159 = c6*t127 - s6*t121;
+  const T t160 = c6*t128 + s6*t129;
+  const T t161 = c6*t129 - s6*t128;
+  const T t162 = c6*t146 + s6*t147;
+  const T t163 = c6*t147 - s6*t146;
+  const T t164 = qd[5] + t122;
+  const T t165 = qd[5]*t159 + t160;
+  const T t166 = -qd[5]*t158 + t161;
+  const T t167 = qdd[5] + t130;
+  const T t169 = t158*t164;
+  const T t170 = t159*t164;
+  const T t171 = t158*t158;
+  const T t172 = t159*t159;
+  const T t176 = t166 + t169;
+  const T t179 = -t165 + t170;
+  const T t182 = -t171 - t172;
+  const T t183 = T(0.0823)*t176 + t162;
+  const T t184 = T(0.0823)*t179 + t163;
+  const T t185 = T(0.0823)*t182 + t148;
+  const T t186 = -T(0.0002177761)*t176 + T(0.1879)*t183;
+  const T t187 = -T(0.0002177761)*t179 + T(0.1879)*t184;
+  const T t188 = -T(0.0002177761)*t182 + T(0.1879)*t185;
+  const T t189 = T(8.087716083323332e-05)*t158;
+  const T t190 = T(8.087716083323332e-05)*t159;
+  const T t191 = T(0.0001321171875)*t164;
+  const T t192 = T(0.0002177761)*t184 + T(8.087716083323332e-05)*t165 + t159*t191 - t164*t190;
+  const T t193 = -T(0.0002177761)*t183 + T(8.087716083323332e-05)*t166 - t158*t191 + t164*t189;
+  const T t194 = T(0.0001321171875)*t167 + t158*t190 - t159*t189;
+  const T t195 = c6*t186 - s6*t187;
+  const T t196 = c6*t187 + s6*t186;
+  const T t197 = -T(0.0823)*t196 + c6*t192 - s6*t193;
+  const T t198 = T(0.0823)*t195 + c6*t193 + s6*t192;
+  const T t199 = t149 + t195;
+  const T t200 = t150 + t196;
+  const T t201 = t151 + t188;
+  const T t202 = t155 + t197;
+  const T t203 = t156 + t198;
+  const T t204 = t157 + t194;
+  const T t205 = c5*t199 - s5*t201;
+  const T t206 = c5*t201 + s5*t199;
+  const T t207 = -T(0.09465)*t206 + c5*t202 - s5*t204;
+  const T t208 = T(0.09465)*t205 + c5*t204 + s5*t202;
+  const T t209 = t112 + t205;
+  const T t210 = t113 + t206;
+  const T t211 = t114 - t200;
+  const T t212 = t118 + t207;
+  const T t213 = t119 + t208;
+  const T t214 = t120 - t203;
+  const T t215 = c4*t209 + s4*t211;
+  const T t216 = -c4*t211 + s4*t209;
+  const T t217 = -T(0.10915)*t216 + c4*t212 + s4*t214;
+  const T t218 = T(0.10915)*t215 - c4*t214 + s4*t212;
+  const T t219 = t215 + t75;
+  const T t220 = t216 + t76;
+  const T t221 = t210 + t77;
+  const T t222 = t217 + t81;
+  const T t223 = t218 + t82;
+  const T t224 = t213 + t83;
+  const T t225 = -T(0.39225)*t220 + t224;
+  const T t226 = c3*t219 - s3*t220;
+  const T t227 = c3*t220 + s3*t219;
+  const T t228 = c3*t222 - s3*t223 + t221*t3;
+  const T t229 = c3*t223 + s3*t222 - t2*t221;
+  const T t230 = t2*t227 + t224 - t226*t3;
+  const T t232 = t227 + t39;
+  const T t233 = t221 + t40;
+  const T t234 = t228 + t44;
+  const T t235 = t229 + t45;
+  const T t236 = t230 + t46;
+  const T t237 = -T(0.425)*t232 + t236;
+  const T t241 = c2*t235 + s2*t234 - t0*t233;
+  const T t247 = t10 + t241;
+  tau[0] = t247;
+  tau[1] = t237;
+  tau[2] = t225;
+  tau[3] = t213;
+  tau[4] = -t203;
+  tau[5] = t194;
   T tau_f[6];
   friction(qd, tau_f);
   for (int i = 0; i < 6; ++i) tau[i] += tau_f[i];

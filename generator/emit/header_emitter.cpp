@@ -415,6 +415,23 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     recursive.set_outputs(symbolic::christoffel_coriolis(recursive, robot, symbols, parameters));
     coriolis.push_back(
         {"1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program", std::move(recursive)});
+    StraightLineProgram christoffel;
+    {
+      const std::vector<ex> gamma =
+          symbolic::christoffel_symbols(christoffel, robot, symbols, parameters);
+      std::vector<ex> c;
+      const size_t dof = static_cast<size_t>(n);
+      for (size_t i = 0; i < dof; ++i)
+        for (size_t j = 0; j < dof; ++j) {
+          ex cij = 0;
+          for (size_t k = 0; k < dof; ++k)
+            cij += gamma[(i * dof + j) * dof + k] * symbols.joint(static_cast<int>(k)).qd;
+          c.push_back(cij.expand());
+        }
+      christoffel.set_outputs(c);
+    }
+    coriolis.push_back(
+        {"sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program", std::move(christoffel)});
     if (expanded_coriolis)
       coriolis.push_back({"expanded Christoffel symbols", dynamics.coriolis_program()});
   }
@@ -449,6 +466,9 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     recursive.set_outputs(
         symbolic::newton_euler(recursive, robot, symbols, parameters, zero, zero, true));
     gravity.push_back({"Newton-Euler with qd = qdd = 0", std::move(recursive)});
+    StraightLineProgram composite;
+    composite.set_outputs(symbolic::composite_gravity(composite, robot, symbols, parameters));
+    gravity.insert(gravity.begin(), {"composite first moments", std::move(composite)});
     StraightLineProgram expanded;
     std::vector<ex> g;
     for (int i = 0; i < n; ++i) g.push_back(dynamics.gravity(i));
@@ -479,6 +499,19 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     recursive.set_outputs(
         symbolic::newton_euler(recursive, robot, symbols, parameters, qd, qdd, true));
     inverse.push_back({"recursive Newton-Euler, spatial form", std::move(recursive)});
+    // Gravity through the base acceleration costs a full set of acceleration terms in every link;
+    // the composite first moments may do it cheaper.
+    StraightLineProgram split;
+    {
+      const std::vector<ex> moving =
+          symbolic::newton_euler_classical(split, robot, symbols, parameters, qd, qdd, false);
+      const std::vector<ex> g = symbolic::composite_gravity(split, robot, symbols, parameters);
+      std::vector<ex> tau;
+      for (size_t i = 0; i < moving.size(); ++i) tau.push_back(split.define(moving[i] + g[i]));
+      split.set_outputs(tau);
+    }
+    inverse.push_back(
+        {"link-frame Newton-Euler without gravity + composite first moments", std::move(split)});
     if (expanded_coriolis) {
       StraightLineProgram expanded;
       std::vector<ex> tau;

@@ -109,7 +109,25 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
   auto name = [&](const ExVec3& v) { return algebra.vec(v); };
 
   // Forward recursion (7.107-7.110): omega, omegadot and the acceleration of the origin minus g.
+  // omegadot x r + omega x (omega x r) = U r for every point r of a link, with
+  // U = S(omegadot) + S(omega) S(omega) (Khalil and Dombre's "customized" Newton-Euler): U is
+  // named once per link and serves the acceleration of the link origin, of the next joint origin
+  // and the first-moment terms of the body force.
+  auto rigid_acceleration_matrix = [&](const ExVec3& w, const ExVec3& wd) {
+    ExMat3 ww;  // S(w) S(w) = w w^T - |w|^2 1
+    for (int r = 0; r < 3; ++r)
+      for (int c = r + 1; c < 3; ++c) ww[r][c] = ww[c][r] = program.define((w[r] * w[c]).expand());
+    ExVec3 square;
+    for (int r = 0; r < 3; ++r) square[r] = program.define((w[r] * w[r]).expand());
+    for (int r = 0; r < 3; ++r) ww[r][r] = -(square[(r + 1) % 3] + square[(r + 2) % 3]);
+    const ExMat3 s{ExVec3{0, -wd[2], wd[1]}, ExVec3{wd[2], 0, -wd[0]}, ExVec3{-wd[1], wd[0], 0}};
+    ExMat3 u;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) u[r][c] = program.define((s[r][c] + ww[r][c]).expand());
+    return u;
+  };
   ExVec3 omega_parent{0, 0, 0}, omega_dot_parent{0, 0, 0};
+  ExMat3 u_parent{};
   ExVec3 acc_parent = with_gravity ? scale(-1, robot.gravity) : ExVec3{0, 0, 0};
   std::vector<ForceVector> body_force(n);
   std::vector<ex> rotor_torque(n, 0);
@@ -131,8 +149,7 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
     ExVec3 acc_joint = acc_parent;
     if (!(g.pre.translation[0].is_zero() && g.pre.translation[1].is_zero() &&
           g.pre.translation[2].is_zero()))
-      acc_joint = name(add(add(acc_parent, cross(omega_dot_parent, g.pre.translation)),
-                           cross(omega_parent, name(cross(omega_parent, g.pre.translation)))));
+      acc_joint = name(add(acc_parent, model::multiply(u_parent, g.pre.translation)));
     const ExMat3 et = transpose(a.rotation);
     const ExVec3 omega_p = name(model::multiply(et, omega_parent));
     const ExVec3 omega_dot_p = name(model::multiply(et, omega_dot_parent));
@@ -149,17 +166,19 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
       r = name(model::multiply(et, sub(a.translation, g.pre.translation)));
       acc = name(add(add(acc, scale(qdd[i], a_i)), scale((2 * qd[i]).expand(), cross(omega, a_i))));
     }
-    acc = name(add(add(acc, cross(omega_dot, r)), cross(omega, name(cross(omega, r)))));
+    const ExMat3 u = rigid_acceleration_matrix(omega, omega_dot);
+    if (!(r[0].is_zero() && r[1].is_zero() && r[2].is_zero()))
+      acc = name(add(acc, model::multiply(u, r)));
     const RigidBodyInertia body = parameters.carried_body(static_cast<int>(i));
     const ExVec3& h = body.first_moment;
     ForceVector& f = body_force[i];
-    f.force = name(
-        add(add(scale(body.mass, acc), cross(omega_dot, h)), cross(omega, name(cross(omega, h)))));
+    f.force = name(add(scale(body.mass, acc), model::multiply(u, h)));
     f.moment = name(add(add(model::multiply(body.inertia, omega_dot),
                             cross(omega, name(model::multiply(body.inertia, omega)))),
                         cross(h, acc)));
     omega_parent = omega;
     omega_dot_parent = omega_dot;
+    u_parent = u;
     acc_parent = acc;
   }
 
@@ -175,6 +194,32 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
     tau[i] = program.define((algebra.dot(chain.axis[i], f) + rotor_torque[i]).expand());
   }
   return tau;
+}
+
+std::vector<ex> composite_gravity(StraightLineProgram& program, const model::RobotModel& robot,
+                                  const SymbolTable& symbols, const DynamicParameters& parameters) {
+  const SpatialAlgebra algebra = named_algebra(program);
+  const ChainData chain = chain_data(robot, symbols, algebra);
+  const size_t n = static_cast<size_t>(robot.dof());
+  // Only the mass and first moment of each composite are used: the inertia entries
+  // inertia_to_parent names are dead code and never emitted.
+  std::vector<SpatialInertia> composite(n);
+  for (size_t k = n; k-- > 0;) {
+    composite[k] = parameters.carried_body(static_cast<int>(k));
+    if (k + 1 < n)
+      composite[k] = algebra.add(
+          composite[k], algebra.inertia_to_parent(chain.transform[k + 1], composite[k + 1]));
+  }
+  std::vector<ex> g(n, 0);
+  ExVec3 gravity = robot.gravity;
+  for (size_t i = 0; i < n; ++i) {
+    gravity = algebra.vec(model::multiply(transpose(chain.transform[i].rotation), gravity));
+    ForceVector w;
+    w.moment = cross(composite[i].first_moment, gravity);
+    w.force = scale(composite[i].mass, gravity);
+    g[i] = program.define((-algebra.dot(chain.axis[i], w)).expand());
+  }
+  return g;
 }
 
 std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::RobotModel& robot,

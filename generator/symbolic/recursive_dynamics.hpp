@@ -39,6 +39,14 @@ std::vector<GiNaC::ex> newton_euler_classical(StraightLineProgram& program,
                                               const std::vector<GiNaC::ex>& qd,
                                               const std::vector<GiNaC::ex>& qdd, bool with_gravity);
 
+/// g(q) from composite first moments (seed 000: g_i = -z_i^T (sum over the links and rotors
+/// beyond joint i of their gravity moments about the joint)): g^i = R_i^T g^{i-1}, the composite
+/// mass and first moment of links i..n in frame i, and g_i = -S_i . (h_c x g^i; m_c g^i). No
+/// velocities, so cheaper than Newton-Euler with qd = qdd = 0.
+std::vector<GiNaC::ex> composite_gravity(StraightLineProgram& program,
+                                         const model::RobotModel& robot, const SymbolTable& symbols,
+                                         const DynamicParameters& parameters);
+
 /// B(q), n x n row-major (both triangles filled with the same expressions).
 std::vector<GiNaC::ex> composite_rigid_body(StraightLineProgram& program,
                                             const model::RobotModel& robot,
