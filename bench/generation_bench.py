@@ -4,6 +4,8 @@ the op counts of every emitted function (as dyngen reports them, the same number
 code states in its `// Total ops:` comments), the header size, and the header's compile time at
 -O2 (one translation unit instantiating every function for double).
 
+Also the wall time with --symbolic-params and with --report (header and report together).
+
 Usage: bench/generation_bench.py [--dyngen build/bin/dyngen] [--runs 5] [robots/*.yaml ...]
 Prints a Markdown report on stdout (paste into bench/RESULTS.md).
 """
@@ -35,9 +37,10 @@ template double m::potential_energy<double>(const double*);
 """
 
 
-def run_dyngen(dyngen, robot, out_dir):
+def run_dyngen(dyngen, robot, out_dir, flags=()):
     start = time.perf_counter()
-    result = subprocess.run([dyngen, robot, "-o", out_dir], capture_output=True, text=True, check=True)
+    result = subprocess.run([dyngen, robot, "-o", out_dir, *flags], capture_output=True, text=True,
+                            check=True)
     wall = time.perf_counter() - start
     stages, functions = {}, {}
     for line in result.stderr.splitlines():
@@ -64,8 +67,8 @@ def main():
           f"{platform.platform()}  ")
     print(f"Date: {time.strftime('%Y-%m-%d')}; command: `bench/generation_bench.py --runs {args.runs}`; "
           f"compile: `{args.cxx} -std=c++17 -O2 -c` (one TU, every function for double)\n")
-    print("| robot | wall (median) | stages (median s) | header | compile -O2 |")
-    print("|---|---|---|---|---|")
+    print("| robot | wall (median) | stages (median s) | header | compile -O2 | wall, `--symbolic-params` | wall, `--report` |")
+    print("|---|---|---|---|---|---|---|")
     op_rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for robot in robots:
@@ -83,8 +86,16 @@ def main():
             subprocess.run([args.cxx, "-std=c++17", "-O2", "-c", tu, "-I", tmp, "-o", tu + ".o"], check=True)
             compile_s = time.perf_counter() - start
             stage_text = ", ".join(f"{k} {statistics.median(v):.3f}" for k, v in stage_runs.items())
+            symbolic = statistics.median(
+                run_dyngen(args.dyngen, robot, os.path.join(tmp, "symbolic"), ["--symbolic-params"])[0]
+                for _ in range(args.runs))
+            report = statistics.median(
+                run_dyngen(args.dyngen, robot, os.path.join(tmp, "report"),
+                           ["--report", os.path.join(tmp, "report", name + ".md")])[0]
+                for _ in range(args.runs))
             print(f"| {name} | {statistics.median(walls):.3f} s | {stage_text} | "
-                  f"{os.path.getsize(header) / 1024:.1f} KiB | {compile_s:.1f} s |")
+                  f"{os.path.getsize(header) / 1024:.1f} KiB | {compile_s:.1f} s | {symbolic:.3f} s | "
+                  f"{report:.3f} s |")
             op_rows.append((name, functions))
     names = list(op_rows[0][1].keys())
     print("\nOps per function (multiplications + additions; trig calls in parentheses):\n")
