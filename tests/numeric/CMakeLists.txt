@@ -15,11 +15,15 @@ function(dyngen_numeric_tests robot robot_file variant)
     set(flags --symbolic-params --christoffel)
     set(defines DYNGEN_SYMBOLIC_PARAMS=1 DYNGEN_CHRISTOFFEL=1)
   endif()
+  string(REPLACE ";" " " variant_text "${flags}")
+  if(variant_text)
+    set(variant_text "(${variant_text}) ")
+  endif()
   add_custom_command(
     OUTPUT ${header}
     COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${dir} --quiet ${flags}
     DEPENDS dyngen ${robot_file} ${DYNGEN_TEMPLATE_FILES}
-    COMMENT "dyngen: generating ${robot}.hpp ${flags}"
+    COMMENT "dyngen: generating ${variant_text}${robot}.hpp"
     VERBATIM)
   set(test test_generated${variant}_${robot})
   add_executable(${test} generated_model_test.cpp ${header})
