@@ -38,9 +38,15 @@ struct Traits {
 /// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
 /// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
 /// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumStandardParams = 28;  // the regressor's columns
 constexpr int kNumParams = 28;
 constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2"};
 constexpr double kParams[kNumParams] = {22, 0, -5, 0, 1.75, 0, 0, 0.1, 0, 1.7502, 2e-04, 10, 0, 0, -2.5, 0.825, 0, 0, 0.825, 0, 0.05, 2e-04, 0, 0, 0, 0, 0, 0};
+
+/// The base (identifiable) parameters: "R" marks one that absorbs others (see
+/// base_parameters()).
+constexpr int kNumBaseParams = 8;
+constexpr const char* kBaseParamNames[kNumBaseParams] = {"m1R", "Im1R", "m2R", "Fv1", "Fcp1R", "Fv2", "Fcp2", "Fcn2"};
 
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
@@ -155,6 +161,115 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   T tau_f[2];
   friction(qd, tau_f);
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+template <class T>
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  (void)q;
+  // Total ops: 3 (2 mul, 1 add, 0 div, 0 trig)
+  const T t1 = T(9.81) + qdd[0];
+  const T t18 = T(250000)*qdd[0];
+  const T t19 = T(250000)*qdd[1];
+  Y[0] = t1;
+  Y[1] = T(0);
+  Y[2] = T(0);
+  Y[3] = T(0);
+  Y[4] = T(0);
+  Y[5] = T(0);
+  Y[6] = T(0);
+  Y[7] = T(0);
+  Y[8] = T(0);
+  Y[9] = T(0);
+  Y[10] = t18;
+  Y[11] = t1;
+  Y[12] = T(0);
+  Y[13] = T(0);
+  Y[14] = T(0);
+  Y[15] = T(0);
+  Y[16] = T(0);
+  Y[17] = T(0);
+  Y[18] = T(0);
+  Y[19] = T(0);
+  Y[20] = T(0);
+  Y[21] = T(0);
+  Y[22] = qd[0];
+  Y[23] = (qd[0] > T(0) ? T(1) : T(0));
+  Y[24] = (qd[0] < T(0) ? T(1) : T(0));
+  Y[25] = T(0);
+  Y[26] = T(0);
+  Y[27] = T(0);
+  Y[28] = T(0);
+  Y[29] = T(0);
+  Y[30] = T(0);
+  Y[31] = T(0);
+  Y[32] = T(0);
+  Y[33] = T(0);
+  Y[34] = T(0);
+  Y[35] = T(0);
+  Y[36] = T(0);
+  Y[37] = T(0);
+  Y[38] = T(0);
+  Y[39] = qdd[1];
+  Y[40] = T(0);
+  Y[41] = T(0);
+  Y[42] = T(0);
+  Y[43] = T(0);
+  Y[44] = T(0);
+  Y[45] = T(0);
+  Y[46] = T(0);
+  Y[47] = T(0);
+  Y[48] = T(0);
+  Y[49] = t19;
+  Y[50] = T(0);
+  Y[51] = T(0);
+  Y[52] = T(0);
+  Y[53] = qd[1];
+  Y[54] = (qd[1] > T(0) ? T(1) : T(0));
+  Y[55] = (qd[1] < T(0) ? T(1) : T(0));
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  (void)q;
+  // Total ops: 2 (1 mul, 1 add, 0 div, 0 trig)
+  const T t1 = T(9.81) + qdd[0];
+  const T t18 = T(250000)*qdd[0];
+  Yb[0] = t1;
+  Yb[1] = t18;
+  Yb[2] = t1;
+  Yb[3] = qd[0];
+  Yb[4] = (qd[0] > T(0) ? T(1) : T(0));
+  Yb[5] = T(0);
+  Yb[6] = T(0);
+  Yb[7] = T(0);
+  Yb[8] = T(0);
+  Yb[9] = T(0);
+  Yb[10] = qdd[1];
+  Yb[11] = T(0);
+  Yb[12] = T(0);
+  Yb[13] = qd[1];
+  Yb[14] = (qd[1] > T(0) ? T(1) : T(0));
+  Yb[15] = (qd[1] < T(0) ? T(1) : T(0));
+}
+
+/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
+/// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
+/// the exact multiples of those it cannot be told apart from.
+template <class T>
+void base_parameters(const T* params, T* base) {
+  // Total ops: 9 (4 mul, 5 add, 0 div, 0 trig)
+  base[0] = params[0] - T(250000)*params[21] + T(0.1019367991845056)*params[24];  // m1R
+  base[1] = params[10] - T(4.0774719673802243e-07)*params[24];  // Im1R
+  base[2] = params[11] + T(250000)*params[21];  // m2R
+  base[3] = params[22];  // Fv1
+  base[4] = params[23] - params[24];  // Fcp1R
+  base[5] = params[25];  // Fv2
+  base[6] = params[26];  // Fcp2
+  base[7] = params[27];  // Fcn2
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).

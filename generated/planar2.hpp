@@ -38,9 +38,15 @@ struct Traits {
 /// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
 /// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
 /// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumStandardParams = 28;  // the regressor's columns
 constexpr int kNumParams = 28;
 constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2"};
 constexpr double kParams[kNumParams] = {55, -25, 0, 0, 1, 0, 0, 22.5, 0, 22.51, 0.01, 50, -25, 0, 0, 1, 0, 0, 22.5, 0, 22.5, 0.01, 0, 0, 0, 0, 0, 0};
+
+/// The base (identifiable) parameters: "R" marks one that absorbs others (see
+/// base_parameters()).
+constexpr int kNumBaseParams = 13;
+constexpr const char* kBaseParamNames[kNumBaseParams] = {"mx1R", "my1", "Izz1R", "mx2R", "my2", "Izz2R", "Im2", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2"};
 
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
@@ -199,6 +205,190 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   T tau_f[2];
   friction(qd, tau_f);
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+template <class T>
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 58 (28 mul, 26 add, 0 div, 4 trig)
+  const T t1 = T(9.81)*s1;
+  const T t2 = T(9.81)*c1;
+  const T t3 = qd[0]*qd[0];
+  const T t4 = t1 - t3;
+  const T t5 = qdd[0] + t2;
+  const T t16 = c2*t4 + s2*t5;
+  const T t17 = c2*t5 - s2*t4;
+  const T t18 = qd[0] + qd[1];
+  const T t19 = qdd[0] + qdd[1];
+  const T t20 = t18*t18;
+  const T t21 = t16 - t20;
+  const T t22 = t17 + t19;
+  const T t45 = qdd[0] + t5;
+  const T t46 = -t3 - t4;
+  const T t47 = T(10000)*qdd[0];
+  const T t48 = c2*t22 + s2*t21;
+  const T t49 = c2*t21 - s2*t22;
+  const T t50 = c2*t48 - s2*t49;
+  const T t51 = t48 + t50;
+  const T t52 = c2*t19 - s2*t20;
+  const T t53 = -c2*t20 - s2*t19;
+  const T t54 = c2*t52 - s2*t53 + t22;
+  const T t55 = t52 + t54;
+  const T t56 = t19 + t22;
+  const T t57 = -c2*t19 + s2*t20;
+  const T t58 = c2*t53 - s2*t57 - t21;
+  const T t59 = t53 + t58;
+  const T t60 = -t20 - t21;
+  const T t61 = T(100)*qdd[1];
+  const T t62 = T(100)*qdd[0] + T(10000)*qdd[1];
+  Y[0] = t5;
+  Y[1] = t45;
+  Y[2] = t46;
+  Y[3] = T(0);
+  Y[4] = T(0);
+  Y[5] = T(0);
+  Y[6] = T(0);
+  Y[7] = T(0);
+  Y[8] = T(0);
+  Y[9] = qdd[0];
+  Y[10] = t47;
+  Y[11] = t51;
+  Y[12] = t55;
+  Y[13] = t59;
+  Y[14] = T(0);
+  Y[15] = T(0);
+  Y[16] = T(0);
+  Y[17] = T(0);
+  Y[18] = T(0);
+  Y[19] = T(0);
+  Y[20] = t19;
+  Y[21] = t61;
+  Y[22] = qd[0];
+  Y[23] = (qd[0] > T(0) ? T(1) : T(0));
+  Y[24] = (qd[0] < T(0) ? T(1) : T(0));
+  Y[25] = T(0);
+  Y[26] = T(0);
+  Y[27] = T(0);
+  Y[28] = T(0);
+  Y[29] = T(0);
+  Y[30] = T(0);
+  Y[31] = T(0);
+  Y[32] = T(0);
+  Y[33] = T(0);
+  Y[34] = T(0);
+  Y[35] = T(0);
+  Y[36] = T(0);
+  Y[37] = T(0);
+  Y[38] = T(0);
+  Y[39] = t22;
+  Y[40] = t56;
+  Y[41] = t60;
+  Y[42] = T(0);
+  Y[43] = T(0);
+  Y[44] = T(0);
+  Y[45] = T(0);
+  Y[46] = T(0);
+  Y[47] = T(0);
+  Y[48] = t19;
+  Y[49] = t62;
+  Y[50] = T(0);
+  Y[51] = T(0);
+  Y[52] = T(0);
+  Y[53] = qd[1];
+  Y[54] = (qd[1] > T(0) ? T(1) : T(0));
+  Y[55] = (qd[1] < T(0) ? T(1) : T(0));
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 47 (21 mul, 22 add, 0 div, 4 trig)
+  const T t1 = T(9.81)*s1;
+  const T t2 = T(9.81)*c1;
+  const T t3 = qd[0]*qd[0];
+  const T t4 = t1 - t3;
+  const T t5 = qdd[0] + t2;
+  const T t16 = c2*t4 + s2*t5;
+  const T t17 = c2*t5 - s2*t4;
+  const T t18 = qd[0] + qd[1];
+  const T t19 = qdd[0] + qdd[1];
+  const T t20 = t18*t18;
+  const T t21 = t16 - t20;
+  const T t22 = t17 + t19;
+  const T t45 = qdd[0] + t5;
+  const T t46 = -t3 - t4;
+  const T t52 = c2*t19 - s2*t20;
+  const T t53 = -c2*t20 - s2*t19;
+  const T t54 = c2*t52 - s2*t53 + t22;
+  const T t55 = t52 + t54;
+  const T t56 = t19 + t22;
+  const T t57 = -c2*t19 + s2*t20;
+  const T t58 = c2*t53 - s2*t57 - t21;
+  const T t59 = t53 + t58;
+  const T t60 = -t20 - t21;
+  const T t61 = T(100)*qdd[1];
+  const T t62 = T(100)*qdd[0] + T(10000)*qdd[1];
+  Yb[0] = t45;
+  Yb[1] = t46;
+  Yb[2] = qdd[0];
+  Yb[3] = t55;
+  Yb[4] = t59;
+  Yb[5] = t19;
+  Yb[6] = t61;
+  Yb[7] = qd[0];
+  Yb[8] = (qd[0] > T(0) ? T(1) : T(0));
+  Yb[9] = (qd[0] < T(0) ? T(1) : T(0));
+  Yb[10] = T(0);
+  Yb[11] = T(0);
+  Yb[12] = T(0);
+  Yb[13] = T(0);
+  Yb[14] = T(0);
+  Yb[15] = T(0);
+  Yb[16] = t56;
+  Yb[17] = t60;
+  Yb[18] = t19;
+  Yb[19] = t62;
+  Yb[20] = T(0);
+  Yb[21] = T(0);
+  Yb[22] = T(0);
+  Yb[23] = qd[1];
+  Yb[24] = (qd[1] > T(0) ? T(1) : T(0));
+  Yb[25] = (qd[1] < T(0) ? T(1) : T(0));
+}
+
+/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
+/// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
+/// the exact multiples of those it cannot be told apart from.
+template <class T>
+void base_parameters(const T* params, T* base) {
+  // Total ops: 8 (1 mul, 7 add, 0 div, 0 trig)
+  base[0] = params[1] + params[0] + params[11];  // mx1R
+  base[1] = params[2];  // my1
+  base[2] = params[9] - params[0] + T(10000)*params[10] - params[11];  // Izz1R
+  base[3] = params[12] + params[11];  // mx2R
+  base[4] = params[13];  // my2
+  base[5] = params[20] - params[11];  // Izz2R
+  base[6] = params[21];  // Im2
+  base[7] = params[22];  // Fv1
+  base[8] = params[23];  // Fcp1
+  base[9] = params[24];  // Fcn1
+  base[10] = params[25];  // Fv2
+  base[11] = params[26];  // Fcp2
+  base[12] = params[27];  // Fcn2
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).

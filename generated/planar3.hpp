@@ -38,9 +38,15 @@ struct Traits {
 /// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin
 /// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb
 /// torque for qd > 0 and for qd < 0). kParams: the robot file's values.
+constexpr int kNumStandardParams = 42;  // the regressor's columns
 constexpr int kNumParams = 42;
 constexpr const char* kParamNames[kNumParams] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "Im1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "Im2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "Im3", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3"};
 constexpr double kParams[kNumParams] = {10, -5, 0, 0, 0.0125, 0, 0, 3.339583333333333, 0, 3.339583333333333, 0, 8, -3.2, 0, 0, 0.01, 0, 0, 1.7116666666666667, 0, 1.7116666666666667, 0, 4, -1, 0, 0, 0.005, 0, 0, 0.3358333333333333, 0, 0.3358333333333333, 0, 0.5, 0.2, -0.2, 0.5, 0.2, -0.2, 0.5, 0.2, -0.2};
+
+/// The base (identifiable) parameters: "R" marks one that absorbs others (see
+/// base_parameters()).
+constexpr int kNumBaseParams = 18;
+constexpr const char* kBaseParamNames[kNumBaseParams] = {"mx1R", "my1", "Izz1R", "mx2R", "my2", "Izz2R", "mx3R", "my3", "Izz3R", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3"};
 
 /// Tool frame in the base frame: pose (4x4 row-major) from q (n).
 template <class T>
@@ -325,6 +331,358 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   T tau_f[3];
   friction(qd, tau_f);
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+template <class T>
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 147 (80 mul, 61 add, 0 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(9.81)*s1;
+  const T t5 = T(9.81)*c1;
+  const T t6 = qd[0]*qd[0];
+  const T t7 = t4 - t6;
+  const T t8 = qdd[0] + t5;
+  const T t17 = c2*t7 + s2*t8;
+  const T t18 = c2*t8 - s2*t7;
+  const T t19 = qd[0] + qd[1];
+  const T t20 = qdd[0] + qdd[1];
+  const T t21 = t19*t19;
+  const T t22 = -T(0.8)*t21 + t17;
+  const T t23 = T(0.8)*t20 + t18;
+  const T t32 = c3*t22 + s3*t23;
+  const T t33 = c3*t23 - s3*t22;
+  const T t34 = qd[2] + t19;
+  const T t35 = qdd[2] + t20;
+  const T t36 = t34*t34;
+  const T t37 = -T(0.5)*t36 + t32;
+  const T t38 = T(0.5)*t35 + t33;
+  const T t70 = qdd[0] + t8;
+  const T t71 = -t6 - t7;
+  const T t72 = c2*t23 + s2*t22;
+  const T t73 = c2*t22 - s2*t23;
+  const T t74 = t0*t72 - t1*t73;
+  const T t75 = t72 + t74;
+  const T t76 = T(0.8)*t23;
+  const T t77 = c2*t20 - s2*t21;
+  const T t78 = -c2*t21 - s2*t20;
+  const T t79 = t0*t77 - t1*t78 + t23;
+  const T t80 = t77 + t79;
+  const T t81 = T(0.8)*t20 + t23;
+  const T t82 = -c2*t20 + s2*t21;
+  const T t83 = t0*t78 - t1*t82 - t22;
+  const T t84 = t78 + t83;
+  const T t85 = -T(0.8)*t21 - t22;
+  const T t86 = c3*t37 - s3*t38;
+  const T t87 = c3*t38 + s3*t37;
+  const T t88 = c2*t87 + s2*t86;
+  const T t89 = t2*t87 - t3*t86;
+  const T t90 = c2*t86 - s2*t87;
+  const T t91 = t0*t88 - t1*t90 + t89;
+  const T t92 = t88 + t91;
+  const T t93 = T(0.8)*t87 + t89;
+  const T t94 = T(0.5)*t38;
+  const T t95 = -c3*t36 - s3*t35;
+  const T t96 = c3*t35 - s3*t36;
+  const T t97 = c2*t96 + s2*t95;
+  const T t98 = t2*t96 - t3*t95 + t38;
+  const T t99 = c2*t95 - s2*t96;
+  const T t100 = t0*t97 - t1*t99 + t98;
+  const T t101 = t100 + t97;
+  const T t102 = T(0.8)*t96 + t98;
+  const T t103 = T(0.5)*t35 + t38;
+  const T t104 = -c3*t35 + s3*t36;
+  const T t105 = c2*t95 + s2*t104;
+  const T t106 = -t104*t3 + t2*t95 - t37;
+  const T t107 = c2*t104 - s2*t95;
+  const T t108 = t0*t105 - t1*t107 + t106;
+  const T t109 = t105 + t108;
+  const T t110 = T(0.8)*t95 + t106;
+  const T t111 = -T(0.5)*t36 - t37;
+  Y[0] = t8;
+  Y[1] = t70;
+  Y[2] = t71;
+  Y[3] = T(0);
+  Y[4] = T(0);
+  Y[5] = T(0);
+  Y[6] = T(0);
+  Y[7] = T(0);
+  Y[8] = T(0);
+  Y[9] = qdd[0];
+  Y[10] = T(0);
+  Y[11] = t75;
+  Y[12] = t80;
+  Y[13] = t84;
+  Y[14] = T(0);
+  Y[15] = T(0);
+  Y[16] = T(0);
+  Y[17] = T(0);
+  Y[18] = T(0);
+  Y[19] = T(0);
+  Y[20] = t20;
+  Y[21] = T(0);
+  Y[22] = t92;
+  Y[23] = t101;
+  Y[24] = t109;
+  Y[25] = T(0);
+  Y[26] = T(0);
+  Y[27] = T(0);
+  Y[28] = T(0);
+  Y[29] = T(0);
+  Y[30] = T(0);
+  Y[31] = t35;
+  Y[32] = T(0);
+  Y[33] = qd[0];
+  Y[34] = (qd[0] > T(0) ? T(1) : T(0));
+  Y[35] = (qd[0] < T(0) ? T(1) : T(0));
+  Y[36] = T(0);
+  Y[37] = T(0);
+  Y[38] = T(0);
+  Y[39] = T(0);
+  Y[40] = T(0);
+  Y[41] = T(0);
+  Y[42] = T(0);
+  Y[43] = T(0);
+  Y[44] = T(0);
+  Y[45] = T(0);
+  Y[46] = T(0);
+  Y[47] = T(0);
+  Y[48] = T(0);
+  Y[49] = T(0);
+  Y[50] = T(0);
+  Y[51] = T(0);
+  Y[52] = T(0);
+  Y[53] = t76;
+  Y[54] = t81;
+  Y[55] = t85;
+  Y[56] = T(0);
+  Y[57] = T(0);
+  Y[58] = T(0);
+  Y[59] = T(0);
+  Y[60] = T(0);
+  Y[61] = T(0);
+  Y[62] = t20;
+  Y[63] = T(0);
+  Y[64] = t93;
+  Y[65] = t102;
+  Y[66] = t110;
+  Y[67] = T(0);
+  Y[68] = T(0);
+  Y[69] = T(0);
+  Y[70] = T(0);
+  Y[71] = T(0);
+  Y[72] = T(0);
+  Y[73] = t35;
+  Y[74] = T(0);
+  Y[75] = T(0);
+  Y[76] = T(0);
+  Y[77] = T(0);
+  Y[78] = qd[1];
+  Y[79] = (qd[1] > T(0) ? T(1) : T(0));
+  Y[80] = (qd[1] < T(0) ? T(1) : T(0));
+  Y[81] = T(0);
+  Y[82] = T(0);
+  Y[83] = T(0);
+  Y[84] = T(0);
+  Y[85] = T(0);
+  Y[86] = T(0);
+  Y[87] = T(0);
+  Y[88] = T(0);
+  Y[89] = T(0);
+  Y[90] = T(0);
+  Y[91] = T(0);
+  Y[92] = T(0);
+  Y[93] = T(0);
+  Y[94] = T(0);
+  Y[95] = T(0);
+  Y[96] = T(0);
+  Y[97] = T(0);
+  Y[98] = T(0);
+  Y[99] = T(0);
+  Y[100] = T(0);
+  Y[101] = T(0);
+  Y[102] = T(0);
+  Y[103] = T(0);
+  Y[104] = T(0);
+  Y[105] = T(0);
+  Y[106] = t94;
+  Y[107] = t103;
+  Y[108] = t111;
+  Y[109] = T(0);
+  Y[110] = T(0);
+  Y[111] = T(0);
+  Y[112] = T(0);
+  Y[113] = T(0);
+  Y[114] = T(0);
+  Y[115] = t35;
+  Y[116] = T(0);
+  Y[117] = T(0);
+  Y[118] = T(0);
+  Y[119] = T(0);
+  Y[120] = T(0);
+  Y[121] = T(0);
+  Y[122] = T(0);
+  Y[123] = qd[2];
+  Y[124] = (qd[2] > T(0) ? T(1) : T(0));
+  Y[125] = (qd[2] < T(0) ? T(1) : T(0));
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 113 (59 mul, 48 add, 0 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(9.81)*s1;
+  const T t5 = T(9.81)*c1;
+  const T t6 = qd[0]*qd[0];
+  const T t7 = t4 - t6;
+  const T t8 = qdd[0] + t5;
+  const T t17 = c2*t7 + s2*t8;
+  const T t18 = c2*t8 - s2*t7;
+  const T t19 = qd[0] + qd[1];
+  const T t20 = qdd[0] + qdd[1];
+  const T t21 = t19*t19;
+  const T t22 = -T(0.8)*t21 + t17;
+  const T t23 = T(0.8)*t20 + t18;
+  const T t32 = c3*t22 + s3*t23;
+  const T t33 = c3*t23 - s3*t22;
+  const T t34 = qd[2] + t19;
+  const T t35 = qdd[2] + t20;
+  const T t36 = t34*t34;
+  const T t37 = -T(0.5)*t36 + t32;
+  const T t38 = T(0.5)*t35 + t33;
+  const T t70 = qdd[0] + t8;
+  const T t71 = -t6 - t7;
+  const T t77 = c2*t20 - s2*t21;
+  const T t78 = -c2*t21 - s2*t20;
+  const T t79 = t0*t77 - t1*t78 + t23;
+  const T t80 = t77 + t79;
+  const T t81 = T(0.8)*t20 + t23;
+  const T t82 = -c2*t20 + s2*t21;
+  const T t83 = t0*t78 - t1*t82 - t22;
+  const T t84 = t78 + t83;
+  const T t85 = -T(0.8)*t21 - t22;
+  const T t95 = -c3*t36 - s3*t35;
+  const T t96 = c3*t35 - s3*t36;
+  const T t97 = c2*t96 + s2*t95;
+  const T t98 = t2*t96 - t3*t95 + t38;
+  const T t99 = c2*t95 - s2*t96;
+  const T t100 = t0*t97 - t1*t99 + t98;
+  const T t101 = t100 + t97;
+  const T t102 = T(0.8)*t96 + t98;
+  const T t103 = T(0.5)*t35 + t38;
+  const T t104 = -c3*t35 + s3*t36;
+  const T t105 = c2*t95 + s2*t104;
+  const T t106 = -t104*t3 + t2*t95 - t37;
+  const T t107 = c2*t104 - s2*t95;
+  const T t108 = t0*t105 - t1*t107 + t106;
+  const T t109 = t105 + t108;
+  const T t110 = T(0.8)*t95 + t106;
+  const T t111 = -T(0.5)*t36 - t37;
+  Yb[0] = t70;
+  Yb[1] = t71;
+  Yb[2] = qdd[0];
+  Yb[3] = t80;
+  Yb[4] = t84;
+  Yb[5] = t20;
+  Yb[6] = t101;
+  Yb[7] = t109;
+  Yb[8] = t35;
+  Yb[9] = qd[0];
+  Yb[10] = (qd[0] > T(0) ? T(1) : T(0));
+  Yb[11] = (qd[0] < T(0) ? T(1) : T(0));
+  Yb[12] = T(0);
+  Yb[13] = T(0);
+  Yb[14] = T(0);
+  Yb[15] = T(0);
+  Yb[16] = T(0);
+  Yb[17] = T(0);
+  Yb[18] = T(0);
+  Yb[19] = T(0);
+  Yb[20] = T(0);
+  Yb[21] = t81;
+  Yb[22] = t85;
+  Yb[23] = t20;
+  Yb[24] = t102;
+  Yb[25] = t110;
+  Yb[26] = t35;
+  Yb[27] = T(0);
+  Yb[28] = T(0);
+  Yb[29] = T(0);
+  Yb[30] = qd[1];
+  Yb[31] = (qd[1] > T(0) ? T(1) : T(0));
+  Yb[32] = (qd[1] < T(0) ? T(1) : T(0));
+  Yb[33] = T(0);
+  Yb[34] = T(0);
+  Yb[35] = T(0);
+  Yb[36] = T(0);
+  Yb[37] = T(0);
+  Yb[38] = T(0);
+  Yb[39] = T(0);
+  Yb[40] = T(0);
+  Yb[41] = T(0);
+  Yb[42] = t103;
+  Yb[43] = t111;
+  Yb[44] = t35;
+  Yb[45] = T(0);
+  Yb[46] = T(0);
+  Yb[47] = T(0);
+  Yb[48] = T(0);
+  Yb[49] = T(0);
+  Yb[50] = T(0);
+  Yb[51] = qd[2];
+  Yb[52] = (qd[2] > T(0) ? T(1) : T(0));
+  Yb[53] = (qd[2] < T(0) ? T(1) : T(0));
+}
+
+/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
+/// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
+/// the exact multiples of those it cannot be told apart from.
+template <class T>
+void base_parameters(const T* params, T* base) {
+  // Total ops: 18 (6 mul, 12 add, 0 div, 0 trig)
+  base[0] = params[1] + params[0] + params[11] + params[22];  // mx1R
+  base[1] = params[2];  // my1
+  base[2] = params[9] - params[0] - params[11] - params[22];  // Izz1R
+  base[3] = params[12] + T(0.8)*params[11] + T(0.8)*params[22];  // mx2R
+  base[4] = params[13];  // my2
+  base[5] = params[20] - T(0.64)*params[11] - T(0.64)*params[22];  // Izz2R
+  base[6] = params[23] + T(0.5)*params[22];  // mx3R
+  base[7] = params[24];  // my3
+  base[8] = params[31] - T(0.25)*params[22];  // Izz3R
+  base[9] = params[33];  // Fv1
+  base[10] = params[34];  // Fcp1
+  base[11] = params[35];  // Fcn1
+  base[12] = params[36];  // Fv2
+  base[13] = params[37];  // Fcp2
+  base[14] = params[38];  // Fcn2
+  base[15] = params[39];  // Fv3
+  base[16] = params[40];  // Fcp3
+  base[17] = params[41];  // Fcn3
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -134,6 +135,7 @@ int main(int argc, char** argv) {
     };
     std::vector<std::pair<std::filesystem::path, std::string>> files;
     std::vector<dyngen::emit::FunctionSummary> functions;
+    std::optional<dyngen::symbolic::BaseParameters> base;
     if (!output_directory.empty()) {
       dyngen::emit::EmitOptions options;
       options.template_directory = template_directory.empty()
@@ -145,10 +147,12 @@ int main(int argc, char** argv) {
       files.emplace_back(std::filesystem::path(output_directory) / header.file_name,
                          std::move(header.text));
       functions = header.functions;
+      base = header.base_parameters;
     }
     if (!report_file.empty())
-      files.emplace_back(report_file, dyngen::emit::generate_report(
-                                          robot, {symbolic_parameters, christoffel}, stage));
+      files.emplace_back(report_file,
+                         dyngen::emit::generate_report(robot, {symbolic_parameters, christoffel},
+                                                       stage, base ? &*base : nullptr));
     write_atomically(files);
     for (const auto& [path, text] : files)
       log(fmt::format("dyngen: wrote {} ({} bytes)", path.string(), text.size()));

@@ -11,10 +11,12 @@
 
 #include "emit/template_renderer.hpp"
 #include "model/exact_number.hpp"
+#include "symbolic/base_parameters.hpp"
 #include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/recursive_dynamics.hpp"
+#include "symbolic/regressor.hpp"
 
 namespace dyngen::emit {
 
@@ -124,6 +126,8 @@ class FunctionWriter {
       names[js.q.get_name()] = fmt::format("q[{}]", i);
       names[js.qd.get_name()] = fmt::format("qd[{}]", i);
       names[js.qdd.get_name()] = fmt::format("qdd[{}]", i);
+      names[js.moving_positive.get_name()] = fmt::format("(qd[{}] > T(0) ? T(1) : T(0))", i);
+      names[js.moving_negative.get_name()] = fmt::format("(qd[{}] < T(0) ? T(1) : T(0))", i);
     }
     return names;
   }
@@ -139,7 +143,10 @@ class FunctionWriter {
       if (parameter == "q" && (used.count(js.q.get_name()) || used.count(js.s.get_name()) ||
                                used.count(js.c.get_name())))
         return true;
-      if (parameter == "qd" && used.count(js.qd.get_name())) return true;
+      if (parameter == "qd" &&
+          (used.count(js.qd.get_name()) || used.count(js.moving_positive.get_name()) ||
+           used.count(js.moving_negative.get_name())))
+        return true;
       if (parameter == "qdd" && used.count(js.qdd.get_name())) return true;
     }
     return false;
@@ -259,11 +266,24 @@ std::string parameters_text(const symbolic::DynamicParameters& parameters) {
       "/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin\n"
       "/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb\n"
       "/// torque for qd > 0 and for qd < 0){}. kParams: the robot file's values.\n"
+      "constexpr int kNumStandardParams = {};  // the regressor's columns\n"
       "constexpr int kNumParams = {};\n"
       "constexpr const char* kParamNames[kNumParams] = {{{}}};\n"
       "constexpr double kParams[kNumParams] = {{{}}};\n",
       parameters.has_lengths() ? ",\n/// then the lengths the robot file marks as symbols" : "",
-      parameters.size(), names, double_array(values));
+      parameters.standard_size(), parameters.size(), names, double_array(values));
+}
+
+std::string base_parameters_text(const symbolic::BaseParameters& base) {
+  std::string names;
+  for (size_t b = 0; b < base.names.size(); ++b)
+    names += fmt::format("{}\"{}\"", b ? ", " : "", base.names[b]);
+  return fmt::format(
+      "/// The base (identifiable) parameters: \"R\" marks one that absorbs others (see\n"
+      "/// base_parameters()).\n"
+      "constexpr int kNumBaseParams = {};\n"
+      "constexpr const char* kBaseParamNames[kNumBaseParams] = {{{}}};\n",
+      base.names.size(), names);
 }
 
 class StageClock {
@@ -542,6 +562,73 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       }(),
       ops, true);
 
+  {
+    const symbolic::DynamicParameters symbols_for_regressor =
+        symbolic_parameters ? parameters : symbolic::DynamicParameters::symbolic(robot, false);
+    StraightLineProgram y = symbolic::regressor_program(robot, symbols, symbols_for_regressor);
+    // The exact samples of the base-parameter search also tell which entries of Y are
+    // identically zero without simplifying to 0 (differences of equal named quantities): they
+    // are emitted as zeros instead of as round-off noise.
+    const symbolic::BaseParameters base =
+        symbolic::base_parameters(y, symbols, symbols_for_regressor);
+    {
+      std::vector<ex> outputs = y.outputs();
+      for (size_t k = 0; k < outputs.size(); ++k)
+        if (base.zero_entries[k]) outputs[k] = 0;
+      y.set_outputs(outputs);
+    }
+    clock.done("regressor + base parameters");
+    add("regressor",
+        "/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the "
+        "standard\n"
+        "/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns "
+        "included.\n",
+        "const T* q, const T* qd, const T* qdd, T* Y",
+        writer.body(y, "Y", kinematic({"q", "qd", "qdd"}), ops = {}), ops, lengths);
+    out.base_parameters = base;
+    const size_t columns = static_cast<size_t>(parameters.standard_size());
+    StraightLineProgram yb = y;
+    std::vector<ex> yb_outputs;
+    for (int i = 0; i < n; ++i)
+      for (const int b : base.independent)
+        yb_outputs.push_back(
+            y.outputs()[static_cast<size_t>(i) * columns + static_cast<size_t>(b)]);
+    yb.set_outputs(yb_outputs);
+    add("base_regressor",
+        "/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,\n"
+        "/// tau = Yb base with base = base_parameters(params).\n",
+        "const T* q, const T* qd, const T* qdd, T* Yb",
+        writer.body(yb, "Yb", kinematic({"q", "qd", "qdd"}), ops = {}), ops, lengths);
+    std::string combine;
+    OpCount combine_ops;
+    for (size_t b = 0; b < base.combination.size(); ++b) {
+      std::string sum;
+      for (const auto& [index, coefficient] : base.combination[b]) {
+        const double c = model::to_double(coefficient);
+        const std::string term = fmt::format("params[{}]", index);
+        if (sum.empty())
+          sum = term;
+        else {
+          const bool unit = std::fabs(c) == 1.0;
+          sum += fmt::format(" {} {}{}", c < 0 ? "-" : "+",
+                             unit ? "" : CppPrinter::literal(std::fabs(c)) + "*", term);
+          ++combine_ops.additions;
+          if (!unit) ++combine_ops.multiplications;
+        }
+      }
+      combine += fmt::format("  base[{}] = {};  // {}\n", b, sum, base.names[b]);
+    }
+    // Not an overload pair: the standard vector is the input here in every mode.
+    functions += fmt::format(
+        "/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector\n"
+        "/// (kNumStandardParams entries, kParamNames): each base parameter is a standard one "
+        "plus\n"
+        "/// the exact multiples of those it cannot be told apart from.\n"
+        "template <class T>\nvoid base_parameters(const T* params, T* base) {{\n{}{}}}\n\n",
+        FunctionWriter::ops_comment(combine_ops), combine);
+    out.functions.push_back({"base_parameters", combine_ops});
+  }
+
   StraightLineProgram kinetic;
   {
     const std::vector<ex> b = symbolic::composite_rigid_body(kinetic, robot, symbols, parameters);
@@ -573,7 +660,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       {"sha256", robot.source_sha256},
       {"name", robot.name},
       {"dof", std::to_string(n)},
-      {"traits", traits_text(robot) + "\n" + parameters_text(parameters)},
+      {"traits", traits_text(robot) + "\n" + parameters_text(parameters) + "\n" +
+                     base_parameters_text(out.base_parameters)},
       {"functions", functions},
   };
   out.text = render_template(options.template_directory, "model.hpp.in", values);

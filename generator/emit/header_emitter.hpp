@@ -8,6 +8,7 @@
 
 #include "emit/cpp_printer.hpp"
 #include "model/robot_model.hpp"
+#include "symbolic/base_parameters.hpp"
 
 namespace dyngen::emit {
 
@@ -29,6 +30,7 @@ struct GeneratedHeader {
   std::string file_name;  ///< <robot name>.hpp
   std::string text;
   std::vector<FunctionSummary> functions;
+  symbolic::BaseParameters base_parameters;  ///< for the report
 };
 
 /// Called once per finished stage with its name and wall-clock seconds.

@@ -11,6 +11,7 @@
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/readable_trig.hpp"
+#include "symbolic/regressor.hpp"
 #include "symbolic/trig_reduce.hpp"
 
 namespace dyngen::emit {
@@ -112,10 +113,38 @@ std::string parameter_table(const symbolic::DynamicParameters& parameters) {
   return out + "\n";
 }
 
+std::string base_parameter_table(const model::RobotModel& robot,
+                                 const symbolic::SymbolTable& symbols,
+                                 const symbolic::BaseParameters& base) {
+  const symbolic::DynamicParameters standard = symbolic::DynamicParameters::symbolic(robot, false);
+  const symbolic::ReadableTrig trig(symbols);
+  const LatexPrinter latex(symbols, trig);
+  std::string out = fmt::format(
+      "## Base parameters\n\n"
+      "The {} identifiable combinations of the {} standard parameters (`kBaseParamNames`; the\n"
+      "generated `base_parameters(params, base)` computes them and `base_regressor` gives their\n"
+      "columns, tau = Yb base). The standard parameters are those of link i with the rotor it\n"
+      "carries, about the origin of frame i (docs/identification.md); a name ending in R absorbs\n"
+      "the parameters that cannot be told apart from it, with the exact coefficients below. Every\n"
+      "standard parameter that appears in no formula has no effect on the torques.\n\n"
+      "| base parameter | formula | value |\n|---|---|---:|\n",
+      base.names.size(), standard.standard_size());
+  for (size_t b = 0; b < base.names.size(); ++b) {
+    ex formula = 0, value = 0;
+    for (const auto& [index, coefficient] : base.combination[b]) {
+      formula += coefficient * standard.symbols()[static_cast<size_t>(index)];
+      value += coefficient * standard.values()[static_cast<size_t>(index)];
+    }
+    out += fmt::format("| `{}` | ${}$ | {:.6g} |\n", base.names[b], latex.print(formula),
+                       model::to_double(value));
+  }
+  return out + "\n";
+}
+
 }  // namespace
 
 std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
-                            const StageObserver& on_stage) {
+                            const StageObserver& on_stage, const symbolic::BaseParameters* base) {
   auto start = std::chrono::steady_clock::now();
   auto done = [&](const std::string& stage) {
     const auto now = std::chrono::steady_clock::now();
@@ -188,6 +217,19 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
   for (int r = 0; r < n; ++r) g.push_back({fmt::format("g_{{{}}}", r + 1), (dynamics.gravity(r))});
   out += writer.matrix("Gravity g(q)", "$g_i = \\partial U / \\partial q_i$.", g, n, 1);
   done("report: g");
+
+  {
+    symbolic::BaseParameters derived;
+    if (base == nullptr) {
+      const symbolic::DynamicParameters standard =
+          symbolic::DynamicParameters::symbolic(robot, false);
+      derived = symbolic::base_parameters(symbolic::regressor_program(robot, symbols, standard),
+                                          symbols, standard);
+      base = &derived;
+    }
+    out += base_parameter_table(robot, symbols, *base);
+    done("report: base parameters");
+  }
 
   if (options.christoffel) {
     std::vector<Entry> gamma;

@@ -15,7 +15,9 @@ struct ReportOptions {
   bool christoffel = false;          ///< also list the Christoffel symbols c_ijk
 };
 
+/// `base`: the base parameters if already computed for the header (else derived here).
 std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
-                            const StageObserver& on_stage);
+                            const StageObserver& on_stage,
+                            const symbolic::BaseParameters* base = nullptr);
 
 }  // namespace dyngen::emit

@@ -82,7 +82,7 @@ DynamicParameters DynamicParameters::from_model(const model::RobotModel& robot) 
   return p;
 }
 
-DynamicParameters DynamicParameters::symbolic(const model::RobotModel& robot) {
+DynamicParameters DynamicParameters::symbolic(const model::RobotModel& robot, bool with_lengths) {
   DynamicParameters p = from_model(robot);
   for (const std::string& name : p.names_) p.symbols_.emplace_back(name);
   const size_t n = robot.joints.size();
@@ -105,6 +105,7 @@ DynamicParameters DynamicParameters::symbolic(const model::RobotModel& robot) {
   GiNaC::exmap length_values;
   for (const model::LengthParameter& length : robot.lengths) {
     length_values[length.symbol] = length.value;
+    if (!with_lengths) continue;
     p.symbols_.push_back(length.symbol);
     p.names_.push_back(length.symbol.get_name());
     p.values_.push_back(length.value);

@@ -43,7 +43,8 @@ class DynamicParameters {
   static DynamicParameters from_model(const model::RobotModel& robot);
   /// Every standard parameter a symbol, named as in the header comment, then the model's marked
   /// lengths (robot.lengths); values() holds the model's numbers.
-  static DynamicParameters symbolic(const model::RobotModel& robot);
+  /// Without `with_lengths` the marked lengths are left out (the model's fields hold values).
+  static DynamicParameters symbolic(const model::RobotModel& robot, bool with_lengths = true);
 
   /// Link i with the rotor of joint i+1, in frame i (index 0..n-1).
   const RigidBodyInertia& carried_body(int i) const { return bodies_.at(static_cast<size_t>(i)); }

@@ -12,6 +12,8 @@ SymbolTable::SymbolTable(const model::RobotModel& robot) {
     js.qdd = GiNaC::symbol("qdd" + n);
     js.s = GiNaC::symbol("s" + n);
     js.c = GiNaC::symbol("c" + n);
+    js.moving_positive = GiNaC::symbol("up" + n);
+    js.moving_negative = GiNaC::symbol("down" + n);
     joints_.push_back(js);
   }
 }

@@ -18,6 +18,8 @@ struct JointSymbols {
   bool revolute = true;
   GiNaC::symbol q, qd, qdd;  ///< q is used only for prismatic joints
   GiNaC::symbol s, c;        ///< used only for revolute joints
+  /// 1 when qd > 0 (resp. qd < 0), else 0: the Coulomb columns of the regressor.
+  GiNaC::symbol moving_positive, moving_negative;
 };
 
 class SymbolTable {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <Eigen/SVD>
 #include <random>
 
 #include DYNGEN_MODEL_HEADER
@@ -218,6 +219,52 @@ TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
   Eigen::Matrix<float, kDof, 1> tauf;
   model::inverse_dynamics(qf.data(), qdf.data(), qddf.data(), tauf.data());
   EXPECT_TRUE(close(tauf.cast<double>(), tau, 1e-3));
+}
+
+// Linearity in the parameters (seed 000): Y kParams = tau, with friction.
+TEST_F(GeneratedModel, RegressorTimesParametersIsInverseDynamics) {
+  constexpr int p = model::kNumStandardParams;
+  const Eigen::Map<const Eigen::Matrix<double, p, 1>> params(model::kParams);
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd, tau;
+    random_state(q, qd, qdd);
+    Eigen::Matrix<double, kDof, p, Eigen::RowMajor> y;
+    model::regressor(q.data(), qd.data(), qdd.data(), y.data());
+    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_TRUE(close(Vector(y * params), tau)) << "state " << s;
+  }
+}
+
+// The base parameters: Yb base_parameters(kParams) = tau; Yb has full column rank over stacked
+// random states; kNumBaseParams is the numeric rank of the stacked full regressor.
+TEST_F(GeneratedModel, BaseRegressorIsFullRankAndReproducesTorques) {
+  constexpr int p = model::kNumStandardParams, b = model::kNumBaseParams;
+  Eigen::Matrix<double, b, 1> base;
+  model::base_parameters(model::kParams, base.data());
+  const int samples = 3 * p / kDof + 10;
+  Eigen::MatrixXd stacked_y(samples * kDof, p), stacked_yb(samples * kDof, b);
+  for (int s = 0; s < samples; ++s) {
+    Vector q, qd, qdd, tau;
+    random_state(q, qd, qdd);
+    Eigen::Matrix<double, kDof, p, Eigen::RowMajor> y;
+    Eigen::Matrix<double, kDof, b, Eigen::RowMajor> yb;
+    model::regressor(q.data(), qd.data(), qdd.data(), y.data());
+    model::base_regressor(q.data(), qd.data(), qdd.data(), yb.data());
+    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_TRUE(close(Vector(yb * base), tau)) << "state " << s;
+    stacked_y.middleRows(s * kDof, kDof) = y;
+    stacked_yb.middleRows(s * kDof, kDof) = yb;
+  }
+  // Column scaling first, so that the rank does not depend on the units of the parameters.
+  auto rank = [](Eigen::MatrixXd m) {
+    for (int c = 0; c < m.cols(); ++c)
+      if (m.col(c).norm() > 0) m.col(c) /= m.col(c).norm();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
+    svd.setThreshold(1e-9);
+    return static_cast<int>(svd.rank());
+  };
+  EXPECT_EQ(rank(stacked_yb), b) << "the base regressor must have full column rank";
+  EXPECT_EQ(rank(stacked_y), b) << "the base set must be as large as the rank of Y";
 }
 
 // kParams is the robot file's standard parameter vector, as the runtime computes it from the chain.

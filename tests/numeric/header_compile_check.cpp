@@ -18,6 +18,11 @@ void instantiate_all() {
   model::inverse_dynamics(q, qd, qdd, out);
   model::jacobian_dot_qd(q, qd, out);
   out[0] = model::kinetic_energy(q, qd) + model::potential_energy(q);
+  T y[model::kDof * model::kNumStandardParams], base[model::kNumBaseParams];
+  model::regressor(q, qd, qdd, y);
+  model::base_regressor(q, qd, qdd, y);
+  T standard[model::kNumStandardParams] = {};
+  model::base_parameters(standard, base);
 #ifdef DYNGEN_SYMBOLIC_PARAMS
   T params[model::kNumParams];
   model::default_parameters(params);

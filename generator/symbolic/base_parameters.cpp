@@ -1,0 +1,244 @@
+#include "symbolic/base_parameters.hpp"
+
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace dyngen::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+/// Exact value of a program's outputs at one state: every input symbol given a number, every
+/// temporary evaluated once, in order. Values are GiNaC expressions so that irrational constants
+/// of the geometry (sqrt(2)/2 from a 45-degree frame) stay exact; they are numbers otherwise.
+class ProgramEvaluator {
+ public:
+  explicit ProgramEvaluator(const StraightLineProgram& program) : program_(program) {}
+
+  std::vector<ex> outputs(const std::unordered_map<std::string, ex>& inputs) {
+    values_ = inputs;
+    // Only the temporaries the outputs read (in order, so every operand is ready).
+    std::unordered_map<std::string, bool> needed;
+    std::vector<const Assignment*> live;
+    auto mark = [&](const ex& e) {
+      for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it))
+          needed[GiNaC::ex_to<GiNaC::symbol>(*it).get_name()] = true;
+    };
+    for (const ex& o : program_.outputs()) mark(o);
+    const auto& assignments = program_.assignments();
+    std::vector<bool> use(assignments.size(), false);
+    for (size_t a = assignments.size(); a-- > 0;) {
+      if (!needed.count(assignments[a].name.get_name())) continue;
+      use[a] = true;
+      mark(assignments[a].value);
+    }
+    for (size_t a = 0; a < assignments.size(); ++a)
+      if (use[a]) values_[assignments[a].name.get_name()] = value(assignments[a].value);
+    std::vector<ex> result;
+    for (const ex& o : program_.outputs()) result.push_back(value(o));
+    return result;
+  }
+
+ private:
+  ex value(const ex& e) const {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return e;
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      const auto found = values_.find(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+      if (found == values_.end())
+        throw std::logic_error("base parameters: no value for " +
+                               GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+      return found->second;
+    }
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+      const bool sum = GiNaC::is_a<GiNaC::add>(e);
+      ex r = sum ? 0 : 1;
+      for (size_t i = 0; i < e.nops(); ++i) r = sum ? r + value(e.op(i)) : r * value(e.op(i));
+      return GiNaC::is_a<GiNaC::numeric>(r) ? r : r.expand();
+    }
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+      const ex r = GiNaC::pow(value(e.op(0)), e.op(1));
+      return GiNaC::is_a<GiNaC::numeric>(r) ? r : r.expand();
+    }
+    return e;  // a constant such as sqrt(2)
+  }
+
+  const StraightLineProgram& program_;
+  std::unordered_map<std::string, ex> values_;
+};
+
+ex simplified(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) ? e : e.normal(); }
+
+/// Random states with rational sines and cosines, reproducible across runs and platforms (the
+/// raw mt19937 sequence is standardized; its distributions are not).
+class ExactStates {
+ public:
+  ExactStates(const SymbolTable& symbols, std::unordered_map<std::string, ex> constants)
+      : symbols_(symbols), constants_(std::move(constants)) {}
+
+  std::unordered_map<std::string, ex> next() {
+    std::unordered_map<std::string, ex> in = constants_;
+    for (int i = 0; i < symbols_.dof(); ++i) {
+      const JointSymbols& js = symbols_.joint(i);
+      const GiNaC::numeric t(small(9), 1 + static_cast<long>(rng_() % 9));
+      if (js.revolute) {
+        in[js.s.get_name()] = 2 * t / (1 + t * t);
+        in[js.c.get_name()] = (1 - t * t) / (1 + t * t);
+      } else {
+        in[js.q.get_name()] = t;
+      }
+      long rate = small(3);
+      if (rate == 0) rate = 1;  // the Coulomb columns need a direction
+      in[js.qd.get_name()] = rate;
+      in[js.qdd.get_name()] = small(3);
+      in[js.moving_positive.get_name()] = rate > 0 ? 1 : 0;
+      in[js.moving_negative.get_name()] = rate < 0 ? 1 : 0;
+    }
+    return in;
+  }
+
+ private:
+  long small(long bound) {
+    return static_cast<long>(rng_() % static_cast<unsigned long>(2 * bound + 1)) - bound;
+  }
+  const SymbolTable& symbols_;
+  std::unordered_map<std::string, ex> constants_;
+  std::mt19937 rng_{20261213u};
+};
+
+/// Reduced row echelon form, built one row at a time.
+class EchelonForm {
+ public:
+  explicit EchelonForm(size_t columns) : columns_(columns) {}
+
+  void add(std::vector<ex> row) {
+    for (size_t k = 0; k < pivots_.size(); ++k) {
+      const ex& factor = row[pivots_[k]];
+      if (factor.is_zero()) continue;
+      const ex f = factor;
+      for (size_t c = 0; c < columns_; ++c)
+        if (!rows_[k][c].is_zero()) row[c] = simplified(row[c] - f * rows_[k][c]);
+    }
+    size_t pivot = 0;
+    while (pivot < columns_ && row[pivot].is_zero()) ++pivot;
+    if (pivot == columns_) return;  // dependent on the rows so far
+    const ex inverse = simplified(1 / row[pivot]);
+    for (size_t c = pivot; c < columns_; ++c)
+      if (!row[c].is_zero()) row[c] = simplified(row[c] * inverse);
+    for (auto& other : rows_) {  // keep the form reduced
+      const ex f = other[pivot];
+      if (f.is_zero()) continue;
+      for (size_t c = pivot; c < columns_; ++c)
+        if (!row[c].is_zero()) other[c] = simplified(other[c] - f * row[c]);
+    }
+    // Keep the rows ordered by pivot column.
+    size_t at = 0;
+    while (at < pivots_.size() && pivots_[at] < pivot) ++at;
+    pivots_.insert(pivots_.begin() + static_cast<long>(at), pivot);
+    rows_.insert(rows_.begin() + static_cast<long>(at), std::move(row));
+  }
+
+  size_t rank() const { return pivots_.size(); }
+  const std::vector<size_t>& pivots() const { return pivots_; }
+  const ex& entry(size_t row, size_t column) const { return rows_[row][column]; }
+
+ private:
+  size_t columns_;
+  std::vector<size_t> pivots_;
+  std::vector<std::vector<ex>> rows_;
+};
+
+}  // namespace
+
+BaseParameters base_parameters(const StraightLineProgram& regressor, const SymbolTable& symbols,
+                               const DynamicParameters& parameters) {
+  const size_t n = static_cast<size_t>(symbols.dof());
+  const size_t columns = static_cast<size_t>(parameters.standard_size());
+  ProgramEvaluator evaluate(regressor);
+  // Marked lengths, if the model holds them as symbols, take the robot file's values.
+  std::unordered_map<std::string, ex> lengths;
+  for (int k = parameters.standard_size(); k < parameters.size(); ++k)
+    lengths[parameters.names()[static_cast<size_t>(k)]] =
+        parameters.values()[static_cast<size_t>(k)];
+  ExactStates states(symbols, lengths);
+  // The order in which columns are offered: per link the inertia entries with Iyy after Ixx and
+  // Izz, then the first moments, then mz and m, then the rotor; friction last. Greedy in this
+  // order keeps the parameters Khalil's grouping keeps (Izz1R = Izz1 + ..., XXR = Ixx - Iyy) and
+  // regroups masses and Iyy into them.
+  std::vector<size_t> order;
+  const size_t per_link[DynamicParameters::kPerLink] = {4, 5, 6, 8, 9, 7, 1, 2, 3, 0, 10};
+  for (size_t link = 0; link < n; ++link)
+    for (const size_t k : per_link) order.push_back(link * DynamicParameters::kPerLink + k);
+  for (size_t c = n * DynamicParameters::kPerLink; c < columns; ++c) order.push_back(c);
+
+  EchelonForm echelon(columns);
+  auto sample = [&] { return evaluate.outputs(states.next()); };
+  auto permuted_row = [&](const std::vector<ex>& y, size_t i) {
+    std::vector<ex> row(columns);
+    for (size_t c = 0; c < columns; ++c) row[c] = y[i * columns + order[c]];
+    return row;
+  };
+  // Enough samples to reach the full rank with margin: the rank stops growing long before.
+  const size_t samples = (columns + n - 1) / n + 4;
+  std::vector<bool> nonzero(n * columns, false);
+  for (size_t s = 0; s < samples; ++s) {
+    const std::vector<ex> y = sample();
+    for (size_t k = 0; k < y.size(); ++k)
+      if (!y[k].is_zero()) nonzero[k] = true;
+    for (size_t i = 0; i < n; ++i) echelon.add(permuted_row(y, i));
+  }
+  const std::vector<size_t>& pivots = echelon.pivots();  // positions in `order`
+  std::vector<bool> is_pivot(columns, false);
+  for (size_t p : pivots) is_pivot[p] = true;
+  // Base parameters listed in the standard order.
+  std::vector<size_t> rows(pivots.size());
+  for (size_t b = 0; b < rows.size(); ++b) rows[b] = b;
+  std::sort(rows.begin(), rows.end(),
+            [&](size_t a, size_t b) { return order[pivots[a]] < order[pivots[b]]; });
+  BaseParameters base;
+  for (const size_t b : rows) {
+    const int index = static_cast<int>(order[pivots[b]]);
+    base.independent.push_back(index);
+    std::vector<std::pair<int, ex>> terms{{index, 1}};
+    // Column d = sum_b entry(b, d) column(pivot b), so pi_d joins base b with that coefficient.
+    std::vector<std::pair<int, ex>> joined;
+    for (size_t d = pivots[b] + 1; d < columns; ++d)
+      if (!is_pivot[d] && !echelon.entry(b, d).is_zero())
+        joined.emplace_back(static_cast<int>(order[d]), echelon.entry(b, d));
+    std::sort(joined.begin(), joined.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    terms.insert(terms.end(), joined.begin(), joined.end());
+    const std::string& name = parameters.names()[static_cast<size_t>(index)];
+    base.names.push_back(terms.size() > 1 ? name + "R" : name);
+    base.combination.push_back(std::move(terms));
+  }
+  // Confirm on fresh samples: every column equals its combination of the base columns, and the
+  // entries found zero are zero.
+  for (size_t k = 0; k < nonzero.size(); ++k) base.zero_entries.push_back(!nonzero[k]);
+  for (int check = 0; check < 2; ++check) {
+    const std::vector<ex> y = sample();
+    for (size_t k = 0; k < y.size(); ++k)
+      if (!nonzero[k] && !y[k].is_zero())
+        throw std::runtime_error(
+            "base parameters: an entry of Y zero at every sample is not zero "
+            "at a fresh one (please report)");
+    for (size_t i = 0; i < n; ++i) {
+      const std::vector<ex> row = permuted_row(y, i);
+      for (size_t d = 0; d < columns; ++d) {
+        if (is_pivot[d]) continue;
+        ex combined = 0;
+        for (size_t b = 0; b < pivots.size(); ++b) combined += echelon.entry(b, d) * row[pivots[b]];
+        if (!simplified(combined - row[d]).is_zero())
+          throw std::runtime_error("base parameters: the regrouping of " +
+                                   parameters.names()[order[d]] +
+                                   " does not hold at a fresh sample (please report)");
+      }
+    }
+  }
+  return base;
+}
+
+}  // namespace dyngen::symbolic
