@@ -48,6 +48,18 @@ function(dyngen_numeric_tests robot robot_file variant)
   set_target_properties(${check} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
   target_compile_options(${check} PRIVATE -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror)
   add_dependencies(${test} ${check})
+
+  if(variant STREQUAL "")
+    set(identification test_identification_${robot})
+    add_executable(${identification} identification_test.cpp ${header})
+    target_include_directories(${identification} PRIVATE ${dir})
+    target_compile_definitions(${identification} PRIVATE
+      DYNGEN_MODEL_HEADER="${robot}.hpp"
+      DYNGEN_MODEL_NAMESPACE=${robot}
+      DYNGEN_ROBOT_FILE="${robot_file}")
+    target_link_libraries(${identification} PRIVATE dyngen_test_support GTest::gtest_main)
+    gtest_discover_tests(${identification} TEST_PREFIX "${robot}." DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
