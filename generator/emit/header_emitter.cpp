@@ -562,6 +562,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       }(),
       ops, true);
 
+  clock.done("recursive forms + code generation");
   {
     const symbolic::DynamicParameters symbols_for_regressor =
         symbolic_parameters ? parameters : symbolic::DynamicParameters::symbolic(robot, false);
@@ -652,7 +653,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       "  T energy[1];\n" + writer.body(potential, "energy", with({"q"}), ops = {}) +
           "  return energy[0];\n",
       ops, true, "T");
-  clock.done("recursive forms + code generation");
+  clock.done("energies");
 
   const std::map<std::string, std::string> values{
       {"version", DYNGEN_VERSION},

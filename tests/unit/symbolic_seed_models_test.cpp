@@ -6,10 +6,12 @@
 #include "emit/latex_printer.hpp"
 #include "model/robot_model.hpp"
 #include "model/yaml_loader.hpp"
+#include "symbolic/base_parameters.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/readable_trig.hpp"
 #include "symbolic/recursive_dynamics.hpp"
+#include "symbolic/regressor.hpp"
 #include "symbolic/trig_reduce.hpp"
 
 namespace dyngen::symbolic {
@@ -359,6 +361,41 @@ TEST(SymbolicSeedModels, LatexNumbersAreExactWhereShort) {
   EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(-2, 3)), "-\\frac{2}{3}");
   EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(1, 30000)), "3.33333 \\cdot 10^{-5}");
   EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(123456789, 1000000000)), "0.123457");
+}
+
+// The seed's planar two-link arm (robots/planar2.yaml: a1 = a2 = 1, k_r1 = 100): its 8
+// parameters pi_1..pi_8 are dyngen's m1, mx1, Izz1, Im1, m2, mx2, Izz2, Im2, and their regressor
+// columns obey y11 = a1 y12 - a1^2 y13, y14 = k_r1^2 y13, y15 = a2 y16 - a2^2 y17 + a1 y12 - a1^2
+// y13 (docs/identification.md): exactly the regrouping dyngen finds.
+TEST(SymbolicSeedModels, PlanarTwoLinkBaseParametersRegroupTheSeedsParameters) {
+  const model::RobotModel robot =
+      model::load_robot_yaml(std::string(DYNGEN_SOURCE_DIR) + "/robots/planar2.yaml");
+  const SymbolTable symbols(robot);
+  const DynamicParameters parameters = DynamicParameters::symbolic(robot, false);
+  const BaseParameters base =
+      base_parameters(regressor_program(robot, symbols, parameters), symbols, parameters);
+  const std::vector<std::string> expected_names = {"mx1R",  "my1",  "Izz1R", "mx2R", "my2",
+                                                   "Izz2R", "Im2",  "Fv1",   "Fcp1", "Fcn1",
+                                                   "Fv2",   "Fcp2", "Fcn2"};
+  EXPECT_EQ(base.names, expected_names);
+  auto formula = [&](size_t b) {
+    ex f = 0;
+    for (const auto& [index, coefficient] : base.combination[b])
+      f += coefficient * parameters.symbols()[static_cast<size_t>(index)];
+    return f;
+  };
+  auto p = [&](const std::string& name) -> ex {
+    for (int k = 0; k < parameters.size(); ++k)
+      if (parameters.names()[static_cast<size_t>(k)] == name)
+        return parameters.symbols()[static_cast<size_t>(k)];
+    return 0;
+  };
+  EXPECT_TRUE((formula(0) - (p("mx1") + p("m1") + p("m2"))).is_zero()) << formula(0);
+  EXPECT_TRUE((formula(2) - (p("Izz1") - p("m1") + 10000 * p("Im1") - p("m2"))).is_zero())
+      << formula(2);
+  EXPECT_TRUE((formula(3) - (p("mx2") + p("m2"))).is_zero()) << formula(3);
+  EXPECT_TRUE((formula(5) - (p("Izz2") - p("m2"))).is_zero()) << formula(5);
+  EXPECT_TRUE((formula(6) - p("Im2")).is_zero()) << formula(6);
 }
 
 }  // namespace
