@@ -81,7 +81,7 @@ JointGeometry joint_geometry(const Joint& joint) {
       g.post = compose(rotation(rotation_z(dh.theta)), translation(0, 0, dh.d));
       break;
     case FrameConvention::kGeneral:
-      g.pre = from_origin(joint.origin);
+      g.pre = compose(joint.placement, from_origin(joint.origin));
       g.axis = joint.axis;
       break;
   }

@@ -7,19 +7,13 @@
 // translation along (prismatic) the unit axis, given in the joint frame (the frame after Pre_i).
 //   standard DH:  Pre = I,                Motion about z, Post = Rz(theta) Tz(d) Tx(a) Rx(alpha)
 //   modified DH:  Pre = Rx(alpha) Tx(a),  Motion about z, Post = Rz(theta) Tz(d)
-//   general:      Pre = Trans(xyz) RPY,   Motion about axis, Post = I
+//   general:      Pre = Placement Trans(xyz) RPY,   Motion about axis, Post = I
 // (Rz(theta) and Tz(d) commute with a motion about z, which is why the DH offsets go into Post.)
 #pragma once
 
 #include "model/robot_model.hpp"
 
 namespace dyngen::model {
-
-/// A rigid transform with exact entries: x_parent = rotation * x_child + translation.
-struct ExactTransform {
-  ExMat3 rotation{ExVec3{1, 0, 0}, ExVec3{0, 1, 0}, ExVec3{0, 0, 1}};
-  ExVec3 translation{0, 0, 0};
-};
 
 struct JointGeometry {
   ExactTransform pre;

@@ -47,6 +47,12 @@ struct OriginXyzRpy {
   ExVec3 rpy{0, 0, 0};
 };
 
+/// A rigid transform with exact entries: x_parent = rotation * x_child + translation.
+struct ExactTransform {
+  ExMat3 rotation{ExVec3{1, 0, 0}, ExVec3{0, 1, 0}, ExVec3{0, 0, 1}};
+  ExVec3 translation{0, 0, 0};
+};
+
 /// Mass properties of one link, in its link frame (frame i).
 struct LinkInertial {
   GiNaC::ex mass = 0;   ///< kg, > 0
@@ -84,8 +90,11 @@ struct Joint {
   std::string name;
   JointType type = JointType::kRevolute;
   FrameConvention convention = FrameConvention::kStandardDH;
-  DhParameters dh;       ///< used by kStandardDH and kModifiedDH
-  OriginXyzRpy origin;   ///< used by kGeneral
+  DhParameters dh;      ///< used by kStandardDH and kModifiedDH
+  OriginXyzRpy origin;  ///< used by kGeneral
+  /// kGeneral: a fixed transform before `origin` (identity from YAML; from URDF, the fixed joints
+  /// merged into the chain and the joint's own origin).
+  ExactTransform placement;
   ExVec3 axis{0, 0, 1};  ///< used by kGeneral: unit axis in the joint frame
   LinkInertial link;     ///< the link this joint moves
   std::optional<Motor> motor;
@@ -108,7 +117,7 @@ struct RobotModel {
   std::string source_sha256;  ///< of the file's bytes (for the generated banner)
   ExVec3 gravity{0, 0, 0};    ///< m/s^2, gravitational acceleration in the base frame
   std::vector<Joint> joints;
-  std::optional<OriginXyzRpy> tool;  ///< tool frame in the last link frame
+  std::optional<ExactTransform> tool;  ///< tool frame in the last link frame
   /// The marked lengths, in the order of first appearance. The fields that use one hold its
   /// symbol when the file was loaded with LoadOptions::length_symbols, its value otherwise.
   std::vector<LengthParameter> lengths;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "model/exact_number.hpp"
+#include "model/joint_geometry.hpp"
 #include "model/source_file.hpp"
 
 namespace dyngen::model {
@@ -386,7 +387,7 @@ class RobotParser {
     for (const Field& joint_field : joint_fields) robot.joints.push_back(joint(joint_field));
 
     if (const std::optional<Field> tool = top.optional("tool"))
-      robot.tool = origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+      robot.tool = from_origin(origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}"));
     robot.lengths = lengths_;
     return robot;
   }

@@ -77,7 +77,7 @@ ChainFrames chain_frames(const model::RobotModel& robot, const SymbolTable& symb
     const ExactTransform a = link_transform(joint, symbols.joint(i));
     frames.link.push_back(define_transform(model::compose(frames.link.back(), a), program));
   }
-  const ExactTransform tool = robot.tool ? model::from_origin(*robot.tool) : ExactTransform{};
+  const ExactTransform tool = robot.tool ? *robot.tool : ExactTransform{};
   frames.tool = define_transform(model::compose(frames.link.back(), tool), program);
   return frames;
 }

@@ -32,8 +32,7 @@ Eigen::Isometry3d to_isometry(const model::ExactTransform& t) {
 Chain chain_from_model(const model::RobotModel& model) {
   Chain chain;
   chain.gravity = to_vector(model.gravity);
-  chain.tool =
-      model.tool ? to_isometry(model::from_origin(*model.tool)) : Eigen::Isometry3d::Identity();
+  chain.tool = model.tool ? to_isometry(*model.tool) : Eigen::Isometry3d::Identity();
   chain.joints.reserve(model.joints.size());
   for (const model::Joint& joint : model.joints) {
     ChainJoint out;

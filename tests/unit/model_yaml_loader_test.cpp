@@ -200,8 +200,11 @@ TEST(YamlLoader, CompleteRobotIsReadExactly) {
   EXPECT_FALSE(slide.limits.velocity.has_value());
 
   ASSERT_TRUE(robot.tool.has_value());
-  EXPECT_TRUE(Equal3(robot.tool->xyz, {0, 0, numeric(1, 10)}));
-  EXPECT_TRUE(Equal3(robot.tool->rpy, {0, 0, Pi}));
+  EXPECT_TRUE(Equal3(robot.tool->translation, {0, 0, numeric(1, 10)}));
+  // rpy [0, 0, pi]: Rz(pi), exactly.
+  EXPECT_TRUE(Equal3(robot.tool->rotation[0], {-1, 0, 0}));
+  EXPECT_TRUE(Equal3(robot.tool->rotation[1], {0, -1, 0}));
+  EXPECT_TRUE(Equal3(robot.tool->rotation[2], {0, 0, 1}));
 }
 
 TEST(YamlLoader, OriginKeysDefaultToZeroAndToolIsOptional) {

@@ -5,6 +5,7 @@
 
 #include "dyngen/kinematics.hpp"
 #include "dyngen/rnea.hpp"
+#include "model/joint_geometry.hpp"
 #include "runtime_test_chains.hpp"
 #include "support/chain_from_model.hpp"
 
@@ -63,7 +64,7 @@ model::RobotModel planar_model(model::FrameConvention convention) {
     m.joints.push_back(j);
   }
   if (convention != model::FrameConvention::kStandardDH)
-    m.tool = model::OriginXyzRpy{{1, 0, 0}, {0, 0, 0}};
+    m.tool = model::from_origin(model::OriginXyzRpy{{1, 0, 0}, {0, 0, 0}});
   return m;
 }
 
