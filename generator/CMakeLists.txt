@@ -1,6 +1,7 @@
 # The generator: robot files -> exact symbolic model -> C++ headers. GiNaC lives here only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -11,7 +12,7 @@ file(GLOB DYNGEN_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/emit/*.cpp)
 add_library(dyngen_core STATIC ${DYNGEN_CORE_SOURCES})
 target_include_directories(dyngen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyngen_core PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp PRIVATE dyngen_warnings)
+target_link_libraries(dyngen_core PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp PRIVATE PkgConfig::URDFDOM dyngen_warnings)
 target_compile_definitions(dyngen_core PUBLIC DYNGEN_VERSION="${PROJECT_VERSION}")
 
 add_executable(dyngen cli/main.cpp)

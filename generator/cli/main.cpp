@@ -21,6 +21,7 @@
 #include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
 #include "model/input_error.hpp"
+#include "model/urdf_loader.hpp"
 #include "model/yaml_loader.hpp"
 
 namespace {
@@ -89,7 +90,9 @@ int main(int argc, char** argv) {
   bool symbolic_parameters = false;
   bool christoffel = false;
   std::string report_file;
-  app.add_option("robot", robot_file, "Robot description (robot.yaml, see docs/robot-format.md)")
+  dyngen::model::UrdfOptions urdf;
+  app.add_option("robot", robot_file,
+                 "Robot description: robot.yaml (docs/robot-format.md) or robot.urdf")
       ->required();
   app.add_option("-o,--output", output_directory,
                  "Folder for <robot-name>.hpp (created if missing; untouched on "
@@ -97,6 +100,10 @@ int main(int argc, char** argv) {
   app.add_option("--report", report_file,
                  "Also (or, without -o, only) write a Markdown report with every "
                  "entry of J, B, C and g in closed form (LaTeX math)");
+  app.add_option("--root", urdf.root, "URDF: first link of the chain (default: the tree's root)");
+  app.add_option("--tip", urdf.tip,
+                 "URDF: last link of the chain (default: the only leaf; an error lists the "
+                 "candidates)");
   app.add_flag("--christoffel", christoffel,
                "Also emit christoffel_symbols(q, Gamma) (n^3, Gamma[(i*n + j)*n + k] = c_ijk) and "
                "list them in the report");
@@ -125,8 +132,8 @@ int main(int argc, char** argv) {
   };
   try {
     const auto start = std::chrono::steady_clock::now();
-    const dyngen::model::RobotModel robot =
-        dyngen::model::load_robot_yaml(robot_file, dyngen::model::LoadOptions{symbolic_parameters});
+    const dyngen::model::RobotModel robot = dyngen::model::load_robot(
+        robot_file, dyngen::model::LoadOptions{symbolic_parameters}, urdf);
     log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                     robot.name, robot.dof()));

@@ -11,7 +11,7 @@
 #include "dyngen/kinematics.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
-#include "model/yaml_loader.hpp"
+#include "model/urdf_loader.hpp"
 #include "support/chain_from_model.hpp"
 
 namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
@@ -43,7 +43,7 @@ template <class A, class B>
 class GeneratedModel : public ::testing::Test {
  protected:
   GeneratedModel()
-      : chain_(dyngen::chain_from_model(dyngen::model::load_robot_yaml(DYNGEN_ROBOT_FILE))) {}
+      : chain_(dyngen::chain_from_model(dyngen::model::load_robot(DYNGEN_ROBOT_FILE))) {}
 
   /// A random state inside the position limits where they exist.
   void random_state(Vector& q, Vector& qd, Vector& qdd) {

@@ -12,7 +12,7 @@
 #include "dyngen/identification.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
-#include "model/yaml_loader.hpp"
+#include "model/urdf_loader.hpp"
 #include "support/chain_from_model.hpp"
 
 namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
@@ -134,7 +134,7 @@ TEST_F(Identification, RecoversTheBaseParametersWithinTheirStatisticalErrorWithN
 // chain with the payload, is Yb times the change of the base parameters.
 TEST_F(Identification, RecoversAPayloadOnTheLastLink) {
   const dyngen::Chain nominal =
-      dyngen::chain_from_model(dyngen::model::load_robot_yaml(DYNGEN_ROBOT_FILE));
+      dyngen::chain_from_model(dyngen::model::load_robot(DYNGEN_ROBOT_FILE));
   dyngen::Chain loaded = nominal;
   dyngen::ChainJoint& last = loaded.joints.back();
   const double m = 1.5;
