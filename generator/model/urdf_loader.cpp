@@ -222,19 +222,6 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
     joints.emplace(name, j);
   }
 
-  // urdfdom, the reference parser, must accept the file too (it checks what is left: the tree
-  // has a single root and no loop, among others).
-  {
-    CapturedLog log;
-    console_bridge::useOutputHandler(&log);
-    const urdf::ModelInterfaceSharedPtr reference = urdf::parseURDF(text);
-    console_bridge::restorePreviousOutputHandler();
-    if (!reference) {
-      std::string why = log.messages.empty() ? "no reason given" : log.messages.back();
-      in.fail(robot_element, "urdfdom rejects the file: " + why);
-    }
-  }
-
   // The chain: root -> tip.
   std::map<std::string, std::vector<std::string>> children;  // link -> joints
   for (const auto& [name, j] : joints) children[j.parent].push_back(name);
@@ -283,11 +270,17 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
   robot.source_file = display_name;
   robot.source_sha256 = sha256_hex(text);
   robot.gravity = options.gravity;
-  auto body_of = [&](const std::string& link_name) {
+  auto body_of = [&](const std::string& link_name, bool moving) {
     Body b;
     const Element link = links.at(link_name);
     const Element inertial = in.child(link, "inertial");
-    if (inertial.xml == nullptr) return b;
+    if (inertial.xml == nullptr) {
+      if (moving)
+        in.fail(link,
+                "missing <inertial>: a link moved by a joint needs its mass properties "
+                "(write <mass value=\"0\"/> and a zero <inertia> for a massless link)");
+      return b;
+    }
     const Element mass = in.child(inertial, "mass"), inertia = in.child(inertial, "inertia");
     if (mass.xml == nullptr) in.fail(inertial, "missing <mass value=...>");
     if (inertia.xml == nullptr) in.fail(inertial, "missing <inertia ixx=... iyy=... izz=...>");
@@ -318,7 +311,7 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
     const ExactTransform origin = in.origin(j.element);
     if (j.type == "fixed") {
       pending = compose(pending, origin);
-      if (carrier) carried = combined(carried, moved(body_of(j.child), pending));
+      if (carrier) carried = combined(carried, moved(body_of(j.child, false), pending));
       continue;
     }
     flush();
@@ -347,7 +340,7 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
     }
     robot.joints.push_back(joint);
     pending = ExactTransform{};
-    carried = body_of(j.child);
+    carried = body_of(j.child, true);
     carrier = &carried;
   }
   flush();
@@ -361,6 +354,20 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
   for (const ex& t : pending.translation)
     if (!t.is_zero()) identity = false;
   if (!identity) robot.tool = pending;
+
+  // urdfdom, the reference parser, must accept the file too (after dyngen's own checks, which
+  // name a line: urdfdom checks what is left).
+  {
+    CapturedLog log;
+    console_bridge::useOutputHandler(&log);
+    const urdf::ModelInterfaceSharedPtr reference = urdf::parseURDF(text);
+    console_bridge::restorePreviousOutputHandler();
+    if (!reference) {
+      std::string why = log.messages.empty() ? "no reason given" : log.messages.back();
+      in.fail(robot_element, "urdfdom rejects the file: " + why);
+    }
+  }
+
   return robot;
 }
 

@@ -23,10 +23,20 @@ if(DEFINED INPUT)
   file(READ "${INPUT}" head LIMIT 4096)
   string(FIND "${head}" "\n" end_of_first_line)
   string(SUBSTRING "${head}" 0 ${end_of_first_line} first_line)
-  if(NOT first_line MATCHES "^# expect: (.+)$")
-    message(FATAL_ERROR "${INPUT}: the first line must be \"# expect: <part of the message>\"")
+  # YAML: "# expect: <message part>"; URDF: "<!-- expect: <message part> -->", optionally
+  # followed by "<!-- args: <extra command-line arguments> -->".
+  if(first_line MATCHES "^# expect: (.+)$")
+    set(expected "${CMAKE_MATCH_1}")
+  elseif(first_line MATCHES "^<!-- expect: (.+) -->$")
+    set(expected "${CMAKE_MATCH_1}")
+    string(SUBSTRING "${head}" ${end_of_first_line} -1 rest)
+    if(rest MATCHES "^\n<!-- args: ([^\n]+) -->")
+      separate_arguments(extra_args UNIX_COMMAND "${CMAKE_MATCH_1}")
+    endif()
+  else()
+    message(FATAL_ERROR "${INPUT}: the first line must be \"# expect: <part of the message>\" "
+                        "or \"<!-- expect: <part of the message> -->\"")
   endif()
-  set(expected "${CMAKE_MATCH_1}")
 elseif(MODE STREQUAL "missing_file")
   set(INPUT "${WORK_DIR}/no_such_robot.yaml")
   set(expected "cannot open the robot file")
@@ -50,7 +60,7 @@ else()
 endif()
 
 execute_process(
-  COMMAND "${DYNGEN}" "${INPUT}" -o "${out_dir}"
+  COMMAND "${DYNGEN}" "${INPUT}" -o "${out_dir}" ${extra_args}
   RESULT_VARIABLE status
   OUTPUT_VARIABLE stdout
   ERROR_VARIABLE stderr
