@@ -429,16 +429,21 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       "const T* q, T* B", chosen + writer.body(mass_choice.program, "B", with({"q"}), ops = {}, n),
       ops, true);
 
+  // The Christoffel symbols, derived once: a candidate for C and, with --christoffel, a function.
+  StraightLineProgram christoffel_program;
+  {
+    StraightLineProgram& program = christoffel_program;
+    program.set_outputs(symbolic::christoffel_symbols(program, robot, symbols, parameters));
+  }
   std::vector<Formulation> coriolis;
   {
     StraightLineProgram recursive;
     recursive.set_outputs(symbolic::christoffel_coriolis(recursive, robot, symbols, parameters));
     coriolis.push_back(
         {"1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program", std::move(recursive)});
-    StraightLineProgram christoffel;
+    StraightLineProgram christoffel = christoffel_program;
     {
-      const std::vector<ex> gamma =
-          symbolic::christoffel_symbols(christoffel, robot, symbols, parameters);
+      const std::vector<ex>& gamma = christoffel_program.outputs();
       std::vector<ex> c;
       const size_t dof = static_cast<size_t>(n);
       for (size_t i = 0; i < dof; ++i)
@@ -467,8 +472,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       ops, true);
 
   if (options.christoffel) {
-    StraightLineProgram program;
-    program.set_outputs(symbolic::christoffel_symbols(program, robot, symbols, parameters));
+    const StraightLineProgram& program = christoffel_program;
     add("christoffel_symbols",
         "/// Christoffel symbols of the first kind, Gamma (n^3): Gamma[(i*n + j)*n + k] = c_ijk =\n"
         "/// 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i); c_ikj = c_ijk; C_ij = sum_k c_ijk qd_k.\n",

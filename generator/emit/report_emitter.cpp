@@ -36,8 +36,7 @@ std::string index_pair(int i, int j, int n) {
 
 class ReportWriter {
  public:
-  ReportWriter(const symbolic::SymbolTable& symbols)
-      : symbols_(symbols), trig_(symbols), latex_(symbols, trig_) {}
+  ReportWriter(const symbolic::SymbolTable& symbols) : trig_(symbols), latex_(symbols, trig_) {}
 
   /// A matrix section: every entry short enough in full, then a table of all sizes.
   std::string matrix(const std::string& title, const std::string& intro,
@@ -92,7 +91,6 @@ class ReportWriter {
     return out + "\n";
   }
 
-  const symbolic::SymbolTable& symbols_;
   symbolic::ReadableTrig trig_;
   LatexPrinter latex_;
 };

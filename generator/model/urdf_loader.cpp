@@ -291,13 +291,11 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
              ixz = in.number(inertia, "ixz"), iyz = in.number(inertia, "iyz");
     b.inertia = {ExVec3{ixx, ixy, ixz}, ExVec3{ixy, iyy, iyz}, ExVec3{ixz, iyz, izz}};
     const ExactTransform frame = in.origin(inertial);
-    Body local = moved(b, frame);
-    return local;
+    return moved(b, frame);
   };
 
   ExactTransform pending;  // from the last moving link (or the root) to the current link
-  Body* carrier = nullptr;
-  Body carried;  // accumulates the current moving link's body
+  Body carried;            // accumulates the current moving link's body
   auto flush = [&] {
     if (!robot.joints.empty()) {
       LinkInertial& l = robot.joints.back().link;
@@ -311,7 +309,9 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
     const ExactTransform origin = in.origin(j.element);
     if (j.type == "fixed") {
       pending = compose(pending, origin);
-      if (carrier) carried = combined(carried, moved(body_of(j.child, false), pending));
+      // Before the first moving joint the body is part of the base and does not move.
+      if (!robot.joints.empty())
+        carried = combined(carried, moved(body_of(j.child, false), pending));
       continue;
     }
     flush();
@@ -341,7 +341,6 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
     robot.joints.push_back(joint);
     pending = ExactTransform{};
     carried = body_of(j.child, true);
-    carrier = &carried;
   }
   flush();
   if (robot.joints.empty())

@@ -9,7 +9,6 @@
 namespace dyngen::symbolic {
 
 using GiNaC::ex;
-using model::ExMat3;
 using model::ExVec3;
 
 JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols,

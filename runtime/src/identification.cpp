@@ -29,9 +29,9 @@ IdentificationResult identify(const Eigen::MatrixXd& w, const Eigen::VectorXd& t
   r.sigma = r.residual_norm / std::sqrt(static_cast<double>(w.rows() - w.cols()));
   // (W^T W)^-1 = P R^-1 R^-T P^T: from the triangular factor, without forming W^T W.
   const Eigen::Index p = w.cols();
-  const Eigen::MatrixXd upper = qr.matrixQR().topLeftCorner(p, p).triangularView<Eigen::Upper>();
   const Eigen::MatrixXd r_inverse =
-      upper.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
+      qr.matrixQR().topLeftCorner(p, p).triangularView<Eigen::Upper>().solve(
+          Eigen::MatrixXd::Identity(p, p));
   const Eigen::VectorXd variance_permuted = r_inverse.rowwise().squaredNorm();
   r.standard_deviation.resize(p);
   for (Eigen::Index k = 0; k < p; ++k)
