@@ -21,8 +21,9 @@
 #include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
 #include "model/input_error.hpp"
-#include "model/urdf_loader.hpp"
+#include "model/robot_loader.hpp"
 #include "model/yaml_loader.hpp"
+#include "model/yaml_writer.hpp"
 
 namespace {
 
@@ -73,15 +74,62 @@ void write_atomically(const std::vector<std::pair<std::filesystem::path, std::st
   }
 }
 
+/// `dyngen convert robot.urdf -o robot.yaml`: the equivalent robot.yaml, to start from a URDF
+/// and edit.
+int convert(int argc, char** argv) {
+  CLI::App app{
+      "dyngen convert - writes the robot.yaml equivalent to a URDF (same model: every "
+      "number exact).",
+      "dyngen convert"};
+  std::string robot_file, output_file, overlay_file;
+  dyngen::model::UrdfOptions urdf;
+  app.add_option("robot", robot_file, "robot.urdf")->required();
+  app.add_option("-o,--output", output_file, "The robot.yaml to write (replaced atomically)")
+      ->required();
+  app.add_option("--root", urdf.root, "First link of the chain (default: the tree's root)");
+  app.add_option("--tip", urdf.tip, "Last link of the chain (default: the only leaf)");
+  app.add_option("--overlay", overlay_file,
+                 "YAML overlay whose motors, friction, limits, payload and gravity are written "
+                 "into the result");
+  try {
+    app.parse(argc, argv);
+    if (!dyngen::model::is_urdf_file(robot_file))
+      throw CLI::ValidationError("robot", "expected a .urdf (or .xml) file, got " + robot_file);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : kExitUsage;
+  }
+  try {
+    const dyngen::model::RobotDescription robot =
+        dyngen::model::load_robot_description(robot_file, {}, urdf, overlay_file);
+    dyngen::model::assemble_robot(robot);  // the same checks as generating would make
+    write_atomically({{output_file, dyngen::model::write_robot_yaml(robot)}});
+    std::cout << output_file << '\n';
+    return 0;
+  } catch (const dyngen::model::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitInputError;
+  } catch (const OutputError& e) {
+    std::cerr << "dyngen: error: " << e.what() << '\n';
+    return kExitOutputError;
+  } catch (const std::exception& e) {
+    std::cerr << "dyngen: internal error: " << e.what() << '\n';
+    return kExitInternalError;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "convert") return convert(argc - 1, argv + 1);
   CLI::App app{
       "dyngen " DYNGEN_VERSION
       " - derives the closed-form kinematic and dynamic model of a serial manipulator exactly\n"
       "(GiNaC, exact rationals) and writes it as a dependency-free C++ header.\n\n"
       "Exit status: 0 success, 1 bad robot file, 2 bad command line, 3 output not writable,\n"
-      "4 internal error.",
+      "4 internal error.\n\n"
+      "dyngen convert robot.urdf -o robot.yaml: the equivalent robot.yaml (see dyngen convert "
+      "--help).",
       "dyngen"};
   std::string robot_file;
   std::string output_directory;
@@ -90,6 +138,7 @@ int main(int argc, char** argv) {
   bool symbolic_parameters = false;
   bool christoffel = false;
   std::string report_file;
+  std::string overlay_file;
   dyngen::model::UrdfOptions urdf;
   app.add_option("robot", robot_file,
                  "Robot description: robot.yaml (docs/robot-format.md) or robot.urdf")
@@ -104,6 +153,9 @@ int main(int argc, char** argv) {
   app.add_option("--tip", urdf.tip,
                  "URDF: last link of the chain (default: the only leaf; an error lists the "
                  "candidates)");
+  app.add_option("--overlay", overlay_file,
+                 "YAML file adding motors, friction, limits, a payload or gravity to the robot "
+                 "file without editing it (docs/robot-format.md, \"Overlay\")");
   app.add_flag("--christoffel", christoffel,
                "Also emit christoffel_symbols(q, Gamma) (n^3, Gamma[(i*n + j)*n + k] = c_ijk) and "
                "list them in the report");
@@ -133,7 +185,7 @@ int main(int argc, char** argv) {
   try {
     const auto start = std::chrono::steady_clock::now();
     const dyngen::model::RobotModel robot = dyngen::model::load_robot(
-        robot_file, dyngen::model::LoadOptions{symbolic_parameters}, urdf);
+        robot_file, dyngen::model::LoadOptions{symbolic_parameters}, urdf, overlay_file);
     log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                     robot.name, robot.dof()));

@@ -18,4 +18,7 @@ std::optional<GiNaC::ex> parse_exact_number(const std::string& text);
 /// real constant (contains symbols). Defined in exact_to_double.cpp.
 double to_double(const GiNaC::ex& value);
 
+/// The exact rational a double is (every finite double is one). Defined in exact_to_double.cpp.
+GiNaC::ex exact_from_double(double value);
+
 }  // namespace dyngen::model

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <stdexcept>
 
 #include "model/exact_number.hpp"
@@ -16,6 +17,14 @@ double to_double(const GiNaC::ex& value) {
   if (!GiNaC::is_a<GiNaC::numeric>(approx) || !GiNaC::ex_to<GiNaC::numeric>(approx).is_real())
     throw std::invalid_argument("not a real constant");
   return GiNaC::ex_to<GiNaC::numeric>(approx).to_double();
+}
+
+GiNaC::ex exact_from_double(double value) {
+  if (value == 0) return 0;
+  int exponent = 0;
+  const double mantissa = std::frexp(value, &exponent);  // value = mantissa * 2^exponent
+  const long long scaled = static_cast<long long>(std::ldexp(mantissa, 53));
+  return GiNaC::numeric(scaled) * GiNaC::pow(GiNaC::numeric(2), exponent - 53);
 }
 
 }  // namespace dyngen::model

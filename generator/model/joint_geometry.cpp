@@ -1,21 +1,45 @@
 #include "model/joint_geometry.hpp"
 
+#include <cmath>
+#include <utility>
+
+#include "model/exact_number.hpp"
+
 namespace dyngen::model {
 
 using GiNaC::ex;
 
-ExMat3 rotation_x(const ex& angle) {
+namespace {
+
+/// cos and sin of a constant angle, exact where GiNaC knows them (multiples of pi/6 and pi/4,
+/// with exact zeros the derivation relies on); for any other angle (0.3 rad, pi/7) the
+/// correctly rounded double values as exact rationals. Keeping cos(3/10) as a transcendental
+/// constant instead would make every later exact computation (the base parameters' rational
+/// samples above all) orders of magnitude slower, for no accuracy the generated double code
+/// can show. The YAML and URDF readers share this rule, so the two describe identical models.
+std::pair<ex, ex> cos_sin(const ex& angle) {
   const ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
+  const bool known = !c.has(GiNaC::cos(GiNaC::wild())) && !c.has(GiNaC::sin(GiNaC::wild())) &&
+                     !s.has(GiNaC::cos(GiNaC::wild())) && !s.has(GiNaC::sin(GiNaC::wild()));
+  if (known || !GiNaC::is_a<GiNaC::numeric>(GiNaC::evalf(angle))) return {c, s};
+  const double value = to_double(angle);
+  return {exact_from_double(std::cos(value)), exact_from_double(std::sin(value))};
+}
+
+}  // namespace
+
+ExMat3 rotation_x(const ex& angle) {
+  const auto [c, s] = cos_sin(angle);
   return {ExVec3{1, 0, 0}, ExVec3{0, c, -s}, ExVec3{0, s, c}};
 }
 
 ExMat3 rotation_y(const ex& angle) {
-  const ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
+  const auto [c, s] = cos_sin(angle);
   return {ExVec3{c, 0, s}, ExVec3{0, 1, 0}, ExVec3{-s, 0, c}};
 }
 
 ExMat3 rotation_z(const ex& angle) {
-  const ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
+  const auto [c, s] = cos_sin(angle);
   return {ExVec3{c, -s, 0}, ExVec3{s, c, 0}, ExVec3{0, 0, 1}};
 }
 
@@ -81,10 +105,12 @@ JointGeometry joint_geometry(const Joint& joint) {
       g.post = compose(rotation(rotation_z(dh.theta)), translation(0, 0, dh.d));
       break;
     case FrameConvention::kGeneral:
-      g.pre = compose(joint.placement, from_origin(joint.origin));
+      g.pre = from_origin(joint.origin);
       g.axis = joint.axis;
       break;
   }
+  // Fixed joints before this one (merged by assemble_robot) come first, in every convention.
+  g.pre = compose(joint.placement, g.pre);
   return g;
 }
 

@@ -7,7 +7,8 @@
 // translation along (prismatic) the unit axis, given in the joint frame (the frame after Pre_i).
 //   standard DH:  Pre = I,                Motion about z, Post = Rz(theta) Tz(d) Tx(a) Rx(alpha)
 //   modified DH:  Pre = Rx(alpha) Tx(a),  Motion about z, Post = Rz(theta) Tz(d)
-//   general:      Pre = Placement Trans(xyz) RPY,   Motion about axis, Post = I
+//   general:      Pre = Trans(xyz) RPY,   Motion about axis, Post = I
+// and every Pre is preceded by the joint's placement (the fixed joints merged before it).
 // (Rz(theta) and Tz(d) commute with a motion about z, which is why the DH offsets go into Post.)
 #pragma once
 

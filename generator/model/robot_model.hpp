@@ -92,8 +92,8 @@ struct Joint {
   FrameConvention convention = FrameConvention::kStandardDH;
   DhParameters dh;      ///< used by kStandardDH and kModifiedDH
   OriginXyzRpy origin;  ///< used by kGeneral
-  /// kGeneral: a fixed transform before `origin` (identity from YAML; from URDF, the fixed joints
-  /// merged into the chain and the joint's own origin).
+  /// A fixed transform before the joint's own frame (any convention): the fixed joints before it,
+  /// merged by assemble_robot(); identity when there are none.
   ExactTransform placement;
   ExVec3 axis{0, 0, 1};  ///< used by kGeneral: unit axis in the joint frame
   LinkInertial link;     ///< the link this joint moves

@@ -9,10 +9,11 @@
 #include <set>
 #include <sstream>
 
+#include "model/chain_assembly.hpp"
 #include "model/exact_number.hpp"
+#include "model/inertia_check.hpp"
 #include "model/joint_geometry.hpp"
 #include "model/source_file.hpp"
-#include "symbolic/vector_algebra.hpp"
 
 namespace dyngen::model {
 
@@ -28,15 +29,6 @@ class CapturedLog : public console_bridge::OutputHandler {
   }
   std::vector<std::string> messages;
 };
-
-/// A double as the exact rational it is.
-ex exact_double(double value) {
-  if (value == 0) return 0;
-  int exponent = 0;
-  const double mantissa = std::frexp(value, &exponent);
-  const long long scaled = static_cast<long long>(std::ldexp(mantissa, 53));
-  return GiNaC::numeric(scaled) * GiNaC::pow(GiNaC::numeric(2), exponent - 53);
-}
 
 struct Element {
   const TiXmlElement* xml;
@@ -86,91 +78,106 @@ class UrdfReader {
     return {number(e, name, parts[0]), number(e, name, parts[1]), number(e, name, parts[2])};
   }
 
-  /// <origin xyz rpy> as an exact transform (identity when the element is absent).
-  ExactTransform origin(const Element& parent) const {
+  /// <origin xyz rpy> (zero when the element is absent). An angle within 1e-9 rad of a multiple
+  /// of pi/12 is taken as that multiple: URDF writers print pi/2 as 1.5707963267948966 or
+  /// 1.57079632679, which is what they mean, and only then has the rotation the exact zeros the
+  /// derivation relies on.
+  OriginXyzRpy origin(const Element& parent) const {
     const Element o = child(parent, "origin");
-    ExactTransform t;
-    if (o.xml == nullptr) return t;
-    t.translation = triple(o, "xyz");
-    t.rotation = rotation(triple(o, "rpy"));
-    return t;
+    OriginXyzRpy result;
+    if (o.xml == nullptr) return result;
+    result.xyz = triple(o, "xyz");
+    result.rpy = triple(o, "rpy");
+    for (ex& angle : result.rpy) {
+      const double value = to_double(angle);
+      const double twelfths = std::round(value / (M_PI / 12));
+      if (std::abs(value - twelfths * M_PI / 12) < 1e-9)
+        angle = GiNaC::numeric(static_cast<long>(twelfths), 12) * GiNaC::Pi;
+    }
+    return result;
   }
 
- private:
-  static ExMat3 rotation(const ExVec3& rpy) {
-    bool exact = true;
-    ExVec3 snapped;
-    for (int k = 0; k < 3; ++k) {
-      const double angle = to_double(rpy[static_cast<size_t>(k)]);
-      const double twelfths = std::round(angle / (M_PI / 12));
-      if (std::abs(angle - twelfths * M_PI / 12) < 1e-9)
-        snapped[static_cast<size_t>(k)] =
-            GiNaC::numeric(static_cast<long>(twelfths), 12) * GiNaC::Pi;
-      else
-        exact = false;
-    }
-    if (exact) return rotation_rpy(snapped);
-    // R = Rz(y) Ry(p) Rx(r) in double, each entry then exact.
-    const double r = to_double(rpy[0]), p = to_double(rpy[1]), y = to_double(rpy[2]);
-    const double cr = std::cos(r), sr = std::sin(r), cp = std::cos(p), sp = std::sin(p),
-                 cy = std::cos(y), sy = std::sin(y);
-    const double m[3][3] = {{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
-                            {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
-                            {-sp, cp * sr, cp * cr}};
-    ExMat3 out;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) out[i][j] = exact_double(m[i][j]);
-    return out;
+  /// The text of a child element (<mechanicalReduction>50</mechanicalReduction>) as a number.
+  std::optional<ex> text_number(const Element& parent, const char* name) const {
+    const Element e = child(parent, name);
+    if (e.xml == nullptr) return std::nullopt;
+    const char* text = e.xml->GetText();
+    std::string trimmed = text ? text : "";
+    trimmed.erase(0, trimmed.find_first_not_of(" \t\r\n"));
+    trimmed.erase(trimmed.find_last_not_of(" \t\r\n") + 1);
+    if (const std::optional<ex> v = parse_exact_number(trimmed)) return *v;
+    fail(e, "expected a number (decimal, e.g. 0.0825 or 3.3e-05), got \"" + trimmed + "\"");
   }
 
   std::string file_;
 };
 
-struct Body {
-  ex mass = 0;
-  ExVec3 com{0, 0, 0};
-  ExMat3 inertia{};  // about the COM, frame axes
-};
-
-/// `b` expressed in a frame where the body's frame sits at `t`.
-Body moved(const Body& b, const ExactTransform& t) {
-  Body r;
-  r.mass = b.mass;
-  const ExVec3 c = multiply(t.rotation, b.com);
-  for (int i = 0; i < 3; ++i) r.com[i] = (c[i] + t.translation[i]).expand();
-  const ExMat3 ri = multiply(t.rotation, b.inertia);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      ex v = 0;
-      for (int k = 0; k < 3; ++k) v += ri[i][k] * t.rotation[j][k];
-      r.inertia[i][j] = v.expand();
+/// <transmission> elements of the chain's joints: a SimpleTransmission's mechanicalReduction
+/// becomes the joint's gear ratio k_r, and <motorInertia> in its <actuator> (a dyngen extension,
+/// docs/robot-format.md) the rotor inertia I_m. Both the ros_control form (<type>, reduction in
+/// <actuator>) and the older pr2 form (type attribute, reduction in <transmission>) are read.
+void read_transmissions(const UrdfReader& in, const Element& robot_element,
+                        RobotDescription& robot) {
+  std::map<std::string, std::string> seen;  // joint -> transmission
+  for (const TiXmlElement* e = robot_element.xml->FirstChildElement("transmission"); e;
+       e = e->NextSiblingElement("transmission")) {
+    const char* name_attribute = e->Attribute("name");
+    const std::string name = name_attribute ? name_attribute : "";
+    const Element transmission{e, "transmission[" + name + "]"};
+    std::vector<Element> joint_elements, actuators;
+    for (const TiXmlElement* j = e->FirstChildElement("joint"); j;
+         j = j->NextSiblingElement("joint"))
+      joint_elements.push_back({j, transmission.path + ".joint"});
+    for (const TiXmlElement* a = e->FirstChildElement("actuator"); a;
+         a = a->NextSiblingElement("actuator"))
+      actuators.push_back({a, transmission.path + ".actuator"});
+    ChainJoint* target = nullptr;
+    for (const Element& j : joint_elements) {
+      const std::string joint_name = in.attribute(j, "name");
+      for (ChainJoint& c : robot.joints)
+        if (!c.fixed && c.joint.name == joint_name) target = &c;
     }
-  return r;
-}
-
-/// Two rigid bodies in one frame as one (parallel axes about the common centre of mass).
-Body combined(const Body& a, const Body& b) {
-  Body r;
-  r.mass = (a.mass + b.mass).expand();
-  if (r.mass.is_zero()) {
-    r.inertia = symbolic::add(a.inertia, b.inertia);
-    return r;
+    if (target == nullptr) continue;  // drives a joint outside the chain
+    std::string type = e->Attribute("type") ? e->Attribute("type") : "";
+    if (const Element t = in.child(transmission, "type"); t.xml && t.xml->GetText())
+      type = t.xml->GetText();
+    const std::string kSimple = "SimpleTransmission";
+    const bool simple =
+        type.empty() || (type.size() >= kSimple.size() &&
+                         type.compare(type.size() - kSimple.size(), kSimple.size(), kSimple) == 0);
+    if (!simple || joint_elements.size() != 1 || actuators.size() != 1)
+      in.fail(transmission,
+              "unsupported transmission \"" + type +
+                  "\" (dyngen models one actuator per joint: a SimpleTransmission with one "
+                  "<joint> and one <actuator>)");
+    if (const auto earlier = seen.find(target->joint.name); earlier != seen.end())
+      in.fail(transmission, "joint \"" + target->joint.name + "\" already has the transmission \"" +
+                                earlier->second + "\"");
+    seen[target->joint.name] = name;
+    const Element actuator = actuators.front();
+    std::optional<ex> reduction = in.text_number(actuator, "mechanicalReduction");
+    if (!reduction) reduction = in.text_number(transmission, "mechanicalReduction");
+    Motor motor;
+    motor.gear_ratio = reduction ? *reduction : ex(1);
+    if (motor.gear_ratio.is_zero())
+      in.fail(in.child(actuator, "mechanicalReduction").xml
+                  ? in.child(actuator, "mechanicalReduction")
+                  : in.child(transmission, "mechanicalReduction"),
+              "expected a non-zero mechanical reduction (the gear ratio k_r)");
+    if (const std::optional<ex> inertia = in.text_number(actuator, "motorInertia")) {
+      if (sign_of(*inertia) < 0)
+        in.fail(in.child(actuator, "motorInertia"),
+                "expected a non-negative rotor inertia (kg m^2)");
+      motor.inertia = *inertia;
+    }
+    target->joint.motor = motor;
   }
-  for (int i = 0; i < 3; ++i)
-    r.com[i] = ((a.mass * a.com[i] + b.mass * b.com[i]) / r.mass).expand();
-  const ExMat3 sa = symbolic::steiner(symbolic::sub(a.com, r.com));
-  const ExMat3 sb = symbolic::steiner(symbolic::sub(b.com, r.com));
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      r.inertia[i][j] =
-          (a.inertia[i][j] + a.mass * sa[i][j] + b.inertia[i][j] + b.mass * sb[i][j]).expand();
-  return r;
 }
 
 }  // namespace
 
-RobotModel parse_robot_urdf(const std::string& text, const std::string& display_name,
-                            const UrdfOptions& options) {
+RobotDescription parse_urdf_description(const std::string& text, const std::string& display_name,
+                                        const UrdfOptions& options) {
   check_is_text(text, display_name, "URDF XML");
   UrdfReader in(display_name);
   TiXmlDocument document;
@@ -265,62 +272,55 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
     link = joints.at(p->second).parent;
   }
 
-  RobotModel robot;
+  RobotDescription robot;
   robot.name = in.attribute(robot_element, "name");
   robot.source_file = display_name;
   robot.source_sha256 = sha256_hex(text);
   robot.gravity = options.gravity;
-  auto body_of = [&](const std::string& link_name, bool moving) {
-    Body b;
+  auto body_of = [&](const std::string& link_name) -> std::optional<InertialDescription> {
     const Element link = links.at(link_name);
     const Element inertial = in.child(link, "inertial");
-    if (inertial.xml == nullptr) {
-      if (moving)
-        in.fail(link,
-                "missing <inertial>: a link moved by a joint needs its mass properties "
-                "(write <mass value=\"0\"/> and a zero <inertia> for a massless link)");
-      return b;
-    }
+    if (inertial.xml == nullptr) return std::nullopt;
     const Element mass = in.child(inertial, "mass"), inertia = in.child(inertial, "inertia");
     if (mass.xml == nullptr) in.fail(inertial, "missing <mass value=...>");
     if (inertia.xml == nullptr) in.fail(inertial, "missing <inertia ixx=... iyy=... izz=...>");
+    InertialDescription b;
     b.mass = in.number(mass, "value");
-    if (to_double(b.mass) < 0) in.fail(mass, "expected a non-negative mass (kg)");
+    if (sign_of(b.mass) < 0) in.fail(mass, "expected a non-negative mass (kg)");
     const ex ixx = in.number(inertia, "ixx"), iyy = in.number(inertia, "iyy"),
              izz = in.number(inertia, "izz"), ixy = in.number(inertia, "ixy"),
              ixz = in.number(inertia, "ixz"), iyz = in.number(inertia, "iyz");
     b.inertia = {ExVec3{ixx, ixy, ixz}, ExVec3{ixy, iyy, iyz}, ExVec3{ixz, iyz, izz}};
-    const ExactTransform frame = in.origin(inertial);
-    return moved(b, frame);
+    if (const std::optional<std::string> problem = inertia_problem(b.inertia, !b.mass.is_zero()))
+      in.fail(inertia, *problem);
+    b.frame = in.origin(inertial);
+    return b;
   };
 
-  ExactTransform pending;  // from the last moving link (or the root) to the current link
-  Body carried;            // accumulates the current moving link's body
-  auto flush = [&] {
-    if (!robot.joints.empty()) {
-      LinkInertial& l = robot.joints.back().link;
-      l.mass = carried.mass;
-      l.com = carried.com;
-      l.inertia = carried.inertia;
-    }
-  };
+  bool moving_seen = false;
   for (const std::string& name : path) {
     const JointEntry& j = joints.at(name);
-    const ExactTransform origin = in.origin(j.element);
+    ChainJoint element;
+    element.path = j.element.path;
+    Joint& joint = element.joint;
+    joint.name = name;
+    joint.convention = FrameConvention::kGeneral;
+    joint.origin = in.origin(j.element);
+    joint.location = {display_name, j.element.xml->Row(), j.element.xml->Column()};
+    element.body = body_of(j.child);
     if (j.type == "fixed") {
-      pending = compose(pending, origin);
-      // Before the first moving joint the body is part of the base and does not move.
-      if (!robot.joints.empty())
-        carried = combined(carried, moved(body_of(j.child, false), pending));
+      element.fixed = true;
+      // Before the first moving joint a body is part of the base: it never moves.
+      if (!moving_seen) element.body.reset();
+      robot.joints.push_back(element);
       continue;
     }
-    flush();
-    Joint joint;
-    joint.name = name;
+    moving_seen = true;
+    if (!element.body)
+      in.fail(links.at(j.child),
+              "missing <inertial>: a link moved by a joint needs its mass properties "
+              "(write <mass value=\"0\"/> and a zero <inertia> for a massless link)");
     joint.type = j.type == "prismatic" ? JointType::kPrismatic : JointType::kRevolute;
-    joint.convention = FrameConvention::kGeneral;
-    joint.placement = compose(pending, origin);
-    joint.location = {display_name, j.element.xml->Row(), j.element.xml->Column()};
     const Element axis = in.child(j.element, "axis");
     joint.axis = in.triple(axis, "xyz", {1, 0, 0});
     const ex norm = (joint.axis[0] * joint.axis[0] + joint.axis[1] * joint.axis[1] +
@@ -335,24 +335,25 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
         if (limit.xml->Attribute("lower")) joint.limits.lower = in.number(limit, "lower");
         if (limit.xml->Attribute("upper")) joint.limits.upper = in.number(limit, "upper");
       }
-      if (limit.xml->Attribute("velocity")) joint.limits.velocity = in.number(limit, "velocity");
-      if (limit.xml->Attribute("effort")) joint.limits.effort = in.number(limit, "effort");
+      if (joint.limits.lower && joint.limits.upper &&
+          sign_of((*joint.limits.upper - *joint.limits.lower).expand()) <= 0)
+        in.fail({limit.xml, limit.path + ".upper"}, "expected lower < upper");
+      // urdfdom reads an absent velocity or effort as 0, so URDF writers use 0 for "none".
+      for (const auto& [attribute, target] : {std::pair{"velocity", &joint.limits.velocity},
+                                              std::pair{"effort", &joint.limits.effort}}) {
+        if (!limit.xml->Attribute(attribute)) continue;
+        const ex value = in.number(limit, attribute);
+        if (sign_of(value) < 0)
+          in.fail({limit.xml, limit.path + "." + attribute}, "expected a non-negative number");
+        if (!value.is_zero()) *target = value;
+      }
     }
-    robot.joints.push_back(joint);
-    pending = ExactTransform{};
-    carried = body_of(j.child, true);
+    robot.joints.push_back(element);
   }
-  flush();
-  if (robot.joints.empty())
+  if (!moving_seen)
     in.fail(robot_element,
             "the chain from \"" + root + "\" to \"" + tip + "\" has no moving joint");
-  bool identity = true;
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k)
-      if (!(pending.rotation[i][k] - (i == k ? 1 : 0)).is_zero()) identity = false;
-  for (const ex& t : pending.translation)
-    if (!t.is_zero()) identity = false;
-  if (!identity) robot.tool = pending;
+  read_transmissions(in, robot_element, robot);
 
   // urdfdom, the reference parser, must accept the file too (after dyngen's own checks, which
   // name a line: urdfdom checks what is left).
@@ -366,20 +367,16 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& display_
       in.fail(robot_element, "urdfdom rejects the file: " + why);
     }
   }
-
   return robot;
+}
+
+RobotModel parse_robot_urdf(const std::string& text, const std::string& display_name,
+                            const UrdfOptions& options) {
+  return assemble_robot(parse_urdf_description(text, display_name, options));
 }
 
 RobotModel load_robot_urdf(const std::string& path, const UrdfOptions& options) {
   return parse_robot_urdf(read_source_file(path), path, options);
-}
-
-RobotModel load_robot(const std::string& path, const LoadOptions& options,
-                      const UrdfOptions& urdf) {
-  const std::string extension = path.size() >= 5 ? path.substr(path.size() - 5) : "";
-  if (extension == ".urdf" || (path.size() >= 4 && path.substr(path.size() - 4) == ".xml"))
-    return load_robot_urdf(path, urdf);
-  return load_robot_yaml(path, options);
 }
 
 }  // namespace dyngen::model

@@ -1,20 +1,20 @@
-// Reading a URDF (the format most robots arrive in) into the exact model: the serial chain from a
-// root link to a tip link, revolute, continuous and prismatic joints, fixed joints merged into
-// the link before them (their bodies combined exactly) or into the tool frame after the last
-// moving joint, link inertials with rotated frames, limits.
+// Reading a URDF (the format most robots arrive in): the serial chain from a root link to a tip
+// link, revolute, continuous, prismatic and fixed joints, link inertials with their frames,
+// limits, and SimpleTransmissions (gear ratio, rotor inertia). assemble_robot() then merges the
+// fixed joints into the links before them (bodies combined exactly) or into the tool frame.
 //
 // Numbers: every decimal string stays exact. Angles within 1e-9 rad of a multiple of pi/12 are
 // taken as that multiple (URDF writers print pi/2 as 1.5707963267948966 or 1.57079632679, which
-// is what they mean, and only then do the rotations have the exact zeros the derivation relies
-// on); any other angle's rotation uses its correctly rounded double cosines and sines, as exact
-// rationals. The topology is checked by urdfdom (the reference parser); the numbers and the line
-// numbers of messages come from reading the XML directly (TinyXML, which urdfdom uses too).
+// is what they mean); joint_geometry.hpp's rotations give other angles the double values of
+// their cosines and sines, as exact rationals. The topology is checked by urdfdom (the reference
+// parser); the numbers and the line numbers of messages come from reading the XML directly
+// (TinyXML, which urdfdom uses too).
 #pragma once
 
 #include <string>
 
+#include "model/chain_assembly.hpp"
 #include "model/robot_model.hpp"
-#include "model/yaml_loader.hpp"
 
 namespace dyngen::model {
 
@@ -29,8 +29,8 @@ RobotModel load_robot_urdf(const std::string& path, const UrdfOptions& options =
 RobotModel parse_robot_urdf(const std::string& text, const std::string& display_name,
                             const UrdfOptions& options = {});
 
-/// By extension: .urdf (and .xml) through load_robot_urdf, anything else through load_robot_yaml.
-RobotModel load_robot(const std::string& path, const LoadOptions& options = {},
-                      const UrdfOptions& urdf = {});
+/// The chain as the file writes it (fixed joints not merged yet), for conversion to YAML.
+RobotDescription parse_urdf_description(const std::string& text, const std::string& display_name,
+                                        const UrdfOptions& options = {});
 
 }  // namespace dyngen::model

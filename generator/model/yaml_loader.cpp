@@ -18,7 +18,9 @@
 #include <utility>
 #include <vector>
 
+#include "model/chain_assembly.hpp"
 #include "model/exact_number.hpp"
+#include "model/inertia_check.hpp"
 #include "model/joint_geometry.hpp"
 #include "model/source_file.hpp"
 
@@ -70,14 +72,6 @@ std::string to_text(const ex& value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-/// Exact sign for rationals; anything else (multiples of pi, minors mixing them) is evaluated.
-int sign_of(const ex& value) {
-  if (GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_rational())
-    return GiNaC::ex_to<GiNaC::numeric>(value).csgn();
-  const double approx = to_double(value);
-  return (approx > 0) - (approx < 0);
 }
 
 bool is_cpp_keyword(const std::string& word) {
@@ -325,59 +319,20 @@ std::optional<Field> Mapping::optional(const std::string& key) const {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Physical checks of an inertia tensor.
-
-const char* const kAxisNames[3] = {"x", "y", "z"};
-
-/// The principal minors of a symmetric 3x3 matrix, each with the index set it is taken over.
-std::vector<std::pair<std::vector<int>, ex>> principal_minors(const ExMat3& m) {
-  std::vector<std::pair<std::vector<int>, ex>> minors;
-  for (int i = 0; i < 3; ++i) minors.push_back({{i}, m[i][i]});
-  for (int i = 0; i < 3; ++i)
-    for (int j = i + 1; j < 3; ++j)
-      minors.push_back({{i, j}, (m[i][i] * m[j][j] - m[i][j] * m[j][i]).expand()});
-  const ex determinant = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  minors.push_back({{0, 1, 2}, determinant.expand()});
-  return minors;
-}
-
-/// The first negative principal minor, if any (a symmetric matrix is positive semi-definite iff
-/// all of its principal minors, not just the leading ones, are >= 0).
-std::optional<std::pair<std::vector<int>, ex>> negative_principal_minor(const ExMat3& m) {
-  for (const auto& minor : principal_minors(m))
-    if (sign_of(minor.second) < 0) return minor;
-  return std::nullopt;
-}
-
-std::string describe_minor(const std::vector<int>& indices, const ex& value) {
-  std::vector<std::string> names;
-  for (const int i : indices) names.push_back(std::string(kAxisNames[i]) + kAxisNames[i]);
-  std::string out = "the principal minor over {" + joined(names, ", ") + "} is " + to_text(value);
-  if (!(GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_integer())) {
-    std::ostringstream approx;
-    approx << to_double(value);
-    out += " (about " + approx.str() + ")";
-  }
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------------
 // The robot file, section by section (docs/robot-format.md).
 
 class RobotParser {
  public:
   RobotParser(const std::string& file, const LoadOptions& options) : in_(file), options_(options) {}
 
-  RobotModel parse(const YAML::Node& document) {
-    RobotModel robot;
+  RobotDescription parse(const YAML::Node& document) {
+    RobotDescription robot;
     const Field root{document, "", document.Mark()};
     const Mapping top =
-        in_.mapping(root, {"name", "gravity", "joints", "tool"},
-                    "a mapping with keys name, gravity, joints (and optional tool)");
+        in_.mapping(root, {"name", "gravity", "joints", "tool", "payload"},
+                    "a mapping with keys name, gravity, joints (and optional tool, payload)");
     robot.name = in_.identifier(top.required("name"));
-    robot.gravity = Reader::values(in_.vector3(top.required("gravity"), "[gx, gy, gz] (m/s^2)"));
+    robot.gravity = gravity(top.required("gravity"));
 
     const Field joints_field = top.required("joints");
     const std::vector<Field> joint_fields =
@@ -385,16 +340,69 @@ class RobotParser {
     if (joint_fields.empty())
       in_.fail(joints_field, "expected a non-empty list of joints, got an empty list");
     for (const Field& joint_field : joint_fields) robot.joints.push_back(joint(joint_field));
+    if (std::none_of(robot.joints.begin(), robot.joints.end(),
+                     [](const ChainJoint& j) { return !j.fixed; }))
+      in_.fail(joints_field,
+               "expected at least one revolute or prismatic joint, got only fixed ones");
 
     if (const std::optional<Field> tool = top.optional("tool"))
-      robot.tool = from_origin(origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}"));
+      robot.tool = origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+    if (const std::optional<Field> payload = top.optional("payload"))
+      robot.payload = inertial(*payload);
     robot.lengths = lengths_;
     return robot;
   }
 
+  /// An overlay file (docs/robot-format.md, "Overlay"): motors, friction and limits for joints
+  /// named in `robot`, a payload, gravity.
+  void overlay(const YAML::Node& document, RobotDescription& robot) {
+    const Field root{document, "", document.Mark()};
+    const Mapping top = in_.mapping(root, {"joints", "payload", "gravity"},
+                                    "a mapping with keys joints, payload, gravity (all optional)");
+    if (const std::optional<Field> gravity_field = top.optional("gravity"))
+      robot.gravity = gravity(*gravity_field);
+    if (const std::optional<Field> payload = top.optional("payload"))
+      robot.payload = inertial(*payload);
+    const std::optional<Field> joints_field = top.optional("joints");
+    if (!joints_field) return;
+    if (!joints_field->node.IsMap())
+      in_.fail(*joints_field,
+               "expected a mapping from joint names to {motor, friction, limits}, got " +
+                   describe(joints_field->node));
+    std::vector<std::string> names;
+    for (const ChainJoint& j : robot.joints)
+      if (!j.fixed) names.push_back(j.joint.name);
+    for (const auto& item : joints_field->node) {
+      const std::string name = item.first.IsScalar() ? item.first.Scalar() : "";
+      const Field entry{item.second, "joints." + name,
+                        item.second.IsNull() ? item.first.Mark() : item.second.Mark()};
+      const auto target =
+          std::find_if(robot.joints.begin(), robot.joints.end(),
+                       [&](const ChainJoint& j) { return !j.fixed && j.joint.name == name; });
+      if (target == robot.joints.end())
+        in_.fail(item.first.Mark(), "joints." + name,
+                 "no moving joint named " + in_quotes(name) + " in " + robot.source_file +
+                     " (its moving joints: " + joined(names, ", ") + ")");
+      const Mapping keys = in_.mapping(entry, {"motor", "friction", "limits"},
+                                       "a mapping {motor, friction, limits}");
+      if (const std::optional<Field> motor_field = keys.optional("motor"))
+        target->joint.motor = motor(*motor_field);
+      if (const std::optional<Field> friction_field = keys.optional("friction"))
+        target->joint.friction = friction(*friction_field);
+      if (const std::optional<Field> limits_field = keys.optional("limits"))
+        target->joint.limits = limits(*limits_field);
+    }
+  }
+
  private:
-  Joint joint(const Field& field) {
-    Joint joint;
+  ExVec3 gravity(const Field& field) {
+    return Reader::values(in_.vector3(field, "[gx, gy, gz] (m/s^2)"));
+  }
+
+  ChainJoint joint(const Field& field) {
+    ChainJoint element;
+    element.path = field.path;
+    Joint& joint = element.joint;
     joint.location = in_.location(field.mark);
     const Mapping keys = in_.mapping(
         field,
@@ -410,24 +418,41 @@ class RobotParser {
                            std::to_string(in_.location(joint_names_[earlier].mark).line) + ")");
     joint_names_.push_back(name);
 
-    const Field type = keys.required("type", "revolute or prismatic");
-    const std::string type_name = in_.scalar(type, "revolute or prismatic");
+    const std::string kTypes = "revolute, prismatic or fixed";
+    const Field type = keys.required("type", kTypes);
+    const std::string type_name = in_.scalar(type, kTypes);
     if (type_name == "revolute")
       joint.type = JointType::kRevolute;
     else if (type_name == "prismatic")
       joint.type = JointType::kPrismatic;
+    else if (type_name == "fixed")
+      element.fixed = true;
     else
-      in_.fail(type, "expected revolute or prismatic, got " + in_quotes(type_name));
+      in_.fail(type, "expected " + kTypes + ", got " + in_quotes(type_name));
 
+    if (element.fixed) {
+      // A rigid connection (a flange, a tool changer, a URDF fixed joint): a transform and
+      // optionally the body it carries, merged into the link before it.
+      for (const char* key : {"dh", "mdh", "axis", "motor", "friction", "limits"})
+        if (keys.has(key))
+          in_.fail(keys.key_mark(key), field.path + "." + key,
+                   "a fixed joint has only name, type, origin and link, got " + in_quotes(key));
+      joint.convention = FrameConvention::kGeneral;
+      if (const std::optional<Field> origin_field = keys.optional("origin"))
+        joint.origin = origin(*origin_field, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+      if (const std::optional<Field> link_field = keys.optional("link"))
+        element.body = inertial(*link_field);
+      return element;
+    }
     frame(keys, joint);
-    joint.link = link(keys.required("link"));
+    element.body = inertial(keys.required("link"));
     if (const std::optional<Field> motor_field = keys.optional("motor"))
       joint.motor = motor(*motor_field);
     if (const std::optional<Field> friction_field = keys.optional("friction"))
       joint.friction = friction(*friction_field);
     if (const std::optional<Field> limits_field = keys.optional("limits"))
       joint.limits = limits(*limits_field);
-    return joint;
+    return element;
   }
 
   /// Exactly one of dh, mdh, origin + axis.
@@ -492,17 +517,29 @@ class RobotParser {
     return result;
   }
 
-  LinkInertial link(const Field& field) {
-    const Mapping keys =
-        in_.mapping(field, {"mass", "com", "inertia"}, "a mapping {mass, com, inertia}");
-    LinkInertial result;
-    result.mass = in_.positive(keys.required("mass"), "kg").value;
-    result.com = Reader::values(in_.vector3(keys.required("com"), "[x, y, z] (m)"));
-    result.inertia = inertia(keys.required("inertia"));
+  /// A link's (or payload's) mass properties: {mass, com, inertia} with the tensor about the
+  /// centre of mass in the link frame's axes, or {mass, origin, inertia} with the tensor in the
+  /// axes of `origin` (URDF's <inertial>).
+  InertialDescription inertial(const Field& field) {
+    const Mapping keys = in_.mapping(field, {"mass", "com", "origin", "inertia"},
+                                     "a mapping {mass, com, inertia} or {mass, origin, inertia}");
+    InertialDescription result;
+    result.mass = in_.non_negative(keys.required("mass"), "kg").value;
+    if (keys.has("com") && keys.has("origin"))
+      in_.fail(keys.key_mark("origin"), field.path + ".origin",
+               "expected one of com (the centre of mass) or origin (the inertial frame), found "
+               "both");
+    if (const std::optional<Field> origin_field = keys.optional("origin"))
+      result.frame = origin(*origin_field, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+    else
+      result.frame.xyz = Reader::values(
+          in_.vector3(keys.required("com", "the centre of mass [x, y, z], or origin: {xyz, rpy}"),
+                      "[x, y, z] (m)"));
+    result.inertia = inertia(keys.required("inertia"), !result.mass.is_zero());
     return result;
   }
 
-  ExMat3 inertia(const Field& field) {
+  ExMat3 inertia(const Field& field, bool check_triangle_inequality) {
     const std::string kWhat =
         "an inertia tensor: a mapping {xx, yy, zz, xy, xz, yz} or a 3x3 nested list";
     ExMat3 m;
@@ -543,35 +580,8 @@ class RobotParser {
       in_.fail(field, "expected " + kWhat + ", got " + describe(field.node));
     }
 
-    if (const auto minor = negative_principal_minor(m))
-      in_.fail(field, "expected a positive semi-definite tensor, but " +
-                          describe_minor(minor->first, minor->second));
-    // A tensor is the inertia of some mass distribution iff its second moment
-    // Sigma = tr(I)/2 * E - I is positive semi-definite; for the principal moments this is
-    // I1 + I2 >= I3 for every ordering.
-    const ex half_trace = ((m[0][0] + m[1][1] + m[2][2]) / 2).expand();
-    ExMat3 second_moment;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        second_moment[i][j] = ((i == j ? half_trace : 0) - m[i][j]).expand();
-    if (const auto minor = negative_principal_minor(second_moment)) {
-      std::string detail;
-      const bool diagonal = m[0][1].is_zero() && m[0][2].is_zero() && m[1][2].is_zero();
-      if (diagonal && minor->first.size() == 1) {
-        const int k = minor->first[0], a = (k + 1) % 3, b = (k + 2) % 3;
-        const auto name = [](int i) { return std::string(kAxisNames[i]) + kAxisNames[i]; };
-        detail = name(std::min(a, b)) + " + " + name(std::max(a, b)) + " >= " + name(k) +
-                 " fails: " + to_text(m[std::min(a, b)][std::min(a, b)]) + " + " +
-                 to_text(m[std::max(a, b)][std::max(a, b)]) + " < " + to_text(m[k][k]);
-      } else {
-        detail = "tr(I)/2 * E - I is not positive semi-definite: " +
-                 describe_minor(minor->first, minor->second);
-      }
-      in_.fail(field,
-               "expected principal moments satisfying the triangle inequality I1 + I2 >= I3 "
-               "(no mass distribution has this inertia), but " +
-                   detail);
-    }
+    if (const std::optional<std::string> problem = inertia_problem(m, check_triangle_inequality))
+      in_.fail(field, *problem);
     return m;
   }
 
@@ -692,8 +702,11 @@ class RobotParser {
 
 }  // namespace
 
-RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name,
-                            const LoadOptions& options) {
+namespace {
+
+/// The single YAML document of `text` (messages name `display_name`).
+YAML::Node single_document(const std::string& text, const std::string& display_name,
+                           const std::string& expected) {
   check_is_text(text, display_name, "YAML");
   std::vector<YAML::Node> documents;
   try {
@@ -706,17 +719,36 @@ RobotModel parse_robot_yaml(const std::string& text, const std::string& display_
     throw InputError(where, "", "invalid YAML: " + error.msg);
   }
   if (documents.empty())
-    throw InputError({display_name, 1, 1}, "",
-                     "expected a mapping with keys name, gravity, joints (and optional tool), got "
-                     "an empty document");
+    throw InputError({display_name, 1, 1}, "", "expected " + expected + ", got an empty document");
   if (documents.size() > 1)
     throw InputError(Reader(display_name).location(documents[1].Mark()), "",
                      "expected a single YAML document, found " + std::to_string(documents.size()));
+  return documents.front();
+}
 
-  RobotModel robot = RobotParser(display_name, options).parse(documents.front());
+}  // namespace
+
+RobotDescription parse_robot_description_yaml(const std::string& text,
+                                              const std::string& display_name,
+                                              const LoadOptions& options) {
+  const YAML::Node document = single_document(
+      text, display_name, "a mapping with keys name, gravity, joints (and optional tool, payload)");
+  RobotDescription robot = RobotParser(display_name, options).parse(document);
   robot.source_file = display_name;
   robot.source_sha256 = sha256_hex(text);
   return robot;
+}
+
+void apply_overlay_yaml(const std::string& text, const std::string& display_name,
+                        RobotDescription& robot) {
+  const YAML::Node document =
+      single_document(text, display_name, "a mapping with keys joints, payload, gravity");
+  RobotParser(display_name, LoadOptions{}).overlay(document, robot);
+}
+
+RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name,
+                            const LoadOptions& options) {
+  return assemble_robot(parse_robot_description_yaml(text, display_name, options));
 }
 
 RobotModel load_robot_yaml(const std::string& path, const LoadOptions& options) {

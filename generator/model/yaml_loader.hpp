@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "model/chain_assembly.hpp"
 #include "model/input_error.hpp"
 #include "model/robot_model.hpp"
 
@@ -20,5 +21,15 @@ RobotModel load_robot_yaml(const std::string& path, const LoadOptions& options =
 /// Same, from text already in memory; `display_name` is used in messages.
 RobotModel parse_robot_yaml(const std::string& text, const std::string& display_name,
                             const LoadOptions& options = {});
+
+/// The file as written (fixed joints not merged yet), for assemble_robot() or conversion.
+RobotDescription parse_robot_description_yaml(const std::string& text,
+                                              const std::string& display_name,
+                                              const LoadOptions& options = {});
+
+/// Adds an overlay file's motors, friction, limits, payload and gravity to `robot`
+/// (docs/robot-format.md, "Overlay"); a joint the overlay names must be a moving joint of `robot`.
+void apply_overlay_yaml(const std::string& text, const std::string& display_name,
+                        RobotDescription& robot);
 
 }  // namespace dyngen::model

@@ -17,6 +17,16 @@ foreach(input IN LISTS DYNGEN_BAD_INPUTS)
             -DWORK_DIR=${DYNGEN_CLI_WORK_DIR}/${stem} -P ${DYNGEN_CHECK_BAD_INPUT})
 endforeach()
 
+# Bad overlays (tests/data/bad_overlay/), each applied to the UR5 URDF.
+file(GLOB DYNGEN_BAD_OVERLAYS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/bad_overlay/*.yaml)
+foreach(input IN LISTS DYNGEN_BAD_OVERLAYS)
+  get_filename_component(stem ${input} NAME_WLE)
+  add_test(NAME cli_bad_input.overlay_${stem}
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DINPUT=${input}
+            -DROBOT=${PROJECT_SOURCE_DIR}/robots/urdf/ur5.urdf
+            -DWORK_DIR=${DYNGEN_CLI_WORK_DIR}/overlay_${stem} -P ${DYNGEN_CHECK_BAD_INPUT})
+endforeach()
+
 # Inputs that cannot live in the repository: they are made by the check script itself.
 foreach(mode IN ITEMS missing_file directory binary_file invalid_utf8)
   add_test(NAME cli_bad_input.${mode}
@@ -30,4 +40,23 @@ foreach(case IN ITEMS help usage output success report)
     COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DCASE=${case}
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_${case}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_behaviour.cmake)
+endforeach()
+
+# `dyngen convert` URDF -> robot.yaml gives the identical model, for every URDF in robots/urdf/
+# (and with its overlay, where there is one).
+file(GLOB DYNGEN_SAMPLE_URDFS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/*.urdf)
+foreach(urdf IN LISTS DYNGEN_SAMPLE_URDFS)
+  get_filename_component(robot ${urdf} NAME_WE)
+  add_test(NAME cli.convert.${robot}
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DURDF=${urdf}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/convert_${robot}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_convert.cmake)
+  get_filename_component(robot_dir ${urdf} DIRECTORY)
+  if(EXISTS ${robot_dir}/${robot}_overlay.yaml)
+    add_test(NAME cli.convert.${robot}_overlay
+      COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DURDF=${urdf}
+              -DOVERLAY=${robot_dir}/${robot}_overlay.yaml
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/convert_${robot}_overlay
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_convert.cmake)
+  endif()
 endforeach()

@@ -59,8 +59,14 @@ else()
   message(FATAL_ERROR "check_bad_input.cmake: give -DINPUT=<file> or a known -DMODE")
 endif()
 
+# -DROBOT=<file>: INPUT is an overlay for that (good) robot file, and the message must name it.
+if(DEFINED ROBOT)
+  set(command "${DYNGEN}" "${ROBOT}" -o "${out_dir}" --overlay "${INPUT}")
+else()
+  set(command "${DYNGEN}" "${INPUT}" -o "${out_dir}")
+endif()
 execute_process(
-  COMMAND "${DYNGEN}" "${INPUT}" -o "${out_dir}" ${extra_args}
+  COMMAND ${command} ${extra_args}
   RESULT_VARIABLE status
   OUTPUT_VARIABLE stdout
   ERROR_VARIABLE stderr

@@ -15,6 +15,14 @@ function(dyngen_numeric_tests robot robot_file variant)
     set(flags --symbolic-params --christoffel)
     set(defines DYNGEN_SYMBOLIC_PARAMS=1 DYNGEN_CHRISTOFFEL=1)
   endif()
+  # _overlay: a URDF with the overlay <robot>_overlay.yaml next to it (motors, friction, payload).
+  set(overlay)
+  if(variant STREQUAL "_overlay")
+    get_filename_component(robot_dir ${robot_file} DIRECTORY)
+    set(overlay ${robot_dir}/${robot}_overlay.yaml)
+    set(flags --overlay ${overlay})
+    set(defines DYNGEN_OVERLAY_FILE="${overlay}")
+  endif()
   # _urdf: the same suite on the URDFs in robots/urdf/ (read by dyngen's URDF importer).
   string(REPLACE ";" " " variant_text "${flags}")
   if(variant_text)
@@ -23,7 +31,7 @@ function(dyngen_numeric_tests robot robot_file variant)
   add_custom_command(
     OUTPUT ${header}
     COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${dir} --quiet ${flags}
-    DEPENDS dyngen ${robot_file} ${DYNGEN_TEMPLATE_FILES}
+    DEPENDS dyngen ${robot_file} ${overlay} ${DYNGEN_TEMPLATE_FILES}
     COMMENT "dyngen: generating ${variant_text}${robot}.hpp"
     VERBATIM)
   set(test test_generated${variant}_${robot})
@@ -57,7 +65,7 @@ function(dyngen_numeric_tests robot robot_file variant)
     target_compile_definitions(${identification} PRIVATE
       DYNGEN_MODEL_HEADER="${robot}.hpp"
       DYNGEN_MODEL_NAMESPACE=${robot}
-      DYNGEN_ROBOT_FILE="${robot_file}")
+      DYNGEN_ROBOT_FILE="${robot_file}" ${defines})
     target_link_libraries(${identification} PRIVATE dyngen_test_support GTest::gtest_main)
     gtest_discover_tests(${identification} TEST_PREFIX "${robot}${prefix_variant}."
                          DISCOVERY_TIMEOUT 60)
@@ -73,4 +81,8 @@ file(GLOB DYNGEN_SAMPLE_URDFS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urd
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_URDFS)
   get_filename_component(robot ${robot_file} NAME_WE)
   dyngen_numeric_tests(${robot} ${robot_file} "_urdf")
+  get_filename_component(robot_dir ${robot_file} DIRECTORY)
+  if(EXISTS ${robot_dir}/${robot}_overlay.yaml)
+    dyngen_numeric_tests(${robot} ${robot_file} "_overlay")
+  endif()
 endforeach()

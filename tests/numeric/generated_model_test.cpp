@@ -11,8 +11,12 @@
 #include "dyngen/kinematics.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
-#include "model/urdf_loader.hpp"
+#include "model/robot_loader.hpp"
 #include "support/chain_from_model.hpp"
+
+#ifndef DYNGEN_OVERLAY_FILE
+#define DYNGEN_OVERLAY_FILE ""  // the robot file alone
+#endif
 
 namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
 
@@ -43,7 +47,8 @@ template <class A, class B>
 class GeneratedModel : public ::testing::Test {
  protected:
   GeneratedModel()
-      : chain_(dyngen::chain_from_model(dyngen::model::load_robot(DYNGEN_ROBOT_FILE))) {}
+      : chain_(dyngen::chain_from_model(
+            dyngen::model::load_robot(DYNGEN_ROBOT_FILE, {}, {}, DYNGEN_OVERLAY_FILE))) {}
 
   /// A random state inside the position limits where they exist.
   void random_state(Vector& q, Vector& qd, Vector& qdd) {

@@ -12,8 +12,12 @@
 #include "dyngen/identification.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
-#include "model/urdf_loader.hpp"
+#include "model/robot_loader.hpp"
 #include "support/chain_from_model.hpp"
+
+#ifndef DYNGEN_OVERLAY_FILE
+#define DYNGEN_OVERLAY_FILE ""  // the robot file alone
+#endif
 
 namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
 
@@ -133,8 +137,8 @@ TEST_F(Identification, RecoversTheBaseParametersWithinTheirStatisticalErrorWithN
 // A 1.5 kg payload on the last link: the torque change, from the runtime's Newton-Euler on the
 // chain with the payload, is Yb times the change of the base parameters.
 TEST_F(Identification, RecoversAPayloadOnTheLastLink) {
-  const dyngen::Chain nominal =
-      dyngen::chain_from_model(dyngen::model::load_robot(DYNGEN_ROBOT_FILE));
+  const dyngen::Chain nominal = dyngen::chain_from_model(
+      dyngen::model::load_robot(DYNGEN_ROBOT_FILE, {}, {}, DYNGEN_OVERLAY_FILE));
   dyngen::Chain loaded = nominal;
   dyngen::ChainJoint& last = loaded.joints.back();
   const double m = 1.5;

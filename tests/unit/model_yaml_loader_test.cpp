@@ -370,15 +370,17 @@ TEST(YamlLoaderErrors, MoreThanOneDocument) {
 }
 
 TEST(YamlLoaderErrors, TopLevelNotAMapping) {
-  EXPECT_TRUE(FailsWith("- name: arm\n", "", 1, 1,
-                        "expected a mapping with keys name, gravity, joints (and optional tool), "
-                        "got a list of 1 item"));
+  EXPECT_TRUE(
+      FailsWith("- name: arm\n", "", 1, 1,
+                "expected a mapping with keys name, gravity, joints (and optional tool, payload), "
+                "got a list of 1 item"));
   EXPECT_TRUE(FailsWith("just a sentence\n", "", 1, 1, "got \"just a sentence\""));
 }
 
 TEST(YamlLoaderErrors, UnknownKeys) {
-  EXPECT_TRUE(FailsWith(JointWith("") + "colour: red\n", "colour", 8, 1,
-                        "unknown key \"colour\" (allowed keys: name, gravity, joints, tool)"));
+  EXPECT_TRUE(
+      FailsWith(JointWith("") + "colour: red\n", "colour", 8, 1,
+                "unknown key \"colour\" (allowed keys: name, gravity, joints, tool, payload)"));
   EXPECT_TRUE(FailsWith(JointWith("    mass: 3\n"), "joints[0].mass", 8, 5,
                         "unknown key \"mass\" (allowed keys: name, type, dh, mdh, origin, axis, "
                         "link, motor, friction, limits)"));
@@ -389,7 +391,7 @@ TEST(YamlLoaderErrors, UnknownKeys) {
   EXPECT_TRUE(FailsWith(JointWithLink("    link: {mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: "
                                       "1, zz: 1}, volume: 2}\n"),
                         "joints[0].link.volume", 7, 69,
-                        "unknown key \"volume\" (allowed keys: mass, com, inertia)"));
+                        "unknown key \"volume\" (allowed keys: mass, com, origin, inertia)"));
   EXPECT_TRUE(FailsWith(JointWithLink("    link: {mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: "
                                       "1, zz: 1, ixy: 0}}\n"),
                         "joints[0].link.inertia.ixy", 7, 68,
@@ -434,7 +436,7 @@ TEST(YamlLoaderErrors, MissingRequiredKeys) {
                         "missing required key \"name\""));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    dh: {a: 0, alpha: 0, d: 0, theta: 0}\n"),
                         "joints[0].type", 4, 5,
-                        "missing required key \"type\" (revolute or prismatic)"));
+                        "missing required key \"type\" (revolute, prismatic or fixed)"));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: revolute\n"
                               "    dh: {a: 0, alpha: 0, d: 0, theta: 0}\n"),
                         "joints[0].link", 4, 5, "missing required key \"link\""));
@@ -475,14 +477,16 @@ TEST(YamlLoaderErrors, WrongNodeTypes) {
                         "expected a joint mapping {name, type, dh | mdh | origin + axis, link, "
                         "...}, got \"j0\""));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: [revolute]\n"), "joints[0].type", 5, 11,
-                        "expected revolute or prismatic, got a list of 1 item"));
+                        "expected revolute, prismatic or fixed, got a list of 1 item"));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: revolute\n    dh: [0, 0, 0, 0]\n"),
                         "joints[0].dh", 6, 9,
                         "expected a mapping {a, alpha, d, theta}, got a list of 4 items"));
-  EXPECT_TRUE(FailsWith(JointWithLink("    link: 1\n"), "joints[0].link", 7, 11,
-                        "expected a mapping {mass, com, inertia}, got \"1\""));
-  EXPECT_TRUE(FailsWith(JointWithLink("    link:\n"), "joints[0].link", 7, 5,
-                        "expected a mapping {mass, com, inertia}, got an empty value"));
+  EXPECT_TRUE(
+      FailsWith(JointWithLink("    link: 1\n"), "joints[0].link", 7, 11,
+                "expected a mapping {mass, com, inertia} or {mass, origin, inertia}, got \"1\""));
+  EXPECT_TRUE(FailsWith(
+      JointWithLink("    link:\n"), "joints[0].link", 7, 5,
+      "expected a mapping {mass, com, inertia} or {mass, origin, inertia}, got an empty value"));
   EXPECT_TRUE(FailsWith(JointWithLink("    link: {mass: [1], com: [0, 0, 0], inertia: {xx: 1, "
                                       "yy: 1, zz: 1}}\n"),
                         "joints[0].link.mass", 7, 18, "expected a number"));
@@ -572,7 +576,7 @@ TEST(YamlLoaderErrors, JointNameNotAnIdentifier) {
 
 TEST(YamlLoaderErrors, JointTypeNotRevoluteOrPrismatic) {
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: rotary\n"), "joints[0].type", 5, 11,
-                        "expected revolute or prismatic, got \"rotary\""));
+                        "expected revolute, prismatic or fixed, got \"rotary\""));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: Revolute\n"), "joints[0].type", 5, 11,
                         "got \"Revolute\""));
 }
@@ -646,11 +650,18 @@ std::string Link(const std::string& mass, const std::string& com, const std::str
                        "\n      inertia: " + inertia + "\n");
 }
 
-TEST(YamlLoaderErrors, MassNotPositive) {
+TEST(YamlLoaderErrors, MassNegative) {
   EXPECT_TRUE(FailsWith(Link("-3", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 1}"), "joints[0].link.mass", 8,
-                        13, "expected a positive number (kg), got -3"));
-  EXPECT_TRUE(FailsWith(Link("0", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 1}"), "joints[0].link.mass", 8,
-                        13, "expected a positive number (kg), got 0"));
+                        13, "expected a non-negative number (kg), got -3"));
+  // A massless link is fine while it (or a link after it) has an inertia to move...
+  EXPECT_NO_THROW(parse_robot_yaml(Link("0", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 1}"), kFileName));
+  // ... even one no mass distribution has (lumped rotational inertia, the PUMA's link 1) ...
+  EXPECT_NO_THROW(parse_robot_yaml(Link("0", "[0, 0, 0]", "{xx: 0, yy: 0, zz: 0.35}"), kFileName));
+  EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: 0, yy: 0, zz: 0.35}"),
+                        "joints[0].link.inertia", 10, 16, "triangle inequality"));
+  // ... but a joint that moves nothing at all makes B(q) singular.
+  EXPECT_TRUE(FailsWith(Link("0", "[0, 0, 0]", "{xx: 0, yy: 0, zz: 0}"), "joints[0]", 4, 5,
+                        "joint \"j0\" moves no mass and no inertia"));
   EXPECT_TRUE(FailsWith(Link("-pi", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 1}"), "joints[0].link.mass", 8,
                         13, "got -pi"));
 }
@@ -798,8 +809,8 @@ TEST(YamlLoaderErrors, ErrorsInLaterJointsUseTheirIndex) {
   EXPECT_TRUE(FailsWith(
       Robot(kGoodJoint + "  - name: j1\n    type: revolute\n"
                          "    dh: {a: 0, alpha: 0, d: 0, theta: 0}\n"
-                         "    link: {mass: 0, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"),
-      "joints[1].link.mass", 11, 18, "expected a positive number (kg), got 0"));
+                         "    link: {mass: -1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"),
+      "joints[1].link.mass", 11, 18, "expected a non-negative number (kg), got -1"));
 }
 
 // ---------------------------------------------------------------------------------------------

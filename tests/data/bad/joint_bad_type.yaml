@@ -1,4 +1,4 @@
-# expect: joints[1].type: expected revolute or prismatic, got "continuous"
+# expect: joints[1].type: expected revolute, prismatic or fixed, got "continuous"
 name: arm
 gravity: [0, 0, -9.81]
 joints:

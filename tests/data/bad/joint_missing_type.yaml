@@ -1,4 +1,4 @@
-# expect: joints[1].type: missing required key "type" (revolute or prismatic)
+# expect: joints[1].type: missing required key "type" (revolute, prismatic or fixed)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

@@ -1,4 +1,4 @@
-# expect: joints[1].link: expected a mapping {mass, com, inertia}, got an empty value
+# expect: joints[1].link: expected a mapping {mass, com, inertia} or {mass, origin, inertia}, got an empty value
 name: arm
 gravity: [0, 0, -9.81]
 joints:

@@ -1,4 +1,4 @@
-# expect: joints[1].link.mass: expected a positive number (kg), got -3
+# expect: joints[1].link.mass: expected a non-negative number (kg), got -3
 name: arm
 gravity: [0, 0, -9.81]
 joints:

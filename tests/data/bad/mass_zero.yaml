@@ -1,4 +1,4 @@
-# expect: joints[1].link.mass: expected a positive number (kg), got 0
+# expect: joints[1]: joint "elbow" moves no mass and no inertia
 name: arm
 gravity: [0, 0, -9.81]
 joints:
@@ -15,4 +15,4 @@ joints:
     link:
       mass: 0
       com: [-0.2, 0, 0]
-      inertia: {xx: 0.001, yy: 0.02, zz: 0.02}
+      inertia: {xx: 0, yy: 0, zz: 0}

@@ -1,4 +1,4 @@
-# expect: unknown key "base" (allowed keys: name, gravity, joints, tool)
+# expect: unknown key "base" (allowed keys: name, gravity, joints, tool, payload)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

@@ -1,0 +1,53 @@
+// From a chain as a file writes it (fixed joints, inertial frames, a payload) to the model's
+// chain of moving joints, each carrying one rigid link. Both readers (YAML and URDF) describe the
+// file this way and share this assembly, so `dyngen convert` (URDF -> YAML) yields a file whose
+// model is identical, expression for expression.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/robot_model.hpp"
+
+namespace dyngen::model {
+
+/// Mass properties as a URDF <inertial> gives them: the inertial frame (origin at the centre of
+/// mass, axes those of the tensor) in the link frame, and the inertia about the centre of mass
+/// in that frame.
+struct InertialDescription {
+  GiNaC::ex mass = 0;
+  OriginXyzRpy frame;
+  ExMat3 inertia{};
+};
+
+/// One joint as written, before fixed joints are merged away.
+struct ChainJoint {
+  Joint joint;         ///< kind, frame, motor, friction, limits, location; `joint.link` unused
+  bool fixed = false;  ///< rigid: its transform and body join the link before it
+  std::optional<InertialDescription> body;  ///< the link after the joint; none: massless
+  std::string path;                         ///< for messages: joints[3], joint[panda_joint4]
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string source_file;
+  std::string source_sha256;
+  ExVec3 gravity{0, 0, 0};
+  std::vector<ChainJoint> joints;
+  std::optional<OriginXyzRpy> tool;            ///< after the last joint (fixed ones included)
+  std::optional<InertialDescription> payload;  ///< a rigid body in the tool frame
+  std::vector<LengthParameter> lengths;
+};
+
+/// The model: each fixed joint's transform is composed into the next moving joint's placement
+/// (or into the tool after the last one) and the body it carries is combined exactly (parallel
+/// axes) with the moving link before it; bodies fixed before the first moving joint belong to
+/// the base and do not move. Throws InputError when the chain has no moving joint, or a joint
+/// moves neither mass nor inertia (its row of B(q) would vanish).
+RobotModel assemble_robot(const RobotDescription& description);
+
+/// `inertial` about its centre of mass with the axes of the frame it is described in.
+LinkInertial in_parent_frame(const InertialDescription& inertial);
+
+}  // namespace dyngen::model

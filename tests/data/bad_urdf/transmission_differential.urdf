@@ -1,0 +1,24 @@
+<!-- expect: transmission[t2]: unsupported transmission "transmission_interface/DifferentialTransmission" -->
+<robot name="arm">
+  <link name="base"/>
+  <link name="l1">
+    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+  <link name="l2">
+    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <origin xyz="0 0 0.3"/>
+    <parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/>
+  </joint>
+  <transmission name="t2">
+    <type>transmission_interface/DifferentialTransmission</type>
+    <joint name="j2"/><joint name="j1"/>
+    <actuator name="m1"/><actuator name="m2"/>
+  </transmission>
+</robot>
