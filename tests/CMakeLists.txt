@@ -40,6 +40,7 @@ add_subdirectory(golden)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/numeric/CMakeLists.txt)
   add_subdirectory(numeric)
 endif()
+add_subdirectory(peers)
 
 # Sources follow .clang-format (generated/ is printed by dyngen's own printer and exempt).
 find_program(DYNGEN_CLANG_FORMAT clang-format)
