@@ -234,8 +234,22 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
   for (const auto& [name, j] : joints) children[j.parent].push_back(name);
   std::string root = options.root;
   if (root.empty()) {
+    std::vector<std::string> roots;
     for (const auto& [name, link] : links)
-      if (!parent_joint.count(name)) root = name;
+      if (!parent_joint.count(name)) roots.push_back(name);
+    if (roots.empty())
+      in.fail(robot_element,
+              "the joints form a loop: every link has a parent joint, so there is no root link "
+              "(a URDF is a tree)");
+    if (roots.size() > 1) {
+      std::string list;
+      for (const std::string& r : roots) list += (list.empty() ? "" : ", ") + r;
+      in.fail(robot_element,
+              "the links form several trees: choose the chain's first link with "
+              "--root (links without a parent: " +
+                  list + ")");
+    }
+    root = roots.front();
   } else if (!links.count(root)) {
     in.fail(robot_element, "--root: no link named \"" + root + "\"");
   }
