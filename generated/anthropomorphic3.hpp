@@ -355,6 +355,296 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
 }
 
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+template <class T>
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 193 ops) (chosen over expanded C qd: 173 ops)
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 144 (88 mul, 52 add, 0 div, 4 trig)
+  const T t0 = T(0.5)*c2;
+  const T t2 = T(0.4)*c3;
+  const T t3 = T(0.4)*s3;
+  const T t6 = qd[0]*s2;
+  const T t7 = c2*qd[0];
+  const T t8 = qd[1]*t7;
+  const T t9 = -qd[1]*t6;
+  const T t10 = t6*t7;
+  const T t11 = qd[1]*t6;
+  const T t13 = t7*t7;
+  const T t14 = qd[1]*qd[1];
+  const T t15 = -t13 - t14;
+  const T t18 = t11 - t9;
+  const T t21 = T(0.5)*t15;
+  const T t22 = T(0.5)*t10;
+  const T t23 = T(0.5)*t18;
+  const T t25 = T(10)*t22 - T(2.5)*t10;
+  const T t26 = T(10)*t23 - T(2.5)*t18;
+  const T t27 = T(0.0125)*t6;
+  const T t28 = T(0.8395833333333333)*t7;
+  const T t29 = T(0.8395833333333333)*qd[1];
+  const T t30 = T(0.0125)*t8 - qd[1]*t28 + t29*t7;
+  const T t31 = T(0.8395833333333333)*t9 + T(2.5)*t23 + qd[1]*t27 - t29*t6;
+  const T t32 = -T(2.5)*t22 - t27*t7 + t28*t6;
+  const T t33 = c3*t6 + s3*t7;
+  const T t34 = c3*t7 - s3*t6;
+  const T t35 = c3*t8 + s3*t9;
+  const T t36 = c3*t9 - s3*t8;
+  const T t37 = c3*t21 + s3*t22;
+  const T t38 = c3*t22 - s3*t21;
+  const T t39 = qd[1] + qd[2];
+  const T t40 = qd[2]*t34 + t35;
+  const T t41 = -qd[2]*t33 + t36;
+  const T t42 = t33*t34;
+  const T t43 = t33*t39;
+  const T t46 = t34*t34;
+  const T t47 = t39*t39;
+  const T t48 = -t46 - t47;
+  const T t52 = -t41 + t43;
+  const T t55 = T(0.4)*t48 + t37;
+  const T t56 = T(0.4)*t42 + t38;
+  const T t57 = T(0.4)*t52 + t23;
+  const T t58 = -T(1.2)*t48 + T(6)*t55;
+  const T t59 = -T(1.2)*t42 + T(6)*t56;
+  const T t60 = -T(1.2)*t52 + T(6)*t57;
+  const T t61 = T(0.0075)*t33;
+  const T t62 = T(0.32375)*t34;
+  const T t63 = T(0.32375)*t39;
+  const T t64 = T(0.0075)*t40 + t34*t63 - t39*t62;
+  const T t65 = T(0.32375)*t41 + T(1.2)*t57 - t33*t63 + t39*t61;
+  const T t66 = -T(1.2)*t56 + t33*t62 - t34*t61;
+  const T t67 = T(0.4)*t59 + t66;
+  const T t68 = c3*t58 - s3*t59;
+  const T t69 = c3*t59 + s3*t58;
+  const T t70 = c3*t64 - s3*t65 + t3*t60;
+  const T t71 = c3*t65 + s3*t64 - t2*t60;
+  const T t72 = t2*t69 - t3*t68 + t66;
+  const T t74 = t25 + t69;
+  const T t75 = t26 + t60;
+  const T t76 = t30 + t70;
+  const T t77 = t31 + t71;
+  const T t78 = t32 + t72;
+  const T t79 = T(0.5)*t74 + t78;
+  const T t83 = c2*t77 + s2*t76 - t0*t75;
+  c[0] = t83;
+  c[1] = t79;
+  c[2] = t67;
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+template <class T>
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 207 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 164 ops) (chosen over expanded C qd: 187 ops)
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 148 (90 mul, 54 add, 0 div, 4 trig)
+  const T t0 = T(0.5)*c2;
+  const T t2 = T(0.4)*c3;
+  const T t3 = T(0.4)*s3;
+  const T t6 = qd[0]*s2;
+  const T t7 = c2*qd[0];
+  const T t8 = T(9.81)*s2;
+  const T t9 = T(9.81)*c2;
+  const T t10 = qd[1]*t7;
+  const T t11 = -qd[1]*t6;
+  const T t12 = t6*t7;
+  const T t13 = qd[1]*t6;
+  const T t15 = t7*t7;
+  const T t16 = qd[1]*qd[1];
+  const T t17 = -t15 - t16;
+  const T t20 = -t11 + t13;
+  const T t23 = T(0.5)*t17 + t8;
+  const T t24 = T(0.5)*t12 + t9;
+  const T t25 = T(0.5)*t20;
+  const T t27 = T(10)*t24 - T(2.5)*t12;
+  const T t28 = T(10)*t25 - T(2.5)*t20;
+  const T t29 = T(0.0125)*t6;
+  const T t30 = T(0.8395833333333333)*t7;
+  const T t31 = T(0.8395833333333333)*qd[1];
+  const T t32 = T(0.0125)*t10 - qd[1]*t30 + t31*t7;
+  const T t33 = T(0.8395833333333333)*t11 + T(2.5)*t25 + qd[1]*t29 - t31*t6;
+  const T t34 = -T(2.5)*t24 - t29*t7 + t30*t6;
+  const T t35 = c3*t6 + s3*t7;
+  const T t36 = c3*t7 - s3*t6;
+  const T t37 = c3*t10 + s3*t11;
+  const T t38 = c3*t11 - s3*t10;
+  const T t39 = c3*t23 + s3*t24;
+  const T t40 = c3*t24 - s3*t23;
+  const T t41 = qd[1] + qd[2];
+  const T t42 = qd[2]*t36 + t37;
+  const T t43 = -qd[2]*t35 + t38;
+  const T t44 = t35*t36;
+  const T t45 = t35*t41;
+  const T t48 = t36*t36;
+  const T t49 = t41*t41;
+  const T t50 = -t48 - t49;
+  const T t54 = -t43 + t45;
+  const T t57 = T(0.4)*t50 + t39;
+  const T t58 = T(0.4)*t44 + t40;
+  const T t59 = T(0.4)*t54 + t25;
+  const T t60 = -T(1.2)*t50 + T(6)*t57;
+  const T t61 = -T(1.2)*t44 + T(6)*t58;
+  const T t62 = -T(1.2)*t54 + T(6)*t59;
+  const T t63 = T(0.0075)*t35;
+  const T t64 = T(0.32375)*t36;
+  const T t65 = T(0.32375)*t41;
+  const T t66 = T(0.0075)*t42 + t36*t65 - t41*t64;
+  const T t67 = T(0.32375)*t43 + T(1.2)*t59 - t35*t65 + t41*t63;
+  const T t68 = -T(1.2)*t58 + t35*t64 - t36*t63;
+  const T t69 = T(0.4)*t61 + t68;
+  const T t70 = c3*t60 - s3*t61;
+  const T t71 = c3*t61 + s3*t60;
+  const T t72 = c3*t66 - s3*t67 + t3*t62;
+  const T t73 = c3*t67 + s3*t66 - t2*t62;
+  const T t74 = t2*t71 - t3*t70 + t68;
+  const T t76 = t27 + t71;
+  const T t77 = t28 + t62;
+  const T t78 = t32 + t72;
+  const T t79 = t33 + t73;
+  const T t80 = t34 + t74;
+  const T t81 = T(0.5)*t76 + t80;
+  const T t85 = c2*t79 + s2*t78 - t0*t77;
+  h[0] = t85;
+  h[1] = t81;
+  h[2] = t69;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 292 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 242 ops)
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 233 (142 mul, 87 add, 0 div, 4 trig)
+  const T t0 = T(0.5)*c2;
+  const T t2 = T(0.4)*c3;
+  const T t3 = T(0.4)*s3;
+  const T t4 = -T(1.2)*c3;
+  const T t5 = -T(1.2)*s3;
+  const T t6 = T(6)*t2 + t4;
+  const T t7 = T(6)*t3 + t5;
+  const T t8 = T(0.0075)*c3;
+  const T t9 = -T(0.32375)*s3;
+  const T t10 = T(0.0075)*s3;
+  const T t11 = T(0.32375)*c3;
+  const T t12 = T(2)*t3*t5 + T(6)*t3*t3 + c3*t8 - s3*t9;
+  const T t13 = -T(6)*t2*t3 + c3*t9 + s3*t8 - t2*t5 - 
+      t3*t4;
+  const T t14 = T(2)*t2*t4 + T(6)*t2*t2 + c3*t11 + s3*t10;
+  const T t15 = T(0.32375) + T(2)*t2*t4 + T(2)*t3*t5 + T(6)*t2*t2 + 
+      T(6)*t3*t3;
+  const T t16 = -T(2.5) + t6;
+  const T t17 = T(0.0125) + t12;
+  const T t18 = T(0.8395833333333333) + t14;
+  const T t19 = T(0.8395833333333333) + t15;
+  const T t20 = c2*t16 - s2*t7;
+  const T t26 = c2*t13 + s2*t17;
+  const T t27 = c2*t18 + s2*t13;
+  const T t30 = T(16)*t0*t0 + T(2)*t0*t20 + c2*t27 + s2*t26;
+  const T t34 = T(0.04) + t30;
+  const T t36 = T(0.5)*t16 + t19;
+  const T t37 = T(8) + t16;
+  const T t38 = T(0.5)*t37 + t36;
+  const T t42 = T(1.2)*c3;
+  const T t43 = -T(0.15625) + t2*t42 - t3*t5;
+  const T t44 = T(0.5)*t42 + t43;
+  const T t50 = qd[0]*s2;
+  const T t51 = c2*qd[0];
+  const T t52 = T(9.81)*s2;
+  const T t53 = T(9.81)*c2;
+  const T t54 = qd[1]*t51;
+  const T t55 = -qd[1]*t50;
+  const T t56 = t50*t51;
+  const T t57 = qd[1]*t50;
+  const T t59 = t51*t51;
+  const T t60 = qd[1]*qd[1];
+  const T t61 = -t59 - t60;
+  const T t64 = -t55 + t57;
+  const T t67 = T(0.5)*t61 + t52;
+  const T t68 = T(0.5)*t56 + t53;
+  const T t69 = T(0.5)*t64;
+  const T t71 = T(10)*t68 - T(2.5)*t56;
+  const T t72 = T(10)*t69 - T(2.5)*t64;
+  const T t73 = T(0.0125)*t50;
+  const T t74 = T(0.8395833333333333)*t51;
+  const T t75 = T(0.8395833333333333)*qd[1];
+  const T t76 = T(0.0125)*t54 - qd[1]*t74 + t51*t75;
+  const T t77 = T(0.8395833333333333)*t55 + T(2.5)*t69 + qd[1]*t73 - t50*t75;
+  const T t78 = -T(2.5)*t68 + t50*t74 - t51*t73;
+  const T t79 = c3*t50 + s3*t51;
+  const T t80 = c3*t51 - s3*t50;
+  const T t81 = c3*t54 + s3*t55;
+  const T t82 = c3*t55 - s3*t54;
+  const T t83 = c3*t67 + s3*t68;
+  const T t84 = c3*t68 - s3*t67;
+  const T t85 = qd[1] + qd[2];
+  const T t86 = qd[2]*t80 + t81;
+  const T t87 = -qd[2]*t79 + t82;
+  const T t88 = t79*t80;
+  const T t89 = t79*t85;
+  const T t92 = t80*t80;
+  const T t93 = t85*t85;
+  const T t94 = -t92 - t93;
+  const T t98 = -t87 + t89;
+  const T t101 = T(0.4)*t94 + t83;
+  const T t102 = T(0.4)*t88 + t84;
+  const T t103 = T(0.4)*t98 + t69;
+  const T t104 = -T(1.2)*t94 + T(6)*t101;
+  const T t105 = -T(1.2)*t88 + T(6)*t102;
+  const T t106 = -T(1.2)*t98 + T(6)*t103;
+  const T t107 = T(0.0075)*t79;
+  const T t108 = T(0.32375)*t80;
+  const T t109 = T(0.32375)*t85;
+  const T t110 = T(0.0075)*t86 - t108*t85 + t109*t80;
+  const T t111 = T(0.32375)*t87 + T(1.2)*t103 + t107*t85 - t109*t79;
+  const T t112 = -T(1.2)*t102 - t107*t80 + t108*t79;
+  const T t113 = T(0.4)*t105 + t112;
+  const T t114 = c3*t104 - s3*t105;
+  const T t115 = c3*t105 + s3*t104;
+  const T t116 = c3*t110 - s3*t111 + t106*t3;
+  const T t117 = c3*t111 + s3*t110 - t106*t2;
+  const T t118 = t112 - t114*t3 + t115*t2;
+  const T t120 = t115 + t71;
+  const T t121 = t106 + t72;
+  const T t122 = t116 + t76;
+  const T t123 = t117 + t77;
+  const T t124 = t118 + t78;
+  const T t125 = T(0.5)*t120 + t124;
+  const T t129 = c2*t123 + s2*t122 - t0*t121;
+  B[0] = t34;
+  B[1] = T(0);
+  B[2] = T(0);
+  B[3] = B[1];
+  B[4] = t38;
+  B[5] = t44;
+  B[6] = B[2];
+  B[7] = B[5];
+  B[8] = T(0.32375);
+  h[0] = t129;
+  h[1] = t125;
+  h[2] = t113;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
 /// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
 /// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
 template <class T>

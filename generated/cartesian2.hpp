@@ -163,6 +163,51 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
 }
 
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+template <class T>
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 0 ops) (chosen over expanded C qd: 0 ops)
+  (void)q;
+  (void)qd;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  c[0] = T(0);
+  c[1] = T(0);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+template <class T>
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 0 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 0 ops) (chosen over expanded C qd: 0 ops)
+  (void)q;
+  (void)qd;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  h[0] = T(313.92);
+  h[1] = T(0);
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 0 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 0 ops)
+  (void)q;
+  (void)qd;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  B[0] = T(82);
+  B[1] = T(0);
+  B[2] = B[1];
+  B[3] = T(60);
+  h[0] = T(313.92);
+  h[1] = T(0);
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
 /// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
 /// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
 template <class T>

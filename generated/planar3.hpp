@@ -333,6 +333,214 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
 }
 
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+template <class T>
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 118 ops) (chosen over expanded C qd: 111 ops)
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 61 (35 mul, 22 add, 0 div, 4 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = qd[0]*qd[0];
+  const T t7 = -c2*t4;
+  const T t8 = s2*t4;
+  const T t9 = qd[0] + qd[1];
+  const T t10 = t9*t9;
+  const T t11 = -T(0.8)*t10 + t7;
+  const T t12 = T(3.2)*t10 + T(8)*t11;
+  const T t13 = T(8)*t8;
+  const T t15 = -T(3.2)*t8;
+  const T t16 = c3*t11 + s3*t8;
+  const T t17 = c3*t8 - s3*t11;
+  const T t18 = qd[2] + t9;
+  const T t19 = t18*t18;
+  const T t20 = -T(0.5)*t19 + t16;
+  const T t21 = T(4)*t20 + t19;
+  const T t22 = T(4)*t17;
+  const T t24 = T(0.5)*t22 - t17;
+  const T t25 = c3*t21 - s3*t22;
+  const T t26 = c3*t22 + s3*t21;
+  const T t27 = -t17 + t2*t26 - t25*t3;
+  const T t28 = t12 + t25;
+  const T t29 = t13 + t26;
+  const T t30 = t15 + t27;
+  const T t31 = T(0.8)*t29 + t30;
+  const T t32 = c2*t28 - s2*t29;
+  const T t33 = c2*t29 + s2*t28;
+  const T t34 = t0*t33 - t1*t32 + t30;
+  const T t36 = t33 + t34;
+  c[0] = t36;
+  c[1] = t31;
+  c[2] = t24;
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+template <class T>
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 134 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 103 ops) (chosen over expanded C qd: 175 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 74 (41 mul, 27 add, 0 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(9.81)*s1;
+  const T t5 = T(9.81)*c1;
+  const T t6 = qd[0]*qd[0];
+  const T t7 = t4 - t6;
+  const T t9 = T(10)*t5;
+  const T t11 = -T(5)*t5;
+  const T t12 = c2*t7 + s2*t5;
+  const T t13 = c2*t5 - s2*t7;
+  const T t14 = qd[0] + qd[1];
+  const T t15 = t14*t14;
+  const T t16 = -T(0.8)*t15 + t12;
+  const T t17 = T(3.2)*t15 + T(8)*t16;
+  const T t18 = T(8)*t13;
+  const T t20 = -T(3.2)*t13;
+  const T t21 = c3*t16 + s3*t13;
+  const T t22 = c3*t13 - s3*t16;
+  const T t23 = qd[2] + t14;
+  const T t24 = t23*t23;
+  const T t25 = -T(0.5)*t24 + t21;
+  const T t26 = T(4)*t25 + t24;
+  const T t27 = T(4)*t22;
+  const T t29 = T(0.5)*t27 - t22;
+  const T t30 = c3*t26 - s3*t27;
+  const T t31 = c3*t27 + s3*t26;
+  const T t32 = t2*t31 - t22 - t3*t30;
+  const T t33 = t17 + t30;
+  const T t34 = t18 + t31;
+  const T t35 = t20 + t32;
+  const T t36 = T(0.8)*t34 + t35;
+  const T t37 = c2*t33 - s2*t34;
+  const T t38 = c2*t34 + s2*t33;
+  const T t39 = t0*t38 - t1*t37 + t35;
+  const T t41 = t38 + t9;
+  const T t42 = t11 + t39;
+  const T t43 = t41 + t42;
+  h[0] = t43;
+  h[1] = t36;
+  h[2] = t29;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 210 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 165 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 150 (81 mul, 63 add, 0 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T t13 = T(0.3358333333333333) - T(2)*c3*t2 - T(2)*s3*t3 + T(4)*t2*t2 + 
+      T(4)*t3*t3;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - s2*t5;
+  const T t19 = c2*t5 + s2*t14;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*t0*t0 + T(12)*t1*t1 + T(2)*t0*t18 + T(2)*t1*t19 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -c2*t5 - s2*t38;
+  const T t41 = c2*t38 - s2*t5;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + c3*t2 + s3*t3;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  const T t50 = T(9.81)*s1;
+  const T t51 = T(9.81)*c1;
+  const T t52 = qd[0]*qd[0];
+  const T t53 = t50 - t52;
+  const T t55 = T(10)*t51;
+  const T t57 = -T(5)*t51;
+  const T t58 = c2*t53 + s2*t51;
+  const T t59 = c2*t51 - s2*t53;
+  const T t60 = qd[0] + qd[1];
+  const T t61 = t60*t60;
+  const T t62 = -T(0.8)*t61 + t58;
+  const T t63 = T(3.2)*t61 + T(8)*t62;
+  const T t64 = T(8)*t59;
+  const T t66 = -T(3.2)*t59;
+  const T t67 = c3*t62 + s3*t59;
+  const T t68 = c3*t59 - s3*t62;
+  const T t69 = qd[2] + t60;
+  const T t70 = t69*t69;
+  const T t71 = -T(0.5)*t70 + t67;
+  const T t72 = T(4)*t71 + t70;
+  const T t73 = T(4)*t68;
+  const T t75 = T(0.5)*t73 - t68;
+  const T t76 = c3*t72 - s3*t73;
+  const T t77 = c3*t73 + s3*t72;
+  const T t78 = t2*t77 - t3*t76 - t68;
+  const T t79 = t63 + t76;
+  const T t80 = t64 + t77;
+  const T t81 = t66 + t78;
+  const T t82 = T(0.8)*t80 + t81;
+  const T t83 = c2*t79 - s2*t80;
+  const T t84 = c2*t80 + s2*t79;
+  const T t85 = t0*t84 - t1*t83 + t81;
+  const T t87 = t55 + t84;
+  const T t88 = t57 + t85;
+  const T t89 = t87 + t88;
+  B[0] = t36;
+  B[1] = t43;
+  B[2] = t49;
+  B[3] = B[1];
+  B[4] = t39;
+  B[5] = t45;
+  B[6] = B[2];
+  B[7] = B[5];
+  B[8] = T(0.3358333333333333);
+  h[0] = t89;
+  h[1] = t82;
+  h[2] = t75;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
 /// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
 /// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
 template <class T>

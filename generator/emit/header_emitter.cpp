@@ -61,6 +61,15 @@ class FunctionWriter {
   std::string body(const StraightLineProgram& program, const std::string& out,
                    const std::vector<std::string>& parameters, OpCount& ops,
                    int symmetric_n = 0) const {
+    return body(program, {{out, program.outputs().size()}}, parameters, ops, symmetric_n);
+  }
+
+  /// The same for outputs written to several arrays in turn: `outs` lists each array's name and
+  /// its number of outputs (`symmetric_n` applies to the first).
+  std::string body(const StraightLineProgram& program,
+                   const std::vector<std::pair<std::string, size_t>>& outs,
+                   const std::vector<std::string>& parameters, OpCount& ops,
+                   int symmetric_n = 0) const {
     const std::vector<ex>& outputs = program.outputs();
     std::set<std::string> used;
     const std::vector<bool> live = live_assignments(program, symmetric_n, used);
@@ -77,15 +86,18 @@ class FunctionWriter {
       statements += fmt::format("  const T {} = {};\n", assignments[a].name.get_name(),
                                 printer_.print(assignments[a].value));
     }
-    for (size_t k = 0; k < outputs.size(); ++k) {
-      if (is_lower(k, symmetric_n)) {
-        const size_t n = static_cast<size_t>(symmetric_n);
-        statements += fmt::format("  {}[{}] = {}[{}];\n", out, k, out, (k % n) * n + k / n);
-        continue;
+    size_t k = 0;
+    for (const auto& [out, count] : outs)
+      for (size_t local = 0; local < count; ++local, ++k) {
+        if (is_lower(k, symmetric_n)) {
+          const size_t n = static_cast<size_t>(symmetric_n);
+          statements +=
+              fmt::format("  {}[{}] = {}[{}];\n", out, local, out, (local % n) * n + local / n);
+          continue;
+        }
+        ops += CppPrinter::count(outputs[k]);
+        statements += fmt::format("  {}[{}] = {};\n", out, local, printer_.print(outputs[k]));
       }
-      ops += CppPrinter::count(outputs[k]);
-      statements += fmt::format("  {}[{}] = {};\n", out, k, printer_.print(outputs[k]));
-    }
     return code + ops_comment(ops) + statements;
   }
 
@@ -112,7 +124,7 @@ class FunctionWriter {
   }
 
   static bool is_lower(size_t k, int n) {
-    if (n <= 0) return false;
+    if (n <= 0 || k >= static_cast<size_t>(n) * static_cast<size_t>(n)) return false;
     return k / static_cast<size_t>(n) > k % static_cast<size_t>(n);
   }
 
@@ -565,6 +577,106 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         return body;
       }(),
       ops, true);
+
+  // C(q, qd) qd (+ g(q)): the velocity terms by Newton-Euler with qdd = 0 cost about what
+  // inverse_dynamics costs, far less than forming C. Each kind appends to `program`, so the
+  // fused function below shares the kinematic intermediates with the CRBA.
+  enum class Velocity { kLinkFrame, kSpatial, kSplitGravity, kExpanded };
+  auto velocity_terms = [&](StraightLineProgram& program, Velocity kind, bool with_gravity) {
+    const std::vector<ex> qd = joint_symbol_vector(symbols, false);
+    const std::vector<ex> zero(static_cast<size_t>(n), ex(0));
+    switch (kind) {
+      case Velocity::kLinkFrame:
+        return symbolic::newton_euler_classical(program, robot, symbols, parameters, qd, zero,
+                                                with_gravity);
+      case Velocity::kSpatial:
+        return symbolic::newton_euler(program, robot, symbols, parameters, qd, zero, with_gravity);
+      case Velocity::kSplitGravity: {
+        const std::vector<ex> moving =
+            symbolic::newton_euler_classical(program, robot, symbols, parameters, qd, zero, false);
+        const std::vector<ex> g = symbolic::composite_gravity(program, robot, symbols, parameters);
+        std::vector<ex> h;
+        for (size_t i = 0; i < moving.size(); ++i) h.push_back(program.define(moving[i] + g[i]));
+        return h;
+      }
+      case Velocity::kExpanded:
+        break;
+    }
+    std::vector<ex> h;
+    for (int i = 0; i < n; ++i) {
+      ex t = with_gravity ? dynamics.gravity(i) : ex(0);
+      for (int j = 0; j < n; ++j) t += dynamics.coriolis(i, j) * symbols.joint(j).qd;
+      h.push_back(t.expand());
+    }
+    return h;
+  };
+  auto velocity_kinds = [&](bool with_gravity) {
+    std::vector<std::pair<Velocity, std::string>> kinds = {
+        {Velocity::kLinkFrame, "link-frame Newton-Euler with qdd = 0"},
+        {Velocity::kSpatial, "spatial Newton-Euler with qdd = 0"}};
+    if (with_gravity)
+      kinds.push_back({Velocity::kSplitGravity,
+                       "link-frame Newton-Euler with qdd = 0, no gravity, + composite first "
+                       "moments"});
+    if (expanded_coriolis) kinds.push_back({Velocity::kExpanded, "expanded C qd"});
+    return kinds;
+  };
+  const std::string friction_call = fmt::format(
+      "  T tau_f[{0}];\n"
+      "  friction({1}qd, tau_f);\n"
+      "  for (int i = 0; i < {0}; ++i) h[i] += tau_f[i];\n",
+      n, symbolic_parameters ? "params, " : "");
+  {
+    std::vector<Formulation> candidates;
+    for (const auto& [kind, name] : velocity_kinds(false)) {
+      StraightLineProgram program;
+      program.set_outputs(velocity_terms(program, kind, false));
+      candidates.push_back({name, std::move(program)});
+    }
+    const Formulation& f = choose(candidates, writer, 0, chosen);
+    add("coriolis_vector",
+        "/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.\n",
+        "const T* q, const T* qd, T* c",
+        chosen + writer.body(f.program, "c", with({"q", "qd"}), ops = {}), ops, true);
+  }
+  {
+    std::vector<Formulation> candidates;
+    for (const auto& [kind, name] : velocity_kinds(true)) {
+      StraightLineProgram program;
+      program.set_outputs(velocity_terms(program, kind, true));
+      candidates.push_back({name, std::move(program)});
+    }
+    const Formulation& f = choose(candidates, writer, 0, chosen);
+    std::string body = chosen + writer.body(f.program, "h", with({"q", "qd"}), ops = {});
+    ops.additions += n;
+    add("nonlinear_effects",
+        "/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, "
+        "so\n"
+        "/// that tau = B(q) qdd + h(q, qd).\n",
+        "const T* q, const T* qd, T* h", body + friction_call, ops, true);
+  }
+  {
+    // B and h in one pass: the link rotations, positions and velocities are computed once.
+    std::vector<Formulation> candidates;
+    for (const auto& [kind, name] : velocity_kinds(true)) {
+      if (kind == Velocity::kExpanded) continue;
+      StraightLineProgram program;
+      std::vector<ex> outputs = symbolic::composite_rigid_body(program, robot, symbols, parameters);
+      const std::vector<ex> h = velocity_terms(program, kind, true);
+      outputs.insert(outputs.end(), h.begin(), h.end());
+      program.set_outputs(outputs);
+      candidates.push_back({"composite-rigid-body recursion and " + name, std::move(program)});
+    }
+    const Formulation& f = choose(candidates, writer, n, chosen);
+    const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
+    std::string body = chosen + writer.body(f.program, {{"B", nn}, {"h", static_cast<size_t>(n)}},
+                                            with({"q", "qd"}), ops = {}, n);
+    ops.additions += n;
+    add("mass_matrix_and_nonlinear_effects",
+        "/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n\n"
+        "/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.\n",
+        "const T* q, const T* qd, T* B, T* h", body + friction_call, ops, true);
+  }
 
   clock.done("recursive forms + code generation");
   {

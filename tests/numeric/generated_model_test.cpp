@@ -111,6 +111,30 @@ TEST_F(GeneratedModel, CoriolisAndGravityMatchNewtonEulerWithZeroAcceleration) {
   }
 }
 
+// The controller-loop functions: C qd without forming C, h = C qd + friction + g, and B with h
+// in one pass, against Newton-Euler and the friction of the chain.
+TEST_F(GeneratedModel, CoriolisVectorAndNonlinearEffectsMatchNewtonEuler) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd, c, g, h, h_fused;
+    random_state(q, qd, qdd);
+    model::coriolis_vector(q.data(), qd.data(), c.data());
+    model::gravity(q.data(), g.data());
+    EXPECT_TRUE(close(Vector(c + g), dyngen::nonlinear_effects(chain_, q, qd))) << "state " << s;
+    const Vector expected_h =
+        dyngen::nonlinear_effects(chain_, q, qd) + dyngen::friction_torque(chain_, qd);
+    model::nonlinear_effects(q.data(), qd.data(), h.data());
+    EXPECT_TRUE(close(h, expected_h)) << "state " << s;
+    Matrix b;
+    model::mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b.data(), h_fused.data());
+    EXPECT_TRUE(close(b, dyngen::mass_matrix(chain_, q))) << "state " << s;
+    EXPECT_TRUE(close(h_fused, expected_h)) << "state " << s;
+    // tau = B qdd + h is inverse_dynamics.
+    Vector tau;
+    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_TRUE(close(Vector(b * qdd + h_fused), tau)) << "state " << s;
+  }
+}
+
 TEST_F(GeneratedModel, FrictionMatchesChain) {
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd, f;
@@ -317,6 +341,13 @@ TEST_F(GeneratedModel, OtherParametersMatchNewtonEulerOfTheChangedChain) {
         << "state " << s;
     model::friction(params.data(), qd.data(), f.data());
     EXPECT_TRUE(close(f, dyngen::friction_torque(changed, qd))) << "state " << s;
+    Vector cv, h;
+    model::coriolis_vector(params.data(), q.data(), qd.data(), cv.data());
+    EXPECT_TRUE(close(Vector(cv + g), dyngen::nonlinear_effects(changed, q, qd))) << "state " << s;
+    model::mass_matrix_and_nonlinear_effects(params.data(), q.data(), qd.data(), b.data(),
+                                             h.data());
+    EXPECT_TRUE(close(Vector(b * qdd + h), dyngen::inverse_dynamics(changed, q, qd, qdd)))
+        << "state " << s;
     const double t = model::kinetic_energy(params.data(), q.data(), qd.data());
     const double t_ref = dyngen::kinetic_energy(changed, q, qd);
     EXPECT_NEAR(t, t_ref, kRelativeTolerance * (std::abs(t_ref) + 1.0)) << "state " << s;

@@ -16,6 +16,9 @@ void instantiate_all() {
   model::gravity(q, out);
   model::friction(qd, out);
   model::inverse_dynamics(q, qd, qdd, out);
+  model::coriolis_vector(q, qd, out);
+  model::nonlinear_effects(q, qd, out);
+  model::mass_matrix_and_nonlinear_effects(q, qd, matrix, out);
   model::jacobian_dot_qd(q, qd, out);
   out[0] = model::kinetic_energy(q, qd) + model::potential_energy(q);
   T y[model::kDof * model::kNumStandardParams], base[model::kNumBaseParams];
@@ -31,6 +34,9 @@ void instantiate_all() {
   model::gravity(params, q, out);
   model::friction(params, qd, out);
   model::inverse_dynamics(params, q, qd, qdd, out);
+  model::coriolis_vector(params, q, qd, out);
+  model::nonlinear_effects(params, q, qd, out);
+  model::mass_matrix_and_nonlinear_effects(params, q, qd, matrix, out);
   out[0] = model::kinetic_energy(params, q, qd) + model::potential_energy(params, q);
 #endif
 #ifdef DYNGEN_CHRISTOFFEL
