@@ -23,3 +23,6 @@ if(DYNGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Benchmarks against the peer libraries: never built by default, never CTest tests.
+add_subdirectory(bench EXCLUDE_FROM_ALL)

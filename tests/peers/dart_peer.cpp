@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "peer.hpp"
+#include "peer_objects.hpp"
 
 namespace peers {
 
@@ -16,6 +17,8 @@ namespace {
 
 class DartPeer final : public Peer {
  public:
+  friend DartObjects peers::load_dart(const Robot& robot);
+
   explicit DartPeer(const Robot& robot) {
     // DartLoader attaches the root link to the world with a FreeJoint (six extra dofs) unless
     // told otherwise; dyngen's base is fixed, so ask for a WeldJoint. (A root link named
@@ -117,6 +120,16 @@ class DartPeer final : public Peer {
 
 std::unique_ptr<Peer> make_dart_peer(const Robot& robot) {
   return std::make_unique<DartPeer>(robot);
+}
+
+DartObjects load_dart(const Robot& robot) {
+  auto peer = std::make_unique<DartPeer>(robot);
+  DartObjects out;
+  out.skeleton = peer->skeleton_;
+  out.dof_index = peer->dof_index_;
+  out.tool = peer->tool_;
+  out.owner = std::move(peer);
+  return out;
 }
 
 }  // namespace peers

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "peer.hpp"
+#include "peer_objects.hpp"
 
 namespace peers {
 
@@ -90,6 +91,8 @@ const KDL::Vector kGravity(0.0, 0.0, -9.81);
 
 class KdlPeer final : public Peer {
  public:
+  friend KdlObjects peers::load_kdl(const Robot& robot);
+
   explicit KdlPeer(const Robot& robot)
       : chain_(chain_from_urdf(robot)),
         n_(chain_.getNrOfJoints()),
@@ -192,5 +195,16 @@ class KdlPeer final : public Peer {
 }  // namespace
 
 std::unique_ptr<Peer> make_kdl_peer(const Robot& robot) { return std::make_unique<KdlPeer>(robot); }
+
+KdlObjects load_kdl(const Robot& robot) {
+  auto peer = std::make_unique<KdlPeer>(robot);
+  KdlObjects out;
+  out.chain = &peer->chain_;
+  out.kdl_index = peer->kdl_index_;
+  out.owner = std::move(peer);
+  return out;
+}
+
+KDL::Vector kdl_gravity() { return kGravity; }
 
 }  // namespace peers

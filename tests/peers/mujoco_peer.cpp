@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "peer.hpp"
+#include "peer_objects.hpp"
 
 namespace peers {
 
@@ -159,6 +160,8 @@ void set_principal_inertia(mjModel* m, int body, const Eigen::Matrix3d& inertia)
 
 class MujocoPeer final : public Peer {
  public:
+  friend MujocoObjects peers::load_mujoco(const Robot& robot);
+
   explicit MujocoPeer(const Robot& robot) {
     const MujocoInput input = mujoco_urdf(robot);
     const std::string& text = input.text;
@@ -302,6 +305,17 @@ class MujocoPeer final : public Peer {
 
 std::unique_ptr<Peer> make_mujoco_peer(const Robot& robot) {
   return std::make_unique<MujocoPeer>(robot);
+}
+
+MujocoObjects load_mujoco(const Robot& robot) {
+  auto peer = std::make_unique<MujocoPeer>(robot);
+  MujocoObjects out;
+  out.model = peer->model_.get();
+  out.qpos_index = peer->qpos_index_;
+  out.dof_index = peer->dof_index_;
+  out.tool = peer->tool_;
+  out.owner = std::move(peer);
+  return out;
 }
 
 }  // namespace peers

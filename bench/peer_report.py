@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""Markdown tables from peer_bench's Google Benchmark JSON and its callgrind dumps.
+
+    peer_report.py TIMINGS.json CALLGRIND_DIR
+
+Median ns per call for each (robot, quantity, implementation), the ratio of the fastest peer
+(KDL, DART, MuJoCo, dyngen's runtime Newton-Euler) to dyngen's generated code, instructions per
+call (callgrind dump total / calls), and the issue's targets, met or missed.
+"""
+import json
+import pathlib
+import re
+import sys
+
+IMPLS = ["dyngen", "runtime_NE", "KDL", "DART", "MuJoCo"]
+PEERS = IMPLS[1:]
+QUANTITIES = [
+    "inverse_dynamics", "mass_matrix", "gravity", "coriolis_vector", "nonlinear_effects",
+    "mass_matrix_and_nonlinear_effects", "coriolis_matrix", "jacobian", "forward_kinematics",
+    "regressor",
+]
+ROBOTS = ["puma560", "ur5", "panda", "iiwa14"]
+
+
+def timings(path):
+    """(robot, quantity, impl) -> median ns per call."""
+    data = json.loads(pathlib.Path(path).read_text())
+    out = {}
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name") != "median":
+            continue
+        robot, quantity, impl = b["run_name"].split("/")
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]
+        out[(robot, quantity, impl)] = b["cpu_time"] * scale
+    return out, data["context"]
+
+
+def instructions(directory):
+    """(robot, quantity, impl) -> instructions per call, from the dumps' totals."""
+    out = {}
+    for f in pathlib.Path(directory).glob("callgrind.out*"):
+        text = f.read_text(errors="replace")
+        trigger = re.search(r"^desc: Trigger: Client Request: (\S+) calls=(\d+)", text, re.M)
+        total = re.search(r"^(?:summary|totals): (\d+)", text, re.M)
+        if not trigger or not total:
+            continue
+        robot, quantity, impl = trigger.group(1).split("/")
+        out[(robot, quantity, impl)] = int(total.group(1)) / int(trigger.group(2))
+    return out
+
+
+def fmt_ns(v):
+    return "" if v is None else (f"{v:.0f}" if v >= 100 else f"{v:.1f}")
+
+
+def fmt_ratio(v):
+    return "" if v is None else f"{v:.1f}x"
+
+
+def main():
+    times, context = timings(sys.argv[1])
+    counts = instructions(sys.argv[2])
+    print("Median CPU ns per call over the repetitions (256 random states cycled); in parentheses, "
+          "instructions per call (callgrind). *fastest peer / dyngen*: the fastest of runtime NE, "
+          "KDL, DART and MuJoCo divided by dyngen's generated code (higher is better for dyngen).")
+    print()
+    print("| robot | quantity | " + " | ".join(IMPLS) + " | fastest peer | fastest peer / dyngen "
+          "| KDL / dyngen |")
+    print("|---|---|" + "---|" * (len(IMPLS) + 3))
+    for robot in ROBOTS:
+        for quantity in QUANTITIES:
+            row = {i: times.get((robot, quantity, i)) for i in IMPLS}
+            if all(v is None for v in row.values()):
+                continue
+            cells = []
+            for i in IMPLS:
+                t, n = row[i], counts.get((robot, quantity, i))
+                cells.append("" if t is None else fmt_ns(t) + ("" if n is None else f" ({n:,.0f})"))
+            peers = {i: row[i] for i in PEERS if row[i] is not None}
+            fastest = min(peers, key=peers.get) if peers else None
+            gen = row["dyngen"]
+            speedup = peers[fastest] / gen if fastest and gen else None
+            kdl = row["KDL"] / gen if row["KDL"] and gen else None
+            print(f"| {robot} | {quantity} | " + " | ".join(cells) +
+                  f" | {fastest or ''} | {fmt_ratio(speedup)} | {fmt_ratio(kdl)} |")
+    print()
+
+    def ratio(robot, a, ia, b, ib):
+        ta, tb = times.get((robot, a, ia)), times.get((robot, b, ib))
+        return ta / tb if ta and tb else None
+
+    def count_ratio(robot, a, ia, b, ib):
+        ca, cb = counts.get((robot, a, ia)), counts.get((robot, b, ib))
+        return f"; instructions {ca / cb:.2f}x" if ca and cb else ""
+
+    def fastest_peer(robot, quantity):
+        ts = [times[(robot, quantity, i)] for i in PEERS if (robot, quantity, i) in times]
+        return min(ts) if ts else None
+
+    print("Targets (ratios of median times):")
+    print()
+    print("| robot | target | measured | |")
+    print("|---|---|---|---|")
+    for robot in ROBOTS:
+        checks = []
+        for quantity, kdl_target in [("inverse_dynamics", 10), ("gravity", 10), ("mass_matrix", 15)]:
+            gen = times.get((robot, quantity, "dyngen"))
+            if not gen:
+                continue
+            kdl = times.get((robot, quantity, "KDL"))
+            if kdl:
+                checks.append((f"{quantity} >= {kdl_target}x faster than KDL", kdl / gen,
+                               kdl / gen >= kdl_target, f"{kdl / gen:.1f}x" +
+                               count_ratio(robot, quantity, "KDL", quantity, "dyngen")))
+            fp = fastest_peer(robot, quantity)
+            if fp:
+                checks.append((f"{quantity} >= 3x faster than the fastest peer", fp / gen,
+                               fp / gen >= 3, f"{fp / gen:.1f}x"))
+        r = ratio(robot, "coriolis_vector", "dyngen", "inverse_dynamics", "dyngen")
+        if r:
+            checks.append(("coriolis_vector <= 1.3x inverse_dynamics", r, r <= 1.3, f"{r:.2f}x" +
+                           count_ratio(robot, "coriolis_vector", "dyngen", "inverse_dynamics",
+                                       "dyngen")))
+        r = ratio(robot, "coriolis_matrix", "dyngen", "mass_matrix", "dyngen")
+        if r:
+            checks.append(("coriolis_matrix <= 3x mass_matrix", r, r <= 3, f"{r:.2f}x" +
+                           count_ratio(robot, "coriolis_matrix", "dyngen", "mass_matrix",
+                                       "dyngen")))
+        for name, _, met, shown in checks:
+            print(f"| {robot} | {name} | {shown} | {'met' if met else 'missed'} |")
+    print()
+    print(f"Google Benchmark context: {context.get('num_cpus')} CPUs at "
+          f"{context.get('mhz_per_cpu')} MHz, date {context.get('date')} (libbenchmark itself is "
+          f"Debian's {context.get('library_build_type')} build; the timed code is -O3).")
+
+
+if __name__ == "__main__":
+    main()

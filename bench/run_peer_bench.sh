@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Runs the peer benchmark end to end: builds peer_bench and peer_bench_callgrind (in build-bench,
+# or $DYNGEN_BENCH_BUILD_DIR), checks every implementation against dyngen (peer_bench aborts on
+# disagreement), times every (robot, quantity, implementation) with Google Benchmark
+# (repetitions, median aggregates), counts instructions per call with callgrind, and writes the
+# Markdown tables to bench/peer_results.md (or $1) and to stdout; raw outputs (JSON, callgrind
+# dumps, logs) stay in $build/bench/peer_results/.
+#
+#   bench/run_peer_bench.sh [OUTPUT.md]
+#   env: DYNGEN_BENCH_BUILD_DIR (build-bench), DYNGEN_BENCH_REPETITIONS (10),
+#        DYNGEN_BENCH_MIN_TIME (0.05 s per repetition), DYNGEN_BENCH_CALLGRIND_CALLS (2560)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${DYNGEN_BENCH_BUILD_DIR:-$root/build-bench}
+out=${1:-$root/bench/peer_results.md}
+repetitions=${DYNGEN_BENCH_REPETITIONS:-10}
+min_time=${DYNGEN_BENCH_MIN_TIME:-0.05}
+calls=${DYNGEN_BENCH_CALLGRIND_CALLS:-2560}
+work=$build/bench/peer_results  # raw outputs, kept for inspection
+rm -rf "$work"
+mkdir -p "$work"
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+ninja -C "$build" peer_bench peer_bench_callgrind
+
+# DART prints warnings about the massless links while loading (harmless, see tests/peers);
+# they go to the log, the agreement table to stderr.
+echo "== agreement check" >&2
+"$build/bench/peer_bench" --check-only 2>"$work/check.log" || {
+  grep -v '^.\[1;33mWarning' "$work/check.log" >&2
+  exit 1
+}
+grep -v '^.\[1;33mWarning' "$work/check.log" >&2
+
+echo "== Google Benchmark ($repetitions repetitions of >= $min_time s)" >&2
+"$build/bench/peer_bench" --benchmark_repetitions="$repetitions" \
+  --benchmark_min_time="$min_time" --benchmark_report_aggregates_only=true \
+  --benchmark_out="$work/timings.json" --benchmark_out_format=json \
+  >"$work/benchmark.txt" 2>"$work/benchmark.log"
+
+echo "== callgrind ($calls calls per kernel)" >&2
+mkdir "$work/callgrind"
+valgrind --tool=callgrind --instr-atstart=no \
+  --callgrind-out-file="$work/callgrind/callgrind.out" \
+  "$build/bench/peer_bench_callgrind" --callgrind all all all "$calls" \
+  >"$work/callgrind.txt" 2>"$work/callgrind.log"
+
+python3 "$root/bench/peer_report.py" "$work/timings.json" "$work/callgrind" >"$out"
+cat "$out"
