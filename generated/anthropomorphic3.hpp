@@ -59,23 +59,31 @@ void forward_kinematics(const T* q, T* pose) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 51 (33 mul, 12 add, 0 div, 6 trig)
-  const T t0 = c1*c2;
+  // Total ops: 43 (25 mul, 12 add, 0 div, 6 trig)
+  const T u0 = c1*c2;
+  const T u1 = c2*s1;
+  const T u2 = c2*s3;
+  const T u3 = c3*s2;
+  const T t0 = u0;
+  const T u4 = c3*t0;
   const T t1 = -c1*s2;
-  const T t2 = T(0.5)*c1*c2;
-  const T t3 = c2*s1;
+  const T u6 = s3*t1;
+  const T t2 = T(0.5)*u0;
+  const T t3 = u1;
+  const T u5 = c3*t3;
   const T t4 = -s1*s2;
-  const T t5 = T(0.5)*c2*s1;
+  const T u7 = s3*t4;
+  const T t5 = T(0.5)*u1;
   const T t6 = T(0.5)*s2;
-  const T t7 = c3*t0 + s3*t1;
+  const T t7 = u4 + u6;
   const T t8 = c3*t1 - s3*t0;
-  const T t9 = T(0.4)*c3*t0 + T(0.4)*s3*t1 + t2;
-  const T t10 = c3*t3 + s3*t4;
+  const T t9 = T(0.4)*u4 + T(0.4)*u6 + t2;
+  const T t10 = u5 + u7;
   const T t11 = c3*t4 - s3*t3;
-  const T t12 = T(0.4)*c3*t3 + T(0.4)*s3*t4 + t5;
-  const T t13 = c2*s3 + c3*s2;
+  const T t12 = T(0.4)*u5 + T(0.4)*u7 + t5;
+  const T t13 = u2 + u3;
   const T t14 = c2*c3 - s2*s3;
-  const T t15 = T(0.4)*c2*s3 + T(0.4)*c3*s2 + t6;
+  const T t15 = T(0.4)*u2 + T(0.4)*u3 + t6;
   pose[0] = t7;
   pose[1] = t8;
   pose[2] = s1;
@@ -106,26 +114,38 @@ void jacobian(const T* q, T* J) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 51 (33 mul, 12 add, 0 div, 6 trig)
-  const T t0 = c1*c2;
+  // Total ops: 45 (27 mul, 12 add, 0 div, 6 trig)
+  const T u0 = c1*c2;
+  const T u3 = c2*s1;
+  const T u4 = c2*s3;
+  const T u5 = c3*s2;
+  const T t0 = u0;
+  const T u6 = c3*t0;
   const T t1 = -c1*s2;
-  const T t2 = T(0.5)*c1*c2;
-  const T t3 = c2*s1;
+  const T u10 = s3*t1;
+  const T t2 = T(0.5)*u0;
+  const T t3 = u3;
+  const T u7 = c3*t3;
   const T t4 = -s1*s2;
-  const T t5 = T(0.5)*c2*s1;
+  const T u11 = s3*t4;
+  const T t5 = T(0.5)*u3;
   const T t6 = T(0.5)*s2;
-  const T t9 = T(0.4)*c3*t0 + T(0.4)*s3*t1 + t2;
-  const T t12 = T(0.4)*c3*t3 + T(0.4)*s3*t4 + t5;
-  const T t15 = T(0.4)*c2*s3 + T(0.4)*c3*s2 + t6;
+  const T t9 = T(0.4)*u10 + T(0.4)*u6 + t2;
+  const T u1 = c1*t9;
+  const T t12 = T(0.4)*u11 + T(0.4)*u7 + t5;
+  const T u8 = s1*t12;
+  const T t15 = T(0.4)*u4 + T(0.4)*u5 + t6;
+  const T u2 = c1*t15;
+  const T u9 = s1*t15;
   J[0] = -t12;
-  J[1] = -c1*t15;
-  J[2] = -c1*t15 + c1*t6;
+  J[1] = -u2;
+  J[2] = c1*t6 - u2;
   J[3] = t9;
-  J[4] = -s1*t15;
-  J[5] = -s1*t15 + s1*t6;
+  J[4] = -u9;
+  J[5] = s1*t6 - u9;
   J[6] = T(0);
-  J[7] = c1*t9 + s1*t12;
-  J[8] = -c1*t2 + c1*t9 + s1*t12 - s1*t5;
+  J[7] = u1 + u8;
+  J[8] = -c1*t2 - s1*t5 + u1 + u8;
   J[9] = T(0);
   J[10] = s1;
   J[11] = s1;
@@ -149,55 +169,85 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 208 (153 mul, 49 add, 0 div, 6 trig)
-  const T t0 = c1*c2;
+  // Total ops: 152 (97 mul, 49 add, 0 div, 6 trig)
+  const T u0 = c1*qd[0];
+  const T u1 = qd[0]*s1;
+  const T u2 = c1*qd[1];
+  const T u3 = qd[1]*s1;
+  const T u4 = qd[2]*u0;
+  const T u5 = qd[2]*u1;
+  const T u6 = c1*qd[2];
+  const T u7 = qd[2]*s1;
+  const T u8 = c2*c3;
+  const T u9 = qd[1]*u0;
+  const T u10 = qd[1]*u1;
+  const T u11 = qd[2]*s3;
+  const T u12 = c1*c2;
+  const T u13 = c2*s1;
+  const T u14 = c2*s3;
+  const T u15 = c2*u0;
+  const T u16 = c2*u1;
+  const T u17 = c3*qd[2];
+  const T u18 = c3*s2;
+  const T u21 = s2*s3;
+  const T u22 = s2*u2;
+  const T u23 = s2*u3;
+  const T t0 = u12;
+  const T u19 = c3*t0;
   const T t1 = -c1*s2;
-  const T t2 = T(0.5)*c1*c2;
-  const T t3 = c2*s1;
+  const T u24 = s3*t1;
+  const T t2 = T(0.5)*u12;
+  const T t3 = u13;
+  const T u20 = c3*t3;
   const T t4 = -s1*s2;
-  const T t5 = T(0.5)*c2*s1;
+  const T u25 = s3*t4;
+  const T t5 = T(0.5)*u13;
   const T t6 = T(0.5)*s2;
-  const T t9 = T(0.4)*c3*t0 + T(0.4)*s3*t1 + t2;
-  const T t12 = T(0.4)*c3*t3 + T(0.4)*s3*t4 + t5;
-  const T t15 = T(0.4)*c2*s3 + T(0.4)*c3*s2 + t6;
-  const T t16 = c1*c2*qd[0] - qd[1]*s1*s2;
-  const T t17 = -c1*qd[0]*s2 - c2*qd[1]*s1;
-  const T t18 = T(0.5)*c1*c2*qd[0] - T(0.5)*qd[1]*s1*s2;
-  const T t19 = T(0.4)*c3*qd[2]*t4 + T(0.4)*c3*t16 - T(0.4)*qd[2]*s3*t3 + T(0.4)*s3*t17 + 
+  const T t9 = T(0.4)*u19 + T(0.4)*u24 + t2;
+  const T t12 = T(0.4)*u20 + T(0.4)*u25 + t5;
+  const T t15 = T(0.4)*u14 + T(0.4)*u18 + t6;
+  const T t16 = u15 - u23;
+  const T t17 = -c2*u3 - s2*u0;
+  const T t18 = T(0.5)*u15 - T(0.5)*u23;
+  const T t19 = T(0.4)*c3*t16 + T(0.4)*s3*t17 - T(0.4)*t3*u11 + T(0.4)*t4*u17 + 
       t18;
   const T t20 = T(0.5)*c2*qd[1];
-  const T t21 = T(0.4)*c2*c3*qd[1] + T(0.4)*c2*c3*qd[2] - T(0.4)*qd[1]*s2*s3 - T(0.4)*qd[2]*s2*s3 + 
+  const T t21 = -T(0.4)*qd[1]*u21 + T(0.4)*qd[1]*u8 + T(0.4)*qd[2]*u8 - T(0.4)*s2*u11 + 
       t20;
-  const T t22 = -c1*qd[1]*s2 - c2*qd[0]*s1;
-  const T t23 = -c1*c2*qd[1] + qd[0]*s1*s2;
-  const T t24 = -T(0.5)*c1*qd[1]*s2 - T(0.5)*c2*qd[0]*s1;
-  const T t25 = T(0.4)*c3*qd[2]*t1 + T(0.4)*c3*t22 - T(0.4)*qd[2]*s3*t0 + T(0.4)*s3*t23 + 
+  const T t22 = -u16 - u22;
+  const T t23 = -c2*u2 + s2*u1;
+  const T t24 = -T(0.5)*u16 - T(0.5)*u22;
+  const T t25 = T(0.4)*c3*t22 + T(0.4)*s3*t23 - T(0.4)*t0*u11 + T(0.4)*t1*u17 + 
       t24;
-  out[0] = -c1*qd[1]*t21 + c1*qd[2]*t20 - c1*qd[2]*t21 + qd[0]*qd[1]*s1*t15 + 
-      qd[0]*qd[2]*s1*t15 - qd[0]*qd[2]*s1*t6 - qd[0]*t19;
-  out[1] = -c1*qd[0]*qd[1]*t15 - c1*qd[0]*qd[2]*t15 + c1*qd[0]*qd[2]*t6 + qd[0]*t25 - 
-      qd[1]*s1*t21 + qd[2]*s1*t20 - qd[2]*s1*t21;
-  out[2] = c1*qd[0]*qd[1]*t12 + c1*qd[0]*qd[2]*t12 - c1*qd[0]*qd[2]*t5 + c1*qd[1]*t25 - 
-      c1*qd[2]*t24 + c1*qd[2]*t25 - qd[0]*qd[1]*s1*t9 + qd[0]*qd[2]*s1*t2 - 
-      qd[0]*qd[2]*s1*t9 + qd[1]*s1*t19 - qd[2]*s1*t18 + qd[2]*s1*t19;
-  out[3] = c1*qd[0]*qd[1] + c1*qd[0]*qd[2];
-  out[4] = qd[0]*qd[1]*s1 + qd[0]*qd[2]*s1;
+  out[0] = -qd[0]*t19 + t15*u10 + t15*u5 + t20*u6 - 
+      t21*u2 - t21*u6 - t6*u5;
+  out[1] = qd[0]*t25 - t15*u4 - t15*u9 + t20*u7 - 
+      t21*u3 - t21*u7 + t6*u4;
+  out[2] = t12*u4 + t12*u9 - t18*u7 + t19*u3 + 
+      t19*u7 + t2*u5 - t24*u6 + t25*u2 + 
+      t25*u6 - t5*u4 - t9*u10 - t9*u5;
+  out[3] = u4 + u9;
+  out[4] = u10 + u5;
   out[5] = T(0);
 }
 
 /// Inertia matrix B(q) (n x n row-major), motor rotors included.
 template <class T>
 void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 92 ops)
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 87 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 34 (21 mul, 9 add, 0 div, 4 trig)
-  B[0] = -T(0.31625)*s3*s3 - T(0.6325)*c2*c3*s2*s3 + T(0.6325)*s2*s2*s3*s3 - T(1.2)*c2*s2*s3 + 
-      T(1.2)*c3 - T(1.2)*c3*s2*s2 - T(2.6433333333333335)*s2*s2 + T(2.703333333333333);
+  // Total ops: 29 (16 mul, 9 add, 0 div, 4 trig)
+  const T u0 = s2*s2;
+  const T u1 = c2*s2;
+  const T u2 = s3*s3;
+  const T u3 = s3*u1;
+  B[0] = -T(0.31625)*u2 - T(0.6325)*c3*u3 + T(0.6325)*u0*u2 + T(1.2)*c3 - 
+      T(1.2)*c3*u0 - T(1.2)*u3 - T(2.6433333333333335)*u0 + T(2.703333333333333);
   B[1] = T(0);
   B[2] = T(0);
   B[3] = B[1];
@@ -212,28 +262,39 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 358 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 201 ops)
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 310 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 181 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 77 (59 mul, 14 add, 0 div, 4 trig)
-  const T t0 = -T(0.6325)*c3*s3 - T(1.2)*s3 + T(1.265)*c2*s2*s3*s3 + T(1.265)*c3*s2*s2*s3 - 
-      T(2.4)*c2*c3*s2 + T(2.4)*s2*s2*s3 - T(5.286666666666667)*c2*s2;
-  const T t1 = -T(0.6325)*c2*s2 - T(0.6325)*c3*s3 - T(1.2)*c2*c3*s2 + T(1.2)*s2*s2*s3 - 
-      T(1.2)*s3 + T(1.265)*c2*s2*s3*s3 + T(1.265)*c3*s2*s2*s3;
+  // Total ops: 58 (40 mul, 14 add, 0 div, 4 trig)
+  const T u0 = c2*s2;
+  const T u1 = c3*s3;
+  const T u2 = s2*s2;
+  const T u3 = c3*u0;
+  const T u7 = s3*s3;
+  const T u8 = s3*u2;
+  const T u9 = u0*u7;
+  const T u10 = u1*u2;
+  const T t0 = -T(0.6325)*u1 - T(1.2)*s3 + T(1.265)*u10 + T(1.265)*u9 - 
+      T(2.4)*u3 + T(2.4)*u8 - T(5.286666666666667)*u0;
+  const T u4 = qd[0]*t0;
+  const T t1 = -T(0.6325)*u0 - T(0.6325)*u1 - T(1.2)*s3 - T(1.2)*u3 + 
+      T(1.2)*u8 + T(1.265)*u10 + T(1.265)*u9;
+  const T u5 = qd[0]*t1;
   const T t2 = -T(1.2)*s3;
+  const T u6 = qd[1]*t2;
   const T t3 = -T(0.6)*s3;
   C[0] = T(0.5)*qd[1]*t0 + T(0.5)*qd[2]*t1;
-  C[1] = T(0.5)*qd[0]*t0;
-  C[2] = T(0.5)*qd[0]*t1;
-  C[3] = -T(0.5)*qd[0]*t0;
+  C[1] = T(0.5)*u4;
+  C[2] = T(0.5)*u5;
+  C[3] = -T(0.5)*u4;
   C[4] = T(0.5)*qd[2]*t2;
-  C[5] = T(0.5)*qd[1]*t2 + qd[2]*t3;
-  C[6] = -T(0.5)*qd[0]*t1;
-  C[7] = -T(0.5)*qd[1]*t2;
+  C[5] = T(0.5)*u6 + qd[2]*t3;
+  C[6] = -T(0.5)*u5;
+  C[7] = -T(0.5)*u6;
   C[8] = T(0);
 }
 
@@ -247,10 +308,12 @@ void gravity(const T* q, T* g) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 16 (9 mul, 3 add, 0 div, 4 trig)
+  // Total ops: 14 (7 mul, 3 add, 0 div, 4 trig)
+  const T u0 = c2*c3;
+  const T u1 = s2*s3;
   g[0] = T(0);
-  g[1] = T(11.772)*c2*c3 - T(11.772)*s2*s3 + T(53.955)*c2;
-  g[2] = T(11.772)*c2*c3 - T(11.772)*s2*s3;
+  g[1] = T(11.772)*u0 - T(11.772)*u1 + T(53.955)*c2;
+  g[2] = T(11.772)*u0 - T(11.772)*u1;
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -266,90 +329,52 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 240 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 177 ops) (chosen over expanded closed form: 239 ops)
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 160 ops) (chosen over recursive Newton-Euler, spatial form: 236 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 176 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 161 (95 mul, 62 add, 0 div, 4 trig)
-  const T t0 = T(0.5)*c2;
-  const T t2 = T(0.4)*c3;
-  const T t3 = T(0.4)*s3;
-  const T t6 = T(0.04)*qdd[0];
-  const T t7 = qd[0]*s2;
-  const T t8 = c2*qd[0];
-  const T t9 = qdd[0]*s2;
-  const T t10 = c2*qdd[0];
-  const T t11 = T(9.81)*s2;
-  const T t12 = T(9.81)*c2;
-  const T t13 = qd[1]*t8 + t9;
-  const T t14 = -qd[1]*t7 + t10;
-  const T t15 = t7*t8;
-  const T t16 = qd[1]*t7;
-  const T t19 = t8*t8;
-  const T t20 = qd[1]*qd[1];
-  const T t21 = -t19 - t20;
-  const T t24 = qdd[1] + t15;
-  const T t27 = -t14 + t16;
-  const T t30 = T(0.5)*t21 + t11;
-  const T t31 = T(0.5)*t24 + t12;
-  const T t32 = T(0.5)*t27;
-  const T t34 = T(10)*t31 - T(2.5)*t24;
-  const T t35 = T(10)*t32 - T(2.5)*t27;
-  const T t36 = T(0.0125)*t7;
-  const T t37 = T(0.8395833333333333)*t8;
-  const T t38 = T(0.8395833333333333)*qd[1];
-  const T t39 = T(0.0125)*t13 - qd[1]*t37 + t38*t8;
-  const T t40 = T(0.8395833333333333)*t14 + T(2.5)*t32 + qd[1]*t36 - t38*t7;
-  const T t41 = T(0.8395833333333333)*qdd[1] - T(2.5)*t31 - t36*t8 + t37*t7;
-  const T t42 = c3*t7 + s3*t8;
-  const T t43 = c3*t8 - s3*t7;
-  const T t44 = c3*t13 + s3*t14;
-  const T t45 = c3*t14 - s3*t13;
-  const T t46 = c3*t30 + s3*t31;
-  const T t47 = c3*t31 - s3*t30;
-  const T t48 = qd[1] + qd[2];
-  const T t49 = qd[2]*t43 + t44;
-  const T t50 = -qd[2]*t42 + t45;
-  const T t51 = qdd[1] + qdd[2];
-  const T t52 = t42*t43;
-  const T t53 = t42*t48;
-  const T t56 = t43*t43;
-  const T t57 = t48*t48;
-  const T t58 = -t56 - t57;
-  const T t61 = t51 + t52;
-  const T t64 = -t50 + t53;
-  const T t67 = T(0.4)*t58 + t46;
-  const T t68 = T(0.4)*t61 + t47;
-  const T t69 = T(0.4)*t64 + t32;
-  const T t70 = -T(1.2)*t58 + T(6)*t67;
-  const T t71 = -T(1.2)*t61 + T(6)*t68;
-  const T t72 = -T(1.2)*t64 + T(6)*t69;
-  const T t73 = T(0.0075)*t42;
-  const T t74 = T(0.32375)*t43;
-  const T t75 = T(0.32375)*t48;
-  const T t76 = T(0.0075)*t49 + t43*t75 - t48*t74;
-  const T t77 = T(0.32375)*t50 + T(1.2)*t69 - t42*t75 + t48*t73;
-  const T t78 = T(0.32375)*t51 - T(1.2)*t68 + t42*t74 - t43*t73;
-  const T t79 = T(0.4)*t71 + t78;
-  const T t80 = c3*t70 - s3*t71;
-  const T t81 = c3*t71 + s3*t70;
-  const T t82 = c3*t76 - s3*t77 + t3*t72;
-  const T t83 = c3*t77 + s3*t76 - t2*t72;
-  const T t84 = t2*t81 - t3*t80 + t78;
-  const T t86 = t34 + t81;
-  const T t87 = t35 + t72;
-  const T t88 = t39 + t82;
-  const T t89 = t40 + t83;
-  const T t90 = t41 + t84;
-  const T t91 = T(0.5)*t86 + t90;
-  const T t95 = c2*t89 + s2*t88 - t0*t87;
-  const T t98 = t6 + t95;
-  tau[0] = t98;
-  tau[1] = t91;
-  tau[2] = t79;
+  // Total ops: 153 (101 mul, 48 add, 0 div, 4 trig)
+  const T u0 = qd[0]*s2;
+  const T u1 = qd[0]*s3;
+  const T u2 = c2*u0;
+  const T u3 = s2*s3;
+  const T u4 = c3*u1;
+  const T u5 = c3*u2;
+  const T u6 = s2*u0;
+  const T u7 = s3*u2;
+  const T u8 = u0*u3;
+  const T u9 = c2*c3;
+  const T u10 = qd[1]*s3;
+  const T u11 = qdd[0]*s2;
+  const T u12 = c3*qdd[1];
+  const T u13 = c3*u8;
+  const T u14 = qd[0]*u1;
+  const T u15 = qd[0]*u2;
+  const T u16 = qd[0]*u4;
+  const T u17 = qd[0]*u5;
+  const T u18 = qd[2]*s3;
+  const T u19 = qdd[0]*u3;
+  const T u20 = s2*u11;
+  const T u21 = u1*u6;
+  const T u22 = u1*u7;
+  const T u23 = u4*u6;
+  tau[0] = -T(0.31625)*qdd[0]*s3*s3 - T(0.6325)*qd[1]*u4 - T(0.6325)*qd[2]*u2 - T(0.6325)*qd[2]*u4 + 
+      T(0.6325)*s3*u11*u3 - T(0.6325)*u19*u9 - T(1.2)*c2*u19 + T(1.2)*c3*qdd[0] - 
+      T(1.2)*c3*u20 - T(1.2)*qd[1]*u1 - T(1.2)*qd[2]*u1 - T(1.2)*qd[2]*u5 + 
+      T(1.2)*qd[2]*u8 + T(1.265)*qd[1]*u13 + T(1.265)*qd[2]*u13 + T(1.265)*u10*u7 + 
+      T(1.265)*u18*u7 - T(2.4)*qd[1]*u5 + T(2.4)*qd[1]*u8 - T(2.6433333333333335)*u20 + 
+      T(2.703333333333333)*qdd[0] - T(5.286666666666667)*qd[1]*u2;
+  tau[1] = T(0.31625)*u16 + T(0.32375)*qdd[2] + T(0.6)*c3*qdd[2] - T(0.6)*qd[2]*u18 + 
+      T(0.6)*u14 - T(0.6325)*u22 - T(0.6325)*u23 - T(1.2)*qd[2]*u10 + 
+      T(1.2)*u12 + T(1.2)*u17 - T(1.2)*u21 - T(11.772)*u3 + 
+      T(11.772)*u9 + T(2.6433333333333335)*u15 + T(2.6633333333333336)*qdd[1] + T(53.955)*c2;
+  tau[2] = T(0.31625)*u15 + T(0.31625)*u16 + T(0.32375)*qdd[1] + T(0.32375)*qdd[2] + 
+      T(0.6)*qd[1]*u10 + T(0.6)*u12 + T(0.6)*u14 + T(0.6)*u17 - 
+      T(0.6)*u21 - T(0.6325)*u22 - T(0.6325)*u23 - T(11.772)*u3 + 
+      T(11.772)*u9;
   T tau_f[3];
   friction(qd, tau_f);
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
@@ -358,164 +383,83 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
 /// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
 template <class T>
 void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 193 ops) (chosen over expanded C qd: 173 ops)
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 143 ops) (chosen over spatial Newton-Euler with qdd = 0: 191 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 144 (88 mul, 52 add, 0 div, 4 trig)
-  const T t0 = T(0.5)*c2;
-  const T t2 = T(0.4)*c3;
-  const T t3 = T(0.4)*s3;
-  const T t6 = qd[0]*s2;
-  const T t7 = c2*qd[0];
-  const T t8 = qd[1]*t7;
-  const T t9 = -qd[1]*t6;
-  const T t10 = t6*t7;
-  const T t11 = qd[1]*t6;
-  const T t13 = t7*t7;
-  const T t14 = qd[1]*qd[1];
-  const T t15 = -t13 - t14;
-  const T t18 = t11 - t9;
-  const T t21 = T(0.5)*t15;
-  const T t22 = T(0.5)*t10;
-  const T t23 = T(0.5)*t18;
-  const T t25 = T(10)*t22 - T(2.5)*t10;
-  const T t26 = T(10)*t23 - T(2.5)*t18;
-  const T t27 = T(0.0125)*t6;
-  const T t28 = T(0.8395833333333333)*t7;
-  const T t29 = T(0.8395833333333333)*qd[1];
-  const T t30 = T(0.0125)*t8 - qd[1]*t28 + t29*t7;
-  const T t31 = T(0.8395833333333333)*t9 + T(2.5)*t23 + qd[1]*t27 - t29*t6;
-  const T t32 = -T(2.5)*t22 - t27*t7 + t28*t6;
-  const T t33 = c3*t6 + s3*t7;
-  const T t34 = c3*t7 - s3*t6;
-  const T t35 = c3*t8 + s3*t9;
-  const T t36 = c3*t9 - s3*t8;
-  const T t37 = c3*t21 + s3*t22;
-  const T t38 = c3*t22 - s3*t21;
-  const T t39 = qd[1] + qd[2];
-  const T t40 = qd[2]*t34 + t35;
-  const T t41 = -qd[2]*t33 + t36;
-  const T t42 = t33*t34;
-  const T t43 = t33*t39;
-  const T t46 = t34*t34;
-  const T t47 = t39*t39;
-  const T t48 = -t46 - t47;
-  const T t52 = -t41 + t43;
-  const T t55 = T(0.4)*t48 + t37;
-  const T t56 = T(0.4)*t42 + t38;
-  const T t57 = T(0.4)*t52 + t23;
-  const T t58 = -T(1.2)*t48 + T(6)*t55;
-  const T t59 = -T(1.2)*t42 + T(6)*t56;
-  const T t60 = -T(1.2)*t52 + T(6)*t57;
-  const T t61 = T(0.0075)*t33;
-  const T t62 = T(0.32375)*t34;
-  const T t63 = T(0.32375)*t39;
-  const T t64 = T(0.0075)*t40 + t34*t63 - t39*t62;
-  const T t65 = T(0.32375)*t41 + T(1.2)*t57 - t33*t63 + t39*t61;
-  const T t66 = -T(1.2)*t56 + t33*t62 - t34*t61;
-  const T t67 = T(0.4)*t59 + t66;
-  const T t68 = c3*t58 - s3*t59;
-  const T t69 = c3*t59 + s3*t58;
-  const T t70 = c3*t64 - s3*t65 + t3*t60;
-  const T t71 = c3*t65 + s3*t64 - t2*t60;
-  const T t72 = t2*t69 - t3*t68 + t66;
-  const T t74 = t25 + t69;
-  const T t75 = t26 + t60;
-  const T t76 = t30 + t70;
-  const T t77 = t31 + t71;
-  const T t78 = t32 + t72;
-  const T t79 = T(0.5)*t74 + t78;
-  const T t83 = c2*t77 + s2*t76 - t0*t75;
-  c[0] = t83;
-  c[1] = t79;
-  c[2] = t67;
+  // Total ops: 97 (65 mul, 28 add, 0 div, 4 trig)
+  const T u0 = qd[0]*s2;
+  const T u1 = qd[0]*s3;
+  const T u2 = c2*u0;
+  const T u3 = s2*u0;
+  const T u4 = c3*u1;
+  const T u5 = qd[1]*s3;
+  const T u6 = c3*u2;
+  const T u7 = qd[2]*s3;
+  const T u8 = s3*u2;
+  const T u9 = c3*u3;
+  const T u10 = qd[0]*u1;
+  const T u11 = qd[0]*u2;
+  const T u12 = qd[0]*u4;
+  const T u13 = qd[0]*u6;
+  const T u14 = u1*u3;
+  const T u15 = u1*u8;
+  const T u16 = u3*u4;
+  c[0] = -T(0.6325)*qd[1]*u4 - T(0.6325)*qd[2]*u2 - T(0.6325)*qd[2]*u4 - T(1.2)*qd[1]*u1 - 
+      T(1.2)*qd[2]*u1 - T(1.2)*qd[2]*u6 + T(1.2)*u3*u7 + T(1.265)*u5*u8 + 
+      T(1.265)*u5*u9 + T(1.265)*u7*u8 + T(1.265)*u7*u9 - T(2.4)*qd[1]*u6 + 
+      T(2.4)*u3*u5 - T(5.286666666666667)*qd[1]*u2;
+  c[1] = T(0.31625)*u12 - T(0.6)*qd[2]*u7 + T(0.6)*u10 - T(0.6325)*u15 - 
+      T(0.6325)*u16 - T(1.2)*qd[2]*u5 + T(1.2)*u13 - T(1.2)*u14 + 
+      T(2.6433333333333335)*u11;
+  c[2] = T(0.31625)*u11 + T(0.31625)*u12 + T(0.6)*qd[1]*u5 + T(0.6)*u10 + 
+      T(0.6)*u13 - T(0.6)*u14 - T(0.6325)*u15 - T(0.6325)*u16;
 }
 
 /// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
 /// that tau = B(q) qdd + h(q, qd).
 template <class T>
 void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 207 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 164 ops) (chosen over expanded C qd: 187 ops)
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 147 ops) (chosen over spatial Newton-Euler with qdd = 0: 205 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 163 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 148 (90 mul, 54 add, 0 div, 4 trig)
-  const T t0 = T(0.5)*c2;
-  const T t2 = T(0.4)*c3;
-  const T t3 = T(0.4)*s3;
-  const T t6 = qd[0]*s2;
-  const T t7 = c2*qd[0];
-  const T t8 = T(9.81)*s2;
-  const T t9 = T(9.81)*c2;
-  const T t10 = qd[1]*t7;
-  const T t11 = -qd[1]*t6;
-  const T t12 = t6*t7;
-  const T t13 = qd[1]*t6;
-  const T t15 = t7*t7;
-  const T t16 = qd[1]*qd[1];
-  const T t17 = -t15 - t16;
-  const T t20 = -t11 + t13;
-  const T t23 = T(0.5)*t17 + t8;
-  const T t24 = T(0.5)*t12 + t9;
-  const T t25 = T(0.5)*t20;
-  const T t27 = T(10)*t24 - T(2.5)*t12;
-  const T t28 = T(10)*t25 - T(2.5)*t20;
-  const T t29 = T(0.0125)*t6;
-  const T t30 = T(0.8395833333333333)*t7;
-  const T t31 = T(0.8395833333333333)*qd[1];
-  const T t32 = T(0.0125)*t10 - qd[1]*t30 + t31*t7;
-  const T t33 = T(0.8395833333333333)*t11 + T(2.5)*t25 + qd[1]*t29 - t31*t6;
-  const T t34 = -T(2.5)*t24 - t29*t7 + t30*t6;
-  const T t35 = c3*t6 + s3*t7;
-  const T t36 = c3*t7 - s3*t6;
-  const T t37 = c3*t10 + s3*t11;
-  const T t38 = c3*t11 - s3*t10;
-  const T t39 = c3*t23 + s3*t24;
-  const T t40 = c3*t24 - s3*t23;
-  const T t41 = qd[1] + qd[2];
-  const T t42 = qd[2]*t36 + t37;
-  const T t43 = -qd[2]*t35 + t38;
-  const T t44 = t35*t36;
-  const T t45 = t35*t41;
-  const T t48 = t36*t36;
-  const T t49 = t41*t41;
-  const T t50 = -t48 - t49;
-  const T t54 = -t43 + t45;
-  const T t57 = T(0.4)*t50 + t39;
-  const T t58 = T(0.4)*t44 + t40;
-  const T t59 = T(0.4)*t54 + t25;
-  const T t60 = -T(1.2)*t50 + T(6)*t57;
-  const T t61 = -T(1.2)*t44 + T(6)*t58;
-  const T t62 = -T(1.2)*t54 + T(6)*t59;
-  const T t63 = T(0.0075)*t35;
-  const T t64 = T(0.32375)*t36;
-  const T t65 = T(0.32375)*t41;
-  const T t66 = T(0.0075)*t42 + t36*t65 - t41*t64;
-  const T t67 = T(0.32375)*t43 + T(1.2)*t59 - t35*t65 + t41*t63;
-  const T t68 = -T(1.2)*t58 + t35*t64 - t36*t63;
-  const T t69 = T(0.4)*t61 + t68;
-  const T t70 = c3*t60 - s3*t61;
-  const T t71 = c3*t61 + s3*t60;
-  const T t72 = c3*t66 - s3*t67 + t3*t62;
-  const T t73 = c3*t67 + s3*t66 - t2*t62;
-  const T t74 = t2*t71 - t3*t70 + t68;
-  const T t76 = t27 + t71;
-  const T t77 = t28 + t62;
-  const T t78 = t32 + t72;
-  const T t79 = t33 + t73;
-  const T t80 = t34 + t74;
-  const T t81 = T(0.5)*t76 + t80;
-  const T t85 = c2*t79 + s2*t78 - t0*t77;
-  h[0] = t85;
-  h[1] = t81;
-  h[2] = t69;
+  // Total ops: 109 (72 mul, 33 add, 0 div, 4 trig)
+  const T u0 = qd[0]*s2;
+  const T u1 = qd[0]*s3;
+  const T u2 = c2*u0;
+  const T u3 = s2*u0;
+  const T u4 = c3*u1;
+  const T u5 = qd[1]*s3;
+  const T u6 = c3*u2;
+  const T u7 = qd[2]*s3;
+  const T u8 = s3*u2;
+  const T u9 = c2*c3;
+  const T u10 = c3*u3;
+  const T u11 = qd[0]*u1;
+  const T u12 = qd[0]*u2;
+  const T u13 = qd[0]*u4;
+  const T u14 = qd[0]*u6;
+  const T u15 = s2*s3;
+  const T u16 = u1*u3;
+  const T u17 = u1*u8;
+  const T u18 = u3*u4;
+  h[0] = -T(0.6325)*qd[1]*u4 - T(0.6325)*qd[2]*u2 - T(0.6325)*qd[2]*u4 - T(1.2)*qd[1]*u1 - 
+      T(1.2)*qd[2]*u1 - T(1.2)*qd[2]*u6 + T(1.2)*u3*u7 + T(1.265)*u10*u5 + 
+      T(1.265)*u10*u7 + T(1.265)*u5*u8 + T(1.265)*u7*u8 - T(2.4)*qd[1]*u6 + 
+      T(2.4)*u3*u5 - T(5.286666666666667)*qd[1]*u2;
+  h[1] = T(0.31625)*u13 - T(0.6)*qd[2]*u7 + T(0.6)*u11 - T(0.6325)*u17 - 
+      T(0.6325)*u18 - T(1.2)*qd[2]*u5 + T(1.2)*u14 - T(1.2)*u16 - 
+      T(11.772)*u15 + T(11.772)*u9 + T(2.6433333333333335)*u12 + T(53.955)*c2;
+  h[2] = T(0.31625)*u12 + T(0.31625)*u13 + T(0.6)*qd[1]*u5 + T(0.6)*u11 + 
+      T(0.6)*u14 - T(0.6)*u16 - T(0.6325)*u17 - T(0.6325)*u18 - 
+      T(11.772)*u15 + T(11.772)*u9;
   T tau_f[3];
   friction(qd, tau_f);
   for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
@@ -525,54 +469,64 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
 /// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
 template <class T>
 void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 292 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 242 ops)
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 285 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 236 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 233 (142 mul, 87 add, 0 div, 4 trig)
+  // Total ops: 227 (136 mul, 87 add, 0 div, 4 trig)
   const T t0 = T(0.5)*c2;
+  const T u6 = t0*t0;
   const T t2 = T(0.4)*c3;
+  const T u10 = t2*t2;
   const T t3 = T(0.4)*s3;
+  const T u12 = t3*t3;
   const T t4 = -T(1.2)*c3;
+  const T u11 = t2*t4;
   const T t5 = -T(1.2)*s3;
+  const T u0 = t3*t5;
   const T t6 = T(6)*t2 + t4;
   const T t7 = T(6)*t3 + t5;
+  const T u4 = s2*t7;
   const T t8 = T(0.0075)*c3;
   const T t9 = -T(0.32375)*s3;
   const T t10 = T(0.0075)*s3;
   const T t11 = T(0.32375)*c3;
-  const T t12 = T(2)*t3*t5 + T(6)*t3*t3 + c3*t8 - s3*t9;
+  const T t12 = T(2)*u0 + T(6)*u12 + c3*t8 - s3*t9;
   const T t13 = -T(6)*t2*t3 + c3*t9 + s3*t8 - t2*t5 - 
       t3*t4;
-  const T t14 = T(2)*t2*t4 + T(6)*t2*t2 + c3*t11 + s3*t10;
-  const T t15 = T(0.32375) + T(2)*t2*t4 + T(2)*t3*t5 + T(6)*t2*t2 + 
-      T(6)*t3*t3;
+  const T u2 = c2*t13;
+  const T u5 = s2*t13;
+  const T t14 = T(2)*u11 + T(6)*u10 + c3*t11 + s3*t10;
+  const T t15 = T(0.32375) + T(2)*u0 + T(2)*u11 + T(6)*u10 + 
+      T(6)*u12;
   const T t16 = -T(2.5) + t6;
   const T t17 = T(0.0125) + t12;
   const T t18 = T(0.8395833333333333) + t14;
   const T t19 = T(0.8395833333333333) + t15;
-  const T t20 = c2*t16 - s2*t7;
-  const T t26 = c2*t13 + s2*t17;
-  const T t27 = c2*t18 + s2*t13;
-  const T t30 = T(16)*t0*t0 + T(2)*t0*t20 + c2*t27 + s2*t26;
+  const T t20 = c2*t16 - u4;
+  const T u7 = t0*t20;
+  const T t26 = s2*t17 + u2;
+  const T t27 = c2*t18 + u5;
+  const T t30 = T(16)*u6 + T(2)*u7 + c2*t27 + s2*t26;
   const T t34 = T(0.04) + t30;
   const T t36 = T(0.5)*t16 + t19;
   const T t37 = T(8) + t16;
   const T t38 = T(0.5)*t37 + t36;
   const T t42 = T(1.2)*c3;
-  const T t43 = -T(0.15625) + t2*t42 - t3*t5;
+  const T t43 = -T(0.15625) + t2*t42 - u0;
   const T t44 = T(0.5)*t42 + t43;
   const T t50 = qd[0]*s2;
+  const T u3 = qd[1]*t50;
   const T t51 = c2*qd[0];
   const T t52 = T(9.81)*s2;
   const T t53 = T(9.81)*c2;
   const T t54 = qd[1]*t51;
-  const T t55 = -qd[1]*t50;
+  const T t55 = -u3;
   const T t56 = t50*t51;
-  const T t57 = qd[1]*t50;
+  const T t57 = u3;
   const T t59 = t51*t51;
   const T t60 = qd[1]*qd[1];
   const T t61 = -t59 - t60;
@@ -655,24 +609,30 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 300 (183 mul, 113 add, 0 div, 4 trig)
+  // Total ops: 264 (147 mul, 113 add, 0 div, 4 trig)
+  const T u6 = qd[1]*qd[1];
   const T t0 = T(0.5)*c2;
   const T t2 = T(0.4)*c3;
   const T t3 = T(0.4)*s3;
   const T t14 = qd[0]*s2;
+  const T u0 = qd[1]*t14;
+  const T u7 = t14*t14;
   const T t15 = c2*qd[0];
+  const T u1 = qd[1]*t15;
+  const T u2 = t14*t15;
+  const T u8 = t15*t15;
   const T t16 = qdd[0]*s2;
   const T t17 = c2*qdd[0];
   const T t18 = T(9.81)*s2;
   const T t19 = T(9.81)*c2;
-  const T t20 = qd[1]*t15 + t16;
-  const T t21 = -qd[1]*t14 + t17;
-  const T t22 = t14*t15;
-  const T t23 = qd[1]*t14;
-  const T t24 = qd[1]*t15;
-  const T t25 = t14*t14;
-  const T t26 = t15*t15;
-  const T t27 = qd[1]*qd[1];
+  const T t20 = t16 + u1;
+  const T t21 = t17 - u0;
+  const T t22 = u2;
+  const T t23 = u0;
+  const T t24 = u1;
+  const T t25 = u7;
+  const T t26 = u8;
+  const T t27 = u6;
   const T t28 = -t26 - t27;
   const T t31 = qdd[1] + t22;
   const T t32 = -t25 - t27;
@@ -684,21 +644,27 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t38 = T(0.5)*t31 + t19;
   const T t39 = T(0.5)*t34;
   const T t49 = c3*t14 + s3*t15;
+  const T u9 = t49*t49;
   const T t50 = c3*t15 - s3*t14;
+  const T u3 = t49*t50;
+  const T u10 = t50*t50;
   const T t51 = c3*t20 + s3*t21;
   const T t52 = c3*t21 - s3*t20;
   const T t53 = c3*t37 + s3*t38;
   const T t54 = c3*t38 - s3*t37;
   const T t55 = qd[1] + qd[2];
+  const T u4 = t49*t55;
+  const T u5 = t50*t55;
+  const T u11 = t55*t55;
   const T t56 = qd[2]*t50 + t51;
   const T t57 = -qd[2]*t49 + t52;
   const T t58 = qdd[1] + qdd[2];
-  const T t59 = t49*t50;
-  const T t60 = t49*t55;
-  const T t61 = t50*t55;
-  const T t62 = t49*t49;
-  const T t63 = t50*t50;
-  const T t64 = t55*t55;
+  const T t59 = u3;
+  const T t60 = u4;
+  const T t61 = u5;
+  const T t62 = u9;
+  const T t63 = u10;
+  const T t64 = u11;
   const T t65 = -t63 - t64;
   const T t66 = -t58 + t59;
   const T t67 = t57 + t60;
@@ -709,8 +675,14 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t72 = t56 + t61;
   const T t73 = -t62 - t63;
   const T t74 = T(0.4)*t65 + t53;
+  const T u12 = c3*t74;
+  const T u15 = s3*t74;
   const T t75 = T(0.4)*t68 + t54;
+  const T u13 = c3*t75;
+  const T u16 = s3*t75;
   const T t76 = T(0.4)*t71 + t39;
+  const T u14 = c3*t76;
+  const T u17 = s3*t76;
   const T t110 = -t0*t39;
   const T t111 = T(0.5)*t38;
   const T t112 = -c2*t39 - t0*t34;
@@ -720,47 +692,47 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t116 = c2*t37 - s2*t38 - t0*t36;
   const T t117 = T(0.5)*t33;
   const T t118 = c2*t23 + s2*t20;
-  const T t119 = -t14*t15;
-  const T t120 = -qd[1]*t14 + t21;
-  const T t121 = qd[1]*t15 + t20;
+  const T t119 = -u2;
+  const T t120 = t21 - u0;
+  const T t121 = t20 + u1;
   const T t122 = c2*t121 + s2*t120;
-  const T t123 = t14*t14 - t15*t15;
-  const T t124 = qdd[1] + t14*t15;
-  const T t125 = qd[1]*qd[1] - t14*t14;
+  const T t123 = u7 - u8;
+  const T t124 = qdd[1] + u2;
+  const T t125 = u6 - u7;
   const T t126 = c2*t125 + s2*t124;
-  const T t127 = -qd[1]*t15 + t20;
-  const T t128 = -qd[1]*t15;
+  const T t127 = t20 - u1;
+  const T t128 = -u1;
   const T t129 = c2*t21 + s2*t128;
-  const T t130 = -qd[1]*qd[1] + t15*t15;
-  const T t131 = qdd[1] - t14*t15;
+  const T t130 = -u6 + u8;
+  const T t131 = qdd[1] - u2;
   const T t132 = c2*t131 + s2*t130;
-  const T t133 = qd[1]*t14 + t21;
+  const T t133 = t21 + u0;
   const T t136 = t3*t76;
   const T t137 = -t2*t76;
   const T t138 = c2*t137 + s2*t136 - t0*t76;
-  const T t139 = c3*t75 + s3*t74;
-  const T t140 = c3*t74 - s3*t75;
+  const T t139 = u13 + u15;
+  const T t140 = u12 - u16;
   const T t141 = t139*t2 - t140*t3;
   const T t142 = T(0.5)*t139 + t141;
   const T t143 = T(0.4)*t75;
-  const T t144 = s3*t76 + t3*t71;
-  const T t145 = -c3*t76 - t2*t71;
+  const T t144 = t3*t71 + u17;
+  const T t145 = -t2*t71 - u14;
   const T t146 = c2*t145 + s2*t144 - t0*t71;
   const T t147 = c3*t68 + s3*t65;
   const T t148 = c3*t65 - s3*t68;
   const T t149 = t147*t2 - t148*t3 + t75;
   const T t150 = T(0.5)*t147 + t149;
   const T t151 = T(0.4)*t68 + t75;
-  const T t152 = c3*t76 + t3*t72;
-  const T t153 = s3*t76 - t2*t72;
+  const T t152 = t3*t72 + u14;
+  const T t153 = -t2*t72 + u17;
   const T t154 = c2*t153 + s2*t152 - t0*t72;
   const T t155 = c3*t69 + s3*t66;
   const T t156 = c3*t66 - s3*t69;
   const T t157 = t155*t2 - t156*t3 - t74;
   const T t158 = T(0.5)*t155 + t157;
   const T t159 = T(0.4)*t69 - t74;
-  const T t160 = -c3*t75 - s3*t74 + t3*t73;
-  const T t161 = c3*t74 - s3*t75 - t2*t73;
+  const T t160 = t3*t73 - u13 - u15;
+  const T t161 = -t2*t73 + u12 - u16;
   const T t162 = c2*t161 + s2*t160 - t0*t73;
   const T t163 = c3*t70 + s3*t67;
   const T t164 = c3*t67 - s3*t70;
@@ -770,29 +742,29 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t168 = c3*t56 - s3*t60;
   const T t169 = c3*t60 + s3*t56;
   const T t170 = c2*t169 + s2*t168;
-  const T t171 = -t49*t50;
-  const T t172 = -t49*t55 + t57;
-  const T t173 = t50*t55 + t56;
+  const T t171 = -u3;
+  const T t172 = t57 - u4;
+  const T t173 = t56 + u5;
   const T t174 = c3*t172 - s3*t173;
   const T t175 = c3*t173 + s3*t172;
   const T t176 = c2*t175 + s2*t174;
-  const T t177 = t49*t49 - t50*t50;
-  const T t178 = t49*t50 + t58;
-  const T t179 = -t49*t49 + t55*t55;
+  const T t177 = -u10 + u9;
+  const T t178 = t58 + u3;
+  const T t179 = u11 - u9;
   const T t180 = c3*t178 - s3*t179;
   const T t181 = c3*t179 + s3*t178;
   const T t182 = c2*t181 + s2*t180;
-  const T t183 = -t50*t55 + t56;
-  const T t184 = -t50*t55;
+  const T t183 = t56 - u5;
+  const T t184 = -u5;
   const T t185 = c3*t184 - s3*t57;
   const T t186 = c3*t57 + s3*t184;
   const T t187 = c2*t186 + s2*t185;
-  const T t188 = t50*t50 - t55*t55;
-  const T t189 = -t49*t50 + t58;
+  const T t188 = u10 - u11;
+  const T t189 = t58 - u3;
   const T t190 = c3*t188 - s3*t189;
   const T t191 = c3*t189 + s3*t188;
   const T t192 = c2*t191 + s2*t190;
-  const T t193 = t49*t55 + t57;
+  const T t193 = t57 + u4;
   Y[0] = T(0);
   Y[1] = T(0);
   Y[2] = T(0);
@@ -931,24 +903,30 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 227 (137 mul, 86 add, 0 div, 4 trig)
+  // Total ops: 197 (107 mul, 86 add, 0 div, 4 trig)
+  const T u6 = qd[1]*qd[1];
   const T t0 = T(0.5)*c2;
   const T t2 = T(0.4)*c3;
   const T t3 = T(0.4)*s3;
   const T t14 = qd[0]*s2;
+  const T u0 = qd[1]*t14;
+  const T u7 = t14*t14;
   const T t15 = c2*qd[0];
+  const T u1 = qd[1]*t15;
+  const T u2 = t14*t15;
+  const T u8 = t15*t15;
   const T t16 = qdd[0]*s2;
   const T t17 = c2*qdd[0];
   const T t18 = T(9.81)*s2;
   const T t19 = T(9.81)*c2;
-  const T t20 = qd[1]*t15 + t16;
-  const T t21 = -qd[1]*t14 + t17;
-  const T t22 = t14*t15;
-  const T t23 = qd[1]*t14;
-  const T t24 = qd[1]*t15;
-  const T t25 = t14*t14;
-  const T t26 = t15*t15;
-  const T t27 = qd[1]*qd[1];
+  const T t20 = t16 + u1;
+  const T t21 = t17 - u0;
+  const T t22 = u2;
+  const T t23 = u0;
+  const T t24 = u1;
+  const T t25 = u7;
+  const T t26 = u8;
+  const T t27 = u6;
   const T t28 = -t26 - t27;
   const T t31 = qdd[1] + t22;
   const T t32 = -t25 - t27;
@@ -958,21 +936,27 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T t38 = T(0.5)*t31 + t19;
   const T t39 = T(0.5)*t34;
   const T t49 = c3*t14 + s3*t15;
+  const T u9 = t49*t49;
   const T t50 = c3*t15 - s3*t14;
+  const T u3 = t49*t50;
+  const T u10 = t50*t50;
   const T t51 = c3*t20 + s3*t21;
   const T t52 = c3*t21 - s3*t20;
   const T t53 = c3*t37 + s3*t38;
   const T t54 = c3*t38 - s3*t37;
   const T t55 = qd[1] + qd[2];
+  const T u4 = t49*t55;
+  const T u5 = t50*t55;
+  const T u11 = t55*t55;
   const T t56 = qd[2]*t50 + t51;
   const T t57 = -qd[2]*t49 + t52;
   const T t58 = qdd[1] + qdd[2];
-  const T t59 = t49*t50;
-  const T t60 = t49*t55;
-  const T t61 = t50*t55;
-  const T t62 = t49*t49;
-  const T t63 = t50*t50;
-  const T t64 = t55*t55;
+  const T t59 = u3;
+  const T t60 = u4;
+  const T t61 = u5;
+  const T t62 = u9;
+  const T t63 = u10;
+  const T t64 = u11;
   const T t65 = -t63 - t64;
   const T t66 = -t58 + t59;
   const T t68 = t58 + t59;
@@ -982,34 +966,36 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T t74 = T(0.4)*t65 + t53;
   const T t75 = T(0.4)*t68 + t54;
   const T t76 = T(0.4)*t71 + t39;
+  const T u14 = c3*t76;
+  const T u17 = s3*t76;
   const T t112 = -c2*t39 - t0*t34;
   const T t113 = T(0.5)*t31 + t38;
   const T t114 = s2*t39 - t0*t35;
   const T t115 = T(0.5)*t32 - t37;
   const T t118 = c2*t23 + s2*t20;
-  const T t119 = -t14*t15;
-  const T t120 = -qd[1]*t14 + t21;
-  const T t121 = qd[1]*t15 + t20;
+  const T t119 = -u2;
+  const T t120 = t21 - u0;
+  const T t121 = t20 + u1;
   const T t122 = c2*t121 + s2*t120;
-  const T t123 = t14*t14 - t15*t15;
-  const T t124 = qdd[1] + t14*t15;
-  const T t125 = qd[1]*qd[1] - t14*t14;
+  const T t123 = u7 - u8;
+  const T t124 = qdd[1] + u2;
+  const T t125 = u6 - u7;
   const T t126 = c2*t125 + s2*t124;
-  const T t127 = -qd[1]*t15 + t20;
-  const T t130 = -qd[1]*qd[1] + t15*t15;
-  const T t131 = qdd[1] - t14*t15;
+  const T t127 = t20 - u1;
+  const T t130 = -u6 + u8;
+  const T t131 = qdd[1] - u2;
   const T t132 = c2*t131 + s2*t130;
-  const T t133 = qd[1]*t14 + t21;
-  const T t144 = s3*t76 + t3*t71;
-  const T t145 = -c3*t76 - t2*t71;
+  const T t133 = t21 + u0;
+  const T t144 = t3*t71 + u17;
+  const T t145 = -t2*t71 - u14;
   const T t146 = c2*t145 + s2*t144 - t0*t71;
   const T t147 = c3*t68 + s3*t65;
   const T t148 = c3*t65 - s3*t68;
   const T t149 = t147*t2 - t148*t3 + t75;
   const T t150 = T(0.5)*t147 + t149;
   const T t151 = T(0.4)*t68 + t75;
-  const T t152 = c3*t76 + t3*t72;
-  const T t153 = s3*t76 - t2*t72;
+  const T t152 = t3*t72 + u14;
+  const T t153 = -t2*t72 + u17;
   const T t154 = c2*t153 + s2*t152 - t0*t72;
   const T t155 = c3*t69 + s3*t66;
   const T t156 = c3*t66 - s3*t69;
@@ -1019,25 +1005,25 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T t168 = c3*t56 - s3*t60;
   const T t169 = c3*t60 + s3*t56;
   const T t170 = c2*t169 + s2*t168;
-  const T t171 = -t49*t50;
-  const T t172 = -t49*t55 + t57;
-  const T t173 = t50*t55 + t56;
+  const T t171 = -u3;
+  const T t172 = t57 - u4;
+  const T t173 = t56 + u5;
   const T t174 = c3*t172 - s3*t173;
   const T t175 = c3*t173 + s3*t172;
   const T t176 = c2*t175 + s2*t174;
-  const T t177 = t49*t49 - t50*t50;
-  const T t178 = t49*t50 + t58;
-  const T t179 = -t49*t49 + t55*t55;
+  const T t177 = -u10 + u9;
+  const T t178 = t58 + u3;
+  const T t179 = u11 - u9;
   const T t180 = c3*t178 - s3*t179;
   const T t181 = c3*t179 + s3*t178;
   const T t182 = c2*t181 + s2*t180;
-  const T t183 = -t50*t55 + t56;
-  const T t188 = t50*t50 - t55*t55;
-  const T t189 = -t49*t50 + t58;
+  const T t183 = t56 - u5;
+  const T t188 = u10 - u11;
+  const T t189 = t58 - u3;
   const T t190 = c3*t188 - s3*t189;
   const T t191 = c3*t189 + s3*t188;
   const T t192 = c2*t191 + s2*t190;
-  const T t193 = t49*t55 + t57;
+  const T t193 = t57 + u4;
   Yb[0] = qdd[0];
   Yb[1] = t112;
   Yb[2] = t114;
@@ -1154,38 +1140,47 @@ T kinetic_energy(const T* q, const T* qd) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 105 (65 mul, 36 add, 0 div, 4 trig)
+  // Total ops: 100 (60 mul, 36 add, 0 div, 4 trig)
   const T t0 = T(0.5)*c2;
+  const T u5 = t0*t0;
   const T t2 = T(0.4)*c3;
+  const T u9 = t2*t2;
   const T t3 = T(0.4)*s3;
+  const T u11 = t3*t3;
   const T t4 = -T(1.2)*c3;
+  const T u10 = t2*t4;
   const T t5 = -T(1.2)*s3;
+  const T u0 = t3*t5;
   const T t6 = T(6)*t2 + t4;
   const T t7 = T(6)*t3 + t5;
+  const T u3 = s2*t7;
   const T t8 = T(0.0075)*c3;
   const T t9 = -T(0.32375)*s3;
   const T t10 = T(0.0075)*s3;
   const T t11 = T(0.32375)*c3;
-  const T t12 = T(2)*t3*t5 + T(6)*t3*t3 + c3*t8 - s3*t9;
+  const T t12 = T(2)*u0 + T(6)*u11 + c3*t8 - s3*t9;
   const T t13 = -T(6)*t2*t3 + c3*t9 + s3*t8 - t2*t5 - 
       t3*t4;
-  const T t14 = T(2)*t2*t4 + T(6)*t2*t2 + c3*t11 + s3*t10;
-  const T t15 = T(0.32375) + T(2)*t2*t4 + T(2)*t3*t5 + T(6)*t2*t2 + 
-      T(6)*t3*t3;
+  const T u2 = c2*t13;
+  const T u4 = s2*t13;
+  const T t14 = T(2)*u10 + T(6)*u9 + c3*t11 + s3*t10;
+  const T t15 = T(0.32375) + T(2)*u0 + T(2)*u10 + T(6)*u11 + 
+      T(6)*u9;
   const T t16 = -T(2.5) + t6;
   const T t17 = T(0.0125) + t12;
   const T t18 = T(0.8395833333333333) + t14;
   const T t19 = T(0.8395833333333333) + t15;
-  const T t20 = c2*t16 - s2*t7;
-  const T t26 = c2*t13 + s2*t17;
-  const T t27 = c2*t18 + s2*t13;
-  const T t30 = T(16)*t0*t0 + T(2)*t0*t20 + c2*t27 + s2*t26;
+  const T t20 = c2*t16 - u3;
+  const T u6 = t0*t20;
+  const T t26 = s2*t17 + u2;
+  const T t27 = c2*t18 + u4;
+  const T t30 = T(16)*u5 + T(2)*u6 + c2*t27 + s2*t26;
   const T t34 = T(0.04) + t30;
   const T t36 = T(0.5)*t16 + t19;
   const T t37 = T(8) + t16;
   const T t38 = T(0.5)*t37 + t36;
   const T t42 = T(1.2)*c3;
-  const T t43 = -T(0.15625) + t2*t42 - t3*t5;
+  const T t43 = -T(0.15625) + t2*t42 - u0;
   const T t44 = T(0.5)*t42 + t43;
   energy[0] = T(0.161875)*qd[2]*qd[2] + T(0.5)*qd[0]*qd[0]*t34 + T(0.5)*qd[1]*qd[1]*t38 + qd[1]*qd[2]*t44;
   return energy[0];

@@ -57,12 +57,16 @@ void forward_kinematics(const T* q, T* pose) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 21 (10 mul, 7 add, 0 div, 4 trig)
-  const T t0 = c1*c2 - s1*s2;
-  const T t1 = -c1*s2 - c2*s1;
-  const T t2 = c1 + c1*c2 - s1*s2;
-  const T t3 = c1*s2 + c2*s1;
-  const T t4 = c1*s2 + c2*s1 + s1;
+  // Total ops: 15 (4 mul, 7 add, 0 div, 4 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u2 = c1*c2;
+  const T u3 = s1*s2;
+  const T t0 = u2 - u3;
+  const T t1 = -u0 - u1;
+  const T t2 = c1 + u2 - u3;
+  const T t3 = u0 + u1;
+  const T t4 = s1 + u0 + u1;
   pose[0] = t0;
   pose[1] = t1;
   pose[2] = T(0);
@@ -92,8 +96,12 @@ void jacobian(const T* q, T* J) {
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   // Total ops: 14 (4 mul, 6 add, 0 div, 4 trig)
-  const T t2 = c1 + c1*c2 - s1*s2;
-  const T t4 = c1*s2 + c2*s1 + s1;
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u2 = c1*c2;
+  const T u3 = s1*s2;
+  const T t2 = c1 + u2 - u3;
+  const T t4 = s1 + u0 + u1;
   J[0] = -t4;
   J[1] = s1 - t4;
   J[2] = t2;
@@ -118,13 +126,19 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 42 (26 mul, 12 add, 0 div, 4 trig)
-  const T t5 = c1*c2*qd[0] + c1*c2*qd[1] + c1*qd[0] - qd[0]*s1*s2 - 
-      qd[1]*s1*s2;
-  const T t6 = -c1*qd[0]*s2 - c1*qd[1]*s2 - c2*qd[0]*s1 - c2*qd[1]*s1 - 
-      qd[0]*s1;
-  out[0] = c1*qd[0]*qd[1] - qd[0]*t5 - qd[1]*t5;
-  out[1] = qd[0]*qd[1]*s1 + qd[0]*t6 + qd[1]*t6;
+  // Total ops: 36 (20 mul, 12 add, 0 div, 4 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u2 = c1*c2;
+  const T u3 = s1*s2;
+  const T u4 = c1*qd[0];
+  const T u5 = qd[0]*s1;
+  const T t5 = qd[0]*u2 - qd[0]*u3 + qd[1]*u2 - qd[1]*u3 + 
+      u4;
+  const T t6 = -qd[0]*u0 - qd[0]*u1 - qd[1]*u0 - qd[1]*u1 - 
+      u5;
+  out[0] = -qd[0]*t5 - qd[1]*t5 + qd[1]*u4;
+  out[1] = qd[0]*t6 + qd[1]*t6 + qd[1]*u5;
   out[2] = T(0);
   out[3] = T(0);
   out[4] = T(0);
@@ -134,7 +148,7 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
 /// Inertia matrix B(q) (n x n row-major), motor rotors included.
 template <class T>
 void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 31 ops)
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 30 ops)
   using std::cos;
   using std::sin;
   const T c2 = cos(q[1]);
@@ -149,16 +163,17 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 63 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 26 ops)
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 55 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 26 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
-  // Total ops: 11 (9 mul, 1 add, 0 div, 1 trig)
+  // Total ops: 10 (8 mul, 1 add, 0 div, 1 trig)
   const T t0 = -T(50)*s2;
+  const T u0 = qd[0]*t0;
   const T t1 = -T(25)*s2;
   C[0] = T(0.5)*qd[1]*t0;
-  C[1] = T(0.5)*qd[0]*t0 + qd[1]*t1;
-  C[2] = -T(0.5)*qd[0]*t0;
+  C[1] = T(0.5)*u0 + qd[1]*t1;
+  C[2] = -T(0.5)*u0;
   C[3] = T(0);
 }
 
@@ -172,9 +187,11 @@ void gravity(const T* q, T* g) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 16 (9 mul, 3 add, 0 div, 4 trig)
-  g[0] = T(245.25)*c1*c2 - T(245.25)*s1*s2 + T(784.8)*c1;
-  g[1] = T(245.25)*c1*c2 - T(245.25)*s1*s2;
+  // Total ops: 14 (7 mul, 3 add, 0 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = s1*s2;
+  g[0] = T(245.25)*u0 - T(245.25)*u1 + T(784.8)*c1;
+  g[1] = T(245.25)*u0 - T(245.25)*u1;
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -189,19 +206,23 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 55 ops) (chosen over recursive Newton-Euler, spatial form: 82 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 67 ops)
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 55 ops) (chosen over recursive Newton-Euler, spatial form: 80 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 67 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 45 (28 mul, 13 add, 0 div, 4 trig)
-  tau[0] = T(200.01)*qdd[0] + T(23.5)*qdd[1] + T(245.25)*c1*c2 - T(245.25)*s1*s2 + 
-      T(25)*c2*qdd[1] - T(25)*qd[1]*qd[1]*s2 + T(50)*c2*qdd[0] - T(50)*qd[0]*qd[1]*s2 + 
+  // Total ops: 41 (24 mul, 13 add, 0 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = c2*qdd[0];
+  const T u2 = qd[0]*s2;
+  const T u3 = s1*s2;
+  tau[0] = T(200.01)*qdd[0] + T(23.5)*qdd[1] + T(245.25)*u0 - T(245.25)*u3 + 
+      T(25)*c2*qdd[1] - T(25)*qd[1]*qd[1]*s2 - T(50)*qd[1]*u2 + T(50)*u1 + 
       T(784.8)*c1;
-  tau[1] = T(122.5)*qdd[1] + T(23.5)*qdd[0] + T(245.25)*c1*c2 - T(245.25)*s1*s2 + 
-      T(25)*c2*qdd[0] + T(25)*qd[0]*qd[0]*s2;
+  tau[1] = T(122.5)*qdd[1] + T(23.5)*qdd[0] + T(245.25)*u0 - T(245.25)*u3 + 
+      T(25)*qd[0]*u2 + T(25)*u1;
   T tau_f[2];
   friction(qd, tau_f);
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
@@ -210,30 +231,34 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
 /// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
 template <class T>
 void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 25 ops) (chosen over spatial Newton-Euler with qdd = 0: 43 ops)
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 25 ops) (chosen over spatial Newton-Euler with qdd = 0: 41 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
-  // Total ops: 11 (9 mul, 1 add, 0 div, 1 trig)
-  c[0] = -T(25)*qd[1]*qd[1]*s2 - T(50)*qd[0]*qd[1]*s2;
-  c[1] = T(25)*qd[0]*qd[0]*s2;
+  // Total ops: 10 (8 mul, 1 add, 0 div, 1 trig)
+  const T u0 = qd[0]*s2;
+  c[0] = -T(25)*qd[1]*qd[1]*s2 - T(50)*qd[1]*u0;
+  c[1] = T(25)*qd[0]*u0;
 }
 
 /// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
 /// that tau = B(q) qdd + h(q, qd).
 template <class T>
 void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 38 ops) (chosen over spatial Newton-Euler with qdd = 0: 59 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 47 ops)
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 38 ops) (chosen over spatial Newton-Euler with qdd = 0: 57 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 47 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 28 (18 mul, 6 add, 0 div, 4 trig)
-  h[0] = T(245.25)*c1*c2 - T(245.25)*s1*s2 - T(25)*qd[1]*qd[1]*s2 - T(50)*qd[0]*qd[1]*s2 + 
+  // Total ops: 25 (15 mul, 6 add, 0 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = qd[0]*s2;
+  const T u2 = s1*s2;
+  h[0] = T(245.25)*u0 - T(245.25)*u2 - T(25)*qd[1]*qd[1]*s2 - T(50)*qd[1]*u1 + 
       T(784.8)*c1;
-  h[1] = T(245.25)*c1*c2 - T(245.25)*s1*s2 + T(25)*qd[0]*qd[0]*s2;
+  h[1] = T(245.25)*u0 - T(245.25)*u2 + T(25)*qd[0]*u1;
   T tau_f[2];
   friction(qd, tau_f);
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
@@ -243,26 +268,30 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
 /// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
 template <class T>
 void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 88 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 71 ops)
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 85 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 70 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 67 (34 mul, 29 add, 0 div, 4 trig)
+  // Total ops: 66 (33 mul, 29 add, 0 div, 4 trig)
+  const T u0 = c2*c2;
+  const T u1 = s2*s2;
   const T t0 = -T(25)*c2;
+  const T u3 = c2*t0;
   const T t1 = -T(25)*s2;
+  const T u2 = s2*t1;
   const T t2 = T(50)*c2 + t0;
-  const T t9 = T(2)*c2*t0 + T(2)*s2*t1 + T(22.5) + T(50)*c2*c2 + 
-      T(50)*s2*s2;
+  const T t9 = T(2)*u2 + T(2)*u3 + T(22.5) + T(50)*u0 + 
+      T(50)*u1;
   const T t10 = -T(25) + t2;
   const T t13 = T(22.51) + t9;
   const T t14 = t10 + t13;
   const T t15 = T(105) + t10;
   const T t16 = t14 + t15;
   const T t17 = T(25)*c2;
-  const T t18 = -T(2.5) + c2*t17 - s2*t1;
+  const T t18 = -T(2.5) + c2*t17 - u2;
   const T t19 = t17 + t18;
   const T t20 = T(100) + t16;
   const T t21 = T(1) + t19;
@@ -308,7 +337,7 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 58 (28 mul, 26 add, 0 div, 4 trig)
+  // Total ops: 56 (26 mul, 26 add, 0 div, 4 trig)
   const T t1 = T(9.81)*s1;
   const T t2 = T(9.81)*c1;
   const T t3 = qd[0]*qd[0];
@@ -318,7 +347,9 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t17 = c2*t5 - s2*t4;
   const T t18 = qd[0] + qd[1];
   const T t19 = qdd[0] + qdd[1];
+  const T u1 = c2*t19;
   const T t20 = t18*t18;
+  const T u2 = s2*t20;
   const T t21 = t16 - t20;
   const T t22 = t17 + t19;
   const T t45 = qdd[0] + t5;
@@ -328,12 +359,12 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t49 = c2*t21 - s2*t22;
   const T t50 = c2*t48 - s2*t49;
   const T t51 = t48 + t50;
-  const T t52 = c2*t19 - s2*t20;
+  const T t52 = u1 - u2;
   const T t53 = -c2*t20 - s2*t19;
   const T t54 = c2*t52 - s2*t53 + t22;
   const T t55 = t52 + t54;
   const T t56 = t19 + t22;
-  const T t57 = -c2*t19 + s2*t20;
+  const T t57 = -u1 + u2;
   const T t58 = c2*t53 - s2*t57 - t21;
   const T t59 = t53 + t58;
   const T t60 = -t20 - t21;
@@ -407,7 +438,7 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 47 (21 mul, 22 add, 0 div, 4 trig)
+  // Total ops: 45 (19 mul, 22 add, 0 div, 4 trig)
   const T t1 = T(9.81)*s1;
   const T t2 = T(9.81)*c1;
   const T t3 = qd[0]*qd[0];
@@ -417,17 +448,19 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T t17 = c2*t5 - s2*t4;
   const T t18 = qd[0] + qd[1];
   const T t19 = qdd[0] + qdd[1];
+  const T u1 = c2*t19;
   const T t20 = t18*t18;
+  const T u2 = s2*t20;
   const T t21 = t16 - t20;
   const T t22 = t17 + t19;
   const T t45 = qdd[0] + t5;
   const T t46 = -t3 - t4;
-  const T t52 = c2*t19 - s2*t20;
+  const T t52 = u1 - u2;
   const T t53 = -c2*t20 - s2*t19;
   const T t54 = c2*t52 - s2*t53 + t22;
   const T t55 = t52 + t54;
   const T t56 = t19 + t22;
-  const T t57 = -c2*t19 + s2*t20;
+  const T t57 = -u1 + u2;
   const T t58 = c2*t53 - s2*t57 - t21;
   const T t59 = t53 + t58;
   const T t60 = -t20 - t21;
@@ -490,19 +523,23 @@ T kinetic_energy(const T* q, const T* qd) {
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 40 (21 mul, 17 add, 0 div, 2 trig)
+  // Total ops: 39 (20 mul, 17 add, 0 div, 2 trig)
+  const T u0 = c2*c2;
+  const T u1 = s2*s2;
   const T t0 = -T(25)*c2;
+  const T u3 = c2*t0;
   const T t1 = -T(25)*s2;
+  const T u2 = s2*t1;
   const T t2 = T(50)*c2 + t0;
-  const T t9 = T(2)*c2*t0 + T(2)*s2*t1 + T(22.5) + T(50)*c2*c2 + 
-      T(50)*s2*s2;
+  const T t9 = T(2)*u2 + T(2)*u3 + T(22.5) + T(50)*u0 + 
+      T(50)*u1;
   const T t10 = -T(25) + t2;
   const T t13 = T(22.51) + t9;
   const T t14 = t10 + t13;
   const T t15 = T(105) + t10;
   const T t16 = t14 + t15;
   const T t17 = T(25)*c2;
-  const T t18 = -T(2.5) + c2*t17 - s2*t1;
+  const T t18 = -T(2.5) + c2*t17 - u2;
   const T t19 = t17 + t18;
   const T t20 = T(100) + t16;
   const T t21 = T(1) + t19;

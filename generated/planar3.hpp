@@ -59,18 +59,26 @@ void forward_kinematics(const T* q, T* pose) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 51 (30 mul, 15 add, 0 div, 6 trig)
-  const T t0 = c1*c2 - s1*s2;
-  const T t1 = -c1*s2 - c2*s1;
-  const T t2 = T(0.8)*c1*c2 - T(0.8)*s1*s2 + c1;
-  const T t3 = c1*s2 + c2*s1;
-  const T t4 = T(0.8)*c1*s2 + T(0.8)*c2*s1 + s1;
-  const T t5 = c3*t0 + s3*t1;
-  const T t6 = c3*t1 - s3*t0;
-  const T t7 = T(0.5)*c3*t0 + T(0.5)*s3*t1 + t2;
-  const T t8 = c3*t3 + s3*t0;
-  const T t9 = c3*t0 - s3*t3;
-  const T t10 = T(0.5)*c3*t3 + T(0.5)*s3*t0 + t4;
+  // Total ops: 39 (18 mul, 15 add, 0 div, 6 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u4 = c1*c2;
+  const T u6 = s1*s2;
+  const T t0 = u4 - u6;
+  const T u2 = c3*t0;
+  const T u3 = s3*t0;
+  const T t1 = -u0 - u1;
+  const T u7 = s3*t1;
+  const T t2 = T(0.8)*u4 - T(0.8)*u6 + c1;
+  const T t3 = u0 + u1;
+  const T u5 = c3*t3;
+  const T t4 = T(0.8)*u0 + T(0.8)*u1 + s1;
+  const T t5 = u2 + u7;
+  const T t6 = c3*t1 - u3;
+  const T t7 = T(0.5)*u2 + T(0.5)*u7 + t2;
+  const T t8 = u3 + u5;
+  const T t9 = -s3*t3 + u2;
+  const T t10 = T(0.5)*u3 + T(0.5)*u5 + t4;
   pose[0] = t5;
   pose[1] = t6;
   pose[2] = T(0);
@@ -101,14 +109,22 @@ void jacobian(const T* q, T* J) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 43 (22 mul, 15 add, 0 div, 6 trig)
-  const T t0 = c1*c2 - s1*s2;
-  const T t1 = -c1*s2 - c2*s1;
-  const T t2 = T(0.8)*c1*c2 - T(0.8)*s1*s2 + c1;
-  const T t3 = c1*s2 + c2*s1;
-  const T t4 = T(0.8)*c1*s2 + T(0.8)*c2*s1 + s1;
-  const T t7 = T(0.5)*c3*t0 + T(0.5)*s3*t1 + t2;
-  const T t10 = T(0.5)*c3*t3 + T(0.5)*s3*t0 + t4;
+  // Total ops: 37 (16 mul, 15 add, 0 div, 6 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u4 = c1*c2;
+  const T u6 = s1*s2;
+  const T t0 = u4 - u6;
+  const T u2 = c3*t0;
+  const T u3 = s3*t0;
+  const T t1 = -u0 - u1;
+  const T u7 = s3*t1;
+  const T t2 = T(0.8)*u4 - T(0.8)*u6 + c1;
+  const T t3 = u0 + u1;
+  const T u5 = c3*t3;
+  const T t4 = T(0.8)*u0 + T(0.8)*u1 + s1;
+  const T t7 = T(0.5)*u2 + T(0.5)*u7 + t2;
+  const T t10 = T(0.5)*u3 + T(0.5)*u5 + t4;
   J[0] = -t10;
   J[1] = s1 - t10;
   J[2] = -t10 + t4;
@@ -141,24 +157,42 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 130 (88 mul, 36 add, 0 div, 6 trig)
-  const T t0 = c1*c2 - s1*s2;
-  const T t1 = -c1*s2 - c2*s1;
-  const T t3 = c1*s2 + c2*s1;
-  const T t11 = -c1*qd[0]*s2 - c1*qd[1]*s2 - c2*qd[0]*s1 - c2*qd[1]*s1;
-  const T t12 = c1*c2*qd[0] + c1*c2*qd[1] - qd[0]*s1*s2 - qd[1]*s1*s2;
-  const T t13 = T(0.8)*c1*c2*qd[0] + T(0.8)*c1*c2*qd[1] - T(0.8)*qd[0]*s1*s2 - T(0.8)*qd[1]*s1*s2 + 
-      c1*qd[0];
-  const T t14 = T(0.5)*c3*qd[2]*t0 + T(0.5)*c3*t12 - T(0.5)*qd[2]*s3*t3 + T(0.5)*s3*t11 + 
+  // Total ops: 94 (52 mul, 36 add, 0 div, 6 trig)
+  const T u0 = c1*c2;
+  const T u1 = s1*s2;
+  const T u2 = c1*s2;
+  const T u3 = c2*s1;
+  const T u6 = qd[0]*u0;
+  const T u7 = qd[0]*u1;
+  const T u8 = qd[1]*u0;
+  const T u9 = qd[1]*u1;
+  const T u10 = c1*qd[0];
+  const T u13 = qd[0]*s1;
+  const T u14 = qd[0]*u2;
+  const T u15 = qd[0]*u3;
+  const T u16 = qd[1]*u2;
+  const T u17 = qd[1]*u3;
+  const T t0 = u0 - u1;
+  const T u4 = c3*t0;
+  const T u5 = s3*t0;
+  const T t1 = -u2 - u3;
+  const T u11 = c3*t1;
+  const T t3 = u2 + u3;
+  const T u19 = s3*t3;
+  const T t11 = -u14 - u15 - u16 - u17;
+  const T t12 = u6 - u7 + u8 - u9;
+  const T t13 = T(0.8)*u6 - T(0.8)*u7 + T(0.8)*u8 - T(0.8)*u9 + 
+      u10;
+  const T t14 = T(0.5)*c3*t12 - T(0.5)*qd[2]*u19 + T(0.5)*qd[2]*u4 + T(0.5)*s3*t11 + 
       t13;
-  const T t15 = -c1*c2*qd[0] - c1*c2*qd[1] + qd[0]*s1*s2 + qd[1]*s1*s2;
-  const T t16 = -T(0.8)*c1*qd[0]*s2 - T(0.8)*c1*qd[1]*s2 - T(0.8)*c2*qd[0]*s1 - T(0.8)*c2*qd[1]*s1 - 
-      qd[0]*s1;
-  const T t17 = T(0.5)*c3*qd[2]*t1 + T(0.5)*c3*t11 - T(0.5)*qd[2]*s3*t0 + T(0.5)*s3*t15 + 
+  const T t15 = -u6 + u7 - u8 + u9;
+  const T t16 = -T(0.8)*u14 - T(0.8)*u15 - T(0.8)*u16 - T(0.8)*u17 - 
+      u13;
+  const T t17 = T(0.5)*c3*t11 + T(0.5)*qd[2]*u11 - T(0.5)*qd[2]*u5 + T(0.5)*s3*t15 + 
       t16;
-  out[0] = c1*qd[0]*qd[1] - qd[0]*t14 - qd[1]*t14 + qd[2]*t13 - 
+  out[0] = -qd[0]*t14 - qd[1]*t14 + qd[1]*u10 + qd[2]*t13 - 
       qd[2]*t14;
-  out[1] = qd[0]*qd[1]*s1 + qd[0]*t17 + qd[1]*t17 - qd[2]*t16 + 
+  out[1] = qd[0]*t17 + qd[1]*t17 + qd[1]*u13 - qd[2]*t16 + 
       qd[2]*t17;
   out[2] = T(0);
   out[3] = T(0);
@@ -169,19 +203,21 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
 /// Inertia matrix B(q) (n x n row-major), motor rotors included.
 template <class T>
 void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 84 ops)
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 80 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 32 (15 mul, 13 add, 0 div, 4 trig)
-  B[0] = T(1.6)*c3 + T(12.8)*c2 + T(19.94708333333333) + T(2)*c2*c3 - 
-      T(2)*s2*s3;
-  B[1] = T(1.6)*c3 + T(4.6075) + T(6.4)*c2 + c2*c3 - 
-      s2*s3;
-  B[2] = T(0.3358333333333333) + T(0.8)*c3 + c2*c3 - s2*s3;
+  // Total ops: 28 (11 mul, 13 add, 0 div, 4 trig)
+  const T u0 = c2*c3;
+  const T u1 = s2*s3;
+  B[0] = T(1.6)*c3 + T(12.8)*c2 + T(19.94708333333333) + T(2)*u0 - 
+      T(2)*u1;
+  B[1] = T(1.6)*c3 + T(4.6075) + T(6.4)*c2 + u0 - 
+      u1;
+  B[2] = T(0.3358333333333333) + T(0.8)*c3 + u0 - u1;
   B[3] = B[1];
   B[4] = T(1.6)*c3 + T(4.6075);
   B[5] = T(0.3358333333333333) + T(0.8)*c3;
@@ -194,37 +230,48 @@ void mass_matrix(const T* q, T* B) {
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
 template <class T>
 void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 308 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 164 ops)
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 261 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 150 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 99 (68 mul, 27 add, 0 div, 4 trig)
-  const T t0 = -T(12.8)*s2 - T(2)*c2*s3 - T(2)*c3*s2;
-  const T t1 = -T(1.6)*s3 - T(2)*c2*s3 - T(2)*c3*s2;
-  const T t2 = -T(6.4)*s2 - c2*s3 - c3*s2;
-  const T t3 = -c2*s3 - c3*s2;
-  const T t4 = -T(1.6)*s3 - c2*s3 - c3*s2;
-  const T t5 = -T(0.8)*s3 - c2*s3 - c3*s2;
+  // Total ops: 80 (49 mul, 27 add, 0 div, 4 trig)
+  const T u0 = c2*s3;
+  const T u1 = c3*s2;
+  const T t0 = -T(12.8)*s2 - T(2)*u0 - T(2)*u1;
+  const T u2 = qd[0]*t0;
+  const T t1 = -T(1.6)*s3 - T(2)*u0 - T(2)*u1;
+  const T u3 = qd[0]*t1;
+  const T t2 = -T(6.4)*s2 - u0 - u1;
+  const T t3 = -u0 - u1;
+  const T u4 = qd[0]*t3;
+  const T u6 = qd[1]*t3;
+  const T u9 = qd[2]*t3;
+  const T t4 = -T(1.6)*s3 - u0 - u1;
+  const T u5 = qd[0]*t4;
+  const T u7 = qd[1]*t4;
+  const T u10 = qd[2]*t4;
+  const T t5 = -T(0.8)*s3 - u0 - u1;
   const T t6 = -T(1.6)*s3;
+  const T u8 = qd[1]*t6;
   const T t7 = -T(0.8)*s3;
   C[0] = T(0.5)*qd[1]*t0 + T(0.5)*qd[2]*t1;
-  C[1] = T(0.5)*qd[0]*t0 + T(0.5)*qd[2]*t3 + T(0.5)*qd[2]*t4 + qd[1]*t2;
-  C[2] = T(0.5)*qd[0]*t1 + T(0.5)*qd[1]*t3 + T(0.5)*qd[1]*t4 + qd[2]*t5;
-  C[3] = -T(0.5)*qd[0]*t0 - T(0.5)*qd[2]*t3 + T(0.5)*qd[2]*t4;
+  C[1] = T(0.5)*u10 + T(0.5)*u2 + T(0.5)*u9 + qd[1]*t2;
+  C[2] = T(0.5)*u3 + T(0.5)*u6 + T(0.5)*u7 + qd[2]*t5;
+  C[3] = T(0.5)*u10 - T(0.5)*u2 - T(0.5)*u9;
   C[4] = T(0.5)*qd[2]*t6;
-  C[5] = -T(0.5)*qd[0]*t3 + T(0.5)*qd[0]*t4 + T(0.5)*qd[1]*t6 + qd[2]*t7;
-  C[6] = -T(0.5)*qd[0]*t1 + T(0.5)*qd[1]*t3 - T(0.5)*qd[1]*t4;
-  C[7] = T(0.5)*qd[0]*t3 - T(0.5)*qd[0]*t4 - T(0.5)*qd[1]*t6;
+  C[5] = -T(0.5)*u4 + T(0.5)*u5 + T(0.5)*u8 + qd[2]*t7;
+  C[6] = -T(0.5)*u3 + T(0.5)*u6 - T(0.5)*u7;
+  C[7] = T(0.5)*u4 - T(0.5)*u5 - T(0.5)*u8;
   C[8] = T(0);
 }
 
 /// Gravity torques g(q) = dU/dq (n).
 template <class T>
 void gravity(const T* q, T* g) {
-  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 61 ops) (chosen over Newton-Euler with qd = qdd = 0: 61 ops) (chosen over expanded closed form: 65 ops)
+  // Formulation: expanded closed form (chosen over composite first moments: 47 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 61 ops) (chosen over Newton-Euler with qd = qdd = 0: 61 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -233,29 +280,20 @@ void gravity(const T* q, T* g) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 47 (26 mul, 15 add, 0 div, 6 trig)
-  const T t0 = T(0.8)*c2;
-  const T t1 = T(0.8)*s2;
-  const T t2 = T(0.5)*c3;
-  const T t3 = T(0.5)*s3;
-  const T t4 = T(4)*t2 - c3;
-  const T t5 = T(4)*t3 - s3;
-  const T t14 = -T(3.2) + t4;
-  const T t18 = c2*t14 - s2*t5;
-  const T t19 = c2*t5 + s2*t14;
-  const T t20 = T(12)*t0 + t18;
-  const T t21 = T(12)*t1 + t19;
-  const T t30 = -T(5) + t20;
-  const T t34 = -T(9.81)*s1;
-  const T t35 = -T(9.81)*c1;
-  const T t36 = T(22)*t35 - t21*t34 + t30*t35;
-  const T t37 = c2*t34 + s2*t35;
-  const T t38 = c2*t35 - s2*t34;
-  const T t39 = T(9.6)*t38 + t14*t38 - t37*t5;
-  const T t41 = c3*t38 - s3*t37;
-  g[0] = -t36;
-  g[1] = -t39;
-  g[2] = -t41;
+  // Total ops: 45 (25 mul, 14 add, 0 div, 6 trig)
+  const T u0 = c1*c2;
+  const T u1 = s1*s2;
+  const T u2 = c1*s2;
+  const T u3 = c2*s1;
+  const T u4 = c3*u0;
+  const T u5 = c3*u1;
+  const T u6 = s3*u2;
+  const T u7 = s3*u3;
+  g[0] = T(166.77)*c1 + T(62.784)*u0 - T(62.784)*u1 + T(9.81)*u4 - 
+      T(9.81)*u5 - T(9.81)*u6 - T(9.81)*u7;
+  g[1] = T(62.784)*u0 - T(62.784)*u1 + T(9.81)*u4 - T(9.81)*u5 - 
+      T(9.81)*u6 - T(9.81)*u7;
+  g[2] = T(9.81)*u4 - T(9.81)*u5 - T(9.81)*u6 - T(9.81)*u7;
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -270,7 +308,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 176 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 124 ops) (chosen over expanded closed form: 258 ops)
+  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 166 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 124 ops) (chosen over expanded closed form: 181 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -336,7 +374,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
 /// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
 template <class T>
 void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 118 ops) (chosen over expanded C qd: 111 ops)
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 112 ops) (chosen over expanded C qd: 74 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
@@ -385,7 +423,7 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
 /// that tau = B(q) qdd + h(q, qd).
 template <class T>
 void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 134 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 103 ops) (chosen over expanded C qd: 175 ops)
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 128 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 103 ops) (chosen over expanded C qd: 117 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -446,7 +484,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
 /// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
 template <class T>
 void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 210 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 165 ops)
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 200 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 161 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -455,21 +493,31 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 150 (81 mul, 63 add, 0 div, 6 trig)
+  // Total ops: 146 (77 mul, 63 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
+  const T u6 = t0*t0;
   const T t1 = T(0.8)*s2;
+  const T u8 = t1*t1;
   const T t2 = T(0.5)*c3;
+  const T u0 = c3*t2;
+  const T u10 = t2*t2;
   const T t3 = T(0.5)*s3;
+  const T u1 = s3*t3;
+  const T u11 = t3*t3;
   const T t4 = T(4)*t2 - c3;
   const T t5 = T(4)*t3 - s3;
-  const T t13 = T(0.3358333333333333) - T(2)*c3*t2 - T(2)*s3*t3 + T(4)*t2*t2 + 
-      T(4)*t3*t3;
+  const T u2 = c2*t5;
+  const T u4 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u0 - T(2)*u1 + T(4)*u10 + 
+      T(4)*u11;
   const T t14 = -T(3.2) + t4;
   const T t17 = T(1.7116666666666667) + t13;
-  const T t18 = c2*t14 - s2*t5;
-  const T t19 = c2*t5 + s2*t14;
+  const T t18 = c2*t14 - u4;
+  const T u7 = t0*t18;
+  const T t19 = s2*t14 + u2;
+  const T u9 = t1*t19;
   const T t20 = T(12)*t0 + t18;
-  const T t29 = T(12)*t0*t0 + T(12)*t1*t1 + T(2)*t0*t18 + T(2)*t1*t19 + 
+  const T t29 = T(12)*u6 + T(12)*u8 + T(2)*u7 + T(2)*u9 + 
       t17;
   const T t30 = -T(5) + t20;
   const T t33 = T(3.339583333333333) + t29;
@@ -479,11 +527,11 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T t37 = T(0.8)*t14 + t17;
   const T t38 = T(9.6) + t14;
   const T t39 = T(0.8)*t38 + t37;
-  const T t40 = -c2*t5 - s2*t38;
-  const T t41 = c2*t38 - s2*t5;
+  const T t40 = -s2*t38 - u2;
+  const T t41 = c2*t38 - u4;
   const T t42 = t0*t41 - t1*t40 + t37;
   const T t43 = t41 + t42;
-  const T t44 = -T(0.16416666666666666) + c3*t2 + s3*t3;
+  const T t44 = -T(0.16416666666666666) + u0 + u1;
   const T t45 = T(0.8)*c3 + t44;
   const T t46 = -c2*s3 - c3*s2;
   const T t47 = c2*c3 - s2*s3;
@@ -553,7 +601,7 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 147 (80 mul, 61 add, 0 div, 6 trig)
+  // Total ops: 141 (74 mul, 61 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
   const T t2 = T(0.5)*c3;
@@ -567,14 +615,18 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t18 = c2*t8 - s2*t7;
   const T t19 = qd[0] + qd[1];
   const T t20 = qdd[0] + qdd[1];
+  const T u0 = c2*t20;
   const T t21 = t19*t19;
+  const T u3 = s2*t21;
   const T t22 = -T(0.8)*t21 + t17;
   const T t23 = T(0.8)*t20 + t18;
   const T t32 = c3*t22 + s3*t23;
   const T t33 = c3*t23 - s3*t22;
   const T t34 = qd[2] + t19;
   const T t35 = qdd[2] + t20;
+  const T u2 = c3*t35;
   const T t36 = t34*t34;
+  const T u5 = s3*t36;
   const T t37 = -T(0.5)*t36 + t32;
   const T t38 = T(0.5)*t35 + t33;
   const T t70 = qdd[0] + t8;
@@ -584,12 +636,12 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t74 = t0*t72 - t1*t73;
   const T t75 = t72 + t74;
   const T t76 = T(0.8)*t23;
-  const T t77 = c2*t20 - s2*t21;
+  const T t77 = u0 - u3;
   const T t78 = -c2*t21 - s2*t20;
   const T t79 = t0*t77 - t1*t78 + t23;
   const T t80 = t77 + t79;
   const T t81 = T(0.8)*t20 + t23;
-  const T t82 = -c2*t20 + s2*t21;
+  const T t82 = -u0 + u3;
   const T t83 = t0*t78 - t1*t82 - t22;
   const T t84 = t78 + t83;
   const T t85 = -T(0.8)*t21 - t22;
@@ -603,18 +655,20 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   const T t93 = T(0.8)*t87 + t89;
   const T t94 = T(0.5)*t38;
   const T t95 = -c3*t36 - s3*t35;
-  const T t96 = c3*t35 - s3*t36;
-  const T t97 = c2*t96 + s2*t95;
+  const T u1 = c2*t95;
+  const T u4 = s2*t95;
+  const T t96 = u2 - u5;
+  const T t97 = c2*t96 + u4;
   const T t98 = t2*t96 - t3*t95 + t38;
-  const T t99 = c2*t95 - s2*t96;
+  const T t99 = -s2*t96 + u1;
   const T t100 = t0*t97 - t1*t99 + t98;
   const T t101 = t100 + t97;
   const T t102 = T(0.8)*t96 + t98;
   const T t103 = T(0.5)*t35 + t38;
-  const T t104 = -c3*t35 + s3*t36;
-  const T t105 = c2*t95 + s2*t104;
+  const T t104 = -u2 + u5;
+  const T t105 = s2*t104 + u1;
   const T t106 = -t104*t3 + t2*t95 - t37;
-  const T t107 = c2*t104 - s2*t95;
+  const T t107 = c2*t104 - u4;
   const T t108 = t0*t105 - t1*t107 + t106;
   const T t109 = t105 + t108;
   const T t110 = T(0.8)*t95 + t106;
@@ -759,7 +813,7 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 113 (59 mul, 48 add, 0 div, 6 trig)
+  // Total ops: 107 (53 mul, 48 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
   const T t2 = T(0.5)*c3;
@@ -773,40 +827,46 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   const T t18 = c2*t8 - s2*t7;
   const T t19 = qd[0] + qd[1];
   const T t20 = qdd[0] + qdd[1];
+  const T u0 = c2*t20;
   const T t21 = t19*t19;
+  const T u3 = s2*t21;
   const T t22 = -T(0.8)*t21 + t17;
   const T t23 = T(0.8)*t20 + t18;
   const T t32 = c3*t22 + s3*t23;
   const T t33 = c3*t23 - s3*t22;
   const T t34 = qd[2] + t19;
   const T t35 = qdd[2] + t20;
+  const T u2 = c3*t35;
   const T t36 = t34*t34;
+  const T u5 = s3*t36;
   const T t37 = -T(0.5)*t36 + t32;
   const T t38 = T(0.5)*t35 + t33;
   const T t70 = qdd[0] + t8;
   const T t71 = -t6 - t7;
-  const T t77 = c2*t20 - s2*t21;
+  const T t77 = u0 - u3;
   const T t78 = -c2*t21 - s2*t20;
   const T t79 = t0*t77 - t1*t78 + t23;
   const T t80 = t77 + t79;
   const T t81 = T(0.8)*t20 + t23;
-  const T t82 = -c2*t20 + s2*t21;
+  const T t82 = -u0 + u3;
   const T t83 = t0*t78 - t1*t82 - t22;
   const T t84 = t78 + t83;
   const T t85 = -T(0.8)*t21 - t22;
   const T t95 = -c3*t36 - s3*t35;
-  const T t96 = c3*t35 - s3*t36;
-  const T t97 = c2*t96 + s2*t95;
+  const T u1 = c2*t95;
+  const T u4 = s2*t95;
+  const T t96 = u2 - u5;
+  const T t97 = c2*t96 + u4;
   const T t98 = t2*t96 - t3*t95 + t38;
-  const T t99 = c2*t95 - s2*t96;
+  const T t99 = -s2*t96 + u1;
   const T t100 = t0*t97 - t1*t99 + t98;
   const T t101 = t100 + t97;
   const T t102 = T(0.8)*t96 + t98;
   const T t103 = T(0.5)*t35 + t38;
-  const T t104 = -c3*t35 + s3*t36;
-  const T t105 = c2*t95 + s2*t104;
+  const T t104 = -u2 + u5;
+  const T t105 = s2*t104 + u1;
   const T t106 = -t104*t3 + t2*t95 - t37;
-  const T t107 = c2*t104 - s2*t95;
+  const T t107 = c2*t104 - u4;
   const T t108 = t0*t105 - t1*t107 + t106;
   const T t109 = t105 + t108;
   const T t110 = T(0.8)*t95 + t106;
@@ -903,21 +963,31 @@ T kinetic_energy(const T* q, const T* qd) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 103 (58 mul, 41 add, 0 div, 4 trig)
+  // Total ops: 99 (54 mul, 41 add, 0 div, 4 trig)
   const T t0 = T(0.8)*c2;
+  const T u6 = t0*t0;
   const T t1 = T(0.8)*s2;
+  const T u8 = t1*t1;
   const T t2 = T(0.5)*c3;
+  const T u0 = c3*t2;
+  const T u10 = t2*t2;
   const T t3 = T(0.5)*s3;
+  const T u1 = s3*t3;
+  const T u11 = t3*t3;
   const T t4 = T(4)*t2 - c3;
   const T t5 = T(4)*t3 - s3;
-  const T t13 = T(0.3358333333333333) - T(2)*c3*t2 - T(2)*s3*t3 + T(4)*t2*t2 + 
-      T(4)*t3*t3;
+  const T u2 = c2*t5;
+  const T u4 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u0 - T(2)*u1 + T(4)*u10 + 
+      T(4)*u11;
   const T t14 = -T(3.2) + t4;
   const T t17 = T(1.7116666666666667) + t13;
-  const T t18 = c2*t14 - s2*t5;
-  const T t19 = c2*t5 + s2*t14;
+  const T t18 = c2*t14 - u4;
+  const T u7 = t0*t18;
+  const T t19 = s2*t14 + u2;
+  const T u9 = t1*t19;
   const T t20 = T(12)*t0 + t18;
-  const T t29 = T(12)*t0*t0 + T(12)*t1*t1 + T(2)*t0*t18 + T(2)*t1*t19 + 
+  const T t29 = T(12)*u6 + T(12)*u8 + T(2)*u7 + T(2)*u9 + 
       t17;
   const T t30 = -T(5) + t20;
   const T t33 = T(3.339583333333333) + t29;
@@ -927,11 +997,11 @@ T kinetic_energy(const T* q, const T* qd) {
   const T t37 = T(0.8)*t14 + t17;
   const T t38 = T(9.6) + t14;
   const T t39 = T(0.8)*t38 + t37;
-  const T t40 = -c2*t5 - s2*t38;
-  const T t41 = c2*t38 - s2*t5;
+  const T t40 = -s2*t38 - u2;
+  const T t41 = c2*t38 - u4;
   const T t42 = t0*t41 - t1*t40 + t37;
   const T t43 = t41 + t42;
-  const T t44 = -T(0.16416666666666666) + c3*t2 + s3*t3;
+  const T t44 = -T(0.16416666666666666) + u0 + u1;
   const T t45 = T(0.8)*c3 + t44;
   const T t46 = -c2*s3 - c3*s2;
   const T t47 = c2*c3 - s2*s3;
@@ -954,9 +1024,11 @@ T potential_energy(const T* q) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 29 (17 mul, 6 add, 0 div, 6 trig)
-  energy[0] = T(166.77)*s1 + T(62.784)*c1*s2 + T(62.784)*c2*s1 + T(9.81)*c1*c2*s3 + 
-      T(9.81)*c1*c3*s2 + T(9.81)*c2*c3*s1 - T(9.81)*s1*s2*s3;
+  // Total ops: 27 (15 mul, 6 add, 0 div, 6 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  energy[0] = T(166.77)*s1 + T(62.784)*u0 + T(62.784)*u1 + T(9.81)*c1*c2*s3 + 
+      T(9.81)*c3*u0 + T(9.81)*c3*u1 - T(9.81)*s1*s2*s3;
   return energy[0];
 }
 

@@ -12,6 +12,7 @@
 #include "emit/template_renderer.hpp"
 #include "model/exact_number.hpp"
 #include "symbolic/base_parameters.hpp"
+#include "symbolic/common_products.hpp"
 #include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
@@ -43,7 +44,8 @@ class FunctionWriter {
   std::string print(const ex& e) const { return printer_.print(e); }
 
   /// The operations `program` costs as emitted (live intermediates, computed outputs, trig).
-  OpCount cost(const StraightLineProgram& program, int symmetric_n = 0) const {
+  OpCount cost(const StraightLineProgram& original, int symmetric_n = 0) const {
+    const StraightLineProgram program = symbolic::share_common_products(original);
     std::set<std::string> used;
     const std::vector<bool> live = live_assignments(program, symmetric_n, used);
     OpCount ops;
@@ -66,10 +68,11 @@ class FunctionWriter {
 
   /// The same for outputs written to several arrays in turn: `outs` lists each array's name and
   /// its number of outputs (`symmetric_n` applies to the first).
-  std::string body(const StraightLineProgram& program,
+  std::string body(const StraightLineProgram& original,
                    const std::vector<std::pair<std::string, size_t>>& outs,
                    const std::vector<std::string>& parameters, OpCount& ops,
                    int symmetric_n = 0) const {
+    const StraightLineProgram program = symbolic::share_common_products(original);
     const std::vector<ex>& outputs = program.outputs();
     std::set<std::string> used;
     const std::vector<bool> live = live_assignments(program, symmetric_n, used);

@@ -665,7 +665,7 @@ class RobotParser {
     if (is_reserved_symbol(name))
       in_.fail(symbol_field,
                "expected a symbol name that is not one of dyngen's own (q1, qd1, "
-               "qdd1, s1, c1, t1, up1, down1, params and the standard parameter names m1, mx1, "
+               "qdd1, s1, c1, t1, u1, up1, down1, params and the standard parameter names m1, mx1, "
                "..., Im1, Fv1, Fcp1, Fcn1), got " +
                    in_quotes(name));
     for (const LengthParameter& earlier : lengths_) {
@@ -682,8 +682,8 @@ class RobotParser {
 
   static bool is_reserved_symbol(const std::string& name) {
     static const std::vector<std::string> prefixes = {
-        "qdd", "qd",  "q",   "s",   "c",   "t",  "mx", "my",  "mz",  "m",  "Ixx",
-        "Ixy", "Ixz", "Iyy", "Iyz", "Izz", "Im", "Fv", "Fcp", "Fcn", "up", "down"};
+        "qdd", "qd",  "q",   "s",   "c",  "t",  "mx",  "my",  "mz", "m",    "Ixx", "Ixy",
+        "Ixz", "Iyy", "Iyz", "Izz", "Im", "Fv", "Fcp", "Fcn", "up", "down", "u"};
     if (name == "params" || name == "T") return true;
     for (const std::string& prefix : prefixes) {
       if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;

@@ -17,6 +17,12 @@ GiNaC::ex StraightLineProgram::define(const GiNaC::ex& value) {
   return temp;
 }
 
+void StraightLineProgram::append(const GiNaC::symbol& name, const GiNaC::ex& value) {
+  index_.emplace(name.get_name(), assignments_.size());
+  assignments_.push_back({name, value});
+  defined_.emplace(value, name);
+}
+
 const GiNaC::ex* StraightLineProgram::definition(const GiNaC::symbol& name) const {
   const auto found = index_.find(name.get_name());
   if (found == index_.end() || !assignments_[found->second].name.is_equal(name)) return nullptr;

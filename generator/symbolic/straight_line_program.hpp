@@ -27,6 +27,9 @@ class StraightLineProgram {
 
   void set_outputs(std::vector<GiNaC::ex> outputs) { outputs_ = std::move(outputs); }
 
+  /// Appends `name = value` as given (for passes that rewrite a program, keeping its names).
+  void append(const GiNaC::symbol& name, const GiNaC::ex& value);
+
   const std::vector<Assignment>& assignments() const { return assignments_; }
   const std::vector<GiNaC::ex>& outputs() const { return outputs_; }
 
