@@ -469,131 +469,55 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
 /// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
 template <class T>
 void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 285 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 236 ops)
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 227 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 285 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 236 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 227 (136 mul, 87 add, 0 div, 4 trig)
-  const T t0 = T(0.5)*c2;
-  const T u6 = t0*t0;
-  const T t2 = T(0.4)*c3;
-  const T u10 = t2*t2;
-  const T t3 = T(0.4)*s3;
-  const T u12 = t3*t3;
-  const T t4 = -T(1.2)*c3;
-  const T u11 = t2*t4;
-  const T t5 = -T(1.2)*s3;
-  const T u0 = t3*t5;
-  const T t6 = T(6)*t2 + t4;
-  const T t7 = T(6)*t3 + t5;
-  const T u4 = s2*t7;
-  const T t8 = T(0.0075)*c3;
-  const T t9 = -T(0.32375)*s3;
-  const T t10 = T(0.0075)*s3;
-  const T t11 = T(0.32375)*c3;
-  const T t12 = T(2)*u0 + T(6)*u12 + c3*t8 - s3*t9;
-  const T t13 = -T(6)*t2*t3 + c3*t9 + s3*t8 - t2*t5 - 
-      t3*t4;
-  const T u2 = c2*t13;
-  const T u5 = s2*t13;
-  const T t14 = T(2)*u11 + T(6)*u10 + c3*t11 + s3*t10;
-  const T t15 = T(0.32375) + T(2)*u0 + T(2)*u11 + T(6)*u10 + 
-      T(6)*u12;
-  const T t16 = -T(2.5) + t6;
-  const T t17 = T(0.0125) + t12;
-  const T t18 = T(0.8395833333333333) + t14;
-  const T t19 = T(0.8395833333333333) + t15;
-  const T t20 = c2*t16 - u4;
-  const T u7 = t0*t20;
-  const T t26 = s2*t17 + u2;
-  const T t27 = c2*t18 + u5;
-  const T t30 = T(16)*u6 + T(2)*u7 + c2*t27 + s2*t26;
-  const T t34 = T(0.04) + t30;
-  const T t36 = T(0.5)*t16 + t19;
-  const T t37 = T(8) + t16;
-  const T t38 = T(0.5)*t37 + t36;
-  const T t42 = T(1.2)*c3;
-  const T t43 = -T(0.15625) + t2*t42 - u0;
-  const T t44 = T(0.5)*t42 + t43;
-  const T t50 = qd[0]*s2;
-  const T u3 = qd[1]*t50;
-  const T t51 = c2*qd[0];
-  const T t52 = T(9.81)*s2;
-  const T t53 = T(9.81)*c2;
-  const T t54 = qd[1]*t51;
-  const T t55 = -u3;
-  const T t56 = t50*t51;
-  const T t57 = u3;
-  const T t59 = t51*t51;
-  const T t60 = qd[1]*qd[1];
-  const T t61 = -t59 - t60;
-  const T t64 = -t55 + t57;
-  const T t67 = T(0.5)*t61 + t52;
-  const T t68 = T(0.5)*t56 + t53;
-  const T t69 = T(0.5)*t64;
-  const T t71 = T(10)*t68 - T(2.5)*t56;
-  const T t72 = T(10)*t69 - T(2.5)*t64;
-  const T t73 = T(0.0125)*t50;
-  const T t74 = T(0.8395833333333333)*t51;
-  const T t75 = T(0.8395833333333333)*qd[1];
-  const T t76 = T(0.0125)*t54 - qd[1]*t74 + t51*t75;
-  const T t77 = T(0.8395833333333333)*t55 + T(2.5)*t69 + qd[1]*t73 - t50*t75;
-  const T t78 = -T(2.5)*t68 + t50*t74 - t51*t73;
-  const T t79 = c3*t50 + s3*t51;
-  const T t80 = c3*t51 - s3*t50;
-  const T t81 = c3*t54 + s3*t55;
-  const T t82 = c3*t55 - s3*t54;
-  const T t83 = c3*t67 + s3*t68;
-  const T t84 = c3*t68 - s3*t67;
-  const T t85 = qd[1] + qd[2];
-  const T t86 = qd[2]*t80 + t81;
-  const T t87 = -qd[2]*t79 + t82;
-  const T t88 = t79*t80;
-  const T t89 = t79*t85;
-  const T t92 = t80*t80;
-  const T t93 = t85*t85;
-  const T t94 = -t92 - t93;
-  const T t98 = -t87 + t89;
-  const T t101 = T(0.4)*t94 + t83;
-  const T t102 = T(0.4)*t88 + t84;
-  const T t103 = T(0.4)*t98 + t69;
-  const T t104 = -T(1.2)*t94 + T(6)*t101;
-  const T t105 = -T(1.2)*t88 + T(6)*t102;
-  const T t106 = -T(1.2)*t98 + T(6)*t103;
-  const T t107 = T(0.0075)*t79;
-  const T t108 = T(0.32375)*t80;
-  const T t109 = T(0.32375)*t85;
-  const T t110 = T(0.0075)*t86 - t108*t85 + t109*t80;
-  const T t111 = T(0.32375)*t87 + T(1.2)*t103 + t107*t85 - t109*t79;
-  const T t112 = -T(1.2)*t102 - t107*t80 + t108*t79;
-  const T t113 = T(0.4)*t105 + t112;
-  const T t114 = c3*t104 - s3*t105;
-  const T t115 = c3*t105 + s3*t104;
-  const T t116 = c3*t110 - s3*t111 + t106*t3;
-  const T t117 = c3*t111 + s3*t110 - t106*t2;
-  const T t118 = t112 - t114*t3 + t115*t2;
-  const T t120 = t115 + t71;
-  const T t121 = t106 + t72;
-  const T t122 = t116 + t76;
-  const T t123 = t117 + t77;
-  const T t124 = t118 + t78;
-  const T t125 = T(0.5)*t120 + t124;
-  const T t129 = c2*t123 + s2*t122 - t0*t121;
-  B[0] = t34;
+  // Total ops: 135 (89 mul, 42 add, 0 div, 4 trig)
+  const T u0 = qd[0]*s2;
+  const T u1 = qd[0]*s3;
+  const T u2 = c2*u0;
+  const T u3 = s2*s3;
+  const T u4 = c3*u1;
+  const T u5 = c3*u2;
+  const T u6 = s2*u0;
+  const T u7 = s3*u2;
+  const T u8 = u0*u3;
+  const T u9 = c2*c3;
+  const T u10 = qd[1]*s3;
+  const T u11 = c3*u8;
+  const T u12 = qd[0]*u1;
+  const T u13 = qd[0]*u2;
+  const T u14 = qd[0]*u4;
+  const T u15 = qd[0]*u5;
+  const T u16 = qd[2]*s3;
+  const T u17 = s2*s2;
+  const T u18 = u1*u6;
+  const T u19 = u1*u7;
+  const T u20 = u4*u6;
+  B[0] = -T(0.31625)*s3*s3 + T(0.6325)*s2*s3*u3 - T(0.6325)*u3*u9 - T(1.2)*c2*u3 + 
+      T(1.2)*c3 - T(1.2)*c3*u17 - T(2.6433333333333335)*u17 + T(2.703333333333333);
   B[1] = T(0);
   B[2] = T(0);
   B[3] = B[1];
-  B[4] = t38;
-  B[5] = t44;
+  B[4] = T(1.2)*c3 + T(2.6633333333333336);
+  B[5] = T(0.32375) + T(0.6)*c3;
   B[6] = B[2];
   B[7] = B[5];
   B[8] = T(0.32375);
-  h[0] = t129;
-  h[1] = t125;
-  h[2] = t113;
+  h[0] = -T(0.6325)*qd[1]*u4 - T(0.6325)*qd[2]*u2 - T(0.6325)*qd[2]*u4 - T(1.2)*qd[1]*u1 - 
+      T(1.2)*qd[2]*u1 - T(1.2)*qd[2]*u5 + T(1.2)*qd[2]*u8 + T(1.265)*qd[1]*u11 + 
+      T(1.265)*qd[2]*u11 + T(1.265)*u10*u7 + T(1.265)*u16*u7 - T(2.4)*qd[1]*u5 + 
+      T(2.4)*qd[1]*u8 - T(5.286666666666667)*qd[1]*u2;
+  h[1] = T(0.31625)*u14 - T(0.6)*qd[2]*u16 + T(0.6)*u12 - T(0.6325)*u19 - 
+      T(0.6325)*u20 - T(1.2)*qd[2]*u10 + T(1.2)*u15 - T(1.2)*u18 - 
+      T(11.772)*u3 + T(11.772)*u9 + T(2.6433333333333335)*u13 + T(53.955)*c2;
+  h[2] = T(0.31625)*u13 + T(0.31625)*u14 + T(0.6)*qd[1]*u10 + T(0.6)*u12 + 
+      T(0.6)*u15 - T(0.6)*u18 - T(0.6325)*u19 - T(0.6325)*u20 - 
+      T(11.772)*u3 + T(11.772)*u9;
   T tau_f[3];
   friction(qd, tau_f);
   for (int i = 0; i < 3; ++i) h[i] += tau_f[i];

@@ -268,60 +268,24 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
 /// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
 template <class T>
 void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 85 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 70 ops)
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 66 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 85 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 70 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 66 (33 mul, 29 add, 0 div, 4 trig)
-  const T u0 = c2*c2;
-  const T u1 = s2*s2;
-  const T t0 = -T(25)*c2;
-  const T u3 = c2*t0;
-  const T t1 = -T(25)*s2;
-  const T u2 = s2*t1;
-  const T t2 = T(50)*c2 + t0;
-  const T t9 = T(2)*u2 + T(2)*u3 + T(22.5) + T(50)*u0 + 
-      T(50)*u1;
-  const T t10 = -T(25) + t2;
-  const T t13 = T(22.51) + t9;
-  const T t14 = t10 + t13;
-  const T t15 = T(105) + t10;
-  const T t16 = t14 + t15;
-  const T t17 = T(25)*c2;
-  const T t18 = -T(2.5) + c2*t17 - u2;
-  const T t19 = t17 + t18;
-  const T t20 = T(100) + t16;
-  const T t21 = T(1) + t19;
-  const T t22 = T(9.81)*s1;
-  const T t23 = T(9.81)*c1;
-  const T t24 = qd[0]*qd[0];
-  const T t25 = t22 - t24;
-  const T t27 = T(55)*t23;
-  const T t29 = -T(25)*t23;
-  const T t30 = c2*t25 + s2*t23;
-  const T t31 = c2*t23 - s2*t25;
-  const T t32 = qd[0] + qd[1];
-  const T t33 = t32*t32;
-  const T t34 = t30 - t33;
-  const T t35 = T(25)*t33 + T(50)*t34;
-  const T t36 = T(50)*t31;
-  const T t38 = -T(25)*t31;
-  const T t39 = t36 + t38;
-  const T t40 = c2*t35 - s2*t36;
-  const T t41 = c2*t36 + s2*t35;
-  const T t42 = c2*t41 - s2*t40 + t38;
-  const T t44 = t27 + t41;
-  const T t45 = t29 + t42;
-  const T t46 = t44 + t45;
-  B[0] = t20;
-  B[1] = t21;
+  // Total ops: 29 (17 mul, 8 add, 0 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = qd[0]*s2;
+  const T u2 = s1*s2;
+  B[0] = T(200.01) + T(50)*c2;
+  B[1] = T(23.5) + T(25)*c2;
   B[2] = B[1];
   B[3] = T(122.5);
-  h[0] = t46;
-  h[1] = t39;
+  h[0] = T(245.25)*u0 - T(245.25)*u2 - T(25)*qd[1]*qd[1]*s2 - T(50)*qd[1]*u1 + 
+      T(784.8)*c1;
+  h[1] = T(245.25)*u0 - T(245.25)*u2 + T(25)*qd[0]*u1;
   T tau_f[2];
   friction(qd, tau_f);
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];

@@ -484,7 +484,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
 /// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
 template <class T>
 void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 200 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 161 ops)
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 146 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 200 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 161 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);
@@ -493,97 +493,51 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 146 (77 mul, 63 add, 0 div, 6 trig)
-  const T t0 = T(0.8)*c2;
-  const T u6 = t0*t0;
-  const T t1 = T(0.8)*s2;
-  const T u8 = t1*t1;
-  const T t2 = T(0.5)*c3;
-  const T u0 = c3*t2;
-  const T u10 = t2*t2;
-  const T t3 = T(0.5)*s3;
-  const T u1 = s3*t3;
-  const T u11 = t3*t3;
-  const T t4 = T(4)*t2 - c3;
-  const T t5 = T(4)*t3 - s3;
-  const T u2 = c2*t5;
-  const T u4 = s2*t5;
-  const T t13 = T(0.3358333333333333) - T(2)*u0 - T(2)*u1 + T(4)*u10 + 
-      T(4)*u11;
-  const T t14 = -T(3.2) + t4;
-  const T t17 = T(1.7116666666666667) + t13;
-  const T t18 = c2*t14 - u4;
-  const T u7 = t0*t18;
-  const T t19 = s2*t14 + u2;
-  const T u9 = t1*t19;
-  const T t20 = T(12)*t0 + t18;
-  const T t29 = T(12)*u6 + T(12)*u8 + T(2)*u7 + T(2)*u9 + 
-      t17;
-  const T t30 = -T(5) + t20;
-  const T t33 = T(3.339583333333333) + t29;
-  const T t34 = t30 + t33;
-  const T t35 = T(22) + t30;
-  const T t36 = t34 + t35;
-  const T t37 = T(0.8)*t14 + t17;
-  const T t38 = T(9.6) + t14;
-  const T t39 = T(0.8)*t38 + t37;
-  const T t40 = -s2*t38 - u2;
-  const T t41 = c2*t38 - u4;
-  const T t42 = t0*t41 - t1*t40 + t37;
-  const T t43 = t41 + t42;
-  const T t44 = -T(0.16416666666666666) + u0 + u1;
-  const T t45 = T(0.8)*c3 + t44;
-  const T t46 = -c2*s3 - c3*s2;
-  const T t47 = c2*c3 - s2*s3;
-  const T t48 = t0*t47 - t1*t46 + t44;
-  const T t49 = t47 + t48;
-  const T t50 = T(9.81)*s1;
-  const T t51 = T(9.81)*c1;
-  const T t52 = qd[0]*qd[0];
-  const T t53 = t50 - t52;
-  const T t55 = T(10)*t51;
-  const T t57 = -T(5)*t51;
-  const T t58 = c2*t53 + s2*t51;
-  const T t59 = c2*t51 - s2*t53;
-  const T t60 = qd[0] + qd[1];
-  const T t61 = t60*t60;
-  const T t62 = -T(0.8)*t61 + t58;
-  const T t63 = T(3.2)*t61 + T(8)*t62;
-  const T t64 = T(8)*t59;
-  const T t66 = -T(3.2)*t59;
-  const T t67 = c3*t62 + s3*t59;
-  const T t68 = c3*t59 - s3*t62;
-  const T t69 = qd[2] + t60;
-  const T t70 = t69*t69;
-  const T t71 = -T(0.5)*t70 + t67;
-  const T t72 = T(4)*t71 + t70;
-  const T t73 = T(4)*t68;
-  const T t75 = T(0.5)*t73 - t68;
-  const T t76 = c3*t72 - s3*t73;
-  const T t77 = c3*t73 + s3*t72;
-  const T t78 = t2*t77 - t3*t76 - t68;
-  const T t79 = t63 + t76;
-  const T t80 = t64 + t77;
-  const T t81 = t66 + t78;
-  const T t82 = T(0.8)*t80 + t81;
-  const T t83 = c2*t79 - s2*t80;
-  const T t84 = c2*t80 + s2*t79;
-  const T t85 = t0*t84 - t1*t83 + t81;
-  const T t87 = t55 + t84;
-  const T t88 = t57 + t85;
-  const T t89 = t87 + t88;
-  B[0] = t36;
-  B[1] = t43;
-  B[2] = t49;
+  // Total ops: 140 (81 mul, 53 add, 0 div, 6 trig)
+  const T u0 = c2*s3;
+  const T u1 = c3*s2;
+  const T u2 = c2*c3;
+  const T u3 = s2*s3;
+  const T u4 = qd[0]*qd[0];
+  const T u5 = qd[2]*s3;
+  const T u6 = qd[0]*qd[1];
+  const T u7 = qd[1]*qd[1];
+  const T u8 = c1*u2;
+  const T u9 = c1*u3;
+  const T u10 = qd[2]*u0;
+  const T u11 = qd[2]*u1;
+  const T u12 = s1*u0;
+  const T u13 = s1*u1;
+  const T u14 = c1*c2;
+  const T u15 = qd[0]*u5;
+  const T u16 = qd[1]*u5;
+  const T u17 = qd[2]*u5;
+  const T u18 = s1*s2;
+  const T u19 = u0*u4;
+  const T u20 = u1*u4;
+  B[0] = T(1.6)*c3 + T(12.8)*c2 + T(19.94708333333333) + T(2)*u2 - 
+      T(2)*u3;
+  B[1] = T(1.6)*c3 + T(4.6075) + T(6.4)*c2 + u2 - 
+      u3;
+  B[2] = T(0.3358333333333333) + T(0.8)*c3 + u2 - u3;
   B[3] = B[1];
-  B[4] = t39;
-  B[5] = t45;
+  B[4] = T(1.6)*c3 + T(4.6075);
+  B[5] = T(0.3358333333333333) + T(0.8)*c3;
   B[6] = B[2];
   B[7] = B[5];
   B[8] = T(0.3358333333333333);
-  h[0] = t89;
-  h[1] = t82;
-  h[2] = t75;
+  h[0] = -T(0.8)*u17 - T(1.6)*u15 - T(1.6)*u16 - T(12.8)*s2*u6 + 
+      T(166.77)*c1 - T(2)*qd[0]*u10 - T(2)*qd[0]*u11 - T(2)*qd[1]*u10 - 
+      T(2)*qd[1]*u11 - T(2)*u0*u6 - T(2)*u1*u6 - T(6.4)*s2*u7 + 
+      T(62.784)*u14 - T(62.784)*u18 - T(9.81)*u12 - T(9.81)*u13 + 
+      T(9.81)*u8 - T(9.81)*u9 - qd[2]*u10 - qd[2]*u11 - 
+      u0*u7 - u1*u7;
+  h[1] = -T(0.8)*u17 - T(1.6)*u15 - T(1.6)*u16 + T(6.4)*s2*u4 + 
+      T(62.784)*u14 - T(62.784)*u18 - T(9.81)*u12 - T(9.81)*u13 + 
+      T(9.81)*u8 - T(9.81)*u9 + u19 + u20;
+  h[2] = T(0.8)*s3*u4 + T(0.8)*s3*u7 + T(1.6)*s3*u6 - T(9.81)*u12 - 
+      T(9.81)*u13 + T(9.81)*u8 - T(9.81)*u9 + u19 + 
+      u20;
   T tau_f[3];
   friction(qd, tau_f);
   for (int i = 0; i < 3; ++i) h[i] += tau_f[i];

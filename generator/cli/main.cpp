@@ -211,7 +211,8 @@ int main(int argc, char** argv) {
     if (!report_file.empty())
       files.emplace_back(report_file,
                          dyngen::emit::generate_report(robot, {symbolic_parameters, christoffel},
-                                                       stage, base ? &*base : nullptr));
+                                                       stage, base ? &*base : nullptr,
+                                                       functions.empty() ? nullptr : &functions));
     write_atomically(files);
     for (const auto& [path, text] : files)
       log(fmt::format("dyngen: wrote {} ({} bytes)", path.string(), text.size()));

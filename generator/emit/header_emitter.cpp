@@ -322,8 +322,14 @@ struct Formulation {
 };
 
 /// The cheaper of the candidates (the first on a tie), and a comment recording the choice.
+/// The last choice made, for the function summary (moved into it by `add`).
+struct Choice {
+  std::string formulation;
+  std::vector<std::pair<std::string, long>> alternatives;
+};
+
 const Formulation& choose(const std::vector<Formulation>& candidates, const FunctionWriter& writer,
-                          int symmetric_n, std::string& comment) {
+                          int symmetric_n, std::string& comment, Choice& choice) {
   size_t best = 0;
   std::vector<long> costs;
   for (const Formulation& f : candidates)
@@ -331,9 +337,12 @@ const Formulation& choose(const std::vector<Formulation>& candidates, const Func
   for (size_t i = 1; i < candidates.size(); ++i)
     if (costs[i] < costs[best]) best = i;
   comment = "  // Formulation: " + candidates[best].name;
+  choice = {candidates[best].name, {}};
   for (size_t i = 0; i < candidates.size(); ++i)
-    if (i != best)
+    if (i != best) {
       comment += fmt::format(" (chosen over {}: {} ops)", candidates[i].name, costs[i]);
+      choice.alternatives.emplace_back(candidates[i].name, costs[i]);
+    }
   comment += "\n";
   return candidates[best];
 }
@@ -371,6 +380,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   // `arguments` is the C++ parameter list ("const T* q, T* B"). A function that depends on the
   // dynamic parameters takes `const T* params` first when they are symbolic, plus an overload
   // with the original signature that passes the robot file's values.
+  Choice choice;  // of the function being added
   auto add = [&](const std::string& name, const std::string& doc, const std::string& arguments,
                  const std::string& body, const OpCount& ops, bool dynamic,
                  const std::string& result = "void") {
@@ -393,7 +403,9 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
           "  T params[kNumParams];\n  default_parameters(params);\n  {5}{2}(params{6});\n}}\n\n",
           doc, result, name, arguments, body, result == "void" ? "" : "return ", call);
     }
-    out.functions.push_back({name, ops});
+    out.functions.push_back(
+        {name, ops, std::move(choice.formulation), std::move(choice.alternatives)});
+    choice = {};
   };
   auto with = [&](std::vector<std::string> inputs) {
     if (symbolic_parameters) inputs.push_back("params");
@@ -439,7 +451,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     expanded.set_outputs(b);
     mass.push_back({"expanded closed form", std::move(expanded)});
   }
-  const Formulation& mass_choice = choose(mass, writer, n, chosen);
+  const Formulation& mass_choice = choose(mass, writer, n, chosen, choice);
   add("mass_matrix", "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
       "const T* q, T* B", chosen + writer.body(mass_choice.program, "B", with({"q"}), ops = {}, n),
       ops, true);
@@ -481,7 +493,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.\n",
       "const T* q, const T* qd, T* C",
       [&] {
-        const Formulation& f = choose(coriolis, writer, 0, chosen);
+        const Formulation& f = choose(coriolis, writer, 0, chosen, choice);
         return chosen + writer.body(f.program, "C", with({"q", "qd"}), ops = {});
       }(),
       ops, true);
@@ -517,7 +529,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   add(
       "gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "const T* q, T* g",
       [&] {
-        const Formulation& f = choose(gravity, writer, 0, chosen);
+        const Formulation& f = choose(gravity, writer, 0, chosen, choice);
         return chosen + writer.body(f.program, "g", with({"q"}), ops = {});
       }(),
       ops, true);
@@ -569,7 +581,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       "inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
       "const T* q, const T* qd, const T* qdd, T* tau",
       [&] {
-        const Formulation& f = choose(inverse, writer, 0, chosen);
+        const Formulation& f = choose(inverse, writer, 0, chosen, choice);
         std::string body = chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = {});
         body += fmt::format(
             "  T tau_f[{0}];\n"
@@ -636,7 +648,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       program.set_outputs(velocity_terms(program, kind, false));
       candidates.push_back({name, std::move(program)});
     }
-    const Formulation& f = choose(candidates, writer, 0, chosen);
+    const Formulation& f = choose(candidates, writer, 0, chosen, choice);
     add("coriolis_vector",
         "/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.\n",
         "const T* q, const T* qd, T* c",
@@ -649,7 +661,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       program.set_outputs(velocity_terms(program, kind, true));
       candidates.push_back({name, std::move(program)});
     }
-    const Formulation& f = choose(candidates, writer, 0, chosen);
+    const Formulation& f = choose(candidates, writer, 0, chosen, choice);
     std::string body = chosen + writer.body(f.program, "h", with({"q", "qd"}), ops = {});
     ops.additions += n;
     add("nonlinear_effects",
@@ -662,15 +674,24 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     // B and h in one pass: the link rotations, positions and velocities are computed once.
     std::vector<Formulation> candidates;
     for (const auto& [kind, name] : velocity_kinds(true)) {
-      if (kind == Velocity::kExpanded) continue;
       StraightLineProgram program;
-      std::vector<ex> outputs = symbolic::composite_rigid_body(program, robot, symbols, parameters);
+      std::vector<ex> outputs;
+      if (kind == Velocity::kExpanded) {
+        // Small arms: both closed forms, as for mass_matrix and nonlinear_effects alone.
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n; ++j) outputs.push_back(dynamics.inertia(i, j));
+      } else {
+        outputs = symbolic::composite_rigid_body(program, robot, symbols, parameters);
+      }
       const std::vector<ex> h = velocity_terms(program, kind, true);
       outputs.insert(outputs.end(), h.begin(), h.end());
       program.set_outputs(outputs);
-      candidates.push_back({"composite-rigid-body recursion and " + name, std::move(program)});
+      candidates.push_back({(kind == Velocity::kExpanded ? "expanded B and "
+                                                         : "composite-rigid-body recursion and ") +
+                                name,
+                            std::move(program)});
     }
-    const Formulation& f = choose(candidates, writer, n, chosen);
+    const Formulation& f = choose(candidates, writer, n, chosen, choice);
     const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
     std::string body = chosen + writer.body(f.program, {{"B", nn}, {"h", static_cast<size_t>(n)}},
                                             with({"q", "qd"}), ops = {}, n);
@@ -746,7 +767,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         "/// the exact multiples of those it cannot be told apart from.\n"
         "template <class T>\nvoid base_parameters(const T* params, T* base) {{\n{}{}}}\n\n",
         FunctionWriter::ops_comment(combine_ops), combine);
-    out.functions.push_back({"base_parameters", combine_ops});
+    out.functions.push_back({"base_parameters", combine_ops, {}, {}});
   }
 
   StraightLineProgram kinetic;

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "emit/cpp_printer.hpp"
@@ -24,6 +25,9 @@ struct EmitOptions {
 struct FunctionSummary {
   std::string name;
   OpCount ops;
+  /// Where candidates competed: the chosen formulation and the others with their op counts.
+  std::string formulation;
+  std::vector<std::pair<std::string, long>> alternatives;
 };
 
 struct GeneratedHeader {

@@ -141,8 +141,32 @@ std::string base_parameter_table(const model::RobotModel& robot,
 
 }  // namespace
 
+namespace {
+
+/// The header's functions: cost as emitted and, where formulations competed, which one won.
+std::string generated_code_table(const std::vector<FunctionSummary>& functions) {
+  std::string out =
+      "## Generated code\n\n"
+      "Operations per call of each function of the generated header (after sharing common "
+      "products; sin and cos of each joint angle once). Where several formulations were "
+      "derived, all exact and all checked against Newton-Euler, the cheapest is emitted.\n\n"
+      "| function | ops | mul | add | sin/cos | formulation | not chosen (ops) |\n"
+      "|---|---|---|---|---|---|---|\n";
+  for (const FunctionSummary& f : functions) {
+    std::string others;
+    for (const auto& [name, ops] : f.alternatives)
+      others += fmt::format("{}{} ({})", others.empty() ? "" : "; ", name, ops);
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", f.name, f.ops.total(),
+                       f.ops.multiplications, f.ops.additions, f.ops.trig, f.formulation, others);
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
 std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
-                            const StageObserver& on_stage, const symbolic::BaseParameters* base) {
+                            const StageObserver& on_stage, const symbolic::BaseParameters* base,
+                            const std::vector<FunctionSummary>* functions) {
   auto start = std::chrono::steady_clock::now();
   auto done = [&](const std::string& stage) {
     const auto now = std::chrono::steady_clock::now();
@@ -242,6 +266,7 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
                          1, 1);
     done("report: Christoffel symbols");
   }
+  if (functions != nullptr) out += generated_code_table(*functions);
   return out;
 }
 

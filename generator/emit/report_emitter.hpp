@@ -16,8 +16,11 @@ struct ReportOptions {
 };
 
 /// `base`: the base parameters if already computed for the header (else derived here).
+/// `functions`: the header's functions, when it was generated in the same run: the report then
+/// lists each one's operation count and the formulation chosen over the others.
 std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
                             const StageObserver& on_stage,
-                            const symbolic::BaseParameters* base = nullptr);
+                            const symbolic::BaseParameters* base = nullptr,
+                            const std::vector<FunctionSummary>* functions = nullptr);
 
 }  // namespace dyngen::emit
