@@ -32,6 +32,13 @@ template void m::coriolis_matrix<double>(const double*, const double*, double*);
 template void m::gravity<double>(const double*, double*);
 template void m::friction<double>(const double*, double*);
 template void m::inverse_dynamics<double>(const double*, const double*, const double*, double*);
+template void m::coriolis_vector<double>(const double*, const double*, double*);
+template void m::nonlinear_effects<double>(const double*, const double*, double*);
+template void m::mass_matrix_and_nonlinear_effects<double>(const double*, const double*, double*,
+                                                           double*);
+template void m::regressor<double>(const double*, const double*, const double*, double*);
+template void m::base_regressor<double>(const double*, const double*, const double*, double*);
+template void m::base_parameters<double>(const double*, double*);
 template double m::kinetic_energy<double>(const double*, const double*);
 template double m::potential_energy<double>(const double*);
 """

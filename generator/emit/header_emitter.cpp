@@ -328,12 +328,15 @@ struct Choice {
   std::vector<std::pair<std::string, long>> alternatives;
 };
 
-const Formulation& choose(const std::vector<Formulation>& candidates, const FunctionWriter& writer,
+const Formulation& choose(std::vector<Formulation>& candidates, const FunctionWriter& writer,
                           int symmetric_n, std::string& comment, Choice& choice) {
   size_t best = 0;
   std::vector<long> costs;
-  for (const Formulation& f : candidates)
+  // Compared as emitted, with common products shared (done once: body() reuses it).
+  for (Formulation& f : candidates) {
+    f.program = symbolic::share_common_products(f.program);
     costs.push_back(writer.cost(f.program, symmetric_n).total());
+  }
   for (size_t i = 1; i < candidates.size(); ++i)
     if (costs[i] < costs[best]) best = i;
   comment = "  // Formulation: " + candidates[best].name;

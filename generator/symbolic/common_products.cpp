@@ -171,6 +171,7 @@ ex rebuild(const Expression& e, const Factors& factors) {
 }  // namespace
 
 StraightLineProgram share_common_products(const StraightLineProgram& program) {
+  if (program.products_shared) return program;
   const std::vector<Assignment>& assignments = program.assignments();
   std::map<std::string, int> temporaries;  // name -> slot
   for (size_t a = 0; a < assignments.size(); ++a)
@@ -249,6 +250,7 @@ StraightLineProgram share_common_products(const StraightLineProgram& program) {
   for (size_t k = 0; k < program.outputs().size(); ++k)
     outputs.push_back(rebuild(expressions[assignments.size() + k], factors));
   out.set_outputs(outputs);
+  out.products_shared = true;
   return out;
 }
 

@@ -30,6 +30,9 @@ class StraightLineProgram {
   /// Appends `name = value` as given (for passes that rewrite a program, keeping its names).
   void append(const GiNaC::symbol& name, const GiNaC::ex& value);
 
+  /// Set by share_common_products(), which then has nothing left to do on this program.
+  bool products_shared = false;
+
   const std::vector<Assignment>& assignments() const { return assignments_; }
   const std::vector<GiNaC::ex>& outputs() const { return outputs_; }
 
