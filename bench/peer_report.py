@@ -26,8 +26,10 @@ def timings(path):
     """(robot, quantity, impl) -> median ns per call."""
     data = json.loads(pathlib.Path(path).read_text())
     out = {}
+    # With repetitions, the median aggregate; with a single run (a quick smoke test), that run.
+    single = not any(b.get("aggregate_name") == "median" for b in data["benchmarks"])
     for b in data["benchmarks"]:
-        if b.get("aggregate_name") != "median":
+        if b.get("aggregate_name") != "median" and not (single and b.get("run_type") == "iteration"):
             continue
         robot, quantity, impl = b["run_name"].split("/")
         scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]

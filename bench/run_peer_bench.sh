@@ -20,8 +20,9 @@ work=$build/bench/peer_results  # raw outputs, kept for inspection
 rm -rf "$work"
 mkdir -p "$work"
 
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-ninja -C "$build" peer_bench peer_bench_callgrind
+# Installs what is missing (scripts/packages.txt), configures Release, builds the two targets.
+DYNGEN_BUILD_DIR="$build" DYNGEN_BUILD_TYPE=Release "$root/scripts/bootstrap.sh" peer_bench \
+  peer_bench_callgrind
 
 # DART prints warnings about the massless links while loading (harmless, see tests/peers);
 # they go to the log, the agreement table to stderr.
