@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "emit/eigen_adaptor.hpp"
 #include "emit/header_emitter.hpp"
 #include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   bool symbolic_parameters = false;
   bool christoffel = false;
+  bool eigen = false;
   std::string report_file;
   std::string overlay_file;
   dyngen::model::UrdfOptions urdf;
@@ -159,6 +161,9 @@ int main(int argc, char** argv) {
   app.add_flag("--christoffel", christoffel,
                "Also emit christoffel_symbols(q, Gamma) (n^3, Gamma[(i*n + j)*n + k] = c_ijk) and "
                "list them in the report");
+  app.add_flag("--eigen", eigen,
+               "Also write <name>_eigen.hpp: every function with fixed-size Eigen signatures, for "
+               "host code");
   app.add_option("--templates", template_directory,
                  "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
                  "$DYNGEN_TEMPLATE_DIR)");
@@ -174,6 +179,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     if (output_directory.empty() && report_file.empty())
       throw CLI::RequiredError("-o,--output or --report");
+    if (eigen && output_directory.empty())
+      throw CLI::ValidationError("--eigen", "needs -o (the adaptor goes next to the header)");
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? 0 : kExitUsage;
@@ -203,6 +210,10 @@ int main(int argc, char** argv) {
       options.symbolic_parameters = symbolic_parameters;
       options.christoffel = christoffel;
       dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(robot, options, stage);
+      if (eigen)
+        files.emplace_back(
+            std::filesystem::path(output_directory) / dyngen::emit::eigen_adaptor_file_name(robot),
+            dyngen::emit::generate_eigen_adaptor(robot, options, header));
       files.emplace_back(std::filesystem::path(output_directory) / header.file_name,
                          std::move(header.text));
       functions = header.functions;

@@ -406,8 +406,9 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
           "  T params[kNumParams];\n  default_parameters(params);\n  {5}{2}(params{6});\n}}\n\n",
           doc, result, name, arguments, body, result == "void" ? "" : "return ", call);
     }
-    out.functions.push_back(
-        {name, ops, std::move(choice.formulation), std::move(choice.alternatives)});
+    out.functions.push_back({name, ops, std::move(choice.formulation),
+                             std::move(choice.alternatives), arguments, result,
+                             dynamic && symbolic_parameters});
     choice = {};
   };
   auto with = [&](std::vector<std::string> inputs) {
@@ -770,7 +771,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         "/// the exact multiples of those it cannot be told apart from.\n"
         "template <class T>\nvoid base_parameters(const T* params, T* base) {{\n{}{}}}\n\n",
         FunctionWriter::ops_comment(combine_ops), combine);
-    out.functions.push_back({"base_parameters", combine_ops, {}, {}});
+    out.functions.push_back(
+        {"base_parameters", combine_ops, {}, {}, "const T* params, T* base", "void", false});
   }
 
   StraightLineProgram kinetic;

@@ -28,6 +28,11 @@ struct FunctionSummary {
   /// Where candidates competed: the chosen formulation and the others with their op counts.
   std::string formulation;
   std::vector<std::pair<std::string, long>> alternatives;
+  /// The signature as emitted: "const T* q, T* B", the result type, and whether an overload
+  /// taking `const T* params` first exists (--symbolic-params).
+  std::string arguments;
+  std::string result = "void";
+  bool takes_parameters = false;
 };
 
 struct GeneratedHeader {

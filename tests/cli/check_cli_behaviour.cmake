@@ -1,6 +1,7 @@
 # The documented command-line contract of dyngen, one CASE per test:
 #   help        --help exits 0 and documents every option and the exit statuses
-#   usage       neither -o nor --report is a usage error: exit 2, nothing written
+#   usage       neither -o nor --report, or --eigen without -o, is a usage error: exit 2,
+#               nothing written
 #   output      an output path that is a regular file: exit 3, a message naming it
 #   success     a good robot: exit 0, stdout is the header's path, exactly one file written,
 #               progress with stage timings and the function summary on stderr
@@ -21,7 +22,7 @@ endmacro()
 if(CASE STREQUAL "help")
   execute_process(COMMAND ${DYNGEN} --help RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   expect("status EQUAL 0")
-  foreach(option -o,--output --report --symbolic-params --christoffel --templates -q,--quiet
+  foreach(option -o,--output --report --symbolic-params --christoffel --eigen --overlay --templates -q,--quiet
                  --version "Exit status")
     string(FIND "${out}" "${option}" at)
     expect("NOT at EQUAL -1")
@@ -30,6 +31,14 @@ elseif(CASE STREQUAL "usage")
   execute_process(COMMAND ${DYNGEN} ${robot} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
                   WORKING_DIRECTORY ${WORK_DIR})
   expect("status EQUAL 2")
+  file(GLOB written ${WORK_DIR}/*)
+  expect("\"${written}\" STREQUAL \"\"")
+  # --eigen writes next to the header: without -o it is a usage error too.
+  execute_process(COMMAND ${DYNGEN} ${robot} --report ${WORK_DIR}/r.md --eigen
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 2")
+  string(FIND "${err}" "--eigen" at)
+  expect("NOT at EQUAL -1")
   file(GLOB written ${WORK_DIR}/*)
   expect("\"${written}\" STREQUAL \"\"")
 elseif(CASE STREQUAL "output")

@@ -15,6 +15,13 @@ function(dyngen_numeric_tests robot robot_file variant)
     set(flags --symbolic-params --christoffel)
     set(defines DYNGEN_SYMBOLIC_PARAMS=1 DYNGEN_CHRISTOFFEL=1)
   endif()
+  # The YAML robots also get the Eigen adaptor (<robot>_eigen.hpp), checked against the header.
+  set(eigen_header)
+  if(variant STREQUAL "" OR variant STREQUAL "_params")
+    list(APPEND flags --eigen)
+    set(eigen_header ${dir}/${robot}_eigen.hpp)
+    list(APPEND defines DYNGEN_EIGEN_HEADER="${robot}_eigen.hpp")
+  endif()
   # _overlay: a URDF with the overlay <robot>_overlay.yaml next to it (motors, friction, payload).
   set(overlay)
   if(variant STREQUAL "_overlay")
@@ -29,7 +36,7 @@ function(dyngen_numeric_tests robot robot_file variant)
     set(variant_text "(${variant_text}) ")
   endif()
   add_custom_command(
-    OUTPUT ${header}
+    OUTPUT ${header} ${eigen_header}
     COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${dir} --quiet ${flags}
     DEPENDS dyngen ${robot_file} ${overlay} ${DYNGEN_TEMPLATE_FILES}
     COMMENT "dyngen: generating ${variant_text}${robot}.hpp"

@@ -8,6 +8,9 @@
 #include <random>
 
 #include DYNGEN_MODEL_HEADER
+#ifdef DYNGEN_EIGEN_HEADER
+#include DYNGEN_EIGEN_HEADER
+#endif
 #include "dyngen/kinematics.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
@@ -134,6 +137,55 @@ TEST_F(GeneratedModel, CoriolisVectorAndNonlinearEffectsMatchNewtonEuler) {
     EXPECT_TRUE(close(Vector(b * qdd + h_fused), tau)) << "state " << s;
   }
 }
+
+#ifdef DYNGEN_EIGEN_HEADER
+// The Eigen adaptor returns exactly what the array functions write (same code, no copy in
+// between), in fixed-size types.
+TEST_F(GeneratedModel, EigenAdaptorMatchesArrayFunctions) {
+  namespace eigen = model::eigen;
+  for (int s = 0; s < 10; ++s) {
+    eigen::JointVector<double> q, qd, qdd;
+    Vector vq, vqd, vqdd;
+    random_state(vq, vqd, vqdd);
+    q = vq;
+    qd = vqd;
+    qdd = vqdd;
+    Vector tau, c, h, g;
+    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_EQ(eigen::inverse_dynamics(q, qd, qdd), tau);
+    model::coriolis_vector(q.data(), qd.data(), c.data());
+    EXPECT_EQ(eigen::coriolis_vector(q, qd), c);
+    model::gravity(q.data(), g.data());
+    EXPECT_EQ(eigen::gravity(q), g);
+    const eigen::Matrix<double, kDof, kDof> b = eigen::mass_matrix(q);
+    EXPECT_EQ(Matrix(b), mass_matrix(vq));
+    eigen::Matrix<double, kDof, kDof> b2;
+    eigen::JointVector<double> h2;
+    eigen::mass_matrix_and_nonlinear_effects(q, qd, b2, h2);
+    Matrix b3;
+    model::mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b3.data(), h.data());
+    EXPECT_EQ(Matrix(b2), b3);
+    EXPECT_EQ(h2, h);
+    EXPECT_EQ(Pose(eigen::forward_kinematics(q)), pose(vq));
+    Eigen::Matrix<double, 6, kDof, Eigen::RowMajor> j;
+    model::jacobian(q.data(), j.data());
+    EXPECT_EQ(eigen::jacobian(q), j);
+    EXPECT_EQ(eigen::kinetic_energy(q, qd), model::kinetic_energy(q.data(), qd.data()));
+    const auto y = eigen::regressor(q, qd, qdd);
+    static_assert(decltype(y)::RowsAtCompileTime == kDof, "n rows");
+    static_assert(decltype(y)::ColsAtCompileTime == model::kNumStandardParams, "one per parameter");
+    const Eigen::Map<const Eigen::Matrix<double, model::kNumStandardParams, 1>> standard(
+        model::kParams);
+    EXPECT_TRUE(close(Vector(y * standard), tau));
+#ifdef DYNGEN_SYMBOLIC_PARAMS
+    const Eigen::Map<const Eigen::Matrix<double, model::kNumParams, 1>> params(model::kParams);
+    EXPECT_EQ(
+        eigen::inverse_dynamics(eigen::Matrix<double, model::kNumParams, 1>(params), q, qd, qdd),
+        tau);
+#endif
+  }
+}
+#endif
 
 TEST_F(GeneratedModel, FrictionMatchesChain) {
   for (int s = 0; s < kStates; ++s) {
