@@ -581,19 +581,23 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       inverse.push_back({"expanded closed form", std::move(expanded)});
     }
   }
+  // The joint friction added to a torque vector `out` of a function whose cost is `cost`.
+  auto add_friction = [&](const std::string& out, OpCount& cost) {
+    cost.additions += n;
+    return fmt::format(
+        "  T tau_f[{0}];\n"
+        "  friction({1}qd, tau_f);\n"
+        "  for (int i = 0; i < {0}; ++i) {2}[i] += tau_f[i];\n",
+        n, symbolic_parameters ? "params, " : "", out);
+  };
   add(
       "inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
       "const T* q, const T* qd, const T* qdd, T* tau",
       [&] {
         const Formulation& f = choose(inverse, writer, 0, chosen, choice);
-        std::string body = chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = {});
-        body += fmt::format(
-            "  T tau_f[{0}];\n"
-            "  friction({1}qd, tau_f);\n"
-            "  for (int i = 0; i < {0}; ++i) tau[i] += tau_f[i];\n",
-            n, symbolic_parameters ? "params, " : "");
-        ops.additions += n;
-        return body;
+        const std::string body =
+            chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = {});
+        return body + add_friction("tau", ops);
       }(),
       ops, true);
 
@@ -640,11 +644,6 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     if (expanded_coriolis) kinds.push_back({Velocity::kExpanded, "expanded C qd"});
     return kinds;
   };
-  const std::string friction_call = fmt::format(
-      "  T tau_f[{0}];\n"
-      "  friction({1}qd, tau_f);\n"
-      "  for (int i = 0; i < {0}; ++i) h[i] += tau_f[i];\n",
-      n, symbolic_parameters ? "params, " : "");
   {
     std::vector<Formulation> candidates;
     for (const auto& [kind, name] : velocity_kinds(false)) {
@@ -667,12 +666,12 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     }
     const Formulation& f = choose(candidates, writer, 0, chosen, choice);
     std::string body = chosen + writer.body(f.program, "h", with({"q", "qd"}), ops = {});
-    ops.additions += n;
+    body += add_friction("h", ops);
     add("nonlinear_effects",
         "/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, "
         "so\n"
         "/// that tau = B(q) qdd + h(q, qd).\n",
-        "const T* q, const T* qd, T* h", body + friction_call, ops, true);
+        "const T* q, const T* qd, T* h", body, ops, true);
   }
   {
     // B and h in one pass: the link rotations, positions and velocities are computed once.
@@ -699,11 +698,11 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
     std::string body = chosen + writer.body(f.program, {{"B", nn}, {"h", static_cast<size_t>(n)}},
                                             with({"q", "qd"}), ops = {}, n);
-    ops.additions += n;
+    body += add_friction("h", ops);
     add("mass_matrix_and_nonlinear_effects",
         "/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n\n"
         "/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.\n",
-        "const T* q, const T* qd, T* B, T* h", body + friction_call, ops, true);
+        "const T* q, const T* qd, T* B, T* h", body, ops, true);
   }
 
   clock.done("recursive forms + code generation");
