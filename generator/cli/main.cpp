@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "emit/header_emitter.hpp"
 #include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
+#include "model/cpp_identifier.hpp"
 #include "model/input_error.hpp"
 #include "model/robot_loader.hpp"
 #include "model/yaml_loader.hpp"
@@ -141,6 +143,8 @@ int main(int argc, char** argv) {
   bool eigen = false;
   std::string report_file;
   std::string overlay_file;
+  std::string model_name, cpp_namespace;
+  std::vector<std::string> selected_functions;
   dyngen::model::UrdfOptions urdf;
   app.add_option("robot", robot_file,
                  "Robot description: robot.yaml (docs/robot-format.md) or robot.urdf")
@@ -164,6 +168,20 @@ int main(int argc, char** argv) {
   app.add_flag("--eigen", eigen,
                "Also write <name>_eigen.hpp: every function with fixed-size Eigen signatures, for "
                "host code");
+  app.add_option("--name", model_name,
+                 "Name of the model instead of the robot file's `name`: <name>.hpp, "
+                 "kRobotName, namespace dyngen_models::<name> (a C++ identifier)");
+  app.add_option("--namespace", cpp_namespace,
+                 "C++ namespace of the generated code, e.g. acme::arm (default: "
+                 "dyngen_models::<name>)");
+  std::string function_list;
+  for (const std::string& f : dyngen::emit::function_names())
+    function_list += (function_list.empty() ? "" : ", ") + f;
+  app.add_option("--functions", selected_functions,
+                 "Only these functions, comma-separated (default: all but christoffel_symbols; "
+                 "friction comes with the functions that call it): " +
+                     function_list)
+      ->delimiter(',');
   app.add_option("--templates", template_directory,
                  "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
                  "$DYNGEN_TEMPLATE_DIR)");
@@ -181,6 +199,20 @@ int main(int argc, char** argv) {
       throw CLI::RequiredError("-o,--output or --report");
     if (eigen && output_directory.empty())
       throw CLI::ValidationError("--eigen", "needs -o (the adaptor goes next to the header)");
+    if (!model_name.empty() &&
+        (!dyngen::model::is_identifier(model_name) || dyngen::model::is_cpp_keyword(model_name)))
+      throw CLI::ValidationError(
+          "--name", "expected a C++ identifier that is not a keyword, got \"" + model_name + "\"");
+    if (!cpp_namespace.empty() && !dyngen::model::is_qualified_name(cpp_namespace))
+      throw CLI::ValidationError(
+          "--namespace",
+          "expected C++ identifiers joined by :: (e.g. acme::arm), got \"" + cpp_namespace + "\"");
+    for (const std::string& f : selected_functions) {
+      const auto& known = dyngen::emit::function_names();
+      if (std::find(known.begin(), known.end(), f) == known.end())
+        throw CLI::ValidationError(
+            "--functions", "unknown function \"" + f + "\"; expected some of " + function_list);
+    }
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? 0 : kExitUsage;
@@ -191,8 +223,9 @@ int main(int argc, char** argv) {
   };
   try {
     const auto start = std::chrono::steady_clock::now();
-    const dyngen::model::RobotModel robot = dyngen::model::load_robot(
+    dyngen::model::RobotModel robot = dyngen::model::load_robot(
         robot_file, dyngen::model::LoadOptions{symbolic_parameters}, urdf, overlay_file);
+    if (!model_name.empty()) robot.name = model_name;
     log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                     robot.name, robot.dof()));
@@ -209,6 +242,8 @@ int main(int argc, char** argv) {
                                        : template_directory;
       options.symbolic_parameters = symbolic_parameters;
       options.christoffel = christoffel;
+      options.cpp_namespace = cpp_namespace;
+      options.functions = selected_functions;
       dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(robot, options, stage);
       if (eigen)
         files.emplace_back(

@@ -66,7 +66,8 @@ std::string matrix_type(const std::pair<std::string, std::string>& s) {
 }
 
 /// One wrapper of `f`, with `params` first when `with_parameters`.
-std::string wrapper(const FunctionSummary& f, const std::string& robot, bool with_parameters) {
+std::string wrapper(const FunctionSummary& f, const std::string& qualified_namespace,
+                    bool with_parameters) {
   std::vector<Argument> arguments = arguments_of(f.arguments);
   if (with_parameters) arguments.insert(arguments.begin(), {true, "params"});
   std::vector<const Argument*> outputs;
@@ -83,7 +84,7 @@ std::string wrapper(const FunctionSummary& f, const std::string& robot, bool wit
       parameters += fmt::format("{}{}& {}", parameters.empty() ? "" : ", ",
                                 matrix_type(shape(f.name, a.name)), a.name);
   }
-  const std::string target = fmt::format("::dyngen_models::{}::{}({})", robot, f.name, call);
+  const std::string target = fmt::format("::{}::{}({})", qualified_namespace, f.name, call);
   if (returns_output) {
     const std::string type = matrix_type(shape(f.name, outputs.front()->name));
     return fmt::format(
@@ -104,10 +105,11 @@ std::string eigen_adaptor_file_name(const model::RobotModel& robot) {
 
 std::string generate_eigen_adaptor(const model::RobotModel& robot, const EmitOptions& options,
                                    const GeneratedHeader& header) {
+  const std::string qualified = qualified_namespace(robot, options);
   std::string functions;
   for (const FunctionSummary& f : header.functions) {
-    functions += wrapper(f, robot.name, false);
-    if (f.takes_parameters) functions += wrapper(f, robot.name, true);
+    functions += wrapper(f, qualified, false);
+    if (f.takes_parameters) functions += wrapper(f, qualified, true);
   }
   const std::map<std::string, std::string> values{
       {"version", DYNGEN_VERSION},
@@ -116,6 +118,8 @@ std::string generate_eigen_adaptor(const model::RobotModel& robot, const EmitOpt
       {"name", robot.name},
       {"dof", std::to_string(robot.dof())},
       {"header", header.file_name},
+      {"namespace_open", namespace_lines(qualified).first},
+      {"namespace_close", namespace_lines(qualified).second},
       {"functions", functions},
   };
   return render_template(options.template_directory, "model_eigen.hpp.in", values);

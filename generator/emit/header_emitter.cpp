@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -359,8 +360,63 @@ std::vector<ex> joint_symbol_vector(const symbolic::SymbolTable& symbols, bool a
 
 }  // namespace
 
+const std::vector<std::string>& function_names() {
+  static const std::vector<std::string> kNames = {"forward_kinematics",
+                                                  "jacobian",
+                                                  "jacobian_dot_qd",
+                                                  "mass_matrix",
+                                                  "coriolis_matrix",
+                                                  "christoffel_symbols",
+                                                  "gravity",
+                                                  "friction",
+                                                  "inverse_dynamics",
+                                                  "coriolis_vector",
+                                                  "nonlinear_effects",
+                                                  "mass_matrix_and_nonlinear_effects",
+                                                  "regressor",
+                                                  "base_regressor",
+                                                  "base_parameters",
+                                                  "kinetic_energy",
+                                                  "potential_energy"};
+  return kNames;
+}
+
+std::string qualified_namespace(const model::RobotModel& robot, const EmitOptions& options) {
+  return options.cpp_namespace.empty() ? "dyngen_models::" + robot.name : options.cpp_namespace;
+}
+
+std::pair<std::string, std::string> namespace_lines(const std::string& qualified) {
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t end = qualified.find("::", start);
+    parts.push_back(qualified.substr(start, end == std::string::npos ? end : end - start));
+    if (end == std::string::npos) break;
+    start = end + 2;
+  }
+  std::string open, close;
+  for (const std::string& part : parts) open += "namespace " + part + " {\n";
+  for (auto part = parts.rbegin(); part != parts.rend(); ++part)
+    close += "}  // namespace " + *part + "\n";
+  return {open, close};
+}
+
 GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOptions& options,
                                 const StageObserver& on_stage) {
+  // --functions: which to derive and emit. friction is called by the three functions that add it.
+  const auto requested = [&](const std::string& name) {
+    return options.functions.empty() ||
+           std::find(options.functions.begin(), options.functions.end(), name) !=
+               options.functions.end();
+  };
+  const auto wanted = [&](const std::string& name) {
+    if (name == "christoffel_symbols")
+      return options.christoffel ||
+             (!options.functions.empty() && requested("christoffel_symbols"));
+    if (name == "friction")
+      return requested("friction") || requested("inverse_dynamics") ||
+             requested("nonlinear_effects") || requested("mass_matrix_and_nonlinear_effects");
+    return requested(name);
+  };
   StageClock clock(on_stage);
   const symbolic::SymbolTable symbols(robot);
   const symbolic::DynamicParameters parameters =
@@ -423,28 +479,34 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   std::string chosen;
 
   OpCount ops;
-  const StraightLineProgram fk = symbolic::forward_kinematics_program(robot, symbols);
-  add("forward_kinematics", "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
-      "const T* q, T* pose", writer.body(fk, "pose", kinematic({"q"}), ops = {}), ops, lengths);
-  const StraightLineProgram jac = symbolic::jacobian_program(robot, symbols);
-  add("jacobian",
-      "/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5\n"
-      "/// angular velocity, base-frame components.\n",
-      "const T* q, T* J", writer.body(jac, "J", kinematic({"q"}), ops = {}), ops, lengths);
-  add("jacobian_dot_qd",
-      "/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,\n"
-      "/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).\n",
-      "const T* q, const T* qd, T* out",
-      writer.body(symbolic::jacobian_dot_qd_program(robot, symbols), "out", kinematic({"q", "qd"}),
-                  ops = {}),
-      ops, lengths);
+  if (wanted("forward_kinematics")) {
+    const StraightLineProgram fk = symbolic::forward_kinematics_program(robot, symbols);
+    add("forward_kinematics",
+        "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
+        "const T* q, T* pose", writer.body(fk, "pose", kinematic({"q"}), ops = {}), ops, lengths);
+  }
+  if (wanted("jacobian")) {
+    const StraightLineProgram jac = symbolic::jacobian_program(robot, symbols);
+    add("jacobian",
+        "/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5\n"
+        "/// angular velocity, base-frame components.\n",
+        "const T* q, T* J", writer.body(jac, "J", kinematic({"q"}), ops = {}), ops, lengths);
+  }
+  if (wanted("jacobian_dot_qd"))
+    add("jacobian_dot_qd",
+        "/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,\n"
+        "/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).\n",
+        "const T* q, const T* qd, T* out",
+        writer.body(symbolic::jacobian_dot_qd_program(robot, symbols), "out",
+                    kinematic({"q", "qd"}), ops = {}),
+        ops, lengths);
   clock.done("kinematics");
 
   const symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
   clock.done("closed forms (B, g)");
 
-  std::vector<Formulation> mass;
-  {
+  if (wanted("mass_matrix")) {
+    std::vector<Formulation> mass;
     StraightLineProgram crba;
     crba.set_outputs(symbolic::composite_rigid_body(crba, robot, symbols, parameters));
     mass.push_back({"composite-rigid-body recursion", std::move(crba)});
@@ -454,20 +516,20 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       for (int j = 0; j < n; ++j) b.push_back(dynamics.inertia(i, j));
     expanded.set_outputs(b);
     mass.push_back({"expanded closed form", std::move(expanded)});
+    const Formulation& mass_choice = choose(mass, writer, n, chosen, choice);
+    add("mass_matrix", "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
+        "const T* q, T* B",
+        chosen + writer.body(mass_choice.program, "B", with({"q"}), ops = {}, n), ops, true);
   }
-  const Formulation& mass_choice = choose(mass, writer, n, chosen, choice);
-  add("mass_matrix", "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
-      "const T* q, T* B", chosen + writer.body(mass_choice.program, "B", with({"q"}), ops = {}, n),
-      ops, true);
 
   // The Christoffel symbols, derived once: a candidate for C and, with --christoffel, a function.
   StraightLineProgram christoffel_program;
-  {
+  if (wanted("coriolis_matrix") || wanted("christoffel_symbols")) {
     StraightLineProgram& program = christoffel_program;
     program.set_outputs(symbolic::christoffel_symbols(program, robot, symbols, parameters));
   }
-  std::vector<Formulation> coriolis;
-  {
+  if (wanted("coriolis_matrix")) {
+    std::vector<Formulation> coriolis;
     StraightLineProgram recursive;
     recursive.set_outputs(symbolic::christoffel_coriolis(recursive, robot, symbols, parameters));
     coriolis.push_back(
@@ -490,19 +552,19 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         {"sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program", std::move(christoffel)});
     if (expanded_coriolis)
       coriolis.push_back({"expanded Christoffel symbols", dynamics.coriolis_program()});
+    add(
+        "coriolis_matrix",
+        "/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols\n"
+        "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.\n",
+        "const T* q, const T* qd, T* C",
+        [&] {
+          const Formulation& f = choose(coriolis, writer, 0, chosen, choice);
+          return chosen + writer.body(f.program, "C", with({"q", "qd"}), ops = {});
+        }(),
+        ops, true);
   }
-  add(
-      "coriolis_matrix",
-      "/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols\n"
-      "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.\n",
-      "const T* q, const T* qd, T* C",
-      [&] {
-        const Formulation& f = choose(coriolis, writer, 0, chosen, choice);
-        return chosen + writer.body(f.program, "C", with({"q", "qd"}), ops = {});
-      }(),
-      ops, true);
 
-  if (options.christoffel) {
+  if (wanted("christoffel_symbols")) {
     const StraightLineProgram& program = christoffel_program;
     add("christoffel_symbols",
         "/// Christoffel symbols of the first kind, Gamma (n^3): Gamma[(i*n + j)*n + k] = c_ijk =\n"
@@ -510,8 +572,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         "const T* q, T* Gamma", writer.body(program, "Gamma", with({"q"}), ops = {}), ops, true);
   }
 
-  std::vector<Formulation> gravity;
-  {
+  if (wanted("gravity")) {
+    std::vector<Formulation> gravity;
     const std::vector<ex> zero(static_cast<size_t>(n), ex(0));
     StraightLineProgram classical;
     classical.set_outputs(
@@ -529,20 +591,31 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     for (int i = 0; i < n; ++i) g.push_back(dynamics.gravity(i));
     expanded.set_outputs(g);
     gravity.push_back({"expanded closed form", std::move(expanded)});
+    add(
+        "gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "const T* q, T* g",
+        [&] {
+          const Formulation& f = choose(gravity, writer, 0, chosen, choice);
+          return chosen + writer.body(f.program, "g", with({"q"}), ops = {});
+        }(),
+        ops, true);
   }
-  add(
-      "gravity", "/// Gravity torques g(q) = dU/dq (n).\n", "const T* q, T* g",
-      [&] {
-        const Formulation& f = choose(gravity, writer, 0, chosen, choice);
-        return chosen + writer.body(f.program, "g", with({"q"}), ops = {});
-      }(),
-      ops, true);
-  add("friction",
-      "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.\n",
-      "const T* qd, T* tau_f", friction_body(parameters, n, writer, ops = {}), ops, true);
+  if (wanted("friction"))
+    add("friction",
+        "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = "
+        "0.\n",
+        "const T* qd, T* tau_f", friction_body(parameters, n, writer, ops = {}), ops, true);
 
-  std::vector<Formulation> inverse;
-  {
+  // The joint friction added to a torque vector `out` of a function whose cost is `cost`.
+  auto add_friction = [&](const std::string& out, OpCount& cost) {
+    cost.additions += n;
+    return fmt::format(
+        "  T tau_f[{0}];\n"
+        "  friction({1}qd, tau_f);\n"
+        "  for (int i = 0; i < {0}; ++i) {2}[i] += tau_f[i];\n",
+        n, symbolic_parameters ? "params, " : "", out);
+  };
+  if (wanted("inverse_dynamics")) {
+    std::vector<Formulation> inverse;
     const std::vector<ex> qd = joint_symbol_vector(symbols, false),
                           qdd = joint_symbol_vector(symbols, true);
     StraightLineProgram classical;
@@ -580,26 +653,17 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       expanded.set_outputs(tau);
       inverse.push_back({"expanded closed form", std::move(expanded)});
     }
+    add(
+        "inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
+        "const T* q, const T* qd, const T* qdd, T* tau",
+        [&] {
+          const Formulation& f = choose(inverse, writer, 0, chosen, choice);
+          const std::string body =
+              chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = {});
+          return body + add_friction("tau", ops);
+        }(),
+        ops, true);
   }
-  // The joint friction added to a torque vector `out` of a function whose cost is `cost`.
-  auto add_friction = [&](const std::string& out, OpCount& cost) {
-    cost.additions += n;
-    return fmt::format(
-        "  T tau_f[{0}];\n"
-        "  friction({1}qd, tau_f);\n"
-        "  for (int i = 0; i < {0}; ++i) {2}[i] += tau_f[i];\n",
-        n, symbolic_parameters ? "params, " : "", out);
-  };
-  add(
-      "inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
-      "const T* q, const T* qd, const T* qdd, T* tau",
-      [&] {
-        const Formulation& f = choose(inverse, writer, 0, chosen, choice);
-        const std::string body =
-            chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = {});
-        return body + add_friction("tau", ops);
-      }(),
-      ops, true);
 
   // C(q, qd) qd (+ g(q)): the velocity terms by Newton-Euler with qdd = 0 cost about what
   // inverse_dynamics costs, far less than forming C. Each kind appends to `program`, so the
@@ -644,7 +708,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     if (expanded_coriolis) kinds.push_back({Velocity::kExpanded, "expanded C qd"});
     return kinds;
   };
-  {
+  if (wanted("coriolis_vector")) {
     std::vector<Formulation> candidates;
     for (const auto& [kind, name] : velocity_kinds(false)) {
       StraightLineProgram program;
@@ -657,7 +721,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         "const T* q, const T* qd, T* c",
         chosen + writer.body(f.program, "c", with({"q", "qd"}), ops = {}), ops, true);
   }
-  {
+  if (wanted("nonlinear_effects")) {
     std::vector<Formulation> candidates;
     for (const auto& [kind, name] : velocity_kinds(true)) {
       StraightLineProgram program;
@@ -673,7 +737,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         "/// that tau = B(q) qdd + h(q, qd).\n",
         "const T* q, const T* qd, T* h", body, ops, true);
   }
-  {
+  if (wanted("mass_matrix_and_nonlinear_effects")) {
     // B and h in one pass: the link rotations, positions and velocities are computed once.
     std::vector<Formulation> candidates;
     for (const auto& [kind, name] : velocity_kinds(true)) {
@@ -706,7 +770,9 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
   }
 
   clock.done("recursive forms + code generation");
-  {
+  const bool regressor_family =
+      wanted("regressor") || wanted("base_regressor") || wanted("base_parameters");
+  if (regressor_family) {
     const symbolic::DynamicParameters symbols_for_regressor =
         symbolic_parameters ? parameters : symbolic::DynamicParameters::symbolic(robot, false);
     StraightLineProgram y = symbolic::regressor_program(robot, symbols, symbols_for_regressor);
@@ -722,13 +788,14 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       y.set_outputs(outputs);
     }
     clock.done("regressor + base parameters");
-    add("regressor",
-        "/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the "
-        "standard\n"
-        "/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns "
-        "included.\n",
-        "const T* q, const T* qd, const T* qdd, T* Y",
-        writer.body(y, "Y", kinematic({"q", "qd", "qdd"}), ops = {}), ops, lengths);
+    if (wanted("regressor"))
+      add("regressor",
+          "/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the "
+          "standard\n"
+          "/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns "
+          "included.\n",
+          "const T* q, const T* qd, const T* qdd, T* Y",
+          writer.body(y, "Y", kinematic({"q", "qd", "qdd"}), ops = {}), ops, lengths);
     out.base_parameters = base;
     const size_t columns = static_cast<size_t>(parameters.standard_size());
     StraightLineProgram yb = y;
@@ -738,11 +805,13 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         yb_outputs.push_back(
             y.outputs()[static_cast<size_t>(i) * columns + static_cast<size_t>(b)]);
     yb.set_outputs(yb_outputs);
-    add("base_regressor",
-        "/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,\n"
-        "/// tau = Yb base with base = base_parameters(params).\n",
-        "const T* q, const T* qd, const T* qdd, T* Yb",
-        writer.body(yb, "Yb", kinematic({"q", "qd", "qdd"}), ops = {}), ops, lengths);
+    if (wanted("base_regressor"))
+      add("base_regressor",
+          "/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent "
+          "columns,\n"
+          "/// tau = Yb base with base = base_parameters(params).\n",
+          "const T* q, const T* qd, const T* qdd, T* Yb",
+          writer.body(yb, "Yb", kinematic({"q", "qd", "qdd"}), ops = {}), ops, lengths);
     std::string combine;
     OpCount combine_ops;
     for (size_t b = 0; b < base.combination.size(); ++b) {
@@ -763,40 +832,44 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       combine += fmt::format("  base[{}] = {};  // {}\n", b, sum, base.names[b]);
     }
     // Not an overload pair: the standard vector is the input here in every mode.
-    functions += fmt::format(
-        "/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector\n"
-        "/// (kNumStandardParams entries, kParamNames): each base parameter is a standard one "
-        "plus\n"
-        "/// the exact multiples of those it cannot be told apart from.\n"
-        "template <class T>\nvoid base_parameters(const T* params, T* base) {{\n{}{}}}\n\n",
-        FunctionWriter::ops_comment(combine_ops), combine);
-    out.functions.push_back(
-        {"base_parameters", combine_ops, {}, {}, "const T* params, T* base", "void", false});
+    if (wanted("base_parameters")) {
+      functions += fmt::format(
+          "/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector\n"
+          "/// (kNumStandardParams entries, kParamNames): each base parameter is a standard one "
+          "plus\n"
+          "/// the exact multiples of those it cannot be told apart from.\n"
+          "template <class T>\nvoid base_parameters(const T* params, T* base) {{\n{}{}}}\n\n",
+          FunctionWriter::ops_comment(combine_ops), combine);
+      out.functions.push_back(
+          {"base_parameters", combine_ops, {}, {}, "const T* params, T* base", "void", false});
+    }
   }
 
-  StraightLineProgram kinetic;
-  {
+  if (wanted("kinetic_energy")) {
+    StraightLineProgram kinetic;
     const std::vector<ex> b = symbolic::composite_rigid_body(kinetic, robot, symbols, parameters);
     ex t = 0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         t += b[static_cast<size_t>(i * n + j)] * symbols.joint(i).qd * symbols.joint(j).qd;
     kinetic.set_outputs({(t / 2).expand()});
+    add("kinetic_energy", "/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).\n",
+        "const T* q, const T* qd",
+        "  T energy[1];\n" + writer.body(kinetic, "energy", with({"q"}), ops = {}) +
+            "  return energy[0];\n",
+        ops, true, "T");
   }
-  add("kinetic_energy", "/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).\n",
-      "const T* q, const T* qd",
-      "  T energy[1];\n" + writer.body(kinetic, "energy", with({"q"}), ops = {}) +
-          "  return energy[0];\n",
-      ops, true, "T");
-  StraightLineProgram potential;
-  potential.set_outputs({dynamics.potential_energy()});
-  add("potential_energy",
-      "/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base "
-      "origin.\n",
-      "const T* q",
-      "  T energy[1];\n" + writer.body(potential, "energy", with({"q"}), ops = {}) +
-          "  return energy[0];\n",
-      ops, true, "T");
+  if (wanted("potential_energy")) {
+    StraightLineProgram potential;
+    potential.set_outputs({dynamics.potential_energy()});
+    add("potential_energy",
+        "/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base "
+        "origin.\n",
+        "const T* q",
+        "  T energy[1];\n" + writer.body(potential, "energy", with({"q"}), ops = {}) +
+            "  return energy[0];\n",
+        ops, true, "T");
+  }
   clock.done("energies");
 
   const std::map<std::string, std::string> values{
@@ -805,8 +878,10 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       {"sha256", robot.source_sha256},
       {"name", robot.name},
       {"dof", std::to_string(n)},
-      {"traits", traits_text(robot) + "\n" + parameters_text(parameters) + "\n" +
-                     base_parameters_text(out.base_parameters)},
+      {"traits", traits_text(robot) + "\n" + parameters_text(parameters) +
+                     (regressor_family ? "\n" + base_parameters_text(out.base_parameters) : "")},
+      {"namespace_open", namespace_lines(qualified_namespace(robot, options)).first},
+      {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},
       {"functions", functions},
   };
   out.text = render_template(options.template_directory, "model.hpp.in", values);

@@ -20,7 +20,22 @@ struct EmitOptions {
   bool symbolic_parameters = false;
   /// Also emit christoffel_symbols(q, Gamma).
   bool christoffel = false;
+  /// The C++ namespace of the generated code, e.g. "acme::arm" (empty: dyngen_models::<name>).
+  std::string cpp_namespace;
+  /// Only these functions (names from function_names(); empty: all of them). Functions that a
+  /// chosen one calls (friction) are emitted with it.
+  std::vector<std::string> functions;
 };
+
+/// Every function the generator can emit, in the order it emits them.
+const std::vector<std::string>& function_names();
+
+/// The namespace the generated code of `robot` lives in under `options`.
+std::string qualified_namespace(const model::RobotModel& robot, const EmitOptions& options);
+
+/// "namespace a {\nnamespace b {\n" and "}  // namespace b\n}  // namespace a\n" for "a::b"
+/// (one namespace per line: the generated code is also C++11).
+std::pair<std::string, std::string> namespace_lines(const std::string& qualified);
 
 struct FunctionSummary {
   std::string name;

@@ -5,6 +5,9 @@
 #   output      an output path that is a regular file: exit 3, a message naming it
 #   success     a good robot: exit 0, stdout is the header's path, exactly one file written,
 #               progress with stage timings and the function summary on stderr
+#   select      --name, --namespace and --functions (what dyngen_add_model passes): the file
+#               and namespace named, only the chosen functions plus friction where called;
+#               bad values are usage errors naming the option, nothing written
 #   report      --report alone writes only the report (planar arm: the seed's c_{12}); with -o
 #               both files; on a bad robot file neither
 set(robot ${SOURCE_DIR}/tests/data/good/minimal.yaml)
@@ -23,6 +26,7 @@ if(CASE STREQUAL "help")
   execute_process(COMMAND ${DYNGEN} --help RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   expect("status EQUAL 0")
   foreach(option -o,--output --report --symbolic-params --christoffel --eigen --overlay --templates -q,--quiet
+                 --name --namespace --functions
                  --version "Exit status")
     string(FIND "${out}" "${option}" at)
     expect("NOT at EQUAL -1")
@@ -92,6 +96,38 @@ elseif(CASE STREQUAL "report")
   expect("status EQUAL 1")
   file(GLOB written ${WORK_DIR}/bad/* ${WORK_DIR}/bad/.*)
   expect("\"${written}\" STREQUAL \"\"")
+elseif(CASE STREQUAL "select")
+  set(planar ${SOURCE_DIR}/robots/planar2.yaml)
+  execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/out --name arm --namespace acme::arm
+                          --functions mass_matrix,inverse_dynamics --eigen -q
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 0")
+  file(GLOB written RELATIVE ${WORK_DIR}/out ${WORK_DIR}/out/*)
+  list(SORT written)
+  expect("\"${written}\" STREQUAL \"arm.hpp;arm_eigen.hpp\"")
+  file(READ ${WORK_DIR}/out/arm.hpp header)
+  foreach(part "namespace acme {\nnamespace arm {\n" "}  // namespace arm\n}  // namespace acme\n"
+               "void mass_matrix(" "void inverse_dynamics(" "void friction(" "kRobotName = \"arm\"")
+    string(FIND "${header}" "${part}" at)
+    expect("NOT at EQUAL -1")
+  endforeach()
+  foreach(absent "void gravity(" "void regressor(" "kNumBaseParams" "dyngen_models")
+    string(FIND "${header}" "${absent}" at)
+    expect("at EQUAL -1")
+  endforeach()
+  file(READ ${WORK_DIR}/out/arm_eigen.hpp adaptor)
+  string(FIND "${adaptor}" "::acme::arm::inverse_dynamics(" at)
+  expect("NOT at EQUAL -1")
+  foreach(bad "--name;2arm" "--name;class" "--namespace;acme::" "--namespace;a::int"
+              "--functions;mass_matrix,inertia")
+    list(GET bad 0 option)
+    execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/bad ${bad}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    expect("status EQUAL 2")
+    string(FIND "${err}" "${option}" at)
+    expect("NOT at EQUAL -1")
+    expect("NOT EXISTS ${WORK_DIR}/bad")
+  endforeach()
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()
