@@ -20,6 +20,7 @@
 
 #include "emit/eigen_adaptor.hpp"
 #include "emit/header_emitter.hpp"
+#include "emit/instantiation_emitter.hpp"
 #include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
 #include "model/cpp_identifier.hpp"
@@ -144,7 +145,7 @@ int main(int argc, char** argv) {
   std::string report_file;
   std::string overlay_file;
   std::string model_name, cpp_namespace;
-  std::vector<std::string> selected_functions;
+  std::vector<std::string> selected_functions, instantiated_scalars;
   dyngen::model::UrdfOptions urdf;
   app.add_option("robot", robot_file,
                  "Robot description: robot.yaml (docs/robot-format.md) or robot.urdf")
@@ -182,6 +183,11 @@ int main(int argc, char** argv) {
                  "friction comes with the functions that call it): " +
                      function_list)
       ->delimiter(',');
+  app.add_option("--instantiate", instantiated_scalars,
+                 "Also write <name>_instances.hpp/.cpp: every function explicitly instantiated for "
+                 "these scalar types (comma-separated, e.g. float,double), to compile the model "
+                 "once in a library")
+      ->delimiter(',');
   app.add_option("--templates", template_directory,
                  "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
                  "$DYNGEN_TEMPLATE_DIR)");
@@ -207,6 +213,13 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError(
           "--namespace",
           "expected C++ identifiers joined by :: (e.g. acme::arm), got \"" + cpp_namespace + "\"");
+    if (!instantiated_scalars.empty() && output_directory.empty())
+      throw CLI::ValidationError("--instantiate", "needs -o (the files go next to the header)");
+    for (const std::string& scalar : instantiated_scalars)
+      if (scalar != "float" && scalar != "double" && !dyngen::model::is_qualified_name(scalar))
+        throw CLI::ValidationError(
+            "--instantiate",
+            "expected C++ type names such as float or double, got \"" + scalar + "\"");
     for (const std::string& f : selected_functions) {
       const auto& known = dyngen::emit::function_names();
       if (std::find(known.begin(), known.end(), f) == known.end())
@@ -249,6 +262,14 @@ int main(int argc, char** argv) {
         files.emplace_back(
             std::filesystem::path(output_directory) / dyngen::emit::eigen_adaptor_file_name(robot),
             dyngen::emit::generate_eigen_adaptor(robot, options, header));
+      if (!instantiated_scalars.empty()) {
+        const dyngen::emit::InstantiationFiles instances =
+            dyngen::emit::generate_instantiations(robot, options, header, instantiated_scalars);
+        files.emplace_back(std::filesystem::path(output_directory) / instances.header_name,
+                           instances.header_text);
+        files.emplace_back(std::filesystem::path(output_directory) / instances.source_name,
+                           instances.source_text);
+      }
       files.emplace_back(std::filesystem::path(output_directory) / header.file_name,
                          std::move(header.text));
       functions = header.functions;

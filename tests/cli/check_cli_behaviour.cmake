@@ -5,7 +5,7 @@
 #   output      an output path that is a regular file: exit 3, a message naming it
 #   success     a good robot: exit 0, stdout is the header's path, exactly one file written,
 #               progress with stage timings and the function summary on stderr
-#   select      --name, --namespace and --functions (what dyngen_add_model passes): the file
+#   select      --name, --namespace, --functions, --instantiate (what dyngen_add_model passes): the file
 #               and namespace named, only the chosen functions plus friction where called;
 #               bad values are usage errors naming the option, nothing written
 #   report      --report alone writes only the report (planar arm: the seed's c_{12}); with -o
@@ -118,7 +118,20 @@ elseif(CASE STREQUAL "select")
   file(READ ${WORK_DIR}/out/arm_eigen.hpp adaptor)
   string(FIND "${adaptor}" "::acme::arm::inverse_dynamics(" at)
   expect("NOT at EQUAL -1")
-  foreach(bad "--name;2arm" "--name;class" "--namespace;acme::" "--namespace;a::int"
+  execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/inst --functions gravity
+                          --instantiate float,double -q
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 0")
+  file(READ ${WORK_DIR}/inst/planar2_instances.hpp instances)
+  foreach(type float double)
+    string(FIND "${instances}"
+           "extern template void dyngen_models::planar2::gravity<${type}>(const ${type}* q, ${type}* g);" at)
+    expect("NOT at EQUAL -1")
+  endforeach()
+  file(READ ${WORK_DIR}/inst/planar2_instances.cpp instances)
+  string(FIND "${instances}" "\ntemplate void dyngen_models::planar2::gravity<float>(" at)
+  expect("NOT at EQUAL -1")
+  foreach(bad "--name;2arm" "--name;class" "--instantiate;float,long double" "--namespace;acme::" "--namespace;a::int"
               "--functions;mass_matrix,inertia")
     list(GET bad 0 option)
     execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/bad ${bad}
