@@ -16,17 +16,24 @@ target_link_libraries(dyngen_core PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp PRIV
 target_compile_definitions(dyngen_core PUBLIC DYNGEN_VERSION="${PROJECT_VERSION}")
 
 add_executable(dyngen cli/main.cpp)
+add_executable(dyngen::dyngen ALIAS dyngen)
 target_link_libraries(dyngen PRIVATE dyngen_core CLI11::CLI11 dyngen_warnings)
 # The executable finds its templates at <bin>/../share/dyngen/templates, in the build tree as
-# after installation; no absolute path is compiled in.
-set_target_properties(dyngen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(DYNGEN_TEMPLATE_BUILD_DIR ${CMAKE_BINARY_DIR}/share/dyngen/templates)
+# after installation; no absolute path is compiled in. The copies are build outputs of their
+# own, so that editing a template updates them (and regenerates the models that use them).
+set_target_properties(dyngen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 file(GLOB DYNGEN_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
-add_custom_command(TARGET dyngen POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${DYNGEN_TEMPLATE_BUILD_DIR}
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${DYNGEN_TEMPLATES} ${DYNGEN_TEMPLATE_BUILD_DIR}
-  VERBATIM)
-
-include(GNUInstallDirs)
-install(TARGETS dyngen RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${DYNGEN_TEMPLATES} DESTINATION ${CMAKE_INSTALL_DATADIR}/dyngen/templates)
+set(DYNGEN_TEMPLATES ${DYNGEN_TEMPLATES} PARENT_SCOPE)
+set(DYNGEN_TEMPLATE_COPIES)
+foreach(template IN LISTS DYNGEN_TEMPLATES)
+  get_filename_component(template_name ${template} NAME)
+  set(copy ${PROJECT_BINARY_DIR}/share/dyngen/templates/${template_name})
+  add_custom_command(OUTPUT ${copy}
+    COMMAND ${CMAKE_COMMAND} -E copy ${template} ${copy}
+    DEPENDS ${template}
+    VERBATIM)
+  list(APPEND DYNGEN_TEMPLATE_COPIES ${copy})
+endforeach()
+add_custom_target(dyngen_templates DEPENDS ${DYNGEN_TEMPLATE_COPIES})
+add_dependencies(dyngen dyngen_templates)
+set_property(GLOBAL PROPERTY DYNGEN_TEMPLATE_FILES ${DYNGEN_TEMPLATE_COPIES})

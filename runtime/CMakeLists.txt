@@ -5,5 +5,6 @@ add_library(dyngen::runtime ALIAS dyngen_runtime)
 target_include_directories(dyngen_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen PRIVATE dyngen_warnings)
+target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:dyngen_warnings>)
+set_target_properties(dyngen_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(dyngen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -36,11 +36,33 @@ endif()
 # generated/ is current and generation is deterministic.
 add_subdirectory(golden)
 
+# dyngen used from another CMake project (tests/consumer/): through an installed package, as a
+# subdirectory, and regeneration when the robot file is touched.
+set(DYNGEN_CONSUMER_ARGS -DDYNGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+add_test(NAME consumer.find_package
+  COMMAND ${CMAKE_COMMAND} -DMODE=package -DDYNGEN_BUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_package ${DYNGEN_CONSUMER_ARGS})
+add_test(NAME consumer.touch_robot_regenerates
+  COMMAND ${CMAKE_COMMAND} -DMODE=touch -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_package
+          ${DYNGEN_CONSUMER_ARGS})
+add_test(NAME consumer.add_subdirectory
+  COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_subdirectory ${DYNGEN_CONSUMER_ARGS})
+set_tests_properties(consumer.find_package PROPERTIES FIXTURES_SETUP consumer_package)
+set_tests_properties(consumer.touch_robot_regenerates PROPERTIES FIXTURES_REQUIRED consumer_package)
+# The subdirectory build compiles the whole generator again.
+set_tests_properties(consumer.add_subdirectory PROPERTIES TIMEOUT 1500)
+
 # Every generated function of every sample robot against the Newton-Euler checker.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/numeric/CMakeLists.txt)
   add_subdirectory(numeric)
 endif()
 add_subdirectory(peers)
+
+# The generated headers on firmware targets: Cortex-M4F compile, symbols, size and stack; float
+# accuracy on emulated ARM (skipped, saying so, without the cross tools).
+add_subdirectory(firmware)
 
 # Sources follow .clang-format (generated/ is printed by dyngen's own printer and exempt).
 find_program(DYNGEN_CLANG_FORMAT clang-format)
