@@ -1,0 +1,56 @@
+// The definitions behind firmware_kernels.hpp: one wrapper per generated function, nothing else,
+// so that the object compiled for the Cortex-M4 holds exactly the generated code.
+#include "firmware_kernels.hpp"
+
+#include DYNGEN_MODEL_HEADER
+
+namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
+
+// flatten inlines the template instantiation (and what it calls: inverse_dynamics calls friction)
+// into the wrapper. Without it -Os may keep a wrapper as a tail call to a weak template symbol,
+// and the wrapper's size and stack line would measure the call, not the function.
+#define DYNGEN_FW_KERNEL __attribute__((flatten))
+
+typedef dyngen_fw_scalar S;
+
+extern "C" {
+DYNGEN_FW_KERNEL void dyngen_fw_forward_kinematics(const S* q, S* pose) {
+  model::forward_kinematics(q, pose);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_jacobian(const S* q, S* J) { model::jacobian(q, J); }
+DYNGEN_FW_KERNEL void dyngen_fw_jacobian_dot_qd(const S* q, const S* qd, S* out) {
+  model::jacobian_dot_qd(q, qd, out);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_mass_matrix(const S* q, S* B) { model::mass_matrix(q, B); }
+DYNGEN_FW_KERNEL void dyngen_fw_coriolis_matrix(const S* q, const S* qd, S* C) {
+  model::coriolis_matrix(q, qd, C);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_gravity(const S* q, S* g) { model::gravity(q, g); }
+DYNGEN_FW_KERNEL void dyngen_fw_friction(const S* qd, S* tau_f) { model::friction(qd, tau_f); }
+DYNGEN_FW_KERNEL void dyngen_fw_inverse_dynamics(const S* q, const S* qd, const S* qdd, S* tau) {
+  model::inverse_dynamics(q, qd, qdd, tau);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_coriolis_vector(const S* q, const S* qd, S* c) {
+  model::coriolis_vector(q, qd, c);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_nonlinear_effects(const S* q, const S* qd, S* h) {
+  model::nonlinear_effects(q, qd, h);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_mass_matrix_and_nonlinear_effects(const S* q, const S* qd, S* B,
+                                                                  S* h) {
+  model::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_regressor(const S* q, const S* qd, const S* qdd, S* Y) {
+  model::regressor(q, qd, qdd, Y);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_base_regressor(const S* q, const S* qd, const S* qdd, S* Yb) {
+  model::base_regressor(q, qd, qdd, Yb);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_base_parameters(const S* params, S* base) {
+  model::base_parameters(params, base);
+}
+DYNGEN_FW_KERNEL S dyngen_fw_kinetic_energy(const S* q, const S* qd) {
+  return model::kinetic_energy(q, qd);
+}
+DYNGEN_FW_KERNEL S dyngen_fw_potential_energy(const S* q) { return model::potential_energy(q); }
+}
