@@ -46,11 +46,15 @@ add_test(NAME consumer.find_package
 add_test(NAME consumer.touch_robot_regenerates
   COMMAND ${CMAKE_COMMAND} -DMODE=touch -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_package
           ${DYNGEN_CONSUMER_ARGS})
+add_test(NAME consumer.bad_usage
+  COMMAND ${CMAKE_COMMAND} -DMODE=bad_usage -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_package
+          ${DYNGEN_CONSUMER_ARGS})
 add_test(NAME consumer.add_subdirectory
   COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_subdirectory ${DYNGEN_CONSUMER_ARGS})
 set_tests_properties(consumer.find_package PROPERTIES FIXTURES_SETUP consumer_package)
-set_tests_properties(consumer.touch_robot_regenerates PROPERTIES FIXTURES_REQUIRED consumer_package)
+set_tests_properties(consumer.touch_robot_regenerates consumer.bad_usage PROPERTIES
+  FIXTURES_REQUIRED consumer_package)
 # The subdirectory build compiles the whole generator again.
 set_tests_properties(consumer.add_subdirectory PROPERTIES TIMEOUT 1500)
 

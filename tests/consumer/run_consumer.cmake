@@ -4,6 +4,9 @@
 #   subdirectory the consumer add_subdirectory()s dyngen's sources (DYNGEN_SOURCE_DIR)
 #   touch        (after package) touching robot/arm.yaml regenerates both models and rebuilds
 #                exactly the targets that include them, not `unrelated`
+#   bad_usage    (after package) wrong dyngen_add_model calls fail at configure time with a
+#                message naming the problem; a bad robot file fails the build with dyngen's
+#                located message and leaves no header
 # Each builds in WORK_DIR from a copy of this folder (so that the test may touch its robot
 # file), runs check_model and check_compiled, and fails with the build's or program's output.
 cmake_minimum_required(VERSION 3.25)
@@ -61,6 +64,73 @@ if(MODE STREQUAL "touch")
     message(FATAL_ERROR "touch: `unrelated` (no model) was rebuilt:\n${out}")
   endif()
   run_checks()
+  return()
+endif()
+
+if(MODE STREQUAL "bad_usage")
+  if(NOT EXISTS ${prefix}/lib/cmake/dyngen/dyngenConfig.cmake)
+    message(FATAL_ERROR "bad_usage: no installed dyngen in ${prefix} (the package test makes it)")
+  endif()
+  set(robot ${CMAKE_CURRENT_LIST_DIR}/robot/arm.yaml)
+  set(find "find_package(dyngen CONFIG REQUIRED)")
+  # case name | the project's calls | what the configure error must say
+  set(cases
+    "no_robot|${find}\ndyngen_add_model(m NAME arm)|ROBOT <robot.yaml|robot.urdf> is required"
+    "missing_robot|${find}\ndyngen_add_model(m ROBOT nowhere.yaml)|nowhere.yaml does not exist"
+    "bad_name|${find}\ndyngen_add_model(m ROBOT ${robot} NAME 2arm)|\"2arm\" is not a C++ identifier"
+    "stem_not_identifier|${find}\nfile(COPY_FILE ${robot} \${CMAKE_CURRENT_SOURCE_DIR}/my-arm.yaml)\ndyngen_add_model(m ROBOT my-arm.yaml)|pass NAME <identifier>"
+    "output_in_sources|${find}\ndyngen_add_model(m ROBOT ${robot} OUTPUT_DIR \${CMAKE_CURRENT_SOURCE_DIR}/gen)|is in the source tree"
+    "unknown_argument|${find}\ndyngen_add_model(m ROBOT ${robot} SCALARS float)|unknown arguments SCALARS"
+    "no_package|include(${prefix}/lib/cmake/dyngen/DyngenAddModel.cmake)\ndyngen_add_model(m ROBOT ${robot})|no dyngen::dyngen executable target")
+  foreach(case IN LISTS cases)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 calls)
+    list(SUBLIST parts 2 -1 expected)
+    list(JOIN expected "|" expected)
+    set(dir ${WORK_DIR}/bad_usage/${name})
+    file(REMOVE_RECURSE ${dir})
+    string(REPLACE "\\n" "\n" calls "${calls}")
+    file(WRITE ${dir}/src/CMakeLists.txt
+         "cmake_minimum_required(VERSION 3.25)\nproject(bad LANGUAGES CXX)\n${calls}\n")
+    execute_process(COMMAND ${CMAKE_COMMAND} -S ${dir}/src -B ${dir}/build -G ${GENERATOR}
+                            -DCMAKE_PREFIX_PATH=${prefix}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+    # CMake wraps long messages: compare with runs of white space as one space.
+    string(REGEX REPLACE "[ \t\r\n]+" " " flat "${out}")
+    string(FIND "${flat}" "${expected}" at)
+    if(status EQUAL 0 OR at EQUAL -1)
+      message(FATAL_ERROR "bad_usage.${name}: expected the configure to fail saying "
+                          "\"${expected}\" (status ${status}):\n${out}")
+    endif()
+  endforeach()
+
+  # A robot file with an error: configuring works, the build fails with the located message.
+  set(dir ${WORK_DIR}/bad_usage/bad_robot)
+  file(REMOVE_RECURSE ${dir})
+  file(READ ${robot} text)
+  string(REPLACE "mass: 10" "mass: -10" text "${text}")
+  file(WRITE ${dir}/src/arm.yaml "${text}")
+  file(WRITE ${dir}/src/main.cpp "#include \"arm.hpp\"\nint main() { return 0; }\n")
+  file(WRITE ${dir}/src/CMakeLists.txt "cmake_minimum_required(VERSION 3.25)
+project(bad LANGUAGES CXX)
+${find}
+dyngen_add_model(m ROBOT arm.yaml)
+add_executable(main main.cpp)
+target_link_libraries(main PRIVATE m)
+")
+  run(COMMAND ${CMAKE_COMMAND} -S ${dir}/src -B ${dir}/build -G ${GENERATOR}
+              -DCMAKE_PREFIX_PATH=${prefix})
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${dir}/build
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(status EQUAL 0 OR NOT out MATCHES "arm\\.yaml:[0-9]+:[0-9]+: error: joints\\[1\\]\\.link\\.mass")
+    message(FATAL_ERROR "bad_usage.bad_robot: expected the build to fail with dyngen's message "
+                        "(status ${status}):\n${out}")
+  endif()
+  file(GLOB_RECURSE written ${dir}/build/dyngen/*)
+  if(written)
+    message(FATAL_ERROR "bad_usage.bad_robot: a failed generation left files: ${written}")
+  endif()
   return()
 endif()
 
