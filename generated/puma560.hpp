@@ -4815,6 +4815,84 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// The model as a type, for generic code (dyngen's runtime algorithms take it as a
+/// template argument): the functions above as static members, Model::mass_matrix(q, B).
+struct Model {
+  static constexpr int kDof = 6;
+  static int dof() { return kDof; }
+  static const char* name() { return kRobotName; }
+  static const char* joint_name(int i) { return kJointNames[i]; }
+  static bool is_prismatic(int i) { return kJointTypes[i] == 'P'; }
+  static double position_lower(int i) { return kPositionLower[i]; }
+  static double position_upper(int i) { return kPositionUpper[i]; }
+  static double velocity_limit(int i) { return kVelocityLimit[i]; }
+  static double effort_limit(int i) { return kEffortLimit[i]; }
+  template <class T>
+  static void forward_kinematics(const T* q, T* pose) {
+    ::dyngen_models::puma560::forward_kinematics(q, pose);
+  }
+  template <class T>
+  static void jacobian(const T* q, T* J) {
+    ::dyngen_models::puma560::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+    ::dyngen_models::puma560::jacobian_dot_qd(q, qd, out);
+  }
+  template <class T>
+  static void mass_matrix(const T* q, T* B) {
+    ::dyngen_models::puma560::mass_matrix(q, B);
+  }
+  template <class T>
+  static void coriolis_matrix(const T* q, const T* qd, T* C) {
+    ::dyngen_models::puma560::coriolis_matrix(q, qd, C);
+  }
+  template <class T>
+  static void gravity(const T* q, T* g) {
+    ::dyngen_models::puma560::gravity(q, g);
+  }
+  template <class T>
+  static void friction(const T* qd, T* tau_f) {
+    ::dyngen_models::puma560::friction(qd, tau_f);
+  }
+  template <class T>
+  static void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::puma560::inverse_dynamics(q, qd, qdd, tau);
+  }
+  template <class T>
+  static void coriolis_vector(const T* q, const T* qd, T* c) {
+    ::dyngen_models::puma560::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void nonlinear_effects(const T* q, const T* qd, T* h) {
+    ::dyngen_models::puma560::nonlinear_effects(q, qd, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+    ::dyngen_models::puma560::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::puma560::regressor(q, qd, qdd, Y);
+  }
+  template <class T>
+  static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::puma560::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_parameters(const T* params, T* base) {
+    ::dyngen_models::puma560::base_parameters(params, base);
+  }
+  template <class T>
+  static T kinetic_energy(const T* q, const T* qd) {
+    return ::dyngen_models::puma560::kinetic_energy(q, qd);
+  }
+  template <class T>
+  static T potential_energy(const T* q) {
+    return ::dyngen_models::puma560::potential_energy(q);
+  }
+};
+
 
 }  // namespace puma560
 }  // namespace dyngen_models

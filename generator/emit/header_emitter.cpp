@@ -351,6 +351,50 @@ const Formulation& choose(std::vector<Formulation>& candidates, const FunctionWr
   return candidates[best];
 }
 
+/// "q, qd, B" from the parameter list "const T* q, const T* qd, T* B".
+std::string argument_names(const std::string& arguments) {
+  std::string names;
+  for (size_t start = 0; start < arguments.size();) {
+    const size_t comma = std::min(arguments.find(',', start), arguments.size());
+    const std::string argument = arguments.substr(start, comma - start);
+    names += (names.empty() ? "" : ", ") + argument.substr(argument.rfind(' ') + 1);
+    start = comma + 1;
+  }
+  return names;
+}
+
+/// `struct Model`: the namespace's functions and metadata as static members of one type, so that
+/// generic code (the runtime's algorithms, dyngen/model.hpp) takes a model as a template
+/// argument. Emitted after the functions, which its members call by qualified name.
+std::string model_struct(const std::vector<FunctionSummary>& functions,
+                         const std::string& qualified_namespace, int dof) {
+  std::string members;
+  for (const FunctionSummary& f : functions) {
+    std::vector<std::string> overloads{f.arguments};
+    if (f.takes_parameters) overloads.push_back("const T* params, " + f.arguments);
+    for (const std::string& arguments : overloads)
+      members += fmt::format(
+          "  template <class T>\n  static {0} {1}({2}) {{\n    {3}::{4}::{1}({5});\n  }}\n",
+          f.result, f.name, arguments, f.result == "void" ? "" : "return ", qualified_namespace,
+          argument_names(arguments));
+  }
+  return fmt::format(
+      "/// The model as a type, for generic code (dyngen's runtime algorithms take it as a\n"
+      "/// template argument): the functions above as static members, Model::mass_matrix(q, B).\n"
+      "struct Model {{\n"
+      "  static constexpr int kDof = {0};\n"
+      "  static int dof() {{ return kDof; }}\n"
+      "  static const char* name() {{ return kRobotName; }}\n"
+      "  static const char* joint_name(int i) {{ return kJointNames[i]; }}\n"
+      "  static bool is_prismatic(int i) {{ return kJointTypes[i] == 'P'; }}\n"
+      "  static double position_lower(int i) {{ return kPositionLower[i]; }}\n"
+      "  static double position_upper(int i) {{ return kPositionUpper[i]; }}\n"
+      "  static double velocity_limit(int i) {{ return kVelocityLimit[i]; }}\n"
+      "  static double effort_limit(int i) {{ return kEffortLimit[i]; }}\n"
+      "{1}}};\n\n",
+      dof, members);
+}
+
 std::vector<ex> joint_symbol_vector(const symbolic::SymbolTable& symbols, bool acceleration) {
   std::vector<ex> v;
   for (int i = 0; i < symbols.dof(); ++i)
@@ -447,13 +491,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       functions += fmt::format("{}template <class T>\n{} {}({}) {{\n{}}}\n\n", doc, result, name,
                                arguments, body);
     } else {
-      std::string call;
-      for (size_t start = 0; start < arguments.size();) {
-        const size_t comma = std::min(arguments.find(',', start), arguments.size());
-        const std::string argument = arguments.substr(start, comma - start);
-        call += ", " + argument.substr(argument.rfind(' ') + 1);
-        start = comma + 1;
-      }
+      const std::string call = ", " + argument_names(arguments);
       functions += fmt::format(
           "{0}/// `params`: the standard parameter vector (kNumParams, see kParamNames).\n"
           "template <class T>\n{1} {2}(const T* params, {3}) {{\n{4}}}\n\n"
@@ -871,6 +909,7 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         ops, true, "T");
   }
   clock.done("energies");
+  functions += model_struct(out.functions, qualified_namespace(robot, options), n);
 
   const std::map<std::string, std::string> values{
       {"version", DYNGEN_VERSION},
