@@ -12,6 +12,7 @@
 #include DYNGEN_EIGEN_HEADER
 #endif
 #include "dyngen/kinematics.hpp"
+#include "dyngen/model.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
 #include "model/robot_loader.hpp"
@@ -135,6 +136,43 @@ TEST_F(GeneratedModel, CoriolisVectorAndNonlinearEffectsMatchNewtonEuler) {
     Vector tau;
     model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
     EXPECT_TRUE(close(Vector(b * qdd + h_fused), tau)) << "state " << s;
+  }
+}
+
+// The header's struct Model and the runtime's ChainModel give the runtime's generic algorithms
+// (dyngen/model.hpp) the same model: one through the closed forms, one through Newton-Euler.
+TEST_F(GeneratedModel, ModelStructAgreesWithChainModel) {
+  const model::Model generated;
+  const dyngen::ChainModel numeric(chain_);
+  static_assert(model::Model::kDof == kDof, "Model::kDof is the robot's");
+  ASSERT_EQ(numeric.dof(), kDof);
+  for (int i = 0; i < kDof; ++i) {
+    EXPECT_EQ(generated.is_prismatic(i), numeric.is_prismatic(i));
+    EXPECT_EQ(generated.position_lower(i), model::kPositionLower[i]);
+    EXPECT_EQ(generated.effort_limit(i), model::kEffortLimit[i]);
+  }
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Eigen::VectorXd qx = q, qdx = qd, qddx = qdd;
+    EXPECT_TRUE(close(dyngen::mass_matrix(generated, q), dyngen::mass_matrix(numeric, qx)));
+    EXPECT_TRUE(close(dyngen::nonlinear_effects(generated, q, qd),
+                      dyngen::nonlinear_effects(numeric, qx, qdx)));
+    EXPECT_TRUE(close(dyngen::coriolis_vector(generated, q, qd),
+                      dyngen::coriolis_vector(numeric, qx, qdx)));
+    EXPECT_TRUE(close(dyngen::gravity(generated, q), dyngen::gravity(numeric, qx)));
+    EXPECT_TRUE(close(dyngen::friction(generated, qd), dyngen::friction(numeric, qdx)));
+    EXPECT_TRUE(close(dyngen::inverse_dynamics(generated, q, qd, qdd),
+                      dyngen::inverse_dynamics(numeric, qx, qdx, qddx)));
+    EXPECT_TRUE(close(dyngen::jacobian(generated, q), dyngen::jacobian(numeric, qx)));
+    // ChainModel's Jdot qd comes from the Newton-Euler forward recursion, exactly.
+    EXPECT_TRUE(close(dyngen::jacobian_dot_qd(generated, q, qd),
+                      dyngen::jacobian_dot_qd(numeric, qx, qdx)));
+    EXPECT_TRUE(
+        close(dyngen::tool_pose(generated, q).matrix(), dyngen::tool_pose(numeric, qx).matrix()));
+    const Eigen::Matrix<double, 1, 1> energy{dyngen::total_energy(generated, q, qd)},
+        expected_energy{dyngen::total_energy(numeric, qx, qdx)};
+    EXPECT_TRUE(close(energy, expected_energy));
   }
 }
 
