@@ -20,6 +20,22 @@ add_executable(test_runtime ${DYNGEN_RUNTIME_TESTS})
 target_link_libraries(test_runtime PRIVATE dyngen_test_support GTest::gtest_main dyngen_warnings)
 gtest_discover_tests(test_runtime TEST_PREFIX "runtime." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
+# The runtime's algorithms over a model (dyngen/model.hpp), one executable per file
+# (unit/algorithms_<topic>_test.cpp): they need only the runtime and the checked-in generated
+# headers (#include "generated/panda.hpp"), not the generator.
+file(GLOB DYNGEN_ALGORITHM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/algorithms_*_test.cpp)
+foreach(test_source IN LISTS DYNGEN_ALGORITHM_TESTS)
+  get_filename_component(test_name ${test_source} NAME_WE)
+  string(REGEX REPLACE "^algorithms_(.*)_test$" "\\1" topic ${test_name})
+  add_executable(test_algorithms_${topic} ${test_source})
+  target_include_directories(test_algorithms_${topic} PRIVATE ${PROJECT_SOURCE_DIR}
+                             ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_algorithms_${topic} PRIVATE dyngen_runtime GTest::gtest_main
+                        dyngen_warnings)
+  gtest_discover_tests(test_algorithms_${topic} TEST_PREFIX "algorithms.${topic}."
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endforeach()
+
 # Unit tests of the symbolic layer (exact checks against the seeds).
 file(GLOB DYNGEN_SYMBOLIC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/symbolic_*.cpp)
 if(DYNGEN_SYMBOLIC_TESTS)
