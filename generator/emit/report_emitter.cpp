@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "emit/latex_printer.hpp"
 #include "model/exact_number.hpp"
@@ -12,6 +13,7 @@
 #include "symbolic/kinematics.hpp"
 #include "symbolic/readable_trig.hpp"
 #include "symbolic/regressor.hpp"
+#include "symbolic/singularities.hpp"
 #include "symbolic/trig_reduce.hpp"
 
 namespace dyngen::emit {
@@ -67,7 +69,49 @@ class ReportWriter {
     return out;
   }
 
+  /// The singularities section: the square Jacobian's determinant, its factors, and the
+  /// conditions under which each vanishes.
+  std::string singularities(const std::optional<symbolic::JacobianDeterminant>& det, int n) const {
+    std::string out = "## Singularities\n\n";
+    if (!det)
+      return out + fmt::format(
+                       "The Jacobian has no square form ({} joints{}): singular configurations "
+                       "are those where J loses rank; the runtime's manipulability and "
+                       "singular-value tools find them numerically.\n\n",
+                       n, n > 6 ? ", redundant" : "");
+    const std::string label = det->matrix == "J_P" ? "\\det J_P" : "\\det J";
+    out += fmt::format(
+        "The determinant of {} (linear rows for {}), in factors. The arm is singular exactly where "
+        "one factor vanishes.\n\n",
+        det->matrix == "J"     ? std::string("the 6 x 6 Jacobian")
+        : det->matrix == "J_P" ? std::string("the square position Jacobian J_P")
+                               : "the square Jacobian of the " + det->matrix.substr(2),
+        det->reference_point);
+    out += fmt::format("$$\n{} = {}\n$$\n\n", label, latex_factors(*det));
+    if (det->factors.empty())
+      return out +
+             "The determinant does not depend on q: the arm has no singular configuration.\n\n";
+    out += "Singular where:\n\n";
+    for (const ex& f : det->factors)
+      out += fmt::format("- ${} = 0$\n", latex_.print(trig_.rewrite(f)));
+    return out + "\n";
+  }
+
  private:
+  /// constant (f_1) (f_2) ... with single-symbol factors unbracketed.
+  std::string latex_factors(const symbolic::JacobianDeterminant& det) const {
+    if (det.factors.empty()) return latex_.print(det.constant);
+    std::string text = det.constant == 1    ? ""
+                       : det.constant == -1 ? "-"
+                                            : latex_.print(det.constant) + " \\, ";
+    for (const ex& f : det.factors) {
+      const std::string factor = latex_.print(trig_.rewrite(f));
+      text += symbolic::term_count(f) > 1 ? "\\left(" + factor + "\\right)" : factor;
+      text += " ";
+    }
+    return text;
+  }
+
   std::string equation(const std::string& label, const ex& value) const {
     const size_t terms = symbolic::term_count(value);
     if (terms <= static_cast<size_t>(kTermsPerLine))
@@ -214,6 +258,8 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
                        "velocity ($J_O$); base-frame components.",
                        j, 6, n);
   done("report: Jacobian");
+  out += writer.singularities(symbolic::square_jacobian_determinant(robot, symbols), n);
+  done("report: singularities");
 
   const symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
   std::vector<Entry> b, c, g;

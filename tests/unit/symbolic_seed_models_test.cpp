@@ -12,6 +12,7 @@
 #include "symbolic/readable_trig.hpp"
 #include "symbolic/recursive_dynamics.hpp"
 #include "symbolic/regressor.hpp"
+#include "symbolic/singularities.hpp"
 #include "symbolic/trig_reduce.hpp"
 
 namespace dyngen::symbolic {
@@ -170,6 +171,57 @@ TEST(SymbolicSeedModels, AnthropomorphicArmPositionJacobianDeterminant) {
           << r << "," << c << ": " << jp(r, c);
   const ex det = trig_reduce(jp.determinant(), symbols);
   EXPECT_TRUE(trig_reduce(det + a2 * a3 * s3 * (a2 * c2 + a3 * c23), symbols).is_zero()) << det;
+}
+
+// The report's singularities: det J_P of the anthropomorphic arm in the seed's factors, elbow
+// s3 and shoulder a2 c2 + a3 c23 (seed 001, "Singolarita' di struttura portante"), the
+// constant -a2 a3; the PUMA 560's 6 x 6 determinant has the wrist factor s5, the elbow factor
+// d4 c3 - a3 s3 (up to a constant) and a shoulder factor; the 7-joint Panda has no square form.
+TEST(SymbolicSeedModels, SquareJacobianDeterminantInFactors) {
+  const symbol a2("a2"), a3("a3");
+  const model::RobotModel robot = anthropomorphic_arm(a2, a3);
+  const SymbolTable symbols(robot);
+  const auto det = square_jacobian_determinant(robot, symbols);
+  ASSERT_TRUE(det.has_value());
+  EXPECT_EQ(det->matrix, "J_P");
+  const ex s2 = symbols.joint(1).s, c2 = symbols.joint(1).c, s3 = symbols.joint(2).s,
+           c3 = symbols.joint(2).c;
+  const ex shoulder = a2 * c2 + a3 * (c2 * c3 - s2 * s3);
+  EXPECT_TRUE(trig_reduce(det->determinant + a2 * a3 * s3 * shoulder, symbols).is_zero());
+  ASSERT_EQ(det->factors.size(), 2u);
+  ex product = det->constant;
+  for (const ex& f : det->factors) product *= f;
+  EXPECT_TRUE(trig_reduce(product - det->determinant, symbols).is_zero());
+  // Each factor is one of the seed's, up to a constant.
+  const auto proportional = [&](const ex& f, const ex& g) {
+    const ex ratio = GiNaC::normal(trig_reduce(f, symbols) / trig_reduce(g, symbols));
+    return !ratio.has(s2) && !ratio.has(c2) && !ratio.has(s3) && !ratio.has(c3);
+  };
+  EXPECT_TRUE(proportional(det->factors[0], s3) || proportional(det->factors[1], s3));
+  EXPECT_TRUE(proportional(det->factors[0], shoulder) || proportional(det->factors[1], shoulder));
+
+  const model::RobotModel puma =
+      model::load_robot_yaml(std::string(DYNGEN_SOURCE_DIR) + "/robots/puma560.yaml");
+  const SymbolTable puma_symbols(puma);
+  const auto puma_det = square_jacobian_determinant(puma, puma_symbols);
+  ASSERT_TRUE(puma_det.has_value());
+  EXPECT_EQ(puma_det->matrix, "J");
+  ASSERT_EQ(puma_det->factors.size(), 3u);
+  const ex s5 = puma_symbols.joint(4).s, ps3 = puma_symbols.joint(2).s,
+           pc3 = puma_symbols.joint(2).c;
+  bool wrist = false, elbow = false;
+  for (const ex& f : puma_det->factors) {
+    wrist = wrist || (f - s5).is_zero() || (f + s5).is_zero();
+    // RTB's PUMA: a3 = 0.0203, d4 = 0.4318, so the elbow factor is 4318 c3 + 203 s3 up to sign
+    // and scale (d4 c3 - a3 s3 in the seed's frames, whose q3 differs by the sign of the axis).
+    elbow = elbow || GiNaC::normal(f / (4318 * pc3 + 203 * ps3)).info(GiNaC::info_flags::rational);
+  }
+  EXPECT_TRUE(wrist);
+  EXPECT_TRUE(elbow);
+
+  const model::RobotModel panda =
+      model::load_robot_yaml(std::string(DYNGEN_SOURCE_DIR) + "/robots/panda.yaml");
+  EXPECT_FALSE(square_jacobian_determinant(panda, SymbolTable(panda)).has_value());
 }
 
 // Bdot - 2C skew-symmetric symbolically for the anthropomorphic arm with symbolic masses,
