@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <sstream>
+
 #include "symbolic/kinematics.hpp"
 #include "symbolic/straight_line_program.hpp"
 #include "symbolic/trig_reduce.hpp"
@@ -160,6 +163,31 @@ std::optional<JacobianDeterminant> square_jacobian_determinant(const model::Robo
     else
       out.constant *= reduced;
   }
+  // factor() is free to return any sign and order (its modular methods may pick different
+  // evaluation points in different runs): each factor is made positive at a fixed generic point
+  // and they are ordered by size, then text, so that the report is the same bytes every run.
+  GiNaC::exmap generic_point;
+  for (int i = 0; i < n; ++i) {
+    const JointSymbols& j = symbols.joint(i);
+    generic_point[j.s] = GiNaC::numeric(3 + i, 17);
+    generic_point[j.c] = GiNaC::numeric(11 - i, 13);
+    generic_point[j.q] = GiNaC::numeric(5 + i, 19);
+  }
+  for (ex& f : out.factors) {
+    const ex at = GiNaC::evalf(f.subs(generic_point));
+    if (GiNaC::is_a<GiNaC::numeric>(at) && GiNaC::ex_to<GiNaC::numeric>(at).is_negative()) {
+      f = (-f).expand();
+      out.constant = -out.constant;
+    }
+  }
+  std::sort(out.factors.begin(), out.factors.end(), [](const ex& a, const ex& b) {
+    const size_t na = a.nops(), nb = b.nops();
+    if (na != nb) return na < nb;
+    std::ostringstream ta, tb;
+    ta << a;
+    tb << b;
+    return ta.str() < tb.str();
+  });
   return out;
 }
 
