@@ -1,0 +1,96 @@
+// Forward dynamics over any Model (dyngen/model.hpp): the joint accelerations the torques produce.
+//
+// Seed 000, "DINAMICA DIRETTA E DINAMICA INVERSA", "Dinamica diretta con Lagrange":
+//   qdd = B^-1(q) (tau - tau'),
+//   tau'(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) + J^T(q) h_e
+// The model's nonlinear_effects() is exactly C qd + F_v qd + f_s(qd) + g, so only J^T h_e is added
+// here, and only when h_e != 0 (the Jacobian costs about as much as B for a generated model).
+//
+// B is symmetric positive definite for any physical parameter set (it is the kinetic-energy
+// metric, seed 000 "Energia cinetica totale", T = 1/2 qd^T B qd > 0 for qd != 0), so it is factored
+// by Cholesky (LLT), never inverted: the solve is O(n^3/6) and backward stable. Parameters that
+// are not physically consistent (e.g. identified ones) can make B indefinite; LLT then reports
+// failure and the pivoting LDL^T is used instead, which still solves any non-singular B.
+//
+// For a generated model (fixed kDof) every temporary is a fixed-size Eigen object on the stack: no
+// heap allocation per call. ChainModel (kDof = Eigen::Dynamic) allocates.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <type_traits>
+#include <utility>
+
+#include "dyngen/model.hpp"
+
+namespace dyngen {
+
+namespace detail {
+
+/// Whether Model has the generated headers' fused mass_matrix_and_nonlinear_effects(q, qd, B, h),
+/// which shares the common subexpressions of B and h (ChainModel does not have it).
+template <class Model, class = void>
+struct HasFusedMassMatrixAndNonlinearEffects : std::false_type {};
+template <class Model>
+struct HasFusedMassMatrixAndNonlinearEffects<
+    Model, std::void_t<decltype(std::declval<const Model&>().mass_matrix_and_nonlinear_effects(
+               std::declval<const double*>(), std::declval<const double*>(),
+               std::declval<double*>(), std::declval<double*>()))>> : std::true_type {};
+
+/// B(q) and h = C qd + F_v qd + f_s(qd) + g into B and h (already sized n x n and n).
+template <class Model>
+void mass_matrix_and_nonlinear_effects(const Model& model, const JointVector<Model>& q,
+                                       const JointVector<Model>& qd, JointMatrix<Model>& B,
+                                       JointVector<Model>& h) {
+  if constexpr (HasFusedMassMatrixAndNonlinearEffects<Model>::value) {
+    model.mass_matrix_and_nonlinear_effects(q.data(), qd.data(), B.data(), h.data());
+  } else {
+    model.mass_matrix(q.data(), B.data());
+    model.nonlinear_effects(q.data(), qd.data(), h.data());
+  }
+}
+
+/// x = B^-1 rhs by Cholesky, falling back to LDL^T if B is not (numerically) positive definite.
+template <class Model>
+JointVector<Model> solve_mass_matrix(const JointMatrix<Model>& B, const JointVector<Model>& rhs) {
+  const Eigen::LLT<JointMatrix<Model>> llt(B);
+  if (llt.info() == Eigen::Success) return llt.solve(rhs);
+  return Eigen::LDLT<JointMatrix<Model>>(B).solve(rhs);
+}
+
+}  // namespace detail
+
+/// Joint accelerations qdd (rad/s^2 or m/s^2) for the torques/forces tau at the state (q, qd):
+///   qdd = B^-1 (tau - C qd - F_v qd - f_s(qd) - g - J^T h_e)          (seed 000, "Dinamica
+///   diretta")
+/// `tool_wrench` h_e = [f; mu]: force (N) then moment (N m, about the tool-frame origin),
+/// base-frame components, exerted *by the tool on the environment*
+/// (InverseDynamicsOptions::tool_wrench's convention, so forward_dynamics inverts inverse_dynamics
+/// with the same wrench). No heap for a fixed-size model.
+template <class Model>
+JointVector<Model> forward_dynamics(const Model& model, const JointVector<Model>& q,
+                                    const JointVector<Model>& qd, const JointVector<Model>& tau,
+                                    const Vector6& tool_wrench = Vector6::Zero()) {
+  const int n = model.dof();
+  JointMatrix<Model> B(n, n);
+  JointVector<Model> h(n);
+  detail::mass_matrix_and_nonlinear_effects(model, q, qd, B, h);
+  JointVector<Model> rhs = tau - h;
+  // Exact zero test: a wrench that is not applied costs nothing; any non-zero one is applied.
+  if (!tool_wrench.isZero(0.0)) rhs.noalias() -= jacobian(model, q).transpose() * tool_wrench;
+  return detail::solve_mass_matrix<Model>(B, rhs);
+}
+
+/// The torques/forces the joints need for the motion (q, qd, qdd) against the wrench h_e (same
+/// convention as forward_dynamics): tau = B qdd + C qd + F_v qd + f_s(qd) + g + J^T h_e, the
+/// inverse of forward_dynamics. Without a wrench it is model.inverse_dynamics().
+template <class Model>
+JointVector<Model> inverse_dynamics(const Model& model, const JointVector<Model>& q,
+                                    const JointVector<Model>& qd, const JointVector<Model>& qdd,
+                                    const Vector6& tool_wrench) {
+  JointVector<Model> tau = inverse_dynamics(model, q, qd, qdd);
+  if (!tool_wrench.isZero(0.0)) tau.noalias() += jacobian(model, q).transpose() * tool_wrench;
+  return tau;
+}
+
+}  // namespace dyngen
