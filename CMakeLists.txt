@@ -33,13 +33,16 @@ if(PROJECT_IS_TOP_LEVEL)
   add_subdirectory(bench EXCLUDE_FROM_ALL)
 endif()
 
-# cmake --install: bin/dyngen, share/dyngen/templates, the runtime's headers and library, and
+# cmake --install: bin/dyngen (and bin/dyngen-plot), share/dyngen/templates, the runtime's headers and library, and
 # the CMake package (lib/cmake/dyngen) with dyngen::dyngen, dyngen::runtime, dyngen_add_model.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(DYNGEN_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dyngen)
 set(DYNGEN_INSTALL_TEMPLATE_DIR ${CMAKE_INSTALL_DATADIR}/dyngen/templates)
 install(TARGETS dyngen EXPORT dyngenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(PROJECT_IS_TOP_LEVEL)
+  install(TARGETS dyngen-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(TARGETS dyngen_runtime EXPORT dyngenTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -8,3 +8,13 @@ target_include_directories(dyngen_runtime PUBLIC
 target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:dyngen_warnings>)
 set_target_properties(dyngen_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(dyngen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# dyngen-plot: manipulability ellipses of a planar arm along a joint-space line, as SVG
+# (dyngen/ellipse_svg.hpp). dyngen's own tool: not built by default under add_subdirectory().
+if(PROJECT_IS_TOP_LEVEL)
+  add_executable(dyngen-plot tools/dyngen_plot.cpp)
+else()
+  add_executable(dyngen-plot EXCLUDE_FROM_ALL tools/dyngen_plot.cpp)
+endif()
+target_link_libraries(dyngen-plot PRIVATE dyngen_runtime dyngen_warnings)
+set_target_properties(dyngen-plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

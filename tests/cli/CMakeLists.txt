@@ -60,3 +60,9 @@ foreach(urdf IN LISTS DYNGEN_SAMPLE_URDFS)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_convert.cmake)
   endif()
 endforeach()
+
+# dyngen-plot (runtime/tools): manipulability ellipses of a planar arm as SVG; bad arguments exit 2.
+add_test(NAME cli.dyngen_plot
+  COMMAND ${CMAKE_COMMAND} -DDYNGEN_PLOT=$<TARGET_FILE:dyngen-plot>
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/dyngen_plot
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_dyngen_plot.cmake)

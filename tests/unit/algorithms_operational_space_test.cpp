@@ -1,0 +1,263 @@
+// The operational-space model (dyngen/operational_space.hpp) against its defining identities
+// (seed 000, "Modello dinamico nello spazio operativo"): on the redundant Panda (7 joints, 6- and
+// 3-dimensional tasks), on the non-redundant PUMA 560 (square 6 x 6 J, where the seed's
+// "manipolatore non ridondante" closed forms B_A = J^-T B J^-1, g_A = J^-T g must hold), and on
+// the seed's planar two-link arm.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "dyngen/operational_space.hpp"
+#include "generated/panda.hpp"
+#include "generated/planar2.hpp"
+#include "generated/puma560.hpp"
+#include "unit/runtime_test_chains.hpp"
+
+namespace dyngen::test {
+namespace {
+
+using Panda = dyngen_models::panda::Model;
+using Puma = dyngen_models::puma560::Model;
+using Planar2 = dyngen_models::planar2::Model;
+
+constexpr int kStates = 40;
+constexpr double kTol = 1e-9;
+
+/// A random joint vector inside the model's position limits (or [-pi, pi] without limits).
+template <class Model>
+JointVector<Model> random_q(const Model& model, Random& rng) {
+  JointVector<Model> q = zero_joint_vector(model);
+  for (int i = 0; i < model.dof(); ++i) {
+    const double lo = std::max(model.position_lower(i), -kPi);
+    const double hi = std::min(model.position_upper(i), kPi);
+    q[i] = rng.uniform(lo, hi);
+  }
+  return q;
+}
+
+template <class Model>
+JointVector<Model> random_vector(const Model& model, Random& rng, double half_width) {
+  JointVector<Model> v = zero_joint_vector(model);
+  for (int i = 0; i < model.dof(); ++i) v[i] = rng.uniform(-half_width, half_width);
+  return v;
+}
+
+/// 1 / condition number of J (0 at a singularity).
+template <class Derived>
+double inverse_condition(const Eigen::MatrixBase<Derived>& J) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd{Eigen::MatrixXd(J)};
+  const auto& s = svd.singularValues();
+  return s[s.size() - 1] / s[0];
+}
+
+/// Joint accelerations of the model under tau (no contact): B qdd = tau - h, by LLT.
+template <class Model>
+JointVector<Model> joint_acceleration(const Model& model, const JointVector<Model>& q,
+                                      const JointVector<Model>& qd, const JointVector<Model>& tau) {
+  const Eigen::Matrix<double, Model::kDof, Model::kDof> B = mass_matrix(model, q);
+  return B.llt().solve(tau - nonlinear_effects(model, q, qd));
+}
+
+/// Worst relative error seen by a test, printed at its end (the report's numbers).
+struct Worst {
+  const char* what;
+  double value = 0.0;
+  void see(double actual) { value = std::max(value, actual); }
+  template <class A, class E>
+  void see(const Eigen::MatrixBase<A>& actual, const Eigen::MatrixBase<E>& expected) {
+    const double scale = std::max(expected.template lpNorm<Eigen::Infinity>(), 1e-300);
+    see((actual - expected).template lpNorm<Eigen::Infinity>() / scale);
+  }
+  ~Worst() { std::cout << "[ measured ] " << what << ": " << value << "\n"; }
+};
+
+/// The identities every operational-space model satisfies, redundant or not, at random states.
+template <class Model, int M>
+void expect_operational_space_identities(const Model& model, const TaskRows<M>& rows, unsigned seed,
+                                         const char* name) {
+  Random rng(seed);
+  const int n = model.dof();
+  Worst consistency{name}, null_space{"  null-space torques change of J qdd + Jdot qd"},
+      weighted{"  B-orthogonality of Jbar to null(J)"}, tracking{"  task-space ID tracking"},
+      reproduce{"  task-space ID with tau_0 = joint torque"};
+  for (int k = 0; k < kStates; ++k) {
+    const JointVector<Model> q = random_q(model, rng), qd = random_vector(model, rng, 1.0);
+    const auto J = task_jacobian(model, q, rows);
+    if (inverse_condition(J) < 1e-3) continue;  // away from the task's singularities
+    SCOPED_TRACE(::testing::Message() << "q = " << q.transpose() << ", qd = " << qd.transpose());
+    const auto os = operational_space(model, q, qd, rows);
+    const TaskMatrix<M> I_m = TaskMatrix<M>::Identity();
+
+    // Jbar is a right inverse of J, and Jbar^T a generalised inverse of J^T (both Penrose
+    // conditions that do not need symmetry): J^T Jbar^T J^T = J^T, Jbar^T J^T Jbar^T = Jbar^T.
+    EXPECT_TRUE(near_relative(os.J * os.Jbar, I_m, kTol));
+    consistency.see(os.J * os.Jbar, I_m);
+    const auto JbarT = os.Jbar_transpose();
+    EXPECT_TRUE(near_relative(os.J.transpose() * JbarT * os.J.transpose(), os.J.transpose(), kTol));
+    EXPECT_TRUE(near_relative(JbarT * os.J.transpose() * JbarT, JbarT, kTol));
+    // B_A is symmetric positive definite.
+    EXPECT_TRUE(near_relative(os.B_A, os.B_A.transpose(), 1e-14));
+    EXPECT_EQ(Eigen::LLT<TaskMatrix<M>>(os.B_A).info(), Eigen::Success);
+
+    // Dynamically consistent: Jbar is the B-weighted right inverse, so Jbar x is B-orthogonal to
+    // every joint velocity in null(J) (the weighted minimum-norm solution, seed 001 "Manipolatori
+    // ridondanti" with W = B).
+    const JointMatrix<Model> B = mass_matrix(model, q);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(os.J), Eigen::ComputeFullV);
+    for (int j = M; j < n; ++j) {
+      const Eigen::VectorXd z = svd.matrixV().col(j);  // J z = 0
+      const double b_orthogonality =
+          (z.transpose() * B * os.Jbar).template lpNorm<Eigen::Infinity>() / B.norm();
+      EXPECT_LT(b_orthogonality, kTol);
+      weighted.see(b_orthogonality);
+    }
+
+    // Null-space torques produce no task acceleration: J qdd + Jdot qd is the same with and
+    // without N tau_0, while qdd itself changes (the internal motion is there).
+    const JointVector<Model> tau = random_vector(model, rng, 50.0),
+                             tau_0 = random_vector(model, rng, 50.0);
+    const auto Jdot_qd = task_jacobian_dot_qd(model, q, qd, rows);
+    const JointVector<Model> qdd = joint_acceleration(model, q, qd, tau);
+    const JointVector<Model> qdd_0 =
+        joint_acceleration(model, q, qd, JointVector<Model>(tau + os.N * tau_0));
+    const TaskVector<M> xdd = os.J * qdd + Jdot_qd;
+    EXPECT_TRUE(near_relative(TaskVector<M>(os.J * qdd_0 + Jdot_qd), xdd, kTol));
+    null_space.see(TaskVector<M>(os.J * qdd_0 + Jdot_qd), xdd);
+    if (n > M) {
+      EXPECT_GT((qdd_0 - qdd).norm(), 1e-3 * qdd.norm());
+    }
+
+    // Task-space inverse dynamics tracks the commanded task acceleration, whatever tau_0.
+    TaskVector<M> xdd_d(M);
+    for (int i = 0; i < M; ++i) xdd_d[i] = rng.uniform(-3, 3);
+    const JointVector<Model> tau_task = task_space_inverse_dynamics(os, xdd_d, tau_0);
+    const TaskVector<M> achieved = os.J * joint_acceleration(model, q, qd, tau_task) + Jdot_qd;
+    EXPECT_TRUE(near_relative(achieved, xdd_d, kTol));
+    tracking.see(achieved, xdd_d);
+
+    // With tau_0 = the joint-space torque of any qdd, the task-space inverse dynamics for the
+    // xdd it produces returns that torque exactly: J^T Jbar^T tau + N tau = tau (seed: "gamma_A =
+    // Jbar^T (B qdd + C qd + g)"). This needs mu to carry the same velocity torques as the model.
+    const JointVector<Model> tau_joint = inverse_dynamics(model, q, qd, qdd);
+    const JointVector<Model> tau_back = task_space_inverse_dynamics(os, xdd, tau_joint);
+    EXPECT_TRUE(near_relative(tau_back, tau_joint, kTol));
+    reproduce.see(tau_back, tau_joint);
+  }
+}
+
+TEST(OperationalSpace, PandaFullTaskIdentities) {
+  expect_operational_space_identities(Panda{}, kFullTask, 11, "Panda 6x7: |J Jbar - I|");
+}
+
+TEST(OperationalSpace, PandaPositionTaskIdentities) {
+  expect_operational_space_identities(Panda{}, kPositionTask, 12, "Panda 3x7: |J Jbar - I|");
+}
+
+TEST(OperationalSpace, PumaFullTaskIdentities) {
+  expect_operational_space_identities(Puma{}, kFullTask, 13, "PUMA 6x6: |J Jbar - I|");
+}
+
+TEST(OperationalSpace, ChainModelPositionTaskIdentities) {
+  // A spatial 5-joint random chain through ChainModel (kDof = Eigen::Dynamic): the templates work
+  // for dynamic sizes too.
+  Random rng(14);
+  const ChainModel model(random_chain(rng, "RRPRR"));
+  expect_operational_space_identities(model, kPositionTask, 15, "ChainModel 3x5: |J Jbar - I|");
+}
+
+/// The seed's "manipolatore non ridondante" closed forms for a square J:
+///   B_A = J^-T B J^-1,  C_A xd = J^-T C qd - B_A Jdot qd,  g_A = J^-T g,  N = 0,
+/// and task-space inverse dynamics = joint-space inverse dynamics at qdd = J^-1 (xdd - Jdot qd).
+template <class Model, int M>
+void expect_non_redundant_closed_forms(const Model& model, const TaskRows<M>& rows, unsigned seed,
+                                       const char* name) {
+  static_assert(M == Model::kDof, "a square task Jacobian");
+  Random rng(seed);
+  Worst mass{name}, velocity{"  mu (C qd + tau_f term) vs J^-T (C qd + tau_f) - B_A Jdot qd"},
+      grav{"  g_A vs J^-T g"}, id{"  task-space ID vs joint-space ID"};
+  int checked = 0;
+  for (int k = 0; k < kStates; ++k) {
+    const JointVector<Model> q = random_q(model, rng), qd = random_vector(model, rng, 1.0);
+    const auto J = task_jacobian(model, q, rows);
+    if (inverse_condition(J) < 1e-3) continue;
+    ++checked;
+    SCOPED_TRACE(::testing::Message() << "q = " << q.transpose() << ", qd = " << qd.transpose());
+    const auto os = operational_space(model, q, qd, rows);
+    const Eigen::Matrix<double, M, M> Jm = os.J;
+    const Eigen::PartialPivLU<Eigen::Matrix<double, M, M>> lu(Jm), luT(Jm.transpose());
+    const Eigen::Matrix<double, M, M> B = mass_matrix(model, q);
+    // J^-T B J^-1 = (J^-T (J^-T B)^T)^T ... written with solves only.
+    const Eigen::Matrix<double, M, M> JmT_B = luT.solve(B);                         // J^-T B
+    const Eigen::Matrix<double, M, M> expected_B_A = luT.solve(JmT_B.transpose());  // J^-T B J^-1
+    EXPECT_TRUE(near_relative(os.B_A, expected_B_A, kTol));
+    mass.see(os.B_A, expected_B_A);
+
+    const TaskVector<M> Jdot_qd = task_jacobian_dot_qd(model, q, qd, rows);
+    const JointVector<Model> c = coriolis_vector(model, q, qd), tau_f = friction(model, qd);
+    const TaskVector<M> expected_mu = luT.solve(c + tau_f) - os.B_A * Jdot_qd;
+    EXPECT_TRUE(near_relative(os.mu, expected_mu, kTol));
+    velocity.see(os.mu, expected_mu);
+    // The seed's own C_A xd (no friction) is mu without the friction torques' share.
+    EXPECT_TRUE(near_relative(TaskVector<M>(os.mu - luT.solve(tau_f)),
+                              TaskVector<M>(luT.solve(c) - os.B_A * Jdot_qd), kTol));
+    const TaskVector<M> expected_g_A = luT.solve(gravity(model, q));
+    EXPECT_TRUE(near_relative(os.g_A, expected_g_A, kTol));
+    grav.see(os.g_A, expected_g_A);
+    EXPECT_LT(os.N.template lpNorm<Eigen::Infinity>(), kTol);
+    EXPECT_TRUE(near_relative(os.Jbar, TaskMatrix<M>(lu.solve(TaskMatrix<M>::Identity())), kTol));
+
+    TaskVector<M> xdd;
+    for (int i = 0; i < M; ++i) xdd[i] = rng.uniform(-3, 3);
+    const JointVector<Model> qdd = lu.solve(xdd - Jdot_qd);
+    const JointVector<Model> expected_tau = inverse_dynamics(model, q, qd, qdd);
+    const JointVector<Model> tau = task_space_inverse_dynamics(os, xdd);
+    EXPECT_TRUE(near_relative(tau, expected_tau, kTol));
+    id.see(tau, expected_tau);
+  }
+  EXPECT_GT(checked, kStates / 2);
+}
+
+TEST(OperationalSpace, PumaNonRedundantClosedForms) {
+  expect_non_redundant_closed_forms(Puma{}, kFullTask, 21, "PUMA 6x6: B_A vs J^-T B J^-1");
+}
+
+TEST(OperationalSpace, Planar2NonRedundantClosedForms) {
+  expect_non_redundant_closed_forms(Planar2{}, kPlanarPositionTask, 22,
+                                    "planar2 2x2: B_A vs J^-T B J^-1");
+}
+
+TEST(OperationalSpace, ExplicitJacobianEqualsRows) {
+  // The general overload with J and Jdot qd given (e.g. an analytical Jacobian) is the one the
+  // TaskRows overload calls: same result for the same rows.
+  const Panda model;
+  Random rng(31);
+  const JointVector<Panda> q = random_q(model, rng), qd = random_vector(model, rng, 1.0);
+  const Jacobian<Panda> J = jacobian(model, q);
+  const Vector6 a = jacobian_dot_qd(model, q, qd);
+  const auto from_rows = operational_space(model, q, qd, kPositionTask);
+  const auto given = operational_space(model, q, qd, J.topRows<3>(), a.head<3>());
+  EXPECT_TRUE(near_relative(given.B_A, from_rows.B_A, 1e-14));
+  EXPECT_TRUE(near_relative(given.mu, from_rows.mu, 1e-14));
+  EXPECT_TRUE(near_relative(given.N, from_rows.N, 1e-14));
+}
+
+TEST(OperationalSpace, RejectsImpossibleTasks) {
+  const Planar2 model;
+  const JointVector<Planar2> qd = JointVector<Planar2>::Zero();
+  // Six task dimensions for two joints.
+  EXPECT_THROW(operational_space(model, JointVector<Planar2>(0.1, 0.5), qd, kFullTask),
+               std::invalid_argument);
+  // Stretched arm (q2 = 0): J = [[0, 0], [2, 1]] loses the radial direction.
+  EXPECT_THROW(operational_space(model, JointVector<Planar2>(0.0, 0.0), qd, kPlanarPositionTask),
+               std::domain_error);
+  EXPECT_THROW(task_jacobian(model, JointVector<Planar2>(0.0, 0.0), TaskRows<1>{{6}}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dyngen::test
