@@ -1,0 +1,223 @@
+// Orientation errors for inverse kinematics (seed 001, "Considerazioni sull'errore di
+// orientamento"): ZYZ Euler angles, angle-axis and unit quaternion, each with the matrix that
+// turns the geometric Jacobian into the Jacobian of its error dynamics. Header-only, Eigen only.
+//
+// For every variant the error e = [e_P; e_O] (e_P = p_d - p) obeys, to first order,
+//   edot = xdot_e - E J qdot                                                            (*)
+// with J the geometric Jacobian (model.hpp), E a 6x6 block-diagonal map and xdot_e a
+// feed-forward from the desired twist [pdot_d; omega_d] (seed, "Dinamica dell'errore"):
+//   ZYZ:         e_O = phi_d - phi,  E = diag(I, T(phi)^-1),  xdot_e = [pdot_d; T(phi_d)^-1
+//   omega_d]
+//                (E J = J_A, the analytical Jacobian; omega = T(phi) phidot)
+//   angle-axis:  e_O = 1/2 (n x n_d + s x s_d + a x a_d),  E = diag(I, L),
+//                xdot_e = [pdot_d; L^T omega_d]   (seed: edot_O = L^T omega_d - L omega)
+//   quaternion:  e_O = eta eps_d - eta_d eps - S(eps_d) eps,  E = diag(I, L_Q),
+//                xdot_e = [pdot_d; L_Q^T omega_d],  L_Q = 1/2 (eta~ I + S(eps~))
+//                (Siciliano, Sciavicco, Villani, Oriolo, "Robotics", 2009, eq. 3.91: the seed
+//                stops at angle-axis. e_O = eps~ is the vector part of Q~ = Q_d * Q^-1, and
+//                d/dt Q~ = 1/2 [0; omega_d] * Q~ - 1/2 Q~ * [0; omega] gives exactly
+//                edot_O = L_Q^T omega_d - L_Q omega, the same shape as the seed's angle-axis L.
+//                Siciliano's eq. 3.93 takes E = I instead, i.e. edot_O ~ omega_d - omega; the
+//                exact L_Q (= I/2 at convergence) makes the error dynamics edot + K e = 0 hold
+//                with the stated K, and the position-level iteration a true Newton step.)
+// so that the inverse kinematics algorithms (inverse_kinematics.hpp) are written once on
+// (e, E J, xdot_e).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+
+namespace dyngen {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+/// Skew-symmetric S(v), S(v) w = v x w.
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+// ---- ZYZ Euler angles ---------------------------------------------------------------------------
+
+/// R = Rz(phi) Ry(theta) Rz(psi), angles = [phi, theta, psi] (rad).
+inline Eigen::Matrix3d rotation_from_euler_zyz(const Eigen::Vector3d& angles) {
+  return (Eigen::AngleAxisd(angles(0), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(angles(1), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(angles(2), Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+/// [phi, theta, psi] with theta in [0, pi] (seed 001, "Polso ZYZ"):
+///   phi = Atan2(r23, r13), theta = Atan2(sqrt(r13^2 + r23^2), r33), psi = Atan2(r32, -r31).
+/// (The seed's transcription reads Atan2(r32, r31); -r31 is the correct one for theta in (0, pi):
+/// r31 = -s_theta c_psi.) At theta = 0 or pi (representation singularity) phi + psi or phi - psi
+/// is determined only; this returns psi = 0 there.
+inline Eigen::Vector3d euler_zyz_from_rotation(const Eigen::Matrix3d& R) {
+  const double s_theta = std::hypot(R(0, 2), R(1, 2));
+  const double theta = std::atan2(s_theta, R(2, 2));
+  if (s_theta < 1e-12) {
+    // R = Rz(phi + psi) (theta = 0) or Rz(phi - psi) Ry(pi) (theta = pi): in both r12 = -sin and
+    // r22 = cos of that angle, all of which goes to phi.
+    return {std::atan2(-R(0, 1), R(1, 1)), theta, 0.0};
+  }
+  return {std::atan2(R(1, 2), R(0, 2)), theta, std::atan2(R(2, 1), -R(2, 0))};
+}
+
+/// T(phi) with omega = T(phi) phidot for ZYZ angles (Siciliano et al. eq. 3.64): the columns are
+/// z, the rotated y' and the twice-rotated z'' axes. det T = -sin(theta): singular at theta = 0,
+/// pi.
+inline Eigen::Matrix3d euler_zyz_rate_matrix(const Eigen::Vector3d& angles) {
+  const double cp = std::cos(angles(0)), sp = std::sin(angles(0));
+  const double ct = std::cos(angles(1)), st = std::sin(angles(1));
+  Eigen::Matrix3d T;
+  T << 0, -sp, cp * st, 0, cp, sp * st, 1, 0, ct;
+  return T;
+}
+
+/// Analytical Jacobian J_A = T_A(phi)^-1 J, T_A = diag(I, T(phi)) (seed 001: e = x_d - x,
+/// edot = xdot_d - J_A qdot, with x = [p; phi]). J: 6 x n geometric Jacobian.
+template <class Derived>
+typename Derived::PlainObject analytical_jacobian_zyz(const Eigen::MatrixBase<Derived>& J,
+                                                      const Eigen::Vector3d& angles) {
+  typename Derived::PlainObject JA = J;
+  JA.template bottomRows<3>() =
+      euler_zyz_rate_matrix(angles).inverse() * J.template bottomRows<3>();
+  return JA;
+}
+
+/// Wraps an angle to (-pi, pi].
+inline double wrap_angle(double a) {
+  const double two_pi = 2.0 * M_PI;
+  a = std::fmod(a + M_PI, two_pi);
+  if (a <= 0.0) a += two_pi;
+  return a - M_PI;
+}
+
+/// e_O = phi_d - phi for ZYZ angles of R and R_d, phi and psi differences wrapped to (-pi, pi]
+/// (theta lies in [0, pi] and needs no wrapping).
+inline Eigen::Vector3d euler_zyz_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
+  const Eigen::Vector3d d = euler_zyz_from_rotation(R_d) - euler_zyz_from_rotation(R);
+  return {wrap_angle(d(0)), d(1), wrap_angle(d(2))};
+}
+
+// ---- Angle-axis -------------------------------------------------------------------------------
+
+/// e_O = 1/2 (n x n_d + s x s_d + a x a_d) = r sin(theta), where R_d R^T = R(theta, r)
+/// (seed 001: the mutual orientation, not R_d - R, which is not in SO(3)). R = [n s a].
+inline Eigen::Vector3d angle_axis_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
+  return 0.5 *
+         (R.col(0).cross(R_d.col(0)) + R.col(1).cross(R_d.col(1)) + R.col(2).cross(R_d.col(2)));
+}
+
+/// L = -1/2 (S(n_d) S(n) + S(s_d) S(s) + S(a_d) S(a)) (seed 001), with
+/// edot_O = L^T omega_d - L omega. L = I at R = R_d and is invertible while the rotation angle
+/// between R and R_d stays below pi/2 (Siciliano et al., sec. 3.7.3); beyond it the angle-axis
+/// algorithms rely on damping (inverse_kinematics.hpp).
+inline Eigen::Matrix3d angle_axis_error_matrix(const Eigen::Matrix3d& R,
+                                               const Eigen::Matrix3d& R_d) {
+  return -0.5 * (skew(R_d.col(0)) * skew(R.col(0)) + skew(R_d.col(1)) * skew(R.col(1)) +
+                 skew(R_d.col(2)) * skew(R.col(2)));
+}
+
+// ---- Unit quaternion --------------------------------------------------------------------------
+
+/// e_O = eta(R) eps_d - eta_d eps(R) - S(eps_d) eps(R), the vector part of Q_d * Q^-1
+/// (Siciliano et al. eq. 3.91). Q and -Q are the same rotation: the sign of Q is chosen so that
+/// the scalar part of Q_d * Q^-1, eta eta_d + eps^T eps_d, is >= 0, i.e. the error describes the
+/// shorter of the two rotations (|angle| <= pi) and vanishes only at R = R_d with the
+/// convergent sign.
+inline Eigen::Vector3d quaternion_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
+  Eigen::Quaterniond Q(R), Qd(R_d);
+  if (Q.w() * Qd.w() + Q.vec().dot(Qd.vec()) < 0.0) Q.coeffs() = -Q.coeffs();
+  return Q.w() * Qd.vec() - Qd.w() * Q.vec() - Qd.vec().cross(Q.vec());
+}
+
+/// L_Q = 1/2 (eta~ I + S(eps~)) with edot_O = L_Q^T omega_d - L_Q omega for the quaternion error
+/// (see the top of this file); eta~ = eta eta_d + eps^T eps_d >= 0 is the scalar part of
+/// Q_d * Q^-1 (sign chosen as in quaternion_error), eps~ = quaternion_error(R, R_d).
+/// det L_Q = eta~ / 8: singular only at a rotation angle of exactly pi.
+inline Eigen::Matrix3d quaternion_error_matrix(const Eigen::Matrix3d& R,
+                                               const Eigen::Matrix3d& R_d) {
+  const Eigen::Quaterniond Q(R), Qd(R_d);
+  const double eta = std::abs(Q.w() * Qd.w() + Q.vec().dot(Qd.vec()));
+  return 0.5 * (eta * Eigen::Matrix3d::Identity() + skew(quaternion_error(R, R_d)));
+}
+
+// ---- Unified error kinematics -----------------------------------------------------------------
+
+enum class OrientationError {
+  kEulerZyz,   ///< e_O = phi_d - phi with the analytical Jacobian (representation singular at
+               ///< theta = 0, pi: avoid targets and paths there)
+  kAngleAxis,  ///< e_O = 1/2 (n x n_d + s x s_d + a x a_d) with L
+  kQuaternion  ///< e_O = eta eps_d - eta_d eps - S(eps_d) eps with L_Q
+};
+
+/// e, E and xdot_e of (*) above for the tool pose `current` and the desired pose and twist.
+struct ErrorKinematics {
+  Eigen::Matrix<double, 6, 1> error;        ///< [e_P; e_O]
+  Matrix6 jacobian_map;                     ///< E: the error Jacobian is E J
+  Eigen::Matrix<double, 6, 1> feedforward;  ///< xdot_e from [pdot_d; omega_d]
+};
+
+/// The error kinematics of `type` at the pose `current`, for the desired pose and twist
+/// [pdot_d; omega_d] (base frame; zero for a fixed target).
+inline ErrorKinematics error_kinematics(const Eigen::Isometry3d& current,
+                                        const Eigen::Isometry3d& desired,
+                                        const Eigen::Matrix<double, 6, 1>& desired_twist,
+                                        OrientationError type) {
+  const Eigen::Matrix3d R = current.linear(), Rd = desired.linear();
+  ErrorKinematics k;
+  k.error.head<3>() = desired.translation() - current.translation();
+  k.jacobian_map.setIdentity();
+  k.feedforward = desired_twist;
+  switch (type) {
+    case OrientationError::kEulerZyz: {
+      const Eigen::Vector3d phi = euler_zyz_from_rotation(R);
+      const Eigen::Vector3d phi_d = euler_zyz_from_rotation(Rd);
+      k.error.tail<3>() = euler_zyz_error(R, Rd);
+      k.jacobian_map.bottomRightCorner<3, 3>() = euler_zyz_rate_matrix(phi).inverse();
+      k.feedforward.tail<3>() = euler_zyz_rate_matrix(phi_d).inverse() * desired_twist.tail<3>();
+      break;
+    }
+    case OrientationError::kAngleAxis: {
+      const Eigen::Matrix3d L = angle_axis_error_matrix(R, Rd);
+      k.error.tail<3>() = angle_axis_error(R, Rd);
+      k.jacobian_map.bottomRightCorner<3, 3>() = L;
+      k.feedforward.tail<3>() = L.transpose() * desired_twist.tail<3>();
+      break;
+    }
+    case OrientationError::kQuaternion: {
+      const Eigen::Matrix3d L = quaternion_error_matrix(R, Rd);
+      k.error.tail<3>() = quaternion_error(R, Rd);
+      k.jacobian_map.bottomRightCorner<3, 3>() = L;
+      k.feedforward.tail<3>() = L.transpose() * desired_twist.tail<3>();
+      break;
+    }
+  }
+  return k;
+}
+
+/// [e_P; e_O] only.
+inline Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& current,
+                                              const Eigen::Isometry3d& desired,
+                                              OrientationError type) {
+  return error_kinematics(current, desired, Eigen::Matrix<double, 6, 1>::Zero(), type).error;
+}
+
+/// The rotation angle (rad, in [0, pi]) between R and R_d, a variant-free orientation distance
+/// for checks and reports.
+inline double rotation_angle_between(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
+  return Eigen::AngleAxisd(R.transpose() * R_d).angle();
+}
+
+/// theta r for R_d R^T = R(theta, r), theta in [0, pi] (base frame): the variant-free
+/// orientation error, in rad, that the position-level solver's tolerance applies to.
+inline Eigen::Vector3d rotation_vector_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
+  const Eigen::AngleAxisd aa(R_d * R.transpose());
+  return aa.angle() * aa.axis();
+}
+
+}  // namespace dyngen
