@@ -36,6 +36,23 @@ foreach(test_source IN LISTS DYNGEN_ALGORITHM_TESTS)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The guide's examples (examples/*.cpp, shown verbatim in docs/guide.md): built against the
+# runtime and the checked-in generated headers, run (each exits non-zero if its result is wrong),
+# and compared with the copies in the guide.
+file(GLOB DYNGEN_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.cpp)
+foreach(example IN LISTS DYNGEN_EXAMPLES)
+  get_filename_component(example_name ${example} NAME_WE)
+  add_executable(example_${example_name} ${example})
+  target_include_directories(example_${example_name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(example_${example_name} PRIVATE dyngen_runtime dyngen_warnings)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/guide)
+  add_test(NAME guide.example.${example_name} COMMAND example_${example_name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/guide)
+endforeach()
+add_test(NAME guide.examples_match_the_guide
+  COMMAND ${CMAKE_COMMAND} -DGUIDE=${PROJECT_SOURCE_DIR}/docs/guide.md -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/guide/check_guide_examples.cmake)
+
 # Unit tests of the symbolic layer (exact checks against the seeds).
 file(GLOB DYNGEN_SYMBOLIC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/symbolic_*.cpp)
 if(DYNGEN_SYMBOLIC_TESTS)
