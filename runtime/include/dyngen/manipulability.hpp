@@ -83,7 +83,9 @@ void left_singular(const Eigen::MatrixBase<DerivedJ>& J, TaskMatrix<DerivedJ::Ro
   const Eigen::JacobiSVD<Plain> svd(Plain(J), Eigen::ComputeFullU);
   U = svd.matrixU();
   sigma.setZero(J.rows());
-  sigma.head(svd.singularValues().size()) = svd.singularValues();
+  // Element by element: GCC 12 reports the vectorised block copy from a 2 x 2 SVD as
+  // maybe-uninitialized (a false positive).
+  for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i) sigma(i) = svd.singularValues()(i);
 }
 
 inline void check_direction(double norm) {
@@ -121,7 +123,11 @@ double manipulability(const Eigen::MatrixBase<DerivedJ>& J) {
   TaskMatrix<DerivedJ::RowsAtCompileTime> U;
   TaskVector<DerivedJ::RowsAtCompileTime> sigma;
   detail::left_singular(J, U, sigma);
-  return sigma.prod();
+  // An explicit loop: GCC 12 flags Eigen's vectorised prod() of a fixed-size singular-value
+  // vector as maybe-uninitialized (a false positive).
+  double w = 1.0;
+  for (Eigen::Index i = 0; i < sigma.size(); ++i) w *= sigma(i);
+  return w;
 }
 
 /// Velocity transmission ratio along the direction u (normalised here):

@@ -34,6 +34,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dyngen/manipulability.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/task_jacobian.hpp"
 
@@ -275,27 +276,12 @@ JointVector<Model> numerical_gradient(const Model& model, const JointVector<Mode
   return grad;
 }
 
-/// Manipulability measure w = sqrt(det(J J^T)) of a task Jacobian (seed 001, "ELLISSOIDI DI
-/// MANIPOLABILITA'": proportional to the volume of the velocity ellipsoid; the product of the
-/// singular values, which is how it is computed, to stay accurate near w = 0). For m > n it is
-/// identically 0.
-template <class Derived>
-double manipulability_measure(const Eigen::MatrixBase<Derived>& J) {
-  if (J.rows() > J.cols()) return 0.0;
-  using Plain = typename Derived::PlainObject;
-  const Eigen::JacobiSVD<Plain> svd(J.derived());
-  // An explicit loop: GCC 12 flags Eigen's vectorised prod() of a fixed-size singular-value
-  // vector as maybe-uninitialized (a false positive).
-  double w = 1.0;
-  for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i) w *= svd.singularValues()(i);
-  return w;
-}
-
-/// w(q) = sqrt(det(J J^T)) of the task rows of the model at q.
+/// w(q) = sqrt(det(J J^T)) of the task rows of the model at q (seed 001, "ELLISSOIDI DI
+/// MANIPOLABILITA'": proportional to the volume of the velocity ellipsoid; manipulability.hpp).
 template <class Model, int M = 6>
 double manipulability_objective(const Model& model, const JointVector<Model>& q,
                                 const TaskRows<M>& rows = kFullTask) {
-  return manipulability_measure(task_jacobian(model, q, rows));
+  return manipulability(task_jacobian(model, q, rows));
 }
 
 /// (dw/dq)^T of the manipulability by central differences of the model's Jacobian (the generated
