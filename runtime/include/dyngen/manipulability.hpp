@@ -76,6 +76,12 @@ namespace detail {
 
 /// Full left singular vectors of J and the m singular values, descending, padded with zeros when
 /// m > n.
+// GCC 12 reports the copy of Eigen's fixed-size JacobiSVD singular values as maybe-uninitialized
+// (a known false positive: which sizes trigger it depends on inlining); silenced here only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <class DerivedJ>
 void left_singular(const Eigen::MatrixBase<DerivedJ>& J, TaskMatrix<DerivedJ::RowsAtCompileTime>& U,
                    TaskVector<DerivedJ::RowsAtCompileTime>& sigma) {
@@ -83,10 +89,11 @@ void left_singular(const Eigen::MatrixBase<DerivedJ>& J, TaskMatrix<DerivedJ::Ro
   const Eigen::JacobiSVD<Plain> svd(Plain(J), Eigen::ComputeFullU);
   U = svd.matrixU();
   sigma.setZero(J.rows());
-  // Element by element: GCC 12 reports the vectorised block copy from a 2 x 2 SVD as
-  // maybe-uninitialized (a false positive).
-  for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i) sigma(i) = svd.singularValues()(i);
+  sigma.head(svd.singularValues().size()) = svd.singularValues();
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 inline void check_direction(double norm) {
   if (!(norm > 0.0) || !std::isfinite(norm))
