@@ -917,8 +917,9 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       {"sha256", robot.source_sha256},
       {"name", robot.name},
       {"dof", std::to_string(n)},
-      {"traits", traits_text(robot) + "\n" + parameters_text(parameters) +
-                     (regressor_family ? "\n" + base_parameters_text(out.base_parameters) : "")},
+      {"traits",
+       traits_text(robot) + "\n" + parameters_text(parameters) +
+           (out.base_parameters ? "\n" + base_parameters_text(*out.base_parameters) : "")},
       {"namespace_open", namespace_lines(qualified_namespace(robot, options)).first},
       {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},
       {"functions", functions},

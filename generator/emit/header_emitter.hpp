@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,7 +55,8 @@ struct GeneratedHeader {
   std::string file_name;  ///< <robot name>.hpp
   std::string text;
   std::vector<FunctionSummary> functions;
-  symbolic::BaseParameters base_parameters;  ///< for the report
+  /// For the report; none when --functions left out the regressor family (not derived).
+  std::optional<symbolic::BaseParameters> base_parameters;
 };
 
 /// Called once per finished stage with its name and wall-clock seconds.
