@@ -370,9 +370,7 @@ std::string model_struct(const std::vector<FunctionSummary>& functions,
                          const std::string& qualified_namespace, int dof) {
   std::string members;
   for (const FunctionSummary& f : functions) {
-    std::vector<std::string> overloads{f.arguments};
-    if (f.takes_parameters) overloads.push_back("const T* params, " + f.arguments);
-    for (const std::string& arguments : overloads)
+    for (const std::string& arguments : overload_arguments(f))
       members += fmt::format(
           "  template <class T>\n  static {0} {1}({2}) {{\n    {3}::{4}::{1}({5});\n  }}\n",
           f.result, f.name, arguments, f.result == "void" ? "" : "return ", qualified_namespace,
@@ -403,6 +401,12 @@ std::vector<ex> joint_symbol_vector(const symbolic::SymbolTable& symbols, bool a
 }
 
 }  // namespace
+
+std::vector<std::string> overload_arguments(const FunctionSummary& f) {
+  std::vector<std::string> overloads{f.arguments};
+  if (f.takes_parameters) overloads.push_back("const T* params, " + f.arguments);
+  return overloads;
+}
 
 const std::vector<std::string>& function_names() {
   static const std::vector<std::string> kNames = {"forward_kinematics",

@@ -51,6 +51,10 @@ struct FunctionSummary {
   bool takes_parameters = false;
 };
 
+/// The parameter lists of `f` as emitted: its own, then "const T* params, ..." where the
+/// --symbolic-params overload exists.
+std::vector<std::string> overload_arguments(const FunctionSummary& f);
+
 struct GeneratedHeader {
   std::string file_name;  ///< <robot name>.hpp
   std::string text;

@@ -22,9 +22,7 @@ std::string instantiation_lines(const std::string& prefix, const std::string& qu
   std::string lines;
   for (const std::string& scalar : scalars)
     for (const FunctionSummary& f : header.functions) {
-      std::vector<std::string> overloads{f.arguments};
-      if (f.takes_parameters) overloads.push_back("const T* params, " + f.arguments);
-      for (const std::string& arguments : overloads)
+      for (const std::string& arguments : overload_arguments(f))
         lines += fmt::format("{} {} {}::{}<{}>({});\n", prefix, with_scalar(f.result, scalar),
                              qualified, f.name, scalar, with_scalar(arguments, scalar));
     }
