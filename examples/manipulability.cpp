@@ -1,5 +1,6 @@
-// Velocity and force manipulability of the seed's planar two-link arm, its transmission ratios
-// and its dynamic manipulability ellipsoid (docs/guide.md, "Manipulability").
+// Velocity and force manipulability of the planar two-link arm of Siciliano et al., *Robotics*
+// (Secs. 3.9, 7.3.2), its transmission ratios and its dynamic manipulability ellipsoid
+// (docs/guide.md, "Manipulability").
 #include "dyngen/manipulability.hpp"
 
 #include <iostream>

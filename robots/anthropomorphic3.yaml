@@ -1,14 +1,15 @@
-# Anthropomorphic arm: "Manipolatore antropomorfo" of the differential-kinematics notes,
-# ../shared/seeds/001_fe1eb79e7de75f45.txt (dyngen's source document, seed 001), second worked
-# Jacobian, and "Singolarita' di struttura portante": det(J_P) = -a2 a3 s3 (a2 c2 + a3 c23).
-# Kinematics as in the seed (standard DH, the classic anthropomorphic arm table):
+# Anthropomorphic arm: the anthropomorphic arm of Siciliano, Sciavicco, Villani, Oriolo,
+# *Robotics: Modelling, Planning and Control* (Springer, 2009): its Jacobian (Sec. 3.2.2) and its
+# arm singularities (Sec. 3.3.3): det(J_P) = -a2 a3 s3 (a2 c2 + a3 c23).
+# Kinematics as in the book (standard DH, the classic anthropomorphic arm table, Sec. 2.9):
 #   link 1: a1 = 0, alpha1 = pi/2, d1 = 0, theta1 = q1
 #   link 2: a2,     alpha2 = 0,    d2 = 0, theta2 = q2
 #   link 3: a3,     alpha3 = 0,    d3 = 0, theta3 = q3
-# which gives the seed's p0 = p1 = 0, z0 = [0, 0, 1], z1 = z2 = [s1, -c1, 0],
+# which gives the book's p0 = p1 = 0, z0 = [0, 0, 1], z1 = z2 = [s1, -c1, 0],
 # p2 = [a2 c1 c2, a2 s1 c2, a2 s2] and p = [c1 (a2 c2 + a3 c23), s1 (a2 c2 + a3 c23),
 # a2 s2 + a3 s23]. The tool is the tip of link 3 (origin of frame 3): no tool entry.
-# The seed is kinematics only and gives no numbers. Illustrative choices made here:
+# The book's example is kinematics only; no numbers are taken from it. Illustrative choices
+# made here:
 #   - a2 = 0.5 m, a3 = 0.4 m;
 #   - link 1 (the vertical column turning about z0, hanging below the shoulder): uniform solid
 #     cylinder, mass 8 kg, radius 0.1 m, length 0.3 m, axis along y1 (= z0, since alpha1 = pi/2),

@@ -1,14 +1,14 @@
-# Cartesian two-link arm with motors: "Manipolatore cartesiano a due bracci" of the dynamics notes,
-# ../shared/seeds/000_7d89ecbd34722b01.txt (dyngen's source document, seed 000).
-# What the seed fixes (and this file reproduces):
+# Cartesian two-link arm with motors: the two-link Cartesian arm of Siciliano, Sciavicco,
+# Villani, Oriolo, *Robotics: Modelling, Planning and Control* (Springer, 2009), Sec. 7.3.1.
+# What the book fixes (and this file reproduces):
 #   - two prismatic joints; joint 1 along the vertical z0 (J_P^(l1) = [0 0; 0 0; 1 0]), joint 2
 #     horizontal along x0 (J_P^(l2) = [0 1; 0 0; 1 0]);
 #   - motors "p_{m_i} = p_{i-1}, z_{m_i} = z_{i-1}": motor 1 on the base spinning about z0,
 #     motor 2 carried by link 1 at p1, spinning about z1 = x0 (J_O^(m2) = [0 k_r2; 0 0; 0 0]);
 #   - B = diag(m_l1 + m_m2 + k_r1^2 I_m1 + m_l2, m_l2 + k_r2^2 I_m2), g1 = (m_l1 + m_m2 + m_l2) g,
 #     g2 = 0, i.e. gravity along -z0: gravity [0, 0, -9.81] (g = 9.81 m/s^2 chosen here).
-# The seed gives NO numbers for this arm. All numbers below are illustrative choices, exact and
-# physically valid, picked here:
+# NO numbers for this arm are taken from the book. All numbers below are illustrative choices,
+# exact and physically valid, picked here:
 #   m_l1 = 20 kg, m_l2 = 10 kg; motors m_m1 = m_m2 = 2 kg, I_m1 = I_m2 = 0.0002 kg m^2,
 #   k_r1 = k_r2 = 500 rad/m (a rotary motor driving the slide through a screw: the rotor turns
 #   500 rad per metre of travel, so k_r^2 I_m = 50 kg of reflected mass).
@@ -23,7 +23,7 @@
 # The links only translate, so neither their COM positions nor their inertia tensors enter the
 # dynamics; the tensors are diagonal, positive and satisfy the triangle inequalities.
 # Limits: illustrative strokes [0, 1] m and [0, 0.8] m, velocity 0.5 m/s, force 1000 N / 500 N.
-# No friction (the seed's equations of motion have none).
+# No friction (the book's equations of motion for this arm have none).
 name: cartesian2
 gravity: [0, 0, -9.81]
 joints:

@@ -1,10 +1,10 @@
-# Planar three-link arm: "Manipolatore planare a tre bracci" of the differential-kinematics notes,
-# ../shared/seeds/001_fe1eb79e7de75f45.txt (dyngen's source document, seed 001), first worked
-# Jacobian: three revolute joints with parallel axes z0 = z1 = z2 = [0, 0, 1],
+# Planar three-link arm: the three-link planar arm of Siciliano, Sciavicco, Villani, Oriolo,
+# *Robotics: Modelling, Planning and Control* (Springer, 2009), Sec. 3.2.1 (its Jacobian; direct
+# kinematics in Sec. 2.9.1): three revolute joints with parallel axes z0 = z1 = z2 = [0, 0, 1],
 #   p1 = [a1 c1, a1 s1, 0], p2 = p1 + [a2 c12, a2 s12, 0], p = p2 + [a3 c123, a3 s123, 0],
 # i.e. standard DH with a_i, alpha_i = 0, d_i = 0, theta_i = 0 (offset) and q = 0 stretched
-# along x0. The tool is the tip of link 3 (origin of frame 3), as the seed's p: no tool entry.
-# The seed is kinematics only. Every other number is an illustrative choice made here:
+# along x0. The tool is the tip of link 3 (origin of frame 3), as the book's p: no tool entry.
+# The book's example is kinematics only. Every other number is an illustrative choice made here:
 #   - lengths a1 = 1 m, a2 = 0.8 m, a3 = 0.5 m;
 #   - each link a uniform solid cylinder of radius r = 0.05 m along its x_i axis, masses
 #     m1 = 10 kg, m2 = 8 kg, m3 = 4 kg; COM at mid-link, i.e. com = [-a_i/2, 0, 0] in the distal

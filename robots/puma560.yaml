@@ -18,11 +18,12 @@
 #     generated code reads them from the parameter array (the classic PUMA closed forms).
 #   - Motors: gear_ratio = G (sign kept as published: -62.6111 and -53.7063 on joints 1 and 3),
 #     inertia = Jm (at the motor side), no rotor mass, no transverse inertia, rotor at the default
-#     place (p_{j-1}, spinning about z_{j-1}). NOTE: dyngen's motor model (seed 000, "Motore i")
-#     keeps the whole rotor kinetic energy, 1/2 Jm (z_m . omega_{j-1} + G qd_j)^2, while RTB's
-#     rne only adds G^2 Jm qdd_j. The extra terms vanish for joints 1 (omega_0 = 0) and 2
-#     (z1 is orthogonal to z0) but not from joint 3 on (e.g. z2 . omega_2 = qd2 adds Jm3 to M22
-#     and G3 Jm3 = -0.01074126 to M23): dyngen's M(q) differs from RTB's inertia() by such terms
+#     place (p_{j-1}, spinning about z_{j-1}). NOTE: dyngen's motor model (Siciliano et al.,
+#     *Robotics*, Sec. 7.1.1) keeps the whole rotor kinetic energy,
+#     1/2 Jm (z_m . omega_{j-1} + G qd_j)^2, while RTB's rne only adds G^2 Jm qdd_j. The extra
+#     terms vanish for joints 1 (omega_0 = 0) and 2 (z1 is orthogonal to z0) but not from joint 3
+#     on (e.g. z2 . omega_2 = qd2 adds Jm3 to M22 and G3 Jm3 = -0.01074126 to M23): dyngen's M(q)
+#     differs from RTB's inertia() by such terms
 #     (|G_j Jm_j| <= 0.0108 kg m^2 for j >= 3); this is where the sign of G matters.
 #   - Friction converted from the motor side (RTB B, Tc) to the joint side, as RTB's rne applies it
 #     (tau_f = G^2 B qd + |G| Tc):  viscous = G^2 * B,  coulomb = [|G| * Tc+, |G| * Tc-]

@@ -1,5 +1,5 @@
-// The base (identifiable) parameters (seed 000, "identificazione"; Gautier's numerical method
-// made exact): the columns of the regressor Y that are linearly independent, scanned in the
+// The base (identifiable) parameters (Siciliano et al., *Robotics*, Sec. 7.4; Gautier's numerical
+// method made exact): the columns of the regressor Y that are linearly independent, scanned in the
 // order of the standard vector, and, for every other column, its exact combination of them. A
 // later parameter is thereby regrouped into the earlier ones it cannot be told apart from
 // (e.g. Izz1R = Izz1 + a1^2 m2 + ... for a planar arm), as in Khalil's grouping.

@@ -1,12 +1,12 @@
-// The dynamic parameters the equations of motion are linear in (seed 000, "linearità nei
-// parametri dinamici"), either as the robot file's exact values or as symbols that the generated
+// The dynamic parameters the equations of motion are linear in (Siciliano et al., *Robotics*,
+// Sec. 7.2.2), either as the robot file's exact values or as symbols that the generated
 // code reads from a parameter array (--symbolic-params).
 //
 // The standard parameter vector, P = 14 n entries:
 //   per link i (1..n), 11 entries about the origin of link frame i, link-frame axes:
 //     m_i, mx_i, my_i, mz_i, Ixx_i, Ixy_i, Ixz_i, Iyy_i, Iyz_i, Izz_i, Im_i
 //   where (m, m l_C, I) are those of link i together with the rotor of joint i+1 that it carries
-//   ("insieme braccio i e rotore i+1"), I is the inertia *matrix* about the frame origin (so
+//   (as in Sec. 7.2.2), I is the inertia *matrix* about the frame origin (so
 //   Ixy = I[0][1] = -sum m x y, the sign convention of the tensor, not of the product of inertia),
 //   and Im_i is the spin inertia of the rotor that drives joint i (before the gear ratio);
 //   then per joint i, 3 entries: Fv_i (viscous), Fcp_i and Fcn_i (Coulomb torque for qd > 0 and

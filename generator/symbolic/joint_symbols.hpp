@@ -1,4 +1,5 @@
-// The symbols a derivation is written in. For joint i (1-based in names, as in the seeds):
+// The symbols a derivation is written in (the notation of Siciliano et al., *Robotics*). For
+// joint i (1-based in names):
 //   revolute:  s_i = sin q_i, c_i = cos q_i  (q_i itself never appears: every rotation is
 //              polynomial in s_i, c_i, reduced modulo s_i^2 + c_i^2 - 1)
 //   prismatic: q_i

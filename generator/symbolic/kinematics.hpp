@@ -1,5 +1,5 @@
 // Symbolic kinematics: link transforms in s_i/c_i (or q_i), the forward-kinematics chain and the
-// geometric Jacobian of the tool frame (seed 001, "Jacobiano geometrico": column i is
+// geometric Jacobian of the tool frame (Siciliano et al., *Robotics*, Sec. 3.1.3: column i is
 // [z_{i-1} x (p_e - p_{i-1}); z_{i-1}] for a revolute joint and [z_{i-1}; 0] for a prismatic one,
 // with z_{i-1}, p_{i-1} the joint axis and a point on it).
 #pragma once

@@ -1,5 +1,6 @@
 // The display form of a closed-form entry, for the report: the same value, written the way the
-// seeds write it. Two rewrites, each kept only where it makes the entry shorter:
+// book writes it (Siciliano et al., *Robotics*). Two rewrites, each kept only where it makes the
+// entry shorter:
 //  * angle sums: c_i c_j - s_i s_j -> c_{ij} and s_i c_j + c_i s_j -> s_{ij}, for adjacent
 //    joints and then for longer runs (c_{12} c_3 - s_{12} s_3 -> c_{123});
 //  * squares: the normal form writes c_i^2 as 1 - s_i^2; where c_i^2 is shorter it comes back.

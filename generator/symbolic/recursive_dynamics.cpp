@@ -49,7 +49,7 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
   const size_t n = static_cast<size_t>(robot.dof());
 
   // Forward pass. The base accelerates upwards at -g0 so that gravity acts on every body
-  // (seed 000: initial condition pdd_0 - g_0).
+  // (Siciliano et al., *Robotics*, Sec. 7.5.2: initial condition pdd_0 - g_0).
   MotionVector velocity_parent, acceleration_parent;
   if (with_gravity) acceleration_parent.linear = scale(-1, robot.gravity);
   std::vector<MotionVector> velocity(n), acceleration(n);
@@ -248,7 +248,7 @@ std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::
     }
   }
   // Rotor spin: k_r I_m z_m^T omega_{i-1} couples joint i to the joints below it; k_r^2 I_m on
-  // the diagonal (seed 000, kinetic energy of rotor i).
+  // the diagonal (Sec. 7.1.1, kinetic energy of rotor i).
   for (size_t i = 0; i < n; ++i) {
     const model::Joint& joint = robot.joints[i];
     if (!joint.motor) continue;

@@ -1,4 +1,4 @@
-// The regressor of the dynamics (seed 000, "linearità nei parametri dinamici"):
+// The regressor of the dynamics (Siciliano et al., *Robotics*, Sec. 7.2.2):
 // tau = Y(q, qd, qdd) pi, with pi the standard parameter vector of dynamic_parameters.hpp
 // (14 n entries). Derived exactly from the link-frame Newton-Euler program with every standard
 // parameter a symbol: tau is linear in pi, so column p of Y is d tau / d pi_p, obtained by forward

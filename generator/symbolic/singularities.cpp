@@ -72,8 +72,9 @@ std::optional<JacobianDeterminant> square_jacobian_determinant(const model::Robo
   model::ExVec3 tool;
   for (size_t k = 0; k < 3; ++k) tool[k] = value(frames.tool.translation[k]);
 
-  // The Jacobian with its linear rows for the velocity of the point `reference` (seed 001:
-  // column i is [z_i x (p - p_i); z_i] for a revolute joint, [z_i; 0] for a prismatic one).
+  // The Jacobian with its linear rows for the velocity of the point `reference`
+  // (Siciliano et al., *Robotics*, Sec. 3.1.3: column i is [z_i x (p - p_i); z_i] for a
+  // revolute joint, [z_i; 0] for a prismatic one).
   // Entries are kept as plain polynomials in s_i, c_i (not reduced by s_i^2 + c_i^2 = 1): reduced
   // entries are shorter, but the product of the factors is what factorizes.
   const auto jacobian_at = [&](const model::ExVec3& reference) {
@@ -116,9 +117,9 @@ std::optional<JacobianDeterminant> square_jacobian_determinant(const model::Robo
       }
     }
   } else if (n < 6) {
-    // The rows that are not identically zero must be exactly n: the position rows (the seed's
-    // J_P of the anthropomorphic arm), else any rows (x, y and the rotation about z of a planar
-    // three-link arm).
+    // The rows that are not identically zero must be exactly n: the position rows (the book's
+    // J_P of the anthropomorphic arm, Sec. 3.2.2), else any rows (x, y and the rotation about z
+    // of a planar three-link arm).
     const GiNaC::matrix J = jacobian_at(tool);
     const auto nonzero_rows = [&](unsigned first, unsigned last) {
       std::vector<unsigned> rows;

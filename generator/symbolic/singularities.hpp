@@ -1,5 +1,5 @@
-// Kinematic singularities: the determinant of the square Jacobian, in factors (seed 001,
-// "Singolarita'"). Where the geometric Jacobian has as many independent rows as the arm has
+// Kinematic singularities: the determinant of the square Jacobian, in factors (Siciliano et al.,
+// *Robotics*, Sec. 3.3). Where the geometric Jacobian has as many independent rows as the arm has
 // joints, q is singular exactly where the determinant vanishes, and its factors separate the
 // kinds: for the anthropomorphic arm det J_P = -a2 a3 s3 (a2 c2 + a3 c23) gives the elbow
 // (s3 = 0) and the shoulder (a2 c2 + a3 c23 = 0) singularities; a spherical wrist adds s5.

@@ -48,8 +48,8 @@ void link_poses_and_axes(const Chain& chain, const Eigen::Ref<const Eigen::Vecto
 }
 
 /// Velocity of a point fixed in link `link` (0 = base), base frame:
-///   sum_{j <= link} J_Pj qd_j, J_Pj = z_{j-1} x (p - p_{j-1}) or z_{j-1}  (seed 000, B(q)
-///   section).
+///   sum_{j <= link} J_Pj qd_j, J_Pj = z_{j-1} x (p - p_{j-1}) or z_{j-1}  (Siciliano et al.,
+///   *Robotics*, Sec. 7.1.1).
 Eigen::Vector3d point_velocity(const std::vector<JointAxisInBase>& axes,
                                const Eigen::Ref<const Eigen::VectorXd>& qd, int link,
                                const Eigen::Vector3d& p) {
@@ -142,7 +142,7 @@ double kinetic_energy(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd
       energy += 0.5 * joint.mass * v.squaredNorm() + 0.5 * w_link.dot(joint.inertia * w_link);
     }
     // Rotor i, on link i-1: T_mi = 1/2 m_m |pdot_mi|^2 + 1/2 omega_mi^T I_mi omega_mi with
-    // omega_mi = omega_{i-1} + k_ri qd_i z_mi (seed 000, "Motore i"); evaluated in frame i-1.
+    // omega_mi = omega_{i-1} + k_ri qd_i z_mi (Sec. 7.1.1, the rotor); evaluated in frame i-1.
     const RotorParameters& rotor = joint.rotor;
     {
       const Eigen::Isometry3d& pose = poses[i];

@@ -3,18 +3,18 @@
 #include "dyngen/kinematics.hpp"
 #include "dyngen/parameters.hpp"
 
-// Where this departs from the seed's standard-DH recursion, and why (see the comments at each
-// equation):
+// Where this departs from the book's standard-DH recursion (Siciliano et al., *Robotics*,
+// Sec. 7.5.2, eqs. (7.107)-(7.114)), and why (see the comments at each equation):
 //  * z_0, the joint axis in frame i-1, becomes R_pre axis; in frame i it is the constant
 //    R_post^T axis.
-//  * (7.109), revolute: the seed rotates link i about o_{i-1}, which for standard DH lies on the
+//  * (7.109), revolute: the book rotates link i about o_{i-1}, which for standard DH lies on the
 //    joint axis. With pre != I (modified DH, URDF-style joints) the axis passes through the
 //    joint-frame origin o_J = o_{i-1} + pre_origin, a point fixed in link i-1; the acceleration
 //    of o_J is propagated first, then o_i is rotated about o_J.
-//  * (7.114), revolute: mu_i (about o_{i-1}, as in the seed) is moved to o_J before projecting on
+//  * (7.114), revolute: mu_i (about o_{i-1}, as in the book) is moved to o_J before projecting on
 //    the axis.
 //  * The body of (7.110)-(7.113) is kept in first-moment form (m_i r_{i,Ci} and the inertia about
-//    o_i), equivalent to the seed's COM form but defined for a massless body.
+//    o_i), equivalent to the book's COM form but defined for a massless body.
 //  * The terminal wrench is the tool's, moved from the tool origin to o_n.
 
 namespace dyngen {
@@ -28,7 +28,7 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
                           std::vector<NewtonEulerLink>& links) {
   const int n = chain.dof();
   links.resize(n);
-  // Initial conditions: omega_0 = omegadot_0 = 0 and pdd_0 - g_0 (seed 000, "Algoritmo ricorsivo").
+  // Initial conditions: omega_0 = omegadot_0 = 0 and pdd_0 - g_0 (Sec. 7.5.2).
   Eigen::Vector3d omega_parent = Eigen::Vector3d::Zero();      // omega_{i-1}^{i-1}
   Eigen::Vector3d omega_dot_parent = Eigen::Vector3d::Zero();  // omegadot_{i-1}^{i-1}
   Eigen::Vector3d acc_parent = base_acceleration;              // pdd_{i-1}^{i-1} - g_0^{i-1}
@@ -41,7 +41,7 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
     const Eigen::Matrix3d rotation_t = rotation.transpose();
     const Eigen::Vector3d pre_origin = joint.pre.translation();  // o_{i-1} -> joint origin
 
-    // The seed's z_0 (joint i axis in frame i-1, standard DH) becomes R_pre axis; in frame i it
+    // The book's z_0 (joint i axis in frame i-1, standard DH) becomes R_pre axis; in frame i it
     // is R_i^{i-1T} R_pre axis = R_post^T axis for both joint kinds (Rot(axis, q) fixes axis).
     const Eigen::Vector3d axis_parent = joint.pre.linear() * joint.axis;
     link.rotation = rotation;
@@ -52,7 +52,7 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
     // (7.111) rotor i, on link i-1: omegadot_mi = omegadot_{i-1} + k_ri qdd_i z_mi
     //         + k_ri qd_i omega_{i-1} x z_mi (frame i-1); (7.114) its share k_ri I_mi
     //         omegadot_mi^T z_mi of tau_i. (The last term of (7.111) is orthogonal to z_mi and so
-    //         never reaches tau_i; it is kept to mirror the seed.)
+    //         never reaches tau_i; it is kept to mirror the book.)
     const RotorParameters& rotor = joint.rotor;
     if (rotor.gear_ratio != 0.0 && rotor.inertia != 0.0) {
       const Eigen::Vector3d rotor_omega_dot =
@@ -71,13 +71,13 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
       link.omega = omega_parent_i + qd[i] * link.axis;
       link.omega_dot =
           omega_dot_parent_i + qdd[i] * link.axis + qd[i] * omega_parent_i.cross(link.axis);
-      // (7.109), revolute. The seed's form R^T pdd_{i-1} + omegadot_i x r_{i-1,i} + omega_i x
+      // (7.109), revolute. The book's form R^T pdd_{i-1} + omegadot_i x r_{i-1,i} + omega_i x
       // (omega_i x r_{i-1,i}) uses that o_{i-1} lies on the joint axis (standard DH). In general
       // the point of link i-1 that stays on the axis is the joint-frame origin o_J = o_{i-1} +
       // pre_origin: first its acceleration as a point of link i-1,
       //   pdd_J = pdd_{i-1} + omegadot_{i-1} x r_{i-1,J} + omega_{i-1} x (omega_{i-1} x r_{i-1,J}),
       // then o_i as a point of link i rotating about o_J, with r_{J,i} = o_i - o_J, which in frame
-      // i is the constant R_post^T p_post. For pre = I this is exactly the seed's equation.
+      // i is the constant R_post^T p_post. For pre = I this is exactly the book's equation.
       const Eigen::Vector3d acc_joint_origin = acc_parent + omega_dot_parent.cross(pre_origin) +
                                                omega_parent.cross(omega_parent.cross(pre_origin));
       const Eigen::Vector3d r_joint_to_link =
@@ -94,7 +94,7 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
       // sliding q_i z. Differentiating twice in the base frame (omega_i = omega_{i-1}):
       //   pdd_i = pdd_{i-1} + qdd_i z + 2 qd_i omega_i x z              (Coriolis)
       //           + omegadot_i x r_{i-1,i} + omega_i x (omega_i x r_{i-1,i}),
-      // the seed's equation, now with the full r_{i-1,i} and z in frame i = R_post^T axis.
+      // the book's equation, now with the full r_{i-1,i} and z in frame i = R_post^T axis.
       link.acceleration = rotation_t * (acc_parent + qdd[i] * axis_parent) +
                           2.0 * qd[i] * link.omega.cross(link.axis) +
                           link.omega_dot.cross(link.r_parent) +
@@ -152,7 +152,7 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
     const Eigen::Vector3d moment = moment_child + link.r_parent.cross(force) + body_moment;
 
     // (7.114) tau_i = f_i^T z (prismatic) or mu_i^T z (revolute), + k_ri I_mi omegadot_mi^T z_mi.
-    // Generalisation: the seed's mu_i is about o_{i-1}, which lies on the axis of joint i only for
+    // Generalisation: the book's mu_i is about o_{i-1}, which lies on the axis of joint i only for
     // standard DH; the torque about the axis needs the moment about a point on it, the joint-frame
     // origin o_J: mu_i - r_{i-1,J} x f_i.
     const double joint_load = joint.kind == JointKind::kRevolute
@@ -169,7 +169,7 @@ void add_friction(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q
                   Eigen::Ref<Eigen::VectorXd> tau) {
   for (int i = 0; i < chain.dof(); ++i) {
     const ChainJoint& joint = chain.joints[i];
-    // tau_f = F_v qd + f_s(qd) (seed 000, "Forze non conservative"), f_s with its own value for
+    // tau_f = F_v qd + f_s(qd) (Sec. 7.1.3), f_s with its own value for
     // each sign of qd and none at rest.
     const double coulomb =
         qd[i] > 0.0 ? joint.coulomb_positive : (qd[i] < 0.0 ? joint.coulomb_negative : 0.0);

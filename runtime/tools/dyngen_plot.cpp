@@ -1,6 +1,6 @@
 // dyngen-plot: the velocity (or force) manipulability ellipses of a planar n-link arm along a
-// straight line in joint space, as an SVG drawing (seed 001, "Manipolatore planare a due bracci":
-// "Ellissi di manipolabilita' in velocita'", "... in forza").
+// straight line in joint space, as an SVG drawing (like the two-link planar arm's velocity and
+// force manipulability ellipses in Siciliano et al., *Robotics*, Sec. 3.9).
 //
 //   dyngen-plot --links 1,1 --from 0,0.3 --to 1.5,2.5 --steps 7 [--force] [--scale 0.2] -o out.svg
 //

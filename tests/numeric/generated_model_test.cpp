@@ -259,7 +259,7 @@ TEST_F(GeneratedModel, MassMatrixIsSymmetricPositiveDefinite) {
   }
 }
 
-// Bdot - 2C skew-symmetric (seed 000, "Anti-simmetria della matrice Bdot - 2C"), with
+// Bdot - 2C skew-symmetric (Siciliano et al., *Robotics*, Sec. 7.2.1), with
 // Bdot = sum_k dB/dq_k qd_k by central differences of the generated B along qd.
 TEST_F(GeneratedModel, BdotMinusTwoCIsSkewSymmetric) {
   const double h = 1e-6;
@@ -340,7 +340,7 @@ TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
   EXPECT_TRUE(close(tauf.cast<double>(), tau, 1e-3));
 }
 
-// Linearity in the parameters (seed 000): Y kParams = tau, with friction.
+// Linearity in the parameters (Sec. 7.2.2): Y kParams = tau, with friction.
 TEST_F(GeneratedModel, RegressorTimesParametersIsInverseDynamics) {
   constexpr int p = model::kNumStandardParams;
   const Eigen::Map<const Eigen::Matrix<double, p, 1>> params(model::kParams);

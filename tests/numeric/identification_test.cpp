@@ -1,8 +1,8 @@
-// Identification end to end on one sample robot (seed 000, "identificazione"): torques simulated
-// with the generated inverse dynamics along an optimized exciting trajectory are identified with
-// the generated base regressor and the runtime's least squares, without and with noise; and a
-// payload on the last link, simulated by the runtime's own Newton-Euler, is recovered as the change
-// of the base parameters it causes.
+// Identification end to end on one sample robot (Siciliano et al., *Robotics*, Sec. 7.4): torques
+// simulated with the generated inverse dynamics along an optimized exciting trajectory are
+// identified with the generated base regressor and the runtime's least squares, without and with
+// noise; and a payload on the last link, simulated by the runtime's own Newton-Euler, is recovered
+// as the change of the base parameters it causes.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

@@ -1,7 +1,8 @@
 // The SVG drawing of manipulability ellipses (dyngen/ellipse_svg.hpp): well-formed text, one
 // <ellipse> per configuration, semi-axes proportional to the singular values of the planar
-// two-link arm in closed form (seed 001: sigma_1 sigma_2 = a1 a2 |s2|, sigma_1^2 + sigma_2^2 =
-// tr(J J^T)), oriented along the principal direction, force ellipses reciprocal.
+// two-link arm in closed form (Siciliano et al., *Robotics*, Sec. 3.9: sigma_1 sigma_2 =
+// a1 a2 |s2|; sigma_1^2 + sigma_2^2 = tr(J J^T)), oriented along the principal direction, force
+// ellipses reciprocal.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,7 +1,7 @@
 // Forward dynamics and simulation over a model (dyngen/forward_dynamics.hpp,
 // dyngen/simulation.hpp): round trips through inverse dynamics, energy conservation and the
-// seed's energy balance (seed 000, "Principio di conservazione dell'energia"), the integrators'
-// orders, the CSV simulate() writes, and no heap allocation per step for a generated model.
+// energy balance of Siciliano et al., *Robotics*, Sec. 7.2.1, the integrators' orders, the CSV
+// simulate() writes, and no heap allocation per step for a generated model.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -106,7 +106,7 @@ TEST(ForwardDynamics, RoundTripPanda) { expect_round_trips(Panda{}, 1); }
 TEST(ForwardDynamics, RoundTripPuma560) { expect_round_trips(Puma{}, 2); }
 
 /// The wrench convention against the runtime's Newton-Euler, which applies h_e as the terminal
-/// condition of the backward recursion (seed 000, "condizioni terminali"), not through J^T: a
+/// condition of the backward recursion (Sec. 7.5.2, terminal conditions), not through J^T: a
 /// wrong sign or frame of J^T h_e in forward_dynamics fails here.
 void expect_chain_round_trip(const dyngen::Chain& chain, unsigned seed) {
   const dyngen::ChainModel model(chain);
@@ -132,7 +132,7 @@ TEST(ForwardDynamics, RoundTripChainModelWithWrenchAgainstNewtonEuler) {
   expect_chain_round_trip(dyngen::test::random_chain(rng, "RRPRRR"), 5);
 }
 
-/// A pure force along the tool's linear velocity direction with qd = 0: the seed's B qdd =
+/// A pure force along the tool's linear velocity direction with qd = 0: the book's B qdd =
 /// -J^T h_e (everything else zero without gravity and friction) gives qdd = -B^-1 J^T h_e.
 /// Independently of J^T h_e's sign, pushing *on* the environment accelerates the tool *away* from
 /// the push: (J qdd)^T f < 0.
@@ -198,12 +198,12 @@ TEST(Simulation, Rk4ConservesEnergyOfFrictionlessPandaToFourthOrder) {
   EXPECT_LT(error_h / error_h2, 24.0);
 }
 
-// ---- (c) the seed's energy balance with torque, friction and a wrench -------------------------
+// ---- (c) the book's energy balance with torque, friction and a wrench -------------------------
 
-/// d(T + U)/dt = qd^T (tau - F_v qd - f_s(qd) - J^T h_e)   (seed 000, "Principio di
-/// conservazione dell'energia", with dU/dt = qd^T g), along a simulated puma560 trajectory: a
-/// motor torque, the robot file's (asymmetric Coulomb + viscous) friction, and a constant wrench
-/// the tool exerts on the environment. The wrench enters as the callback's tau - J^T h_e.
+/// d(T + U)/dt = qd^T (tau - F_v qd - f_s(qd) - J^T h_e)   (Sec. 7.2.1, with dU/dt = qd^T g),
+/// along a simulated puma560 trajectory: a motor torque, the robot file's (asymmetric Coulomb +
+/// viscous) friction, and a constant wrench the tool exerts on the environment. The wrench enters
+/// as the callback's tau - J^T h_e.
 TEST(Simulation, EnergyBalanceAlongPuma560Trajectory) {
   const Puma model;
   Random rng(8);

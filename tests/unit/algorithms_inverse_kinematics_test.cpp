@@ -1,6 +1,6 @@
 // Orientation errors (dyngen/orientation.hpp) and closed-loop inverse kinematics
-// (dyngen/inverse_kinematics.hpp) on the generated PUMA 560 and Panda. Seed 001: "ALGORITMI PER
-// L'INVERSIONE CINEMATICA", "Considerazioni sull'errore di orientamento".
+// (dyngen/inverse_kinematics.hpp) on the generated PUMA 560 and Panda. Siciliano et al.,
+// *Robotics*: inverse kinematics algorithms (Sec. 3.7) and the orientation error (Sec. 3.7.3).
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -66,7 +66,7 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& S) { return {S(2, 1), S(0, 2), S(1, 0
 
 // ---- Orientation errors -----------------------------------------------------------------------
 
-// ZYZ: the seed's Atan2 formulas invert R = Rz(phi) Ry(theta) Rz(psi) for theta in (0, pi);
+// ZYZ: the Atan2 formulas of Sec. 2.4.1 invert R = Rz(phi) Ry(theta) Rz(psi) for theta in (0, pi);
 // omega = T(phi) phidot (from S(omega) = Rdot R^T by central differences); J_A = T_A^-1 J is the
 // derivative of [p; phi(q)] (checked on the PUMA by differences of forward kinematics).
 TEST(Orientation, EulerZyzInverseRateMatrixAndAnalyticalJacobian) {
@@ -106,8 +106,8 @@ TEST(Orientation, EulerZyzInverseRateMatrixAndAnalyticalJacobian) {
   }
 }
 
-// Angle-axis: with R_d = R(theta, r) R the seed's e_O = 1/2 (n x n_d + s x s_d + a x a_d) is
-// r sin(theta); edot_O = L^T omega_d - L omega with the seed's L (central differences).
+// Angle-axis: with R_d = R(theta, r) R the book's e_O = 1/2 (n x n_d + s x s_d + a x a_d) is
+// r sin(theta); edot_O = L^T omega_d - L omega with the book's L (central differences).
 // Quaternion: e_O = r sin(theta / 2), the same for Q and -Q; both vanish at R = R_d.
 TEST(Orientation, AngleAxisAndQuaternionErrors) {
   Random rng(2);
@@ -263,7 +263,7 @@ TEST(InverseKinematics, PositionOnlyTask) {
   }
 }
 
-// Jacobian transpose (gradient method): V = 1/2 |e|^2 never increases (seed: Vdot =
+// Jacobian transpose (gradient method): V = 1/2 |e|^2 never increases (Sec. 3.7.2: Vdot =
 // -e^T K J J^T K e <= 0 for a fixed target) and the error keeps shrinking, but only linearly,
 // slowest along the directions of small singular values: after 20000 steps of dt K = 0.5 it is
 // at least 100 times smaller (the Newton iteration above reaches 1e-10 in tens of steps).
@@ -354,7 +354,7 @@ TEST(Clik, CircleTrackingPseudoInverseErrorDecreasesWithGain) {
 }
 
 // Jacobian transpose: no feed-forward, so the error is larger, but bounded and shrinking as K
-// grows (seed: "e(t) limitato (conviene aumentare la norma di K)").
+// grows (Sec. 3.7.2).
 TEST(Clik, CircleTrackingTransposeErrorDecreasesWithGain) {
   for (OrientationError o : {OrientationError::kQuaternion, OrientationError::kAngleAxis}) {
     double previous = HUGE_VAL;

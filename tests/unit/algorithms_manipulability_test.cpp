@@ -1,8 +1,7 @@
-// Manipulability ellipsoids and measures (dyngen/manipulability.hpp) against seed 001
-// ("Ellissoidi di manipolabilita'", "Manipolatore planare a due bracci": w = a1 a2 |s2|, maximum
-// at theta2 = +-pi/2 and, for a given reach a1 + a2, at a1 = a2; kineto-static duality;
-// transmission ratios), and the dynamic manipulability ellipsoid against seed 000 ("Ellissoide di
-// manipolabilita' dinamica": the images of unit joint torques lie on it).
+// Manipulability ellipsoids and measures (dyngen/manipulability.hpp) against Siciliano et al.,
+// *Robotics*, Sec. 3.9 (two-link planar arm: w = a1 a2 |s2|, maximum at theta2 = +-pi/2 and, for
+// a given reach a1 + a2, at a1 = a2; kineto-static duality; transmission ratios), and the dynamic
+// manipulability ellipsoid against Sec. 7.9 (the images of unit joint torques lie on it).
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -27,7 +26,7 @@ using Planar2 = dyngen_models::planar2::Model;
 
 constexpr int kStates = 50;
 
-/// The seed's planar arm with other link lengths (a1 = 0.7, a2 = 1.3), as a ChainModel.
+/// The book's planar two-link arm with other link lengths (a1 = 0.7, a2 = 1.3), as a ChainModel.
 ChainModel planar_arm(double a1, double a2) {
   PlanarArm p;
   p.a1 = a1;
@@ -80,7 +79,7 @@ TEST(Manipulability, PlanarTwoLinkMeasureIsA1A2AbsS2) {
                        "chain a1 = 0.7, a2 = 1.3: |w - a1 a2 |s2||");
 }
 
-/// argmax of w over a grid of theta2 in [-pi, pi]: the seed's maximum at +-pi/2.
+/// argmax of w over a grid of theta2 in [-pi, pi]: the book's maximum at +-pi/2.
 template <class Model>
 void expect_maximum_at_right_angle(const Model& model, double a1, double a2) {
   constexpr int kSteps = 1440;  // 0.25 degree
@@ -113,7 +112,7 @@ TEST(Manipulability, PlanarTwoLinkMaximumAtRightAngle) {
 }
 
 TEST(Manipulability, PlanarTwoLinkMaximumAtEqualLinksForGivenReach) {
-  // Seed: "max per a1 = a2 (a parita' di estensione a1 + a2)".
+  // Sec. 3.9: the maximum is at a1 = a2 for a given reach a1 + a2.
   double best = -1, at = 0;
   for (int k = 1; k < 40; ++k) {
     const double a1 = 0.05 * k;  // a1 + a2 = 2
@@ -170,8 +169,8 @@ void expect_ellipsoid_properties(const Eigen::MatrixBase<DerivedJ>& J, Random& r
   }
   EXPECT_TRUE(near_relative(Eigen::MatrixXd(v.axes.transpose() * v.axes),
                             Eigen::MatrixXd::Identity(M, M), 1e-12));
-  // The axes are eigenvectors of J J^T with eigenvalues sigma_i^2 (seed: "autovettori di J J^T",
-  // "sigma_i = sqrt(lambda_i(J J^T))").
+  // The axes are eigenvectors of J J^T with eigenvalues sigma_i^2 (Sec. 3.9:
+  // sigma_i = sqrt(lambda_i(J J^T))).
   const TaskMatrix<M> JJt = J * J.transpose();
   for (int i = 0; i < M; ++i)
     EXPECT_TRUE(near_relative(TaskVector<M>(JJt * v.axes.col(i)),
@@ -192,7 +191,7 @@ void expect_ellipsoid_properties(const Eigen::MatrixBase<DerivedJ>& J, Random& r
     if (n > M) {
       EXPECT_LE(ellipsoid_level(v, J * rng.vector(n, 1.0).normalized()), 1.0 + 1e-12);
     }
-    // Transmission ratios along any u: the distance to the surfaces, and the seed's formulas.
+    // Transmission ratios along any u: the distance to the surfaces, and the book's formulas.
     const TaskVector<M> u = rng.vector(M, 1.0).normalized();
     const double r_v = velocity_transmission_ratio(J, u), r_f = force_transmission_ratio(J, u);
     EXPECT_NEAR(ellipsoid_level(v, r_v * u), 1.0, 1e-12);
@@ -275,7 +274,7 @@ void expect_dynamic_ellipsoid_square(const Model& model, const TaskRows<M>& rows
       const TaskVector<M> vdot = J * B_llt.solve(tau - g);
       const double level = ellipsoid_level(e, vdot);
       const TaskVector<M> d = vdot - e.centre;
-      const double level_q = d.dot(e.shape * d);  // the seed's quadratic form itself
+      const double level_q = d.dot(e.shape * d);  // the book's quadratic form itself
       EXPECT_NEAR(level, 1.0, 1e-9);
       EXPECT_NEAR(level_q, 1.0, 1e-9);
       worst.see(std::max(std::abs(level - 1.0), std::abs(level_q - 1.0)));
@@ -294,7 +293,7 @@ TEST(Manipulability, DynamicEllipsoidPlanar2UnitTorquesLieOnIt) {
 }
 
 TEST(Manipulability, DynamicEllipsoidRedundantPanda) {
-  // Redundant arm: the seed's construction (qdd = J^+ vdot) puts on the ellipsoid the unit torques
+  // Redundant arm: the book's construction (qdd = J^+ vdot) puts on the ellipsoid the unit torques
   // with B^-1 tau in the range of J^T, i.e. tau proportional to B J^T y.
   Random rng(43);
   Worst worst{"Panda 3x7 dynamic ellipsoid |level - 1|"};

@@ -1,8 +1,8 @@
 // The operational-space model (dyngen/operational_space.hpp) against its defining identities
-// (seed 000, "Modello dinamico nello spazio operativo"): on the redundant Panda (7 joints, 6- and
-// 3-dimensional tasks), on the non-redundant PUMA 560 (square 6 x 6 J, where the seed's
-// "manipolatore non ridondante" closed forms B_A = J^-T B J^-1, g_A = J^-T g must hold), and on
-// the seed's planar two-link arm.
+// (Siciliano et al., *Robotics*, Sec. 7.8): on the redundant Panda (7 joints, 6- and
+// 3-dimensional tasks), on the non-redundant PUMA 560 (square 6 x 6 J, where the book's
+// non-redundant closed forms B_A = J^-T B J^-1, g_A = J^-T g must hold), and on the book's
+// planar two-link arm.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -105,8 +105,8 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
     EXPECT_EQ(Eigen::LLT<TaskMatrix<M>>(os.B_A).info(), Eigen::Success);
 
     // Dynamically consistent: Jbar is the B-weighted right inverse, so Jbar x is B-orthogonal to
-    // every joint velocity in null(J) (the weighted minimum-norm solution, seed 001 "Manipolatori
-    // ridondanti" with W = B).
+    // every joint velocity in null(J) (the weighted minimum-norm solution of Sec. 3.5.1
+    // with W = B).
     const JointMatrix<Model> B = mass_matrix(model, q);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(os.J), Eigen::ComputeFullV);
     for (int j = M; j < n; ++j) {
@@ -141,8 +141,9 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
     tracking.see(achieved, xdd_d);
 
     // With tau_0 = the joint-space torque of any qdd, the task-space inverse dynamics for the
-    // xdd it produces returns that torque exactly: J^T Jbar^T tau + N tau = tau (seed: "gamma_A =
-    // Jbar^T (B qdd + C qd + g)"). This needs mu to carry the same velocity torques as the model.
+    // xdd it produces returns that torque exactly: J^T Jbar^T tau + N tau = tau (Sec. 7.8:
+    // gamma_A = Jbar^T (B qdd + C qd + g)). This needs mu to carry the same velocity torques as
+    // the model.
     const JointVector<Model> tau_joint = inverse_dynamics(model, q, qd, qdd);
     const JointVector<Model> tau_back = task_space_inverse_dynamics(os, xdd, tau_joint);
     EXPECT_TRUE(near_relative(tau_back, tau_joint, kTol));
@@ -170,7 +171,7 @@ TEST(OperationalSpace, ChainModelPositionTaskIdentities) {
   expect_operational_space_identities(model, kPositionTask, 15, "ChainModel 3x5: |J Jbar - I|");
 }
 
-/// The seed's "manipolatore non ridondante" closed forms for a square J:
+/// The book's closed forms for a non-redundant arm, square J:
 ///   B_A = J^-T B J^-1,  C_A xd = J^-T C qd - B_A Jdot qd,  g_A = J^-T g,  N = 0,
 /// and task-space inverse dynamics = joint-space inverse dynamics at qdd = J^-1 (xdd - Jdot qd).
 template <class Model, int M>
@@ -202,7 +203,7 @@ void expect_non_redundant_closed_forms(const Model& model, const TaskRows<M>& ro
     const TaskVector<M> expected_mu = luT.solve(c + tau_f) - os.B_A * Jdot_qd;
     EXPECT_TRUE(near_relative(os.mu, expected_mu, kTol));
     velocity.see(os.mu, expected_mu);
-    // The seed's own C_A xd (no friction) is mu without the friction torques' share.
+    // The book's own C_A xd (no friction) is mu without the friction torques' share.
     EXPECT_TRUE(near_relative(TaskVector<M>(os.mu - luT.solve(tau_f)),
                               TaskVector<M>(luT.solve(c) - os.B_A * Jdot_qd), kTol));
     const TaskVector<M> expected_g_A = luT.solve(gravity(model, q));

@@ -1,7 +1,7 @@
 // Redundancy resolution, damped least squares and singularity analysis (dyngen/redundancy.hpp)
 // on the generated Panda (7 joints, redundant for the 6-D task), PUMA 560 and planar two-link
-// arm, and on a ChainModel (dynamic size). Seed 001: "Manipolatori ridondanti", "Utilizzo della
-// ridondanza", "SINGOLARITA' CINEMATICHE", "inversa a minimi quadrati smorzata".
+// arm, and on a ChainModel (dynamic size). Siciliano et al., *Robotics*: redundant manipulators
+// (Sec. 3.5.1), kinematic singularities (Sec. 3.3), damped least squares (Sec. 3.5.2).
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -43,7 +43,7 @@ double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 }
 
 // J J^+ = I, and I - J^+ J is the orthogonal projector onto N(J): P^2 = P = P^T, J P = 0,
-// trace P = n - m; for the full twist and for the position rows (seed: J^+ = J^T (J J^T)^-1).
+// trace P = n - m; for the full twist and for the position rows (Sec. 3.5.1: J^+ = J^T (J J^T)^-1).
 TEST(Redundancy, PseudoInverseIsRightInverseAndNullSpaceProjector) {
   const Panda panda;
   Random rng(11);
@@ -78,8 +78,8 @@ TEST(Redundancy, PseudoInverseIsRightInverseAndNullSpaceProjector) {
 }
 
 // The templates also take a ChainModel (kDof = Eigen::Dynamic): a planar three-link arm built by
-// hand, x-y rows, where the pseudo-inverse solution must match the seed's J_P of "Manipolatore
-// planare a tre bracci".
+// hand, x-y rows, where the pseudo-inverse solution must match the J_P of the three-link planar
+// arm (Sec. 3.2.1).
 TEST(Redundancy, DynamicSizeChainModel) {
   dyngen::test::PlanarArm arm;
   dyngen::Chain chain = dyngen::test::planar_arm_standard_dh(arm);
@@ -103,7 +103,7 @@ TEST(Redundancy, DynamicSizeChainModel) {
 
 // A null-space motion qdot = (I - J^+ J) k_a (dw/dq)^T with w the manipulability does not move
 // the tool (J qdot = 0; integrated with RK4, the tool pose stays put to 1e-9) while w increases
-// monotonically (seed: "Caratterizzazione dei moti interni").
+// monotonically (Sec. 3.5.1).
 TEST(Redundancy, NullSpaceMotionKeepsToolPoseAndIncreasesManipulability) {
   const Panda panda;
   Random rng(5);
@@ -152,7 +152,7 @@ TEST(Redundancy, NullSpaceMotionKeepsToolPoseAndIncreasesManipulability) {
       joint_travel, w0, w_prev, dp, dr);
 }
 
-// The other two objectives of the seed: the joint-limit distance (exact gradient) and the
+// The other two objectives of Sec. 3.5.1: the joint-limit distance (exact gradient) and the
 // distance of the tool origin from a point obstacle (exact gradient J_P^T (p - o) / |p - o|),
 // checked against central differences; and a null-space motion that keeps the tool orientation
 // (task = angular rows) while moving the tool away from the obstacle.
@@ -243,9 +243,9 @@ TEST(Redundancy, VariableDampingFactor) {
   EXPECT_DOUBLE_EQ(dyngen::damping_factor(0.05, o), 0.05 * 0.05 * 0.75);
 }
 
-// PUMA 560 wrist singularity (q5 = 0: z3 parallel to z5, seed "Singolarita' di polso") and elbow
-// singularity (wrist centre on the line of link 2: a3 s3 + d4 c3 = 0 with the RTB DH table,
-// a3 = 0.0203, d4 = 0.4318; the seed's anthropomorphic s3 = 0 shifted by the a3 offset). There
+// PUMA 560 wrist singularity (q5 = 0: z3 parallel to z5, Sec. 3.3.2) and elbow singularity
+// (wrist centre on the line of link 2: a3 s3 + d4 c3 = 0 with the RTB DH table, a3 = 0.0203,
+// d4 = 0.4318; the book's anthropomorphic s3 = 0 (Sec. 3.3.3) shifted by the a3 offset). There
 // J^+ v blows up as 1/sigma_min, the damped least-squares solution stays below |v| / (2 k0); away
 // from singularities it is the pseudo-inverse exactly.
 TEST(Redundancy, DampedLeastSquaresBoundedAtPumaSingularities) {
@@ -295,8 +295,8 @@ TEST(Redundancy, DampedLeastSquaresBoundedAtPumaSingularities) {
   EXPECT_LT((qd - dyngen::right_pseudo_inverse(dyngen::jacobian(puma, regular)) * v).norm(), 1e-12);
 }
 
-// Singularity detection on the planar two-link arm (x-y task): w = |det J| = a1 a2 |s2| (seed,
-// "Manipolatore planare a due bracci"); at q2 = 0 the rank drops to 1 and the lost direction is
+// Singularity detection on the planar two-link arm (x-y task): w = |det J| = a1 a2 |s2|
+// (Sec. 3.9); at q2 = 0 the rank drops to 1 and the lost direction is
 // along the stretched arm, (c1, s1); at q2 = pi too (folded arm).
 TEST(Redundancy, SingularityDetectionPlanarArm) {
   const Planar2 arm;

@@ -1,5 +1,5 @@
-// Dynamic scaling of trajectories (dyngen/trajectory_scaling.hpp; seed 000, "SCALATURA DINAMICA
-// DI TRAIETTORIE"): the scaled trajectory's torques, recomputed by the model's inverse dynamics,
+// Dynamic scaling of trajectories (dyngen/trajectory_scaling.hpp; Siciliano et al., *Robotics*,
+// Sec. 7.7): the scaled trajectory's torques, recomputed by the model's inverse dynamics,
 // meet the limits with one joint exactly at its limit; a feasible trajectory is sped up; the
 // minimum duration does not depend on the nominal timing; gravity beyond a limit is reported.
 #include <gtest/gtest.h>
@@ -140,7 +140,7 @@ TEST(TrajectoryScaling, FeasibleTrajectoryIsSpedUpToTheSameMinimumDuration) {
 
 /// puma560 has viscous and asymmetric Coulomb friction: with include_friction (the default) the
 /// limits bound the full torque of the model's inverse dynamics (viscous ~ c, Coulomb constant);
-/// with include_friction = false the rigid-body torque only (the seed's model, its formula).
+/// with include_friction = false the rigid-body torque only (the book's model, its formula).
 TEST(TrajectoryScaling, FrictionIsPartOfTheLimitedTorque) {
   const Puma model;
   Random rng(3);
@@ -166,7 +166,7 @@ TEST(TrajectoryScaling, FrictionIsPartOfTheLimitedTorque) {
       dyngen::scale_trajectory(model, nominal, 0.3, limits, frictionless);
   ASSERT_TRUE(without.feasible);
   EXPECT_NE(without.c, with.c);
-  // The seed's formula, |taubar_s,i| c^2 = |limit_i - g_i| at the limiting sample and joint.
+  // The book's formula, |taubar_s,i| c^2 = |limit_i - g_i| at the limiting sample and joint.
   const TrajectorySample<Puma>& s = nominal[static_cast<size_t>(without.limiting_sample)];
   const int i = without.limiting_joint;
   const double g = dyngen::gravity(model, s.q)[i];

@@ -151,7 +151,8 @@ TEST(ChainAssembly, TransmissionsGiveGearRatioAndRotorInertia) {
   EXPECT_FALSE(model.joints[0].limits.lower.has_value());
   EXPECT_FALSE(model.joints[1].limits.effort.has_value());
   EXPECT_TRUE(model.joints[1].limits.velocity.has_value());
-  // The rotor adds k_r^2 I_m to B_11 (seed 000): compare B with and without it.
+  // The rotor adds k_r^2 I_m to B_11 (Siciliano et al., *Robotics*, Sec. 7.1.1): compare B with
+  // and without it.
   const dyngen::Chain with_rotor = dyngen::chain_from_model(model);
   dyngen::model::RobotModel bare = model;
   bare.joints[0].motor.reset();

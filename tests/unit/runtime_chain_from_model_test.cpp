@@ -1,5 +1,6 @@
-// chain_from_model: exact RobotModels of the seed's arms, in each frame convention, through
-// model::joint_geometry into a Chain, against the closed forms of seed 000.
+// chain_from_model: exact RobotModels of the book's two-link arms, in each frame convention,
+// through model::joint_geometry into a Chain, against their closed forms (Siciliano et al.,
+// *Robotics*, Sec. 7.3).
 #include <ginac/ginac.h>
 #include <gtest/gtest.h>
 
@@ -32,7 +33,8 @@ model::Motor seed_motor() {
   return m;  // position and axis defaulted: the joint origin and the joint axis
 }
 
-/// The seed's planar arm (a = 1, l = 0.5, m_l = 50, I_l = 10, k_r = 100, m_m = 5, I_m = 0.01).
+/// The planar arm of Sec. 7.3.2 (a = 1, l = 0.5, m_l = 50, I_l = 10, k_r = 100, m_m = 5,
+/// I_m = 0.01).
 model::RobotModel planar_model(model::FrameConvention convention) {
   model::RobotModel m;
   m.name = "planar";

@@ -1,4 +1,4 @@
-// Friction (seed 000, "Forze non conservative": F_v qd + f_s(qd)), the options of
+// Friction (Siciliano et al., *Robotics*, Sec. 7.1.3: F_v qd + f_s(qd)), the options of
 // inverse_dynamics, and argument checking.
 #include <gtest/gtest.h>
 

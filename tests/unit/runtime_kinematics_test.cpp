@@ -1,5 +1,6 @@
-// Forward kinematics and the geometric Jacobian (seed 001, "Manipolatore planare a tre bracci",
-// "Manipolatore antropomorfo"), and finite-difference checks on random chains.
+// Forward kinematics and the geometric Jacobian (Siciliano et al., *Robotics*: three-link planar
+// arm, Sec. 3.2.1; anthropomorphic arm, Sec. 3.2.2), and finite-difference checks on random
+// chains.
 #include <gtest/gtest.h>
 
 #include <stdexcept>

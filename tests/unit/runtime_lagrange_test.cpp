@@ -1,6 +1,6 @@
 // The Newton-Euler checker on random spatial chains (general joints, prismatic joints, motors
-// with off-axis rotors) against an independent derivation: the Lagrange equations (seed 000,
-// "Equazioni di Lagrange")
+// with off-axis rotors) against an independent derivation: the Lagrange equations
+// (Siciliano et al., *Robotics*, Sec. 7.1)
 //   tau_i = d/dt (dT/dqd_i) - dT/dq_i + dU/dq_i
 // evaluated by finite differences of kinetic_energy() and potential_energy(), which are computed
 // body by body from link and rotor velocities, not from B(q).
@@ -93,8 +93,8 @@ TEST(RuntimeLagrange, ReframedChainsAreStillLagrangian) {
 }
 
 TEST(RuntimeLagrange, MassMatrixIsTheKineticEnergyForm) {
-  // T = 1/2 qd^T B(q) qd, with T from link and rotor velocities (seed 000, "Energia cinetica
-  // totale"): checks every entry of B, including the rotor couplings.
+  // T = 1/2 qd^T B(q) qd, with T from link and rotor velocities (Sec. 7.1.1):
+  // checks every entry of B, including the rotor couplings.
   Random rng(13);
   for (const char* pattern : kPatterns) {
     for (int k = 0; k < 10; ++k) {
@@ -124,7 +124,7 @@ TEST(RuntimeLagrange, MassMatrixIsSymmetricPositiveDefinite) {
 }
 
 TEST(RuntimeLagrange, GravityIsThePotentialGradient) {
-  // g(q) = (dU/dq)^T (seed 000, "Energia potenziale" -> g_i).
+  // g(q) = (dU/dq)^T (Secs. 7.1.2, 7.1.3: U -> g_i).
   Random rng(15);
   for (const char* pattern : kPatterns) {
     const Chain chain = random_chain(rng, pattern);
@@ -199,8 +199,8 @@ TEST(RuntimeLagrange, ToolWrenchAddsJacobianTranspose) {
 
 TEST(RuntimeLagrange, RotorOnTheBaseOnlySpins) {
   // A single revolute joint about the vertical with its rotor on the base, anywhere and about the
-  // joint axis: tau = (I_zz about the axis + k_r^2 I_m) qdd (seed 000, the introductory example
-  // (I + I_m k_r^2) thetadd, no gravity torque about a vertical axis).
+  // joint axis: tau = (I_zz about the axis + k_r^2 I_m) qdd (the introductory example of
+  // Sec. 7.1, (I + I_m k_r^2) thetadd, no gravity torque about a vertical axis).
   Chain chain;
   chain.gravity = Eigen::Vector3d(0, 0, -9.81);
   ChainJoint j;

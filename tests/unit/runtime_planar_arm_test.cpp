@@ -1,5 +1,5 @@
-// The Newton-Euler checker against the seed's closed-form two-link models (seed 000,
-// "Manipolatore planare a due bracci", "Manipolatore cartesiano a due bracci"), and the same
+// The Newton-Euler checker against the closed-form two-link models of Siciliano et al.,
+// *Robotics* (planar arm, Sec. 7.3.2; Cartesian arm, Sec. 7.3.1), and the same
 // planar arm written in the other frame conventions.
 #include <gtest/gtest.h>
 
@@ -157,7 +157,7 @@ TEST(RuntimeCartesianArm, MatchesClosedForm) {
                             qdd = rng.vector(2, 4.0);
       EXPECT_TRUE(near_relative(mass_matrix(chain, q), p.B(), kTol));
       EXPECT_TRUE(near_relative(gravity_torque(chain, q), p.gravity(), kTol));
-      // No rotation anywhere: C = 0, tau = B qdd + g (seed: "Equazioni del moto").
+      // No rotation anywhere: C = 0, tau = B qdd + g (Sec. 7.3.1).
       EXPECT_TRUE(
           near_relative(inverse_dynamics(chain, q, qd, qdd), p.B() * qdd + p.gravity(), kTol));
       const Eigen::Vector3d tip = forward_kinematics(chain, q).translation();

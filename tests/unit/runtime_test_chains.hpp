@@ -1,5 +1,6 @@
-// Shared fixtures of the runtime tests: the seed's two-link arms as hand-built Chains, their
-// closed-form Lagrange models (seed 000), random chains and random re-framings, comparisons.
+// Shared fixtures of the runtime tests: the two-link arms of Siciliano et al., *Robotics*, as
+// hand-built Chains, their closed-form Lagrange models (Sec. 7.3), random chains and random
+// re-framings, comparisons.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -100,7 +101,7 @@ class Random {
 };
 
 // ---------------------------------------------------------------------------------------------
-// The planar two-link arm with motors (seed 000, "Manipolatore planare a due bracci")
+// The planar two-link arm with motors (Sec. 7.3.2)
 
 struct PlanarArm {
   double a1 = 1, a2 = 1;      ///< link lengths, m
@@ -133,8 +134,8 @@ struct PlanarArm {
     return p;
   }
 
-  // Lagrange closed form (seed 000, "Matrice di inerzia", "Forze centrifughe e di Coriolis",
-  // "Forze gravitazionali", "Equazioni del moto").
+  // Lagrange closed form (Sec. 7.3.2: inertia matrix, centrifugal and Coriolis terms, gravity,
+  // equations of motion).
   double b11(double q2) const {
     return Il1 + ml1 * l1 * l1 + kr1 * kr1 * Im1 + Il2 +
            ml2 * (a1 * a1 + l2 * l2 + 2 * a1 * l2 * std::cos(q2)) + Im2 + mm2 * a1 * a1;
@@ -157,7 +158,7 @@ struct PlanarArm {
     const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
     return {(ml1 * l1 + mm2 * a1 + ml2 * a1) * g * c1 + ml2 * l2 * g * c12, ml2 * l2 * g * c12};
   }
-  /// tau_1, tau_2 as written out in the seed's "Equazioni del moto".
+  /// tau_1, tau_2 as written out in the book's equations of motion (Sec. 7.3.2).
   Eigen::Vector2d tau(const Eigen::Vector2d& q, const Eigen::Vector2d& qd,
                       const Eigen::Vector2d& qdd) const {
     const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
@@ -175,9 +176,9 @@ struct PlanarArm {
     return {tau1, tau2};
   }
 
-  /// tau_1, tau_2 of the seed's Newton-Euler worked example, in the lumped parameters m_i,
-  /// l_Ci (COM of the link-rotor body along x_i of the distal frame), bar I_izz obtained from the
-  /// "Equivalenza col modello di Lagrange" relations.
+  /// tau_1, tau_2 of the book's Newton-Euler worked example (Sec. 7.5.3), in the lumped
+  /// parameters m_i, l_Ci (COM of the link-rotor body along x_i of the distal frame), bar I_izz
+  /// obtained from the relations that make it equivalent to the Lagrange model.
   Eigen::Vector2d tau_newton_euler_example(const Eigen::Vector2d& q, const Eigen::Vector2d& qd,
                                            const Eigen::Vector2d& qdd) const {
     const double m1 = ml1 + mm2;
@@ -292,7 +293,7 @@ inline Chain planar_arm_urdf(const PlanarArm& p) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The Cartesian two-link arm (seed 000, "Manipolatore cartesiano a due bracci")
+// The Cartesian two-link arm (Sec. 7.3.1)
 
 struct CartesianArm {
   double ml1 = 30, ml2 = 20, mm1 = 4, mm2 = 3, Im1 = 0.01, Im2 = 0.02, kr1 = 50, kr2 = 80, g = 9.81;

@@ -1,5 +1,6 @@
-// Exact symbolic checks of the derivation against the worked models of seed 000: the difference
-// between dyngen's result and the seed's closed form must simplify to exactly 0. Link lengths,
+// Exact symbolic checks of the derivation against the worked models of Siciliano et al.,
+// *Robotics* (Secs. 7.3, 3.2.2, 3.3.3): the difference between dyngen's result and the book's
+// closed form must simplify to exactly 0. Link lengths,
 // masses and inertias are GiNaC symbols here, so no numeric coincidence can hide an error.
 #include <gtest/gtest.h>
 
@@ -97,7 +98,7 @@ TEST(SymbolicSeedModels, PlanarTwoLinkBdotMinusTwoCIsSkewSymmetric) {
     }
 }
 
-// Seed 000, "Manipolatore cartesiano a due bracci": joint 1 vertical, joint 2 horizontal.
+// The two-link Cartesian arm (Sec. 7.3.1): joint 1 vertical, joint 2 horizontal.
 TEST(SymbolicSeedModels, CartesianTwoLinkArm) {
   const symbol ml1("ml1"), ml2("ml2"), mm1("mm1"), mm2("mm2"), kr1("kr1"), kr2("kr2"), im1("Im1"),
       im2("Im2"), g("g");
@@ -126,7 +127,8 @@ TEST(SymbolicSeedModels, CartesianTwoLinkArm) {
   EXPECT_TRUE(dyn.gravity(1).is_zero()) << dyn.gravity(1);
 }
 
-/// Seed 001's anthropomorphic arm: standard DH, alpha1 = pi/2, lengths a2, a3 (symbols).
+/// The anthropomorphic arm (Secs. 2.9, 3.2.2): standard DH, alpha1 = pi/2, lengths a2, a3
+/// (symbols).
 model::RobotModel anthropomorphic_arm(const ex& a2, const ex& a3) {
   model::RobotModel robot;
   robot.gravity = {0, 0, -symbol("g")};
@@ -147,7 +149,7 @@ model::RobotModel anthropomorphic_arm(const ex& a2, const ex& a3) {
   return robot;
 }
 
-// Seed 001: det(J_P) = -a2 a3 s3 (a2 c2 + a3 c23) for the anthropomorphic arm.
+// Sec. 3.3.3: det(J_P) = -a2 a3 s3 (a2 c2 + a3 c23) for the anthropomorphic arm.
 TEST(SymbolicSeedModels, AnthropomorphicArmPositionJacobianDeterminant) {
   const symbol a2("a2"), a3("a3");
   const model::RobotModel robot = anthropomorphic_arm(a2, a3);
@@ -160,7 +162,7 @@ TEST(SymbolicSeedModels, AnthropomorphicArmPositionJacobianDeterminant) {
   const ex s1 = symbols.joint(0).s, c1 = symbols.joint(0).c, s2 = symbols.joint(1).s,
            c2 = symbols.joint(1).c, s3 = symbols.joint(2).s, c3 = symbols.joint(2).c;
   const ex c23 = c2 * c3 - s2 * s3, s23 = s2 * c3 + c2 * s3;
-  // The seed's J_P column by column.
+  // The book's J_P column by column (Sec. 3.2.2).
   const ex expected[3][3] = {
       {-s1 * (a2 * c2 + a3 * c23), -c1 * (a2 * s2 + a3 * s23), -a3 * c1 * s23},
       {c1 * (a2 * c2 + a3 * c23), -s1 * (a2 * s2 + a3 * s23), -a3 * s1 * s23},
@@ -173,8 +175,8 @@ TEST(SymbolicSeedModels, AnthropomorphicArmPositionJacobianDeterminant) {
   EXPECT_TRUE(trig_reduce(det + a2 * a3 * s3 * (a2 * c2 + a3 * c23), symbols).is_zero()) << det;
 }
 
-// The report's singularities: det J_P of the anthropomorphic arm in the seed's factors, elbow
-// s3 and shoulder a2 c2 + a3 c23 (seed 001, "Singolarita' di struttura portante"), the
+// The report's singularities: det J_P of the anthropomorphic arm in the book's factors, elbow
+// s3 and shoulder a2 c2 + a3 c23 (arm singularities, Sec. 3.3.3), the
 // constant -a2 a3; the PUMA 560's 6 x 6 determinant has the wrist factor s5, the elbow factor
 // d4 c3 - a3 s3 (up to a constant) and a shoulder factor; the 7-joint Panda has no square form.
 TEST(SymbolicSeedModels, SquareJacobianDeterminantInFactors) {
@@ -192,7 +194,7 @@ TEST(SymbolicSeedModels, SquareJacobianDeterminantInFactors) {
   ex product = det->constant;
   for (const ex& f : det->factors) product *= f;
   EXPECT_TRUE(trig_reduce(product - det->determinant, symbols).is_zero());
-  // Each factor is one of the seed's, up to a constant.
+  // Each factor is one of the book's, up to a constant.
   const auto proportional = [&](const ex& f, const ex& g) {
     const ex ratio = GiNaC::normal(trig_reduce(f, symbols) / trig_reduce(g, symbols));
     return !ratio.has(s2) && !ratio.has(c2) && !ratio.has(s3) && !ratio.has(c3);
@@ -213,7 +215,7 @@ TEST(SymbolicSeedModels, SquareJacobianDeterminantInFactors) {
   for (const ex& f : puma_det->factors) {
     wrist = wrist || (f - s5).is_zero() || (f + s5).is_zero();
     // RTB's PUMA: a3 = 0.0203, d4 = 0.4318, so the elbow factor is 4318 c3 + 203 s3 up to sign
-    // and scale (d4 c3 - a3 s3 in the seed's frames, whose q3 differs by the sign of the axis).
+    // and scale (d4 c3 - a3 s3 in the book's frames, whose q3 differs by the sign of the axis).
     elbow = elbow || GiNaC::normal(f / (4318 * pc3 + 203 * ps3)).info(GiNaC::info_flags::rational);
   }
   EXPECT_TRUE(wrist);
@@ -336,7 +338,7 @@ TEST(SymbolicSeedModels, SymbolicParametersReproduceTheModelExactly) {
   }
 }
 
-// The report's display form: the planar arm's gravity reads like the seed's,
+// The report's display form: the planar arm's gravity reads like the book's (Sec. 7.3.2),
 // g_1 = (m_l1 l1 + m_m2 a1 + m_l2 a1) g c1 + m_l2 l2 g c12, and the display form expands back to
 // exactly the normal form.
 TEST(SymbolicSeedModels, PlanarTwoLinkGravityReadsLikeTheSeed) {
@@ -359,7 +361,7 @@ TEST(SymbolicSeedModels, PlanarTwoLinkGravityReadsLikeTheSeed) {
   EXPECT_TRUE((trig.normal_form(g2) - dyn.gravity(1)).is_zero());
 }
 
-// Seed 001's anthropomorphic Jacobian entries and det(J_P) fold to the seed's c_{23}, s_{23}.
+// The anthropomorphic arm's Jacobian entries and det(J_P) fold to the book's c_{23}, s_{23}.
 TEST(SymbolicSeedModels, AnthropomorphicArmJacobianReadsLikeTheSeed) {
   const symbol a2("a2"), a3("a3");
   const model::RobotModel robot = anthropomorphic_arm(a2, a3);
@@ -415,7 +417,7 @@ TEST(SymbolicSeedModels, LatexNumbersAreExactWhereShort) {
   EXPECT_EQ(LatexPrinter::number(GiNaC::numeric(123456789, 1000000000)), "0.123457");
 }
 
-// The seed's planar two-link arm (robots/planar2.yaml: a1 = a2 = 1, k_r1 = 100): its 8
+// The book's planar two-link arm (Sec. 7.3.2; robots/planar2.yaml: a1 = a2 = 1, k_r1 = 100): its 8
 // parameters pi_1..pi_8 are dyngen's m1, mx1, Izz1, Im1, m2, mx2, Izz2, Im2, and their regressor
 // columns obey y11 = a1 y12 - a1^2 y13, y14 = k_r1^2 y13, y15 = a2 y16 - a2^2 y17 + a1 y12 - a1^2
 // y13 (docs/identification.md): exactly the regrouping dyngen finds.

@@ -17,7 +17,8 @@ namespace dyngen {
 
 enum class JointKind { kRevolute, kPrismatic };
 
-/// Rotor of the motor that drives a joint; it is mounted on the parent link (seed 000, "Motore i").
+/// Rotor of the motor that drives a joint; it is mounted on the parent link (Siciliano et al.,
+/// *Robotics*, Sec. 7.1.1).
 struct RotorParameters {
   double gear_ratio = 0.0;          ///< k_r (signed)
   double inertia = 0.0;             ///< I_m about the spin axis, kg m^2

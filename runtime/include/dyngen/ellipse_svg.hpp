@@ -1,9 +1,9 @@
-// SVG drawings of the manipulability ellipses of a planar arm along a path, as the figures of
-// seed 001 ("Manipolatore planare a due bracci": "Ellissi di manipolabilita' in velocita'", "...
-// in forza"): for each configuration the arm (a polyline through the link-frame origins and the
-// tool) and, centred at the tool, the velocity ellipse (semi-axes sigma_i along the left singular
-// vectors u_i of the planar 2 x n Jacobian, rows 0-1) or the force ellipse (same axes, semi-axes
-// 1/sigma_i: the kineto-static duality).
+// SVG drawings of the manipulability ellipses of a planar arm along a path, like the figures of the
+// two-link planar arm's velocity and force ellipses in Siciliano et al., *Robotics*, Sec. 3.9: for
+// each configuration the arm (a polyline through the link-frame origins and the tool) and,
+// centred at the tool, the velocity ellipse (semi-axes sigma_i along the left singular vectors u_i
+// of the planar 2 x n Jacobian, rows 0-1) or the force ellipse (same axes, semi-axes 1/sigma_i:
+// the kineto-static duality).
 //
 // It takes a Chain, not a Model: a generated Model gives only the tool pose, and the drawing needs
 // every link origin (dyngen::link_pose). The arm is assumed to move in the base x-y plane (other

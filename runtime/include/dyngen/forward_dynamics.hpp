@@ -1,13 +1,13 @@
 // Forward dynamics over any Model (dyngen/model.hpp): the joint accelerations the torques produce.
 //
-// Seed 000, "DINAMICA DIRETTA E DINAMICA INVERSA", "Dinamica diretta con Lagrange":
+// Direct dynamics from the Lagrange model (Siciliano et al., *Robotics*, Sec. 7.6):
 //   qdd = B^-1(q) (tau - tau'),
 //   tau'(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) + J^T(q) h_e
 // The model's nonlinear_effects() is exactly C qd + F_v qd + f_s(qd) + g, so only J^T h_e is added
 // here, and only when h_e != 0 (the Jacobian costs about as much as B for a generated model).
 //
 // B is symmetric positive definite for any physical parameter set (it is the kinetic-energy
-// metric, seed 000 "Energia cinetica totale", T = 1/2 qd^T B qd > 0 for qd != 0), so it is factored
+// metric, Sec. 7.1.1: T = 1/2 qd^T B qd > 0 for qd != 0), so it is factored
 // by Cholesky (LLT), never inverted: the solve is O(n^3/6) and backward stable. Parameters that
 // are not physically consistent (e.g. identified ones) can make B indefinite; LLT then reports
 // failure and the pivoting LDL^T is used instead, which still solves any non-singular B.
@@ -61,8 +61,7 @@ JointVector<Model> solve_mass_matrix(const JointMatrix<Model>& B, const JointVec
 }  // namespace detail
 
 /// Joint accelerations qdd (rad/s^2 or m/s^2) for the torques/forces tau at the state (q, qd):
-///   qdd = B^-1 (tau - C qd - F_v qd - f_s(qd) - g - J^T h_e)          (seed 000, "Dinamica
-///   diretta")
+///   qdd = B^-1 (tau - C qd - F_v qd - f_s(qd) - g - J^T h_e)          (Sec. 7.6)
 /// `tool_wrench` h_e = [f; mu]: force (N) then moment (N m, about the tool-frame origin),
 /// base-frame components, exerted *by the tool on the environment*
 /// (InverseDynamicsOptions::tool_wrench's convention, so forward_dynamics inverts inverse_dynamics

@@ -1,7 +1,8 @@
-// Identification of the dynamic parameters (seed 000, "identificazione"): with the torques tau
-// of N samples and the stacked (base) regressor W (N n x p), the least-squares estimate
-// pi_hat = argmin |W pi - tau| (seed: pi = (W^T W)^-1 W^T tau), computed by a rank-revealing QR
-// of W itself, never through the normal equations (whose condition number is cond(W)^2).
+// Identification of the dynamic parameters (Siciliano et al., *Robotics*, Sec. 7.4): with the
+// torques tau of N samples and the stacked (base) regressor W (N n x p), the least-squares
+// estimate pi_hat = argmin |W pi - tau| (the book's pi = (W^T W)^-1 W^T tau), computed by a
+// rank-revealing QR of W itself, never through the normal equations (whose condition number is
+// cond(W)^2).
 // Exciting trajectories are finite Fourier series per joint (Swevers, Ganseman, Tukel, De
 // Schutter and Van Brussel, IEEE T-RA 13(5), 1997), kept inside the joint limits, with the
 // coefficients chosen to lower cond(W).

@@ -1,21 +1,20 @@
 // Closed-loop inverse kinematics (CLIK) over a Model, and a position-level solver built on it.
 // Header-only, Eigen only.
 //
-// Seed 001, "INVERSIONE DELLA CINEMATICA DIFFERENZIALE" and "ALGORITMI PER L'INVERSIONE
-// CINEMATICA": open-loop integration of qdot = J^-1 v drifts, so the operational-space error
-// e = x_d - x is fed back:
+// Siciliano et al., *Robotics*, Sec. 3.5 (inverse differential kinematics) and Sec. 3.7 (inverse
+// kinematics algorithms): open-loop integration of qdot = J^-1 v drifts, so the operational-space
+// error e = x_d - x is fed back:
 //   Jacobian (pseudo-)inverse (Newton-Raphson):  qdot = J_A^+ (xdot_d + K e) [+ (I - J_A^+ J_A)
 //   qdot_a]
 //       => edot + K e = 0 (exponential convergence, linearised error dynamics)
 //   Jacobian transpose (gradient method):        qdot = J_A^T K e
 //       => Vdot = -e^T K J_A J_A^T K e <= 0 for V = 1/2 e^T K e and xdot_d = 0; with
-//          xdot_d != 0 the error stays bounded and shrinks as K grows (seed: "e(t) limitato
-//          (conviene aumentare la norma di K)")
-// integrated with Euler's rule q(t_{k+1}) = q(t_k) + qdot(t_k) dt (seed, "regola di integrazione
-// numerica (Eulero)"). "J_A, xdot_d, e" are those of the chosen orientation error
+//          xdot_d != 0 the error stays bounded and shrinks as K grows (Sec. 3.7.2)
+// integrated with Euler's rule q(t_{k+1}) = q(t_k) + qdot(t_k) dt (Sec. 3.5).
+// "J_A, xdot_d, e" are those of the chosen orientation error
 // (orientation.hpp: E J, xdot_e, e): ZYZ Euler angles (analytical Jacobian), angle-axis (L) or
 // unit quaternion. Near singularities the pseudo-inverse is replaced by the damped least-squares
-// inverse with variable damping (redundancy.hpp, seed "inversa a minimi quadrati smorzata").
+// inverse with variable damping (redundancy.hpp; Sec. 3.5.2).
 //
 // The position-level solver (solve_inverse_kinematics) is the same scheme with dt K = 1 for the
 // pseudo-inverse, i.e. Newton-Raphson on the pose error, iterated to |e| < tolerance.
@@ -114,7 +113,7 @@ JointVector<Model> clik_velocity(const Model& model, const JointVector<Model>& q
   return qd;
 }
 
-/// One Euler step q + dt * clik_velocity(...) (seed: q(t_{k+1}) = q(t_k) + qdot(t_k) dt). The
+/// One Euler step q + dt * clik_velocity(...) (Sec. 3.5: q(t_{k+1}) = q(t_k) + qdot(t_k) dt). The
 /// discrete loop is stable for dt K < 2 (pseudo-inverse: e_{k+1} = (1 - dt K) e_k).
 template <class Model>
 JointVector<Model> clik_step(const Model& model, const JointVector<Model>& q,
@@ -211,7 +210,7 @@ void ik_attempt(const Model& model, const Eigen::Isometry3d& target, const IkOpt
     }
 
     // The angle-axis error r sin(theta) is a local one: it vanishes again at theta = pi and L is
-    // singular from theta = pi/2 on (Siciliano et al., sec. 3.7.3), so that Newton's iteration
+    // singular from theta = pi/2 on (Sec. 3.7.3), so that Newton's iteration
     // from a large rotation heads for theta = pi. Beyond pi/2 the quaternion error, valid up to
     // pi, takes over until the angle-axis error is meaningful.
     OrientationError variant = options.orientation;
@@ -262,8 +261,8 @@ void ik_attempt(const Model& model, const Eigen::Isometry3d& target, const IkOpt
 
 }  // namespace detail
 
-/// q with tool pose `target` (over the task rows) by the CLIK iteration (seed 001, "ALGORITMI
-/// PER L'INVERSIONE CINEMATICA", with dt K = gain) from q0, clamped into the limits first when
+/// q with tool pose `target` (over the task rows) by the CLIK iteration (Sec. 3.7, with
+/// dt K = gain) from q0, clamped into the limits first when
 /// respect_limits is set: stops when the error is below `tolerance` (converged) or after
 /// max_iterations steps. A start that stalls is replaced by a random one (max_restarts); the
 /// result is the best configuration seen.

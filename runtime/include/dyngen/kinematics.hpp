@@ -4,7 +4,7 @@
 // is fixed in link n (Chain::tool). All results are in base-frame components unless stated.
 //
 // The energy functions are deliberately *not* derived from the mass matrix: they evaluate the
-// seed's definitions (seed 000, "Energia cinetica", "Energia potenziale") body by body, from the
+// book's definitions (Siciliano et al., *Robotics*, Secs. 7.1.1, 7.1.2) body by body, from the
 // velocities of the link and rotor centres, so that they can cross-check the Newton-Euler
 // recursion (rnea.hpp) through the Lagrange equations.
 #pragma once
@@ -29,8 +29,8 @@ Eigen::Isometry3d link_pose(const Chain& chain, const Eigen::Ref<const Eigen::Ve
 Eigen::Isometry3d forward_kinematics(const Chain& chain,
                                      const Eigen::Ref<const Eigen::VectorXd>& q);
 
-/// Geometric Jacobian of the tool frame, 6 x n, base-frame components (seed 001, "Manipolatore
-/// planare a tre bracci": columns [z_{i-1} x (p - p_{i-1}); z_{i-1}] for a revolute joint and
+/// Geometric Jacobian of the tool frame, 6 x n, base-frame components (Sec. 3.1.3: columns
+/// [z_{i-1} x (p - p_{i-1}); z_{i-1}] for a revolute joint and
 /// [z_{i-1}; 0] for a prismatic one). Rows 0-2: linear velocity of the tool-frame origin, m/s per
 /// unit joint velocity; rows 3-5: angular velocity, rad/s per unit joint velocity.
 /// Generalisation: z_{i-1} is the joint axis R_0^{i-1} R_pre axis, and p_{i-1} is replaced by the
@@ -39,7 +39,7 @@ Eigen::Isometry3d forward_kinematics(const Chain& chain,
 Eigen::Matrix<double, 6, Eigen::Dynamic> geometric_jacobian(
     const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);
 
-/// Kinetic energy T(q, qd), J, of the links and the motor rotors (seed 000, "Energia cinetica"):
+/// Kinetic energy T(q, qd), J, of the links and the motor rotors (Sec. 7.1.1):
 ///   T = sum_i 1/2 m_li |v_Ci|^2 + 1/2 omega_i^T R_i I_li R_i^T omega_i            (link i)
 ///         + 1/2 m_mi |v_mi|^2 + 1/2 omega_mi^T R_{i-1} I_mi R_{i-1}^T omega_mi      (rotor i)
 /// with omega_mi = omega_{i-1} + k_ri qd_i z_mi and the full rotor tensor
@@ -48,7 +48,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> geometric_jacobian(
 double kinetic_energy(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& qd);
 
-/// Potential energy U(q), J (seed 000, "Energia potenziale"):
+/// Potential energy U(q), J (Sec. 7.1.2):
 ///   U = -sum_i (m_li g0^T p_li + m_mi g0^T p_mi), g0 = Chain::gravity (base frame, m/s^2).
 /// Includes the (constant) term of a rotor mounted on the base.
 double potential_energy(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);

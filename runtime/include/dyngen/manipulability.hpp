@@ -1,5 +1,5 @@
-// Manipulability ellipsoids and measures (seed 001, "Ellissoidi di manipolabilita'"), and the
-// dynamic manipulability ellipsoid (seed 000, "Ellissoide di manipolabilita' dinamica"), for an
+// Manipulability ellipsoids and measures (Siciliano et al., *Robotics*, Sec. 3.9), and the
+// dynamic manipulability ellipsoid (Sec. 7.9), for an
 // m x n task Jacobian J: rows of a model's geometric Jacobian (task_jacobian.hpp: kPositionTask
 // for a spatial arm, kPlanarPositionTask for a planar one) or any J.
 //
@@ -8,20 +8,19 @@
 //   velocity ellipsoid  v^T (J J^T)^-1 v = 1       (image of qd^T qd = 1 through qd = J^+ v)
 //                       axes u_i (columns of U, the eigenvectors of J J^T), semi-axes sigma_i;
 //   force ellipsoid     gamma^T (J J^T) gamma = 1  (image of tau^T tau = 1 through tau = J^T gamma)
-//                       the same axes, semi-axes 1/sigma_i ("Dualita' cineto-statica": a
+//                       the same axes, semi-axes 1/sigma_i (kineto-static duality: a
 //                       direction of high velocity manipulability is one of low force
 //                       manipulability, and vice versa);
 //   measure             w = sqrt(det(J J^T)) = sigma_1 ... sigma_m (proportional to the volume
 //                       of the velocity ellipsoid; = |det J| for a square J, a1 a2 |s2| for the
 //                       planar two-link arm);
-//   transmission ratios along a unit direction u ("Manipolatore = trasformatore meccanico"):
+//   transmission ratios along a unit direction u (the manipulator as a mechanical transformer):
 //     velocity          (u^T (J J^T)^-1 u)^(-1/2): the distance from the centre to the velocity
 //                       ellipsoid along u, i.e. the task speed along u per unit joint speed;
 //     force             (u^T (J J^T) u)^(-1/2) = 1 / |J^T u|: the same for the force ellipsoid.
-//   Naming: the seed calls the force ratio alpha and the velocity ratio beta ("rapporto di
-//   trasformazione lungo una direzione per l'ellissoide in forza: alpha = (u^T J J^T u)^(-1/2)",
-//   "... in velocita': beta = (u^T (J J^T)^-1 u)^(-1/2)"); the functions here are named by what
-//   they measure to avoid the ambiguity.
+//   Naming: the book calls the force ratio alpha = (u^T J J^T u)^(-1/2) and the velocity ratio
+//   beta = (u^T (J J^T)^-1 u)^(-1/2); the functions here are named by what they measure to avoid
+//   the ambiguity.
 //
 // Everything goes through the SVD of J itself rather than the eigenvalues of J J^T, so that a small
 // sigma keeps its relative accuracy near a singularity (eigenvalues of J J^T would square the
@@ -52,7 +51,7 @@ struct Ellipsoid {
   TaskVector<M> semi_axes;  ///< semi_axes[i]: half-length along axes.col(i)
 };
 
-/// The dynamic manipulability ellipsoid (seed 000) with its shape matrix Q: the points vdot with
+/// The dynamic manipulability ellipsoid (Sec. 7.9) with its shape matrix Q: the points vdot with
 /// (vdot - centre)^T Q (vdot - centre) = 1.
 template <int M>
 struct DynamicManipulabilityEllipsoid : Ellipsoid<M> {
@@ -191,7 +190,7 @@ double manipulability(const Model& model, const JointVector<Model>& q, const Tas
   return manipulability(task_jacobian(model, q, rows));
 }
 
-/// The dynamic manipulability ellipsoid (seed 000, "Ellissoide di manipolabilita' dinamica"): the
+/// The dynamic manipulability ellipsoid (Sec. 7.9): the
 /// task accelerations vdot reachable at qd = 0, h = 0 with unit-norm joint torques tau^T tau = 1,
 /// through the minimum-norm joint acceleration qdd = J^+ vdot, tau = B J^+ vdot + g:
 ///
@@ -202,7 +201,7 @@ double manipulability(const Model& model, const JointVector<Model>& q, const Tas
 /// non-redundant case, solved by LU), J^T (J J^T)^-1 otherwise (solved by LLT). Semi-axes are the
 /// reciprocals of the singular values of B J^+ (ascending), axes its right singular vectors.
 /// For a square J every unit tau gives a point vdot = J B^-1 (tau - g) on the surface; for a
-/// redundant arm only those with B^-1 tau in the range of J^T do (the seed's construction goes
+/// redundant arm only those with B^-1 tau in the range of J^T do (the book's construction goes
 /// through qdd = J^+ vdot), and other torques may reach past it.
 /// Throws std::invalid_argument unless J is m x n with m <= n, std::domain_error if B is not
 /// positive definite or J is rank deficient.

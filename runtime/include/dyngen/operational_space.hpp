@@ -1,27 +1,27 @@
-// The dynamic model in the operational space (seed 000, "Modello dinamico nello spazio operativo"),
-// for any Model of dyngen/model.hpp and any m x n task Jacobian J (m <= n, full row rank):
+// The dynamic model in the operational space (Siciliano et al., *Robotics*, Sec. 7.8), for any
+// Model of dyngen/model.hpp and any m x n task Jacobian J (m <= n, full row rank):
 //
-//   B_A(q)       = (J B^-1 J^T)^-1                             ("Trasformazioni")
-//   mu(q, qd)    = B_A (J B^-1 (C qd + tau_f) - Jdot qd)       (the seed's C_A xd, see below)
+//   B_A(q)       = (J B^-1 J^T)^-1
+//   mu(q, qd)    = B_A (J B^-1 (C qd + tau_f) - Jdot qd)       (the book's C_A xd, see below)
 //   g_A(q)       = Jbar^T g = B_A J B^-1 g
 //   Jbar(q)      = B^-1 J^T B_A    the dynamically consistent pseudo-inverse: the right inverse of
-//                                  J weighted by B ("J_A^T: pseudo-inversa destra pesata secondo
-//                                  B^-1", written there as Jbar^T = B_A J B^-1)
+//                                  J weighted by B (the book's Jbar_A, whose transpose is
+//                                  written there as Jbar^T = B_A J B^-1)
 //   N(q)         = I - J^T Jbar^T  the null-space torque projector
 //
-// and the task-space inverse dynamics of the redundant case ("Dinamica inversa", "ridondanza a
-// livello dinamico", with h_A = 0):
+// and the task-space inverse dynamics of the redundant case (redundancy resolved at the dynamic
+// level, with h_A = 0):
 //
 //   tau = J^T (B_A xdd_d + mu + g_A) + N tau_0 = J^T gamma + N tau_0.
 //
-// The velocity term. The seed's C_A xd = B_A J B^-1 C qd - B_A Jdot qd has only the Coriolis and
+// The velocity term. The book's C_A xd = B_A J B^-1 C qd - B_A Jdot qd has only the Coriolis and
 // centrifugal torques, because its joint-space model has no friction. The models here include
 // friction in their dynamics (nonlinear_effects = C qd + F_v qd + f_s(qd) + g), so mu carries the
 // friction torques through the same map: mu = Jbar^T (h - g) - B_A Jdot qd. With it the task-space
 // inverse dynamics reproduces the model's inverse_dynamics exactly (non-redundant arm; redundant
-// arm with tau_0 = the joint torque), and for a friction-free model mu is the seed's C_A xd.
+// arm with tau_0 = the joint torque), and for a friction-free model mu is the book's C_A xd.
 //
-// The Jacobian. The seed uses the analytical Jacobian J_A (derivatives of a minimal orientation
+// The Jacobian. The book uses the analytical Jacobian J_A (derivatives of a minimal orientation
 // representation). The overloads taking TaskRows use rows of the geometric Jacobian instead: for
 // the position rows they coincide; with angular rows the task "acceleration" is the angular
 // acceleration omega_dot, and B_A, mu, g_A are those of the geometric description. Pass J and
@@ -52,8 +52,8 @@ struct OperationalSpaceModel {
   Eigen::Matrix<double, Model::kDof, M> Jbar;  ///< B^-1 J^T B_A, n x m
   JointMatrix<Model> N;                        ///< I - J^T Jbar^T, n x n
 
-  /// Jbar^T = B_A J B^-1, the operator that maps joint torques to task forces ("Dinamica
-  /// inversa": gamma_A - h_A = Jbar^T (tau - J^T h_A)).
+  /// Jbar^T = B_A J B^-1, the operator that maps joint torques to task forces (Sec. 7.8:
+  /// gamma_A - h_A = Jbar^T (tau - J^T h_A)).
   Eigen::Matrix<double, M, Model::kDof> Jbar_transpose() const { return Jbar.transpose(); }
 };
 
@@ -113,8 +113,8 @@ OperationalSpaceModel<Model, M> operational_space(const Model& model, const Join
                            task_jacobian_dot_qd(model, q, qd, rows));
 }
 
-/// The task force gamma = B_A xdd_d + mu + g_A that produces the task acceleration xdd_d (seed 000,
-/// "Equazioni del moto": B_A xdd + C_A xd + g_A = gamma_A - h_A, with h_A = 0).
+/// The task force gamma = B_A xdd_d + mu + g_A that produces the task acceleration xdd_d (Sec. 7.8:
+/// B_A xdd + C_A xd + g_A = gamma_A - h_A, with h_A = 0).
 template <class Model, int M, class Derived>
 TaskVector<M> task_force(const OperationalSpaceModel<Model, M>& os,
                          const Eigen::MatrixBase<Derived>& xdd_d) {
@@ -123,8 +123,8 @@ TaskVector<M> task_force(const OperationalSpaceModel<Model, M>& os,
   return os.B_A * xdd_d + os.mu + os.g_A;
 }
 
-/// Task-space inverse dynamics tau = J^T (B_A xdd_d + mu + g_A) + N tau_0 (seed 000, "Dinamica
-/// inversa": tau = J_A^T gamma_A + (I - J_A^T Jbar_A^T) tau_0). The torque tau_0 is projected so
+/// Task-space inverse dynamics tau = J^T (B_A xdd_d + mu + g_A) + N tau_0 (Sec. 7.8:
+/// tau = J_A^T gamma_A + (I - J_A^T Jbar_A^T) tau_0). The torque tau_0 is projected so
 /// that it changes no task acceleration: it shapes only the internal motions of a redundant arm
 /// (for a non-redundant arm N = 0).
 template <class Model, int M, class DerivedX, class DerivedT>

@@ -1,23 +1,22 @@
-// Orientation errors for inverse kinematics (seed 001, "Considerazioni sull'errore di
-// orientamento"): ZYZ Euler angles, angle-axis and unit quaternion, each with the matrix that
+// Orientation errors for inverse kinematics (Siciliano et al., *Robotics*, Sec. 3.7.3): ZYZ Euler
+// angles, angle-axis and unit quaternion, each with the matrix that
 // turns the geometric Jacobian into the Jacobian of its error dynamics. Header-only, Eigen only.
 //
 // For every variant the error e = [e_P; e_O] (e_P = p_d - p) obeys, to first order,
 //   edot = xdot_e - E J qdot                                                            (*)
 // with J the geometric Jacobian (model.hpp), E a 6x6 block-diagonal map and xdot_e a
-// feed-forward from the desired twist [pdot_d; omega_d] (seed, "Dinamica dell'errore"):
+// feed-forward from the desired twist [pdot_d; omega_d] (the error dynamics of Sec. 3.7.3):
 //   ZYZ:         e_O = phi_d - phi,  E = diag(I, T(phi)^-1),  xdot_e = [pdot_d; T(phi_d)^-1
 //   omega_d]
 //                (E J = J_A, the analytical Jacobian; omega = T(phi) phidot)
 //   angle-axis:  e_O = 1/2 (n x n_d + s x s_d + a x a_d),  E = diag(I, L),
-//                xdot_e = [pdot_d; L^T omega_d]   (seed: edot_O = L^T omega_d - L omega)
+//                xdot_e = [pdot_d; L^T omega_d]   (the book's edot_O = L^T omega_d - L omega)
 //   quaternion:  e_O = eta eps_d - eta_d eps - S(eps_d) eps,  E = diag(I, L_Q),
 //                xdot_e = [pdot_d; L_Q^T omega_d],  L_Q = 1/2 (eta~ I + S(eps~))
-//                (Siciliano, Sciavicco, Villani, Oriolo, "Robotics", 2009, eq. 3.91: the seed
-//                stops at angle-axis. e_O = eps~ is the vector part of Q~ = Q_d * Q^-1, and
+//                (Sec. 3.7.3, eq. 3.91. e_O = eps~ is the vector part of Q~ = Q_d * Q^-1, and
 //                d/dt Q~ = 1/2 [0; omega_d] * Q~ - 1/2 Q~ * [0; omega] gives exactly
-//                edot_O = L_Q^T omega_d - L_Q omega, the same shape as the seed's angle-axis L.
-//                Siciliano's eq. 3.93 takes E = I instead, i.e. edot_O ~ omega_d - omega; the
+//                edot_O = L_Q^T omega_d - L_Q omega, the same shape as the angle-axis L.
+//                The book's eq. 3.93 takes E = I instead, i.e. edot_O ~ omega_d - omega; the
 //                exact L_Q (= I/2 at convergence) makes the error dynamics edot + K e = 0 hold
 //                with the stated K, and the position-level iteration a true Newton step.)
 // so that the inverse kinematics algorithms (inverse_kinematics.hpp) are written once on
@@ -50,10 +49,10 @@ inline Eigen::Matrix3d rotation_from_euler_zyz(const Eigen::Vector3d& angles) {
       .toRotationMatrix();
 }
 
-/// [phi, theta, psi] with theta in [0, pi] (seed 001, "Polso ZYZ"):
+/// [phi, theta, psi] with theta in [0, pi] (ZYZ Euler angles, Sec. 2.4.1):
 ///   phi = Atan2(r23, r13), theta = Atan2(sqrt(r13^2 + r23^2), r33), psi = Atan2(r32, -r31).
-/// (The seed's transcription reads Atan2(r32, r31); -r31 is the correct one for theta in (0, pi):
-/// r31 = -s_theta c_psi.) At theta = 0 or pi (representation singularity) phi + psi or phi - psi
+/// (Mind the sign of -r31: r31 = -s_theta c_psi, so Atan2(r32, r31) would give pi - psi for theta
+/// in (0, pi).) At theta = 0 or pi (representation singularity) phi + psi or phi - psi
 /// is determined only; this returns psi = 0 there.
 inline Eigen::Vector3d euler_zyz_from_rotation(const Eigen::Matrix3d& R) {
   const double s_theta = std::hypot(R(0, 2), R(1, 2));
@@ -66,7 +65,7 @@ inline Eigen::Vector3d euler_zyz_from_rotation(const Eigen::Matrix3d& R) {
   return {std::atan2(R(1, 2), R(0, 2)), theta, std::atan2(R(2, 1), -R(2, 0))};
 }
 
-/// T(phi) with omega = T(phi) phidot for ZYZ angles (Siciliano et al. eq. 3.64): the columns are
+/// T(phi) with omega = T(phi) phidot for ZYZ angles (Sec. 3.6, eq. 3.64): the columns are
 /// z, the rotated y' and the twice-rotated z'' axes. det T = -sin(theta): singular at theta = 0,
 /// pi.
 inline Eigen::Matrix3d euler_zyz_rate_matrix(const Eigen::Vector3d& angles) {
@@ -77,8 +76,8 @@ inline Eigen::Matrix3d euler_zyz_rate_matrix(const Eigen::Vector3d& angles) {
   return T;
 }
 
-/// Analytical Jacobian J_A = T_A(phi)^-1 J, T_A = diag(I, T(phi)) (seed 001: e = x_d - x,
-/// edot = xdot_d - J_A qdot, with x = [p; phi]). J: 6 x n geometric Jacobian.
+/// Analytical Jacobian J_A = T_A(phi)^-1 J, T_A = diag(I, T(phi)) (Sec. 3.6; in Sec. 3.7
+/// e = x_d - x, edot = xdot_d - J_A qdot, with x = [p; phi]). J: 6 x n geometric Jacobian.
 template <class Derived>
 typename Derived::PlainObject analytical_jacobian_zyz(const Eigen::MatrixBase<Derived>& J,
                                                       const Eigen::Vector3d& angles) {
@@ -106,15 +105,15 @@ inline Eigen::Vector3d euler_zyz_error(const Eigen::Matrix3d& R, const Eigen::Ma
 // ---- Angle-axis -------------------------------------------------------------------------------
 
 /// e_O = 1/2 (n x n_d + s x s_d + a x a_d) = r sin(theta), where R_d R^T = R(theta, r)
-/// (seed 001: the mutual orientation, not R_d - R, which is not in SO(3)). R = [n s a].
+/// (Sec. 3.7.3: the mutual orientation, not R_d - R, which is not in SO(3)). R = [n s a].
 inline Eigen::Vector3d angle_axis_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
   return 0.5 *
          (R.col(0).cross(R_d.col(0)) + R.col(1).cross(R_d.col(1)) + R.col(2).cross(R_d.col(2)));
 }
 
-/// L = -1/2 (S(n_d) S(n) + S(s_d) S(s) + S(a_d) S(a)) (seed 001), with
+/// L = -1/2 (S(n_d) S(n) + S(s_d) S(s) + S(a_d) S(a)), with
 /// edot_O = L^T omega_d - L omega. L = I at R = R_d and is invertible while the rotation angle
-/// between R and R_d stays below pi/2 (Siciliano et al., sec. 3.7.3); beyond it the angle-axis
+/// between R and R_d stays below pi/2 (Sec. 3.7.3); beyond it the angle-axis
 /// algorithms rely on damping (inverse_kinematics.hpp).
 inline Eigen::Matrix3d angle_axis_error_matrix(const Eigen::Matrix3d& R,
                                                const Eigen::Matrix3d& R_d) {
@@ -125,7 +124,7 @@ inline Eigen::Matrix3d angle_axis_error_matrix(const Eigen::Matrix3d& R,
 // ---- Unit quaternion --------------------------------------------------------------------------
 
 /// e_O = eta(R) eps_d - eta_d eps(R) - S(eps_d) eps(R), the vector part of Q_d * Q^-1
-/// (Siciliano et al. eq. 3.91). Q and -Q are the same rotation: the sign of Q is chosen so that
+/// (Sec. 3.7.3, eq. 3.91). Q and -Q are the same rotation: the sign of Q is chosen so that
 /// the scalar part of Q_d * Q^-1, eta eta_d + eps^T eps_d, is >= 0, i.e. the error describes the
 /// shorter of the two rotations (|angle| <= pi) and vanishes only at R = R_d with the
 /// convergent sign.

@@ -1,4 +1,4 @@
-// The standard dynamic parameters of a chain (seed 000, "linearità nei parametri dinamici"), in
+// The standard dynamic parameters of a chain (Siciliano et al., *Robotics*, Sec. 7.2.2), in
 // the order of a generated model's kParams / kParamNames:
 //   per link i: [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz, Im]
 //     link i with the rotor of joint i+1 it carries, first moments m l_C and the inertia matrix
@@ -18,8 +18,8 @@ constexpr int kParametersPerLink = 11;
 constexpr int kParametersPerJoint = 3;
 
 /// Mass properties of the body moved by joint i: link i plus the rotor of joint i+1, which is
-/// mounted on it (seed 000, "Insieme braccio i e rotore i+1": m_i = m_li + m_m(i+1)), as mass,
-/// first moment m_i r_{i,Ci} and inertia about o_i (the seed's hat I_i), all in frame i, so that
+/// mounted on it (Sec. 7.2.2, link i together with rotor i+1: m_i = m_li + m_m(i+1)), as mass,
+/// first moment m_i r_{i,Ci} and inertia about o_i (the book's hat I_i), all in frame i, so that
 /// a massless body needs no division by m_i.
 struct BodyInertia {
   double mass = 0.0;
@@ -31,7 +31,7 @@ struct BodyInertia {
 BodyInertia carried_body(const Chain& chain, int i);
 
 /// S^T(r) S(r) = (r^T r) 1 - r r^T: the Steiner term m S^T(r) S(r) moves an inertia tensor from
-/// the centre of mass to a point at -r from it (seed 000, "per il teorema di Steiner").
+/// the centre of mass to a point at -r from it (Steiner's theorem, Sec. 7.2.2).
 Eigen::Matrix3d steiner(const Eigen::Vector3d& r);
 
 /// The standard parameter vector (14 n entries) of `chain`.

@@ -1,9 +1,9 @@
 // Redundancy resolution, damped least squares and singularity analysis over a Model
 // (dyngen/model.hpp). Header-only: templates over the Jacobian's Eigen type and over the model.
 //
-// The source is seed 001 (differential kinematics), sections "Ridondanza e Difettivita'",
-// "SINGOLARITA' CINEMATICHE", "ELLISSOIDI DI MANIPOLABILITA'", "Manipolatori ridondanti" and
-// "Inversione nell'intorno di singolarita'":
+// Following Siciliano et al., *Robotics*: redundancy (Sec. 3.4), kinematic singularities
+// (Sec. 3.3), manipulability ellipsoids (Sec. 3.9), redundant manipulators (Sec. 3.5.1) and the
+// inversion near singularities (Sec. 3.5.2):
 //   - minimum-norm solution of v = J qd:   qd = J^+ v,  J^+ = J^T (J J^T)^-1   (right
 //   pseudo-inverse)
 //   - weighted (min 1/2 qd^T W qd):         qd = W^-1 J^T (J W^-1 J^T)^-1 v
@@ -13,7 +13,7 @@
 //   - damped least squares:                 J* = J^T (J J^T + k^2 I)^-1
 //     (qd minimises |v - J qd|^2 + k^2 |qd|^2)
 //   - singularities: rank J < min(m, n); the lost task directions are the left singular vectors
-//     u_i of J whose singular values vanish (seed, "Manipolarita'": x = U Sigma V^T qd).
+//     u_i of J whose singular values vanish (Sec. 3.9: x = U Sigma V^T qd).
 //
 // The task is the full 6-D twist [v; omega] (rows 0-2 linear velocity of the tool origin, 3-5
 // angular velocity, base frame: the models' Jacobian) or a subset of its rows: the model-level
@@ -107,7 +107,7 @@ detail::RowsOf<Derived> select_rows(const Eigen::MatrixBase<Derived>& M, RowMask
 
 // ---- Inverses of a task Jacobian (m x n) ------------------------------------------------------
 
-/// Right pseudo-inverse J^+ = J^T (J J^T)^-1 (seed 001, "Manipolatori ridondanti", W = I): the
+/// Right pseudo-inverse J^+ = J^T (J J^T)^-1 (Sec. 3.5.1, W = I): the
 /// minimum-norm qd with J qd = v. Requires m <= n and J of full row rank; near a singularity its
 /// entries grow like 1/sigma_min (see damped_least_squares_inverse).
 template <class Derived>
@@ -117,7 +117,7 @@ detail::TransposeOf<Derived> right_pseudo_inverse(const Eigen::MatrixBase<Derive
   return JJt.ldlt().solve(J.derived()).transpose();
 }
 
-/// Weighted right pseudo-inverse W^-1 J^T (J W^-1 J^T)^-1 (seed 001, "Manipulatori ridondanti",
+/// Weighted right pseudo-inverse W^-1 J^T (J W^-1 J^T)^-1 (Sec. 3.5.1,
 /// Lagrange multipliers): qd = J^#_W v minimises 1/2 qd^T W qd subject to J qd = v.
 /// W: n x n symmetric positive definite (e.g. the mass matrix, or per-joint costs).
 template <class Derived, class WDerived>
@@ -129,8 +129,8 @@ detail::TransposeOf<Derived> weighted_right_pseudo_inverse(const Eigen::MatrixBa
   return M.ldlt().solve(Winv_Jt.transpose()).transpose();
 }
 
-/// Damped least-squares inverse J* = J^T (J J^T + k^2 I)^-1 (seed 001, "inversa a minimi quadrati
-/// smorzata"): qd = J* v minimises |v - J qd|^2 + k^2 |qd|^2. For k > 0 it exists at every
+/// Damped least-squares inverse J* = J^T (J J^T + k^2 I)^-1 (Sec. 3.5.2): qd = J* v minimises
+/// |v - J qd|^2 + k^2 |qd|^2. For k > 0 it exists at every
 /// configuration and |J* v| <= |v| / (2k). For m > n the identical (J^T J + k^2 I)^-1 J^T is used
 /// (it is the least-squares left inverse at k = 0).
 template <class Derived>
@@ -146,8 +146,8 @@ detail::TransposeOf<Derived> damped_least_squares_inverse(const Eigen::MatrixBas
   return A.ldlt().solve(J.transpose());
 }
 
-/// Pseudo-inverse from the SVD, V Sigma^+ U^T with 1/sigma_i only for sigma_i > tolerance (seed
-/// 001, "Manipolatori ridondanti": the general form, defined at singularities too, where it
+/// Pseudo-inverse from the SVD, V Sigma^+ U^T with 1/sigma_i only for sigma_i > tolerance
+/// (Sec. 3.5: the general form, defined at singularities too, where it
 /// drops the lost directions instead of blowing up).
 template <class Derived>
 detail::TransposeOf<Derived> svd_pseudo_inverse(const Eigen::MatrixBase<Derived>& J,
@@ -160,7 +160,7 @@ detail::TransposeOf<Derived> svd_pseudo_inverse(const Eigen::MatrixBase<Derived>
 }
 
 /// Null-space projector I - J_inv J for a generalised inverse J_inv of J (J^+ or J^#_W): it maps
-/// any qd_a into N(J), so that J (I - J_inv J) qd_a = 0 (seed 001, "Utilizzo della ridondanza").
+/// any qd_a into N(J), so that J (I - J_inv J) qd_a = 0 (Sec. 3.5.1).
 template <class Derived, class InvDerived>
 detail::JointSquareOf<Derived> null_space_projector(const Eigen::MatrixBase<Derived>& J,
                                                     const Eigen::MatrixBase<InvDerived>& J_inv) {
@@ -177,7 +177,7 @@ detail::JointSquareOf<Derived> null_space_projector(const Eigen::MatrixBase<Deri
 
 // ---- Singularities and damping ----------------------------------------------------------------
 
-/// Smallest singular value of J among its min(m, n) ones (0 at a singularity, seed 001:
+/// Smallest singular value of J among its min(m, n) ones (0 at a singularity, Sec. 3.3:
 /// rank J < min(m, n)).
 template <class Derived>
 double smallest_singular_value(const Eigen::MatrixBase<Derived>& J) {
@@ -222,7 +222,7 @@ struct SingularityAnalysis {
   bool singular = false;            ///< rank < min(m, n)
   /// m x k: unit task-space directions (left singular vectors) that the end effector cannot move
   /// along: those with sigma_i <= threshold, plus, when m > n, the m - n directions outside
-  /// R(J) altogether. Orthonormal; J^T u ~ 0 for each (seed 001: N(J^T), the wrenches the
+  /// R(J) altogether. Orthonormal; J^T u ~ 0 for each (Sec. 3.8.1: N(J^T), the wrenches the
   /// structure absorbs, is the orthogonal complement of R(J)).
   Eigen::MatrixXd lost_directions;
 };
@@ -255,8 +255,7 @@ SingularityAnalysis analyze_singularity(const Model& model, const JointVector<Mo
   return analyze_singularity(task_jacobian(model, q, rows), threshold);
 }
 
-// ---- Secondary objectives w(q) for null-space motions (seed 001, "Caratterizzazione dei moti
-// interni") ---------------------------------------------------------------------------------
+// ---- Secondary objectives w(q) for null-space motions (Sec. 3.5.1) ----------------------------
 
 /// Central-difference gradient (dw/dq)^T of a scalar function of q; step h (rad or m). Error
 /// O(h^2) from truncation plus O(eps/h) from rounding: h = 1e-6 gives ~1e-10 relative.
@@ -276,8 +275,8 @@ JointVector<Model> numerical_gradient(const Model& model, const JointVector<Mode
   return grad;
 }
 
-/// w(q) = sqrt(det(J J^T)) of the task rows of the model at q (seed 001, "ELLISSOIDI DI
-/// MANIPOLABILITA'": proportional to the volume of the velocity ellipsoid; manipulability.hpp).
+/// w(q) = sqrt(det(J J^T)) of the task rows of the model at q (Sec. 3.9: proportional to the
+/// volume of the velocity ellipsoid; manipulability.hpp).
 template <class Model, int M = 6>
 double manipulability_objective(const Model& model, const JointVector<Model>& q,
                                 const TaskRows<M>& rows = kFullTask) {
@@ -296,7 +295,7 @@ JointVector<Model> manipulability_gradient(const Model& model, const JointVector
 }
 
 /// Joint-limit distance w(q) = -1/(2n) sum_i ((q_i - qbar_i) / (q_iM - q_im))^2, qbar_i the
-/// middle of the range (seed 001): 0 at the middle of every range, decreasing towards the
+/// middle of the range (Sec. 3.5.1): 0 at the middle of every range, decreasing towards the
 /// limits. Joints without limits (HUGE_VAL) contribute nothing; n stays the number of joints.
 template <class Model>
 double joint_limit_objective(const Model& model, const JointVector<Model>& q) {
@@ -324,7 +323,7 @@ JointVector<Model> joint_limit_gradient(const Model& model, const JointVector<Mo
   return grad;
 }
 
-/// Distance from the tool origin to a point obstacle o, w(q) = |p(q) - o| (m). The seed's measure
+/// Distance from the tool origin to a point obstacle o, w(q) = |p(q) - o| (m). The book's measure
 /// is min over the points p of the manipulator; the Model interface exposes only the tool frame
 /// (no link origins), so this is the tool-origin term of that minimum. For several point
 /// obstacles, take the minimum of these and the gradient of the active one.
@@ -348,7 +347,7 @@ JointVector<Model> obstacle_distance_gradient(const Model& model, const JointVec
 
 // ---- Joint velocities for a task velocity -----------------------------------------------------
 
-/// qd = J^+ v + (I - J^+ J) qd_a (seed 001, "Utilizzo della ridondanza": the qd with J qd = v
+/// qd = J^+ v + (I - J^+ J) qd_a (Sec. 3.5.1: the qd with J qd = v
 /// closest to qd_a). v: M entries (the rows of [v; omega] in `rows`). Use
 /// qd_a = k_a * (one of the gradients above) for a null-space motion that increases w(q)
 /// without moving the task (k_a > 0; k_a < 0 decreases it).

@@ -1,15 +1,15 @@
 // The runtime's numeric recursive Newton-Euler algorithm with motor rotors (Eigen only, no GiNaC).
 //
 // It is the reference against which the generated closed-form models are checked, so it follows
-// seed 000, "FORMULAZIONE DI NEWTON-EULERO", eqs. (7.107)-(7.114) (all vectors in the current
-// link frame), generalised from standard DH to any joint of the form
+// the recursive algorithm of Siciliano et al., *Robotics*, Sec. 7.5.2, eqs. (7.107)-(7.114) (all
+// vectors in the current link frame), generalised from standard DH to any joint of the form
 //   A_i(q_i) = pre_i * Motion(axis_i, q_i) * post_i            (see dyngen/chain.hpp)
 // The joint model is
 //   tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) + J^T(q) h_e
-// (seed 000, "Modello dinamico nello spazio dei giunti"), where tau_i is N m for a revolute joint
+// (the joint space dynamic model, Sec. 7.1.3), where tau_i is N m for a revolute joint
 // and N for a prismatic one, and q, qd, qdd are in rad, rad/s, rad/s^2 or m, m/s, m/s^2.
 //
-// Bodies (seed 000, "Insieme braccio i e rotore i+1"): the rotor of the motor of joint i+1 is
+// Bodies (Sec. 7.2.2, link i together with rotor i+1): the rotor of the motor of joint i+1 is
 // mounted on link i; its mass and its full inertia tensor I_t (1 - z z^T) + I_m z z^T are lumped
 // into link i's body (Steiner), and its spin k_r qd_{i+1} relative to link i contributes the
 // gyroscopic terms of (7.111), (7.113) and (7.114). This is exact because the rotor is symmetric
@@ -31,7 +31,7 @@ enum class WrenchFrame {
 };
 
 struct InverseDynamicsOptions {
-  /// Add g(q): the base accelerates at -Chain::gravity (seed 000, initial condition pdd_0 - g_0).
+  /// Add g(q): the base accelerates at -Chain::gravity (Sec. 7.5.2, initial condition pdd_0 - g_0).
   bool include_gravity = true;
   /// Add F_v qd + f_s(qd), see friction_torque().
   bool include_friction = true;
@@ -52,12 +52,12 @@ Eigen::VectorXd inverse_dynamics(const Chain& chain, const Eigen::Ref<const Eige
                                  const InverseDynamicsOptions& options = {});
 
 /// Inertia matrix B(q), n x n (kg m^2, kg, or kg m in the mixed entries), column i computed by
-/// Newton-Euler with g_0 = 0, qd = 0, qdd = e_i and no friction (seed 000, "Dinamica diretta con
-/// Newton-Eulero"). Symmetric to rounding; not symmetrised.
+/// Newton-Euler with g_0 = 0, qd = 0, qdd = e_i and no friction (direct dynamics by Newton-Euler,
+/// Sec. 7.6). Symmetric to rounding; not symmetrised.
 Eigen::MatrixXd mass_matrix(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// n(q, qd) = C(q, qd) qd + g(q) (n), by Newton-Euler with qdd = 0, no friction, no wrench
-/// (the tau' of seed 000, "Dinamica diretta con Newton-Eulero", without F_v qd + f_s).
+/// (the tau' of Sec. 7.6, without F_v qd + f_s).
 Eigen::VectorXd nonlinear_effects(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                                   const Eigen::Ref<const Eigen::VectorXd>& qd);
 
@@ -94,7 +94,7 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
 
 /// Backward recursion (forces and moments), tip to base, writing tau (size n, no friction).
 /// The terminal condition [f_{n+1}; mu_{n+1}] is the wrench link n exerts on the environment, in
-/// frame n, with the moment about o_n (seed 000, "condizioni terminali").
+/// frame n, with the moment about o_n (Sec. 7.5.2, terminal conditions).
 void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& qd,
                            const Eigen::Ref<const Eigen::VectorXd>& qdd,
                            const std::vector<NewtonEulerLink>& links,

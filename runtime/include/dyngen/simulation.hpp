@@ -1,7 +1,7 @@
 // Simulation over any Model (dyngen/model.hpp): integration of the forward dynamics
 //   qdd = f(q, qd, tau(t, q, qd)) = B^-1 (tau - C qd - F_v qd - f_s(qd) - g)
-// (seed 000, "Dinamica diretta con Lagrange": "note q(t_k), qd(t_k), tau(t_k), si calcola
-// qdd(t_k); si integra numericamente con passo Delta t"), with the state x = (q, qd).
+// (Siciliano et al., *Robotics*, Sec. 7.6: given q(t_k), qd(t_k), tau(t_k), compute qdd(t_k),
+// then integrate numerically with step Delta t), with the state x = (q, qd).
 //
 // Two integrators:
 //  * semi-implicit (symplectic) Euler: qd_{k+1} = qd_k + h f(t_k, q_k, qd_k), then
@@ -16,8 +16,8 @@
 //    stage state. Coulomb friction's sgn(qd) is discontinuous: near a velocity reversal the order
 //    drops (any fixed-step method).
 //
-// An external wrench h_e at the tool enters through the torque callback: the seed's model has
-// tau - J^T h_e on the right (energy balance, "Principio di conservazione dell'energia"), so a
+// An external wrench h_e at the tool enters through the torque callback: the book's model has
+// tau - J^T h_e on the right (energy balance, Sec. 7.2.1), so a
 // callback returning tau - J^T(q) h_e(t) simulates the robot pushing with h_e on the environment.
 //
 // For a generated model (fixed kDof) a step allocates nothing; `simulate` allocates only what the

@@ -1,12 +1,12 @@
 // Task Jacobians: chosen rows of a model's 6 x n geometric Jacobian, shared by the operational
 // space model (operational_space.hpp) and the manipulability ellipsoids (manipulability.hpp).
 //
-// Why rows: the seeds write both topics for "the" Jacobian of the task, whose dimension m is that
-// of the operational space. A spatial arm positioning its tool uses rows 0-2 (m = 3); a planar arm
-// moving in the base x-y plane uses rows 0-1 (m = 2) - over all 6 rows its J J^T is singular at
-// every configuration (seed 001, "Manipolatore planare a due bracci": w = |det(J)| is computed on
-// the 2 x 2 positional Jacobian). The seed's operational space uses the analytical Jacobian J_A
-// (seed 000, "Modello dinamico nello spazio operativo"); every function that takes a task takes
+// Why rows: Siciliano et al., *Robotics*, write both topics for "the" Jacobian of the task, whose
+// dimension m is that of the operational space. A spatial arm positioning its tool uses rows 0-2
+// (m = 3); a planar arm moving in the base x-y plane uses rows 0-1 (m = 2) - over all 6 rows its
+// J J^T is singular at every configuration (for the two-link planar arm, Sec. 3.9 computes
+// w = |det(J)| on the 2 x 2 positional Jacobian). The book's operational space model (Sec. 7.8)
+// uses the analytical Jacobian J_A; every function that takes a task takes
 // either rows of the geometric Jacobian (identical to J_A for the position rows) or J itself, so
 // that an analytical Jacobian can be passed.
 #pragma once

@@ -1,30 +1,30 @@
 // Dynamic scaling of trajectories over any Model (dyngen/model.hpp): the uniform time scaling that
 // makes a joint trajectory meet the torque limits, with one joint exactly at its limit.
 //
-// Seed 000, "SCALATURA DINAMICA DI TRAIETTORIE": with q(t) = qbar(r(t)), r(0) = 0, r(t_f) = tbar_f,
+// Siciliano et al., *Robotics*, Sec. 7.7: with q(t) = qbar(r(t)), r(0) = 0, r(t_f) = tbar_f,
 //   tau = rdot^2 (B(qbar) qbar'' + Gamma(qbar)[qbar' qbar']) + rddot B(qbar) qbar' + g(qbar)
 //       = tau_s(t) + g(qbar(r))
 // and for the simple choice r(t) = c t
 //   tau_s(t) = c^2 taubar_s(c t),
 // gravity not scaling: c < 1 slows the trajectory down, c > 1 speeds it up, and the joint with the
-// largest violation fixes c through |taubar_s,i| c^2 = |tau_max,i - g_i| (the seed's last formula).
+// largest violation fixes c through |taubar_s,i| c^2 = |tau_max,i - g_i| (the book's formula).
 //
-// Friction (not in the seed's model): the model's torque is
+// Friction (not in the book's model of Sec. 7.7): the model's torque is
 //   tau = B qdd + C qd + F_v qd + f_s(qd) + g
-// (seed 000, "Modello dinamico nello spazio dei giunti"); under r = c t the viscous term scales
+// (the joint space dynamic model, Sec. 7.1.3); under r = c t the viscous term scales
 // with c (qd = c qbar') and the Coulomb term f_s, which depends only on sgn(qd), not at all. So by
 // default each sample's torque is the exact quadratic in c
 //   tau_i(c) = a_i c^2 + b_i c + d_i,   a = B qbar'' + C(qbar, qbar') qbar',
 //                                        b = F_v qbar',   d = g(qbar) + f_s(qbar')
 // and the limits are applied to the torque the motors really deliver. With include_friction =
-// false (the seed's model), b = 0 and d = g: the limits are then on the rigid-body torque only.
+// false (the book's model), b = 0 and d = g: the limits are then on the rigid-body torque only.
 //
 // The feasible set of c > 0, {c : |tau_i(c)| <= tau_max,i for every sample and joint}, is found
 // exactly: it is an intersection of sets whose boundaries are the positive roots of
 // a c^2 + b c + d = +-tau_max, so its supremum (the fastest feasible scaling, with one constraint
 // active) is the largest root at which every constraint holds. Without viscous friction each
 // constraint is an interval in c^2, so the feasible set is one interval [c_min, c]; c_min = 0 when
-// gravity (plus Coulomb friction) alone is within the limits at every sample, and the seed's
+// gravity (plus Coulomb friction) alone is within the limits at every sample, and the book's
 // formula is recovered. When gravity alone exceeds a limit at a sample where the trajectory is at
 // rest (qbar' = qbar'' = 0, e.g. its ends), no c helps: the result says so (feasible = false,
 // gravity_within_limits = false, and where). With viscous friction the set can, in rare cases
@@ -56,7 +56,7 @@ struct TrajectorySample {
 
 struct TrajectoryScalingOptions {
   /// Limit the model's full torque, friction included (viscous ~ c, Coulomb constant); false:
-  /// the seed's frictionless model B qdd + C qd + g.
+  /// the book's frictionless model B qdd + C qd + g.
   bool include_friction = true;
 };
 
