@@ -9,8 +9,10 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,11 +20,13 @@
 #include <utility>
 #include <vector>
 
+#include "emit/cpp_printer.hpp"
 #include "emit/eigen_adaptor.hpp"
 #include "emit/header_emitter.hpp"
 #include "emit/instantiation_emitter.hpp"
 #include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
+#include "model/chain_assembly.hpp"
 #include "model/cpp_identifier.hpp"
 #include "model/input_error.hpp"
 #include "model/robot_loader.hpp"
@@ -60,22 +64,56 @@ void write_atomically(const std::vector<std::pair<std::filesystem::path, std::st
     const std::filesystem::path temporary =
         directory /
         fmt::format(".{}.tmp.{}", target.filename().string(), static_cast<long>(getpid()));
+    errno = 0;
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
+    const int write_errno = errno;
     staged.emplace_back(temporary, target);
     if (!out) {
       discard();
-      throw OutputError(fmt::format("cannot write {}", temporary.string()));
+      throw OutputError(fmt::format("cannot write {}: {}", temporary.string(),
+                                    write_errno ? std::strerror(write_errno) : "unknown error"));
     }
   }
   for (const auto& [temporary, target] : staged) {
     std::filesystem::rename(temporary, target, error);
     if (error) {
       discard();
-      throw OutputError(fmt::format("cannot move the output into place as {}", target.string()));
+      throw OutputError(fmt::format("cannot move the output into place as {}: {}", target.string(),
+                                    error.message()));
     }
   }
+}
+
+/// The robot file (and overlay) as written; what they say that the user should know about
+/// (snapped angles, renamed robots) is printed on stderr, also under --quiet.
+dyngen::model::RobotDescription load_description(const std::string& robot_file,
+                                                 const dyngen::model::LoadOptions& options,
+                                                 const dyngen::model::UrdfOptions& urdf,
+                                                 const std::string& overlay_file) {
+  dyngen::model::RobotDescription robot =
+      dyngen::model::load_robot_description(robot_file, options, urdf, overlay_file);
+  for (const dyngen::model::InputWarning& warning : robot.warnings)
+    std::cerr << warning.text() << '\n';
+  return robot;
+}
+
+/// --snap-tolerance, the same for both commands.
+void add_snap_tolerance_option(CLI::App& app, double& tolerance) {
+  app.add_option("--snap-tolerance", tolerance,
+                 "Angles (rad) within this of a multiple of pi/12 are taken as that multiple, "
+                 "with a warning (default 1e-4: vendors' 1.5708 is pi/2; 0: only printing noise "
+                 "below 1e-9)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+/// --root and --tip choose a chain in a URDF's tree; a robot.yaml has no tree to choose in.
+void check_chain_options(const std::string& robot_file, const dyngen::model::UrdfOptions& urdf) {
+  if (!dyngen::model::is_urdf_file(robot_file) && (!urdf.root.empty() || !urdf.tip.empty()))
+    throw CLI::ValidationError(urdf.root.empty() ? "--tip" : "--root",
+                               "chooses a chain in a URDF; " + robot_file +
+                                   " is a robot.yaml, which describes its chain itself");
 }
 
 /// `dyngen convert robot.urdf -o robot.yaml`: the equivalent robot.yaml, to start from a URDF
@@ -95,6 +133,7 @@ int convert(int argc, char** argv) {
   app.add_option("--overlay", overlay_file,
                  "YAML overlay whose motors, friction, limits, payload and gravity are written "
                  "into the result");
+  add_snap_tolerance_option(app, urdf.snap_tolerance);
   try {
     app.parse(argc, argv);
     if (!dyngen::model::is_urdf_file(robot_file))
@@ -104,8 +143,10 @@ int convert(int argc, char** argv) {
     return status == 0 ? 0 : kExitUsage;
   }
   try {
+    dyngen::model::LoadOptions options;
+    options.snap_tolerance = urdf.snap_tolerance;
     const dyngen::model::RobotDescription robot =
-        dyngen::model::load_robot_description(robot_file, {}, urdf, overlay_file);
+        load_description(robot_file, options, urdf, overlay_file);
     dyngen::model::assemble_robot(robot);  // the same checks as generating would make
     write_atomically({{output_file, dyngen::model::write_robot_yaml(robot)}});
     std::cout << output_file << '\n';
@@ -196,13 +237,20 @@ int main(int argc, char** argv) {
                "friction, and lengths marked {value, symbol}) as symbols read from a `params`\n"
                "array argument (kNumParams entries, order in kParamNames); overloads without it\n"
                "use the robot file's kParams");
-  app.add_flag("-q,--quiet", quiet, "No progress on stderr");
+  add_snap_tolerance_option(app, urdf.snap_tolerance);
+  app.add_flag("-q,--quiet", quiet, "No progress on stderr (warnings about the input stay)");
   app.set_version_flag("--version", DYNGEN_VERSION);
 
   try {
     app.parse(argc, argv);
     if (output_directory.empty() && report_file.empty())
       throw CLI::RequiredError("-o,--output or --report");
+    check_chain_options(robot_file, urdf);
+    if (!template_directory.empty() &&
+        !std::filesystem::is_regular_file(std::filesystem::path(template_directory) /
+                                          "model.hpp.in"))
+      throw CLI::ValidationError("--templates", "expected a folder holding model.hpp.in, got \"" +
+                                                    template_directory + "\"");
     if (eigen && output_directory.empty())
       throw CLI::ValidationError("--eigen", "needs -o (the adaptor goes next to the header)");
     if (!model_name.empty() &&
@@ -236,8 +284,11 @@ int main(int argc, char** argv) {
   };
   try {
     const auto start = std::chrono::steady_clock::now();
-    dyngen::model::RobotModel robot = dyngen::model::load_robot(
-        robot_file, dyngen::model::LoadOptions{symbolic_parameters}, urdf, overlay_file);
+    dyngen::model::LoadOptions load_options;
+    load_options.length_symbols = symbolic_parameters;
+    load_options.snap_tolerance = urdf.snap_tolerance;
+    dyngen::model::RobotModel robot = dyngen::model::assemble_robot(
+        load_description(robot_file, load_options, urdf, overlay_file));
     if (!model_name.empty()) robot.name = model_name;
     log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
@@ -293,6 +344,9 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const dyngen::model::InputError& e) {
     std::cerr << e.what() << '\n';
+    return kExitInputError;
+  } catch (const dyngen::emit::NonFiniteConstant& e) {
+    std::cerr << robot_file << ": error: " << e.what() << '\n';
     return kExitInputError;
   } catch (const OutputError& e) {
     std::cerr << "dyngen: error: " << e.what() << '\n';

@@ -28,6 +28,11 @@ bool is_constant(const ex& e) {
 }
 
 std::string CppPrinter::number(double value) {
+  if (!std::isfinite(value))
+    throw NonFiniteConstant(
+        "a constant of the generated code is " + std::string(std::isnan(value) ? "NaN" : "inf") +
+        " in double; the robot file's numbers are too large (docs/robot-format.md, \"Input "
+        "limits\")");
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);

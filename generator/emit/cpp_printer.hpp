@@ -8,6 +8,7 @@
 #include <ginac/ginac.h>
 
 #include <map>
+#include <stdexcept>
 #include <string>
 
 namespace dyngen::emit {
@@ -22,6 +23,14 @@ struct OpCount {
   OpCount& operator+=(const OpCount& o);
 };
 
+/// A constant of the generated code that is not finite in double. The input limits
+/// (model/exact_number.hpp) keep every derived constant finite; this is the last guard that no
+/// header with `T(inf)` is ever written.
+class NonFiniteConstant : public std::range_error {
+ public:
+  using std::range_error::range_error;
+};
+
 class CppPrinter {
  public:
   /// `names` maps a GiNaC symbol's name to the C++ text that reads it (e.g. "qd1" -> "qd[0]");
@@ -34,7 +43,8 @@ class CppPrinter {
 
   /// "T(0.0825)", "T(2)": the shortest text that reads back as the same double.
   static std::string literal(double value);
-  /// The shortest decimal text that reads back as the same double ("0.0825", "2").
+  /// The shortest decimal text that reads back as the same double ("0.0825", "2"). Throws
+  /// NonFiniteConstant for inf and NaN, which no C++ literal spells: the header would not compile.
   static std::string number(double value);
 
  private:

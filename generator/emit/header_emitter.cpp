@@ -11,6 +11,7 @@
 #include <set>
 
 #include "emit/template_renderer.hpp"
+#include "model/chain_assembly.hpp"
 #include "model/exact_number.hpp"
 #include "symbolic/base_parameters.hpp"
 #include "symbolic/common_products.hpp"
@@ -429,6 +430,10 @@ const std::vector<std::string>& function_names() {
   return kNames;
 }
 
+bool is_kinematic_function(const std::string& name) {
+  return name == "forward_kinematics" || name == "jacobian" || name == "jacobian_dot_qd";
+}
+
 std::string qualified_namespace(const model::RobotModel& robot, const EmitOptions& options) {
   return options.cpp_namespace.empty() ? "dyngen_models::" + robot.name : options.cpp_namespace;
 }
@@ -465,6 +470,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
              requested("nonlinear_effects") || requested("mass_matrix_and_nonlinear_effects");
     return requested(name);
   };
+  for (const std::string& name : function_names())
+    if (wanted(name) && !is_kinematic_function(name)) model::require_mass_properties(robot, name);
   StageClock clock(on_stage);
   const symbolic::SymbolTable symbols(robot);
   const symbolic::DynamicParameters parameters =

@@ -31,6 +31,9 @@ struct EmitOptions {
 /// Every function the generator can emit, in the order it emits them.
 const std::vector<std::string>& function_names();
 
+/// The functions that need no mass properties (all a kinematics-only robot file can give).
+bool is_kinematic_function(const std::string& name);
+
 /// The namespace the generated code of `robot` lives in under `options`.
 std::string qualified_namespace(const model::RobotModel& robot, const EmitOptions& options);
 

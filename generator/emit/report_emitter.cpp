@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "emit/latex_printer.hpp"
+#include "model/chain_assembly.hpp"
 #include "model/exact_number.hpp"
 #include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/dynamics.hpp"
@@ -211,6 +212,7 @@ std::string generated_code_table(const std::vector<FunctionSummary>& functions) 
 std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
                             const StageObserver& on_stage, const symbolic::BaseParameters* base,
                             const std::vector<FunctionSummary>* functions) {
+  model::require_mass_properties(robot, "the report (B, C and g in closed form)");
   auto start = std::chrono::steady_clock::now();
   auto done = [&](const std::string& stage) {
     const auto now = std::chrono::steady_clock::now();

@@ -88,6 +88,17 @@ LinkInertial in_parent_frame(const InertialDescription& inertial) {
   return moved(about_com, from_origin(inertial.frame));
 }
 
+void require_mass_properties(const RobotModel& robot, const std::string& needed_by) {
+  if (!robot.kinematics_only()) return;
+  const MissingInertial& missing = robot.missing_inertials.front();
+  throw InputError(missing.location, "link[" + missing.link + "]",
+                   "missing <inertial>: " + needed_by +
+                       " needs the mass properties of every moving link; add them (dyngen "
+                       "convert writes a robot.yaml with the fields to fill in), or generate "
+                       "the kinematic functions only: --functions "
+                       "forward_kinematics,jacobian,jacobian_dot_qd");
+}
+
 RobotModel assemble_robot(const RobotDescription& description) {
   RobotModel robot;
   robot.name = description.name;
@@ -106,6 +117,7 @@ RobotModel assemble_robot(const RobotDescription& description) {
         robot.joints.back().link = combined(robot.joints.back().link, moved(body, pending));
       continue;
     }
+    if (element.missing_inertial) robot.missing_inertials.push_back(*element.missing_inertial);
     Joint joint = element.joint;
     joint.placement = compose(pending, joint.placement);
     joint.link = body;
@@ -123,7 +135,7 @@ RobotModel assemble_robot(const RobotDescription& description) {
         combined(robot.joints.back().link, moved(in_parent_frame(*description.payload), tool));
   if (!is_identity(tool)) robot.tool = tool;
 
-  for (size_t i = 0; i < robot.joints.size(); ++i)
+  for (size_t i = 0; i < robot.joints.size() && !robot.kinematics_only(); ++i)
     if (!moves_something(robot.joints, i))
       throw InputError(robot.joints[i].location, moving[i]->path,
                        "joint \"" + robot.joints[i].name +

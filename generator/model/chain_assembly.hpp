@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "model/input_error.hpp"
 #include "model/robot_model.hpp"
 
 namespace dyngen::model {
@@ -26,7 +27,10 @@ struct ChainJoint {
   Joint joint;         ///< kind, frame, motor, friction, limits, location; `joint.link` unused
   bool fixed = false;  ///< rigid: its transform and body join the link before it
   std::optional<InertialDescription> body;  ///< the link after the joint; none: massless
-  std::string path;                         ///< for messages: joints[3], joint[panda_joint4]
+  /// Set when the file gives the moving link no mass properties at all (URDF without
+  /// <inertial>): the model is kinematics-only.
+  std::optional<MissingInertial> missing_inertial;
+  std::string path;  ///< for messages: joints[3], joint[panda_joint4]
 };
 
 struct RobotDescription {
@@ -38,14 +42,20 @@ struct RobotDescription {
   std::optional<OriginXyzRpy> tool;            ///< after the last joint (fixed ones included)
   std::optional<InertialDescription> payload;  ///< a rigid body in the tool frame
   std::vector<LengthParameter> lengths;
+  std::vector<InputWarning> warnings;  ///< in file order, for the command line to print
 };
 
 /// The model: each fixed joint's transform is composed into the next moving joint's placement
 /// (or into the tool after the last one) and the body it carries is combined exactly (parallel
 /// axes) with the moving link before it; bodies fixed before the first moving joint belong to
 /// the base and do not move. Throws InputError when the chain has no moving joint, or a joint
-/// moves neither mass nor inertia (its row of B(q) would vanish).
+/// moves neither mass nor inertia (its row of B(q) would vanish; not checked for a
+/// kinematics-only model, whose dynamics cannot be generated anyway).
 RobotModel assemble_robot(const RobotDescription& description);
+
+/// Throws InputError at the first link without mass properties, if any, saying that `needed_by`
+/// (e.g. "mass_matrix") needs them and which functions can be generated without them.
+void require_mass_properties(const RobotModel& robot, const std::string& needed_by);
 
 /// `inertial` about its centre of mass with the axes of the frame it is described in.
 LinkInertial in_parent_frame(const InertialDescription& inertial);

@@ -51,6 +51,16 @@ bool is_identifier(const std::string& word) {
                      [&](char c) { return is_alpha(c) || (c >= '0' && c <= '9'); });
 }
 
+std::string to_identifier(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'))
+      c = '_';
+  if (out.empty() || (out[0] >= '0' && out[0] <= '9')) out.insert(0, "_");
+  if (is_cpp_keyword(out)) out += "_";
+  return out;
+}
+
 bool is_qualified_name(const std::string& name) {
   for (size_t start = 0;;) {
     const size_t end = name.find("::", start);

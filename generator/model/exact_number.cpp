@@ -4,17 +4,19 @@
 #include <cln/integer_io.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <regex>
 #include <string_view>
 
 namespace dyngen::model {
 
 namespace {
 
-// Decimal exponents beyond this are rejected: no physical quantity needs them, and 10^(10^9)
-// would exhaust memory long before it became a useful error message.
-constexpr long kMaxDecimalExponent = 10000;
+// Decimal exponents beyond this are rejected: no physical quantity needs them (doubles end at
+// 1e-324), and 10^(10^9) would exhaust memory long before it became a useful error message.
+constexpr long kMaxDecimalExponent = 400;
 
 /// A cursor over the text; every parse_* function either consumes a complete token or leaves
 /// the position unchanged and returns nullopt.
@@ -141,6 +143,30 @@ std::optional<GiNaC::ex> parse_exact_number(const std::string& text) {
   in.skip_spaces();
   if (!in.at_end()) return std::nullopt;  // trailing garbage, "pi2", "2pi", "nan", ...
   return negative ? -value : value;
+}
+
+std::optional<std::string> number_limit_problem(const std::string& text) {
+  if (text.size() > kMaxNumberCharacters)
+    return "expected a number of at most " + std::to_string(kMaxNumberCharacters) +
+           " characters, got one of " + std::to_string(text.size()) +
+           " (dyngen's input limit: exact arithmetic on longer numbers makes generation slow)";
+  const std::optional<GiNaC::ex> value = parse_exact_number(text);
+  if (!value) {
+    // A decimal whose exponent is beyond kMaxDecimalExponent is a number, just out of range.
+    static const std::regex kDecimalWithExponent(R"(\s*[+-]?(\d+\.?\d*|\.\d+)[eE]([+-]?)\d+\s*)");
+    std::smatch match;
+    if (!std::regex_match(text, match, kDecimalWithExponent)) return std::nullopt;
+    if (match[2] == "-")
+      return "expected 0 or a magnitude of at least 1e-" + std::to_string(kMaxDecimalExponent) +
+             ", got " + text + " (dyngen's input limit)";
+    return "expected a magnitude of at most 1e6, got " + text + " (dyngen's input limit)";
+  }
+  const double magnitude = std::fabs(to_double(*value));
+  if (magnitude > kMaxMagnitude)
+    return "expected a magnitude of at most 1e6, got " + text +
+           " (dyngen's input limit for every quantity: larger constants overflow float in the "
+           "generated code)";
+  return std::nullopt;
 }
 
 }  // namespace dyngen::model

@@ -1,6 +1,8 @@
 #include "model/inertia_check.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -57,24 +59,62 @@ std::optional<std::pair<std::vector<int>, ex>> negative_principal_minor(const Ex
   return std::nullopt;
 }
 
-std::string describe_minor(const std::vector<int>& indices, const ex& value) {
-  std::vector<std::string> names;
-  for (const int i : indices) names.push_back(std::string(kAxisNames[i]) + kAxisNames[i]);
-  std::string out = "the principal minor over {" + joined(names, ", ") + "} is " + to_text(value);
-  if (!(GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_integer())) {
-    std::ostringstream approx;
-    approx << to_double(value);
-    out += " (about " + approx.str() + ")";
+/// The eigenvalues of a symmetric 3x3 matrix in double, ascending (the trigonometric closed form
+/// of the characteristic cubic), for messages: the exact test is on the principal minors.
+std::array<double, 3> symmetric_eigenvalues(const ExMat3& exact) {
+  double a[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) a[i][j] = to_double(exact[i][j]);
+  const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+  std::array<double, 3> values;
+  if (off == 0) {
+    values = {a[0][0], a[1][1], a[2][2]};
+  } else {
+    const double mean = (a[0][0] + a[1][1] + a[2][2]) / 3;
+    const double p =
+        std::sqrt(((a[0][0] - mean) * (a[0][0] - mean) + (a[1][1] - mean) * (a[1][1] - mean) +
+                   (a[2][2] - mean) * (a[2][2] - mean) + 2 * off) /
+                  6);
+    double b[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) b[i][j] = (a[i][j] - (i == j ? mean : 0)) / p;
+    const double half_det = (b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) -
+                             b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
+                             b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0])) /
+                            2;
+    const double phi = std::acos(std::clamp(half_det, -1.0, 1.0)) / 3;
+    constexpr double kTwoThirdsPi = 2.0943951023931954923;
+    values = {mean + 2 * p * std::cos(phi), mean + 2 * p * std::cos(phi + kTwoThirdsPi),
+              mean + 2 * p * std::cos(phi + 2 * kTwoThirdsPi)};
   }
+  std::sort(values.begin(), values.end());
+  return values;
+}
+
+std::string short_number(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
+/// "-9.9e-05 kg m^2 (0.4% of the largest principal moment, 0.0249)".
+std::string relative_to_largest(double amount, double largest) {
+  std::string out = short_number(amount) + " kg m^2";
+  if (largest > 0)
+    out += " (" + short_number(100 * std::abs(amount) / largest) +
+           "% of the largest principal moment, " + short_number(largest) + ")";
   return out;
 }
 
 }  // namespace
 
 std::optional<std::string> inertia_problem(const ExMat3& m, bool check_triangle_inequality) {
-  if (const auto minor = negative_principal_minor(m))
-    return "expected a positive semi-definite tensor, but " +
-           describe_minor(minor->first, minor->second);
+  if (negative_principal_minor(m)) {
+    const std::array<double, 3> moments = symmetric_eigenvalues(m);
+    return "expected a positive semi-definite tensor, but its smallest principal moment is " +
+           relative_to_largest(moments[0], moments[2]);
+  }
   if (!check_triangle_inequality) return std::nullopt;
   // A tensor is the inertia of some mass distribution iff its second moment
   // Sigma = tr(I)/2 * E - I is positive semi-definite; for the principal moments this is
@@ -84,24 +124,13 @@ std::optional<std::string> inertia_problem(const ExMat3& m, bool check_triangle_
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       second_moment[i][j] = ((i == j ? half_trace : 0) - m[i][j]).expand();
-  if (const auto minor = negative_principal_minor(second_moment)) {
-    std::string detail;
-    const bool diagonal = m[0][1].is_zero() && m[0][2].is_zero() && m[1][2].is_zero();
-    if (diagonal && minor->first.size() == 1) {
-      const int k = minor->first[0], a = (k + 1) % 3, b = (k + 2) % 3;
-      const auto name = [](int i) { return std::string(kAxisNames[i]) + kAxisNames[i]; };
-      detail = name(std::min(a, b)) + " + " + name(std::max(a, b)) + " >= " + name(k) +
-               " fails: " + to_text(m[std::min(a, b)][std::min(a, b)]) + " + " +
-               to_text(m[std::max(a, b)][std::max(a, b)]) + " < " + to_text(m[k][k]);
-    } else {
-      detail = "tr(I)/2 * E - I is not positive semi-definite: " +
-               describe_minor(minor->first, minor->second);
-    }
-    return "expected principal moments satisfying the triangle inequality I1 + I2 >= I3 "
-           "(no mass distribution has this inertia), but " +
-           detail;
-  }
-  return std::nullopt;
+  if (!negative_principal_minor(second_moment)) return std::nullopt;
+  const std::array<double, 3> moments = symmetric_eigenvalues(m);  // I1 <= I2 <= I3
+  return "expected principal moments satisfying the triangle inequality I1 + I2 >= I3 (no mass "
+         "distribution has this inertia), but the principal moments are " +
+         short_number(moments[0]) + ", " + short_number(moments[1]) + ", " +
+         short_number(moments[2]) + ": I1 + I2 - I3 = " +
+         relative_to_largest(moments[0] + moments[1] - moments[2], moments[2]);
 }
 
 }  // namespace dyngen::model

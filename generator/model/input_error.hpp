@@ -26,4 +26,15 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// Something in the robot file that dyngen accepts but the user should know about (an angle
+/// snapped to pi/2, an element read differently than a reader might assume). Printed as
+/// "<file>:<line>:<column>: warning: <field>: <message>".
+struct InputWarning {
+  SourceLocation location;
+  std::string field;
+  std::string message;
+
+  std::string text() const;
+};
+
 }  // namespace dyngen::model

@@ -17,7 +17,7 @@ RobotDescription load_robot_description(const std::string& path, const LoadOptio
   RobotDescription robot = is_urdf_file(path) ? parse_urdf_description(text, path, urdf)
                                               : parse_robot_description_yaml(text, path, options);
   if (!overlay.empty()) {
-    const std::string overlay_text = read_source_file(overlay);
+    const std::string overlay_text = read_source_file(overlay, "overlay");
     apply_overlay_yaml(overlay_text, overlay, robot);
     // The generated banner names both inputs, so either changing shows.
     robot.source_sha256 += ", overlay " + std::filesystem::path(overlay).filename().string() +

@@ -111,6 +111,14 @@ struct LengthParameter {
   SourceLocation location;
 };
 
+/// A link of the chain whose file gives no mass properties (a URDF link without <inertial>, as
+/// in most kinematics-only support packages): the kinematic functions can be generated, the
+/// dynamic ones cannot.
+struct MissingInertial {
+  std::string link;         ///< the link's name
+  SourceLocation location;  ///< where the link is written
+};
+
 struct RobotModel {
   std::string name;           ///< a C++ identifier; the stem of the file in robots/
   std::string source_file;    ///< as given on the command line (for messages)
@@ -121,7 +129,10 @@ struct RobotModel {
   /// The marked lengths, in the order of first appearance. The fields that use one hold its
   /// symbol when the file was loaded with LoadOptions::length_symbols, its value otherwise.
   std::vector<LengthParameter> lengths;
+  /// Moving links without mass properties, in chain order; empty for a complete model.
+  std::vector<MissingInertial> missing_inertials;
 
+  bool kinematics_only() const { return !missing_inertials.empty(); }
   int dof() const { return static_cast<int>(joints.size()); }
 };
 

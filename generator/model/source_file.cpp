@@ -180,17 +180,24 @@ void check_is_text(const std::string& bytes, const std::string& file, const std:
   }
 }
 
-std::string read_source_file(const std::string& path) {
+std::string read_source_file(const std::string& path, const std::string& role) {
   const SourceLocation whole_file{path, 0, 0};
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
-    throw InputError(whole_file, "", "cannot read the robot file: it is a directory");
+    throw InputError(whole_file, "", "cannot read the " + role + ": it is a directory");
   const auto reason = [] { return std::string(errno ? std::strerror(errno) : "unknown error"); };
   errno = 0;
   std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw InputError(whole_file, "", "cannot open the robot file: " + reason());
-  std::string bytes{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
-  if (stream.bad()) throw InputError(whole_file, "", "cannot read the robot file: " + reason());
+  if (!stream) throw InputError(whole_file, "", "cannot open the " + role + ": " + reason());
+  // Read at most one byte past the limit, so that /dev/zero or a huge file is refused quickly.
+  std::string bytes(kMaxSourceBytes + 1, '\0');
+  stream.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (stream.bad()) throw InputError(whole_file, "", "cannot read the " + role + ": " + reason());
+  bytes.resize(static_cast<std::size_t>(stream.gcount()));
+  if (bytes.size() > kMaxSourceBytes)
+    throw InputError(whole_file, "",
+                     "the " + role + " is larger than " + std::to_string(kMaxSourceBytes >> 20) +
+                         " MiB (dyngen's input limit; a robot description is a few kB)");
   return bytes;
 }
 

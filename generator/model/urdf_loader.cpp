@@ -4,16 +4,20 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "model/angle_snap.hpp"
 #include "model/chain_assembly.hpp"
+#include "model/cpp_identifier.hpp"
 #include "model/exact_number.hpp"
 #include "model/inertia_check.hpp"
 #include "model/joint_geometry.hpp"
 #include "model/source_file.hpp"
+#include "model/xml_structure_check.hpp"
 
 namespace dyngen::model {
 
@@ -37,7 +41,8 @@ struct Element {
 
 class UrdfReader {
  public:
-  explicit UrdfReader(std::string file) : file_(std::move(file)) {}
+  UrdfReader(std::string file, double snap_tolerance)
+      : file_(std::move(file)), snap_tolerance_(snap_tolerance) {}
 
   [[noreturn]] void fail(const Element& e, const std::string& message) const {
     throw InputError({file_, e.xml ? e.xml->Row() : 1, e.xml ? e.xml->Column() : 1}, e.path,
@@ -56,6 +61,8 @@ class UrdfReader {
   }
 
   ex number(const Element& e, const char* name, const std::string& text) const {
+    if (const std::optional<std::string> problem = number_limit_problem(text))
+      fail({e.xml, e.path + "." + name}, *problem);
     if (const std::optional<ex> v = parse_exact_number(text)) return *v;
     fail({e.xml, e.path + "." + name},
          "expected a number (decimal, e.g. 0.0825 or 3.3e-05), got \"" + text + "\"");
@@ -78,21 +85,22 @@ class UrdfReader {
     return {number(e, name, parts[0]), number(e, name, parts[1]), number(e, name, parts[2])};
   }
 
-  /// <origin xyz rpy> (zero when the element is absent). An angle within 1e-9 rad of a multiple
-  /// of pi/12 is taken as that multiple: URDF writers print pi/2 as 1.5707963267948966 or
-  /// 1.57079632679, which is what they mean, and only then has the rotation the exact zeros the
-  /// derivation relies on.
+  /// <origin xyz rpy> (zero when the element is absent), angles snapped (model/angle_snap.hpp).
   OriginXyzRpy origin(const Element& parent) const {
     const Element o = child(parent, "origin");
     OriginXyzRpy result;
     if (o.xml == nullptr) return result;
     result.xyz = triple(o, "xyz");
     result.rpy = triple(o, "rpy");
+    std::istringstream words(o.xml->Attribute("rpy") ? o.xml->Attribute("rpy") : "");
     for (ex& angle : result.rpy) {
-      const double value = to_double(angle);
-      const double twelfths = std::round(value / (M_PI / 12));
-      if (std::abs(value - twelfths * M_PI / 12) < 1e-9)
-        angle = GiNaC::numeric(static_cast<long>(twelfths), 12) * GiNaC::Pi;
+      std::string text;
+      words >> text;  // triple() has checked that there are three
+      SnappedAngle snapped = snap_angle(angle, text, snap_tolerance_);
+      angle = snapped.value;
+      if (snapped.warning)
+        warnings_.push_back(
+            {{file_, o.xml->Row(), o.xml->Column()}, o.path + ".rpy", std::move(*snapped.warning)});
     }
     return result;
   }
@@ -105,12 +113,36 @@ class UrdfReader {
     std::string trimmed = text ? text : "";
     trimmed.erase(0, trimmed.find_first_not_of(" \t\r\n"));
     trimmed.erase(trimmed.find_last_not_of(" \t\r\n") + 1);
+    if (const std::optional<std::string> problem = number_limit_problem(trimmed)) fail(e, *problem);
     if (const std::optional<ex> v = parse_exact_number(trimmed)) return *v;
     fail(e, "expected a number (decimal, e.g. 0.0825 or 3.3e-05), got \"" + trimmed + "\"");
   }
 
   std::string file_;
+  double snap_tolerance_;
+  /// Collected while reading (origin() is called from const helpers), moved into the result.
+  mutable std::vector<InputWarning> warnings_;
 };
+
+/// <dynamics damping friction>: URDF's viscous damping (N m s/rad) and Coulomb friction (N m),
+/// which are dyngen's F_v and symmetric F_s (an overlay's friction replaces them).
+void read_joint_dynamics(const UrdfReader& in, const Element& dynamics, Friction& friction) {
+  if (dynamics.xml == nullptr) return;
+  const auto non_negative = [&](const char* attribute, const char* unit) -> std::optional<ex> {
+    if (!dynamics.xml->Attribute(attribute)) return std::nullopt;
+    const ex value = in.number(dynamics, attribute);
+    if (sign_of(value) < 0)
+      in.fail({dynamics.xml, dynamics.path + "." + attribute},
+              std::string("expected a non-negative number (") + unit + ")");
+    return value;
+  };
+  if (const std::optional<ex> damping = non_negative("damping", "N m s/rad or N s/m"))
+    friction.viscous = *damping;
+  if (const std::optional<ex> coulomb = non_negative("friction", "N m or N")) {
+    friction.coulomb_positive = *coulomb;
+    friction.coulomb_negative = -*coulomb;
+  }
+}
 
 /// <transmission> elements of the chain's joints: a SimpleTransmission's mechanicalReduction
 /// becomes the joint's gear ratio k_r, and <motorInertia> in its <actuator> (a dyngen extension,
@@ -179,12 +211,16 @@ void read_transmissions(const UrdfReader& in, const Element& robot_element,
 RobotDescription parse_urdf_description(const std::string& text, const std::string& display_name,
                                         const UrdfOptions& options) {
   check_is_text(text, display_name, "URDF XML");
-  UrdfReader in(display_name);
+  check_xml_structure(text, display_name);  // before TinyXML, which recurses per element
+  UrdfReader in(display_name, options.snap_tolerance);
   TiXmlDocument document;
   document.Parse(text.c_str());
+  // TinyXML gives row 0 where it does not know the place; the structure check has already
+  // located every error of that kind, so this is a fallback only.
   if (document.Error())
-    throw InputError({display_name, document.ErrorRow(), document.ErrorCol()}, "",
-                     std::string("invalid XML: ") + document.ErrorDesc());
+    throw InputError(
+        {display_name, std::max(document.ErrorRow(), 1), std::max(document.ErrorCol(), 1)}, "",
+        std::string("invalid XML: ") + document.ErrorDesc());
   const Element robot_element{document.RootElement(), "robot"};
   if (robot_element.xml == nullptr || std::string(robot_element.xml->Value()) != "robot")
     in.fail(robot_element, "expected a <robot> element at the top of the URDF");
@@ -287,7 +323,16 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
   }
 
   RobotDescription robot;
-  robot.name = in.attribute(robot_element, "name");
+  const std::string written_name = in.attribute(robot_element, "name");
+  // The name becomes the header's file name and C++ namespace; `dyngen convert` names the YAML
+  // model the same way, so the two agree.
+  robot.name = to_identifier(written_name);
+  if (robot.name != written_name)
+    in.warnings_.push_back({{display_name, robot_element.xml->Row(), robot_element.xml->Column()},
+                            "robot.name",
+                            "\"" + written_name +
+                                "\" is not a C++ identifier: the model is named " + robot.name +
+                                " (header, kRobotName, namespace); --name chooses another"});
   robot.source_file = display_name;
   robot.source_sha256 = sha256_hex(text);
   robot.gravity = options.gravity;
@@ -330,10 +375,11 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
       continue;
     }
     moving_seen = true;
-    if (!element.body)
-      in.fail(links.at(j.child),
-              "missing <inertial>: a link moved by a joint needs its mass properties "
-              "(write <mass value=\"0\"/> and a zero <inertia> for a massless link)");
+    if (!element.body) {
+      const Element link = links.at(j.child);
+      element.missing_inertial =
+          MissingInertial{j.child, {display_name, link.xml->Row(), link.xml->Column()}};
+    }
     joint.type = j.type == "prismatic" ? JointType::kPrismatic : JointType::kRevolute;
     const Element axis = in.child(j.element, "axis");
     joint.axis = in.triple(axis, "xyz", {1, 0, 0});
@@ -343,6 +389,7 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
     if (!(norm - 1).is_zero())
       in.fail(axis.xml ? axis : j.element,
               "expected a unit axis (x^2 + y^2 + z^2 == 1 exactly; dyngen does not normalize)");
+    read_joint_dynamics(in, in.child(j.element, "dynamics"), joint.friction);
     const Element limit = in.child(j.element, "limit");
     if (limit.xml != nullptr) {
       if (j.type != "continuous") {
@@ -381,6 +428,7 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
       in.fail(robot_element, "urdfdom rejects the file: " + why);
     }
   }
+  robot.warnings = std::move(in.warnings_);
   return robot;
 }
 

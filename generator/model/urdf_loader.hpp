@@ -3,16 +3,17 @@
 // limits, and SimpleTransmissions (gear ratio, rotor inertia). assemble_robot() then merges the
 // fixed joints into the links before them (bodies combined exactly) or into the tool frame.
 //
-// Numbers: every decimal string stays exact. Angles within 1e-9 rad of a multiple of pi/12 are
-// taken as that multiple (URDF writers print pi/2 as 1.5707963267948966 or 1.57079632679, which
-// is what they mean); joint_geometry.hpp's rotations give other angles the double values of
-// their cosines and sines, as exact rationals. The topology is checked by urdfdom (the reference
-// parser); the numbers and the line numbers of messages come from reading the XML directly
-// (TinyXML, which urdfdom uses too).
+// Numbers: every decimal string stays exact. Angles near a multiple of pi/12 are taken as that
+// multiple (model/angle_snap.hpp: silently within 1e-9 rad, printing noise; with a warning within
+// the snap tolerance, rounded values such as 1.5708); joint_geometry.hpp's rotations give other
+// angles the double values of their cosines and sines, as exact rationals. The topology is checked
+// by urdfdom (the reference parser); the numbers and the line numbers of messages come from reading
+// the XML directly (TinyXML, which urdfdom uses too).
 #pragma once
 
 #include <string>
 
+#include "model/angle_snap.hpp"
 #include "model/chain_assembly.hpp"
 #include "model/robot_model.hpp"
 
@@ -21,6 +22,9 @@ namespace dyngen::model {
 struct UrdfOptions {
   std::string root;  ///< first link of the chain (default: the tree's root)
   std::string tip;   ///< last link (default: the only leaf; an error lists them if several)
+  /// Rounded angles within this many rad of a multiple of pi/12 are snapped to it, with a
+  /// warning (model/angle_snap.hpp; 0: only printing noise below 1e-9 rad).
+  double snap_tolerance = kDefaultSnapTolerance;
   /// Gravity in the root frame (URDF has none).
   ExVec3 gravity{0, 0, GiNaC::numeric(-981, 100)};
 };

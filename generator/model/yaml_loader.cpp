@@ -1,5 +1,7 @@
 #include "model/yaml_loader.hpp"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/angle_snap.hpp"
 #include "model/chain_assembly.hpp"
 #include "model/cpp_identifier.hpp"
 #include "model/exact_number.hpp"
@@ -91,6 +94,12 @@ class Mapping {
 
   const Field& field() const { return field_; }
   bool has(const std::string& key) const { return find(key) != nullptr; }
+  /// The keys present, in file order.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> names;
+    for (const Entry& entry : entries_) names.push_back(entry.name);
+    return names;
+  }
   /// The value of a key that must be present; a missing key is reported at the mapping.
   Field required(const std::string& key, const std::string& hint = "") const;
   std::optional<Field> optional(const std::string& key) const;
@@ -186,6 +195,8 @@ class Reader {
     const std::string kWhat =
         "a number (integer, decimal, fraction such as 1/3, or multiple of pi such as 3*pi/4)";
     const std::string text = scalar(field, kWhat);
+    if (const std::optional<std::string> problem = number_limit_problem(text))
+      fail(field, *problem);
     if (const std::optional<ex> value = parse_exact_number(text)) return {*value, text};
     if (is_nan_or_infinity(text))
       fail(field,
@@ -305,6 +316,7 @@ class RobotParser {
     if (const std::optional<Field> payload = top.optional("payload"))
       robot.payload = inertial(*payload);
     robot.lengths = lengths_;
+    robot.warnings = std::move(warnings_);
     return robot;
   }
 
@@ -314,20 +326,29 @@ class RobotParser {
     const Field root{document, "", document.Mark()};
     const Mapping top = in_.mapping(root, {"joints", "payload", "gravity"},
                                     "a mapping with keys joints, payload, gravity (all optional)");
-    if (const std::optional<Field> gravity_field = top.optional("gravity"))
-      robot.gravity = gravity(*gravity_field);
-    if (const std::optional<Field> payload = top.optional("payload"))
-      robot.payload = inertial(*payload);
-    const std::optional<Field> joints_field = top.optional("joints");
-    if (!joints_field) return;
-    if (!joints_field->node.IsMap())
-      in_.fail(*joints_field,
+    // In file order, so that the first error reported is the first in the file.
+    for (const std::string& key : top.keys()) {
+      const Field field = top.required(key);
+      if (key == "gravity")
+        robot.gravity = gravity(field);
+      else if (key == "payload")
+        robot.payload = inertial(field);
+      else
+        overlay_joints(field, robot);
+    }
+    for (InputWarning& warning : warnings_) robot.warnings.push_back(std::move(warning));
+  }
+
+ private:
+  void overlay_joints(const Field& joints_field, RobotDescription& robot) {
+    if (!joints_field.node.IsMap())
+      in_.fail(joints_field,
                "expected a mapping from joint names to {motor, friction, limits}, got " +
-                   describe(joints_field->node));
+                   describe(joints_field.node));
     std::vector<std::string> names;
     for (const ChainJoint& j : robot.joints)
       if (!j.fixed) names.push_back(j.joint.name);
-    for (const auto& item : joints_field->node) {
+    for (const auto& item : joints_field.node) {
       const std::string name = item.first.IsScalar() ? item.first.Scalar() : "";
       const Field entry{item.second, "joints." + name,
                         item.second.IsNull() ? item.first.Mark() : item.second.Mark()};
@@ -340,12 +361,15 @@ class RobotParser {
                      " (its moving joints: " + joined(names, ", ") + ")");
       const Mapping keys = in_.mapping(entry, {"motor", "friction", "limits"},
                                        "a mapping {motor, friction, limits}");
-      if (const std::optional<Field> motor_field = keys.optional("motor"))
-        target->joint.motor = motor(*motor_field);
-      if (const std::optional<Field> friction_field = keys.optional("friction"))
-        target->joint.friction = friction(*friction_field);
-      if (const std::optional<Field> limits_field = keys.optional("limits"))
-        target->joint.limits = limits(*limits_field);
+      for (const std::string& key : keys.keys()) {
+        const Field field = keys.required(key);
+        if (key == "motor")
+          target->joint.motor = motor(field);
+        else if (key == "friction")
+          target->joint.friction = friction(field);
+        else
+          target->joint.limits = limits(field);
+      }
     }
   }
 
@@ -454,9 +478,9 @@ class RobotParser {
     const std::string kHint = "all four of a, alpha, d, theta are required; write 0 explicitly";
     DhParameters params;
     params.a = length(keys.required("a", kHint));
-    params.alpha = in_.number(keys.required("alpha", kHint)).value;
+    params.alpha = angle(keys.required("alpha", kHint));
     params.d = length(keys.required("d", kHint));
-    params.theta = in_.number(keys.required("theta", kHint)).value;
+    params.theta = angle(keys.required("theta", kHint));
     return params;
   }
 
@@ -467,9 +491,21 @@ class RobotParser {
       const std::vector<Field> items = in_.sequence(*xyz, "a list of 3 numbers [x, y, z] (m)", 3);
       for (size_t k = 0; k < 3; ++k) result.xyz[k] = length(items[k]);
     }
-    if (const std::optional<Field> rpy = keys.optional("rpy"))
-      result.rpy = Reader::values(in_.vector3(*rpy, "[roll, pitch, yaw] (rad)"));
+    if (const std::optional<Field> rpy = keys.optional("rpy")) {
+      const std::vector<Field> items =
+          in_.sequence(*rpy, "a list of 3 numbers [roll, pitch, yaw] (rad)", 3);
+      for (size_t k = 0; k < 3; ++k) result.rpy[k] = angle(items[k]);
+    }
     return result;
+  }
+
+  /// An angle (rad), snapped to a nearby multiple of pi/12 (model/angle_snap.hpp).
+  ex angle(const Field& field) {
+    const Number n = in_.number(field);
+    SnappedAngle snapped = snap_angle(n.value, n.text, options_.snap_tolerance);
+    if (snapped.warning)
+      warnings_.push_back({in_.location(field.mark), field.path, std::move(*snapped.warning)});
+    return snapped.value;
   }
 
   /// A link's (or payload's) mass properties: {mass, com, inertia} with the tensor about the
@@ -653,32 +689,83 @@ class RobotParser {
   LoadOptions options_;
   std::vector<Field> joint_names_;  ///< of the joints read so far, in order
   std::vector<LengthParameter> lengths_;
+  std::vector<InputWarning> warnings_;
 };
 
 }  // namespace
 
 namespace {
 
+/// Counts the documents of a YAML stream without building them, stopping at the second. yaml-cpp
+/// 0.7 (Debian 12) loops forever, allocating, on a stray flow indicator at the top level ("," or
+/// "[a],"): every further document starts where the previous one did. That is reported as the
+/// syntax error it is, instead of a hang (yaml-cpp issue 1040; LoadAll is never called).
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+  std::vector<YAML::Mark> starts;
+};
+
+[[noreturn]] void fail_on_yaml_exception(const YAML::Exception& error,
+                                         const std::string& display_name) {
+  const SourceLocation where =
+      error.mark.is_null()
+          ? SourceLocation{display_name, 1, 1}
+          : SourceLocation{display_name, error.mark.line + 1, error.mark.column + 1};
+  // yaml-cpp's message for its depth limit is "bad file", which says nothing.
+  if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&error))
+    throw InputError(where, "",
+                     "invalid YAML: nested deeper than " + std::to_string(deep->depth()) +
+                         " levels (yaml-cpp's limit; a robot file needs fewer than 10)");
+  throw InputError(where, "", "invalid YAML: " + error.msg);
+}
+
 /// The single YAML document of `text` (messages name `display_name`).
 YAML::Node single_document(const std::string& text, const std::string& display_name,
                            const std::string& expected) {
   check_is_text(text, display_name, "YAML");
-  std::vector<YAML::Node> documents;
+  const Reader reader(display_name);
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentCounter counter;
+    // A document that starts where the previous one did is the stall of issue 1040 (which may
+    // begin only at the second document, as in "[a],": starts at 0, 3, 3); any other sequence of
+    // starts advances through the text and ends.
+    while (parser.HandleNextDocument(counter)) {
+      const std::vector<YAML::Mark>& starts = counter.starts;
+      if (starts.size() >= 2 && starts[starts.size() - 1].pos == starts[starts.size() - 2].pos) {
+        const YAML::Mark& stall = starts.back();
+        const std::size_t at = static_cast<std::size_t>(std::max(stall.pos, 0));
+        const std::string found = at < text.size() ? in_quotes(text.substr(at, 1)) : "the end";
+        throw InputError(reader.location(stall), "",
+                         "invalid YAML: unexpected " + found +
+                             " after the document (a ',' ']' or '}' outside a [...] or {...})");
+      }
+    }
+    if (counter.starts.empty())
+      throw InputError({display_name, 1, 1}, "",
+                       "expected " + expected + ", got an empty document");
+    if (counter.starts.size() > 1)
+      throw InputError(
+          reader.location(counter.starts[1]), "",
+          "expected a single YAML document, found " + std::to_string(counter.starts.size()));
+    return YAML::Load(text);
   } catch (const YAML::Exception& error) {
-    const SourceLocation where =
-        error.mark.is_null()
-            ? SourceLocation{display_name, 1, 1}
-            : SourceLocation{display_name, error.mark.line + 1, error.mark.column + 1};
-    throw InputError(where, "", "invalid YAML: " + error.msg);
+    fail_on_yaml_exception(error, display_name);
   }
-  if (documents.empty())
-    throw InputError({display_name, 1, 1}, "", "expected " + expected + ", got an empty document");
-  if (documents.size() > 1)
-    throw InputError(Reader(display_name).location(documents[1].Mark()), "",
-                     "expected a single YAML document, found " + std::to_string(documents.size()));
-  return documents.front();
 }
 
 }  // namespace

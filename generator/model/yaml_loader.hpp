@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "model/angle_snap.hpp"
 #include "model/chain_assembly.hpp"
 #include "model/input_error.hpp"
 #include "model/robot_model.hpp"
@@ -12,6 +13,9 @@ namespace dyngen::model {
 struct LoadOptions {
   /// Lengths marked {value, symbol} stay symbols in the model (for --symbolic-params).
   bool length_symbols = false;
+  /// Rounded angles within this many rad of a multiple of pi/12 are snapped to it, with a
+  /// warning (model/angle_snap.hpp; 0: only printing noise below 1e-9 rad).
+  double snap_tolerance = kDefaultSnapTolerance;
 };
 
 /// Parses and validates a robot file. Throws InputError (file, line, column, field, expectation)

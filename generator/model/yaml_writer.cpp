@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/cpp_identifier.hpp"
 #include "model/input_error.hpp"
 
 namespace dyngen::model {
@@ -36,14 +37,6 @@ std::string rational_text(const numeric& value) {
   if (static_cast<int>(text.size()) <= digits) text.insert(0, digits + 1 - text.size(), '0');
   text.insert(text.size() - static_cast<size_t>(digits), ".");
   return (value.is_negative() ? "-" : "") + text;
-}
-
-std::string identifier(const std::string& name) {
-  std::string out = name;
-  for (char& c : out)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) c = '_';
-  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(0, "_");
-  return out;
 }
 
 std::string list(const ExVec3& v) {
@@ -91,7 +84,7 @@ std::string exact_number_text(const ex& value) {
 std::string write_robot_yaml(const RobotDescription& robot) {
   std::map<std::string, std::string> used;  // identifier -> original name
   const auto name_of = [&](const std::string& original, const std::string& path) {
-    const std::string name = identifier(original);
+    const std::string name = to_identifier(original);
     const auto [it, inserted] = used.emplace(name, original);
     if (!inserted && it->second != original)
       throw InputError({robot.source_file, 0, 0}, path,
@@ -103,7 +96,7 @@ std::string write_robot_yaml(const RobotDescription& robot) {
   std::ostringstream out;
   out << "# Converted by dyngen from " << robot.source_file << " (sha256 " << robot.source_sha256
       << ").\n# Same model as the original: every number is exact. Format: docs/robot-format.md.\n";
-  out << "name: " << identifier(robot.name) << "\n";
+  out << "name: " << to_identifier(robot.name) << "\n";
   out << "gravity: " << list(robot.gravity) << "\n";
   out << "joints:\n";
   for (const ChainJoint& element : robot.joints) {
@@ -111,7 +104,7 @@ std::string write_robot_yaml(const RobotDescription& robot) {
     if (j.convention != FrameConvention::kGeneral)
       throw std::invalid_argument("write_robot_yaml: only origin + axis joints are written");
     out << "  - name: " << name_of(j.name, element.path) << "\n";
-    if (j.name != identifier(j.name)) out << "    # \"" << j.name << "\" in the original\n";
+    if (j.name != to_identifier(j.name)) out << "    # \"" << j.name << "\" in the original\n";
     out << "    type: "
         << (element.fixed                     ? "fixed"
             : j.type == JointType::kPrismatic ? "prismatic"
@@ -119,7 +112,13 @@ std::string write_robot_yaml(const RobotDescription& robot) {
         << "\n";
     out << "    origin: " << origin_text(j.origin) << "\n";
     if (!element.fixed) out << "    axis: " << list(j.axis) << "\n";
-    if (element.body) out << "    link: " << inertial_text(*element.body) << "\n";
+    if (element.missing_inertial)
+      // Left for the user to fill in: loading reports each ~ as the field still to write.
+      out << "    # <link name=\"" << element.missing_inertial->link
+          << "\"> has no <inertial>: write its mass properties (kg, m, kg m^2)\n"
+          << "    link: {mass: ~, com: [~, ~, ~], inertia: {xx: ~, yy: ~, zz: ~}}\n";
+    else if (element.body)
+      out << "    link: " << inertial_text(*element.body) << "\n";
     if (element.fixed) continue;
     if (j.motor) {
       const Motor& m = *j.motor;

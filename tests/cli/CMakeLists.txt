@@ -28,7 +28,8 @@ foreach(input IN LISTS DYNGEN_BAD_OVERLAYS)
 endforeach()
 
 # Inputs that cannot live in the repository: they are made by the check script itself.
-foreach(mode IN ITEMS missing_file directory binary_file invalid_utf8)
+foreach(mode IN ITEMS missing_file directory binary_file invalid_utf8 deep_xml_nesting huge_number
+                     huge_file)
   add_test(NAME cli_bad_input.${mode}
     COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DMODE=${mode}
             -DWORK_DIR=${DYNGEN_CLI_WORK_DIR}/${mode} -P ${DYNGEN_CHECK_BAD_INPUT})

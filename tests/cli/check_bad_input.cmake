@@ -6,7 +6,8 @@
 #     the expected message is the first line of the input: "# expect: <substring>"
 #   cmake -DDYNGEN=<exe> -DWORK_DIR=<scratch dir> -DMODE=<mode> -P this
 #     the input is made here: missing_file, directory, binary_file (a copy of the dyngen
-#     executable) or invalid_utf8 (Latin-1 text)
+#     executable), invalid_utf8 (Latin-1 text), deep_xml_nesting (100 000 nested elements),
+#     huge_number (a million digits) or huge_file (over the 4 MiB limit)
 foreach(required IN ITEMS DYNGEN WORK_DIR)
   if(NOT DEFINED ${required})
     message(FATAL_ERROR "check_bad_input.cmake: -D${required}=... is required")
@@ -55,6 +56,28 @@ elseif(MODE STREQUAL "invalid_utf8")
   string(ASCII 233 latin1_e_acute)
   file(WRITE "${INPUT}" "name: caf${latin1_e_acute}\ngravity: [0, 0, -9.81]\n")
   set(expected "not a text file: invalid UTF-8 byte 0xe9")
+elseif(MODE STREQUAL "deep_xml_nesting")
+  # 100 000 nested elements: TinyXML's recursive parser overflowed the stack on them (SIGSEGV).
+  string(REPEAT "<a>" 100000 open_tags)
+  string(REPEAT "</a>" 100000 close_tags)
+  set(INPUT "${WORK_DIR}/deep.urdf")
+  file(WRITE "${INPUT}" "<robot name=\"arm\">${open_tags}${close_tags}</robot>\n")
+  set(expected "invalid XML: elements nested deeper than 64 levels")
+elseif(MODE STREQUAL "huge_number")
+  # A coordinate of a million digits: accepted exactly, it made the derivation never finish.
+  string(REPEAT "1234567890" 100000 digits)
+  set(INPUT "${WORK_DIR}/huge_number.yaml")
+  file(WRITE "${INPUT}" "name: arm\ngravity: [0, 0, -9.81]\njoints:\n  - name: j\n    type: revolute\n"
+                        "    dh: {a: 0.${digits}, alpha: 0, d: 0, theta: 0}\n"
+                        "    link: {mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n")
+  set(expected "joints[0].dh.a: expected a number of at most 64 characters")
+elseif(MODE STREQUAL "huge_file")
+  string(REPEAT "# padding padding padding padding padding padding padding padding padding\n" 60000
+         padding)
+  set(INPUT "${WORK_DIR}/huge.yaml")
+  file(WRITE "${INPUT}" "${padding}")
+  set(expected "the robot file is larger than 4 MiB")
+  set(needs_line FALSE)
 else()
   message(FATAL_ERROR "check_bad_input.cmake: give -DINPUT=<file> or a known -DMODE")
 endif()

@@ -365,7 +365,7 @@ TEST(YamlLoaderErrors, EmptyDocument) {
 }
 
 TEST(YamlLoaderErrors, MoreThanOneDocument) {
-  EXPECT_TRUE(FailsWith(JointWith("") + "---\nname: second\n", "", 9, 1,
+  EXPECT_TRUE(FailsWith(JointWith("") + "---\nname: second\n", "", 8, 1,
                         "expected a single YAML document, found 2"));
 }
 
@@ -693,36 +693,38 @@ TEST(YamlLoaderErrors, InertiaNotSymmetric) {
 TEST(YamlLoaderErrors, InertiaNotPositiveSemiDefinite) {
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: -0.1, yy: 1, zz: 1}"),
                         "joints[0].link.inertia", 10, 16,
-                        "expected a positive semi-definite tensor, but the principal minor over "
-                        "{xx} is -1/10 (about -0.1)"));
+                        "expected a positive semi-definite tensor, but its smallest principal "
+                        "moment is -0.1 kg m^2 (10% of the largest principal moment, 1)"));
   // Every diagonal entry is positive, but a product of inertia is too large: only the 2x2
   // minor over {xx, yy} shows it.
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 1.5, xy: 2}"),
                         "joints[0].link.inertia", 10, 16,
-                        "the principal minor over {xx, yy} is -3"));
+                        "its smallest principal moment is -1 kg m^2"));
   // All 2x2 minors are >= 0 but the determinant is negative (eigenvalues -1, 2, 2).
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 1, xy: -1, xz: -1, yz: -1}"),
                         "joints[0].link.inertia", 10, 16,
-                        "the principal minor over {xx, yy, zz} is -4"));
+                        "its smallest principal moment is -1 kg m^2 (50% of the largest principal "
+                        "moment, 2)"));
   // A non-leading minor: the leading ones are 1 and 0, the one over {yy, zz} is negative.
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "[[1, 1, 0], [1, 1, 0.5], [0, 0.5, 0.1]]"),
-                        "joints[0].link.inertia", 10, 16, "the principal minor over {yy, zz} is"));
+                        "joints[0].link.inertia", 10, 16, "its smallest principal moment is -"));
 }
 
 TEST(YamlLoaderErrors, InertiaViolatesTriangleInequality) {
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 3}"), "joints[0].link.inertia",
                         10, 16,
                         "expected principal moments satisfying the triangle inequality I1 + I2 >= "
-                        "I3 (no mass distribution has this inertia), but xx + yy >= zz fails: 1 + "
-                        "1 < 3"));
+                        "I3 (no mass distribution has this inertia), but the principal moments are "
+                        "1, 1, 3: I1 + I2 - I3 = -1 kg m^2 (33.3% of the largest principal moment, "
+                        "3)"));
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: 0.1, yy: 0.5, zz: 0.3}"),
                         "joints[0].link.inertia", 10, 16,
-                        "xx + zz >= yy fails: 1/10 + 3/10 < 1/2"));
+                        "the principal moments are 0.1, 0.3, 0.5: I1 + I2 - I3 = -0.1 kg m^2"));
   // Not diagonal: the principal moments are 0, 2 and 4 (about axes (1,1,0), (1,-1,0), z).
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 4, xy: -1}"),
                         "joints[0].link.inertia", 10, 16,
                         "triangle inequality I1 + I2 >= I3 (no mass distribution has this "
-                        "inertia), but tr(I)/2 * E - I is not positive semi-definite"));
+                        "inertia), but the principal moments are 0, 2, 4: I1 + I2 - I3 = -2"));
   // The boundary (a thin rod: I1 + I2 = I3 exactly) and a point mass are realizable.
   EXPECT_NO_THROW(parse_robot_yaml(Link("1", "[0, 0, 0]", "{xx: 1, yy: 1, zz: 2}"), kFileName));
   EXPECT_NO_THROW(parse_robot_yaml(Link("1", "[0, 0, 0]", "{xx: 0, yy: 0, zz: 0}"), kFileName));
@@ -732,7 +734,7 @@ TEST(YamlLoaderErrors, InertiaWithNonRationalEntriesIsCheckedNumerically) {
   EXPECT_NO_THROW(
       parse_robot_yaml(Link("1", "[0, 0, 0]", "{xx: pi/10, yy: pi/10, zz: 0.3}"), kFileName));
   EXPECT_TRUE(FailsWith(Link("1", "[0, 0, 0]", "{xx: pi/10, yy: pi/10, zz: 0.7}"),
-                        "joints[0].link.inertia", 10, 16, "xx + yy >= zz fails"));
+                        "joints[0].link.inertia", 10, 16, "I1 + I2 - I3 = -0.0717 kg m^2"));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-# expect: joints[1].link.inertia: expected a positive semi-definite tensor, but the principal minor over {xx} is -1/1000
+# expect: joints[1].link.inertia: expected a positive semi-definite tensor, but its smallest principal moment is -0.001 kg m^2 (5% of the largest principal moment, 0.02)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

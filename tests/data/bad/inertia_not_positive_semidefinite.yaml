@@ -1,4 +1,4 @@
-# expect: joints[1].link.inertia: expected a positive semi-definite tensor, but the principal minor over {yy, zz} is
+# expect: joints[1].link.inertia: expected a positive semi-definite tensor, but its smallest principal moment is -0.01 kg m^2 (20% of the largest principal moment, 0.05)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

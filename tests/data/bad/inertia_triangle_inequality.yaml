@@ -1,4 +1,4 @@
-# expect: joints[1].link.inertia: expected principal moments satisfying the triangle inequality I1 + I2 >= I3 (no mass distribution has this inertia), but xx + yy >= zz fails: 1/1000 + 1/50 < 1/20
+# expect: joints[1].link.inertia: expected principal moments satisfying the triangle inequality I1 + I2 >= I3 (no mass distribution has this inertia), but the principal moments are 0.001, 0.02, 0.05: I1 + I2 - I3 = -0.029 kg m^2 (58% of the largest principal moment, 0.05)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

@@ -1,4 +1,4 @@
-# expect: tr(I)/2 * E - I is not positive semi-definite
+# expect: joints[1].link.inertia: expected principal moments satisfying the triangle inequality I1 + I2 >= I3 (no mass distribution has this inertia), but the principal moments are 0, 2, 4: I1 + I2 - I3 = -2 kg m^2 (50% of the largest principal moment, 4)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

@@ -1,4 +1,4 @@
-<!-- expect: link[l1]: missing <inertial> -->
+<!-- expect: link[l1]: missing <inertial>: mass_matrix needs the mass properties of every moving link -->
 <robot name="arm">
   <link name="base"/>
   <link name="l1">

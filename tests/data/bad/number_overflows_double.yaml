@@ -1,0 +1,11 @@
+# expect: joints[0].link.mass: expected a magnitude of at most 1e6, got 1e308
+name: pendulum
+gravity: [0, 0, -9.81]
+joints:
+  - name: shoulder
+    type: revolute
+    dh: {a: 0.5, alpha: 0, d: 0, theta: 0}
+    link:
+      mass: 1e308
+      com: [-0.25, 0, 0]
+      inertia: {xx: 0, yy: 0.0417, zz: 0.0417}

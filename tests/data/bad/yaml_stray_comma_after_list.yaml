@@ -1,0 +1,2 @@
+# expect: invalid YAML: unexpected "," after the document
+[a],

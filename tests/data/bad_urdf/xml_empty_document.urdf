@@ -1,0 +1,1 @@
+<!-- expect: expected a <robot> element at the top of the URDF, got an empty document -->
