@@ -317,6 +317,11 @@ class StageClock {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+/// The size budget of an expanded closed-form candidate, in terms per operation of the recursive
+/// formulation it competes with (JointSpaceDynamics::derive_inertia); the Panda's
+/// expanded B holds 9 200 terms against 454 recursive operations (20 per operation)..
+constexpr long kExpandedTermsPerRecursiveOp = 25;
+
 /// One way of computing a quantity, with the op count it would be emitted with.
 struct Formulation {
   std::string name;
@@ -551,7 +556,9 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         ops, lengths);
   clock.done("kinematics");
 
-  const symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
+  symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
+  // The small arms' expanded C and tau need the closed-form B whatever it costs (it is small).
+  if (expanded_coriolis) dynamics.derive_inertia();
   clock.done("closed forms (B, g)");
 
   if (wanted("mass_matrix")) {
@@ -559,13 +566,25 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     StraightLineProgram crba;
     crba.set_outputs(symbolic::composite_rigid_body(crba, robot, symbols, parameters));
     mass.push_back({"composite-rigid-body recursion", std::move(crba)});
-    StraightLineProgram expanded;
-    std::vector<ex> b;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) b.push_back(dynamics.inertia(i, j));
-    expanded.set_outputs(b);
-    mass.push_back({"expanded closed form", std::move(expanded)});
+    // The size budget of the expanded candidate: every term of an expanded entry costs at least
+    // an addition, so one with many times the recursive form's operations in terms cannot win,
+    // and deriving it would take minutes past 10 joints (the 7-joint arms' are within it).
+    const long recursive_cost =
+        writer.cost(symbolic::share_common_products(mass.front().program), n).total();
+    const std::size_t budget =
+        static_cast<std::size_t>(kExpandedTermsPerRecursiveOp * recursive_cost);
+    if (dynamics.derive_inertia(budget)) {
+      StraightLineProgram expanded;
+      std::vector<ex> b;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) b.push_back(dynamics.inertia(i, j));
+      expanded.set_outputs(b);
+      mass.push_back({"expanded closed form", std::move(expanded)});
+    }
     const Formulation& mass_choice = choose(mass, writer, n, chosen, choice);
+    if (!dynamics.has_inertia())
+      chosen.insert(chosen.size() - 1,
+                    fmt::format(" (expanded closed form abandoned past {} terms)", budget));
     add("mass_matrix", "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
         "const T* q, T* B",
         chosen + writer.body(mass_choice.program, "B", with({"q"}), ops = {}, n), ops, true);
