@@ -263,7 +263,8 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
   out += writer.singularities(symbolic::square_jacobian_determinant(robot, symbols), n);
   done("report: singularities");
 
-  const symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
+  symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
+  dynamics.derive_inertia();  // the report shows B in closed form, whatever its size
   std::vector<Entry> b, c, g;
   for (int r = 0; r < n; ++r)
     for (int k = 0; k < n; ++k)

@@ -67,3 +67,13 @@ add_test(NAME cli.dyngen_plot
   COMMAND ${CMAKE_COMMAND} -DDYNGEN_PLOT=$<TARGET_FILE:dyngen-plot>
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/dyngen_plot
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_dyngen_plot.cmake)
+
+# Real and messy input dyngen accepts: vendor URDFs as published, kinematics-only files,
+# rounded angles; and the usage and output errors around them.
+foreach(case IN ITEMS vendor_kinova kinematics_only rounded_alpha chain_options output_reason)
+  add_test(NAME cli.hostile.${case}
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DCXX=${CMAKE_CXX_COMPILER}
+            -DCASE=${case} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/hostile_${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hostile_input.cmake)
+endforeach()
