@@ -336,7 +336,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 153 (101 mul, 48 add, 0 div, 4 trig)
+  // Total ops: 156 (101 mul, 51 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[0]*s3;
   const T u2 = c2*u0;
@@ -430,7 +430,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 109 (72 mul, 33 add, 0 div, 4 trig)
+  // Total ops: 112 (72 mul, 36 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[0]*s3;
   const T u2 = c2*u0;
@@ -476,7 +476,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 135 (89 mul, 42 add, 0 div, 4 trig)
+  // Total ops: 138 (89 mul, 45 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[0]*s3;
   const T u2 = c2*u0;

@@ -155,7 +155,7 @@ template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 9 ops) (chosen over recursive Newton-Euler, spatial form: 9 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 9 ops)
   (void)q;
-  // Total ops: 3 (2 mul, 1 add, 0 div, 0 trig)
+  // Total ops: 5 (2 mul, 3 add, 0 div, 0 trig)
   tau[0] = T(313.92) + T(82)*qdd[0];
   tau[1] = T(60)*qdd[1];
   T tau_f[2];
@@ -181,7 +181,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 0 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 0 ops) (chosen over expanded C qd: 0 ops)
   (void)q;
   (void)qd;
-  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  // Total ops: 2 (0 mul, 2 add, 0 div, 0 trig)
   h[0] = T(313.92);
   h[1] = T(0);
   T tau_f[2];
@@ -196,7 +196,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 0 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 0 ops) (chosen over expanded B and expanded C qd: 0 ops)
   (void)q;
   (void)qd;
-  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  // Total ops: 2 (0 mul, 2 add, 0 div, 0 trig)
   B[0] = T(82);
   B[1] = T(0);
   B[2] = B[1];

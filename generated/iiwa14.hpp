@@ -1608,7 +1608,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c6 = cos(q[5]);
   const T s7 = sin(q[6]);
   const T c7 = cos(q[6]);
-  // Total ops: 640 (349 mul, 279 add, 0 div, 12 trig)
+  // Total ops: 647 (349 mul, 286 add, 0 div, 12 trig)
   const T t7 = T(0.0236)*qdd[0];
   const T t8 = qd[0]*s2;
   const T u0 = qd[1]*t8;
@@ -2159,7 +2159,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   const T c6 = cos(q[5]);
   const T s7 = sin(q[6]);
   const T c7 = cos(q[6]);
-  // Total ops: 618 (342 mul, 264 add, 0 div, 12 trig)
+  // Total ops: 625 (342 mul, 271 add, 0 div, 12 trig)
   const T t5 = qd[0]*s2;
   const T u0 = qd[1]*t5;
   const T t6 = c2*qd[0];
@@ -2433,7 +2433,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c6 = cos(q[5]);
   const T s7 = sin(q[6]);
   const T c7 = cos(q[6]);
-  // Total ops: 955 (527 mul, 416 add, 0 div, 12 trig)
+  // Total ops: 962 (527 mul, 423 add, 0 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T t1 = T(0.00112)*s7;
   const T u29 = s7*t1;

@@ -1809,7 +1809,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c6 = cos(q[5]);
   const T s7 = sin(q[6]);
   const T c7 = cos(q[6]);
-  // Total ops: 771 (408 mul, 351 add, 0 div, 12 trig)
+  // Total ops: 778 (408 mul, 358 add, 0 div, 12 trig)
   const T t8 = T(0.009213163777211224)*qdd[0];
   const T t9 = -qd[0]*s2;
   const T u0 = qd[1]*t9;
@@ -2390,7 +2390,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   const T c6 = cos(q[5]);
   const T s7 = sin(q[6]);
   const T c7 = cos(q[6]);
-  // Total ops: 750 (400 mul, 338 add, 0 div, 12 trig)
+  // Total ops: 757 (400 mul, 345 add, 0 div, 12 trig)
   const T t8 = -qd[0]*s2;
   const T u0 = qd[1]*t8;
   const T t9 = -c2*qd[0];
@@ -2681,7 +2681,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c6 = cos(q[5]);
   const T s7 = sin(q[6]);
   const T c7 = cos(q[6]);
-  // Total ops: 1204 (644 mul, 548 add, 0 div, 12 trig)
+  // Total ops: 1211 (644 mul, 555 add, 0 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
   const T t2 = T(0.064725936) + t0;

@@ -213,7 +213,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 41 (24 mul, 13 add, 0 div, 4 trig)
+  // Total ops: 43 (24 mul, 15 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c2*qdd[0];
   const T u2 = qd[0]*s2;
@@ -252,7 +252,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 25 (15 mul, 6 add, 0 div, 4 trig)
+  // Total ops: 27 (15 mul, 8 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = qd[0]*s2;
   const T u2 = s1*s2;
@@ -275,7 +275,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c1 = cos(q[0]);
   const T s2 = sin(q[1]);
   const T c2 = cos(q[1]);
-  // Total ops: 29 (17 mul, 8 add, 0 div, 4 trig)
+  // Total ops: 31 (17 mul, 10 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = qd[0]*s2;
   const T u2 = s1*s2;

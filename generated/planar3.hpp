@@ -317,7 +317,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 92 (48 mul, 38 add, 0 div, 6 trig)
+  // Total ops: 101 (51 mul, 44 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
   const T t2 = T(0.5)*c3;
@@ -432,7 +432,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 74 (41 mul, 27 add, 0 div, 6 trig)
+  // Total ops: 83 (44 mul, 33 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
   const T t2 = T(0.5)*c3;
@@ -493,7 +493,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c2 = cos(q[1]);
   const T s3 = sin(q[2]);
   const T c3 = cos(q[2]);
-  // Total ops: 140 (81 mul, 53 add, 0 div, 6 trig)
+  // Total ops: 149 (84 mul, 59 add, 0 div, 6 trig)
   const T u0 = c2*s3;
   const T u1 = c3*s2;
   const T u2 = c2*c3;

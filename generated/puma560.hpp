@@ -1373,7 +1373,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 558 (308 mul, 240 add, 0 div, 10 trig)
+  // Total ops: 576 (314 mul, 252 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T t2 = T(0.0203)*c3;
   const T t3 = T(0.0203)*s3;
@@ -1847,7 +1847,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 504 (286 mul, 208 add, 0 div, 10 trig)
+  // Total ops: 522 (292 mul, 220 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T t2 = T(0.0203)*c3;
   const T t3 = T(0.0203)*s3;
@@ -2075,7 +2075,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 862 (483 mul, 369 add, 0 div, 10 trig)
+  // Total ops: 880 (489 mul, 381 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T u23 = t0*t0;
   const T t2 = T(0.0203)*c3;

@@ -1294,7 +1294,7 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 524 (289 mul, 225 add, 0 div, 10 trig)
+  // Total ops: 530 (289 mul, 231 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
   const T t3 = -T(0.39225)*s3;
@@ -1772,7 +1772,7 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 492 (277 mul, 205 add, 0 div, 10 trig)
+  // Total ops: 498 (277 mul, 211 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
   const T t3 = -T(0.39225)*s3;
@@ -2004,7 +2004,7 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   const T c5 = cos(q[4]);
   const T s6 = sin(q[5]);
   const T c6 = cos(q[5]);
-  // Total ops: 806 (453 mul, 343 add, 0 div, 10 trig)
+  // Total ops: 812 (453 mul, 349 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T u23 = t0*t0;
   const T t2 = -T(0.39225)*c3;

@@ -667,15 +667,21 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         }(),
         ops, true);
   }
-  if (wanted("friction"))
+  // One definition of a function's cost, in its `// Total ops:`, the CLI's summary and the
+  // report: every operation it executes, the friction() it calls and the n additions of its
+  // result included. A function that adds friction starts its count with this.
+  OpCount friction_call;
+  if (wanted("friction")) {
     add("friction",
         "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = "
         "0.\n",
         "const T* qd, T* tau_f", friction_body(parameters, n, writer, ops = {}), ops, true);
+    friction_call = ops;
+    friction_call.additions += n;
+  }
 
-  // The joint friction added to a torque vector `out` of a function whose cost is `cost`.
-  auto add_friction = [&](const std::string& out, OpCount& cost) {
-    cost.additions += n;
+  // The joint friction added to a torque vector `out` (its cost is in friction_call).
+  auto add_friction = [&](const std::string& out) {
     return fmt::format(
         "  T tau_f[{0}];\n"
         "  friction({1}qd, tau_f);\n"
@@ -727,8 +733,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
         [&] {
           const Formulation& f = choose(inverse, writer, 0, chosen, choice);
           const std::string body =
-              chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = {});
-          return body + add_friction("tau", ops);
+              chosen + writer.body(f.program, "tau", with({"q", "qdd"}), ops = friction_call);
+          return body + add_friction("tau");
         }(),
         ops, true);
   }
@@ -797,8 +803,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
       candidates.push_back({name, std::move(program)});
     }
     const Formulation& f = choose(candidates, writer, 0, chosen, choice);
-    std::string body = chosen + writer.body(f.program, "h", with({"q", "qd"}), ops = {});
-    body += add_friction("h", ops);
+    std::string body = chosen + writer.body(f.program, "h", with({"q", "qd"}), ops = friction_call);
+    body += add_friction("h");
     add("nonlinear_effects",
         "/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, "
         "so\n"
@@ -829,8 +835,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     const Formulation& f = choose(candidates, writer, n, chosen, choice);
     const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
     std::string body = chosen + writer.body(f.program, {{"B", nn}, {"h", static_cast<size_t>(n)}},
-                                            with({"q", "qd"}), ops = {}, n);
-    body += add_friction("h", ops);
+                                            with({"q", "qd"}), ops = friction_call, n);
+    body += add_friction("h");
     add("mass_matrix_and_nonlinear_effects",
         "/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n\n"
         "/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.\n",
