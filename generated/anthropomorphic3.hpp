@@ -329,7 +329,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 160 ops) (chosen over recursive Newton-Euler, spatial form: 236 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 176 ops)
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114): 160 ops) (chosen over recursive Newton-Euler, spatial form: 236 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 176 ops)
   using std::cos;
   using std::sin;
   const T s2 = sin(q[1]);

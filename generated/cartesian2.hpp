@@ -153,7 +153,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (seed 7.107-7.114): 9 ops) (chosen over recursive Newton-Euler, spatial form: 9 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 9 ops)
+  // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114): 9 ops) (chosen over recursive Newton-Euler, spatial form: 9 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 9 ops)
   (void)q;
   // Total ops: 5 (2 mul, 3 add, 0 div, 0 trig)
   tau[0] = T(313.92) + T(82)*qdd[0];

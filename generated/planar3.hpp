@@ -308,7 +308,7 @@ void friction(const T* qd, T* tau_f) {
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
 template <class T>
 void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
-  // Formulation: recursive Newton-Euler, link-frame form (seed 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 166 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 124 ops) (chosen over expanded closed form: 181 ops)
+  // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 166 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 124 ops) (chosen over expanded closed form: 181 ops)
   using std::cos;
   using std::sin;
   const T s1 = sin(q[0]);

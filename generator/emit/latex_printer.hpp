@@ -1,5 +1,5 @@
 // Closed-form entries as LaTeX for the Markdown report: deterministic term order (shorter terms
-// first, then by text), parameters before trigonometric factors before velocities, the seeds'
+// first, then by text), parameters before trigonometric factors before velocities, the book's
 // notation (s_{1}, c_{12}, \dot{q}_{2}, a_{1}, m_{x,2}), exact coefficients where short.
 #pragma once
 

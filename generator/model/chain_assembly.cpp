@@ -64,7 +64,7 @@ bool has_mass_or_inertia(const LinkInertial& link) {
 }
 
 /// Whether joint i moves anything: a link from i on, the rotor it spins, or a rotor carried by
-/// a link from i on (seed 000: rotor i+1 rides on link i).
+/// a link from i on (Siciliano et al., Sec. 7.1.1: rotor i+1 rides on link i).
 bool moves_something(const std::vector<Joint>& joints, size_t i) {
   if (const auto& m = joints[i].motor;
       m && !(m->inertia.is_zero() && m->transverse_inertia.is_zero()))

@@ -8,7 +8,7 @@
 #   select      --name, --namespace, --functions, --instantiate (what dyngen_add_model passes): the file
 #               and namespace named, only the chosen functions plus friction where called;
 #               bad values are usage errors naming the option, nothing written
-#   report      --report alone writes only the report (planar arm: the seed's c_{12}); with -o
+#   report      --report alone writes only the report (planar arm: the book's c_{12}); with -o
 #               both files; on a bad robot file neither
 set(robot ${SOURCE_DIR}/tests/data/good/minimal.yaml)
 file(REMOVE_RECURSE ${WORK_DIR})

@@ -7,7 +7,7 @@
 
 namespace consumer {
 
-/// Standard DH (seed 000): A_i = Rz(q_i) Tx(a_i) Rx(alpha_i), d = theta = 0 here.
+/// Standard DH (Siciliano et al., Sec. 2.8): A_i = Rz(q_i) Tx(a_i) Rx(alpha_i), d = theta = 0 here.
 inline dyngen::ChainJoint dh_joint(const char* name, double a, double alpha) {
   dyngen::ChainJoint joint;
   joint.name = name;
