@@ -14,7 +14,7 @@ add_executable(test_model ${DYNGEN_MODEL_TESTS})
 target_link_libraries(test_model PRIVATE dyngen_test_support GTest::gtest_main dyngen_warnings)
 gtest_discover_tests(test_model TEST_PREFIX "model." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
-# Unit tests of the runtime (Newton-Euler checker against the seeds' closed forms).
+# Unit tests of the runtime (Newton-Euler checker against the book's closed forms, Siciliano et al., Ch. 7).
 file(GLOB DYNGEN_RUNTIME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/runtime_*.cpp)
 add_executable(test_runtime ${DYNGEN_RUNTIME_TESTS})
 target_link_libraries(test_runtime PRIVATE dyngen_test_support GTest::gtest_main dyngen_warnings)
@@ -53,7 +53,7 @@ add_test(NAME guide.examples_match_the_guide
   COMMAND ${CMAKE_COMMAND} -DGUIDE=${PROJECT_SOURCE_DIR}/docs/guide.md -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/guide/check_guide_examples.cmake)
 
-# Unit tests of the symbolic layer (exact checks against the seeds).
+# Unit tests of the symbolic layer (exact checks against the book's worked models).
 file(GLOB DYNGEN_SYMBOLIC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/symbolic_*.cpp)
 if(DYNGEN_SYMBOLIC_TESTS)
   add_executable(test_symbolic ${DYNGEN_SYMBOLIC_TESTS})
@@ -111,3 +111,4 @@ if(DYNGEN_CLANG_FORMAT)
   add_test(NAME style.clang_format
     COMMAND ${DYNGEN_CLANG_FORMAT} --dry-run --Werror ${DYNGEN_FORMATTED_SOURCES})
 endif()
+add_subdirectory(fuzz)

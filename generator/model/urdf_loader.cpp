@@ -268,11 +268,28 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
   // The chain: root -> tip.
   std::map<std::string, std::vector<std::string>> children;  // link -> joints
   for (const auto& [name, j] : joints) children[j.parent].push_back(name);
+  std::vector<std::string> roots;
+  for (const auto& [name, link] : links)
+    if (!parent_joint.count(name)) roots.push_back(name);
+  {
+    // A loop of joints apart from the tree has no root, so no walk from a root reaches it: every
+    // link must be reachable (a URDF is a forest of trees). urdfdom leaks such loops.
+    std::set<std::string> reached;
+    std::vector<std::string> stack = roots;
+    while (!stack.empty()) {
+      const std::string link = stack.back();
+      stack.pop_back();
+      if (!reached.insert(link).second) continue;
+      for (const std::string& j : children[link]) stack.push_back(joints.at(j).child);
+    }
+    for (const auto& [name, link] : links)
+      if (!roots.empty() && !reached.count(name))  // no root at all: reported below
+        in.fail(link, "link \"" + name +
+                          "\" is on a loop of joints that no root link reaches (a URDF is a tree: "
+                          "one parent per link, no cycles)");
+  }
   std::string root = options.root;
   if (root.empty()) {
-    std::vector<std::string> roots;
-    for (const auto& [name, link] : links)
-      if (!parent_joint.count(name)) roots.push_back(name);
     if (roots.empty())
       in.fail(robot_element,
               "the joints form a loop: every link has a parent joint, so there is no root link "

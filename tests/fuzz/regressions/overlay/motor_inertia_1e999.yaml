@@ -1,0 +1,3 @@
+joints:
+  shoulder_pan_joint:
+    motor: {gear_ratio: 100, inertia: 1e999}
