@@ -696,7 +696,8 @@ GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOption
     classical.set_outputs(
         symbolic::newton_euler_classical(classical, robot, symbols, parameters, qd, qdd, true));
     inverse.push_back(
-        {"recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114)", std::move(classical)});
+        {"recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114)",
+         std::move(classical)});
     StraightLineProgram recursive;
     recursive.set_outputs(
         symbolic::newton_euler(recursive, robot, symbols, parameters, qd, qdd, true));

@@ -1,6 +1,7 @@
 // The readable report (dyngen --report robot.md): every entry of J, B, C and g in closed form as
-// Markdown with LaTeX math, in the notation of Siciliano et al., *Robotics* (c_{12}, s_{23} where angles add). Entries too
-// long to read are summarized by their size; the generated header always has them all.
+// Markdown with LaTeX math, in the notation of Siciliano et al., *Robotics* (c_{12}, s_{23} where
+// angles add). Entries too long to read are summarized by their size; the generated header always
+// has them all.
 #pragma once
 
 #include <string>

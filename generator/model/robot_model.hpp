@@ -60,8 +60,8 @@ struct LinkInertial {
   ExMat3 inertia{};  ///< kg m^2, tensor about the COM with link-frame axes (symmetric, realizable)
 };
 
-/// The motor driving a joint, mounted on the previous link (Siciliano et al., *Robotics*, Sec. 7.1.1, the rotor of motor i):
-/// omega_m = omega_{i-1} + k_r qd_i z_m.
+/// The motor driving a joint, mounted on the previous link (Siciliano et al., *Robotics*,
+/// Sec. 7.1.1, the rotor of motor i): omega_m = omega_{i-1} + k_r qd_i z_m.
 struct Motor {
   GiNaC::ex gear_ratio = 0;          ///< k_r (sign kept: it matters for the rotor/link coupling)
   GiNaC::ex inertia = 0;             ///< I_m, kg m^2, rotor inertia about its spin axis
