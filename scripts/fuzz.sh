@@ -9,7 +9,7 @@
 #   DYNGEN_FUZZ_TARGETS    which fuzzers, space-separated (default: "yaml urdf overlay")
 #   DYNGEN_BUILD_JOBS      parallel build jobs (default: the build tool's)
 #   ASAN_OPTIONS, LSAN_OPTIONS, UBSAN_OPTIONS  added after (so overriding) this script's
-#                          defaults (LSAN_OPTIONS: suppressions=scripts/lsan.supp)
+#                          defaults (LSAN_OPTIONS: scripts/lsan.supp, print_suppressions=0)
 #
 # The corpus grows in <build>/fuzz/corpus/<target>/ from run to run. A crash, hang (-timeout=20 s),
 # leak or out-of-memory (-rss_limit_mb=2048) is saved under <build>/fuzz/findings/<run>/<target>/,
@@ -63,7 +63,7 @@ declare -A seeds=(
 )
 
 export ASAN_OPTIONS="detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 run_dir="$build_dir/fuzz/findings/$(date -u +%Y%m%dT%H%M%SZ)"
 failed=()

@@ -16,7 +16,7 @@
 #   DYNGEN_BUILD_JOBS      parallel build jobs (default: the build tool's)
 #   DYNGEN_TEST_JOBS       parallel tests (default: the number of cores)
 #   ASAN_OPTIONS, LSAN_OPTIONS, UBSAN_OPTIONS  added after (so overriding) this script's
-#                          defaults (LSAN_OPTIONS: suppressions=scripts/lsan.supp)
+#                          defaults (LSAN_OPTIONS: scripts/lsan.supp, print_suppressions=0)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${DYNGEN_ASAN_BUILD_DIR:-$root/build-asan}
@@ -43,6 +43,10 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 flags+=" -D_GLIBCXX_ASSERTIONS"
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${DYNGEN_BUILD_TYPE:-RelWithDebInfo}" \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$flags" >&2
+# The options hold for the build too: it runs the test executables to list their tests.
+export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_string_checks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 build=(cmake --build "$build_dir")
 [ -z "${DYNGEN_BUILD_JOBS:-}" ] || build+=(-j "$DYNGEN_BUILD_JOBS")
 if [ -n "${DYNGEN_BUILD_TARGETS:-}" ]; then
@@ -52,8 +56,5 @@ fi
 "${build[@]}" >&2
 
 export CXXFLAGS="$flags"
-export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_string_checks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 cd "$build_dir"
 ctest --output-on-failure -j "${DYNGEN_TEST_JOBS:-$(nproc)}" "$@"

@@ -23,20 +23,6 @@ int sign_of(const ex& value) {
 
 namespace {
 
-std::string to_text(const ex& value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-std::string joined(const std::vector<std::string>& words, const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < words.size(); ++i) out += (i ? separator : "") + words[i];
-  return out;
-}
-
-const char* const kAxisNames[3] = {"x", "y", "z"};
-
 /// The principal minors of a symmetric 3x3 matrix, each with the index set it is taken over.
 std::vector<std::pair<std::vector<int>, ex>> principal_minors(const ExMat3& m) {
   std::vector<std::pair<std::vector<int>, ex>> minors;

@@ -30,7 +30,7 @@ std::size_t term_count(const RigidBodyInertia& body) {
 
 JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols,
                                        const DynamicParameters& parameters)
-    : robot_(robot), symbols_(symbols), parameters_(parameters), n_(robot.dof()) {
+    : joints_(robot.joints), symbols_(symbols), parameters_(parameters), n_(robot.dof()) {
   const size_t n = static_cast<size_t>(n_);
   for (size_t i = 0; i < n; ++i) {
     a_.push_back(link_transform(robot.joints[i], symbols.joint(static_cast<int>(i))));
@@ -82,7 +82,7 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
   }
 }
 
-bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) {
+bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) const {
   if (!b_.empty()) return true;
   const size_t n = static_cast<size_t>(n_);
   // The closed forms: every intermediate result is reduced to the trigonometric normal form.
@@ -130,7 +130,7 @@ bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) {
   // Rotor spin (Siciliano et al., Sec. 7.1.1, kinetic energy of rotor i): k_r qd_i I_m z_m^T
   // omega_{i-1} couples joint i with every joint below it, and 1/2 k_r^2 I_m qd_i^2 adds to b_ii.
   for (size_t i = 0; i < n; ++i) {
-    const model::Joint& joint = robot_.joints[i];
+    const model::Joint& joint = joints_[i];
     if (!joint.motor) continue;
     const ex k = joint.motor->gear_ratio, im = parameters_.rotor_inertia(static_cast<int>(i));
     b[index(static_cast<int>(i), static_cast<int>(i))] += (k * k * im).expand();
@@ -150,6 +150,7 @@ bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) {
 
 const ex& JointSpaceDynamics::inertia_derivative(int i, int j, int k) const {
   // Computed on first use: the expanded derivatives are only needed for small robots and tests.
+  derive_inertia();
   if (db_.empty()) {
     const size_t n = static_cast<size_t>(n_);
     db_.assign(n * n * n, 0);

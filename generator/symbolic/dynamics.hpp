@@ -27,12 +27,16 @@ class JointSpaceDynamics {
   /// Derives B in closed form by the composite-rigid-body recursion, reduced after each step,
   /// unless its expressions grow past `max_terms` terms in all (the size budget: a candidate that
   /// large cannot beat a recursive formulation that costs fewer operations, and deriving it takes
-  /// minutes past 10 joints). Returns whether B is available; `robot`, `symbols` and
-  /// `parameters` must outlive this object.
-  bool derive_inertia(std::optional<std::size_t> max_terms = std::nullopt);
+  /// minutes past 10 joints). Returns whether B is available. `symbols` must outlive
+  /// this object (the robot and the parameters are copied).
+  bool derive_inertia(std::optional<std::size_t> max_terms = std::nullopt) const;
   bool has_inertia() const { return !b_.empty(); }
-  /// b_ij in normal form (symmetric; rotors included). Needs derive_inertia().
-  const GiNaC::ex& inertia(int i, int j) const { return b_.at(index(i, j)); }
+  /// b_ij in normal form (symmetric; rotors included); derives B without a budget if it is not
+  /// derived yet.
+  const GiNaC::ex& inertia(int i, int j) const {
+    derive_inertia();
+    return b_.at(index(i, j));
+  }
   /// g_i = dU/dq_i in normal form.
   const GiNaC::ex& gravity(int i) const { return g_[static_cast<size_t>(i)]; }
   /// d b_ij / d q_k in normal form. Needs derive_inertia().
@@ -52,13 +56,14 @@ class JointSpaceDynamics {
  private:
   size_t index(int i, int j) const { return static_cast<size_t>(i <= j ? i * n_ + j : j * n_ + i); }
 
-  const model::RobotModel& robot_;
-  const SymbolTable& symbols_;
-  const DynamicParameters& parameters_;
+  // Copies: B is derived on demand, possibly after the caller's temporaries are gone.
+  std::vector<model::Joint> joints_;
+  const SymbolTable& symbols_;  ///< must outlive this object
+  DynamicParameters parameters_;
   int n_;
   std::vector<ExactTransform> a_;      // link transforms A_i(q_i)
   std::vector<MotionVector> s_;        // joint motion axes in link frames
-  std::vector<GiNaC::ex> b_;           // n x n, upper triangle used; empty until derived
+  mutable std::vector<GiNaC::ex> b_;   // n x n, upper triangle used; empty until derived
   mutable std::vector<GiNaC::ex> db_;  // (n x n) x n, upper triangle used; filled on first use
   std::vector<GiNaC::ex> g_;
   GiNaC::ex potential_;

@@ -5,7 +5,7 @@
 #   cmake -DDYNGEN=<exe> -DWORK_DIR=<scratch dir> -DINPUT=<tests/data/bad/x.yaml> -P this
 #     the expected message is the first line of the input: "# expect: <substring>"
 #   cmake -DDYNGEN=<exe> -DWORK_DIR=<scratch dir> -DMODE=<mode> -P this
-#     the input is made here: missing_file, directory, binary_file (a copy of the dyngen
+#     the input is made here: missing_file, directory, binary_file (the start of the dyngen
 #     executable), invalid_utf8 (Latin-1 text), deep_xml_nesting (100 000 nested elements),
 #     huge_number (a million digits) or huge_file (over the 4 MiB limit)
 foreach(required IN ITEMS DYNGEN WORK_DIR)
@@ -49,7 +49,9 @@ elseif(MODE STREQUAL "directory")
   set(needs_line FALSE)
 elseif(MODE STREQUAL "binary_file")
   set(INPUT "${WORK_DIR}/binary.yaml")
-  file(COPY_FILE "${DYNGEN}" "${INPUT}")
+  # The first 64 KiB of the executable: a sanitized dyngen is larger than the 4 MiB input limit,
+  # which would be reported first.
+  execute_process(COMMAND head -c 65536 "${DYNGEN}" OUTPUT_FILE "${INPUT}")
   set(expected "not a text file")
 elseif(MODE STREQUAL "invalid_utf8")
   set(INPUT "${WORK_DIR}/latin1.yaml")

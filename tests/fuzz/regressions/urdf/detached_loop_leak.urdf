@@ -1,6 +1,6 @@
-<!-- Found by urdf_reader_fuzzer: links a and b form a loop apart from the chain base -> l1. dyngen
-     accepts the file (its only root is base), and urdf::parseURDF leaks the loop's links (1130
-     bytes under LeakSanitizer, shared_ptr cycle). -->
+<!-- Found by urdf_reader_fuzzer: links a and b form a loop apart from the chain base -> l1.
+     dyngen accepted the file (its only root is base) and urdf::parseURDF leaked the loop's links
+     (1104 bytes under LeakSanitizer: a shared_ptr cycle); now a located error before urdfdom. -->
 <robot name="arm">
   <link name="base"/>
   <link name="l1">
