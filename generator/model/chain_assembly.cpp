@@ -2,7 +2,7 @@
 
 #include "model/input_error.hpp"
 #include "model/joint_geometry.hpp"
-#include "symbolic/vector_algebra.hpp"
+#include "model/vector_algebra.hpp"
 
 namespace dyngen::model {
 
@@ -32,13 +32,13 @@ LinkInertial combined(const LinkInertial& a, const LinkInertial& b) {
   LinkInertial r;
   r.mass = (a.mass + b.mass).expand();
   if (r.mass.is_zero()) {
-    r.inertia = symbolic::add(a.inertia, b.inertia);
+    r.inertia = add(a.inertia, b.inertia);
     return r;
   }
   for (int i = 0; i < 3; ++i)
     r.com[i] = ((a.mass * a.com[i] + b.mass * b.com[i]) / r.mass).expand();
-  const ExMat3 sa = symbolic::steiner(symbolic::sub(a.com, r.com));
-  const ExMat3 sb = symbolic::steiner(symbolic::sub(b.com, r.com));
+  const ExMat3 sa = steiner(sub(a.com, r.com));
+  const ExMat3 sb = steiner(sub(b.com, r.com));
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       r.inertia[i][j] =

@@ -1,23 +1,20 @@
-// Small exact 3-vector / 3x3-matrix helpers over GiNaC expressions (results expanded).
+// The model layer's exact 3-vector / 3x3-matrix algebra (model/vector_algebra.hpp), under the
+// names the symbolic layer's formulas use.
 #pragma once
 
-#include "model/joint_geometry.hpp"
+#include "model/vector_algebra.hpp"
 
 namespace dyngen::symbolic {
 
 using model::ExMat3;
 using model::ExVec3;
-
-ExVec3 add(const ExVec3& a, const ExVec3& b);
-ExVec3 sub(const ExVec3& a, const ExVec3& b);
-ExVec3 scale(const GiNaC::ex& k, const ExVec3& a);
-ExVec3 cross(const ExVec3& a, const ExVec3& b);
-GiNaC::ex dot(const ExVec3& a, const ExVec3& b);
-ExMat3 transpose(const ExMat3& m);
-ExMat3 add(const ExMat3& a, const ExMat3& b);
-ExMat3 identity3();
-/// S(r)^T S(r) = |r|^2 1 - r r^T (Steiner's term per unit mass).
-ExMat3 steiner(const ExVec3& r);
-ExMat3 scale(const GiNaC::ex& k, const ExMat3& m);
+using model::add;
+using model::cross;
+using model::dot;
+using model::identity3;
+using model::scale;
+using model::steiner;
+using model::sub;
+using model::transpose;
 
 }  // namespace dyngen::symbolic

@@ -1,6 +1,6 @@
-#include "symbolic/vector_algebra.hpp"
+#include "model/vector_algebra.hpp"
 
-namespace dyngen::symbolic {
+namespace dyngen::model {
 
 using GiNaC::ex;
 
@@ -56,4 +56,4 @@ ExMat3 scale(const ex& k, const ExMat3& m) {
   return r;
 }
 
-}  // namespace dyngen::symbolic
+}  // namespace dyngen::model
