@@ -208,6 +208,265 @@ void read_transmissions(const UrdfReader& in, const Element& robot_element,
 
 }  // namespace
 
+namespace {
+
+struct JointEntry {
+  Element element;
+  std::string type, parent, child;
+};
+
+/// The file's links and joints by name, with the checks that can name a line.
+struct UrdfTree {
+  std::map<std::string, Element> links;
+  std::map<std::string, JointEntry> joints;
+  std::map<std::string, std::string> parent_joint;           ///< child link -> joint
+  std::map<std::string, std::vector<std::string>> children;  ///< link -> joints
+};
+
+std::string comma_list(const std::vector<std::string>& words) {
+  std::string list;
+  for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
+  return list;
+}
+
+UrdfTree read_tree(const UrdfReader& in, const Element& robot_element) {
+  UrdfTree tree;
+  for (const TiXmlElement* e = robot_element.xml->FirstChildElement("link"); e;
+       e = e->NextSiblingElement("link")) {
+    const Element link{e, "link"};
+    const std::string name = in.attribute(link, "name");
+    if (tree.links.count(name)) in.fail(link, "duplicate link name \"" + name + "\"");
+    tree.links.emplace(name, Element{e, "link[" + name + "]"});
+  }
+  for (const TiXmlElement* e = robot_element.xml->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
+    const std::string name = in.attribute({e, "joint"}, "name");
+    const Element joint{e, "joint[" + name + "]"};
+    if (tree.joints.count(name)) in.fail(joint, "duplicate joint name \"" + name + "\"");
+    JointEntry j{joint, in.attribute(joint, "type"), "", ""};
+    static const std::set<std::string> supported = {"revolute", "continuous", "prismatic", "fixed"};
+    if (!supported.count(j.type))
+      in.fail(joint, "unsupported joint type \"" + j.type +
+                         "\" (dyngen models serial chains of revolute, continuous, prismatic and "
+                         "fixed joints)");
+    const Element parent = in.child(joint, "parent"), child = in.child(joint, "child");
+    if (parent.xml == nullptr) in.fail(joint, "missing <parent link=...>");
+    if (child.xml == nullptr) in.fail(joint, "missing <child link=...>");
+    j.parent = in.attribute(parent, "link");
+    j.child = in.attribute(child, "link");
+    if (!tree.links.count(j.parent)) in.fail(parent, "no link named \"" + j.parent + "\"");
+    if (!tree.links.count(j.child)) in.fail(child, "no link named \"" + j.child + "\"");
+    if (tree.parent_joint.count(j.child))
+      in.fail(joint, "link \"" + j.child + "\" already has the parent joint \"" +
+                         tree.parent_joint[j.child] + "\" (a URDF is a tree: one parent per link)");
+    tree.parent_joint[j.child] = name;
+    tree.joints.emplace(name, j);
+  }
+  for (const auto& [name, j] : tree.joints) tree.children[j.parent].push_back(name);
+  return tree;
+}
+
+/// The links below `from` (depth first, `from` included), each visited once.
+std::vector<std::string> links_below(const UrdfTree& tree, const std::vector<std::string>& from) {
+  std::vector<std::string> order;
+  std::set<std::string> reached;
+  std::vector<std::string> stack = from;
+  while (!stack.empty()) {
+    const std::string link = stack.back();
+    stack.pop_back();
+    if (!reached.insert(link).second) continue;
+    order.push_back(link);
+    if (const auto c = tree.children.find(link); c != tree.children.end())
+      for (const std::string& j : c->second) stack.push_back(tree.joints.at(j).child);
+  }
+  return order;
+}
+
+/// The links without a parent joint; a loop of joints apart from the tree has no root, so no walk
+/// from a root reaches it: every link must be reachable (urdfdom leaks such loops).
+std::vector<std::string> tree_roots(const UrdfReader& in, const UrdfTree& tree) {
+  std::vector<std::string> roots;
+  for (const auto& [name, link] : tree.links)
+    if (!tree.parent_joint.count(name)) roots.push_back(name);
+  if (roots.empty()) return roots;  // every link is on a loop: the caller reports it
+  const std::vector<std::string> reachable = links_below(tree, roots);
+  const std::set<std::string> reached(reachable.begin(), reachable.end());
+  for (const auto& [name, link] : tree.links)
+    if (!reached.count(name))
+      in.fail(link, "link \"" + name +
+                        "\" is on a loop of joints that no root link reaches (a URDF is a tree: "
+                        "one parent per link, no cycles)");
+  return roots;
+}
+
+std::string chain_root(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
+                       const std::string& requested) {
+  const std::vector<std::string> roots = tree_roots(in, tree);
+  if (!requested.empty()) {
+    if (!tree.links.count(requested))
+      in.fail(robot_element, "--root: no link named \"" + requested + "\"");
+    return requested;
+  }
+  if (roots.empty())
+    in.fail(robot_element,
+            "the joints form a loop: every link has a parent joint, so there is no root link "
+            "(a URDF is a tree)");
+  if (roots.size() > 1)
+    in.fail(robot_element,
+            "the links form several trees: choose the chain's first link with "
+            "--root (links without a parent: " +
+                comma_list(roots) + ")");
+  return roots.front();
+}
+
+std::string chain_tip(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
+                      const std::string& root, const std::string& requested) {
+  if (!requested.empty()) {
+    if (!tree.links.count(requested))
+      in.fail(robot_element, "--tip: no link named \"" + requested + "\"");
+    return requested;
+  }
+  std::vector<std::string> leaves;
+  for (const std::string& link : links_below(tree, {root}))
+    if (!tree.children.count(link)) leaves.push_back(link);
+  if (leaves.size() != 1)
+    in.fail(robot_element,
+            "the tree from \"" + root +
+                "\" branches: choose the chain's last link with --tip (candidates: " +
+                comma_list(leaves) + ")");
+  return leaves.front();
+}
+
+/// The joints from `root` to `tip`.
+std::vector<std::string> chain_path(const UrdfReader& in, const UrdfTree& tree,
+                                    const Element& robot_element, const std::string& root,
+                                    const std::string& tip) {
+  std::vector<std::string> path;
+  for (std::string link = tip; link != root;) {
+    const auto p = tree.parent_joint.find(link);
+    if (p == tree.parent_joint.end())
+      in.fail(robot_element, "--tip \"" + tip + "\" is not below --root \"" + root + "\"");
+    path.insert(path.begin(), p->second);
+    link = tree.joints.at(p->second).parent;
+  }
+  return path;
+}
+
+/// The name becomes the header's file name and C++ namespace; `dyngen convert` names the YAML
+/// model the same way, so the two agree.
+std::string model_name(UrdfReader& in, const Element& robot_element) {
+  const std::string written = in.attribute(robot_element, "name");
+  const std::string name = to_identifier(written);
+  if (name != written)
+    in.warnings_.push_back({{in.file_, robot_element.xml->Row(), robot_element.xml->Column()},
+                            "robot.name",
+                            "\"" + written + "\" is not a C++ identifier: the model is named " +
+                                name + " (header, kRobotName, namespace); --name chooses another"});
+  return name;
+}
+
+/// A link's <inertial>, checked; nullopt when it has none.
+std::optional<InertialDescription> read_inertial(const UrdfReader& in, const Element& link) {
+  const Element inertial = in.child(link, "inertial");
+  if (inertial.xml == nullptr) return std::nullopt;
+  const Element mass = in.child(inertial, "mass"), inertia = in.child(inertial, "inertia");
+  if (mass.xml == nullptr) in.fail(inertial, "missing <mass value=...>");
+  if (inertia.xml == nullptr) in.fail(inertial, "missing <inertia ixx=... iyy=... izz=...>");
+  InertialDescription b;
+  b.mass = in.number(mass, "value");
+  if (sign_of(b.mass) < 0) in.fail(mass, "expected a non-negative mass (kg)");
+  const ex ixx = in.number(inertia, "ixx"), iyy = in.number(inertia, "iyy"),
+           izz = in.number(inertia, "izz"), ixy = in.number(inertia, "ixy"),
+           ixz = in.number(inertia, "ixz"), iyz = in.number(inertia, "iyz");
+  b.inertia = {ExVec3{ixx, ixy, ixz}, ExVec3{ixy, iyy, iyz}, ExVec3{ixz, iyz, izz}};
+  if (const std::optional<std::string> problem = inertia_problem(b.inertia, !b.mass.is_zero()))
+    in.fail(inertia, *problem);
+  b.frame = in.origin(inertial);
+  return b;
+}
+
+/// <limit lower upper velocity effort> (a continuous joint has no position limits).
+void read_limits(const UrdfReader& in, const Element& limit, bool continuous, Limits& limits) {
+  if (limit.xml == nullptr) return;
+  if (!continuous) {
+    if (limit.xml->Attribute("lower")) limits.lower = in.number(limit, "lower");
+    if (limit.xml->Attribute("upper")) limits.upper = in.number(limit, "upper");
+  }
+  if (limits.lower && limits.upper && sign_of((*limits.upper - *limits.lower).expand()) <= 0)
+    in.fail({limit.xml, limit.path + ".upper"}, "expected lower < upper");
+  // urdfdom reads an absent velocity or effort as 0, so URDF writers use 0 for "none".
+  for (const auto& [attribute, target] :
+       {std::pair{"velocity", &limits.velocity}, std::pair{"effort", &limits.effort}}) {
+    if (!limit.xml->Attribute(attribute)) continue;
+    const ex value = in.number(limit, attribute);
+    if (sign_of(value) < 0)
+      in.fail({limit.xml, limit.path + "." + attribute}, "expected a non-negative number");
+    if (!value.is_zero()) *target = value;
+  }
+}
+
+/// The moving joint `j` of the chain (frame, axis, friction, limits) with its child link.
+ChainJoint read_moving_joint(const UrdfReader& in, const UrdfTree& tree, const std::string& name) {
+  const JointEntry& j = tree.joints.at(name);
+  ChainJoint element;
+  element.path = j.element.path;
+  Joint& joint = element.joint;
+  joint.name = name;
+  joint.convention = FrameConvention::kGeneral;
+  joint.origin = in.origin(j.element);
+  joint.location = {in.file_, j.element.xml->Row(), j.element.xml->Column()};
+  const Element link = tree.links.at(j.child);
+  element.body = read_inertial(in, link);
+  if (!element.body)
+    element.missing_inertial =
+        MissingInertial{j.child, {in.file_, link.xml->Row(), link.xml->Column()}};
+  joint.type = j.type == "prismatic" ? JointType::kPrismatic : JointType::kRevolute;
+  const Element axis = in.child(j.element, "axis");
+  joint.axis = in.triple(axis, "xyz", {1, 0, 0});
+  const ex norm = (joint.axis[0] * joint.axis[0] + joint.axis[1] * joint.axis[1] +
+                   joint.axis[2] * joint.axis[2])
+                      .expand();
+  if (!(norm - 1).is_zero())
+    in.fail(axis.xml ? axis : j.element,
+            "expected a unit axis (x^2 + y^2 + z^2 == 1 exactly; dyngen does not normalize)");
+  read_joint_dynamics(in, in.child(j.element, "dynamics"), joint.friction);
+  read_limits(in, in.child(j.element, "limit"), j.type == "continuous", joint.limits);
+  return element;
+}
+
+/// A fixed joint of the chain; before the first moving joint its body is part of the base and
+/// never moves.
+ChainJoint read_fixed_joint(const UrdfReader& in, const UrdfTree& tree, const std::string& name,
+                            bool after_moving_joint) {
+  const JointEntry& j = tree.joints.at(name);
+  ChainJoint element;
+  element.path = j.element.path;
+  element.fixed = true;
+  element.joint.name = name;
+  element.joint.convention = FrameConvention::kGeneral;
+  element.joint.origin = in.origin(j.element);
+  element.joint.location = {in.file_, j.element.xml->Row(), j.element.xml->Column()};
+  std::optional<InertialDescription> body = read_inertial(in, tree.links.at(j.child));
+  if (after_moving_joint) element.body = std::move(body);
+  return element;
+}
+
+/// urdfdom, the reference parser, must accept the file too (after dyngen's own checks, which
+/// name a line: urdfdom checks what is left).
+void check_with_urdfdom(const UrdfReader& in, const std::string& text,
+                        const Element& robot_element) {
+  CapturedLog log;
+  console_bridge::useOutputHandler(&log);
+  const urdf::ModelInterfaceSharedPtr reference = urdf::parseURDF(text);
+  console_bridge::restorePreviousOutputHandler();
+  if (!reference) {
+    const std::string why = log.messages.empty() ? "no reason given" : log.messages.back();
+    in.fail(robot_element, "urdfdom rejects the file: " + why);
+  }
+}
+
+}  // namespace
+
 RobotDescription parse_urdf_description(const std::string& text, const std::string& display_name,
                                         const UrdfOptions& options) {
   check_is_text(text, display_name, "URDF XML");
@@ -225,226 +484,28 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
   if (robot_element.xml == nullptr || std::string(robot_element.xml->Value()) != "robot")
     in.fail(robot_element, "expected a <robot> element at the top of the URDF");
 
-  // Links and joints by name, with the checks that can name a line.
-  std::map<std::string, Element> links;
-  struct JointEntry {
-    Element element;
-    std::string type, parent, child;
-  };
-  std::map<std::string, JointEntry> joints;
-  std::map<std::string, std::string> parent_joint;  // child link -> joint
-  for (const TiXmlElement* e = robot_element.xml->FirstChildElement("link"); e;
-       e = e->NextSiblingElement("link")) {
-    const Element link{e, "link"};
-    const std::string name = in.attribute(link, "name");
-    if (links.count(name)) in.fail(link, "duplicate link name \"" + name + "\"");
-    links.emplace(name, Element{e, "link[" + name + "]"});
-  }
-  for (const TiXmlElement* e = robot_element.xml->FirstChildElement("joint"); e;
-       e = e->NextSiblingElement("joint")) {
-    const std::string name = in.attribute({e, "joint"}, "name");
-    const Element joint{e, "joint[" + name + "]"};
-    if (joints.count(name)) in.fail(joint, "duplicate joint name \"" + name + "\"");
-    JointEntry j{joint, in.attribute(joint, "type"), "", ""};
-    static const std::set<std::string> supported = {"revolute", "continuous", "prismatic", "fixed"};
-    if (!supported.count(j.type))
-      in.fail(joint, "unsupported joint type \"" + j.type +
-                         "\" (dyngen models serial chains of revolute, continuous, prismatic and "
-                         "fixed joints)");
-    const Element parent = in.child(joint, "parent"), child = in.child(joint, "child");
-    if (parent.xml == nullptr) in.fail(joint, "missing <parent link=...>");
-    if (child.xml == nullptr) in.fail(joint, "missing <child link=...>");
-    j.parent = in.attribute(parent, "link");
-    j.child = in.attribute(child, "link");
-    if (!links.count(j.parent)) in.fail(parent, "no link named \"" + j.parent + "\"");
-    if (!links.count(j.child)) in.fail(child, "no link named \"" + j.child + "\"");
-    if (parent_joint.count(j.child))
-      in.fail(joint, "link \"" + j.child + "\" already has the parent joint \"" +
-                         parent_joint[j.child] + "\" (a URDF is a tree: one parent per link)");
-    parent_joint[j.child] = name;
-    joints.emplace(name, j);
-  }
-
-  // The chain: root -> tip.
-  std::map<std::string, std::vector<std::string>> children;  // link -> joints
-  for (const auto& [name, j] : joints) children[j.parent].push_back(name);
-  std::vector<std::string> roots;
-  for (const auto& [name, link] : links)
-    if (!parent_joint.count(name)) roots.push_back(name);
-  {
-    // A loop of joints apart from the tree has no root, so no walk from a root reaches it: every
-    // link must be reachable (a URDF is a forest of trees). urdfdom leaks such loops.
-    std::set<std::string> reached;
-    std::vector<std::string> stack = roots;
-    while (!stack.empty()) {
-      const std::string link = stack.back();
-      stack.pop_back();
-      if (!reached.insert(link).second) continue;
-      for (const std::string& j : children[link]) stack.push_back(joints.at(j).child);
-    }
-    for (const auto& [name, link] : links)
-      if (!roots.empty() && !reached.count(name))  // no root at all: reported below
-        in.fail(link, "link \"" + name +
-                          "\" is on a loop of joints that no root link reaches (a URDF is a tree: "
-                          "one parent per link, no cycles)");
-  }
-  std::string root = options.root;
-  if (root.empty()) {
-    if (roots.empty())
-      in.fail(robot_element,
-              "the joints form a loop: every link has a parent joint, so there is no root link "
-              "(a URDF is a tree)");
-    if (roots.size() > 1) {
-      std::string list;
-      for (const std::string& r : roots) list += (list.empty() ? "" : ", ") + r;
-      in.fail(robot_element,
-              "the links form several trees: choose the chain's first link with "
-              "--root (links without a parent: " +
-                  list + ")");
-    }
-    root = roots.front();
-  } else if (!links.count(root)) {
-    in.fail(robot_element, "--root: no link named \"" + root + "\"");
-  }
-  std::string tip = options.tip;
-  std::vector<std::string> leaves;
-  {
-    std::vector<std::string> stack{root};
-    while (!stack.empty()) {
-      const std::string link = stack.back();
-      stack.pop_back();
-      if (children[link].empty()) leaves.push_back(link);
-      for (const std::string& j : children[link]) stack.push_back(joints.at(j).child);
-    }
-  }
-  if (tip.empty()) {
-    if (leaves.size() != 1) {
-      std::string list;
-      for (const std::string& l : leaves) list += (list.empty() ? "" : ", ") + l;
-      in.fail(robot_element,
-              "the tree from \"" + root +
-                  "\" branches: choose the chain's last link with --tip (candidates: " + list +
-                  ")");
-    }
-    tip = leaves.front();
-  } else if (!links.count(tip)) {
-    in.fail(robot_element, "--tip: no link named \"" + tip + "\"");
-  }
-  std::vector<std::string> path;  // joints from root to tip
-  for (std::string link = tip; link != root;) {
-    const auto p = parent_joint.find(link);
-    if (p == parent_joint.end())
-      in.fail(robot_element, "--tip \"" + tip + "\" is not below --root \"" + root + "\"");
-    path.insert(path.begin(), p->second);
-    link = joints.at(p->second).parent;
-  }
+  const UrdfTree tree = read_tree(in, robot_element);
+  const std::string root = chain_root(in, tree, robot_element, options.root);
+  const std::string tip = chain_tip(in, tree, robot_element, root, options.tip);
+  const std::vector<std::string> path = chain_path(in, tree, robot_element, root, tip);
 
   RobotDescription robot;
-  const std::string written_name = in.attribute(robot_element, "name");
-  // The name becomes the header's file name and C++ namespace; `dyngen convert` names the YAML
-  // model the same way, so the two agree.
-  robot.name = to_identifier(written_name);
-  if (robot.name != written_name)
-    in.warnings_.push_back({{display_name, robot_element.xml->Row(), robot_element.xml->Column()},
-                            "robot.name",
-                            "\"" + written_name +
-                                "\" is not a C++ identifier: the model is named " + robot.name +
-                                " (header, kRobotName, namespace); --name chooses another"});
+  robot.name = model_name(in, robot_element);
   robot.source_file = display_name;
   robot.source_sha256 = sha256_hex(text);
   robot.gravity = options.gravity;
-  auto body_of = [&](const std::string& link_name) -> std::optional<InertialDescription> {
-    const Element link = links.at(link_name);
-    const Element inertial = in.child(link, "inertial");
-    if (inertial.xml == nullptr) return std::nullopt;
-    const Element mass = in.child(inertial, "mass"), inertia = in.child(inertial, "inertia");
-    if (mass.xml == nullptr) in.fail(inertial, "missing <mass value=...>");
-    if (inertia.xml == nullptr) in.fail(inertial, "missing <inertia ixx=... iyy=... izz=...>");
-    InertialDescription b;
-    b.mass = in.number(mass, "value");
-    if (sign_of(b.mass) < 0) in.fail(mass, "expected a non-negative mass (kg)");
-    const ex ixx = in.number(inertia, "ixx"), iyy = in.number(inertia, "iyy"),
-             izz = in.number(inertia, "izz"), ixy = in.number(inertia, "ixy"),
-             ixz = in.number(inertia, "ixz"), iyz = in.number(inertia, "iyz");
-    b.inertia = {ExVec3{ixx, ixy, ixz}, ExVec3{ixy, iyy, iyz}, ExVec3{ixz, iyz, izz}};
-    if (const std::optional<std::string> problem = inertia_problem(b.inertia, !b.mass.is_zero()))
-      in.fail(inertia, *problem);
-    b.frame = in.origin(inertial);
-    return b;
-  };
-
   bool moving_seen = false;
   for (const std::string& name : path) {
-    const JointEntry& j = joints.at(name);
-    ChainJoint element;
-    element.path = j.element.path;
-    Joint& joint = element.joint;
-    joint.name = name;
-    joint.convention = FrameConvention::kGeneral;
-    joint.origin = in.origin(j.element);
-    joint.location = {display_name, j.element.xml->Row(), j.element.xml->Column()};
-    element.body = body_of(j.child);
-    if (j.type == "fixed") {
-      element.fixed = true;
-      // Before the first moving joint a body is part of the base: it never moves.
-      if (!moving_seen) element.body.reset();
-      robot.joints.push_back(element);
-      continue;
-    }
-    moving_seen = true;
-    if (!element.body) {
-      const Element link = links.at(j.child);
-      element.missing_inertial =
-          MissingInertial{j.child, {display_name, link.xml->Row(), link.xml->Column()}};
-    }
-    joint.type = j.type == "prismatic" ? JointType::kPrismatic : JointType::kRevolute;
-    const Element axis = in.child(j.element, "axis");
-    joint.axis = in.triple(axis, "xyz", {1, 0, 0});
-    const ex norm = (joint.axis[0] * joint.axis[0] + joint.axis[1] * joint.axis[1] +
-                     joint.axis[2] * joint.axis[2])
-                        .expand();
-    if (!(norm - 1).is_zero())
-      in.fail(axis.xml ? axis : j.element,
-              "expected a unit axis (x^2 + y^2 + z^2 == 1 exactly; dyngen does not normalize)");
-    read_joint_dynamics(in, in.child(j.element, "dynamics"), joint.friction);
-    const Element limit = in.child(j.element, "limit");
-    if (limit.xml != nullptr) {
-      if (j.type != "continuous") {
-        if (limit.xml->Attribute("lower")) joint.limits.lower = in.number(limit, "lower");
-        if (limit.xml->Attribute("upper")) joint.limits.upper = in.number(limit, "upper");
-      }
-      if (joint.limits.lower && joint.limits.upper &&
-          sign_of((*joint.limits.upper - *joint.limits.lower).expand()) <= 0)
-        in.fail({limit.xml, limit.path + ".upper"}, "expected lower < upper");
-      // urdfdom reads an absent velocity or effort as 0, so URDF writers use 0 for "none".
-      for (const auto& [attribute, target] : {std::pair{"velocity", &joint.limits.velocity},
-                                              std::pair{"effort", &joint.limits.effort}}) {
-        if (!limit.xml->Attribute(attribute)) continue;
-        const ex value = in.number(limit, attribute);
-        if (sign_of(value) < 0)
-          in.fail({limit.xml, limit.path + "." + attribute}, "expected a non-negative number");
-        if (!value.is_zero()) *target = value;
-      }
-    }
-    robot.joints.push_back(element);
+    const bool fixed = tree.joints.at(name).type == "fixed";
+    robot.joints.push_back(fixed ? read_fixed_joint(in, tree, name, moving_seen)
+                                 : read_moving_joint(in, tree, name));
+    moving_seen = moving_seen || !fixed;
   }
   if (!moving_seen)
     in.fail(robot_element,
             "the chain from \"" + root + "\" to \"" + tip + "\" has no moving joint");
   read_transmissions(in, robot_element, robot);
-
-  // urdfdom, the reference parser, must accept the file too (after dyngen's own checks, which
-  // name a line: urdfdom checks what is left).
-  {
-    CapturedLog log;
-    console_bridge::useOutputHandler(&log);
-    const urdf::ModelInterfaceSharedPtr reference = urdf::parseURDF(text);
-    console_bridge::restorePreviousOutputHandler();
-    if (!reference) {
-      std::string why = log.messages.empty() ? "no reason given" : log.messages.back();
-      in.fail(robot_element, "urdfdom rejects the file: " + why);
-    }
-  }
+  check_with_urdfdom(in, text, robot_element);
   robot.warnings = std::move(in.warnings_);
   return robot;
 }
