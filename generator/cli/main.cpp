@@ -116,6 +116,26 @@ void check_chain_options(const std::string& robot_file, const dyngen::model::Urd
                                    " is a robot.yaml, which describes its chain itself");
 }
 
+/// Runs `body` and maps what it throws to the documented exit status and message.
+template <class Body>
+int run_reporting_errors(const std::string& robot_file, Body body) {
+  try {
+    return body();
+  } catch (const dyngen::model::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitInputError;
+  } catch (const dyngen::emit::NonFiniteConstant& e) {
+    std::cerr << robot_file << ": error: " << e.what() << '\n';
+    return kExitInputError;
+  } catch (const OutputError& e) {
+    std::cerr << "dyngen: error: " << e.what() << '\n';
+    return kExitOutputError;
+  } catch (const std::exception& e) {
+    std::cerr << "dyngen: internal error: " << e.what() << '\n';
+    return kExitInternalError;
+  }
+}
+
 /// `dyngen convert robot.urdf -o robot.yaml`: the equivalent robot.yaml, to start from a URDF
 /// and edit.
 int convert(int argc, char** argv) {
@@ -142,7 +162,7 @@ int convert(int argc, char** argv) {
     const int status = app.exit(e);
     return status == 0 ? 0 : kExitUsage;
   }
-  try {
+  return run_reporting_errors(robot_file, [&] {
     dyngen::model::LoadOptions options;
     options.snap_tolerance = urdf.snap_tolerance;
     const dyngen::model::RobotDescription robot =
@@ -151,16 +171,192 @@ int convert(int argc, char** argv) {
     write_atomically({{output_file, dyngen::model::write_robot_yaml(robot)}});
     std::cout << output_file << '\n';
     return 0;
-  } catch (const dyngen::model::InputError& e) {
-    std::cerr << e.what() << '\n';
-    return kExitInputError;
-  } catch (const OutputError& e) {
-    std::cerr << "dyngen: error: " << e.what() << '\n';
-    return kExitOutputError;
-  } catch (const std::exception& e) {
-    std::cerr << "dyngen: internal error: " << e.what() << '\n';
-    return kExitInternalError;
+  });
+}
+
+/// Everything the generating command line says.
+struct GenerateRequest {
+  std::string robot_file, output_directory, template_directory, report_file, overlay_file;
+  std::string model_name, cpp_namespace;
+  bool quiet = false, symbolic_parameters = false, christoffel = false, eigen = false;
+  std::vector<std::string> selected_functions, instantiated_scalars;
+  dyngen::model::UrdfOptions urdf;
+};
+
+/// "forward_kinematics, jacobian, ...": the names --functions accepts.
+std::string function_list() {
+  std::string list;
+  for (const std::string& f : dyngen::emit::function_names())
+    list += (list.empty() ? "" : ", ") + f;
+  return list;
+}
+
+void add_generate_options(CLI::App& app, GenerateRequest& r) {
+  const std::string function_list = ::function_list();
+  app.add_option("robot", r.robot_file,
+                 "Robot description: robot.yaml (docs/robot-format.md) or robot.urdf")
+      ->required();
+  app.add_option("-o,--output", r.output_directory,
+                 "Folder for <robot-name>.hpp (created if missing; untouched on "
+                 "error)");
+  app.add_option("--report", r.report_file,
+                 "Also (or, without -o, only) write a Markdown report with every "
+                 "entry of J, B, C and g in closed form (LaTeX math)");
+  app.add_option("--root", r.urdf.root, "URDF: first link of the chain (default: the tree's root)");
+  app.add_option("--tip", r.urdf.tip,
+                 "URDF: last link of the chain (default: the only leaf; an error lists the "
+                 "candidates)");
+  app.add_option("--overlay", r.overlay_file,
+                 "YAML file adding motors, friction, limits, a payload or gravity to the robot "
+                 "file without editing it (docs/robot-format.md, \"Overlay\")");
+  app.add_flag("--christoffel", r.christoffel,
+               "Also emit christoffel_symbols(q, Gamma) (n^3, Gamma[(i*n + j)*n + k] = c_ijk) and "
+               "list them in the report");
+  app.add_flag("--eigen", r.eigen,
+               "Also write <name>_eigen.hpp: every function with fixed-size Eigen signatures, for "
+               "host code");
+  app.add_option("--name", r.model_name,
+                 "Name of the model instead of the robot file's `name`: <name>.hpp, "
+                 "kRobotName, namespace dyngen_models::<name> (a C++ identifier)");
+  app.add_option("--namespace", r.cpp_namespace,
+                 "C++ namespace of the generated code, e.g. acme::arm (default: "
+                 "dyngen_models::<name>)");
+  app.add_option("--functions", r.selected_functions,
+                 "Only these functions, comma-separated (default: all but christoffel_symbols; "
+                 "friction comes with the functions that call it): " +
+                     function_list)
+      ->delimiter(',');
+  app.add_option("--instantiate", r.instantiated_scalars,
+                 "Also write <name>_instances.hpp/.cpp: every function explicitly instantiated for "
+                 "these scalar types (comma-separated, e.g. float,double), to compile the model "
+                 "once in a library")
+      ->delimiter(',');
+  app.add_option("--templates", r.template_directory,
+                 "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
+                 "$DYNGEN_TEMPLATE_DIR)");
+  app.add_flag("--symbolic-params", r.symbolic_parameters,
+               "Keep the dynamic parameters (masses, first moments, inertias, rotor inertias,\n"
+               "friction, and lengths marked {value, symbol}) as symbols read from a `params`\n"
+               "array argument (kNumParams entries, order in kParamNames); overloads without it\n"
+               "use the robot file's kParams");
+  add_snap_tolerance_option(app, r.urdf.snap_tolerance);
+  app.add_flag("-q,--quiet", r.quiet, "No progress on stderr (warnings about the input stay)");
+  app.set_version_flag("--version", DYNGEN_VERSION);
+}
+
+/// The checks CLI11 cannot make on its own; each throws the usage error naming its option.
+void check_generate_options(const GenerateRequest& r) {
+  const std::string function_list = ::function_list();
+  if (r.output_directory.empty() && r.report_file.empty())
+    throw CLI::RequiredError("-o,--output or --report");
+  check_chain_options(r.robot_file, r.urdf);
+  if (!r.template_directory.empty() &&
+      !std::filesystem::is_regular_file(std::filesystem::path(r.template_directory) /
+                                        "model.hpp.in"))
+    throw CLI::ValidationError("--templates", "expected a folder holding model.hpp.in, got \"" +
+                                                  r.template_directory + "\"");
+  if (r.eigen && r.output_directory.empty())
+    throw CLI::ValidationError("--eigen", "needs -o (the adaptor goes next to the header)");
+  if (!r.model_name.empty() &&
+      (!dyngen::model::is_identifier(r.model_name) || dyngen::model::is_cpp_keyword(r.model_name)))
+    throw CLI::ValidationError(
+        "--name", "expected a C++ identifier that is not a keyword, got \"" + r.model_name + "\"");
+  if (!r.cpp_namespace.empty() && !dyngen::model::is_qualified_name(r.cpp_namespace))
+    throw CLI::ValidationError(
+        "--namespace",
+        "expected C++ identifiers joined by :: (e.g. acme::arm), got \"" + r.cpp_namespace + "\"");
+  if (!r.instantiated_scalars.empty() && r.output_directory.empty())
+    throw CLI::ValidationError("--instantiate", "needs -o (the files go next to the header)");
+  for (const std::string& scalar : r.instantiated_scalars)
+    if (scalar != "float" && scalar != "double" && !dyngen::model::is_qualified_name(scalar))
+      throw CLI::ValidationError(
+          "--instantiate",
+          "expected C++ type names such as float or double, got \"" + scalar + "\"");
+  for (const std::string& f : r.selected_functions) {
+    const auto& known = dyngen::emit::function_names();
+    if (std::find(known.begin(), known.end(), f) == known.end())
+      throw CLI::ValidationError(
+          "--functions", "unknown function \"" + f + "\"; expected some of " + function_list);
   }
+}
+
+/// The files a run writes (header, adaptor, instantiations, report), and the emitted functions.
+struct GeneratedFiles {
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  std::vector<dyngen::emit::FunctionSummary> functions;
+};
+
+GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::RobotModel& robot,
+                              const dyngen::emit::StageObserver& stage) {
+  GeneratedFiles out;
+  auto& files = out.files;
+  auto& functions = out.functions;
+  std::optional<dyngen::symbolic::BaseParameters> base;
+  if (!r.output_directory.empty()) {
+    dyngen::emit::EmitOptions options;
+    options.template_directory = r.template_directory.empty()
+                                     ? dyngen::emit::default_template_directory()
+                                     : r.template_directory;
+    options.symbolic_parameters = r.symbolic_parameters;
+    options.christoffel = r.christoffel;
+    options.cpp_namespace = r.cpp_namespace;
+    options.functions = r.selected_functions;
+    dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(robot, options, stage);
+    if (r.eigen)
+      files.emplace_back(
+          std::filesystem::path(r.output_directory) / dyngen::emit::eigen_adaptor_file_name(robot),
+          dyngen::emit::generate_eigen_adaptor(robot, options, header));
+    if (!r.instantiated_scalars.empty()) {
+      const dyngen::emit::InstantiationFiles instances =
+          dyngen::emit::generate_instantiations(robot, options, header, r.instantiated_scalars);
+      files.emplace_back(std::filesystem::path(r.output_directory) / instances.header_name,
+                         instances.header_text);
+      files.emplace_back(std::filesystem::path(r.output_directory) / instances.source_name,
+                         instances.source_text);
+    }
+    files.emplace_back(std::filesystem::path(r.output_directory) / header.file_name,
+                       std::move(header.text));
+    functions = header.functions;
+    base = header.base_parameters;
+  }
+  if (!r.report_file.empty())
+    files.emplace_back(r.report_file,
+                       dyngen::emit::generate_report(robot, {r.symbolic_parameters, r.christoffel},
+                                                     stage, base ? &*base : nullptr,
+                                                     functions.empty() ? nullptr : &functions));
+  return out;
+}
+
+/// Loads the robot, generates, writes every file atomically and reports on stderr.
+int generate(const GenerateRequest& r) {
+  const auto log = [&](const std::string& line) {
+    if (!r.quiet) std::cerr << line << '\n';
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  dyngen::model::LoadOptions load_options;
+  load_options.length_symbols = r.symbolic_parameters;
+  load_options.snap_tolerance = r.urdf.snap_tolerance;
+  dyngen::model::RobotModel robot = dyngen::model::assemble_robot(
+      load_description(r.robot_file, load_options, r.urdf, r.overlay_file));
+  if (!r.model_name.empty()) robot.name = r.model_name;
+  log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate", seconds(),
+                  robot.name, robot.dof()));
+  const GeneratedFiles generated =
+      generate_files(r, robot, [&](const std::string& name, double stage_seconds) {
+        log(fmt::format("dyngen: {:<24} {:8.3f} s", name, stage_seconds));
+      });
+  write_atomically(generated.files);
+  for (const auto& [path, text] : generated.files)
+    log(fmt::format("dyngen: wrote {} ({} bytes)", path.string(), text.size()));
+  for (const auto& f : generated.functions)
+    log(fmt::format("dyngen:   {:<20} {:>8} ops ({} mul, {} add, {} trig)", f.name, f.ops.total(),
+                    f.ops.multiplications, f.ops.additions, f.ops.trig));
+  log(fmt::format("dyngen: total {:.3f} s", seconds()));
+  for (const auto& [path, text] : generated.files) std::cout << path.string() << '\n';
+  return 0;
 }
 
 }  // namespace
@@ -176,183 +372,14 @@ int main(int argc, char** argv) {
       "dyngen convert robot.urdf -o robot.yaml: the equivalent robot.yaml (see dyngen convert "
       "--help).",
       "dyngen"};
-  std::string robot_file;
-  std::string output_directory;
-  std::string template_directory;
-  bool quiet = false;
-  bool symbolic_parameters = false;
-  bool christoffel = false;
-  bool eigen = false;
-  std::string report_file;
-  std::string overlay_file;
-  std::string model_name, cpp_namespace;
-  std::vector<std::string> selected_functions, instantiated_scalars;
-  dyngen::model::UrdfOptions urdf;
-  app.add_option("robot", robot_file,
-                 "Robot description: robot.yaml (docs/robot-format.md) or robot.urdf")
-      ->required();
-  app.add_option("-o,--output", output_directory,
-                 "Folder for <robot-name>.hpp (created if missing; untouched on "
-                 "error)");
-  app.add_option("--report", report_file,
-                 "Also (or, without -o, only) write a Markdown report with every "
-                 "entry of J, B, C and g in closed form (LaTeX math)");
-  app.add_option("--root", urdf.root, "URDF: first link of the chain (default: the tree's root)");
-  app.add_option("--tip", urdf.tip,
-                 "URDF: last link of the chain (default: the only leaf; an error lists the "
-                 "candidates)");
-  app.add_option("--overlay", overlay_file,
-                 "YAML file adding motors, friction, limits, a payload or gravity to the robot "
-                 "file without editing it (docs/robot-format.md, \"Overlay\")");
-  app.add_flag("--christoffel", christoffel,
-               "Also emit christoffel_symbols(q, Gamma) (n^3, Gamma[(i*n + j)*n + k] = c_ijk) and "
-               "list them in the report");
-  app.add_flag("--eigen", eigen,
-               "Also write <name>_eigen.hpp: every function with fixed-size Eigen signatures, for "
-               "host code");
-  app.add_option("--name", model_name,
-                 "Name of the model instead of the robot file's `name`: <name>.hpp, "
-                 "kRobotName, namespace dyngen_models::<name> (a C++ identifier)");
-  app.add_option("--namespace", cpp_namespace,
-                 "C++ namespace of the generated code, e.g. acme::arm (default: "
-                 "dyngen_models::<name>)");
-  std::string function_list;
-  for (const std::string& f : dyngen::emit::function_names())
-    function_list += (function_list.empty() ? "" : ", ") + f;
-  app.add_option("--functions", selected_functions,
-                 "Only these functions, comma-separated (default: all but christoffel_symbols; "
-                 "friction comes with the functions that call it): " +
-                     function_list)
-      ->delimiter(',');
-  app.add_option("--instantiate", instantiated_scalars,
-                 "Also write <name>_instances.hpp/.cpp: every function explicitly instantiated for "
-                 "these scalar types (comma-separated, e.g. float,double), to compile the model "
-                 "once in a library")
-      ->delimiter(',');
-  app.add_option("--templates", template_directory,
-                 "Folder with model.hpp.in (default: <bin>/../share/dyngen/templates, or "
-                 "$DYNGEN_TEMPLATE_DIR)");
-  app.add_flag("--symbolic-params", symbolic_parameters,
-               "Keep the dynamic parameters (masses, first moments, inertias, rotor inertias,\n"
-               "friction, and lengths marked {value, symbol}) as symbols read from a `params`\n"
-               "array argument (kNumParams entries, order in kParamNames); overloads without it\n"
-               "use the robot file's kParams");
-  add_snap_tolerance_option(app, urdf.snap_tolerance);
-  app.add_flag("-q,--quiet", quiet, "No progress on stderr (warnings about the input stay)");
-  app.set_version_flag("--version", DYNGEN_VERSION);
-
+  GenerateRequest request;
+  add_generate_options(app, request);
   try {
     app.parse(argc, argv);
-    if (output_directory.empty() && report_file.empty())
-      throw CLI::RequiredError("-o,--output or --report");
-    check_chain_options(robot_file, urdf);
-    if (!template_directory.empty() &&
-        !std::filesystem::is_regular_file(std::filesystem::path(template_directory) /
-                                          "model.hpp.in"))
-      throw CLI::ValidationError("--templates", "expected a folder holding model.hpp.in, got \"" +
-                                                    template_directory + "\"");
-    if (eigen && output_directory.empty())
-      throw CLI::ValidationError("--eigen", "needs -o (the adaptor goes next to the header)");
-    if (!model_name.empty() &&
-        (!dyngen::model::is_identifier(model_name) || dyngen::model::is_cpp_keyword(model_name)))
-      throw CLI::ValidationError(
-          "--name", "expected a C++ identifier that is not a keyword, got \"" + model_name + "\"");
-    if (!cpp_namespace.empty() && !dyngen::model::is_qualified_name(cpp_namespace))
-      throw CLI::ValidationError(
-          "--namespace",
-          "expected C++ identifiers joined by :: (e.g. acme::arm), got \"" + cpp_namespace + "\"");
-    if (!instantiated_scalars.empty() && output_directory.empty())
-      throw CLI::ValidationError("--instantiate", "needs -o (the files go next to the header)");
-    for (const std::string& scalar : instantiated_scalars)
-      if (scalar != "float" && scalar != "double" && !dyngen::model::is_qualified_name(scalar))
-        throw CLI::ValidationError(
-            "--instantiate",
-            "expected C++ type names such as float or double, got \"" + scalar + "\"");
-    for (const std::string& f : selected_functions) {
-      const auto& known = dyngen::emit::function_names();
-      if (std::find(known.begin(), known.end(), f) == known.end())
-        throw CLI::ValidationError(
-            "--functions", "unknown function \"" + f + "\"; expected some of " + function_list);
-    }
+    check_generate_options(request);
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? 0 : kExitUsage;
   }
-
-  const auto log = [&](const std::string& line) {
-    if (!quiet) std::cerr << line << '\n';
-  };
-  try {
-    const auto start = std::chrono::steady_clock::now();
-    dyngen::model::LoadOptions load_options;
-    load_options.length_symbols = symbolic_parameters;
-    load_options.snap_tolerance = urdf.snap_tolerance;
-    dyngen::model::RobotModel robot = dyngen::model::assemble_robot(
-        load_description(robot_file, load_options, urdf, overlay_file));
-    if (!model_name.empty()) robot.name = model_name;
-    log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate",
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                    robot.name, robot.dof()));
-    const auto stage = [&](const std::string& name, double seconds) {
-      log(fmt::format("dyngen: {:<24} {:8.3f} s", name, seconds));
-    };
-    std::vector<std::pair<std::filesystem::path, std::string>> files;
-    std::vector<dyngen::emit::FunctionSummary> functions;
-    std::optional<dyngen::symbolic::BaseParameters> base;
-    if (!output_directory.empty()) {
-      dyngen::emit::EmitOptions options;
-      options.template_directory = template_directory.empty()
-                                       ? dyngen::emit::default_template_directory()
-                                       : template_directory;
-      options.symbolic_parameters = symbolic_parameters;
-      options.christoffel = christoffel;
-      options.cpp_namespace = cpp_namespace;
-      options.functions = selected_functions;
-      dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(robot, options, stage);
-      if (eigen)
-        files.emplace_back(
-            std::filesystem::path(output_directory) / dyngen::emit::eigen_adaptor_file_name(robot),
-            dyngen::emit::generate_eigen_adaptor(robot, options, header));
-      if (!instantiated_scalars.empty()) {
-        const dyngen::emit::InstantiationFiles instances =
-            dyngen::emit::generate_instantiations(robot, options, header, instantiated_scalars);
-        files.emplace_back(std::filesystem::path(output_directory) / instances.header_name,
-                           instances.header_text);
-        files.emplace_back(std::filesystem::path(output_directory) / instances.source_name,
-                           instances.source_text);
-      }
-      files.emplace_back(std::filesystem::path(output_directory) / header.file_name,
-                         std::move(header.text));
-      functions = header.functions;
-      base = header.base_parameters;
-    }
-    if (!report_file.empty())
-      files.emplace_back(report_file,
-                         dyngen::emit::generate_report(robot, {symbolic_parameters, christoffel},
-                                                       stage, base ? &*base : nullptr,
-                                                       functions.empty() ? nullptr : &functions));
-    write_atomically(files);
-    for (const auto& [path, text] : files)
-      log(fmt::format("dyngen: wrote {} ({} bytes)", path.string(), text.size()));
-    for (const auto& f : functions)
-      log(fmt::format("dyngen:   {:<20} {:>8} ops ({} mul, {} add, {} trig)", f.name, f.ops.total(),
-                      f.ops.multiplications, f.ops.additions, f.ops.trig));
-    log(fmt::format(
-        "dyngen: total {:.3f} s",
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
-    for (const auto& [path, text] : files) std::cout << path.string() << '\n';
-    return 0;
-  } catch (const dyngen::model::InputError& e) {
-    std::cerr << e.what() << '\n';
-    return kExitInputError;
-  } catch (const dyngen::emit::NonFiniteConstant& e) {
-    std::cerr << robot_file << ": error: " << e.what() << '\n';
-    return kExitInputError;
-  } catch (const OutputError& e) {
-    std::cerr << "dyngen: error: " << e.what() << '\n';
-    return kExitOutputError;
-  } catch (const std::exception& e) {
-    std::cerr << "dyngen: internal error: " << e.what() << '\n';
-    return kExitInternalError;
-  }
+  return run_reporting_errors(request.robot_file, [&] { return generate(request); });
 }
