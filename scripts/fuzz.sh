@@ -26,22 +26,7 @@ if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
 fi
 read -r -a targets <<<"${DYNGEN_FUZZ_TARGETS:-yaml urdf overlay}"
 
-# scripts/packages.txt, and clang with its sanitizer and libFuzzer runtimes (and llvm-symbolizer,
-# for the stack traces) in case packages.txt does not list them.
-mapfile -t packages < <(grep -v -e '^#' -e '^[[:space:]]*$' "$root/scripts/packages.txt")
-packages+=(clang libclang-rt-14-dev llvm)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  mapfile -t missing < <(printf '%s\n' "${missing[@]}" | sort -u)
-  echo "dyngen: installing missing packages: ${missing[*]}" >&2
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >&2
-fi
+"$root/scripts/install_packages.sh"
 
 # The library is instrumented for coverage (fuzzer-no-link) and checked (address, undefined) like
 # the fuzzers themselves; -fsanitize=fuzzer is added to the fuzzer executables by

@@ -22,18 +22,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${DYNGEN_ASAN_BUILD_DIR:-$root/build-asan}
 cxx=${DYNGEN_ASAN_CXX:-g++}
 
-mapfile -t packages < <(grep -v -e '^#' -e '^[[:space:]]*$' "$root/scripts/packages.txt")
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "dyngen: installing missing packages: ${missing[*]}" >&2
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >&2
-fi
+"$root/scripts/install_packages.sh"
 
 # -fno-sanitize-recover: undefined behaviour aborts instead of printing and going on, so that a
 # test sees it; _GLIBCXX_ASSERTIONS: so does an out-of-range operator[] of the standard library.

@@ -14,13 +14,7 @@ set(robot ${SOURCE_DIR}/tests/data/good/minimal.yaml)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 
-# expect(<if-condition>): fails the test, showing the run, unless the condition holds.
-macro(expect condition)
-  cmake_language(EVAL CODE "
-    if(NOT (${condition}))
-      message(FATAL_ERROR \"\${CASE}: expected ${condition}\nstatus: \${status}\nstdout: \${out}\nstderr: \${err}\")
-    endif()")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/expect.cmake)
 
 if(CASE STREQUAL "help")
   execute_process(COMMAND ${DYNGEN} --help RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)

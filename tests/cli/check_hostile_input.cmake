@@ -21,12 +21,7 @@ file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(data ${SOURCE_DIR}/tests/data)
 
-macro(expect condition)
-  cmake_language(EVAL CODE "
-    if(NOT (${condition}))
-      message(FATAL_ERROR \"\${CASE}: expected ${condition}\nstatus: \${status}\nstdout: \${out}\nstderr: \${err}\")
-    endif()")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/expect.cmake)
 macro(expect_in text part)
   string(FIND "${${text}}" "${part}" at)
   if(at EQUAL -1)
