@@ -6,11 +6,11 @@
 
 namespace dyngen::symbolic {
 
-using model::ExMat3;
-using model::ExVec3;
 using model::add;
 using model::cross;
 using model::dot;
+using model::ExMat3;
+using model::ExVec3;
 using model::identity3;
 using model::scale;
 using model::steiner;
