@@ -1,4 +1,11 @@
 # The generator: robot files -> exact symbolic model -> C++ headers. GiNaC lives here only.
+# One library per layer, each linking only the layers below it, so that an upward call does not
+# link (the readers' fuzzers link the model layer alone):
+#   dyngen_model     robot files -> exact RobotModel (YAML, URDF, checks, exact 3x3 algebra)
+#   dyngen_symbolic  RobotModel -> symbols, programs, closed forms (the Derivation)
+#   dyngen_emit      Derivation -> header, Eigen adaptor, instantiations, report
+#   dyngen (cli/)    the command line
+# cmake/DyngenLayers.cmake also refuses an #include of a higher layer at configure time.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
@@ -6,18 +13,30 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
-file(GLOB DYNGEN_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/symbolic/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/emit/*.cpp)
-add_library(dyngen_core STATIC ${DYNGEN_CORE_SOURCES})
-target_include_directories(dyngen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyngen_core PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp PRIVATE PkgConfig::URDFDOM dyngen_warnings)
-target_compile_definitions(dyngen_core PUBLIC DYNGEN_VERSION="${PROJECT_VERSION}")
+include(DyngenLayers)
+dyngen_check_layers(${CMAKE_CURRENT_SOURCE_DIR} model symbolic emit cli)
+
+function(dyngen_generator_layer name directory)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${directory}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PUBLIC DYNGEN_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(${name} PRIVATE dyngen_warnings)
+endfunction()
+
+dyngen_generator_layer(dyngen_model model)
+target_link_libraries(dyngen_model PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp PRIVATE PkgConfig::URDFDOM)
+dyngen_generator_layer(dyngen_symbolic symbolic)
+target_link_libraries(dyngen_symbolic PUBLIC dyngen_model)
+dyngen_generator_layer(dyngen_emit emit)
+target_link_libraries(dyngen_emit PUBLIC dyngen_symbolic)
+# Everything but the command line, for the tests.
+add_library(dyngen_core INTERFACE)
+target_link_libraries(dyngen_core INTERFACE dyngen_emit)
 
 add_executable(dyngen cli/main.cpp)
 add_executable(dyngen::dyngen ALIAS dyngen)
-target_link_libraries(dyngen PRIVATE dyngen_core CLI11::CLI11 dyngen_warnings)
+target_link_libraries(dyngen PRIVATE dyngen_emit CLI11::CLI11 dyngen_warnings)
 # The executable finds its templates at <bin>/../share/dyngen/templates, in the build tree as
 # after installation; no absolute path is compiled in. The copies are build outputs of their
 # own, so that editing a template updates them (and regenerates the models that use them).

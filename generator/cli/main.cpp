@@ -32,6 +32,7 @@
 #include "model/robot_loader.hpp"
 #include "model/yaml_loader.hpp"
 #include "model/yaml_writer.hpp"
+#include "symbolic/derivation.hpp"
 
 namespace {
 
@@ -291,7 +292,9 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
   GeneratedFiles out;
   auto& files = out.files;
   auto& functions = out.functions;
-  std::optional<dyngen::symbolic::BaseParameters> base;
+  // One derivation for everything this run writes: the header, the adaptor and the report read
+  // the same programs and closed forms.
+  dyngen::symbolic::Derivation derivation(robot, r.symbolic_parameters, stage);
   if (!r.output_directory.empty()) {
     dyngen::emit::EmitOptions options;
     options.template_directory = r.template_directory.empty()
@@ -301,7 +304,8 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
     options.christoffel = r.christoffel;
     options.cpp_namespace = r.cpp_namespace;
     options.functions = r.selected_functions;
-    dyngen::emit::GeneratedHeader header = dyngen::emit::generate_header(robot, options, stage);
+    dyngen::emit::GeneratedHeader header =
+        dyngen::emit::generate_header(derivation, options, stage);
     if (r.eigen)
       files.emplace_back(
           std::filesystem::path(r.output_directory) / dyngen::emit::eigen_adaptor_file_name(robot),
@@ -317,12 +321,10 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
     files.emplace_back(std::filesystem::path(r.output_directory) / header.file_name,
                        std::move(header.text));
     functions = header.functions;
-    base = header.base_parameters;
   }
   if (!r.report_file.empty())
     files.emplace_back(r.report_file,
-                       dyngen::emit::generate_report(robot, {r.symbolic_parameters, r.christoffel},
-                                                     stage, base ? &*base : nullptr,
+                       dyngen::emit::generate_report(derivation, {r.christoffel}, stage,
                                                      functions.empty() ? nullptr : &functions));
   return out;
 }

@@ -1,5 +1,5 @@
-// Turns a robot model into the generated header: derives every quantity symbolically, prints it
-// as straight-line C++ and fills templates/model.hpp.in.
+// Turns a robot's derivation into the generated header: emits the functions of the function
+// table (function_table.hpp) as straight-line C++ and fills templates/model.hpp.in.
 #pragma once
 
 #include <functional>
@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "emit/cpp_printer.hpp"
+#include "emit/signature.hpp"
 #include "model/robot_model.hpp"
-#include "symbolic/base_parameters.hpp"
+#include "symbolic/derivation.hpp"
 
 namespace dyngen::emit {
 
@@ -47,29 +48,29 @@ struct FunctionSummary {
   /// Where candidates competed: the chosen formulation and the others with their op counts.
   std::string formulation;
   std::vector<std::pair<std::string, long>> alternatives;
-  /// The signature as emitted: "const T* q, T* B", the result type, and whether an overload
-  /// taking `const T* params` first exists (--symbolic-params).
-  std::string arguments;
-  std::string result = "void";
+  /// The signature as emitted, and whether an overload taking `const T* params` first exists
+  /// (--symbolic-params).
+  Signature signature;
   bool takes_parameters = false;
 };
 
-/// The parameter lists of `f` as emitted: its own, then "const T* params, ..." where the
+/// The signatures of `f` as emitted: its own, then the one with `params` first where the
 /// --symbolic-params overload exists.
-std::vector<std::string> overload_arguments(const FunctionSummary& f);
+std::vector<Signature> overload_signatures(const FunctionSummary& f);
 
 struct GeneratedHeader {
   std::string file_name;  ///< <robot name>.hpp
   std::string text;
   std::vector<FunctionSummary> functions;
-  /// For the report; none when --functions left out the regressor family (not derived).
-  std::optional<symbolic::BaseParameters> base_parameters;
 };
 
 /// Called once per finished stage with its name and wall-clock seconds.
 using StageObserver = std::function<void(const std::string& stage, double seconds)>;
 
-GeneratedHeader generate_header(const model::RobotModel& robot, const EmitOptions& options,
+/// The header of `derivation`'s robot: every function of function_table() that `options` asks
+/// for, each in its cheapest formulation. `on_stage` gets each function's emission time (the
+/// derivations it triggers are reported by the derivation's own observer, not counted here).
+GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOptions& options,
                                 const StageObserver& on_stage);
 
 }  // namespace dyngen::emit

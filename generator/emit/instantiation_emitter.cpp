@@ -3,17 +3,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <regex>
 
 namespace dyngen::emit {
 
 namespace {
-
-/// "const T* q, T* B" with T replaced by `scalar`.
-std::string with_scalar(const std::string& text, const std::string& scalar) {
-  static const std::regex kTemplateParameter("\\bT\\b");
-  return std::regex_replace(text, kTemplateParameter, scalar);
-}
 
 /// One line per (function, overload, scalar): "<prefix> R ns::f<S>(args);".
 std::string instantiation_lines(const std::string& prefix, const std::string& qualified,
@@ -22,9 +15,9 @@ std::string instantiation_lines(const std::string& prefix, const std::string& qu
   std::string lines;
   for (const std::string& scalar : scalars)
     for (const FunctionSummary& f : header.functions) {
-      for (const std::string& arguments : overload_arguments(f))
-        lines += fmt::format("{} {} {}::{}<{}>({});\n", prefix, with_scalar(f.result, scalar),
-                             qualified, f.name, scalar, with_scalar(arguments, scalar));
+      for (const Signature& signature : overload_signatures(f))
+        lines += fmt::format("{} {} {}::{}<{}>({});\n", prefix, result_type(signature, scalar),
+                             qualified, f.name, scalar, parameter_list(signature, scalar));
     }
   return lines;
 }

@@ -209,9 +209,10 @@ std::string generated_code_table(const std::vector<FunctionSummary>& functions) 
 
 }  // namespace
 
-std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
-                            const StageObserver& on_stage, const symbolic::BaseParameters* base,
+std::string generate_report(symbolic::Derivation& derivation, const ReportOptions& options,
+                            const StageObserver& on_stage,
                             const std::vector<FunctionSummary>* functions) {
+  const model::RobotModel& robot = derivation.robot();
   model::require_mass_properties(robot, "the report (B, C and g in closed form)");
   auto start = std::chrono::steady_clock::now();
   auto done = [&](const std::string& stage) {
@@ -220,10 +221,8 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
     start = now;
   };
   const int n = robot.dof();
-  const symbolic::SymbolTable symbols(robot);
-  const symbolic::DynamicParameters parameters =
-      options.symbolic_parameters ? symbolic::DynamicParameters::symbolic(robot)
-                                  : symbolic::DynamicParameters::from_model(robot);
+  const symbolic::SymbolTable& symbols = derivation.symbols();
+  const symbolic::DynamicParameters& parameters = derivation.parameters();
   const ReportWriter writer(symbols);
 
   std::string joints;
@@ -248,7 +247,7 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
   if (parameters.is_symbolic()) out += parameter_table(parameters);
 
   // J: the closed form of each entry of the Jacobian program.
-  const symbolic::StraightLineProgram jacobian = symbolic::jacobian_program(robot, symbols);
+  const symbolic::StraightLineProgram& jacobian = derivation.jacobian();
   std::vector<Entry> j;
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < n; ++c)
@@ -264,7 +263,7 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
   out += writer.singularities(symbolic::square_jacobian_determinant(robot, symbols), n);
   done("report: singularities");
 
-  symbolic::JointSpaceDynamics dynamics(robot, symbols, parameters);
+  const symbolic::JointSpaceDynamics& dynamics = derivation.closed_forms();
   dynamics.derive_inertia();  // the report shows B in closed form, whatever its size
   std::vector<Entry> b, c, g;
   for (int r = 0; r < n; ++r)
@@ -291,18 +290,8 @@ std::string generate_report(const model::RobotModel& robot, const ReportOptions&
   out += writer.matrix("Gravity g(q)", "$g_i = \\partial U / \\partial q_i$.", g, n, 1);
   done("report: g");
 
-  {
-    symbolic::BaseParameters derived;
-    if (base == nullptr) {
-      const symbolic::DynamicParameters standard =
-          symbolic::DynamicParameters::symbolic(robot, false);
-      derived = symbolic::base_parameters(symbolic::regressor_program(robot, symbols, standard),
-                                          symbols, standard);
-      base = &derived;
-    }
-    out += base_parameter_table(robot, symbols, *base);
-    done("report: base parameters");
-  }
+  out += base_parameter_table(robot, symbols, derivation.base_parameters());
+  done("report: base parameters");
 
   if (options.christoffel) {
     std::vector<Entry> gamma;

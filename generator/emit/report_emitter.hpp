@@ -12,16 +12,15 @@
 namespace dyngen::emit {
 
 struct ReportOptions {
-  bool symbolic_parameters = false;  ///< as EmitOptions::symbolic_parameters
-  bool christoffel = false;          ///< also list the Christoffel symbols c_ijk
+  bool christoffel = false;  ///< also list the Christoffel symbols c_ijk
 };
 
-/// `base`: the base parameters if already computed for the header (else derived here).
-/// `functions`: the header's functions, when it was generated in the same run: the report then
-/// lists each one's operation count and the formulation chosen over the others.
-std::string generate_report(const model::RobotModel& robot, const ReportOptions& options,
+/// The report of `derivation`'s robot, reading the derivation the header was emitted from when
+/// both are written (nothing is derived twice). `functions`: the header's functions, when it was
+/// generated in the same run: the report then lists each one's operation count and the
+/// formulation chosen over the others.
+std::string generate_report(symbolic::Derivation& derivation, const ReportOptions& options,
                             const StageObserver& on_stage,
-                            const symbolic::BaseParameters* base = nullptr,
                             const std::vector<FunctionSummary>* functions = nullptr);
 
 }  // namespace dyngen::emit

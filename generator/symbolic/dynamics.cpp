@@ -1,5 +1,7 @@
 #include "symbolic/dynamics.hpp"
 
+#include <algorithm>
+
 #include "model/joint_geometry.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/spatial_algebra.hpp"
@@ -83,14 +85,21 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
 }
 
 bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) const {
-  if (!b_.empty()) return true;
+  // Derived already (with no budget or a larger one): the answer a derivation with this budget
+  // would have given, so that it does not depend on which caller derived B first.
+  if (!b_.empty()) return !max_terms || peak_terms_ <= *max_terms;
   const size_t n = static_cast<size_t>(n_);
   // The closed forms: every intermediate result is reduced to the trigonometric normal form.
   const SpatialAlgebra algebra([this](const ex& e) { return trig_reduce(e, symbols_); });
-  std::size_t terms = 0;
+  std::size_t terms = 0, peak = 0;
+  // Every size the budget is checked against; the largest is kept with B (peak_terms_).
+  const auto exceeds = [&](std::size_t size) {
+    peak = std::max(peak, size);
+    return max_terms && size > *max_terms;
+  };
   const auto over_budget = [&](std::size_t more) {
     terms += more;
-    return max_terms && terms > *max_terms;
+    return exceeds(terms);
   };
 
   // Composite bodies: composite[i] = links i..n (with the rotors they carry) in frame i. Their
@@ -108,8 +117,8 @@ bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) co
           algebra.add(composite[k], algebra.inertia_to_parent(a_[k + 1], composite[k + 1]));
     const std::size_t size = term_count(composite[k]);
     if (over_budget(size)) return false;
-    if (k > 0 && previous_size > 0 && size > previous_size && max_terms &&
-        terms + size * size / previous_size > *max_terms)
+    if (k > 0 && previous_size > 0 && size > previous_size &&
+        exceeds(terms + size * size / previous_size))
       return false;
     previous_size = size;
   }
@@ -145,6 +154,7 @@ bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) co
   }
   for (auto& e : b) e = trig_reduce(e, symbols_);
   b_ = std::move(b);
+  peak_terms_ = peak;
   return true;
 }
 

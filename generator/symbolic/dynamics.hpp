@@ -27,8 +27,10 @@ class JointSpaceDynamics {
   /// Derives B in closed form by the composite-rigid-body recursion, reduced after each step,
   /// unless its expressions grow past `max_terms` terms in all (the size budget: a candidate that
   /// large cannot beat a recursive formulation that costs fewer operations, and deriving it takes
-  /// minutes past 10 joints). Returns whether B is available. `symbols` must outlive
-  /// this object (the robot and the parameters are copied).
+  /// minutes past 10 joints). Returns whether B is available within the budget: once B is
+  /// derived, a call with a budget answers as a derivation with that budget would have, whoever
+  /// derived it first. `symbols` must outlive this object (the robot and the parameters are
+  /// copied).
   bool derive_inertia(std::optional<std::size_t> max_terms = std::nullopt) const;
   bool has_inertia() const { return !b_.empty(); }
   /// b_ij in normal form (symmetric; rotors included); derives B without a budget if it is not
@@ -61,10 +63,11 @@ class JointSpaceDynamics {
   const SymbolTable& symbols_;  ///< must outlive this object
   DynamicParameters parameters_;
   int n_;
-  std::vector<ExactTransform> a_;      // link transforms A_i(q_i)
-  std::vector<MotionVector> s_;        // joint motion axes in link frames
-  mutable std::vector<GiNaC::ex> b_;   // n x n, upper triangle used; empty until derived
-  mutable std::vector<GiNaC::ex> db_;  // (n x n) x n, upper triangle used; filled on first use
+  std::vector<ExactTransform> a_;       // link transforms A_i(q_i)
+  std::vector<MotionVector> s_;         // joint motion axes in link frames
+  mutable std::vector<GiNaC::ex> b_;    // n x n, upper triangle used; empty until derived
+  mutable std::size_t peak_terms_ = 0;  // the largest size B's derivation checked a budget on
+  mutable std::vector<GiNaC::ex> db_;   // (n x n) x n, upper triangle used; filled on first use
   std::vector<GiNaC::ex> g_;
   GiNaC::ex potential_;
 };

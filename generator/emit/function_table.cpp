@@ -1,0 +1,409 @@
+#include "emit/function_table.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "model/exact_number.hpp"
+
+namespace dyngen::emit {
+
+using GiNaC::ex;
+using symbolic::Derivation;
+using symbolic::JointMotion;
+using symbolic::NewtonEulerForm;
+using symbolic::StraightLineProgram;
+
+namespace {
+
+/// The size budget of an expanded closed-form candidate, in terms per operation of the recursive
+/// formulation it competes with (JointSpaceDynamics::derive_inertia); the Panda's expanded B
+/// holds 9 200 terms against 454 recursive operations (20 per operation).
+constexpr long kExpandedTermsPerRecursiveOp = 25;
+
+/// The fully expanded closed forms of C (and of tau through it) grow like n^5: they are only
+/// considered where they can compete with the recursive formulations.
+bool expanded_coriolis(const Derivation& d) { return d.dof() <= 4; }
+
+Argument in(const std::string& name, Shape shape) { return {name, Direction::kIn, shape}; }
+Argument out(const std::string& name, Shape shape, bool symmetric = false) {
+  return {name, Direction::kOut, shape, symmetric};
+}
+const Shape kJointVector{Extent::kDof};
+const Shape kJointMatrix{Extent::kDof, Extent::kDof};
+
+/// A program whose outputs are `outputs` (a closed form: no intermediates).
+StraightLineProgram closed_form(std::vector<ex> outputs) {
+  StraightLineProgram program;
+  program.set_outputs(std::move(outputs));
+  return program;
+}
+
+Formulations single(const StraightLineProgram& program) { return {{{"", program}}, false, ""}; }
+
+std::vector<ex> joint_rates(const Derivation& d) {
+  std::vector<ex> qd;
+  for (int i = 0; i < d.dof(); ++i) qd.push_back(d.symbols().joint(i).qd);
+  return qd;
+}
+
+/// h = (g +) C qd from the closed forms.
+std::vector<ex> expanded_velocity_terms(Derivation& d, bool with_gravity) {
+  const symbolic::JointSpaceDynamics& dynamics = d.closed_forms();
+  const std::vector<ex> qd = joint_rates(d);
+  std::vector<ex> h;
+  for (int i = 0; i < d.dof(); ++i) {
+    ex t = with_gravity ? dynamics.gravity(i) : ex(0);
+    for (int j = 0; j < d.dof(); ++j) t += dynamics.coriolis(i, j) * qd[static_cast<size_t>(j)];
+    h.push_back(t.expand());
+  }
+  return h;
+}
+
+Formulations mass_matrix(EmitContext& c) {
+  Derivation& d = c.derivation;
+  const int n = d.dof();
+  Formulations f{{{"composite-rigid-body recursion", d.composite_rigid_body()}}, true, ""};
+  // The size budget of the expanded candidate: every term of an expanded entry costs at least
+  // an addition, so one with many times the recursive form's operations in terms cannot win,
+  // and deriving it would take minutes past 10 joints (the 7-joint arms' are within it). The
+  // small arms' expanded C and tau need the closed-form B whatever it costs (it is small).
+  const long recursive_cost = c.writer.cost(f.candidates.front().program, n).total();
+  const std::size_t budget =
+      static_cast<std::size_t>(kExpandedTermsPerRecursiveOp * recursive_cost);
+  const symbolic::JointSpaceDynamics& dynamics = d.closed_forms();
+  if (expanded_coriolis(d) ? dynamics.derive_inertia() : dynamics.derive_inertia(budget)) {
+    std::vector<ex> b;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) b.push_back(dynamics.inertia(i, j));
+    f.candidates.push_back({"expanded closed form", closed_form(std::move(b))});
+  } else {
+    f.note = fmt::format(" (expanded closed form abandoned past {} terms)", budget);
+  }
+  return f;
+}
+
+Formulations coriolis_matrix(EmitContext& c) {
+  Derivation& d = c.derivation;
+  const std::vector<ex>& gamma = d.christoffel_symbols().outputs();
+  Formulations f{
+      {{"1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program", d.christoffel_coriolis()}},
+      true,
+      ""};
+  StraightLineProgram contracted = d.christoffel_symbols();
+  std::vector<ex> entries;
+  const size_t n = static_cast<size_t>(d.dof());
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      ex cij = 0;
+      for (size_t k = 0; k < n; ++k)
+        cij += gamma[(i * n + j) * n + k] * d.symbols().joint(static_cast<int>(k)).qd;
+      entries.push_back(cij.expand());
+    }
+  contracted.set_outputs(entries);
+  f.candidates.push_back(
+      {"sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program", std::move(contracted)});
+  if (expanded_coriolis(d))
+    f.candidates.push_back({"expanded Christoffel symbols", d.closed_forms().coriolis_program()});
+  return f;
+}
+
+Formulations gravity(EmitContext& c) {
+  Derivation& d = c.derivation;
+  // Derived in this order (the candidates are listed cheapest-first as measured on the arms).
+  const StraightLineProgram& link_frame =
+      d.newton_euler(NewtonEulerForm::kLinkFrame, JointMotion::kAtRest, true);
+  const StraightLineProgram& spatial =
+      d.newton_euler(NewtonEulerForm::kSpatial, JointMotion::kAtRest, true);
+  const StraightLineProgram& composite = d.composite_gravity();
+  std::vector<ex> g;
+  for (int i = 0; i < d.dof(); ++i) g.push_back(d.closed_forms().gravity(i));
+  return {{{"composite first moments", composite},
+           {"link-frame Newton-Euler with qd = qdd = 0", link_frame},
+           {"Newton-Euler with qd = qdd = 0", spatial},
+           {"expanded closed form", closed_form(std::move(g))}},
+          true,
+          ""};
+}
+
+std::string friction_body(EmitContext& c, OpCount& ops) {
+  const symbolic::DynamicParameters& parameters = c.derivation.parameters();
+  std::string body;
+  bool any = false;
+  for (int i = 0; i < c.derivation.dof(); ++i) {
+    const symbolic::JointFriction& f = parameters.friction(i);
+    std::string term;
+    if (!f.viscous.is_zero()) {
+      term = fmt::format("{}*qd[{}]", c.writer.print(f.viscous), i);
+      ++ops.multiplications;
+    }
+    if (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero()) {
+      if (!term.empty()) {
+        term += " + ";
+        ++ops.additions;
+      }
+      term += fmt::format("(qd[{0}] > T(0) ? {1} : (qd[{0}] < T(0) ? {2} : T(0)))", i,
+                          c.writer.print(f.coulomb_positive), c.writer.print(f.coulomb_negative));
+    }
+    if (term.empty())
+      term = "T(0)";
+    else
+      any = true;
+    body += fmt::format("  tau_f[{}] = {};\n", i, term);
+  }
+  std::string unused = any ? "" : "  (void)qd;\n";
+  if (parameters.is_symbolic() && !any) unused += "  (void)params;\n";
+  return unused + FunctionWriter::ops_comment(ops) + body;
+}
+
+Formulations inverse_dynamics(EmitContext& c) {
+  Derivation& d = c.derivation;
+  Formulations f{{{"recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114)",
+                   d.newton_euler(NewtonEulerForm::kLinkFrame, JointMotion::kGeneral, true)},
+                  {"recursive Newton-Euler, spatial form",
+                   d.newton_euler(NewtonEulerForm::kSpatial, JointMotion::kGeneral, true)},
+                  {"link-frame Newton-Euler without gravity + composite first moments",
+                   d.newton_euler_with_composite_gravity(JointMotion::kGeneral)}},
+                 true,
+                 ""};
+  if (expanded_coriolis(d)) {
+    const symbolic::JointSpaceDynamics& dynamics = d.closed_forms();
+    std::vector<ex> tau;
+    for (int i = 0; i < d.dof(); ++i) {
+      ex t = dynamics.gravity(i);
+      for (int j = 0; j < d.dof(); ++j)
+        t += dynamics.inertia(i, j) * d.symbols().joint(j).qdd +
+             dynamics.coriolis(i, j) * d.symbols().joint(j).qd;
+      tau.push_back(t.expand());
+    }
+    f.candidates.push_back({"expanded closed form", closed_form(std::move(tau))});
+  }
+  return f;
+}
+
+Formulations coriolis_vector(EmitContext& c) {
+  Derivation& d = c.derivation;
+  Formulations f{{{"link-frame Newton-Euler with qdd = 0",
+                   d.newton_euler(NewtonEulerForm::kLinkFrame, JointMotion::kVelocity, false)},
+                  {"spatial Newton-Euler with qdd = 0",
+                   d.newton_euler(NewtonEulerForm::kSpatial, JointMotion::kVelocity, false)}},
+                 true,
+                 ""};
+  if (expanded_coriolis(d))
+    f.candidates.push_back({"expanded C qd", closed_form(expanded_velocity_terms(d, false))});
+  return f;
+}
+
+Formulations nonlinear_effects(EmitContext& c) {
+  Derivation& d = c.derivation;
+  Formulations f{{{"link-frame Newton-Euler with qdd = 0",
+                   d.newton_euler(NewtonEulerForm::kLinkFrame, JointMotion::kVelocity, true)},
+                  {"spatial Newton-Euler with qdd = 0",
+                   d.newton_euler(NewtonEulerForm::kSpatial, JointMotion::kVelocity, true)},
+                  {"link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments",
+                   d.newton_euler_with_composite_gravity(JointMotion::kVelocity)}},
+                 true,
+                 ""};
+  if (expanded_coriolis(d))
+    f.candidates.push_back({"expanded C qd", closed_form(expanded_velocity_terms(d, true))});
+  return f;
+}
+
+Formulations mass_matrix_and_nonlinear_effects(EmitContext& c) {
+  using symbolic::VelocityTerms;
+  Derivation& d = c.derivation;
+  const std::string crba = "composite-rigid-body recursion and ";
+  Formulations f{
+      {{crba + "link-frame Newton-Euler with qdd = 0",
+        d.mass_matrix_and_velocity_terms(VelocityTerms::kLinkFrame)},
+       {crba + "spatial Newton-Euler with qdd = 0",
+        d.mass_matrix_and_velocity_terms(VelocityTerms::kSpatial)},
+       {crba + "link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments",
+        d.mass_matrix_and_velocity_terms(VelocityTerms::kLinkFrameAndCompositeFirstMoments)}},
+      true,
+      ""};
+  if (expanded_coriolis(d)) {
+    // Small arms: both closed forms, as for mass_matrix and nonlinear_effects alone.
+    std::vector<ex> outputs;
+    for (int i = 0; i < d.dof(); ++i)
+      for (int j = 0; j < d.dof(); ++j) outputs.push_back(d.closed_forms().inertia(i, j));
+    const std::vector<ex> h = expanded_velocity_terms(d, true);
+    outputs.insert(outputs.end(), h.begin(), h.end());
+    f.candidates.push_back({"expanded B and expanded C qd", closed_form(std::move(outputs))});
+  }
+  return f;
+}
+
+std::string base_parameters_body(EmitContext& c, OpCount& ops) {
+  const symbolic::BaseParameters& base = c.derivation.base_parameters();
+  std::string combine;
+  for (size_t b = 0; b < base.combination.size(); ++b) {
+    std::string sum;
+    for (const auto& [index, coefficient] : base.combination[b]) {
+      const double k = model::to_double(coefficient);
+      const std::string term = fmt::format("params[{}]", index);
+      if (sum.empty()) {
+        sum = term;
+        continue;
+      }
+      const bool unit = std::fabs(k) == 1.0;
+      sum += fmt::format(" {} {}{}", k < 0 ? "-" : "+",
+                         unit ? "" : CppPrinter::literal(std::fabs(k)) + "*", term);
+      ++ops.additions;
+      if (!unit) ++ops.multiplications;
+    }
+    combine += fmt::format("  base[{}] = {};  // {}\n", b, sum, base.names[b]);
+  }
+  return FunctionWriter::ops_comment(ops) + combine;
+}
+
+Formulations potential_energy(EmitContext& c) {
+  return single(closed_form({c.derivation.closed_forms().potential_energy()}));
+}
+
+/// An entry with the defaults of a function of the dynamics (reads the dynamic parameters,
+/// needs mass properties, computed from `formulations`); the table changes what differs.
+FunctionSpec function(std::string name, std::string doc, Signature signature,
+                      std::vector<std::string> program_inputs,
+                      std::function<Formulations(EmitContext&)> formulations) {
+  FunctionSpec f;
+  f.name = std::move(name);
+  f.doc = std::move(doc);
+  f.signature = std::move(signature);
+  f.program_inputs = std::move(program_inputs);
+  f.formulations = std::move(formulations);
+  return f;
+}
+
+/// A function of the kinematics: no mass properties, and `params` only for symbolic lengths.
+FunctionSpec kinematic(FunctionSpec f) {
+  f.parameters = ParameterUse::kLengths;
+  f.needs_mass_properties = false;
+  return f;
+}
+
+/// One that adds friction(qd) to its result.
+FunctionSpec with_friction(FunctionSpec f) {
+  f.adds_friction = true;
+  return f;
+}
+
+/// A program-less function whose body `custom_body` prints.
+FunctionSpec custom(FunctionSpec f, std::function<std::string(EmitContext&, OpCount&)> body) {
+  f.custom_body = std::move(body);
+  return f;
+}
+
+template <const StraightLineProgram& (Derivation::*Program)()>
+Formulations derived(EmitContext& c) {
+  return single((c.derivation.*Program)());
+}
+
+std::vector<FunctionSpec> make_table() {
+  const Argument q = in("q", kJointVector), qd = in("qd", kJointVector),
+                 qdd = in("qdd", kJointVector);
+  std::vector<FunctionSpec> t;
+  t.push_back(kinematic(function(
+      "forward_kinematics", "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
+      {{q, out("pose", {Extent::kFour, Extent::kFour})}}, {"q"},
+      derived<&Derivation::forward_kinematics>)));
+  t.push_back(kinematic(function(
+      "jacobian",
+      "/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5\n"
+      "/// angular velocity, base-frame components.\n",
+      {{q, out("J", {Extent::kSix, Extent::kDof})}}, {"q"}, derived<&Derivation::jacobian>)));
+  t.push_back(kinematic(function(
+      "jacobian_dot_qd",
+      "/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,\n"
+      "/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).\n",
+      {{q, qd, out("out", {Extent::kSix})}}, {"q", "qd"}, derived<&Derivation::jacobian_dot_qd>)));
+  t.push_back(function("mass_matrix",
+                       "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
+                       {{q, out("B", kJointMatrix, true)}}, {"q"}, mass_matrix));
+  t.push_back(function(
+      "coriolis_matrix",
+      "/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols\n"
+      "/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.\n",
+      {{q, qd, out("C", kJointMatrix)}}, {"q", "qd"}, coriolis_matrix));
+  FunctionSpec christoffel = function(
+      "christoffel_symbols",
+      "/// Christoffel symbols of the first kind, Gamma (n^3): Gamma[(i*n + j)*n + k] = c_ijk =\n"
+      "/// 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i); c_ikj = c_ijk; C_ij = sum_k c_ijk qd_k.\n",
+      {{q, out("Gamma", {Extent::kDofCubed})}}, {"q"}, derived<&Derivation::christoffel_symbols>);
+  christoffel.on_request_only = true;
+  t.push_back(christoffel);
+  t.push_back(function("gravity", "/// Gravity torques g(q) = dU/dq (n).\n",
+                       {{q, out("g", kJointVector)}}, {"q"}, gravity));
+  t.push_back(custom(
+      function("friction",
+               "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at "
+               "qd = 0.\n",
+               {{qd, out("tau_f", kJointVector)}}, {}, {}),
+      friction_body));
+  // friction() reads qd for the three that add it: their programs need not.
+  t.push_back(with_friction(function(
+      "inverse_dynamics", "/// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).\n",
+      {{q, qd, qdd, out("tau", kJointVector)}}, {"q", "qdd"}, inverse_dynamics)));
+  t.push_back(
+      function("coriolis_vector",
+               "/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.\n",
+               {{q, qd, out("c", kJointVector)}}, {"q", "qd"}, coriolis_vector));
+  t.push_back(with_friction(function(
+      "nonlinear_effects",
+      "/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, "
+      "so\n/// that tau = B(q) qdd + h(q, qd).\n",
+      {{q, qd, out("h", kJointVector)}}, {"q", "qd"}, nonlinear_effects)));
+  t.push_back(with_friction(function(
+      "mass_matrix_and_nonlinear_effects",
+      "/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n\n"
+      "/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.\n",
+      {{q, qd, out("B", kJointMatrix, true), out("h", kJointVector)}}, {"q", "qd"},
+      mass_matrix_and_nonlinear_effects)));
+  // The regressors read the dynamic parameters only through symbolic lengths (their columns
+  // are the parameters), but need the robot's mass properties to be a complete model.
+  FunctionSpec regressor = kinematic(function(
+      "regressor",
+      "/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the "
+      "standard\n/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns "
+      "included.\n",
+      {{q, qd, qdd, out("Y", {Extent::kDof, Extent::kStandardParams})}}, {"q", "qd", "qdd"},
+      derived<&Derivation::regressor>));
+  regressor.needs_mass_properties = true;
+  t.push_back(regressor);
+  FunctionSpec base_regressor = kinematic(function(
+      "base_regressor",
+      "/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,\n"
+      "/// tau = Yb base with base = base_parameters(params).\n",
+      {{q, qd, qdd, out("Yb", {Extent::kDof, Extent::kBaseParams})}}, {"q", "qd", "qdd"},
+      derived<&Derivation::base_regressor>));
+  base_regressor.needs_mass_properties = true;
+  t.push_back(base_regressor);
+  // The standard vector is the input in every mode: not an overload pair.
+  FunctionSpec base_parameters = custom(
+      function("base_parameters",
+               "/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard "
+               "vector\n/// (kNumStandardParams entries, kParamNames): each base parameter is a "
+               "standard one plus\n/// the exact multiples of those it cannot be told apart "
+               "from.\n",
+               {{in("params", {Extent::kStandardParams}), out("base", {Extent::kBaseParams})}}, {},
+               {}),
+      base_parameters_body);
+  base_parameters.parameters = ParameterUse::kArgument;
+  t.push_back(base_parameters);
+  t.push_back(function("kinetic_energy", "/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).\n",
+                       {{q, qd}, "energy"}, {"q"}, derived<&Derivation::kinetic_energy>));
+  t.push_back(function("potential_energy",
+                       "/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every "
+                       "mass at the base origin.\n",
+                       {{q}, "energy"}, {"q"}, potential_energy));
+  return t;
+}
+
+}  // namespace
+
+const std::vector<FunctionSpec>& function_table() {
+  static const std::vector<FunctionSpec> kTable = make_table();
+  return kTable;
+}
+
+}  // namespace dyngen::emit

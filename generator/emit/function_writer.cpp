@@ -1,0 +1,157 @@
+#include "emit/function_writer.hpp"
+
+#include <fmt/format.h>
+
+#include "symbolic/common_products.hpp"
+
+namespace dyngen::emit {
+
+using GiNaC::ex;
+using symbolic::StraightLineProgram;
+
+namespace {
+
+void collect_symbol_names(const ex& e, std::set<std::string>& names) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    names.insert(GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+    return;
+  }
+  for (size_t i = 0; i < e.nops(); ++i) collect_symbol_names(e.op(i), names);
+}
+
+}  // namespace
+
+FunctionWriter::FunctionWriter(const symbolic::SymbolTable& symbols,
+                               const symbolic::DynamicParameters& parameters)
+    : symbols_(symbols), parameters_(parameters), printer_(symbol_names(symbols, parameters)) {}
+
+OpCount FunctionWriter::cost(const StraightLineProgram& original, int symmetric_n) const {
+  const StraightLineProgram program = symbolic::share_common_products(original);
+  std::set<std::string> used;
+  const std::vector<bool> live = live_assignments(program, symmetric_n, used);
+  OpCount ops;
+  trig_preamble(used, ops);
+  for (size_t a = 0; a < live.size(); ++a)
+    if (live[a]) ops += CppPrinter::count(program.assignments()[a].value);
+  for (size_t k = 0; k < program.outputs().size(); ++k)
+    if (!is_lower(k, symmetric_n)) ops += CppPrinter::count(program.outputs()[k]);
+  return ops;
+}
+
+std::string FunctionWriter::body(const StraightLineProgram& original,
+                                 const std::vector<OutputArray>& outs,
+                                 const std::vector<std::string>& inputs, OpCount& ops,
+                                 int symmetric_n) const {
+  const StraightLineProgram program = symbolic::share_common_products(original);
+  const std::vector<ex>& outputs = program.outputs();
+  std::set<std::string> used;
+  const std::vector<bool> live = live_assignments(program, symmetric_n, used);
+  const auto& assignments = program.assignments();
+
+  std::string code;
+  code += trig_preamble(used, ops);
+  for (const std::string& input : inputs)
+    if (!input_used(input, used)) code += fmt::format("  (void){};\n", input);
+  std::string statements;
+  for (size_t a = 0; a < assignments.size(); ++a) {
+    if (!live[a]) continue;
+    ops += CppPrinter::count(assignments[a].value);
+    statements += fmt::format("  const T {} = {};\n", assignments[a].name.get_name(),
+                              printer_.print(assignments[a].value));
+  }
+  size_t k = 0;
+  for (const OutputArray& out : outs)
+    for (size_t local = 0; local < out.size; ++local, ++k) {
+      if (is_lower(k, symmetric_n)) {
+        const size_t n = static_cast<size_t>(symmetric_n);
+        statements += fmt::format("  {}[{}] = {}[{}];\n", out.name, local, out.name,
+                                  (local % n) * n + local / n);
+        continue;
+      }
+      ops += CppPrinter::count(outputs[k]);
+      statements += fmt::format("  {}[{}] = {};\n", out.name, local, printer_.print(outputs[k]));
+    }
+  return code + ops_comment(ops) + statements;
+}
+
+std::string FunctionWriter::ops_comment(const OpCount& ops) {
+  return fmt::format("  // Total ops: {} ({} mul, {} add, {} div, {} trig)\n", ops.total(),
+                     ops.multiplications, ops.additions, ops.divisions, ops.trig);
+}
+
+std::vector<bool> FunctionWriter::live_assignments(const StraightLineProgram& program,
+                                                   int symmetric_n, std::set<std::string>& used) {
+  const std::vector<ex>& outputs = program.outputs();
+  for (size_t k = 0; k < outputs.size(); ++k)
+    if (!is_lower(k, symmetric_n)) collect_symbol_names(outputs[k], used);
+  const auto& assignments = program.assignments();
+  std::vector<bool> live(assignments.size(), false);
+  for (size_t a = assignments.size(); a-- > 0;) {
+    if (!used.count(assignments[a].name.get_name())) continue;
+    live[a] = true;
+    collect_symbol_names(assignments[a].value, used);
+  }
+  return live;
+}
+
+bool FunctionWriter::is_lower(size_t k, int n) {
+  if (n <= 0 || k >= static_cast<size_t>(n) * static_cast<size_t>(n)) return false;
+  return k / static_cast<size_t>(n) > k % static_cast<size_t>(n);
+}
+
+std::map<std::string, std::string> FunctionWriter::symbol_names(
+    const symbolic::SymbolTable& symbols, const symbolic::DynamicParameters& parameters) {
+  std::map<std::string, std::string> names;
+  for (size_t k = 0; k < parameters.symbols().size(); ++k)
+    names[parameters.symbols()[k].get_name()] = fmt::format("params[{}]", k);
+  for (int i = 0; i < symbols.dof(); ++i) {
+    const symbolic::JointSymbols& js = symbols.joint(i);
+    names[js.q.get_name()] = fmt::format("q[{}]", i);
+    names[js.qd.get_name()] = fmt::format("qd[{}]", i);
+    names[js.qdd.get_name()] = fmt::format("qdd[{}]", i);
+    names[js.moving_positive.get_name()] = fmt::format("(qd[{}] > T(0) ? T(1) : T(0))", i);
+    names[js.moving_negative.get_name()] = fmt::format("(qd[{}] < T(0) ? T(1) : T(0))", i);
+  }
+  return names;
+}
+
+bool FunctionWriter::input_used(const std::string& input, const std::set<std::string>& used) const {
+  if (input == "params") {
+    for (const GiNaC::symbol& p : parameters_.symbols())
+      if (used.count(p.get_name())) return true;
+    return false;
+  }
+  for (int i = 0; i < symbols_.dof(); ++i) {
+    const symbolic::JointSymbols& js = symbols_.joint(i);
+    if (input == "q" &&
+        (used.count(js.q.get_name()) || used.count(js.s.get_name()) || used.count(js.c.get_name())))
+      return true;
+    if (input == "qd" &&
+        (used.count(js.qd.get_name()) || used.count(js.moving_positive.get_name()) ||
+         used.count(js.moving_negative.get_name())))
+      return true;
+    if (input == "qdd" && used.count(js.qdd.get_name())) return true;
+  }
+  return false;
+}
+
+// sin and cos of each joint angle are computed once, and only where used.
+std::string FunctionWriter::trig_preamble(const std::set<std::string>& used, OpCount& ops) const {
+  std::string decl;
+  for (int i = 0; i < symbols_.dof(); ++i) {
+    const symbolic::JointSymbols& js = symbols_.joint(i);
+    if (!js.revolute) continue;
+    if (used.count(js.s.get_name())) {
+      decl += fmt::format("  const T {} = sin(q[{}]);\n", js.s.get_name(), i);
+      ++ops.trig;
+    }
+    if (used.count(js.c.get_name())) {
+      decl += fmt::format("  const T {} = cos(q[{}]);\n", js.c.get_name(), i);
+      ++ops.trig;
+    }
+  }
+  if (decl.empty()) return decl;
+  return "  using std::cos;\n  using std::sin;\n" + decl;
+}
+
+}  // namespace dyngen::emit

@@ -1,0 +1,75 @@
+#include "emit/signature.hpp"
+
+#include <fmt/format.h>
+
+namespace dyngen::emit {
+
+std::string extent_text(Extent extent) {
+  switch (extent) {
+    case Extent::kOne:
+      return "1";
+    case Extent::kFour:
+      return "4";
+    case Extent::kSix:
+      return "6";
+    case Extent::kDof:
+      return "kDof";
+    case Extent::kDofCubed:
+      return "kDof * kDof * kDof";
+    case Extent::kParams:
+      return "kNumParams";
+    case Extent::kStandardParams:
+      return "kNumStandardParams";
+    case Extent::kBaseParams:
+      return "kNumBaseParams";
+  }
+  return "?";  // unreachable: every enumerator is handled above
+}
+
+std::size_t extent_value(Extent extent, const ExtentSizes& sizes) {
+  switch (extent) {
+    case Extent::kOne:
+      return 1;
+    case Extent::kFour:
+      return 4;
+    case Extent::kSix:
+      return 6;
+    case Extent::kDof:
+      return sizes.dof;
+    case Extent::kDofCubed:
+      return sizes.dof * sizes.dof * sizes.dof;
+    case Extent::kParams:
+      return sizes.params;
+    case Extent::kStandardParams:
+      return sizes.standard_params;
+    case Extent::kBaseParams:
+      return sizes.base_params;
+  }
+  return 0;  // unreachable
+}
+
+std::string parameter_list(const Signature& signature, const std::string& scalar) {
+  std::string list;
+  for (const Argument& a : signature.arguments)
+    list += fmt::format("{}{}{}* {}", list.empty() ? "" : ", ",
+                        a.direction == Direction::kIn ? "const " : "", scalar, a.name);
+  return list;
+}
+
+std::string call_list(const Signature& signature) {
+  std::string list;
+  for (const Argument& a : signature.arguments) list += (list.empty() ? "" : ", ") + a.name;
+  return list;
+}
+
+std::string result_type(const Signature& signature, const std::string& scalar) {
+  return signature.scalar_result.empty() ? "void" : scalar;
+}
+
+Signature with_parameter_argument(const Signature& signature) {
+  Signature out = signature;
+  out.arguments.insert(out.arguments.begin(), {"params", Direction::kIn, {Extent::kParams}});
+  return out;
+}
+
+}  // namespace dyngen::emit

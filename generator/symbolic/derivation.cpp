@@ -1,0 +1,245 @@
+#include "symbolic/derivation.hpp"
+
+#include <chrono>
+#include <vector>
+
+#include "symbolic/kinematics.hpp"
+#include "symbolic/recursive_dynamics.hpp"
+#include "symbolic/regressor.hpp"
+
+namespace dyngen::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+/// A program whose outputs are what `append` adds to it.
+template <class Append>
+StraightLineProgram program_of(Append append) {
+  StraightLineProgram program;
+  program.set_outputs(append(program));
+  return program;
+}
+
+std::vector<ex> joint_rates(const SymbolTable& symbols, bool accelerations) {
+  std::vector<ex> v;
+  for (int i = 0; i < symbols.dof(); ++i)
+    v.push_back(accelerations ? ex(symbols.joint(i).qdd) : ex(symbols.joint(i).qd));
+  return v;
+}
+
+const char* motion_name(JointMotion motion) {
+  switch (motion) {
+    case JointMotion::kAtRest:
+      return "qd = qdd = 0";
+    case JointMotion::kVelocity:
+      return "qdd = 0";
+    case JointMotion::kGeneral:
+      break;
+  }
+  return "qd, qdd";
+}
+
+}  // namespace
+
+Derivation::Derivation(const model::RobotModel& robot, bool symbolic_parameters, Observer observer)
+    : robot_(robot),
+      symbols_(robot),
+      parameters_(symbolic_parameters ? DynamicParameters::symbolic(robot)
+                                      : DynamicParameters::from_model(robot)),
+      observer_(std::move(observer)) {}
+
+template <class T, class Derive>
+const T& Derivation::once(std::optional<T>& slot, const std::string& step, Derive derive) {
+  if (!slot) {
+    const auto start = std::chrono::steady_clock::now();
+    const double derived_before = seconds_derived_;
+    slot.emplace(derive());
+    // Nested derivations (the base regressor asks for the regressor) are counted once: only
+    // the outermost adds to seconds_derived_.
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double nested = seconds_derived_ - derived_before;
+    seconds_derived_ = derived_before + seconds;
+    if (observer_) observer_("derive " + step, seconds - nested);
+  }
+  return *slot;
+}
+
+const StraightLineProgram& Derivation::forward_kinematics() {
+  return once(forward_kinematics_, "forward kinematics",
+              [&] { return forward_kinematics_program(robot_, symbols_); });
+}
+
+const StraightLineProgram& Derivation::jacobian() {
+  return once(jacobian_, "Jacobian", [&] { return jacobian_program(robot_, symbols_); });
+}
+
+const StraightLineProgram& Derivation::jacobian_dot_qd() {
+  return once(jacobian_dot_qd_, "Jdot qd",
+              [&] { return jacobian_dot_qd_program(robot_, symbols_); });
+}
+
+const JointSpaceDynamics& Derivation::closed_forms() {
+  return once(closed_forms_, "closed forms (g, U)",
+              [&] { return JointSpaceDynamics(robot_, symbols_, parameters_); });
+}
+
+const StraightLineProgram& Derivation::composite_rigid_body() {
+  return once(composite_rigid_body_, "composite-rigid-body B", [&] {
+    return program_of([&](StraightLineProgram& p) {
+      return symbolic::composite_rigid_body(p, robot_, symbols_, parameters_);
+    });
+  });
+}
+
+const StraightLineProgram& Derivation::composite_gravity() {
+  return once(composite_gravity_, "composite first moments g", [&] {
+    return program_of([&](StraightLineProgram& p) {
+      return symbolic::composite_gravity(p, robot_, symbols_, parameters_);
+    });
+  });
+}
+
+const StraightLineProgram& Derivation::newton_euler(NewtonEulerForm form, JointMotion motion,
+                                                    bool gravity) {
+  const std::string step =
+      std::string(form == NewtonEulerForm::kLinkFrame ? "link-frame" : "spatial") +
+      " Newton-Euler, " + motion_name(motion) + (gravity ? "" : ", no gravity");
+  return once(newton_euler_[{form, motion, gravity}], step, [&] {
+    const std::vector<ex> zero(static_cast<size_t>(dof()), ex(0));
+    const std::vector<ex> qd = motion == JointMotion::kAtRest ? zero : joint_rates(symbols_, false);
+    const std::vector<ex> qdd =
+        motion == JointMotion::kGeneral ? joint_rates(symbols_, true) : zero;
+    return program_of([&](StraightLineProgram& p) {
+      return form == NewtonEulerForm::kLinkFrame
+                 ? newton_euler_classical(p, robot_, symbols_, parameters_, qd, qdd, gravity)
+                 : symbolic::newton_euler(p, robot_, symbols_, parameters_, qd, qdd, gravity);
+    });
+  });
+}
+
+const StraightLineProgram& Derivation::newton_euler_with_composite_gravity(JointMotion motion) {
+  const std::string step = std::string("link-frame Newton-Euler, ") + motion_name(motion) +
+                           ", + composite first moments";
+  return once(newton_euler_with_composite_gravity_[motion], step, [&] {
+    const std::vector<ex> zero(static_cast<size_t>(dof()), ex(0));
+    const std::vector<ex> qd = motion == JointMotion::kAtRest ? zero : joint_rates(symbols_, false);
+    const std::vector<ex> qdd =
+        motion == JointMotion::kGeneral ? joint_rates(symbols_, true) : zero;
+    return program_of([&](StraightLineProgram& p) {
+      const std::vector<ex> moving =
+          newton_euler_classical(p, robot_, symbols_, parameters_, qd, qdd, false);
+      const std::vector<ex> g = symbolic::composite_gravity(p, robot_, symbols_, parameters_);
+      std::vector<ex> tau;
+      for (size_t i = 0; i < moving.size(); ++i) tau.push_back(p.define(moving[i] + g[i]));
+      return tau;
+    });
+  });
+}
+
+const StraightLineProgram& Derivation::mass_matrix_and_velocity_terms(VelocityTerms velocity) {
+  static const std::map<VelocityTerms, std::string> kNames = {
+      {VelocityTerms::kLinkFrame, "link-frame Newton-Euler"},
+      {VelocityTerms::kSpatial, "spatial Newton-Euler"},
+      {VelocityTerms::kLinkFrameAndCompositeFirstMoments,
+       "link-frame Newton-Euler + composite first moments"}};
+  return once(
+      mass_matrix_and_velocity_terms_[velocity], "B and C qd + g by " + kNames.at(velocity), [&] {
+        return program_of([&](StraightLineProgram& p) {
+          std::vector<ex> outputs =
+              symbolic::composite_rigid_body(p, robot_, symbols_, parameters_);
+          const std::vector<ex> qd = joint_rates(symbols_, false);
+          const std::vector<ex> zero(static_cast<size_t>(dof()), ex(0));
+          std::vector<ex> h;
+          if (velocity == VelocityTerms::kSpatial) {
+            h = symbolic::newton_euler(p, robot_, symbols_, parameters_, qd, zero, true);
+          } else if (velocity == VelocityTerms::kLinkFrame) {
+            h = newton_euler_classical(p, robot_, symbols_, parameters_, qd, zero, true);
+          } else {
+            const std::vector<ex> moving =
+                newton_euler_classical(p, robot_, symbols_, parameters_, qd, zero, false);
+            const std::vector<ex> g = symbolic::composite_gravity(p, robot_, symbols_, parameters_);
+            for (size_t i = 0; i < moving.size(); ++i) h.push_back(p.define(moving[i] + g[i]));
+          }
+          outputs.insert(outputs.end(), h.begin(), h.end());
+          return outputs;
+        });
+      });
+}
+
+const StraightLineProgram& Derivation::kinetic_energy() {
+  const StraightLineProgram& crba = composite_rigid_body();
+  return once(kinetic_energy_, "kinetic energy", [&] {
+    StraightLineProgram kinetic = crba;
+    const std::vector<ex>& b = crba.outputs();
+    const int n = dof();
+    ex t = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        t += b[static_cast<size_t>(i * n + j)] * symbols_.joint(i).qd * symbols_.joint(j).qd;
+    kinetic.set_outputs({(t / 2).expand()});
+    return kinetic;
+  });
+}
+
+const StraightLineProgram& Derivation::christoffel_symbols() {
+  return once(christoffel_symbols_, "Christoffel symbols", [&] {
+    return program_of([&](StraightLineProgram& p) {
+      return symbolic::christoffel_symbols(p, robot_, symbols_, parameters_);
+    });
+  });
+}
+
+const StraightLineProgram& Derivation::christoffel_coriolis() {
+  return once(christoffel_coriolis_, "C from d(B qd)/dq", [&] {
+    return program_of([&](StraightLineProgram& p) {
+      return symbolic::christoffel_coriolis(p, robot_, symbols_, parameters_);
+    });
+  });
+}
+
+const DynamicParameters& Derivation::regressor_parameters() {
+  // With symbolic parameters the regressor's columns are the header's own symbols.
+  return once(regressor_parameters_, "regressor parameters", [&] {
+    return parameters_.is_symbolic() ? parameters_ : DynamicParameters::symbolic(robot_, false);
+  });
+}
+
+const StraightLineProgram& Derivation::regressor() {
+  const DynamicParameters& columns = regressor_parameters();
+  return once(regressor_, "regressor and base parameters", [&] {
+    StraightLineProgram y = regressor_program(robot_, symbols_, columns);
+    // The exact samples of the base-parameter search also tell which entries of Y are
+    // identically zero without simplifying to 0 (differences of equal named quantities): they
+    // become exact zeros instead of round-off noise.
+    base_parameters_ = symbolic::base_parameters(y, symbols_, columns);
+    std::vector<ex> outputs = y.outputs();
+    for (size_t k = 0; k < outputs.size(); ++k)
+      if (base_parameters_->zero_entries[k]) outputs[k] = 0;
+    y.set_outputs(outputs);
+    return y;
+  });
+}
+
+const BaseParameters& Derivation::base_parameters() {
+  regressor();
+  return *base_parameters_;
+}
+
+const StraightLineProgram& Derivation::base_regressor() {
+  const StraightLineProgram& y = regressor();
+  return once(base_regressor_, "base regressor", [&] {
+    const BaseParameters& base = *base_parameters_;
+    const size_t columns = static_cast<size_t>(regressor_parameters().standard_size());
+    StraightLineProgram yb = y;
+    std::vector<ex> outputs;
+    for (int i = 0; i < dof(); ++i)
+      for (const int b : base.independent)
+        outputs.push_back(y.outputs()[static_cast<size_t>(i) * columns + static_cast<size_t>(b)]);
+    yb.set_outputs(outputs);
+    return yb;
+  });
+}
+
+}  // namespace dyngen::symbolic

@@ -1,0 +1,124 @@
+// One robot's derivation: its symbols, its dynamic parameters and every program derived from
+// them (kinematics, the composite-rigid-body recursion, the Newton-Euler variants, the Christoffel
+// symbols, the closed forms, the regressor and the base parameters), each computed once, on first
+// use, and shared by everything one run emits: the header, the Eigen adaptor and the report read
+// the same object, so that nothing is derived twice.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+
+#include "model/robot_model.hpp"
+#include "symbolic/base_parameters.hpp"
+#include "symbolic/dynamic_parameters.hpp"
+#include "symbolic/dynamics.hpp"
+#include "symbolic/joint_symbols.hpp"
+#include "symbolic/straight_line_program.hpp"
+
+namespace dyngen::symbolic {
+
+/// Which recursion computes the joint torques (recursive_dynamics.hpp).
+enum class NewtonEulerForm {
+  kLinkFrame,  ///< the classical link-frame recursion, Siciliano et al., Sec. 7.5.2
+  kSpatial,    ///< the same in spatial vectors
+};
+
+/// The joint motion the torques are computed for.
+enum class JointMotion {
+  kAtRest,    ///< qd = qdd = 0: gravity alone
+  kVelocity,  ///< qdd = 0: velocity terms (and gravity)
+  kGeneral,   ///< qd and qdd
+};
+
+/// How the velocity terms C qd + g are computed next to B (mass_matrix_and_velocity_terms).
+enum class VelocityTerms {
+  kLinkFrame,                          ///< link-frame Newton-Euler, qdd = 0
+  kSpatial,                            ///< spatial Newton-Euler, qdd = 0
+  kLinkFrameAndCompositeFirstMoments,  ///< link-frame without gravity + composite gravity
+};
+
+class Derivation {
+ public:
+  /// Called once per derived program with its name and the seconds it took.
+  using Observer = std::function<void(const std::string& step, double seconds)>;
+
+  /// `symbolic_parameters`: the standard dynamic parameters as symbols (a `params` argument of
+  /// the generated code) instead of the robot file's values. `robot` must outlive this object.
+  Derivation(const model::RobotModel& robot, bool symbolic_parameters, Observer observer = {});
+
+  const model::RobotModel& robot() const { return robot_; }
+  const SymbolTable& symbols() const { return symbols_; }
+  const DynamicParameters& parameters() const { return parameters_; }
+  int dof() const { return robot_.dof(); }
+  /// The seconds spent deriving so far (so that callers can tell their own time from it).
+  double seconds_derived() const { return seconds_derived_; }
+
+  // Kinematics (Sec. 3.1.3, 3.1.4): programs whose outputs are the 4x4 pose, the 6 x n
+  // Jacobian and Jdot qd.
+  const StraightLineProgram& forward_kinematics();
+  const StraightLineProgram& jacobian();
+  const StraightLineProgram& jacobian_dot_qd();
+
+  /// The closed forms (Sec. 7.1): g and U at once, B and C on demand (JointSpaceDynamics).
+  const JointSpaceDynamics& closed_forms();
+
+  // Recursive formulations (recursive_dynamics.hpp).
+  /// Outputs B(q), n x n row-major.
+  const StraightLineProgram& composite_rigid_body();
+  /// Outputs g(q) from the composite first moments.
+  const StraightLineProgram& composite_gravity();
+  /// Outputs the joint torques of `motion` without friction; without gravity unless `gravity`.
+  const StraightLineProgram& newton_euler(NewtonEulerForm form, JointMotion motion, bool gravity);
+  /// The link-frame recursion without gravity plus the composite first moments' gravity, in one
+  /// program (gravity through the base acceleration costs acceleration terms in every link).
+  const StraightLineProgram& newton_euler_with_composite_gravity(JointMotion motion);
+  /// Outputs B (n x n row-major) and then the velocity terms C qd + g (n) of `velocity`, in one
+  /// program: the link rotations, positions and velocities are computed once for both.
+  const StraightLineProgram& mass_matrix_and_velocity_terms(VelocityTerms velocity);
+  /// Outputs the kinetic energy 1/2 qd^T B qd, on the CRBA program.
+  const StraightLineProgram& kinetic_energy();
+  /// Outputs the Christoffel symbols c_ijk, n^3 entries at [(i n + j) n + k].
+  const StraightLineProgram& christoffel_symbols();
+  /// Outputs C(q, qd) = 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program.
+  const StraightLineProgram& christoffel_coriolis();
+
+  // Identification (Sec. 7.2.2, 7.4).
+  /// The symbolic standard parameters the regressor's columns stand for.
+  const DynamicParameters& regressor_parameters();
+  /// Outputs Y (n x standard parameters, row-major); entries zero at every exact sample of the
+  /// base-parameter search are exact zeros.
+  const StraightLineProgram& regressor();
+  const BaseParameters& base_parameters();
+  /// Outputs Yb: the regressor's independent columns (n x base parameters, row-major).
+  const StraightLineProgram& base_regressor();
+
+ private:
+  template <class T, class Derive>
+  const T& once(std::optional<T>& slot, const std::string& step, Derive derive);
+
+  const model::RobotModel& robot_;
+  const SymbolTable symbols_;
+  const DynamicParameters parameters_;
+  Observer observer_;
+  double seconds_derived_ = 0;
+
+  std::optional<StraightLineProgram> forward_kinematics_, jacobian_, jacobian_dot_qd_;
+  std::optional<JointSpaceDynamics> closed_forms_;
+  std::optional<StraightLineProgram> composite_rigid_body_, composite_gravity_;
+  std::map<std::tuple<NewtonEulerForm, JointMotion, bool>, std::optional<StraightLineProgram>>
+      newton_euler_;
+  std::map<JointMotion, std::optional<StraightLineProgram>> newton_euler_with_composite_gravity_;
+  std::map<VelocityTerms, std::optional<StraightLineProgram>> mass_matrix_and_velocity_terms_;
+  std::optional<StraightLineProgram> kinetic_energy_;
+  std::optional<StraightLineProgram> christoffel_symbols_, christoffel_coriolis_;
+  std::optional<DynamicParameters> regressor_parameters_;
+  std::optional<StraightLineProgram> regressor_;
+  std::optional<BaseParameters> base_parameters_;
+  std::optional<StraightLineProgram> base_regressor_;
+};
+
+}  // namespace dyngen::symbolic
