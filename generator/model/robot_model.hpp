@@ -109,6 +109,10 @@ struct LengthParameter {
   GiNaC::symbol symbol;
   GiNaC::ex value;  ///< exact
   SourceLocation location;
+  /// Where its `symbol:` is written, and that field's path (for the symbolic layer's check of
+  /// the name, symbolic/symbol_names.hpp).
+  SourceLocation symbol_location;
+  std::string symbol_field;
 };
 
 /// A link of the chain whose file gives no mass properties (a URDF link without <inertial>, as

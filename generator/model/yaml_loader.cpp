@@ -653,12 +653,6 @@ class RobotParser {
     const Number value = in_.number(keys.required("value", "a marked length needs its value"));
     const Field symbol_field = keys.required("symbol", "the name of the length parameter");
     const std::string name = in_.identifier(symbol_field);
-    if (is_reserved_symbol(name))
-      in_.fail(symbol_field,
-               "expected a symbol name that is not one of dyngen's own (q1, qd1, "
-               "qdd1, s1, c1, t1, u1, up1, down1, params and the standard parameter names m1, mx1, "
-               "..., Im1, Fv1, Fcp1, Fcn1), got " +
-                   in_quotes(name));
     for (const LengthParameter& earlier : lengths_) {
       if (earlier.symbol.get_name() != name) continue;
       if (!(earlier.value - value.value).is_zero())
@@ -667,22 +661,9 @@ class RobotParser {
                             std::to_string(earlier.location.line) + "), got " + value.text);
       return options_.length_symbols ? ex(earlier.symbol) : value.value;
     }
-    lengths_.push_back({GiNaC::symbol(name), value.value, in_.location(field.mark)});
+    lengths_.push_back({GiNaC::symbol(name), value.value, in_.location(field.mark),
+                        in_.location(symbol_field.mark), symbol_field.path});
     return options_.length_symbols ? ex(lengths_.back().symbol) : value.value;
-  }
-
-  static bool is_reserved_symbol(const std::string& name) {
-    static const std::vector<std::string> prefixes = {
-        "qdd", "qd",  "q",   "s",   "c",  "t",  "mx",  "my",  "mz", "m",    "Ixx", "Ixy",
-        "Ixz", "Iyy", "Iyz", "Izz", "Im", "Fv", "Fcp", "Fcn", "up", "down", "u"};
-    if (name == "params" || name == "T") return true;
-    for (const std::string& prefix : prefixes) {
-      if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-      if (std::all_of(name.begin() + static_cast<long>(prefix.size()), name.end(),
-                      [](unsigned char c) { return std::isdigit(c); }))
-        return true;
-    }
-    return false;
   }
 
   Reader in_;

@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "symbolic/symbol_names.hpp"
+
 namespace dyngen::symbolic {
 
 using GiNaC::ex;
@@ -217,8 +219,9 @@ StraightLineProgram share_common_products(const StraightLineProgram& program) {
       }
     if (best_count < 2) break;
     const int a = static_cast<int>(best >> 32), b = static_cast<int>(best & 0xffffffffu);
-    const int p = factors.add(GiNaC::symbol("u" + std::to_string(pairs.size())),
-                              std::max(factors.slot(a), factors.slot(b)));
+    const int p =
+        factors.add(GiNaC::symbol(symbol_names::kSharedProduct + std::to_string(pairs.size())),
+                    std::max(factors.slot(a), factors.slot(b)));
     pairs.push_back({a, b, p});
     for (Expression& e : expressions) {
       if (!e.terms) continue;

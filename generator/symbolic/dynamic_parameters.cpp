@@ -1,6 +1,7 @@
 #include "symbolic/dynamic_parameters.hpp"
 
 #include "model/joint_geometry.hpp"
+#include "symbolic/symbol_names.hpp"
 #include "symbolic/vector_algebra.hpp"
 
 namespace dyngen::symbolic {
@@ -48,9 +49,10 @@ std::vector<ex> link_entries(const RigidBodyInertia& b, const ex& rotor) {
           i[0][2], i[1][1],           i[1][2],           i[2][2],           rotor};
 }
 
-const char* const kLinkNames[DynamicParameters::kPerLink] = {
-    "m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz", "Im"};
-const char* const kJointNames[DynamicParameters::kPerJoint] = {"Fv", "Fcp", "Fcn"};
+constexpr const auto& kLinkNames = symbol_names::kLinkParameters;
+constexpr const auto& kJointNames = symbol_names::kJointParameters;
+static_assert(kLinkNames.size() == static_cast<size_t>(DynamicParameters::kPerLink) &&
+              kJointNames.size() == static_cast<size_t>(DynamicParameters::kPerJoint));
 
 }  // namespace
 

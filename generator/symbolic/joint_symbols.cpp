@@ -1,19 +1,23 @@
 #include "symbolic/joint_symbols.hpp"
 
+#include "symbolic/symbol_names.hpp"
+
 namespace dyngen::symbolic {
 
 SymbolTable::SymbolTable(const model::RobotModel& robot) {
+  // The robot file's own symbols must not collide with these.
+  symbol_names::check_length_symbols(robot);
   for (int i = 0; i < robot.dof(); ++i) {
     const std::string n = std::to_string(i + 1);
     JointSymbols js;
     js.revolute = robot.joints[static_cast<size_t>(i)].type == model::JointType::kRevolute;
-    js.q = GiNaC::symbol("q" + n);
-    js.qd = GiNaC::symbol("qd" + n);
-    js.qdd = GiNaC::symbol("qdd" + n);
-    js.s = GiNaC::symbol("s" + n);
-    js.c = GiNaC::symbol("c" + n);
-    js.moving_positive = GiNaC::symbol("up" + n);
-    js.moving_negative = GiNaC::symbol("down" + n);
+    js.q = GiNaC::symbol(symbol_names::kPosition + n);
+    js.qd = GiNaC::symbol(symbol_names::kVelocity + n);
+    js.qdd = GiNaC::symbol(symbol_names::kAcceleration + n);
+    js.s = GiNaC::symbol(symbol_names::kSine + n);
+    js.c = GiNaC::symbol(symbol_names::kCosine + n);
+    js.moving_positive = GiNaC::symbol(symbol_names::kMovingPositive + n);
+    js.moving_negative = GiNaC::symbol(symbol_names::kMovingNegative + n);
     joints_.push_back(js);
   }
 }

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/symbol_names.hpp"
+
 namespace dyngen::symbolic {
 
 struct Assignment {
@@ -19,7 +21,8 @@ struct Assignment {
 
 class StraightLineProgram {
  public:
-  explicit StraightLineProgram(std::string temp_prefix = "t") : prefix_(std::move(temp_prefix)) {}
+  explicit StraightLineProgram(std::string temp_prefix = symbol_names::kTemporary)
+      : prefix_(std::move(temp_prefix)) {}
 
   /// Returns `value` itself when it is a number or a symbol; otherwise a temporary defined as
   /// `value` (the same expression defined twice gives the same temporary).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/yaml_loader.hpp"
+#include "symbolic/joint_symbols.hpp"
 
 namespace dyngen::model {
 namespace {
@@ -816,7 +817,9 @@ TEST(YamlLoaderErrors, ErrorsInLaterJointsUseTheirIndex) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Every file in tests/data/bad/ fails with the message its first line announces.
+// Every file in tests/data/bad/ fails with the message its first line announces: when loaded,
+// or, for a length symbol that takes one of dyngen's own names, when the symbolic layer (which
+// defines those names, symbolic/symbol_names.hpp) receives the model.
 
 TEST(YamlLoaderBadFiles, EachFailsWithItsExpectedMessage) {
   const fs::path bad = fs::path(DYNGEN_SOURCE_DIR) / "tests" / "data" / "bad";
@@ -832,7 +835,8 @@ TEST(YamlLoaderBadFiles, EachFailsWithItsExpectedMessage) {
     const std::string expected = first_line.substr(kMarker.size());
     ASSERT_FALSE(expected.empty());
     try {
-      load_robot_yaml(entry.path().string());
+      const RobotModel robot = load_robot_yaml(entry.path().string());
+      const symbolic::SymbolTable symbols(robot);
       ADD_FAILURE() << "was accepted";
     } catch (const InputError& error) {
       const std::string what = error.what();
