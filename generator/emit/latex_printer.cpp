@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -87,8 +88,19 @@ LatexPrinter::Factor LatexPrinter::factor(const ex& e) const {
     f.text += "^{" + number(GiNaC::ex_to<GiNaC::numeric>(e.op(1))) + "}";
     return f;
   }
+  // A surd of the exact geometry: sqrt(2) from a frame turned by pi/4, as 2^(1/2) or 2^(-1/2).
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(0)) &&
+      GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
+    const std::string base = number(GiNaC::ex_to<GiNaC::numeric>(e.op(0)));
+    const GiNaC::numeric exponent = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+    if (exponent == GiNaC::numeric(1, 2)) return {0, "\\sqrt{" + base + "}"};
+    if (exponent == GiNaC::numeric(-1, 2)) return {0, "\\frac{1}{\\sqrt{" + base + "}}"};
+    return {0, base + "^{" + number(exponent) + "}"};
+  }
   if (GiNaC::is_a<GiNaC::add>(e)) return {0, "\\left(" + print(e) + "\\right)"};
-  throw std::logic_error("latex_printer: unsupported factor");
+  std::ostringstream text;
+  text << e;
+  throw std::logic_error("latex_printer: unsupported factor " + text.str());
 }
 
 std::string LatexPrinter::print(const ex& expression, int terms_per_line) const {
