@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/robot_model.hpp"
+#include "symbolic/composite_bodies.hpp"
 #include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/joint_symbols.hpp"
 #include "symbolic/spatial_algebra.hpp"
@@ -59,12 +60,10 @@ class JointSpaceDynamics {
   size_t index(int i, int j) const { return static_cast<size_t>(i <= j ? i * n_ + j : j * n_ + i); }
 
   // Copies: B is derived on demand, possibly after the caller's temporaries are gone.
-  std::vector<model::Joint> joints_;
   const SymbolTable& symbols_;  ///< must outlive this object
   DynamicParameters parameters_;
   int n_;
-  std::vector<ExactTransform> a_;       // link transforms A_i(q_i)
-  std::vector<MotionVector> s_;         // joint motion axes in link frames
+  ChainGeometry chain_;                 // link transforms A_i(q_i), joint axes and rotors
   mutable std::vector<GiNaC::ex> b_;    // n x n, upper triangle used; empty until derived
   mutable std::size_t peak_terms_ = 0;  // the largest size B's derivation checked a budget on
   mutable std::vector<GiNaC::ex> db_;   // (n x n) x n, upper triangle used; filled on first use

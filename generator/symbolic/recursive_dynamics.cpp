@@ -1,6 +1,7 @@
 #include "symbolic/recursive_dynamics.hpp"
 
 #include "model/joint_geometry.hpp"
+#include "symbolic/composite_bodies.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/spatial_algebra.hpp"
@@ -16,28 +17,6 @@ SpatialAlgebra named_algebra(StraightLineProgram& program) {
   return SpatialAlgebra([&program](const ex& e) { return program.define(e.expand()); });
 }
 
-MotionVector motion_axis(const model::Joint& joint) {
-  const MotionAxis axis = motion_axis_in_link(joint);
-  return {axis.angular, axis.linear};
-}
-
-/// Everything the recursions need per joint, with the transforms named.
-struct ChainData {
-  std::vector<ExactTransform> transform;  // A_i: frame i in frame i-1
-  std::vector<MotionVector> axis;         // S_i in frame i
-};
-
-ChainData chain_data(const model::RobotModel& robot, const SymbolTable& symbols,
-                     const SpatialAlgebra& algebra) {
-  ChainData d;
-  for (int i = 0; i < robot.dof(); ++i) {
-    const model::Joint& joint = robot.joints[static_cast<size_t>(i)];
-    d.transform.push_back(algebra.transform(link_transform(joint, symbols.joint(i))));
-    d.axis.push_back(motion_axis(joint));
-  }
-  return d;
-}
-
 }  // namespace
 
 std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotModel& robot,
@@ -45,7 +24,7 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
                              const std::vector<ex>& qd, const std::vector<ex>& qdd,
                              bool with_gravity) {
   const SpatialAlgebra algebra = named_algebra(program);
-  const ChainData chain = chain_data(robot, symbols, algebra);
+  const ChainGeometry chain = chain_geometry(robot, symbols, parameters, &algebra);
   const size_t n = static_cast<size_t>(robot.dof());
 
   // Forward pass. The base accelerates upwards at -g0 so that gravity acts on every body
@@ -57,19 +36,11 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
   std::vector<ex> rotor_torque(n, 0);
   std::vector<ForceVector> rotor_moment(n);  // on link i-1 from the rotor of joint i
   for (size_t i = 0; i < n; ++i) {
-    const model::Joint& joint = robot.joints[i];
-    if (joint.motor) {
-      // Rotor of joint i on link i-1 (frame i-1): its spin k_r qd_i I_m z_m adds
-      // k_r I_m (qdd_i z_m + qd_i omega_{i-1} x z_m) to link i-1 (eq. 7.113) and
-      // k_r I_m z_m^T (omegadot_{i-1} + k_r qdd_i z_m) to tau_i (eqs. 7.111, 7.114).
-      const ex k = joint.motor->gear_ratio, im = parameters.rotor_inertia(static_cast<int>(i));
-      const ExVec3 z = model::motor_axis_in_parent(joint);
-      rotor_torque[i] = program.define(
-          (k * im * (symbolic::dot(z, acceleration_parent.angular) + k * qdd[i])).expand());
+    if (const std::optional<Rotor>& rotor = chain.rotor[i]) {  // rotor.hpp
+      rotor_torque[i] = program.define(rotor->joint_torque(acceleration_parent.angular, qdd[i]));
       if (i > 0)
         rotor_moment[i].moment =
-            algebra.vec(add(scale((k * im * qdd[i]).expand(), z),
-                            scale((k * im * qd[i]).expand(), cross(velocity_parent.angular, z))));
+            algebra.vec(rotor->moment_on_carrier(velocity_parent.angular, qd[i], qdd[i]));
     }
     const MotionVector s = chain.axis[i];
     const MotionVector vj = algebra.scale(qd[i], s);
@@ -88,8 +59,7 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
   // Backward pass: tau_i = S_i . f_i, f_{i-1} += X* f_i.
   std::vector<ex> tau(n, 0);
   for (size_t i = n; i-- > 0;) {
-    if (i + 1 < n && robot.joints[i + 1].motor)
-      force[i] = algebra.add(force[i], rotor_moment[i + 1]);
+    if (i + 1 < n && chain.rotor[i + 1]) force[i] = algebra.add(force[i], rotor_moment[i + 1]);
     tau[i] = program.define((algebra.dot(chain.axis[i], force[i]) + rotor_torque[i]).expand());
     if (i > 0)
       force[i - 1] =
@@ -104,7 +74,7 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
                                        const std::vector<ex>& qd, const std::vector<ex>& qdd,
                                        bool with_gravity) {
   const SpatialAlgebra algebra = named_algebra(program);
-  const ChainData chain = chain_data(robot, symbols, algebra);
+  const ChainGeometry chain = chain_geometry(robot, symbols, parameters, &algebra);
   const size_t n = static_cast<size_t>(robot.dof());
   auto name = [&](const ExVec3& v) { return algebra.vec(v); };
 
@@ -136,14 +106,9 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
     const model::Joint& joint = robot.joints[i];
     const model::JointGeometry g = model::joint_geometry(joint);
     const ExactTransform& a = chain.transform[i];
-    if (joint.motor) {  // as in newton_euler(): eqs. 7.111, 7.113, 7.114
-      const ex k = joint.motor->gear_ratio, im = parameters.rotor_inertia(static_cast<int>(i));
-      const ExVec3 z = model::motor_axis_in_parent(joint);
-      rotor_torque[i] =
-          program.define((k * im * (symbolic::dot(z, omega_dot_parent) + k * qdd[i])).expand());
-      if (i > 0)
-        rotor_moment[i] = name(add(scale((k * im * qdd[i]).expand(), z),
-                                   scale((k * im * qd[i]).expand(), cross(omega_parent, z))));
+    if (const std::optional<Rotor>& rotor = chain.rotor[i]) {  // rotor.hpp
+      rotor_torque[i] = program.define(rotor->joint_torque(omega_dot_parent, qdd[i]));
+      if (i > 0) rotor_moment[i] = name(rotor->moment_on_carrier(omega_parent, qd[i], qdd[i]));
     }
     // The joint-frame origin is a point of link i-1 (the joint axis passes through it).
     ExVec3 acc_joint = acc_parent;
@@ -199,26 +164,13 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
 std::vector<ex> composite_gravity(StraightLineProgram& program, const model::RobotModel& robot,
                                   const SymbolTable& symbols, const DynamicParameters& parameters) {
   const SpatialAlgebra algebra = named_algebra(program);
-  const ChainData chain = chain_data(robot, symbols, algebra);
-  const size_t n = static_cast<size_t>(robot.dof());
-  // Only the mass and first moment of each composite are used: the inertia entries
-  // inertia_to_parent names are dead code and never emitted.
-  std::vector<SpatialInertia> composite(n);
-  for (size_t k = n; k-- > 0;) {
-    composite[k] = parameters.carried_body(static_cast<int>(k));
-    if (k + 1 < n)
-      composite[k] = algebra.add(
-          composite[k], algebra.inertia_to_parent(chain.transform[k + 1], composite[k + 1]));
-  }
-  std::vector<ex> g(n, 0);
-  ExVec3 gravity = robot.gravity;
-  for (size_t i = 0; i < n; ++i) {
-    gravity = algebra.vec(model::multiply(transpose(chain.transform[i].rotation), gravity));
-    ForceVector w;
-    w.moment = cross(composite[i].first_moment, gravity);
-    w.force = scale(composite[i].mass, gravity);
-    g[i] = program.define((-algebra.dot(chain.axis[i], w)).expand());
-  }
+  const ChainGeometry chain = chain_geometry(robot, symbols, parameters, &algebra);
+  // Only the masses and first moments are used. The tensors' intermediates are dead code, never
+  // emitted, but they are numbered: without them the emitted temporaries would be renumbered
+  // and every generated header would change for nothing.
+  const std::vector<SpatialInertia> composite = composite_bodies(algebra, chain, parameters);
+  std::vector<ex> g = composite_gravity_torques(algebra, chain, composite, robot.gravity);
+  for (ex& torque : g) torque = program.define(torque.expand());
   return g;
 }
 
@@ -226,41 +178,15 @@ std::vector<ex> composite_rigid_body(StraightLineProgram& program, const model::
                                      const SymbolTable& symbols,
                                      const DynamicParameters& parameters) {
   const SpatialAlgebra algebra = named_algebra(program);
-  const ChainData chain = chain_data(robot, symbols, algebra);
+  const ChainGeometry chain = chain_geometry(robot, symbols, parameters, &algebra);
   const size_t n = static_cast<size_t>(robot.dof());
-  std::vector<SpatialInertia> composite(n);
-  for (size_t k = n; k-- > 0;) {
-    composite[k] = parameters.carried_body(static_cast<int>(k));
-    if (k + 1 < n)
-      composite[k] = algebra.add(
-          composite[k], algebra.inertia_to_parent(chain.transform[k + 1], composite[k + 1]));
-  }
+  const std::vector<SpatialInertia> composite = composite_bodies(algebra, chain, parameters);
   std::vector<ex> b(n * n, 0);
-  auto accumulate = [&](size_t i, size_t j, const ex& value) {
-    const size_t lo = std::min(i, j), hi = std::max(i, j);
-    b[lo * n + hi] = (b[lo * n + hi] + value).expand();
-  };
-  for (size_t i = 0; i < n; ++i) {
-    ForceVector f = algebra.apply(composite[i], chain.axis[i]);
-    for (size_t j = i + 1; j-- > 0;) {
-      accumulate(j, i, algebra.dot(chain.axis[j], f));
-      if (j > 0) f = algebra.force_to_parent(chain.transform[j], f);
-    }
-  }
-  // Rotor spin: k_r I_m z_m^T omega_{i-1} couples joint i to the joints below it; k_r^2 I_m on
-  // the diagonal (Sec. 7.1.1, kinetic energy of rotor i).
-  for (size_t i = 0; i < n; ++i) {
-    const model::Joint& joint = robot.joints[i];
-    if (!joint.motor) continue;
-    const ex k = joint.motor->gear_ratio, im = parameters.rotor_inertia(static_cast<int>(i));
-    accumulate(i, i, (k * k * im).expand());
-    ForceVector spin;
-    spin.moment = scale((k * im).expand(), model::motor_axis_in_parent(joint));
-    for (size_t j = i; j-- > 0;) {
-      accumulate(j, i, algebra.dot(chain.axis[j], spin));
-      if (j > 0) spin = algebra.force_to_parent(chain.transform[j], spin);
-    }
-  }
+  joint_space_inertia_terms(algebra, chain, composite,
+                            [&](std::size_t j, std::size_t i, const ex& term, InertiaTerm) {
+                              b[j * n + i] = (b[j * n + i] + term).expand();
+                              return true;
+                            });
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i; j < n; ++j) {
       b[i * n + j] = program.define(b[i * n + j]);

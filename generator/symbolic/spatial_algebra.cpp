@@ -33,6 +33,16 @@ ForceVector SpatialAlgebra::force_to_parent(const ExactTransform& a, const Force
   return r;
 }
 
+SpatialInertia SpatialAlgebra::moments_to_parent(const ExactTransform& a,
+                                                 const SpatialInertia& body) const {
+  // h' = E h + m p.
+  SpatialInertia r;
+  r.mass = body.mass;
+  const ExVec3 c = vec(model::multiply(a.rotation, body.first_moment));
+  r.first_moment = vec(symbolic::add(c, symbolic::scale(body.mass, a.translation)));
+  return r;
+}
+
 SpatialInertia SpatialAlgebra::inertia_to_parent(const ExactTransform& a,
                                                  const SpatialInertia& body) const {
   // h' = E h + m p;  I' = E I E^T + m S(p)^T S(p) + 2 (p.c) 1 - p c^T - c p^T with c = E h.

@@ -47,6 +47,8 @@ class SpatialAlgebra {
   ForceVector force_to_parent(const ExactTransform& a, const ForceVector& f) const;
   /// Body inertia given in frame i, returned in frame i-1.
   SpatialInertia inertia_to_parent(const ExactTransform& a, const SpatialInertia& body) const;
+  /// The same for the mass and first moment only (the tensor is left zero).
+  SpatialInertia moments_to_parent(const ExactTransform& a, const SpatialInertia& body) const;
 
   MotionVector add(const MotionVector& a, const MotionVector& b) const;
   ForceVector add(const ForceVector& a, const ForceVector& b) const;
