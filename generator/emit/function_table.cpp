@@ -72,7 +72,7 @@ Formulations mass_matrix(EmitContext& c) {
   const std::size_t budget =
       static_cast<std::size_t>(kExpandedTermsPerRecursiveOp * recursive_cost);
   const symbolic::JointSpaceDynamics& dynamics = d.closed_forms();
-  if (expanded_coriolis(d) ? dynamics.derive_inertia() : dynamics.derive_inertia(budget)) {
+  if (expanded_coriolis(d) ? d.closed_form_inertia() : d.closed_form_inertia(budget)) {
     std::vector<ex> b;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) b.push_back(dynamics.inertia(i, j));

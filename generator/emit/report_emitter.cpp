@@ -263,8 +263,8 @@ std::string generate_report(symbolic::Derivation& derivation, const ReportOption
   out += writer.singularities(symbolic::square_jacobian_determinant(robot, symbols), n);
   done("report: singularities");
 
+  derivation.closed_form_inertia();  // the report shows B in closed form, whatever its size
   const symbolic::JointSpaceDynamics& dynamics = derivation.closed_forms();
-  dynamics.derive_inertia();  // the report shows B in closed form, whatever its size
   std::vector<Entry> b, c, g;
   for (int r = 0; r < n; ++r)
     for (int k = 0; k < n; ++k)

@@ -85,6 +85,19 @@ const JointSpaceDynamics& Derivation::closed_forms() {
               [&] { return JointSpaceDynamics(robot_, symbols_, parameters_); });
 }
 
+bool Derivation::closed_form_inertia(std::optional<std::size_t> max_terms) {
+  const JointSpaceDynamics& dynamics = closed_forms();
+  if (dynamics.has_inertia()) return dynamics.derive_inertia(max_terms);
+  const auto start = std::chrono::steady_clock::now();
+  const bool derived = dynamics.derive_inertia(max_terms);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  seconds_derived_ += seconds;
+  if (observer_)
+    observer_(derived ? "derive closed-form B" : "derive closed-form B (past the budget)", seconds);
+  return derived;
+}
+
 const StraightLineProgram& Derivation::composite_rigid_body() {
   return once(composite_rigid_body_, "composite-rigid-body B", [&] {
     return program_of([&](StraightLineProgram& p) {

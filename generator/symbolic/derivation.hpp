@@ -65,6 +65,9 @@ class Derivation {
 
   /// The closed forms (Sec. 7.1): g and U at once, B and C on demand (JointSpaceDynamics).
   const JointSpaceDynamics& closed_forms();
+  /// Derives B in closed form unless it grows past `max_terms` terms
+  /// (JointSpaceDynamics::derive_inertia); returns whether it is available within them.
+  bool closed_form_inertia(std::optional<std::size_t> max_terms = std::nullopt);
 
   // Recursive formulations (recursive_dynamics.hpp).
   /// Outputs B(q), n x n row-major.
