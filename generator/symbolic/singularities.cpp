@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <sstream>
+#include <string>
 
 #include "symbolic/kinematics.hpp"
 #include "symbolic/straight_line_program.hpp"
@@ -174,6 +177,19 @@ std::optional<JacobianDeterminant> square_jacobian_determinant(const model::Robo
     generic_point[j.c] = GiNaC::numeric(11 - i, 13);
     generic_point[j.q] = GiNaC::numeric(5 + i, 19);
   }
+  // Other symbols (lengths and parameters marked as symbols) get generic positive values too,
+  // in name order, so that the sign does not depend on GiNaC's order of the symbols.
+  std::set<std::string> names;
+  for (const ex& f : out.factors)
+    for (GiNaC::const_preorder_iterator e = f.preorder_begin(); e != f.preorder_end(); ++e)
+      if (GiNaC::is_a<GiNaC::symbol>(*e)) names.insert(GiNaC::ex_to<GiNaC::symbol>(*e).get_name());
+  std::map<std::string, GiNaC::numeric> other_values;
+  int index = 0;
+  for (const std::string& name : names) other_values.emplace(name, GiNaC::numeric(7 + index++, 23));
+  for (const ex& f : out.factors)
+    for (GiNaC::const_preorder_iterator e = f.preorder_begin(); e != f.preorder_end(); ++e)
+      if (GiNaC::is_a<GiNaC::symbol>(*e) && !generic_point.count(*e))
+        generic_point[*e] = other_values.at(GiNaC::ex_to<GiNaC::symbol>(*e).get_name());
   for (ex& f : out.factors) {
     const ex at = GiNaC::evalf(f.subs(generic_point));
     if (GiNaC::is_a<GiNaC::numeric>(at) && GiNaC::ex_to<GiNaC::numeric>(at).is_negative()) {
