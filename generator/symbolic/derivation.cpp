@@ -1,6 +1,7 @@
 #include "symbolic/derivation.hpp"
 
 #include <chrono>
+#include <utility>
 #include <vector>
 
 #include "symbolic/kinematics.hpp"
@@ -26,6 +27,14 @@ std::vector<ex> joint_rates(const SymbolTable& symbols, bool accelerations) {
   for (int i = 0; i < symbols.dof(); ++i)
     v.push_back(accelerations ? ex(symbols.joint(i).qdd) : ex(symbols.joint(i).qd));
   return v;
+}
+
+/// qd and qdd of `motion`: the joint symbols, or zeros.
+std::pair<std::vector<ex>, std::vector<ex>> joint_motion_rates(const SymbolTable& symbols,
+                                                               JointMotion motion) {
+  const std::vector<ex> zero(static_cast<size_t>(symbols.dof()), ex(0));
+  return {motion == JointMotion::kAtRest ? zero : joint_rates(symbols, false),
+          motion == JointMotion::kGeneral ? joint_rates(symbols, true) : zero};
 }
 
 const char* motion_name(JointMotion motion) {
@@ -120,10 +129,10 @@ const StraightLineProgram& Derivation::newton_euler(NewtonEulerForm form, JointM
       std::string(form == NewtonEulerForm::kLinkFrame ? "link-frame" : "spatial") +
       " Newton-Euler, " + motion_name(motion) + (gravity ? "" : ", no gravity");
   return once(newton_euler_[{form, motion, gravity}], step, [&] {
-    const std::vector<ex> zero(static_cast<size_t>(dof()), ex(0));
-    const std::vector<ex> qd = motion == JointMotion::kAtRest ? zero : joint_rates(symbols_, false);
-    const std::vector<ex> qdd =
-        motion == JointMotion::kGeneral ? joint_rates(symbols_, true) : zero;
+    // Not a structured binding: C++17 lambdas cannot capture one.
+    const std::pair<std::vector<ex>, std::vector<ex>> rates = joint_motion_rates(symbols_, motion);
+    const std::vector<ex>& qd = rates.first;
+    const std::vector<ex>& qdd = rates.second;
     return program_of([&](StraightLineProgram& p) {
       return form == NewtonEulerForm::kLinkFrame
                  ? newton_euler_classical(p, robot_, symbols_, parameters_, qd, qdd, gravity)
@@ -136,10 +145,10 @@ const StraightLineProgram& Derivation::newton_euler_with_composite_gravity(Joint
   const std::string step = std::string("link-frame Newton-Euler, ") + motion_name(motion) +
                            ", + composite first moments";
   return once(newton_euler_with_composite_gravity_[motion], step, [&] {
-    const std::vector<ex> zero(static_cast<size_t>(dof()), ex(0));
-    const std::vector<ex> qd = motion == JointMotion::kAtRest ? zero : joint_rates(symbols_, false);
-    const std::vector<ex> qdd =
-        motion == JointMotion::kGeneral ? joint_rates(symbols_, true) : zero;
+    // Not a structured binding: C++17 lambdas cannot capture one.
+    const std::pair<std::vector<ex>, std::vector<ex>> rates = joint_motion_rates(symbols_, motion);
+    const std::vector<ex>& qd = rates.first;
+    const std::vector<ex>& qdd = rates.second;
     return program_of([&](StraightLineProgram& p) {
       const std::vector<ex> moving =
           newton_euler_classical(p, robot_, symbols_, parameters_, qd, qdd, false);
