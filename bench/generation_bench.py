@@ -57,7 +57,11 @@ def run_dyngen(dyngen, robot, out_dir, flags=()):
             continue
         s = STAGE.match(line)
         if s and not s.group(1).startswith("total"):
-            stages[s.group(1).strip()] = float(s.group(2))
+            # One line per derived program ("derive ...") and per emitted function ("emit ..."):
+            # summed per kind, so that the table stays one line per robot.
+            name = s.group(1).strip().split(" ")[0]
+            name = name if name in ("derive", "emit") else s.group(1).strip()
+            stages[name] = stages.get(name, 0.0) + float(s.group(2))
     return wall, stages, functions, result.stdout.strip()
 
 

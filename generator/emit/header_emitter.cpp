@@ -389,7 +389,11 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
       {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},
       {"functions", functions},
   };
+  const auto start = std::chrono::steady_clock::now();
   out.text = render_template(options.template_directory, "model.hpp.in", values);
+  if (on_stage)
+    on_stage("render",
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return out;
 }
 
