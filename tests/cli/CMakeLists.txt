@@ -77,3 +77,6 @@ foreach(case IN ITEMS vendor_kinova kinematics_only rounded_alpha chain_options 
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/hostile_${case}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_hostile_input.cmake)
 endforeach()
+
+# All in the fast tier (tests/CMakeLists.txt).
+dyngen_label_tests(fast)

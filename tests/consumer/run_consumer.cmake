@@ -1,7 +1,8 @@
 # Builds and runs the consumer project (this folder) as a user would, one MODE per CTest test:
 #   package      installs the dyngen build (DYNGEN_BUILD_DIR) into a temporary prefix, then
 #                configures the consumer with find_package(dyngen CONFIG) against it
-#   subdirectory the consumer add_subdirectory()s dyngen's sources (DYNGEN_SOURCE_DIR)
+#   subdirectory the consumer add_subdirectory()s dyngen's sources (DYNGEN_SOURCE_DIR),
+#                configured without a build type, and builds its own targets
 #   touch        (after package) touching robot/arm.yaml regenerates both models and rebuilds
 #                exactly the targets that include them, not `unrelated`
 #   bad_usage    (after package) wrong dyngen_add_model calls fail at configure time with a
@@ -137,7 +138,10 @@ endif()
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 file(COPY ${CMAKE_CURRENT_LIST_DIR}/ DESTINATION ${source} PATTERN run_consumer.cmake EXCLUDE)
-set(configure ${CMAKE_COMMAND} -S ${source} -B ${build} -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release)
+set(configure ${CMAKE_COMMAND} -S ${source} -B ${build} -G ${GENERATOR})
+# What a plain `cmake --build` makes, or in subdirectory mode the consumer's own targets (which
+# pull in the generator and the runtime they need).
+set(build_targets)
 if(MODE STREQUAL "package")
   if(NOT DEFINED DYNGEN_BUILD_DIR)
     message(FATAL_ERROR "package: -DDYNGEN_BUILD_DIR=... is required")
@@ -150,14 +154,21 @@ if(MODE STREQUAL "package")
     endif()
   endforeach()
   # Only the prefix: the consumer must not see dyngen's build or source tree.
-  list(APPEND configure -DDYNGEN_CONSUMER_MODE=package -DCMAKE_PREFIX_PATH=${prefix})
+  list(APPEND configure -DCMAKE_BUILD_TYPE=Release -DDYNGEN_CONSUMER_MODE=package
+       -DCMAKE_PREFIX_PATH=${prefix})
 elseif(MODE STREQUAL "subdirectory")
-  list(APPEND configure -DDYNGEN_CONSUMER_MODE=subdirectory -DDYNGEN_SOURCE_DIR=${DYNGEN_SOURCE_DIR})
+  # The generator is compiled again here, as part of the consumer. A project that sets no build
+  # type is a real configuration (dyngen must not impose Release on it: see the top-level
+  # CMakeLists.txt) and compiles it without flags, several times faster than at Release's -O3,
+  # which the package test covers already.
+  list(APPEND configure -DCMAKE_BUILD_TYPE= -DDYNGEN_CONSUMER_MODE=subdirectory
+       -DDYNGEN_SOURCE_DIR=${DYNGEN_SOURCE_DIR})
+  set(build_targets --target check_model check_compiled)
 else()
   message(FATAL_ERROR "run_consumer.cmake: unknown MODE ${MODE}")
 endif()
 run(COMMAND ${configure})
-run(COMMAND ${CMAKE_COMMAND} --build ${build} OUTPUT out)
+run(COMMAND ${CMAKE_COMMAND} --build ${build} ${build_targets} OUTPUT out)
 # The model is generated under the consumer's binary dir, never into its sources.
 foreach(header ${build}/dyngen/arm_model/arm.hpp ${build}/dyngen/arm_model/arm_eigen.hpp
                ${build}/dyngen/arm_compiled/arm_compiled_instances.hpp)

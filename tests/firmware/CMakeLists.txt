@@ -8,6 +8,8 @@
 #   qemu_accuracy  float on emulated ARM against double on the host, per function
 # and firmware.report, which gathers the tables into firmware_report.md in this build directory.
 #
+# All of them are in the test tier `integration` (and labelled `firmware`).
+#
 # Everything runs at test time with the cross tools, on nothing but the headers: no target of the
 # project is needed, so this directory also works alone (add_subdirectory it from a project of
 # its own, with DYNGEN_FIRMWARE_HEADER_DIR pointing at the headers). Tools that are missing skip
@@ -83,7 +85,7 @@ foreach(header IN LISTS DYNGEN_FIRMWARE_HEADERS)
 
   set_tests_properties(firmware.m4_compile.${robot} firmware.m4_symbols.${robot}
                        firmware.m4_size.${robot} firmware.qemu_accuracy.${robot} PROPERTIES
-    SKIP_REGULAR_EXPRESSION "${skip_marker}" LABELS firmware)
+    SKIP_REGULAR_EXPRESSION "${skip_marker}" LABELS "firmware;integration")
 endforeach()
 
 # The tables of all robots in one file, after the tests that write them (DEPENDS orders without
@@ -96,4 +98,4 @@ add_test(NAME firmware.report
 list(TRANSFORM robots PREPEND firmware.m4_size. OUTPUT_VARIABLE size_tests)
 list(TRANSFORM robots PREPEND firmware.qemu_accuracy. OUTPUT_VARIABLE accuracy_tests)
 set_tests_properties(firmware.report PROPERTIES DEPENDS "${size_tests};${accuracy_tests}"
-                     LABELS firmware)
+                     LABELS "firmware;integration")

@@ -23,7 +23,7 @@ if(DYNGEN_FUZZ)
   # The readers must be instrumented too, or the fuzzer sees the coverage of its own few lines.
   if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*fuzzer-no-link")
     message(WARNING "DYNGEN_FUZZ=ON without -fsanitize=fuzzer-no-link (and address,undefined) in "
-                    "CMAKE_CXX_FLAGS: dyngen_core is not instrumented and the fuzzers run blind. "
+                    "CMAKE_CXX_FLAGS: dyngen_model is not instrumented and the fuzzers run blind. "
                     "scripts/fuzz.sh sets the flags.")
   endif()
 endif()
@@ -40,7 +40,7 @@ foreach(target IN ITEMS yaml urdf overlay)
 
   add_executable(fuzz_regressions_${target} ${source} run_corpus.cpp)
   target_include_directories(fuzz_regressions_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(fuzz_regressions_${target} PRIVATE dyngen_core dyngen_warnings)
+  target_link_libraries(fuzz_regressions_${target} PRIVATE dyngen_model dyngen_warnings)
   add_test(NAME fuzz.regressions.${target}
     COMMAND fuzz_regressions_${target} ${DYNGEN_FUZZ_REGRESSIONS}/${target}
             ${DYNGEN_FUZZ_SEEDS_${target}})
@@ -52,6 +52,6 @@ foreach(target IN ITEMS yaml urdf overlay)
     target_include_directories(${target}_reader_fuzzer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(${target}_reader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${target}_reader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${target}_reader_fuzzer PRIVATE dyngen_core dyngen_warnings)
+    target_link_libraries(${target}_reader_fuzzer PRIVATE dyngen_model dyngen_warnings)
   endif()
 endforeach()

@@ -12,3 +12,11 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${robot}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
 endforeach()
+
+# Nothing in generated/ that no robot produces (a renamed or removed robot's files).
+add_test(NAME golden.no_orphans
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_orphans.cmake)
+
+# All in the fast tier (tests/CMakeLists.txt).
+dyngen_label_tests(fast)

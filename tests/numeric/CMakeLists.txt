@@ -3,12 +3,32 @@
 file(GLOB DYNGEN_SAMPLE_ROBOTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
 file(GLOB DYNGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
 
+# The checks are compiled once, against the model-independent description of a generated model in
+# support/model_under_test.hpp (function pointers, sizes, limits, which optional functions exist);
+# each robot variant adds only model_under_test.cpp, which fills that description from its header.
+# OBJECT libraries: their objects are linked into every variant's executable whole, so that the
+# tests they register statically are all there (a static library would drop them).
+add_library(dyngen_numeric_checks OBJECT generated_model_test.cpp)
+add_library(dyngen_identification_checks OBJECT identification_test.cpp)
+foreach(checks IN ITEMS dyngen_numeric_checks dyngen_identification_checks)
+  target_link_libraries(${checks} PUBLIC dyngen_test_support GTest::gtest_main
+                        PRIVATE dyngen_warnings)
+endforeach()
+
 # Each robot twice: with numeric parameters (the default) and with --symbolic-params
 # --christoffel, whose functions read the parameter vector from an argument; the same checks run
 # on both, and the second variant's extra functions have their own.
+#
+# Per variant, the header is compiled once: header_compile_check<variant>_<robot> builds it
+# warning-free as C++11 under the contract's strictest host flags and holds the explicit
+# instantiations (dyngen --instantiate double,float) that everything else links;
+# dyngen_model<variant>_<robot> adds the description (model_under_test.cpp, which sees the header
+# through the extern templates of <robot>_instances.hpp). The _urdf variant's library is also the
+# model of the peer cross-checks (tests/peers).
 function(dyngen_numeric_tests robot robot_file variant)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated${variant})
   set(header ${dir}/${robot}.hpp)
+  set(instances ${dir}/${robot}_instances.hpp ${dir}/${robot}_instances.cpp)
   set(flags)
   set(defines)
   if(variant STREQUAL "_params")
@@ -35,47 +55,56 @@ function(dyngen_numeric_tests robot robot_file variant)
   if(variant_text)
     set(variant_text "(${variant_text}) ")
   endif()
+  # --instantiate changes nothing in <robot>.hpp; it only adds the two instance files.
   add_custom_command(
-    OUTPUT ${header} ${eigen_header}
+    OUTPUT ${header} ${eigen_header} ${instances}
     COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${dir} --quiet ${flags}
+            --instantiate double,float
     DEPENDS dyngen ${robot_file} ${overlay} ${DYNGEN_TEMPLATE_FILES}
     COMMENT "dyngen: generating ${variant_text}${robot}.hpp"
     VERBATIM)
-  set(test test_generated${variant}_${robot})
-  add_executable(${test} generated_model_test.cpp ${header})
-  target_include_directories(${test} PRIVATE ${dir})
-  target_compile_definitions(${test} PRIVATE
-    DYNGEN_MODEL_HEADER="${robot}.hpp"
+  # Included by header_compile_check.cpp, not compiled on its own.
+  set_source_files_properties(${dir}/${robot}_instances.cpp PROPERTIES HEADER_FILE_ONLY ON)
+
+  # The generated code must build warning-free as C++11 under the contract's host flags. Its own
+  # -O2 comes after the tests' -O1 (tests/CMakeLists.txt) and wins.
+  set(check header_compile_check${variant}_${robot})
+  add_library(${check} OBJECT header_compile_check.cpp ${header} ${instances})
+  target_include_directories(${check} PRIVATE ${dir})
+  target_compile_definitions(${check} PRIVATE
+    DYNGEN_MODEL_HEADER="${robot}.hpp" DYNGEN_MODEL_INSTANCES_SOURCE="${robot}_instances.cpp"
+    DYNGEN_MODEL_NAMESPACE=${robot} ${defines})
+  set_target_properties(${check} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
+  target_compile_options(${check} PRIVATE -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror)
+
+  # The model as the checks see it: a static library, linked by its one entry point
+  # dyngen_test::model_under_test(), which pulls in the instantiations.
+  set(model dyngen_model${variant}_${robot})
+  add_library(${model} STATIC model_under_test.cpp $<TARGET_OBJECTS:${check}> ${header}
+                              ${instances} ${eigen_header})
+  target_include_directories(${model} PRIVATE ${dir} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${model} PRIVATE
+    DYNGEN_MODEL_INSTANCES_HEADER="${robot}_instances.hpp"
     DYNGEN_MODEL_NAMESPACE=${robot}
     DYNGEN_ROBOT_FILE="${robot_file}" ${defines})
-  target_link_libraries(${test} PRIVATE dyngen_test_support GTest::gtest_main)
+  target_link_libraries(${model} PUBLIC Eigen3::Eigen PRIVATE dyngen_runtime dyngen_warnings)
+
   string(REPLACE "_" "" prefix_variant "${variant}")
   if(prefix_variant)
     set(prefix_variant ".${prefix_variant}")
   endif()
-  gtest_discover_tests(${test} TEST_PREFIX "${robot}${prefix_variant}." DISCOVERY_TIMEOUT 60)
-
-  # The generated code must build warning-free as C++11 under the contract's host flags.
-  set(check header_compile_check${variant}_${robot})
-  add_library(${check} OBJECT header_compile_check.cpp ${header})
-  target_include_directories(${check} PRIVATE ${dir})
-  target_compile_definitions(${check} PRIVATE
-    DYNGEN_MODEL_HEADER="${robot}.hpp" DYNGEN_MODEL_NAMESPACE=${robot} ${defines})
-  set_target_properties(${check} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
-  target_compile_options(${check} PRIVATE -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror)
-  add_dependencies(${test} ${check})
+  set(test test_generated${variant}_${robot})
+  add_executable(${test})
+  target_link_libraries(${test} PRIVATE dyngen_numeric_checks ${model})
+  gtest_discover_tests(${test} TEST_PREFIX "${robot}${prefix_variant}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS fast)
 
   if(NOT variant STREQUAL "_params")
     set(identification test_identification${variant}_${robot})
-    add_executable(${identification} identification_test.cpp ${header})
-    target_include_directories(${identification} PRIVATE ${dir})
-    target_compile_definitions(${identification} PRIVATE
-      DYNGEN_MODEL_HEADER="${robot}.hpp"
-      DYNGEN_MODEL_NAMESPACE=${robot}
-      DYNGEN_ROBOT_FILE="${robot_file}" ${defines})
-    target_link_libraries(${identification} PRIVATE dyngen_test_support GTest::gtest_main)
+    add_executable(${identification})
+    target_link_libraries(${identification} PRIVATE dyngen_identification_checks ${model})
     gtest_discover_tests(${identification} TEST_PREFIX "${robot}${prefix_variant}."
-                         DISCOVERY_TIMEOUT 60)
+                         DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fast)
   endif()
 endfunction()
 

@@ -1,38 +1,35 @@
 // Every generated function of one robot against the runtime's numeric Newton-Euler checker, plus
-// the structural properties of the model. Compiled once per robot in robots/ (see CMakeLists.txt).
+// the structural properties of the model. Compiled once, against the model-independent description
+// of support/model_under_test.hpp; each robot variant links it with its own model_under_test.cpp
+// (see CMakeLists.txt). The checks of functions only some variants have (--symbolic-params,
+// --christoffel, --eigen) are registered only for those variants.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 #include <random>
+#include <vector>
 
-#include DYNGEN_MODEL_HEADER
-#ifdef DYNGEN_EIGEN_HEADER
-#include DYNGEN_EIGEN_HEADER
-#endif
 #include "dyngen/kinematics.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
 #include "model/robot_loader.hpp"
 #include "support/chain_from_model.hpp"
-
-#ifndef DYNGEN_OVERLAY_FILE
-#define DYNGEN_OVERLAY_FILE ""  // the robot file alone
-#endif
-
-namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
+#include "support/model_under_test.hpp"
 
 namespace {
 
-constexpr int kDof = model::Traits::kDof;
+const dyngen_test::ModelUnderTest& model() { return dyngen_test::model_under_test(); }
+
 constexpr int kStates = 100;
 constexpr double kRelativeTolerance = 1e-10;
 
-using Vector = Eigen::Matrix<double, kDof, 1>;
-using Matrix = Eigen::Matrix<double, kDof, kDof, Eigen::RowMajor>;
-using Jacobian = Eigen::Matrix<double, 6, kDof, Eigen::RowMajor>;
+// Runtime-sized, in the layouts of the generated arrays (row-major matrices).
+using Vector = Eigen::VectorXd;
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>;
 using Pose = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
 
 /// |a - b| <= tol * |b| in the max norm over the whole quantity (absolute 1e-12 when b is 0).
@@ -51,44 +48,89 @@ template <class A, class B>
 class GeneratedModel : public ::testing::Test {
  protected:
   GeneratedModel()
-      : chain_(dyngen::chain_from_model(
-            dyngen::model::load_robot(DYNGEN_ROBOT_FILE, {}, {}, DYNGEN_OVERLAY_FILE))) {}
+      : n_(model().dof),
+        chain_(dyngen::chain_from_model(
+            dyngen::model::load_robot(model().robot_file, {}, {}, model().overlay_file))) {}
 
   /// A random state inside the position limits where they exist.
   void random_state(Vector& q, Vector& qd, Vector& qdd) {
+    q.resize(n_);
+    qd.resize(n_);
+    qdd.resize(n_);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    for (int i = 0; i < kDof; ++i) {
-      const bool revolute = model::kJointTypes[i] == 'R';
+    for (int i = 0; i < n_; ++i) {
+      const bool revolute = model().joint_types[i] == 'R';
       double lo = revolute ? -3.1 : -0.5, hi = revolute ? 3.1 : 0.5;
-      if (model::kPositionLower[i] > lo) lo = model::kPositionLower[i];
-      if (model::kPositionUpper[i] < hi) hi = model::kPositionUpper[i];
+      if (model().position_lower[i] > lo) lo = model().position_lower[i];
+      if (model().position_upper[i] < hi) hi = model().position_upper[i];
       q[i] = lo + (hi - lo) * (0.5 + 0.5 * unit(rng_));
       qd[i] = 2.0 * unit(rng_);
       qdd[i] = 5.0 * unit(rng_);
     }
   }
 
-  static Matrix mass_matrix(const Vector& q) {
-    Matrix b;
-    model::mass_matrix(q.data(), b.data());
+  // The generated functions with Eigen results of the model's size.
+  Vector vector() const { return Vector(n_); }
+  Matrix matrix() const { return Matrix(n_, n_); }
+  Jacobian jacobian_matrix() const { return Jacobian(6, n_); }
+
+  Matrix mass_matrix(const Vector& q) const {
+    Matrix b = matrix();
+    model().mass_matrix(q.data(), b.data());
     return b;
   }
 
   static Pose pose(const Vector& q) {
     Pose p;
-    model::forward_kinematics(q.data(), p.data());
+    model().forward_kinematics(q.data(), p.data());
     return p;
   }
 
+  Jacobian jacobian(const Vector& q) const {
+    Jacobian j = jacobian_matrix();
+    model().jacobian(q.data(), j.data());
+    return j;
+  }
+
+  Matrix coriolis_matrix(const Vector& q, const Vector& qd) const {
+    Matrix c = matrix();
+    model().coriolis_matrix(q.data(), qd.data(), c.data());
+    return c;
+  }
+
+  Vector gravity(const Vector& q) const {
+    Vector g = vector();
+    model().gravity(q.data(), g.data());
+    return g;
+  }
+
+  Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) const {
+    Vector tau = vector();
+    model().inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    return tau;
+  }
+
+  const int n_;
   dyngen::Chain chain_;
   std::mt19937 rng_{20261213};
 };
 
+/// Registers GeneratedModel.<name> (a subclass with the test's body) where `available`: the
+/// checks of the functions a variant's header has, the set each variant's own copy of this file
+/// compiled with #ifdef before it was compiled once.
+template <class Test>
+bool register_if(bool available, const char* name, int line) {
+  if (available)
+    ::testing::RegisterTest("GeneratedModel", name, nullptr, nullptr, __FILE__, line,
+                            []() -> GeneratedModel* { return new Test; });
+  return available;
+}
+
 TEST_F(GeneratedModel, InverseDynamicsMatchesNewtonEuler) {
   for (int s = 0; s < kStates; ++s) {
-    Vector q, qd, qdd, tau;
+    Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    const Vector tau = inverse_dynamics(q, qd, qdd);
     EXPECT_TRUE(close(tau, dyngen::inverse_dynamics(chain_, q, qd, qdd))) << "state " << s;
   }
 }
@@ -104,11 +146,10 @@ TEST_F(GeneratedModel, MassMatrixMatchesNewtonEulerColumns) {
 
 TEST_F(GeneratedModel, CoriolisAndGravityMatchNewtonEulerWithZeroAcceleration) {
   for (int s = 0; s < kStates; ++s) {
-    Vector q, qd, qdd, g;
+    Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    Matrix c;
-    model::coriolis_matrix(q.data(), qd.data(), c.data());
-    model::gravity(q.data(), g.data());
+    const Matrix c = coriolis_matrix(q, qd);
+    const Vector g = gravity(q);
     const Vector cqd_g = c * qd + g;
     EXPECT_TRUE(close(cqd_g, dyngen::nonlinear_effects(chain_, q, qd))) << "state " << s;
     EXPECT_TRUE(close(g, dyngen::gravity_torque(chain_, q))) << "state " << s;
@@ -119,118 +160,132 @@ TEST_F(GeneratedModel, CoriolisAndGravityMatchNewtonEulerWithZeroAcceleration) {
 // in one pass, against Newton-Euler and the friction of the chain.
 TEST_F(GeneratedModel, CoriolisVectorAndNonlinearEffectsMatchNewtonEuler) {
   for (int s = 0; s < kStates; ++s) {
-    Vector q, qd, qdd, c, g, h, h_fused;
+    Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    model::coriolis_vector(q.data(), qd.data(), c.data());
-    model::gravity(q.data(), g.data());
+    Vector c = vector(), h = vector(), h_fused = vector();
+    model().coriolis_vector(q.data(), qd.data(), c.data());
+    const Vector g = gravity(q);
     EXPECT_TRUE(close(Vector(c + g), dyngen::nonlinear_effects(chain_, q, qd))) << "state " << s;
     const Vector expected_h =
         dyngen::nonlinear_effects(chain_, q, qd) + dyngen::friction_torque(chain_, qd);
-    model::nonlinear_effects(q.data(), qd.data(), h.data());
+    model().nonlinear_effects(q.data(), qd.data(), h.data());
     EXPECT_TRUE(close(h, expected_h)) << "state " << s;
-    Matrix b;
-    model::mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b.data(), h_fused.data());
+    Matrix b = matrix();
+    model().mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b.data(), h_fused.data());
     EXPECT_TRUE(close(b, dyngen::mass_matrix(chain_, q))) << "state " << s;
     EXPECT_TRUE(close(h_fused, expected_h)) << "state " << s;
     // tau = B qdd + h is inverse_dynamics.
-    Vector tau;
-    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    const Vector tau = inverse_dynamics(q, qd, qdd);
     EXPECT_TRUE(close(Vector(b * qdd + h_fused), tau)) << "state " << s;
   }
 }
 
 // The header's struct Model and the runtime's ChainModel give the runtime's generic algorithms
 // (dyngen/model.hpp) the same model: one through the closed forms, one through Newton-Euler.
+// model_under_test.cpp instantiates the generic helpers over the struct at its fixed size (and
+// asserts Model::kDof); here are their results.
 TEST_F(GeneratedModel, ModelStructAgreesWithChainModel) {
-  const model::Model generated;
+  const dyngen_test::ModelStruct& generated = model().model_struct;
   const dyngen::ChainModel numeric(chain_);
-  static_assert(model::Model::kDof == kDof, "Model::kDof is the robot's");
-  ASSERT_EQ(numeric.dof(), kDof);
-  for (int i = 0; i < kDof; ++i) {
+  ASSERT_EQ(numeric.dof(), n_);
+  for (int i = 0; i < n_; ++i) {
     EXPECT_EQ(generated.is_prismatic(i), numeric.is_prismatic(i));
-    EXPECT_EQ(generated.position_lower(i), model::kPositionLower[i]);
-    EXPECT_EQ(generated.effort_limit(i), model::kEffortLimit[i]);
+    EXPECT_EQ(generated.position_lower(i), model().position_lower[i]);
+    EXPECT_EQ(generated.effort_limit(i), model().effort_limit[i]);
   }
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
     const Eigen::VectorXd qx = q, qdx = qd, qddx = qdd;
-    EXPECT_TRUE(close(dyngen::mass_matrix(generated, q), dyngen::mass_matrix(numeric, qx)));
-    EXPECT_TRUE(close(dyngen::nonlinear_effects(generated, q, qd),
-                      dyngen::nonlinear_effects(numeric, qx, qdx)));
-    EXPECT_TRUE(close(dyngen::coriolis_vector(generated, q, qd),
-                      dyngen::coriolis_vector(numeric, qx, qdx)));
-    EXPECT_TRUE(close(dyngen::gravity(generated, q), dyngen::gravity(numeric, qx)));
-    EXPECT_TRUE(close(dyngen::friction(generated, qd), dyngen::friction(numeric, qdx)));
-    EXPECT_TRUE(close(dyngen::inverse_dynamics(generated, q, qd, qdd),
-                      dyngen::inverse_dynamics(numeric, qx, qdx, qddx)));
-    EXPECT_TRUE(close(dyngen::jacobian(generated, q), dyngen::jacobian(numeric, qx)));
+    Matrix b = matrix();
+    generated.mass_matrix(q.data(), b.data());
+    EXPECT_TRUE(close(b, dyngen::mass_matrix(numeric, qx)));
+    Vector h = vector(), c = vector(), g = vector(), f = vector(), tau = vector();
+    generated.nonlinear_effects(q.data(), qd.data(), h.data());
+    EXPECT_TRUE(close(h, dyngen::nonlinear_effects(numeric, qx, qdx)));
+    generated.coriolis_vector(q.data(), qd.data(), c.data());
+    EXPECT_TRUE(close(c, dyngen::coriolis_vector(numeric, qx, qdx)));
+    generated.gravity(q.data(), g.data());
+    EXPECT_TRUE(close(g, dyngen::gravity(numeric, qx)));
+    generated.friction(qd.data(), f.data());
+    EXPECT_TRUE(close(f, dyngen::friction(numeric, qdx)));
+    generated.inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_TRUE(close(tau, dyngen::inverse_dynamics(numeric, qx, qdx, qddx)));
+    Jacobian j = jacobian_matrix();
+    generated.jacobian(q.data(), j.data());
+    EXPECT_TRUE(close(j, dyngen::jacobian(numeric, qx)));
     // ChainModel's Jdot qd comes from the Newton-Euler forward recursion, exactly.
-    EXPECT_TRUE(close(dyngen::jacobian_dot_qd(generated, q, qd),
-                      dyngen::jacobian_dot_qd(numeric, qx, qdx)));
-    EXPECT_TRUE(
-        close(dyngen::tool_pose(generated, q).matrix(), dyngen::tool_pose(numeric, qx).matrix()));
-    const Eigen::Matrix<double, 1, 1> energy{dyngen::total_energy(generated, q, qd)},
+    Eigen::Matrix<double, 6, 1> jdot_qd;
+    generated.jacobian_dot_qd(q.data(), qd.data(), jdot_qd.data());
+    EXPECT_TRUE(close(jdot_qd, dyngen::jacobian_dot_qd(numeric, qx, qdx)));
+    Pose tool;
+    generated.tool_pose(q.data(), tool.data());
+    EXPECT_TRUE(close(tool, dyngen::tool_pose(numeric, qx).matrix()));
+    const Eigen::Matrix<double, 1, 1> energy{generated.total_energy(q.data(), qd.data())},
         expected_energy{dyngen::total_energy(numeric, qx, qdx)};
     EXPECT_TRUE(close(energy, expected_energy));
   }
 }
 
-#ifdef DYNGEN_EIGEN_HEADER
 // The Eigen adaptor returns exactly what the array functions write (same code, no copy in
-// between), in fixed-size types.
-TEST_F(GeneratedModel, EigenAdaptorMatchesArrayFunctions) {
-  namespace eigen = model::eigen;
+// between), in fixed-size types (their sizes are asserted in model_under_test.cpp). Both call the
+// one instantiation of each function (header_compile_check.cpp), so equality is exact.
+class EigenAdaptorMatchesArrayFunctions : public GeneratedModel {
+  void TestBody() override;
+};
+const bool kEigenAdaptorTest = register_if<EigenAdaptorMatchesArrayFunctions>(
+    model().eigen != nullptr, "EigenAdaptorMatchesArrayFunctions", __LINE__);
+
+void EigenAdaptorMatchesArrayFunctions::TestBody() {
+  const dyngen_test::EigenAdaptor& eigen = *model().eigen;
   for (int s = 0; s < 10; ++s) {
-    eigen::JointVector<double> q, qd, qdd;
-    Vector vq, vqd, vqdd;
-    random_state(vq, vqd, vqdd);
-    q = vq;
-    qd = vqd;
-    qdd = vqdd;
-    Vector tau, c, h, g;
-    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
-    EXPECT_EQ(eigen::inverse_dynamics(q, qd, qdd), tau);
-    model::coriolis_vector(q.data(), qd.data(), c.data());
-    EXPECT_EQ(eigen::coriolis_vector(q, qd), c);
-    model::gravity(q.data(), g.data());
-    EXPECT_EQ(eigen::gravity(q), g);
-    const eigen::Matrix<double, kDof, kDof> b = eigen::mass_matrix(q);
-    EXPECT_EQ(Matrix(b), mass_matrix(vq));
-    eigen::Matrix<double, kDof, kDof> b2;
-    eigen::JointVector<double> h2;
-    eigen::mass_matrix_and_nonlinear_effects(q, qd, b2, h2);
-    Matrix b3;
-    model::mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b3.data(), h.data());
-    EXPECT_EQ(Matrix(b2), b3);
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    Vector tau = vector(), c = vector(), h = vector(), g = vector(), out = vector();
+    model().inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    eigen.inverse_dynamics(q.data(), qd.data(), qdd.data(), out.data());
+    EXPECT_EQ(out, tau);
+    model().coriolis_vector(q.data(), qd.data(), c.data());
+    eigen.coriolis_vector(q.data(), qd.data(), out.data());
+    EXPECT_EQ(out, c);
+    model().gravity(q.data(), g.data());
+    eigen.gravity(q.data(), out.data());
+    EXPECT_EQ(out, g);
+    Matrix b = matrix();
+    eigen.mass_matrix(q.data(), b.data());
+    EXPECT_EQ(b, mass_matrix(q));
+    Matrix b2 = matrix(), b3 = matrix();
+    Vector h2 = vector();
+    eigen.mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b2.data(), h2.data());
+    model().mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b3.data(), h.data());
+    EXPECT_EQ(b2, b3);
     EXPECT_EQ(h2, h);
-    EXPECT_EQ(Pose(eigen::forward_kinematics(q)), pose(vq));
-    Eigen::Matrix<double, 6, kDof, Eigen::RowMajor> j;
-    model::jacobian(q.data(), j.data());
-    EXPECT_EQ(eigen::jacobian(q), j);
-    EXPECT_EQ(eigen::kinetic_energy(q, qd), model::kinetic_energy(q.data(), qd.data()));
-    const auto y = eigen::regressor(q, qd, qdd);
-    static_assert(decltype(y)::RowsAtCompileTime == kDof, "n rows");
-    static_assert(decltype(y)::ColsAtCompileTime == model::kNumStandardParams, "one per parameter");
-    const Eigen::Map<const Eigen::Matrix<double, model::kNumStandardParams, 1>> standard(
-        model::kParams);
+    Pose p;
+    eigen.forward_kinematics(q.data(), p.data());
+    EXPECT_EQ(p, pose(q));
+    Jacobian j = jacobian_matrix();
+    eigen.jacobian(q.data(), j.data());
+    EXPECT_EQ(j, jacobian(q));
+    EXPECT_EQ(eigen.kinetic_energy(q.data(), qd.data()),
+              model().kinetic_energy(q.data(), qd.data()));
+    Matrix y(n_, model().num_standard_params);
+    eigen.regressor(q.data(), qd.data(), qdd.data(), y.data());
+    const Eigen::Map<const Eigen::VectorXd> standard(model().params, model().num_standard_params);
     EXPECT_TRUE(close(Vector(y * standard), tau));
-#ifdef DYNGEN_SYMBOLIC_PARAMS
-    const Eigen::Map<const Eigen::Matrix<double, model::kNumParams, 1>> params(model::kParams);
-    EXPECT_EQ(
-        eigen::inverse_dynamics(eigen::Matrix<double, model::kNumParams, 1>(params), q, qd, qdd),
-        tau);
-#endif
+    if (eigen.inverse_dynamics_with_parameters) {  // --symbolic-params
+      eigen.inverse_dynamics_with_parameters(model().params, q.data(), qd.data(), qdd.data(),
+                                             out.data());
+      EXPECT_EQ(out, tau);
+    }
   }
 }
-#endif
 
 TEST_F(GeneratedModel, FrictionMatchesChain) {
   for (int s = 0; s < kStates; ++s) {
-    Vector q, qd, qdd, f;
+    Vector q, qd, qdd, f = vector();
     random_state(q, qd, qdd);
     if (s == 0) qd.setZero();  // Coulomb friction vanishes at rest
-    model::friction(qd.data(), f.data());
+    model().friction(qd.data(), f.data());
     EXPECT_TRUE(close(f, dyngen::friction_torque(chain_, qd))) << "state " << s;
   }
 }
@@ -241,10 +296,8 @@ TEST_F(GeneratedModel, ForwardKinematicsAndJacobianMatchChain) {
     random_state(q, qd, qdd);
     const Pose expected = dyngen::forward_kinematics(chain_, q).matrix();
     EXPECT_TRUE(close(pose(q), expected)) << "state " << s;
-    Jacobian j;
-    model::jacobian(q.data(), j.data());
     const Eigen::MatrixXd expected_j = dyngen::geometric_jacobian(chain_, q);
-    EXPECT_TRUE(close(j, expected_j)) << "state " << s;
+    EXPECT_TRUE(close(jacobian(q), expected_j)) << "state " << s;
   }
 }
 
@@ -267,8 +320,7 @@ TEST_F(GeneratedModel, BdotMinusTwoCIsSkewSymmetric) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
     const Matrix bdot = (mass_matrix(q + h * qd) - mass_matrix(q - h * qd)) / (2 * h);
-    Matrix c;
-    model::coriolis_matrix(q.data(), qd.data(), c.data());
+    const Matrix c = coriolis_matrix(q, qd);
     const Matrix n = bdot - 2 * c;
     const double scale = bdot.cwiseAbs().maxCoeff() + c.cwiseAbs().maxCoeff() + 1.0;
     EXPECT_LE((n + n.transpose()).cwiseAbs().maxCoeff(), 1e-7 * scale) << "state " << s;
@@ -282,12 +334,11 @@ TEST_F(GeneratedModel, JacobianMatchesFiniteDifferencesOfForwardKinematics) {
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    Jacobian j;
-    model::jacobian(q.data(), j.data());
+    const Jacobian j = jacobian(q);
     const Pose p = pose(q);
-    Jacobian numeric;
-    for (int k = 0; k < kDof; ++k) {
-      Vector dq = Vector::Zero();
+    Jacobian numeric = jacobian_matrix();
+    for (int k = 0; k < n_; ++k) {
+      Vector dq = Vector::Zero(n_);
       dq[k] = h;
       const Pose dp = (pose(q + dq) - pose(q - dq)) / (2 * h);
       const Eigen::Matrix3d w = dp.block<3, 3>(0, 0) * p.block<3, 3>(0, 0).transpose();
@@ -302,8 +353,8 @@ TEST_F(GeneratedModel, EnergiesMatchChain) {
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    const double t = model::kinetic_energy(q.data(), qd.data());
-    const double u = model::potential_energy(q.data());
+    const double t = model().kinetic_energy(q.data(), qd.data());
+    const double u = model().potential_energy(q.data());
     const double t_ref = dyngen::kinetic_energy(chain_, q, qd);
     const double u_ref = dyngen::potential_energy(chain_, q);
     EXPECT_NEAR(t, t_ref, kRelativeTolerance * (std::abs(t_ref) + 1.0)) << "state " << s;
@@ -317,39 +368,37 @@ TEST_F(GeneratedModel, JacobianDotQdMatchesFiniteDifferences) {
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    Jacobian plus, minus;
     const Vector qp = q + h * qd, qm = q - h * qd;
-    model::jacobian(qp.data(), plus.data());
-    model::jacobian(qm.data(), minus.data());
+    const Jacobian plus = jacobian(qp), minus = jacobian(qm);
     const Eigen::Matrix<double, 6, 1> expected = (plus - minus) / (2 * h) * qd;
     Eigen::Matrix<double, 6, 1> jdot_qd;
-    model::jacobian_dot_qd(q.data(), qd.data(), jdot_qd.data());
+    model().jacobian_dot_qd(q.data(), qd.data(), jdot_qd.data());
     EXPECT_TRUE(close(jdot_qd, expected, 1e-7)) << "state " << s;
   }
 }
 
-// The contract: the same template instantiates for float without double arithmetic.
+// The contract: the same template instantiates for float without double arithmetic (the float
+// instantiation is header_compile_check.cpp's, compiled with the contract's strict flags).
 TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
-  Vector q, qd, qdd, tau;
+  Vector q, qd, qdd;
   random_state(q, qd, qdd);
-  model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
-  const Eigen::Matrix<float, kDof, 1> qf = q.cast<float>(), qdf = qd.cast<float>(),
-                                      qddf = qdd.cast<float>();
-  Eigen::Matrix<float, kDof, 1> tauf;
-  model::inverse_dynamics(qf.data(), qdf.data(), qddf.data(), tauf.data());
+  const Vector tau = inverse_dynamics(q, qd, qdd);
+  const Eigen::VectorXf qf = q.cast<float>(), qdf = qd.cast<float>(), qddf = qdd.cast<float>();
+  Eigen::VectorXf tauf(n_);
+  model().inverse_dynamics_float(qf.data(), qdf.data(), qddf.data(), tauf.data());
   EXPECT_TRUE(close(tauf.cast<double>(), tau, 1e-3));
 }
 
 // Linearity in the parameters (Sec. 7.2.2): Y kParams = tau, with friction.
 TEST_F(GeneratedModel, RegressorTimesParametersIsInverseDynamics) {
-  constexpr int p = model::kNumStandardParams;
-  const Eigen::Map<const Eigen::Matrix<double, p, 1>> params(model::kParams);
+  const int p = model().num_standard_params;
+  const Eigen::Map<const Eigen::VectorXd> params(model().params, p);
   for (int s = 0; s < kStates; ++s) {
-    Vector q, qd, qdd, tau;
+    Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    Eigen::Matrix<double, kDof, p, Eigen::RowMajor> y;
-    model::regressor(q.data(), qd.data(), qdd.data(), y.data());
-    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    Matrix y(n_, p);
+    model().regressor(q.data(), qd.data(), qdd.data(), y.data());
+    const Vector tau = inverse_dynamics(q, qd, qdd);
     EXPECT_TRUE(close(Vector(y * params), tau)) << "state " << s;
   }
 }
@@ -357,22 +406,21 @@ TEST_F(GeneratedModel, RegressorTimesParametersIsInverseDynamics) {
 // The base parameters: Yb base_parameters(kParams) = tau; Yb has full column rank over stacked
 // random states; kNumBaseParams is the numeric rank of the stacked full regressor.
 TEST_F(GeneratedModel, BaseRegressorIsFullRankAndReproducesTorques) {
-  constexpr int p = model::kNumStandardParams, b = model::kNumBaseParams;
-  Eigen::Matrix<double, b, 1> base;
-  model::base_parameters(model::kParams, base.data());
-  const int samples = 3 * p / kDof + 10;
-  Eigen::MatrixXd stacked_y(samples * kDof, p), stacked_yb(samples * kDof, b);
+  const int p = model().num_standard_params, b = model().num_base_params;
+  Eigen::VectorXd base(b);
+  model().base_parameters(model().params, base.data());
+  const int samples = 3 * p / n_ + 10;
+  Eigen::MatrixXd stacked_y(samples * n_, p), stacked_yb(samples * n_, b);
   for (int s = 0; s < samples; ++s) {
-    Vector q, qd, qdd, tau;
+    Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    Eigen::Matrix<double, kDof, p, Eigen::RowMajor> y;
-    Eigen::Matrix<double, kDof, b, Eigen::RowMajor> yb;
-    model::regressor(q.data(), qd.data(), qdd.data(), y.data());
-    model::base_regressor(q.data(), qd.data(), qdd.data(), yb.data());
-    model::inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
+    Matrix y(n_, p), yb(n_, b);
+    model().regressor(q.data(), qd.data(), qdd.data(), y.data());
+    model().base_regressor(q.data(), qd.data(), qdd.data(), yb.data());
+    const Vector tau = inverse_dynamics(q, qd, qdd);
     EXPECT_TRUE(close(Vector(yb * base), tau)) << "state " << s;
-    stacked_y.middleRows(s * kDof, kDof) = y;
-    stacked_yb.middleRows(s * kDof, kDof) = yb;
+    stacked_y.middleRows(s * n_, n_) = y;
+    stacked_yb.middleRows(s * n_, n_) = yb;
   }
   // Column scaling first, so that the rank does not depend on the units of the parameters.
   auto rank = [](Eigen::MatrixXd m) {
@@ -389,16 +437,23 @@ TEST_F(GeneratedModel, BaseRegressorIsFullRankAndReproducesTorques) {
 // kParams is the robot file's standard parameter vector, as the runtime computes it from the chain.
 TEST_F(GeneratedModel, ParameterVectorMatchesChain) {
   const Eigen::VectorXd expected = dyngen::standard_parameters(chain_);
-  ASSERT_GE(model::kNumParams, expected.size());  // marked lengths follow with --symbolic-params
-  const Eigen::Map<const Eigen::VectorXd> actual(model::kParams, expected.size());
+  ASSERT_GE(model().num_params, expected.size());  // marked lengths follow with --symbolic-params
+  const Eigen::Map<const Eigen::VectorXd> actual(model().params, expected.size());
   EXPECT_TRUE(close(actual, expected, 1e-15));
 }
 
-#ifdef DYNGEN_SYMBOLIC_PARAMS
 // With --symbolic-params one header serves any parameter values: a chain with every mass, first
 // moment, inertia, rotor inertia and friction coefficient changed must still agree with the
 // runtime's Newton-Euler when its parameter vector is passed.
-TEST_F(GeneratedModel, OtherParametersMatchNewtonEulerOfTheChangedChain) {
+class OtherParametersMatchNewtonEulerOfTheChangedChain : public GeneratedModel {
+  void TestBody() override;
+};
+const bool kOtherParametersTest = register_if<OtherParametersMatchNewtonEulerOfTheChangedChain>(
+    model().with_parameters != nullptr, "OtherParametersMatchNewtonEulerOfTheChangedChain",
+    __LINE__);
+
+void OtherParametersMatchNewtonEulerOfTheChangedChain::TestBody() {
+  const dyngen_test::WithParameters& with = *model().with_parameters;
   std::uniform_real_distribution<double> factor(0.5, 1.5), shift(-0.05, 0.05);
   dyngen::Chain changed = chain_;
   for (dyngen::ChainJoint& j : changed.joints) {
@@ -414,56 +469,59 @@ TEST_F(GeneratedModel, OtherParametersMatchNewtonEulerOfTheChangedChain) {
   }
   // Marked lengths follow the standard entries; they keep the robot file's values.
   const Eigen::VectorXd standard = dyngen::standard_parameters(changed);
-  Eigen::VectorXd params(model::kNumParams);
-  params << standard, Eigen::Map<const Eigen::VectorXd>(model::kParams + standard.size(),
-                                                        model::kNumParams - standard.size());
+  Eigen::VectorXd params(model().num_params);
+  params << standard, Eigen::Map<const Eigen::VectorXd>(model().params + standard.size(),
+                                                        model().num_params - standard.size());
   for (int s = 0; s < kStates; ++s) {
-    Vector q, qd, qdd, tau, g, f;
+    Vector q, qd, qdd, tau = vector(), g = vector(), f = vector();
     random_state(q, qd, qdd);
-    model::inverse_dynamics(params.data(), q.data(), qd.data(), qdd.data(), tau.data());
+    with.inverse_dynamics(params.data(), q.data(), qd.data(), qdd.data(), tau.data());
     EXPECT_TRUE(close(tau, dyngen::inverse_dynamics(changed, q, qd, qdd))) << "state " << s;
-    Matrix b, c;
-    model::mass_matrix(params.data(), q.data(), b.data());
+    Matrix b = matrix(), c = matrix();
+    with.mass_matrix(params.data(), q.data(), b.data());
     EXPECT_TRUE(close(b, Eigen::MatrixXd(dyngen::mass_matrix(changed, q)))) << "state " << s;
-    model::coriolis_matrix(params.data(), q.data(), qd.data(), c.data());
-    model::gravity(params.data(), q.data(), g.data());
+    with.coriolis_matrix(params.data(), q.data(), qd.data(), c.data());
+    with.gravity(params.data(), q.data(), g.data());
     EXPECT_TRUE(close(Vector(c * qd + g), dyngen::nonlinear_effects(changed, q, qd)))
         << "state " << s;
-    model::friction(params.data(), qd.data(), f.data());
+    with.friction(params.data(), qd.data(), f.data());
     EXPECT_TRUE(close(f, dyngen::friction_torque(changed, qd))) << "state " << s;
-    Vector cv, h;
-    model::coriolis_vector(params.data(), q.data(), qd.data(), cv.data());
+    Vector cv = vector(), h = vector();
+    with.coriolis_vector(params.data(), q.data(), qd.data(), cv.data());
     EXPECT_TRUE(close(Vector(cv + g), dyngen::nonlinear_effects(changed, q, qd))) << "state " << s;
-    model::mass_matrix_and_nonlinear_effects(params.data(), q.data(), qd.data(), b.data(),
-                                             h.data());
+    with.mass_matrix_and_nonlinear_effects(params.data(), q.data(), qd.data(), b.data(), h.data());
     EXPECT_TRUE(close(Vector(b * qdd + h), dyngen::inverse_dynamics(changed, q, qd, qdd)))
         << "state " << s;
-    const double t = model::kinetic_energy(params.data(), q.data(), qd.data());
+    const double t = with.kinetic_energy(params.data(), q.data(), qd.data());
     const double t_ref = dyngen::kinetic_energy(changed, q, qd);
     EXPECT_NEAR(t, t_ref, kRelativeTolerance * (std::abs(t_ref) + 1.0)) << "state " << s;
   }
 }
-#endif
 
-#ifdef DYNGEN_CHRISTOFFEL
 // christoffel_symbols: c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i) against central
 // differences of the generated B, symmetric in j, k, and C_ij = sum_k c_ijk qd_k.
-TEST_F(GeneratedModel, ChristoffelSymbolsMatchDerivativesOfB) {
+class ChristoffelSymbolsMatchDerivativesOfB : public GeneratedModel {
+  void TestBody() override;
+};
+const bool kChristoffelTest = register_if<ChristoffelSymbolsMatchDerivativesOfB>(
+    model().christoffel_symbols != nullptr, "ChristoffelSymbolsMatchDerivativesOfB", __LINE__);
+
+void ChristoffelSymbolsMatchDerivativesOfB::TestBody() {
   const double h = 1e-6;
-  constexpr int n = kDof;
+  const int n = n_;
   for (int s = 0; s < kStates / 10; ++s) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    std::vector<double> gamma(n * n * n);
-    model::christoffel_symbols(q.data(), gamma.data());
-    std::vector<Matrix> db(n);  // db[k] = dB/dq_k
+    std::vector<double> gamma(static_cast<size_t>(n * n * n));
+    model().christoffel_symbols(q.data(), gamma.data());
+    std::vector<Matrix> db(static_cast<size_t>(n));  // db[k] = dB/dq_k
     for (int k = 0; k < n; ++k) {
-      Vector dq = Vector::Zero();
+      Vector dq = Vector::Zero(n);
       dq[k] = h;
       db[static_cast<size_t>(k)] = (mass_matrix(q + dq) - mass_matrix(q - dq)) / (2 * h);
     }
-    Matrix c, c_from_gamma = Matrix::Zero();
-    model::coriolis_matrix(q.data(), qd.data(), c.data());
+    const Matrix c = coriolis_matrix(q, qd);
+    Matrix c_from_gamma = Matrix::Zero(n, n);
     double scale = 1.0, error = 0.0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
@@ -481,6 +539,5 @@ TEST_F(GeneratedModel, ChristoffelSymbolsMatchDerivativesOfB) {
     EXPECT_TRUE(close(c_from_gamma, c)) << "state " << s;
   }
 }
-#endif
 
 }  // namespace

@@ -1,7 +1,13 @@
-// Compiled (never run) for every sample robot with the contract's strictest host flags:
-// C++11, -Wall -Wextra -Wpedantic -Wconversion -Werror. Instantiates every generated function for
-// float and double, so a warning or a C++14 construct in the emitted code fails the build.
+// Compiled for every sample robot with the contract's strictest host flags: C++11, -Wall -Wextra
+// -Wpedantic -Wconversion -Werror. Instantiates every generated function for float and double, so
+// a warning or a C++14 construct in the emitted code fails the build.
+//
+// It is also the one translation unit that compiles the model for the tests: the explicit
+// instantiations of <robot>_instances.cpp (dyngen --instantiate double,float) are defined here,
+// and the tests (model_under_test.cpp, through the extern templates of <robot>_instances.hpp)
+// link them instead of compiling the header again.
 #include DYNGEN_MODEL_HEADER
+#include DYNGEN_MODEL_INSTANCES_SOURCE
 
 namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
 

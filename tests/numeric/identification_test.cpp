@@ -2,47 +2,43 @@
 // simulated with the generated inverse dynamics along an optimized exciting trajectory are
 // identified with the generated base regressor and the runtime's least squares, without and with
 // noise; and a payload on the last link, simulated by the runtime's own Newton-Euler, is recovered
-// as the change of the base parameters it causes.
+// as the change of the base parameters it causes. Compiled once, against the model-independent
+// description of support/model_under_test.hpp (see generated_model_test.cpp).
+#include "dyngen/identification.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <random>
 
-#include DYNGEN_MODEL_HEADER
-#include "dyngen/identification.hpp"
 #include "dyngen/parameters.hpp"
 #include "dyngen/rnea.hpp"
 #include "model/robot_loader.hpp"
 #include "support/chain_from_model.hpp"
-
-#ifndef DYNGEN_OVERLAY_FILE
-#define DYNGEN_OVERLAY_FILE ""  // the robot file alone
-#endif
-
-namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
+#include "support/model_under_test.hpp"
 
 namespace {
 
-constexpr int kDof = model::kDof;
-constexpr int kBase = model::kNumBaseParams;
-using Vector = Eigen::Matrix<double, kDof, 1>;
-using BaseVector = Eigen::Matrix<double, kBase, 1>;
+const dyngen_test::ModelUnderTest& model() { return dyngen_test::model_under_test(); }
+
+// The model's sizes (model_under_test() is ready at any time of static initialization).
+const int kDof = model().dof;
+const int kBase = model().num_base_params;
+using Vector = Eigen::VectorXd;
+using BaseVector = Eigen::VectorXd;
 
 dyngen::JointRange joint_range() {
   dyngen::JointRange range;
   for (int i = 0; i < kDof; ++i) {
-    range.lower.push_back(model::kPositionLower[i]);
-    range.upper.push_back(model::kPositionUpper[i]);
-    range.velocity.push_back(model::kVelocityLimit[i]);
+    range.lower.push_back(model().position_lower[i]);
+    range.upper.push_back(model().position_upper[i]);
+    range.velocity.push_back(model().velocity_limit[i]);
   }
-  if (kDof > 0 && model::kJointTypes[0] == 'P') range.default_range = 0.5;
+  if (kDof > 0 && model().joint_types[0] == 'P') range.default_range = 0.5;
   return range;
 }
 
-const dyngen::RegressorFunction kBaseRegressor = [](const double* q, const double* qd,
-                                                    const double* qdd, double* y) {
-  model::base_regressor(q, qd, qdd, y);
-};
+const dyngen::RegressorFunction kBaseRegressor = model().base_regressor;
 
 class Identification : public ::testing::Test {
  protected:
@@ -60,10 +56,10 @@ class Identification : public ::testing::Test {
     tau.resize(static_cast<Eigen::Index>(samples) * kDof);
     const double period = 2 * 3.14159265358979323846 / trajectory_.base_frequency;
     for (int s = 0; s < samples; ++s) {
-      Vector q, qd, qdd, t;
+      Vector q(kDof), qd(kDof), qdd(kDof), t(kDof);
       trajectory_.evaluate(period * s / samples, q.data(), qd.data(), qdd.data());
-      model::inverse_dynamics(q.data(), qd.data(), qdd.data(), t.data());
-      tau.segment<kDof>(s * kDof) = t;
+      model().inverse_dynamics(q.data(), qd.data(), qdd.data(), t.data());
+      tau.segment(s * kDof, kDof) = t;
       if (states) {
         states->push_back(q);
         states->push_back(qd);
@@ -73,8 +69,8 @@ class Identification : public ::testing::Test {
   }
 
   static BaseVector true_base() {
-    BaseVector base;
-    model::base_parameters(model::kParams, base.data());
+    BaseVector base(kBase);
+    model().base_parameters(model().params, base.data());
     return base;
   }
 
@@ -96,12 +92,12 @@ TEST_F(Identification, ExcitationStaysInLimitsAndLowersTheConditionNumber) {
   EXPECT_LE(after, before);
   EXPECT_TRUE(std::isfinite(after));
   for (int k = 0; k < 500; ++k) {
-    Vector q, qd, qdd;
+    Vector q(kDof), qd(kDof), qdd(kDof);
     trajectory_.evaluate(0.037 * k, q.data(), qd.data(), qdd.data());
     for (int i = 0; i < kDof; ++i) {
-      EXPECT_GE(q[i], model::kPositionLower[i]) << "joint " << i;
-      EXPECT_LE(q[i], model::kPositionUpper[i]) << "joint " << i;
-      EXPECT_LE(std::abs(qd[i]), model::kVelocityLimit[i]) << "joint " << i;
+      EXPECT_GE(q[i], model().position_lower[i]) << "joint " << i;
+      EXPECT_LE(q[i], model().position_upper[i]) << "joint " << i;
+      EXPECT_LE(std::abs(qd[i]), model().velocity_limit[i]) << "joint " << i;
     }
   }
 }
@@ -130,7 +126,7 @@ TEST_F(Identification, RecoversTheBaseParametersWithinTheirStatisticalErrorWithN
   const BaseVector expected = true_base();
   for (int k = 0; k < kBase; ++k)
     EXPECT_LE(std::abs(r.parameters[k] - expected[k]), 5 * r.standard_deviation[k] + 1e-12)
-        << model::kBaseParamNames[k];
+        << model().base_param_names[k];
   EXPECT_NEAR(r.sigma, noise, 0.15 * noise);
 }
 
@@ -138,7 +134,7 @@ TEST_F(Identification, RecoversTheBaseParametersWithinTheirStatisticalErrorWithN
 // chain with the payload, is Yb times the change of the base parameters.
 TEST_F(Identification, RecoversAPayloadOnTheLastLink) {
   const dyngen::Chain nominal = dyngen::chain_from_model(
-      dyngen::model::load_robot(DYNGEN_ROBOT_FILE, {}, {}, DYNGEN_OVERLAY_FILE));
+      dyngen::model::load_robot(model().robot_file, {}, {}, model().overlay_file));
   dyngen::Chain loaded = nominal;
   dyngen::ChainJoint& last = loaded.joints.back();
   const double m = 1.5;
@@ -156,14 +152,14 @@ TEST_F(Identification, RecoversAPayloadOnTheLastLink) {
   std::vector<Vector> states;
   simulate(samples, w, tau, &states);
   for (int s = 0; s < samples; ++s)
-    delta.segment<kDof>(s * kDof) =
+    delta.segment(s * kDof, kDof) =
         dyngen::inverse_dynamics(loaded, states[3 * s], states[3 * s + 1], states[3 * s + 2]) -
-        tau.segment<kDof>(s * kDof);
+        tau.segment(s * kDof, kDof);
   const dyngen::IdentificationResult r = dyngen::identify(w, delta);
   const Eigen::VectorXd change =
       dyngen::standard_parameters(loaded) - dyngen::standard_parameters(nominal);
-  BaseVector expected;
-  model::base_parameters(change.data(), expected.data());
+  BaseVector expected(kBase);
+  model().base_parameters(change.data(), expected.data());
   EXPECT_LE((r.parameters - expected).cwiseAbs().maxCoeff(), 1e-8 * expected.cwiseAbs().maxCoeff());
 }
 

@@ -1,7 +1,9 @@
-# For every URDF in robots/urdf/: generate its header at build time with the real dyngen executable,
-# then check it against three independent dynamics libraries (MuJoCo, DART, Orocos KDL) that load
-# the same URDF. The peers are required: scripts/packages.txt installs them.
-# Every missing peer is listed in one message, with its Debian package.
+# For every URDF in robots/urdf/: the header dyngen generates from it at build time (the numeric
+# tests' _urdf variant, tests/numeric/CMakeLists.txt, generated and compiled once for both) against
+# three independent dynamics libraries (MuJoCo, DART, Orocos KDL) that load the same URDF.
+# scripts/packages.txt installs them, and CI runs these tests; without them the tests are left out,
+# the configure says which are missing, and the CTest test peers.missing_libraries reports them as
+# skipped.
 set(DYNGEN_PEER_MISSING)
 
 # Not find_package(mujoco): Debian's mujocoConfig.cmake lists /usr/include/libqhull_r/, which no
@@ -15,25 +17,37 @@ find_package(DART CONFIG QUIET COMPONENTS utils-urdf)
 if(NOT DART_FOUND)
   list(APPEND DYNGEN_PEER_MISSING "DART and its URDF loader (libdart-dev libdart-utils-urdf-dev)")
 endif()
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(DYNGEN_PEER_KDL QUIET IMPORTED_TARGET orocos-kdl)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(DYNGEN_PEER_KDL QUIET IMPORTED_TARGET orocos-kdl)
+  pkg_check_modules(DYNGEN_PEER_URDFDOM QUIET IMPORTED_TARGET urdfdom)
+  pkg_check_modules(DYNGEN_PEER_TINYXML2 QUIET IMPORTED_TARGET tinyxml2)
+else()
+  list(APPEND DYNGEN_PEER_MISSING "pkg-config (pkg-config), to find the three below")
+endif()
 if(NOT DYNGEN_PEER_KDL_FOUND)
   list(APPEND DYNGEN_PEER_MISSING "Orocos KDL (liborocos-kdl-dev)")
 endif()
-pkg_check_modules(DYNGEN_PEER_URDFDOM QUIET IMPORTED_TARGET urdfdom)
 if(NOT DYNGEN_PEER_URDFDOM_FOUND)
   list(APPEND DYNGEN_PEER_MISSING "urdfdom (liburdfdom-dev)")
 endif()
-pkg_check_modules(DYNGEN_PEER_TINYXML2 QUIET IMPORTED_TARGET tinyxml2)
 if(NOT DYNGEN_PEER_TINYXML2_FOUND)
   list(APPEND DYNGEN_PEER_MISSING "TinyXML-2 (libtinyxml2-dev, installed with libdart-utils-urdf-dev)")
 endif()
 if(DYNGEN_PEER_MISSING)
   list(JOIN DYNGEN_PEER_MISSING "\n  " missing)
-  message(FATAL_ERROR
-    "The cross-check tests in tests/peers need these libraries, not found:\n  ${missing}\n"
-    "Install the Debian packages listed in scripts/packages.txt (scripts/bootstrap.sh does), or "
-    "configure with -DDYNGEN_BUILD_TESTS=OFF to build without the tests.")
+  set(advice "Install the Debian packages listed in scripts/packages.txt (scripts/bootstrap.sh does).")
+  message(WARNING "The cross-check tests in tests/peers need these libraries, not found:\n"
+                  "  ${missing}\nThey are left out (CTest reports peers.missing_libraries as "
+                  "skipped). ${advice}")
+  # A test that says so in every run, instead of a silent hole in the suite.
+  list(JOIN DYNGEN_PEER_MISSING ", " missing)
+  add_test(NAME peers.missing_libraries
+    COMMAND ${CMAKE_COMMAND} -E echo
+            "dyngen peer tests SKIPPED: not found at configure time: ${missing}. ${advice}")
+  set_tests_properties(peers.missing_libraries PROPERTIES
+    SKIP_REGULAR_EXPRESSION "dyngen peer tests SKIPPED" LABELS integration)
+  return()
 endif()
 add_library(dyngen_peer_mujoco INTERFACE)
 target_include_directories(dyngen_peer_mujoco SYSTEM INTERFACE ${DYNGEN_PEER_MUJOCO_INCLUDE_DIR})
@@ -47,25 +61,20 @@ target_link_libraries(dyngen_peers
   PRIVATE dyngen_peer_mujoco dart dart-utils-urdf PkgConfig::DYNGEN_PEER_KDL
           PkgConfig::DYNGEN_PEER_URDFDOM PkgConfig::DYNGEN_PEER_TINYXML2 dyngen_warnings)
 
+# The cross-check does not depend on the robot either: compiled once (OBJECT, so that its tests
+# stay registered), against the model description of tests/support/model_under_test.hpp. Each
+# robot's executable links it with the _urdf variant's model library of tests/numeric.
+add_library(dyngen_peer_checks OBJECT peer_crosscheck_test.cpp)
+target_include_directories(dyngen_peer_checks PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(dyngen_peer_checks PUBLIC dyngen_peers GTest::gtest_main
+                      PRIVATE dyngen_warnings)
+
 file(GLOB DYNGEN_PEER_URDFS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/*.urdf)
-file(GLOB DYNGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
 foreach(robot_file IN LISTS DYNGEN_PEER_URDFS)
   get_filename_component(robot ${robot_file} NAME_WE)
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  set(header ${dir}/${robot}.hpp)
-  add_custom_command(
-    OUTPUT ${header}
-    COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${dir} --quiet
-    DEPENDS dyngen ${robot_file} ${DYNGEN_TEMPLATE_FILES}
-    COMMENT "dyngen: generating ${robot}.hpp for the peer cross-check"
-    VERBATIM)
   set(test test_peers_${robot})
-  add_executable(${test} peer_crosscheck_test.cpp ${header})
-  target_include_directories(${test} PRIVATE ${dir})
-  target_compile_definitions(${test} PRIVATE
-    DYNGEN_MODEL_HEADER="${robot}.hpp"
-    DYNGEN_MODEL_NAMESPACE=${robot}
-    DYNGEN_URDF_FILE="${robot_file}")
-  target_link_libraries(${test} PRIVATE dyngen_peers GTest::gtest_main dyngen_warnings)
-  gtest_discover_tests(${test} TEST_PREFIX "peers.${robot}." DISCOVERY_TIMEOUT 60)
+  add_executable(${test})
+  target_link_libraries(${test} PRIVATE dyngen_peer_checks dyngen_model_urdf_${robot})
+  gtest_discover_tests(${test} TEST_PREFIX "peers.${robot}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS integration)
 endforeach()

@@ -1,14 +1,16 @@
 // # dyngen against MuJoCo, DART and Orocos KDL
 //
 // One executable per URDF in robots/urdf/ (see CMakeLists.txt): the generated header (dyngen run
-// on the URDF at build time) against three independent dynamics libraries, each loading the same
-// URDF file itself (KDL through a chain built here with urdfdom). At 100 random states (fixed
-// seed; q uniform within the joint limits clipped to [-pi, pi], qd and qdd uniform in [-2, 2])
-// every peer must agree with dyngen on the tool pose, the Jacobian, B(q), g(q) and the inverse
-// dynamics to a relative error of 1e-9: ||dyngen - peer|| <= 1e-9 * max(1, ||peer||), Frobenius
-// norm over the whole quantity. The worst error of each check is printed and recorded as the
-// test property worst_relative_error. Measured: 1e-15 (panda, puma560) and 1e-11 .. 1e-10
-// (ur5, iiwa14, see "Angles" below), the same for all three peers.
+// on the URDF at build time: the header of the numeric tests' _urdf variant, seen here through
+// support/model_under_test.hpp so that this file is compiled once for all robots) against three
+// independent dynamics libraries, each loading the same URDF file itself (KDL through a chain
+// built here with urdfdom). At 100 random states (fixed seed; q uniform within the joint limits
+// clipped to [-pi, pi], qd and qdd uniform in [-2, 2]) every peer must agree with dyngen on the
+// tool pose, the Jacobian, B(q), g(q) and the inverse dynamics to a relative error of 1e-9:
+// ||dyngen - peer|| <= 1e-9 * max(1, ||peer||), Frobenius norm over the whole quantity. The worst
+// error of each check is printed and recorded as the test property worst_relative_error. Measured:
+// 1e-15 (panda, puma560) and 1e-11 .. 1e-10 (ur5, iiwa14, see "Angles" below), the same for all
+// three peers.
 //
 // ## Convention differences, and how each is neutralized
 //
@@ -73,14 +75,14 @@
 #include <string>
 #include <vector>
 
-#include DYNGEN_MODEL_HEADER
 #include "peer.hpp"
-
-namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
+#include "support/model_under_test.hpp"
 
 namespace {
 
-constexpr int kDof = model::kDof;
+const dyngen_test::ModelUnderTest& model() { return dyngen_test::model_under_test(); }
+
+const int kDof = model().dof;
 constexpr int kStates = 100;
 constexpr double kRelativeTolerance = 1e-9;
 
@@ -96,8 +98,8 @@ const std::vector<State>& states() {
     for (int s = 0; s < kStates; ++s) {
       State state{Eigen::VectorXd(kDof), Eigen::VectorXd(kDof), Eigen::VectorXd(kDof)};
       for (int i = 0; i < kDof; ++i) {
-        const double lo = std::max(model::kPositionLower[i], -M_PI);
-        const double hi = std::min(model::kPositionUpper[i], M_PI);
+        const double lo = std::max(model().position_lower[i], -M_PI);
+        const double hi = std::min(model().position_upper[i], M_PI);
         state.q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
         state.qd[i] = std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
         state.qdd[i] = std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
@@ -110,36 +112,35 @@ const std::vector<State>& states() {
 }
 
 // dyngen's generated functions, as Eigen matrices (the arrays are row-major).
-template <int Rows, int Cols>
-using RowMajor = Eigen::Matrix<double, Rows, Cols, Eigen::RowMajor>;
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 Eigen::MatrixXd dyngen_pose(const State& s) {
-  RowMajor<4, 4> pose;
-  model::forward_kinematics(s.q.data(), pose.data());
+  RowMajor pose(4, 4);
+  model().forward_kinematics(s.q.data(), pose.data());
   return pose;
 }
 
 Eigen::MatrixXd dyngen_jacobian(const State& s) {
-  RowMajor<6, kDof> j;
-  model::jacobian(s.q.data(), j.data());
+  RowMajor j(6, kDof);
+  model().jacobian(s.q.data(), j.data());
   return j;
 }
 
 Eigen::MatrixXd dyngen_mass_matrix(const State& s) {
-  RowMajor<kDof, kDof> b;
-  model::mass_matrix(s.q.data(), b.data());
+  RowMajor b(kDof, kDof);
+  model().mass_matrix(s.q.data(), b.data());
   return b;
 }
 
 Eigen::MatrixXd dyngen_gravity(const State& s) {
   Eigen::VectorXd g(kDof);
-  model::gravity(s.q.data(), g.data());
+  model().gravity(s.q.data(), g.data());
   return g;
 }
 
 Eigen::MatrixXd dyngen_inverse_dynamics(const State& s) {
   Eigen::VectorXd tau(kDof);
-  model::inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+  model().inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
   return tau;
 }
 
@@ -151,7 +152,8 @@ class CrossCheck : public ::testing::Test {
 
   static peers::Robot robot() {
     return peers::describe_robot(
-        DYNGEN_URDF_FILE, std::vector<std::string>(model::kJointNames, model::kJointNames + kDof));
+        model().robot_file,
+        std::vector<std::string>(model().joint_names, model().joint_names + kDof));
   }
 
   /// dyngen's and the peer's value of one quantity at every state; fails on the worst relative
@@ -176,7 +178,7 @@ class CrossCheck : public ::testing::Test {
       }
     }
     RecordProperty("worst_relative_error", std::to_string(worst));
-    std::printf("%s %s %s: worst relative error %.2e over %d states\n", model::kRobotName, name_,
+    std::printf("%s %s %s: worst relative error %.2e over %d states\n", model().robot_name, name_,
                 quantity, worst, kStates);
     EXPECT_LE(worst, kRelativeTolerance)
         << quantity << " at state " << worst_state

@@ -1,0 +1,221 @@
+// The one file compiled per robot variant for the numeric and peer tests: it includes the
+// variant's generated header and fills the model-independent description the checks are compiled
+// against (support/model_under_test.hpp). It compiles none of the model's code: the header comes
+// through <robot>_instances.hpp (dyngen --instantiate double,float), whose extern templates point
+// every function at the instantiations in header_compile_check.cpp, the strict-warnings TU that
+// compiles the header anyway. The Eigen adaptor and the runtime's helpers over the header's struct
+// Model are templates on the model, so they are instantiated here, at the model's fixed size.
+//
+// Defines (tests/numeric/CMakeLists.txt): DYNGEN_MODEL_INSTANCES_HEADER, DYNGEN_MODEL_NAMESPACE,
+// DYNGEN_ROBOT_FILE, and per variant DYNGEN_OVERLAY_FILE, DYNGEN_SYMBOLIC_PARAMS,
+// DYNGEN_CHRISTOFFEL, DYNGEN_EIGEN_HEADER.
+#include DYNGEN_MODEL_INSTANCES_HEADER
+#ifdef DYNGEN_EIGEN_HEADER
+#include DYNGEN_EIGEN_HEADER
+#endif
+#include "support/model_under_test.hpp"
+
+#include <Eigen/Core>
+#include <type_traits>
+
+#include "dyngen/model.hpp"
+
+#ifndef DYNGEN_OVERLAY_FILE
+#define DYNGEN_OVERLAY_FILE ""  // the robot file alone
+#endif
+
+namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
+
+namespace {
+
+static_assert(model::Traits::kDof == model::kDof, "Traits::kDof is the robot's");
+static_assert(model::Model::kDof == model::kDof, "Model::kDof is the robot's");
+
+using Model = model::Model;
+using JointVector = dyngen::JointVector<Model>;
+
+/// An input array as the fixed-size vector the templates take.
+JointVector joint_vector(const double* x) { return Eigen::Map<const JointVector>(x); }
+
+/// A fixed-size result into its array, in its own storage order (row-major for the matrices,
+/// as the array functions write them).
+template <class Result>
+void write(const Result& result, double* out) {
+  Eigen::Map<Result> target(out);
+  target = result;
+}
+
+// ---- the header's struct Model through dyngen/model.hpp ----------------------------------------
+
+dyngen_test::ModelStruct model_struct() {
+  dyngen_test::ModelStruct s{};
+  s.is_prismatic = &Model::is_prismatic;
+  s.position_lower = &Model::position_lower;
+  s.effort_limit = &Model::effort_limit;
+  s.mass_matrix = [](const double* q, double* b) {
+    write(dyngen::mass_matrix(Model{}, joint_vector(q)), b);
+  };
+  s.gravity = [](const double* q, double* g) {
+    write(dyngen::gravity(Model{}, joint_vector(q)), g);
+  };
+  s.jacobian = [](const double* q, double* j) {
+    write(dyngen::jacobian(Model{}, joint_vector(q)), j);
+  };
+  s.tool_pose = [](const double* q, double* pose) {
+    write(Eigen::Matrix<double, 4, 4, Eigen::RowMajor>(
+              dyngen::tool_pose(Model{}, joint_vector(q)).matrix()),
+          pose);
+  };
+  s.friction = [](const double* qd, double* f) {
+    write(dyngen::friction(Model{}, joint_vector(qd)), f);
+  };
+  s.nonlinear_effects = [](const double* q, const double* qd, double* h) {
+    write(dyngen::nonlinear_effects(Model{}, joint_vector(q), joint_vector(qd)), h);
+  };
+  s.coriolis_vector = [](const double* q, const double* qd, double* c) {
+    write(dyngen::coriolis_vector(Model{}, joint_vector(q), joint_vector(qd)), c);
+  };
+  s.jacobian_dot_qd = [](const double* q, const double* qd, double* a) {
+    write(dyngen::jacobian_dot_qd(Model{}, joint_vector(q), joint_vector(qd)), a);
+  };
+  s.inverse_dynamics = [](const double* q, const double* qd, const double* qdd, double* tau) {
+    write(dyngen::inverse_dynamics(Model{}, joint_vector(q), joint_vector(qd), joint_vector(qdd)),
+          tau);
+  };
+  s.total_energy = [](const double* q, const double* qd) {
+    return dyngen::total_energy(Model{}, joint_vector(q), joint_vector(qd));
+  };
+  return s;
+}
+
+// ---- the Eigen adaptor -------------------------------------------------------------------------
+
+#ifdef DYNGEN_EIGEN_HEADER
+namespace eigen = model::eigen;
+using EigenVector = eigen::JointVector<double>;
+
+EigenVector eigen_vector(const double* x) { return Eigen::Map<const EigenVector>(x); }
+
+// The adaptor's types, as its contract says: fixed size, n rows, one regressor column per
+// standard parameter.
+using RegressorType = decltype(eigen::regressor(EigenVector(), EigenVector(), EigenVector()));
+static_assert(RegressorType::RowsAtCompileTime == model::kDof, "n rows");
+static_assert(RegressorType::ColsAtCompileTime == model::kNumStandardParams, "one per parameter");
+static_assert(std::is_same<decltype(eigen::mass_matrix(EigenVector())),
+                           eigen::Matrix<double, model::kDof, model::kDof>>::value,
+              "B is n x n");
+
+dyngen_test::EigenAdaptor eigen_adaptor() {
+  dyngen_test::EigenAdaptor a{};
+  a.inverse_dynamics = [](const double* q, const double* qd, const double* qdd, double* tau) {
+    write(eigen::inverse_dynamics(eigen_vector(q), eigen_vector(qd), eigen_vector(qdd)), tau);
+  };
+  a.coriolis_vector = [](const double* q, const double* qd, double* c) {
+    write(eigen::coriolis_vector(eigen_vector(q), eigen_vector(qd)), c);
+  };
+  a.gravity = [](const double* q, double* g) { write(eigen::gravity(eigen_vector(q)), g); };
+  a.mass_matrix = [](const double* q, double* b) { write(eigen::mass_matrix(eigen_vector(q)), b); };
+  a.forward_kinematics = [](const double* q, double* pose) {
+    write(eigen::forward_kinematics(eigen_vector(q)), pose);
+  };
+  a.jacobian = [](const double* q, double* j) { write(eigen::jacobian(eigen_vector(q)), j); };
+  a.mass_matrix_and_nonlinear_effects = [](const double* q, const double* qd, double* b,
+                                           double* h) {
+    eigen::Matrix<double, model::kDof, model::kDof> b_out;
+    EigenVector h_out;
+    eigen::mass_matrix_and_nonlinear_effects(eigen_vector(q), eigen_vector(qd), b_out, h_out);
+    write(b_out, b);
+    write(h_out, h);
+  };
+  a.kinetic_energy = [](const double* q, const double* qd) {
+    return eigen::kinetic_energy(eigen_vector(q), eigen_vector(qd));
+  };
+  a.regressor = [](const double* q, const double* qd, const double* qdd, double* y) {
+    write(eigen::regressor(eigen_vector(q), eigen_vector(qd), eigen_vector(qdd)), y);
+  };
+#ifdef DYNGEN_SYMBOLIC_PARAMS
+  a.inverse_dynamics_with_parameters = [](const double* params, const double* q, const double* qd,
+                                          const double* qdd, double* tau) {
+    const eigen::Matrix<double, model::kNumParams, 1> p =
+        Eigen::Map<const eigen::Matrix<double, model::kNumParams, 1>>(params);
+    write(eigen::inverse_dynamics(p, eigen_vector(q), eigen_vector(qd), eigen_vector(qdd)), tau);
+  };
+#endif
+  return a;
+}
+#endif
+
+// ---- the overloads of --symbolic-params --------------------------------------------------------
+
+#ifdef DYNGEN_SYMBOLIC_PARAMS
+const dyngen_test::WithParameters kWithParameters = {
+    &model::mass_matrix<double>,
+    &model::coriolis_matrix<double>,
+    &model::gravity<double>,
+    &model::friction<double>,
+    &model::inverse_dynamics<double>,
+    &model::coriolis_vector<double>,
+    &model::mass_matrix_and_nonlinear_effects<double>,
+    &model::kinetic_energy<double>,
+};
+#endif
+
+dyngen_test::ModelUnderTest describe() {
+  dyngen_test::ModelUnderTest m{};
+  m.robot_name = model::kRobotName;
+  m.dof = model::kDof;
+  m.joint_names = model::kJointNames;
+  m.joint_types = model::kJointTypes;
+  m.position_lower = model::kPositionLower;
+  m.position_upper = model::kPositionUpper;
+  m.velocity_limit = model::kVelocityLimit;
+  m.effort_limit = model::kEffortLimit;
+  m.num_standard_params = model::kNumStandardParams;
+  m.num_params = model::kNumParams;
+  m.num_base_params = model::kNumBaseParams;
+  m.params = model::kParams;
+  m.base_param_names = model::kBaseParamNames;
+  m.robot_file = DYNGEN_ROBOT_FILE;
+  m.overlay_file = DYNGEN_OVERLAY_FILE;
+
+  // The target type picks the overload of the array signature where --symbolic-params adds one.
+  m.forward_kinematics = &model::forward_kinematics<double>;
+  m.jacobian = &model::jacobian<double>;
+  m.mass_matrix = &model::mass_matrix<double>;
+  m.gravity = &model::gravity<double>;
+  m.friction = &model::friction<double>;
+  m.coriolis_matrix = &model::coriolis_matrix<double>;
+  m.coriolis_vector = &model::coriolis_vector<double>;
+  m.nonlinear_effects = &model::nonlinear_effects<double>;
+  m.jacobian_dot_qd = &model::jacobian_dot_qd<double>;
+  m.inverse_dynamics = &model::inverse_dynamics<double>;
+  m.regressor = &model::regressor<double>;
+  m.base_regressor = &model::base_regressor<double>;
+  m.mass_matrix_and_nonlinear_effects = &model::mass_matrix_and_nonlinear_effects<double>;
+  m.base_parameters = &model::base_parameters<double>;
+  m.kinetic_energy = &model::kinetic_energy<double>;
+  m.potential_energy = &model::potential_energy<double>;
+  m.inverse_dynamics_float = &model::inverse_dynamics<float>;
+#ifdef DYNGEN_CHRISTOFFEL
+  m.christoffel_symbols = &model::christoffel_symbols<double>;
+#endif
+
+  m.model_struct = model_struct();
+#ifdef DYNGEN_SYMBOLIC_PARAMS
+  m.with_parameters = &kWithParameters;
+#endif
+#ifdef DYNGEN_EIGEN_HEADER
+  static const dyngen_test::EigenAdaptor adaptor = eigen_adaptor();
+  m.eigen = &adaptor;
+#endif
+  return m;
+}
+
+}  // namespace
+
+const dyngen_test::ModelUnderTest& dyngen_test::model_under_test() {
+  // Built on first use: the checks register their variant-specific tests during static
+  // initialization, in another translation unit.
+  static const ModelUnderTest description = describe();
+  return description;
+}

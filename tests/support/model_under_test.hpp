@@ -1,0 +1,104 @@
+// One generated model (a header dyngen wrote) behind function pointers, so that the checks of
+// every robot are compiled once (tests/numeric/generated_model_test.cpp, identification_test.cpp,
+// tests/peers/peer_crosscheck_test.cpp) and each robot variant adds only the thin translation unit
+// tests/numeric/model_under_test.cpp, which includes its header and fills this description.
+//
+// Every function is the generated one for T = double (T = float where named), with the header's
+// array layouts: matrices row-major, the 4x4 pose homogeneous, J 6 x n with the linear rows first.
+// A function the header does not have (a variant without --symbolic-params, --christoffel or
+// --eigen) is a null pointer, and the checks of it are not registered.
+#pragma once
+
+namespace dyngen_test {
+
+using ConfigurationFunction = void (*)(const double* q, double* out);
+using StateFunction = void (*)(const double* q, const double* qd, double* out);
+using MotionFunction = void (*)(const double* q, const double* qd, const double* qdd, double* out);
+using FusedFunction = void (*)(const double* q, const double* qd, double* B, double* h);
+
+/// The overloads of --symbolic-params, which take the parameter vector (kNumParams) first.
+struct WithParameters {
+  void (*mass_matrix)(const double* params, const double* q, double* B);
+  void (*coriolis_matrix)(const double* params, const double* q, const double* qd, double* C);
+  void (*gravity)(const double* params, const double* q, double* g);
+  void (*friction)(const double* params, const double* qd, double* tau_f);
+  void (*inverse_dynamics)(const double* params, const double* q, const double* qd,
+                           const double* qdd, double* tau);
+  void (*coriolis_vector)(const double* params, const double* q, const double* qd, double* c);
+  void (*mass_matrix_and_nonlinear_effects)(const double* params, const double* q, const double* qd,
+                                            double* B, double* h);
+  double (*kinetic_energy)(const double* params, const double* q, const double* qd);
+};
+
+/// The header's `struct Model` through the runtime's generic helpers of dyngen/model.hpp
+/// (dyngen::mass_matrix(model, q), ...), instantiated in model_under_test.cpp at the model's fixed
+/// size; each result is written out in the layout of the array function.
+struct ModelStruct {
+  bool (*is_prismatic)(int i);
+  double (*position_lower)(int i);
+  double (*effort_limit)(int i);
+  ConfigurationFunction mass_matrix, gravity, jacobian;
+  ConfigurationFunction tool_pose;  ///< dyngen::tool_pose(model, q).matrix(), 4x4
+  void (*friction)(const double* qd, double* tau_f);
+  StateFunction nonlinear_effects, coriolis_vector, jacobian_dot_qd;
+  MotionFunction inverse_dynamics;
+  double (*total_energy)(const double* q, const double* qd);
+};
+
+/// The Eigen adaptor (<robot>_eigen.hpp, dyngen --eigen): each function takes the arrays into its
+/// fixed-size Eigen arguments and writes what it returns in the layout of the array function.
+struct EigenAdaptor {
+  MotionFunction inverse_dynamics;
+  StateFunction coriolis_vector;
+  ConfigurationFunction gravity, mass_matrix, forward_kinematics, jacobian;
+  FusedFunction mass_matrix_and_nonlinear_effects;
+  double (*kinetic_energy)(const double* q, const double* qd);
+  MotionFunction regressor;  ///< n x kNumStandardParams
+  /// eigen::inverse_dynamics(params, q, qd, qdd), null without --symbolic-params.
+  void (*inverse_dynamics_with_parameters)(const double* params, const double* q, const double* qd,
+                                           const double* qdd, double* tau);
+};
+
+struct ModelUnderTest {
+  // The header's constexpr metadata (kRobotName, kDof, kJointNames, ...).
+  const char* robot_name;
+  int dof;
+  const char* const* joint_names;
+  const char* joint_types;  ///< 'R' revolute, 'P' prismatic
+  const double* position_lower;
+  const double* position_upper;
+  const double* velocity_limit;
+  const double* effort_limit;
+  int num_standard_params;  ///< the regressor's columns
+  int num_params;           ///< kParams' entries (marked lengths follow with --symbolic-params)
+  int num_base_params;
+  const double* params;  ///< kParams
+  const char* const* base_param_names;
+
+  // What dyngen generated the header from, for the runtime's reference chain.
+  const char* robot_file;
+  const char* overlay_file;  ///< "" without --overlay
+
+  // The generated functions.
+  ConfigurationFunction forward_kinematics, jacobian, mass_matrix, gravity;
+  void (*friction)(const double* qd, double* tau_f);
+  StateFunction coriolis_matrix, coriolis_vector, nonlinear_effects, jacobian_dot_qd;
+  MotionFunction inverse_dynamics, regressor, base_regressor;
+  FusedFunction mass_matrix_and_nonlinear_effects;
+  void (*base_parameters)(const double* standard, double* base);
+  double (*kinetic_energy)(const double* q, const double* qd);
+  double (*potential_energy)(const double* q);
+  /// inverse_dynamics for T = float.
+  void (*inverse_dynamics_float)(const float* q, const float* qd, const float* qdd, float* tau);
+  /// --christoffel: Gamma[(i * n + j) * n + k] = c_ijk; null without.
+  ConfigurationFunction christoffel_symbols;
+
+  ModelStruct model_struct;
+  const WithParameters* with_parameters;  ///< null without --symbolic-params
+  const EigenAdaptor* eigen;              ///< null without --eigen
+};
+
+/// The model of this test executable (defined by its model_under_test.cpp).
+const ModelUnderTest& model_under_test();
+
+}  // namespace dyngen_test
