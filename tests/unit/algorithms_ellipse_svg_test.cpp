@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dyngen/ellipse_svg.hpp"
+#include "dyngen/kinematics.hpp"
 
 namespace dyngen {
 namespace {

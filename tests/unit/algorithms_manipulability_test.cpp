@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -43,6 +44,30 @@ JointVector<Model> random_q(const Model& model, Random& rng) {
     q[i] = rng.uniform(std::max(model.position_lower(i), -kPi),
                        std::min(model.position_upper(i), kPi));
   return q;
+}
+
+// The reference solves and SVDs of the checks below, on dynamic-size matrices: one instantiation
+// of each decomposition in this file instead of one per model and task dimension (compile time).
+Eigen::MatrixXd llt_solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
+  return A.llt().solve(b);
+}
+
+Eigen::MatrixXd lu_solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
+  return A.partialPivLu().solve(b);
+}
+
+/// sigma_min / sigma_max of J.
+double inverse_condition(const Eigen::MatrixXd& J) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const auto& s = svd.singularValues();
+  return s[s.size() - 1] / s[0];
+}
+
+/// near_relative on dynamic-size copies: its comparison and failure printing are instantiated once
+/// in this file rather than once per pair of argument types (compile time).
+::testing::AssertionResult near(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected,
+                                double tol) {
+  return near_relative(actual, expected, tol);
 }
 
 struct Worst {
@@ -162,20 +187,19 @@ void expect_ellipsoid_properties(const Eigen::MatrixBase<DerivedJ>& J, Random& r
   const int n = static_cast<int>(J.cols());
   const Ellipsoid<M> v = velocity_ellipsoid(J), f = force_ellipsoid(J);
   // Duality: same axes, reciprocal semi-axes.
-  EXPECT_TRUE(near_relative(f.axes, v.axes, 0.0));
+  EXPECT_TRUE(near(f.axes, v.axes, 0.0));
   for (int i = 0; i < M; ++i) {
     EXPECT_NEAR(v.semi_axes[i] * f.semi_axes[i], 1.0, 1e-12);
     worst.see(std::abs(v.semi_axes[i] * f.semi_axes[i] - 1.0));
   }
-  EXPECT_TRUE(near_relative(Eigen::MatrixXd(v.axes.transpose() * v.axes),
-                            Eigen::MatrixXd::Identity(M, M), 1e-12));
+  EXPECT_TRUE(
+      near(Eigen::MatrixXd(v.axes.transpose() * v.axes), Eigen::MatrixXd::Identity(M, M), 1e-12));
   // The axes are eigenvectors of J J^T with eigenvalues sigma_i^2 (Sec. 3.9:
   // sigma_i = sqrt(lambda_i(J J^T))).
   const TaskMatrix<M> JJt = J * J.transpose();
   for (int i = 0; i < M; ++i)
-    EXPECT_TRUE(near_relative(TaskVector<M>(JJt * v.axes.col(i)),
-                              TaskVector<M>(v.semi_axes[i] * v.semi_axes[i] * v.axes.col(i)),
-                              1e-12));
+    EXPECT_TRUE(near(TaskVector<M>(JJt * v.axes.col(i)),
+                     TaskVector<M>(v.semi_axes[i] * v.semi_axes[i] * v.axes.col(i)), 1e-12));
 
   for (int k = 0; k < 20; ++k) {
     // qd in the row space of J with |qd| = 1 (qd = J^+ v): v = J qd is on the velocity ellipsoid.
@@ -196,7 +220,7 @@ void expect_ellipsoid_properties(const Eigen::MatrixBase<DerivedJ>& J, Random& r
     const double r_v = velocity_transmission_ratio(J, u), r_f = force_transmission_ratio(J, u);
     EXPECT_NEAR(ellipsoid_level(v, r_v * u), 1.0, 1e-12);
     EXPECT_NEAR(ellipsoid_level(f, r_f * u), 1.0, 1e-12);
-    EXPECT_NEAR(r_v, 1.0 / std::sqrt(u.dot(JJt.llt().solve(u))), 1e-12 * r_v);
+    EXPECT_NEAR(r_v, 1.0 / std::sqrt(u.dot(llt_solve(JJt, u).col(0))), 1e-12 * r_v);
     EXPECT_NEAR(r_f, 1.0 / std::sqrt(u.dot(JJt * u)), 1e-12 * r_f);
   }
   for (int i = 0; i < M; ++i) {
@@ -257,21 +281,19 @@ void expect_dynamic_ellipsoid_square(const Model& model, const TaskRows<M>& rows
   for (int k = 0; k < kStates; ++k) {
     const JointVector<Model> q = random_q(model, rng);
     const TaskMatrix<M> J = task_jacobian(model, q, rows);
-    const Eigen::JacobiSVD<TaskMatrix<M>> svd(J);
-    if (svd.singularValues()[M - 1] < 1e-2 * svd.singularValues()[0]) continue;
+    if (inverse_condition(J) < 1e-2) continue;
     ++checked;
     const auto e = dynamic_manipulability_ellipsoid(model, q, rows);
     const TaskMatrix<M> B = mass_matrix(model, q);
-    const Eigen::LLT<TaskMatrix<M>> B_llt(B);
     const JointVector<Model> g = gravity(model, q);
-    EXPECT_TRUE(near_relative(e.centre, TaskVector<M>(-J * B_llt.solve(g)), 1e-10));
-    const TaskMatrix<M> BJinv = J.transpose().partialPivLu().solve(B).transpose();  // B J^-1
-    EXPECT_TRUE(near_relative(e.shape, TaskMatrix<M>(BJinv.transpose() * BJinv), 1e-9));
+    EXPECT_TRUE(near(e.centre, TaskVector<M>(-J * llt_solve(B, g)), 1e-10));
+    const TaskMatrix<M> BJinv = lu_solve(J.transpose(), B).transpose();  // B J^-1
+    EXPECT_TRUE(near(e.shape, TaskMatrix<M>(BJinv.transpose() * BJinv), 1e-9));
     for (int s = 0; s < 20; ++s) {
       JointVector<Model> tau = zero_joint_vector(model);
       for (int i = 0; i < M; ++i) tau[i] = rng.uniform(-1, 1);
       tau.normalize();
-      const TaskVector<M> vdot = J * B_llt.solve(tau - g);
+      const TaskVector<M> vdot = J * llt_solve(B, tau - g);
       const double level = ellipsoid_level(e, vdot);
       const TaskVector<M> d = vdot - e.centre;
       const double level_q = d.dot(e.shape * d);  // the book's quadratic form itself
@@ -306,7 +328,7 @@ TEST(Manipulability, DynamicEllipsoidRedundantPanda) {
     const JointVector<Panda> g = gravity(model, q);
     for (int s = 0; s < 20; ++s) {
       const JointVector<Panda> tau = (B * J.transpose() * rng.vector(3, 1.0)).normalized();
-      const Eigen::Vector3d vdot = J * B.llt().solve(tau - g);
+      const Eigen::Vector3d vdot = J * llt_solve(B, tau - g);
       const double level = ellipsoid_level(e, vdot);
       EXPECT_NEAR(level, 1.0, 1e-9);
       worst.see(std::abs(level - 1.0));

@@ -55,12 +55,33 @@ double inverse_condition(const Eigen::MatrixBase<Derived>& J) {
   return s[s.size() - 1] / s[0];
 }
 
+// The reference factorisations of the checks below, on dynamic-size matrices: one instantiation
+// of each decomposition in this file instead of one per model and task dimension (compile time).
+Eigen::VectorXd llt_solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+  return A.llt().solve(b);
+}
+
+bool is_positive_definite(const Eigen::MatrixXd& A) { return A.llt().info() == Eigen::Success; }
+
+/// A square matrix's LU factorisation, for x = A^-1 b by solve().
+struct Lu {
+  explicit Lu(const Eigen::MatrixXd& A) : lu(A) {}
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const { return lu.solve(b); }
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+
 /// Joint accelerations of the model under tau (no contact): B qdd = tau - h, by LLT.
 template <class Model>
 JointVector<Model> joint_acceleration(const Model& model, const JointVector<Model>& q,
                                       const JointVector<Model>& qd, const JointVector<Model>& tau) {
-  const Eigen::Matrix<double, Model::kDof, Model::kDof> B = mass_matrix(model, q);
-  return B.llt().solve(tau - nonlinear_effects(model, q, qd));
+  return llt_solve(mass_matrix(model, q), tau - nonlinear_effects(model, q, qd));
+}
+
+/// near_relative on dynamic-size copies: its comparison and failure printing are instantiated once
+/// in this file rather than once per pair of argument types (compile time).
+::testing::AssertionResult near(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected,
+                                double tol) {
+  return near_relative(actual, expected, tol);
 }
 
 /// Worst relative error seen by a test, printed at its end (the report's numbers).
@@ -95,14 +116,14 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
 
     // Jbar is a right inverse of J, and Jbar^T a generalised inverse of J^T (both Penrose
     // conditions that do not need symmetry): J^T Jbar^T J^T = J^T, Jbar^T J^T Jbar^T = Jbar^T.
-    EXPECT_TRUE(near_relative(os.J * os.Jbar, I_m, kTol));
+    EXPECT_TRUE(near(os.J * os.Jbar, I_m, kTol));
     consistency.see(os.J * os.Jbar, I_m);
     const auto JbarT = os.Jbar_transpose();
-    EXPECT_TRUE(near_relative(os.J.transpose() * JbarT * os.J.transpose(), os.J.transpose(), kTol));
-    EXPECT_TRUE(near_relative(JbarT * os.J.transpose() * JbarT, JbarT, kTol));
+    EXPECT_TRUE(near(os.J.transpose() * JbarT * os.J.transpose(), os.J.transpose(), kTol));
+    EXPECT_TRUE(near(JbarT * os.J.transpose() * JbarT, JbarT, kTol));
     // B_A is symmetric positive definite.
-    EXPECT_TRUE(near_relative(os.B_A, os.B_A.transpose(), 1e-14));
-    EXPECT_EQ(Eigen::LLT<TaskMatrix<M>>(os.B_A).info(), Eigen::Success);
+    EXPECT_TRUE(near(os.B_A, os.B_A.transpose(), 1e-14));
+    EXPECT_TRUE(is_positive_definite(os.B_A));
 
     // Dynamically consistent: Jbar is the B-weighted right inverse, so Jbar x is B-orthogonal to
     // every joint velocity in null(J) (the weighted minimum-norm solution of Sec. 3.5.1
@@ -126,7 +147,7 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
     const JointVector<Model> qdd_0 =
         joint_acceleration(model, q, qd, JointVector<Model>(tau + os.N * tau_0));
     const TaskVector<M> xdd = os.J * qdd + Jdot_qd;
-    EXPECT_TRUE(near_relative(TaskVector<M>(os.J * qdd_0 + Jdot_qd), xdd, kTol));
+    EXPECT_TRUE(near(TaskVector<M>(os.J * qdd_0 + Jdot_qd), xdd, kTol));
     null_space.see(TaskVector<M>(os.J * qdd_0 + Jdot_qd), xdd);
     if (n > M) {
       EXPECT_GT((qdd_0 - qdd).norm(), 1e-3 * qdd.norm());
@@ -137,7 +158,7 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
     for (int i = 0; i < M; ++i) xdd_d[i] = rng.uniform(-3, 3);
     const JointVector<Model> tau_task = task_space_inverse_dynamics(os, xdd_d, tau_0);
     const TaskVector<M> achieved = os.J * joint_acceleration(model, q, qd, tau_task) + Jdot_qd;
-    EXPECT_TRUE(near_relative(achieved, xdd_d, kTol));
+    EXPECT_TRUE(near(achieved, xdd_d, kTol));
     tracking.see(achieved, xdd_d);
 
     // With tau_0 = the joint-space torque of any qdd, the task-space inverse dynamics for the
@@ -146,7 +167,7 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
     // the model.
     const JointVector<Model> tau_joint = inverse_dynamics(model, q, qd, qdd);
     const JointVector<Model> tau_back = task_space_inverse_dynamics(os, xdd, tau_joint);
-    EXPECT_TRUE(near_relative(tau_back, tau_joint, kTol));
+    EXPECT_TRUE(near(tau_back, tau_joint, kTol));
     reproduce.see(tau_back, tau_joint);
   }
 }
@@ -190,34 +211,34 @@ void expect_non_redundant_closed_forms(const Model& model, const TaskRows<M>& ro
     SCOPED_TRACE(::testing::Message() << "q = " << q.transpose() << ", qd = " << qd.transpose());
     const auto os = operational_space(model, q, qd, rows);
     const Eigen::Matrix<double, M, M> Jm = os.J;
-    const Eigen::PartialPivLU<Eigen::Matrix<double, M, M>> lu(Jm), luT(Jm.transpose());
+    const Lu lu(Jm), luT(Jm.transpose());
     const Eigen::Matrix<double, M, M> B = mass_matrix(model, q);
     // J^-T B J^-1 = (J^-T (J^-T B)^T)^T ... written with solves only.
     const Eigen::Matrix<double, M, M> JmT_B = luT.solve(B);                         // J^-T B
     const Eigen::Matrix<double, M, M> expected_B_A = luT.solve(JmT_B.transpose());  // J^-T B J^-1
-    EXPECT_TRUE(near_relative(os.B_A, expected_B_A, kTol));
+    EXPECT_TRUE(near(os.B_A, expected_B_A, kTol));
     mass.see(os.B_A, expected_B_A);
 
     const TaskVector<M> Jdot_qd = task_jacobian_dot_qd(model, q, qd, rows);
     const JointVector<Model> c = coriolis_vector(model, q, qd), tau_f = friction(model, qd);
     const TaskVector<M> expected_mu = luT.solve(c + tau_f) - os.B_A * Jdot_qd;
-    EXPECT_TRUE(near_relative(os.mu, expected_mu, kTol));
+    EXPECT_TRUE(near(os.mu, expected_mu, kTol));
     velocity.see(os.mu, expected_mu);
     // The book's own C_A xd (no friction) is mu without the friction torques' share.
-    EXPECT_TRUE(near_relative(TaskVector<M>(os.mu - luT.solve(tau_f)),
-                              TaskVector<M>(luT.solve(c) - os.B_A * Jdot_qd), kTol));
+    EXPECT_TRUE(near(TaskVector<M>(os.mu - luT.solve(tau_f)),
+                     TaskVector<M>(luT.solve(c) - os.B_A * Jdot_qd), kTol));
     const TaskVector<M> expected_g_A = luT.solve(gravity(model, q));
-    EXPECT_TRUE(near_relative(os.g_A, expected_g_A, kTol));
+    EXPECT_TRUE(near(os.g_A, expected_g_A, kTol));
     grav.see(os.g_A, expected_g_A);
     EXPECT_LT(os.N.template lpNorm<Eigen::Infinity>(), kTol);
-    EXPECT_TRUE(near_relative(os.Jbar, TaskMatrix<M>(lu.solve(TaskMatrix<M>::Identity())), kTol));
+    EXPECT_TRUE(near(os.Jbar, TaskMatrix<M>(lu.solve(TaskMatrix<M>::Identity())), kTol));
 
     TaskVector<M> xdd;
     for (int i = 0; i < M; ++i) xdd[i] = rng.uniform(-3, 3);
     const JointVector<Model> qdd = lu.solve(xdd - Jdot_qd);
     const JointVector<Model> expected_tau = inverse_dynamics(model, q, qd, qdd);
     const JointVector<Model> tau = task_space_inverse_dynamics(os, xdd);
-    EXPECT_TRUE(near_relative(tau, expected_tau, kTol));
+    EXPECT_TRUE(near(tau, expected_tau, kTol));
     id.see(tau, expected_tau);
   }
   EXPECT_GT(checked, kStates / 2);
@@ -242,9 +263,9 @@ TEST(OperationalSpace, ExplicitJacobianEqualsRows) {
   const Vector6 a = jacobian_dot_qd(model, q, qd);
   const auto from_rows = operational_space(model, q, qd, kPositionTask);
   const auto given = operational_space(model, q, qd, J.topRows<3>(), a.head<3>());
-  EXPECT_TRUE(near_relative(given.B_A, from_rows.B_A, 1e-14));
-  EXPECT_TRUE(near_relative(given.mu, from_rows.mu, 1e-14));
-  EXPECT_TRUE(near_relative(given.N, from_rows.N, 1e-14));
+  EXPECT_TRUE(near(given.B_A, from_rows.B_A, 1e-14));
+  EXPECT_TRUE(near(given.mu, from_rows.mu, 1e-14));
+  EXPECT_TRUE(near(given.N, from_rows.N, 1e-14));
 }
 
 TEST(OperationalSpace, RejectsImpossibleTasks) {

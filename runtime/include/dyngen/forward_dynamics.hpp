@@ -12,15 +12,16 @@
 // are not physically consistent (e.g. identified ones) can make B indefinite; LLT then reports
 // failure and the pivoting LDL^T is used instead, which still solves any non-singular B.
 //
-// For a generated model (fixed kDof) every temporary is a fixed-size Eigen object on the stack: no
-// heap allocation per call. ChainModel (kDof = Eigen::Dynamic) allocates.
+// The factorisation is linalg::solve_mass_matrix (linear_algebra.hpp), compiled once in the runtime
+// library. For a generated model (fixed kDof) every temporary is a fixed-size or bounded Eigen
+// object on the stack: no heap allocation per call. ChainModel (kDof = Eigen::Dynamic) allocates.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <type_traits>
 #include <utility>
 
+#include "dyngen/linear_algebra.hpp"
 #include "dyngen/model.hpp"
 
 namespace dyngen {
@@ -50,14 +51,6 @@ void mass_matrix_and_nonlinear_effects(const Model& model, const JointVector<Mod
   }
 }
 
-/// x = B^-1 rhs by Cholesky, falling back to LDL^T if B is not (numerically) positive definite.
-template <class Model>
-JointVector<Model> solve_mass_matrix(const JointMatrix<Model>& B, const JointVector<Model>& rhs) {
-  const Eigen::LLT<JointMatrix<Model>> llt(B);
-  if (llt.info() == Eigen::Success) return llt.solve(rhs);
-  return Eigen::LDLT<JointMatrix<Model>>(B).solve(rhs);
-}
-
 }  // namespace detail
 
 /// Joint accelerations qdd (rad/s^2 or m/s^2) for the torques/forces tau at the state (q, qd):
@@ -77,7 +70,7 @@ JointVector<Model> forward_dynamics(const Model& model, const JointVector<Model>
   JointVector<Model> rhs = tau - h;
   // Exact zero test: a wrench that is not applied costs nothing; any non-zero one is applied.
   if (!tool_wrench.isZero(0.0)) rhs.noalias() -= jacobian(model, q).transpose() * tool_wrench;
-  return detail::solve_mass_matrix<Model>(B, rhs);
+  return linalg::solve_mass_matrix(linalg::bounded(B), rhs);
 }
 
 /// The torques/forces the joints need for the motion (q, qd, qdd) against the wrench h_e (same

@@ -1,5 +1,5 @@
 // Closed-loop inverse kinematics (CLIK) over a Model, and a position-level solver built on it.
-// Header-only, Eigen only.
+// Eigen only.
 //
 // Siciliano et al., *Robotics*, Sec. 3.5 (inverse differential kinematics) and Sec. 3.7 (inverse
 // kinematics algorithms): open-loop integration of qdot = J^-1 v drifts, so the operational-space
@@ -18,15 +18,16 @@
 //
 // The position-level solver (solve_inverse_kinematics) is the same scheme with dt K = 1 for the
 // pseudo-inverse, i.e. Newton-Raphson on the pose error, iterated to |e| < tolerance.
+//
+// Both are compiled once in the runtime library (runtime/src/inverse_kinematics.cpp) on the
+// model's KinematicsView (model.hpp): the templates below only build the view and copy the
+// results into the model's types. No heap for a generated model (at most kMaxJoints joints).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <algorithm>
-#include <cmath>
-#include <random>
-#include <vector>
 
+#include "dyngen/linear_algebra.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/orientation.hpp"
 #include "dyngen/redundancy.hpp"
@@ -59,34 +60,16 @@ struct ClikStatus {
   double damping = 0.0;             ///< k^2 used (0: undamped)
 };
 
-namespace detail {
+/// The joint velocity and status of clik_velocity for a KinematicsView.
+struct ClikSolution {
+  linalg::Vector qd;  ///< n
+  ClikStatus status;
+};
 
-/// qdot for the task-row matrices: J_t (E J, rows), ff (xdot_e, rows), Ke (K e, rows).
-template <class Model, class JDerived>
-JointVector<Model> clik_solve(const Model& model, const JointVector<Model>& q,
-                              const Eigen::MatrixBase<JDerived>& Jt, const RowsVector& ff,
-                              const RowsVector& Ke, ClikMethod method, bool damped,
-                              const DampingOptions& damping, double joint_limit_gain,
-                              double* k2_out, double k2_cap = HUGE_VAL) {
-  if (k2_out != nullptr) *k2_out = 0.0;
-  if (method == ClikMethod::kTranspose) return Jt.transpose() * Ke;
-  const double k2 =
-      damped ? std::min(damping_factor(smallest_singular_value(Jt), damping), k2_cap) : 0.0;
-  if (k2_out != nullptr) *k2_out = k2;
-  const auto J_inv = damped_least_squares_inverse(Jt, k2);
-  JointVector<Model> qd = J_inv * (ff + Ke);
-  if (joint_limit_gain != 0.0)
-    qd += null_space_projector(Jt, J_inv) * (joint_limit_gain * joint_limit_gradient(model, q));
-  return qd;
-}
-
-inline Vector6 gain_times(const Vector6& e, double kp, double ko) {
-  Vector6 Ke;
-  Ke << kp * e.head<3>(), ko * e.tail<3>();
-  return Ke;
-}
-
-}  // namespace detail
+/// clik_velocity on a KinematicsView (compiled in the runtime library).
+ClikSolution clik_velocity(const KinematicsView& model, const linalg::VectorRef& q,
+                           const Eigen::Isometry3d& desired, const Vector6& desired_twist,
+                           const ClikOptions& options);
 
 /// The CLIK joint velocity at q for the desired tool pose and twist [pdot_d; omega_d] (base
 /// frame): J_A^+ (xdot_d + K e) [+ null-space joint-limit term] or J_A^T K e.
@@ -94,23 +77,10 @@ template <class Model>
 JointVector<Model> clik_velocity(const Model& model, const JointVector<Model>& q,
                                  const Eigen::Isometry3d& desired, const Vector6& desired_twist,
                                  const ClikOptions& options = {}, ClikStatus* status = nullptr) {
-  const ErrorKinematics ek =
-      error_kinematics(tool_pose(model, q), desired, desired_twist, options.orientation);
-  const Jacobian<Model> Je = ek.jacobian_map * jacobian(model, q);
-  const detail::RowsOf<Jacobian<Model>> Jt = select_rows(Je, options.rows);
-  const detail::RowsVector Ke = select_rows(
-      detail::gain_times(ek.error, options.position_gain, options.orientation_gain), options.rows);
-  const detail::RowsVector ff = select_rows(ek.feedforward, options.rows);
-  double k2 = 0.0;
-  const JointVector<Model> qd =
-      detail::clik_solve(model, q, Jt, ff, Ke, options.method, options.damped, options.damping,
-                         options.joint_limit_gain, &k2);
-  if (status != nullptr) {
-    status->error = ek.error;
-    status->task_error = select_rows(ek.error, options.rows).norm();
-    status->damping = k2;
-  }
-  return qd;
+  const ClikSolution solution =
+      clik_velocity(kinematics_view(model), q, desired, desired_twist, options);
+  if (status != nullptr) *status = solution.status;
+  return solution.qd;
 }
 
 /// One Euler step q + dt * clik_velocity(...) (Sec. 3.5: q(t_{k+1}) = q(t_k) + qdot(t_k) dt). The
@@ -160,9 +130,8 @@ struct IkOptions {
   unsigned restart_seed = 1;
 };
 
-template <class Model>
-struct IkResult {
-  JointVector<Model> q;  ///< the best configuration found (the solution if converged)
+/// What solve_inverse_kinematics reports besides the configuration.
+struct IkSummary {
   bool converged = false;
   int iterations = 0;              ///< steps taken, all starts together
   int restarts = 0;                ///< starts after q0 that were used
@@ -171,95 +140,16 @@ struct IkResult {
   double orientation_error = 0.0;  ///< rotation angle between R and R_d (rad)
 };
 
-namespace detail {
-
-/// The variant-free error over the task rows (see IkOptions::tolerance).
-inline double ik_error(const Eigen::Isometry3d& pose, const Eigen::Isometry3d& target,
-                       RowMask rows) {
-  Vector6 e;
-  e << target.translation() - pose.translation(),
-      rotation_vector_error(pose.linear(), target.linear());
-  return select_rows(e, rows).norm();
-}
-
-/// One start of solve_inverse_kinematics: iterates from result.q (already in the limits) for at
-/// most `budget` steps, until converged or stalled.
+/// The result of solve_inverse_kinematics: the summary and the configuration.
 template <class Model>
-void ik_attempt(const Model& model, const Eigen::Isometry3d& target, const IkOptions& options,
-                int budget, IkResult<Model>& result) {
-  const int n = model.dof();
-  const Vector6 zero_twist = Vector6::Zero();
-  JointVector<Model>& q = result.q;
-  double window_start_error = HUGE_VAL;
-  for (int it = 0;; ++it) {
-    const Eigen::Isometry3d pose = tool_pose(model, q);
-    result.error = ik_error(pose, target, options.rows);
-    result.position_error = (target.translation() - pose.translation()).norm();
-    result.orientation_error = rotation_angle_between(pose.linear(), target.linear());
-    result.iterations = it;
-    if (result.error < options.tolerance) {
-      result.converged = true;
-      return;
-    }
-    if (it >= budget || !std::isfinite(result.error)) return;
-    if (it % options.stall_iterations == 0) {
-      if (!(result.error < 0.5 * window_start_error)) {
-        if (it > 0) return;  // stalled
-      }
-      window_start_error = result.error;
-    }
+struct IkResult : IkSummary {
+  JointVector<Model> q;  ///< the best configuration found (the solution if converged)
+};
 
-    // The angle-axis error r sin(theta) is a local one: it vanishes again at theta = pi and L is
-    // singular from theta = pi/2 on (Sec. 3.7.3), so that Newton's iteration
-    // from a large rotation heads for theta = pi. Beyond pi/2 the quaternion error, valid up to
-    // pi, takes over until the angle-axis error is meaningful.
-    OrientationError variant = options.orientation;
-    if (variant == OrientationError::kAngleAxis && result.orientation_error > 0.5 * M_PI)
-      variant = OrientationError::kQuaternion;
-    const ErrorKinematics ek = error_kinematics(pose, target, zero_twist, variant);
-    const detail::RowsVector e = select_rows(ek.error, options.rows);
-    detail::RowsOf<Jacobian<Model>> Jt =
-        select_rows(ek.jacobian_map * jacobian(model, q), options.rows);
-    const detail::RowsVector Ke = options.gain * e;
-    const detail::RowsVector ff = detail::RowsVector::Zero(e.size());
-    // Active set of frozen joints (at a limit, pushed outwards): at most n passes.
-    JointVector<Model> dq = zero_joint_vector(model);
-    std::vector<bool> frozen(static_cast<size_t>(n), false);
-    for (int pass = 0; pass <= n; ++pass) {
-      // Damping capped by |e|^2 (residual-scaled, as in Sugihara's Levenberg-Marquardt IK,
-      // IEEE T-RO 27(5), 2011): far from the target the variable damping keeps the steps
-      // bounded near singularities; close to it the steps are small anyway and the cap restores
-      // Newton's convergence even when the solution itself is near-singular.
-      dq = clik_solve(model, q, Jt, ff, Ke, options.method, options.damped, options.damping,
-                      options.joint_limit_gain, nullptr, e.squaredNorm());
-      bool changed = false;
-      for (int i = 0; i < n; ++i) {
-        if (frozen[static_cast<size_t>(i)]) {
-          dq(i) = 0.0;
-          continue;
-        }
-        if (!options.respect_limits) continue;
-        const bool out_low = q(i) <= model.position_lower(i) && dq(i) < 0.0;
-        const bool out_high = q(i) >= model.position_upper(i) && dq(i) > 0.0;
-        if (out_low || out_high) {
-          frozen[static_cast<size_t>(i)] = true;
-          Jt.col(i).setZero();
-          changed = true;
-        }
-      }
-      if (!changed) break;
-    }
-    const double largest = dq.cwiseAbs().maxCoeff();
-    if (largest > options.max_step) dq *= options.max_step / largest;
-    q += dq;
-    if (options.respect_limits) {
-      for (int i = 0; i < n; ++i)
-        q(i) = std::min(std::max(q(i), model.position_lower(i)), model.position_upper(i));
-    }
-  }
-}
-
-}  // namespace detail
+/// solve_inverse_kinematics on a KinematicsView (compiled in the runtime library): q holds q0
+/// on entry and the best configuration found on return.
+IkSummary solve_inverse_kinematics(const KinematicsView& model, const Eigen::Isometry3d& target,
+                                   linalg::Vector& q, const IkOptions& options);
 
 /// q with tool pose `target` (over the task rows) by the CLIK iteration (Sec. 3.7, with
 /// dt K = gain) from q0, clamped into the limits first when
@@ -270,32 +160,12 @@ template <class Model>
 IkResult<Model> solve_inverse_kinematics(const Model& model, const Eigen::Isometry3d& target,
                                          const JointVector<Model>& q0,
                                          const IkOptions& options = {}) {
-  const int n = model.dof();
-  std::mt19937 rng(options.restart_seed);
-  IkResult<Model> best;
-  best.error = HUGE_VAL;
-  JointVector<Model> start = q0;
-  int used = 0;
-  for (int attempt = 0; attempt <= options.max_restarts; ++attempt) {
-    IkResult<Model> r;
-    r.q = start;
-    if (options.respect_limits) {
-      for (int i = 0; i < n; ++i)
-        r.q(i) = std::min(std::max(r.q(i), model.position_lower(i)), model.position_upper(i));
-    }
-    detail::ik_attempt(model, target, options, options.max_iterations - used, r);
-    used += r.iterations;
-    if (attempt == 0 || r.error < best.error || !std::isfinite(best.error)) best = r;
-    best.iterations = used;
-    best.restarts = attempt;
-    if (r.converged || used >= options.max_iterations) break;
-    for (int i = 0; i < n; ++i) {
-      double lo = model.position_lower(i), hi = model.position_upper(i);
-      if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -M_PI, hi = M_PI;
-      start(i) = std::uniform_real_distribution<double>(lo, hi)(rng);
-    }
-  }
-  return best;
+  linalg::Vector q = linalg::bounded_vector(q0);
+  const IkSummary summary = solve_inverse_kinematics(kinematics_view(model), target, q, options);
+  IkResult<Model> result;
+  static_cast<IkSummary&>(result) = summary;
+  result.q = q;
+  return result;
 }
 
 }  // namespace dyngen

@@ -28,14 +28,11 @@
 // a failed inverse.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
-#include <Eigen/SVD>
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "dyngen/linear_algebra.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/task_jacobian.hpp"
 
@@ -71,41 +68,18 @@ double ellipsoid_level(const Ellipsoid<M>& e, const Eigen::MatrixBase<Derived>& 
   return level;
 }
 
-namespace detail {
-
-/// Full left singular vectors of J and the m singular values, descending, padded with zeros when
-/// m > n.
-// GCC 12 reports the copy of Eigen's fixed-size JacobiSVD singular values as maybe-uninitialized
-// (a known false positive: which sizes trigger it depends on inlining); silenced here only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-template <class DerivedJ>
-void left_singular(const Eigen::MatrixBase<DerivedJ>& J, TaskMatrix<DerivedJ::RowsAtCompileTime>& U,
-                   TaskVector<DerivedJ::RowsAtCompileTime>& sigma) {
-  using Plain = Eigen::Matrix<double, DerivedJ::RowsAtCompileTime, DerivedJ::ColsAtCompileTime>;
-  const Eigen::JacobiSVD<Plain> svd(Plain(J), Eigen::ComputeFullU);
-  U = svd.matrixU();
-  sigma.setZero(J.rows());
-  sigma.head(svd.singularValues().size()) = svd.singularValues();
-}
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-
-inline void check_direction(double norm) {
-  if (!(norm > 0.0) || !std::isfinite(norm))
-    throw std::invalid_argument("transmission ratio: the direction u must be a nonzero vector");
-}
-
-}  // namespace detail
+// The SVDs are linalg:: functions compiled once in the runtime library (linear_algebra.hpp):
+// the templates here only copy J into a bounded matrix and the results into the task's types.
 
 /// Velocity manipulability ellipsoid of J: centre 0, axes u_i, semi-axes sigma_i (descending).
 template <class DerivedJ>
 Ellipsoid<DerivedJ::RowsAtCompileTime> velocity_ellipsoid(const Eigen::MatrixBase<DerivedJ>& J) {
+  linalg::Matrix U;
+  linalg::Vector sigma;
+  linalg::left_singular(linalg::bounded(J), U, sigma);
   Ellipsoid<DerivedJ::RowsAtCompileTime> e;
-  detail::left_singular(J, e.axes, e.semi_axes);
+  e.axes = U;
+  e.semi_axes = sigma;
   e.centre.setZero(J.rows());
   return e;
 }
@@ -125,15 +99,7 @@ Ellipsoid<DerivedJ::RowsAtCompileTime> force_ellipsoid(const Eigen::MatrixBase<D
 /// when m > n).
 template <class DerivedJ>
 double manipulability(const Eigen::MatrixBase<DerivedJ>& J) {
-  if (J.rows() > J.cols()) return 0.0;
-  TaskMatrix<DerivedJ::RowsAtCompileTime> U;
-  TaskVector<DerivedJ::RowsAtCompileTime> sigma;
-  detail::left_singular(J, U, sigma);
-  // An explicit loop: GCC 12 flags Eigen's vectorised prod() of a fixed-size singular-value
-  // vector as maybe-uninitialized (a false positive).
-  double w = 1.0;
-  for (Eigen::Index i = 0; i < sigma.size(); ++i) w *= sigma(i);
-  return w;
+  return linalg::manipulability(linalg::bounded(J));
 }
 
 /// Velocity transmission ratio along the direction u (normalised here):
@@ -144,19 +110,7 @@ double manipulability(const Eigen::MatrixBase<DerivedJ>& J) {
 template <class DerivedJ, class DerivedU>
 double velocity_transmission_ratio(const Eigen::MatrixBase<DerivedJ>& J,
                                    const Eigen::MatrixBase<DerivedU>& u) {
-  const double norm = u.norm();
-  detail::check_direction(norm);
-  TaskMatrix<DerivedJ::RowsAtCompileTime> U;
-  TaskVector<DerivedJ::RowsAtCompileTime> sigma;
-  detail::left_singular(J, U, sigma);
-  const TaskVector<DerivedJ::RowsAtCompileTime> c = U.transpose() * (u / norm);
-  double sum = 0.0;
-  for (int i = 0; i < c.size(); ++i) {
-    if (c[i] == 0.0) continue;
-    if (sigma[i] == 0.0) return 0.0;
-    sum += (c[i] / sigma[i]) * (c[i] / sigma[i]);
-  }
-  return 1.0 / std::sqrt(sum);
+  return linalg::velocity_transmission_ratio(linalg::bounded(J), linalg::bounded_vector(u));
 }
 
 /// Force transmission ratio along the direction u (normalised here): (u^T J J^T u)^(-1/2) =
@@ -165,10 +119,7 @@ double velocity_transmission_ratio(const Eigen::MatrixBase<DerivedJ>& J,
 template <class DerivedJ, class DerivedU>
 double force_transmission_ratio(const Eigen::MatrixBase<DerivedJ>& J,
                                 const Eigen::MatrixBase<DerivedU>& u) {
-  const double norm = u.norm();
-  detail::check_direction(norm);
-  const double t = (J.transpose() * (u / norm)).norm();
-  return t > 0.0 ? 1.0 / t : std::numeric_limits<double>::infinity();
+  return linalg::force_transmission_ratio(linalg::bounded(J), linalg::bounded_vector(u));
 }
 
 // ---- the same for a model and a task -------------------------------------------------------
@@ -208,43 +159,18 @@ double manipulability(const Model& model, const JointVector<Model>& q, const Tas
 template <class Model, class DerivedJ>
 DynamicManipulabilityEllipsoid<DerivedJ::RowsAtCompileTime> dynamic_manipulability_ellipsoid(
     const Model& model, const JointVector<Model>& q, const Eigen::MatrixBase<DerivedJ>& J) {
-  constexpr int M = DerivedJ::RowsAtCompileTime;
-  using JointMatrixColMajor = Eigen::Matrix<double, Model::kDof, Model::kDof>;
-  using Plain = Eigen::Matrix<double, M, Model::kDof>;
   const int n = model.dof();
-  const int m = static_cast<int>(J.rows());
-  if (J.cols() != n || m > n)
+  if (J.cols() != n || J.rows() > n)
     throw std::invalid_argument(
         "dynamic_manipulability_ellipsoid: J must be m x n with m <= n (J J^T invertible)");
-  const Plain Jp(J);
-  const JointMatrixColMajor B = mass_matrix(model, q);
-  const Eigen::LLT<JointMatrixColMajor> B_llt(B);
-  if (B_llt.info() != Eigen::Success)
-    throw std::domain_error(
-        "dynamic_manipulability_ellipsoid: the mass matrix is not positive "
-        "definite");
-
-  // B J^+ (n x m), by solving: B J^-1 = (J^-T B^T)^T, or B J^T (J J^T)^-1 = ((J J^T)^-1 J B^T)^T.
-  Eigen::Matrix<double, Model::kDof, M> BJp(n, m);
-  if (m == n) {
-    const Eigen::FullPivLU<Eigen::Matrix<double, Model::kDof, M>> lu(Jp.transpose());
-    if (!lu.isInvertible())
-      throw std::domain_error("dynamic_manipulability_ellipsoid: J is singular");
-    BJp = lu.solve(B.transpose()).transpose();
-  } else {
-    const Eigen::LLT<TaskMatrix<M>> JJt_llt(Jp * Jp.transpose());
-    if (JJt_llt.info() != Eigen::Success)
-      throw std::domain_error("dynamic_manipulability_ellipsoid: J J^T is singular");
-    BJp = JJt_llt.solve(Jp * B.transpose()).transpose();
-  }
-
-  DynamicManipulabilityEllipsoid<M> e;
-  e.centre = -(Jp * B_llt.solve(gravity(model, q)));
-  e.shape = BJp.transpose() * BJp;
-  const Eigen::JacobiSVD<Eigen::Matrix<double, Model::kDof, M>> svd(BJp, Eigen::ComputeFullV);
-  e.axes = svd.matrixV();
-  e.semi_axes.resize(m);
-  for (int i = 0; i < m; ++i) e.semi_axes[i] = 1.0 / svd.singularValues()[i];
+  const linalg::DynamicEllipsoidTerms terms = linalg::dynamic_manipulability_ellipsoid(
+      linalg::bounded(J), linalg::bounded(mass_matrix(model, q)),
+      linalg::bounded_vector(gravity(model, q)));
+  DynamicManipulabilityEllipsoid<DerivedJ::RowsAtCompileTime> e;
+  e.centre = terms.centre;
+  e.shape = terms.shape;
+  e.axes = terms.axes;
+  e.semi_axes = terms.semi_axes;
   return e;
 }
 

@@ -166,6 +166,45 @@ Eigen::Isometry3d tool_pose(const Model& model, const JointVector<Model>& q) {
   return T;
 }
 
+// ---- A model behind function pointers ------------------------------------------------------
+
+/// The kinematics and position limits of a Model behind function pointers, so that an algorithm
+/// that needs the model inside its iterations (the inverse kinematics) is compiled once in the
+/// runtime library instead of once per Model. Built by kinematics_view(model); it refers to the
+/// model, which must outlive it.
+struct KinematicsView {
+  const void* model = nullptr;
+  int dof = 0;
+  /// 4x4 row-major tool pose at q (n).
+  void (*forward_kinematics)(const void* model, const double* q, double* pose) = nullptr;
+  /// 6 x n row-major geometric Jacobian at q.
+  void (*jacobian)(const void* model, const double* q, double* J) = nullptr;
+  /// Position limits of joint i (HUGE_VAL where there is none).
+  double (*position_lower)(const void* model, int i) = nullptr;
+  double (*position_upper)(const void* model, int i) = nullptr;
+};
+
+/// The KinematicsView of `model`.
+template <class Model>
+KinematicsView kinematics_view(const Model& model) {
+  KinematicsView view;
+  view.model = &model;
+  view.dof = model.dof();
+  view.forward_kinematics = [](const void* m, const double* q, double* pose) {
+    static_cast<const Model*>(m)->forward_kinematics(q, pose);
+  };
+  view.jacobian = [](const void* m, const double* q, double* J) {
+    static_cast<const Model*>(m)->jacobian(q, J);
+  };
+  view.position_lower = [](const void* m, int i) {
+    return static_cast<const Model*>(m)->position_lower(i);
+  };
+  view.position_upper = [](const void* m, int i) {
+    return static_cast<const Model*>(m)->position_upper(i);
+  };
+  return view;
+}
+
 /// Kinetic plus potential energy (J).
 template <class Model>
 double total_energy(const Model& model, const JointVector<Model>& q, const JointVector<Model>& qd) {

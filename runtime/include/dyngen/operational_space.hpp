@@ -30,13 +30,15 @@
 // Numerics: B is factored once (LLT: it is symmetric positive definite) and only solved with;
 // B_A is the solution of (J B^-1 J^T) B_A = I by LLT of that small m x m SPD matrix. Nothing is
 // regularised: near a singularity of the task B_A grows without bound, and at a singularity
-// (J B^-1 J^T not positive definite to working precision) std::domain_error is thrown.
+// (J B^-1 J^T not positive definite to working precision) std::domain_error is thrown. The
+// factorisations are linalg::operational_space (linear_algebra.hpp), compiled once in the runtime
+// library; the templates here evaluate the model and copy the terms into the task's types.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <stdexcept>
 
+#include "dyngen/linear_algebra.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/task_jacobian.hpp"
 
@@ -66,7 +68,6 @@ OperationalSpaceModel<Model, DerivedJ::RowsAtCompileTime> operational_space(
     const Model& model, const JointVector<Model>& q, const JointVector<Model>& qd,
     const Eigen::MatrixBase<DerivedJ>& J, const Eigen::MatrixBase<DerivedA>& Jdot_qd) {
   constexpr int M = DerivedJ::RowsAtCompileTime;
-  using JointMatrixColMajor = Eigen::Matrix<double, Model::kDof, Model::kDof>;
   const int n = model.dof();
   const int m = static_cast<int>(J.rows());
   if (J.cols() != n || Jdot_qd.size() != m)
@@ -78,28 +79,17 @@ OperationalSpaceModel<Model, DerivedJ::RowsAtCompileTime> operational_space(
 
   OperationalSpaceModel<Model, M> os;
   os.J = J;
-  const Eigen::LLT<JointMatrixColMajor> B_llt(mass_matrix(model, q));
-  if (B_llt.info() != Eigen::Success)
-    throw std::domain_error("operational_space: the mass matrix is not positive definite");
-
-  // B^-1 J^T by solving, then Lambda^-1 = J B^-1 J^T (m x m, SPD for a full-rank J).
-  const Eigen::Matrix<double, Model::kDof, M> Binv_JT = B_llt.solve(os.J.transpose());
-  const TaskMatrix<M> Lambda_inverse = os.J * Binv_JT;
-  const Eigen::LLT<TaskMatrix<M>> Lambda_llt(Lambda_inverse);
-  if (Lambda_llt.info() != Eigen::Success)
-    throw std::domain_error(
-        "operational_space: J B^-1 J^T is singular (the task Jacobian is rank deficient: a "
-        "singular configuration for this task)");
-  os.B_A = Lambda_llt.solve(TaskMatrix<M>::Identity(m, m));
-  os.B_A = (0.5 * (os.B_A + os.B_A.transpose())).eval();  // symmetric to the last bit
-
-  os.Jbar = Binv_JT * os.B_A;
   const JointVector<Model> g = gravity(model, q);
   // h - g = C qd + F_v qd + f_s(qd): the velocity-dependent joint torques (see the header note).
   const JointVector<Model> velocity_torques = nonlinear_effects(model, q, qd) - g;
-  os.g_A = os.Jbar.transpose() * g;
-  os.mu = os.Jbar.transpose() * velocity_torques - os.B_A * Jdot_qd;
-  os.N = JointMatrix<Model>::Identity(n, n) - os.J.transpose() * os.Jbar.transpose();
+  const linalg::OperationalSpaceTerms terms =
+      linalg::operational_space(linalg::bounded(os.J), linalg::bounded(mass_matrix(model, q)), g,
+                                velocity_torques, linalg::bounded_vector(Jdot_qd));
+  os.B_A = terms.B_A;
+  os.mu = terms.mu;
+  os.g_A = terms.g_A;
+  os.Jbar = terms.Jbar;
+  os.N = terms.N;
   return os;
 }
 

@@ -1,6 +1,6 @@
 // Orientation errors for inverse kinematics (Siciliano et al., *Robotics*, Sec. 3.7.3): ZYZ Euler
 // angles, angle-axis and unit quaternion, each with the matrix that
-// turns the geometric Jacobian into the Jacobian of its error dynamics. Header-only, Eigen only.
+// turns the geometric Jacobian into the Jacobian of its error dynamics. Eigen only.
 //
 // For every variant the error e = [e_P; e_O] (e_P = p_d - p) obeys, to first order,
 //   edot = xdot_e - E J qdot                                                            (*)
@@ -20,7 +20,8 @@
 //                exact L_Q (= I/2 at convergence) makes the error dynamics edot + K e = 0 hold
 //                with the stated K, and the position-level iteration a true Newton step.)
 // so that the inverse kinematics algorithms (inverse_kinematics.hpp) are written once on
-// (e, E J, xdot_e).
+// (e, E J, xdot_e). The functions are compiled in the runtime library
+// (runtime/src/orientation.cpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -30,51 +31,30 @@
 
 namespace dyngen {
 
+/// pi, for angle arithmetic (the POSIX macro for it is not standard C++).
+inline constexpr double kPi = 3.14159265358979323846;
+
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 /// Skew-symmetric S(v), S(v) w = v x w.
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
+Eigen::Matrix3d skew(const Eigen::Vector3d& v);
 
 // ---- ZYZ Euler angles ---------------------------------------------------------------------------
 
 /// R = Rz(phi) Ry(theta) Rz(psi), angles = [phi, theta, psi] (rad).
-inline Eigen::Matrix3d rotation_from_euler_zyz(const Eigen::Vector3d& angles) {
-  return (Eigen::AngleAxisd(angles(0), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(angles(1), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(angles(2), Eigen::Vector3d::UnitZ()))
-      .toRotationMatrix();
-}
+Eigen::Matrix3d rotation_from_euler_zyz(const Eigen::Vector3d& angles);
 
 /// [phi, theta, psi] with theta in [0, pi] (ZYZ Euler angles, Sec. 2.4.1):
 ///   phi = Atan2(r23, r13), theta = Atan2(sqrt(r13^2 + r23^2), r33), psi = Atan2(r32, -r31).
 /// (Mind the sign of -r31: r31 = -s_theta c_psi, so Atan2(r32, r31) would give pi - psi for theta
 /// in (0, pi).) At theta = 0 or pi (representation singularity) phi + psi or phi - psi
 /// is determined only; this returns psi = 0 there.
-inline Eigen::Vector3d euler_zyz_from_rotation(const Eigen::Matrix3d& R) {
-  const double s_theta = std::hypot(R(0, 2), R(1, 2));
-  const double theta = std::atan2(s_theta, R(2, 2));
-  if (s_theta < 1e-12) {
-    // R = Rz(phi + psi) (theta = 0) or Rz(phi - psi) Ry(pi) (theta = pi): in both r12 = -sin and
-    // r22 = cos of that angle, all of which goes to phi.
-    return {std::atan2(-R(0, 1), R(1, 1)), theta, 0.0};
-  }
-  return {std::atan2(R(1, 2), R(0, 2)), theta, std::atan2(R(2, 1), -R(2, 0))};
-}
+Eigen::Vector3d euler_zyz_from_rotation(const Eigen::Matrix3d& R);
 
 /// T(phi) with omega = T(phi) phidot for ZYZ angles (Sec. 3.6, eq. 3.64): the columns are
 /// z, the rotated y' and the twice-rotated z'' axes. det T = -sin(theta): singular at theta = 0,
 /// pi.
-inline Eigen::Matrix3d euler_zyz_rate_matrix(const Eigen::Vector3d& angles) {
-  const double cp = std::cos(angles(0)), sp = std::sin(angles(0));
-  const double ct = std::cos(angles(1)), st = std::sin(angles(1));
-  Eigen::Matrix3d T;
-  T << 0, -sp, cp * st, 0, cp, sp * st, 1, 0, ct;
-  return T;
-}
+Eigen::Matrix3d euler_zyz_rate_matrix(const Eigen::Vector3d& angles);
 
 /// Analytical Jacobian J_A = T_A(phi)^-1 J, T_A = diag(I, T(phi)) (Sec. 3.6; in Sec. 3.7
 /// e = x_d - x, edot = xdot_d - J_A qdot, with x = [p; phi]). J: 6 x n geometric Jacobian.
@@ -88,38 +68,23 @@ typename Derived::PlainObject analytical_jacobian_zyz(const Eigen::MatrixBase<De
 }
 
 /// Wraps an angle to (-pi, pi].
-inline double wrap_angle(double a) {
-  const double two_pi = 2.0 * M_PI;
-  a = std::fmod(a + M_PI, two_pi);
-  if (a <= 0.0) a += two_pi;
-  return a - M_PI;
-}
+double wrap_angle(double a);
 
 /// e_O = phi_d - phi for ZYZ angles of R and R_d, phi and psi differences wrapped to (-pi, pi]
 /// (theta lies in [0, pi] and needs no wrapping).
-inline Eigen::Vector3d euler_zyz_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
-  const Eigen::Vector3d d = euler_zyz_from_rotation(R_d) - euler_zyz_from_rotation(R);
-  return {wrap_angle(d(0)), d(1), wrap_angle(d(2))};
-}
+Eigen::Vector3d euler_zyz_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
 
 // ---- Angle-axis -------------------------------------------------------------------------------
 
 /// e_O = 1/2 (n x n_d + s x s_d + a x a_d) = r sin(theta), where R_d R^T = R(theta, r)
 /// (Sec. 3.7.3: the mutual orientation, not R_d - R, which is not in SO(3)). R = [n s a].
-inline Eigen::Vector3d angle_axis_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
-  return 0.5 *
-         (R.col(0).cross(R_d.col(0)) + R.col(1).cross(R_d.col(1)) + R.col(2).cross(R_d.col(2)));
-}
+Eigen::Vector3d angle_axis_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
 
 /// L = -1/2 (S(n_d) S(n) + S(s_d) S(s) + S(a_d) S(a)), with
 /// edot_O = L^T omega_d - L omega. L = I at R = R_d and is invertible while the rotation angle
 /// between R and R_d stays below pi/2 (Sec. 3.7.3); beyond it the angle-axis
 /// algorithms rely on damping (inverse_kinematics.hpp).
-inline Eigen::Matrix3d angle_axis_error_matrix(const Eigen::Matrix3d& R,
-                                               const Eigen::Matrix3d& R_d) {
-  return -0.5 * (skew(R_d.col(0)) * skew(R.col(0)) + skew(R_d.col(1)) * skew(R.col(1)) +
-                 skew(R_d.col(2)) * skew(R.col(2)));
-}
+Eigen::Matrix3d angle_axis_error_matrix(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
 
 // ---- Unit quaternion --------------------------------------------------------------------------
 
@@ -128,22 +93,13 @@ inline Eigen::Matrix3d angle_axis_error_matrix(const Eigen::Matrix3d& R,
 /// the scalar part of Q_d * Q^-1, eta eta_d + eps^T eps_d, is >= 0, i.e. the error describes the
 /// shorter of the two rotations (|angle| <= pi) and vanishes only at R = R_d with the
 /// convergent sign.
-inline Eigen::Vector3d quaternion_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
-  Eigen::Quaterniond Q(R), Qd(R_d);
-  if (Q.w() * Qd.w() + Q.vec().dot(Qd.vec()) < 0.0) Q.coeffs() = -Q.coeffs();
-  return Q.w() * Qd.vec() - Qd.w() * Q.vec() - Qd.vec().cross(Q.vec());
-}
+Eigen::Vector3d quaternion_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
 
 /// L_Q = 1/2 (eta~ I + S(eps~)) with edot_O = L_Q^T omega_d - L_Q omega for the quaternion error
 /// (see the top of this file); eta~ = eta eta_d + eps^T eps_d >= 0 is the scalar part of
 /// Q_d * Q^-1 (sign chosen as in quaternion_error), eps~ = quaternion_error(R, R_d).
 /// det L_Q = eta~ / 8: singular only at a rotation angle of exactly pi.
-inline Eigen::Matrix3d quaternion_error_matrix(const Eigen::Matrix3d& R,
-                                               const Eigen::Matrix3d& R_d) {
-  const Eigen::Quaterniond Q(R), Qd(R_d);
-  const double eta = std::abs(Q.w() * Qd.w() + Q.vec().dot(Qd.vec()));
-  return 0.5 * (eta * Eigen::Matrix3d::Identity() + skew(quaternion_error(R, R_d)));
-}
+Eigen::Matrix3d quaternion_error_matrix(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
 
 // ---- Unified error kinematics -----------------------------------------------------------------
 
@@ -163,60 +119,20 @@ struct ErrorKinematics {
 
 /// The error kinematics of `type` at the pose `current`, for the desired pose and twist
 /// [pdot_d; omega_d] (base frame; zero for a fixed target).
-inline ErrorKinematics error_kinematics(const Eigen::Isometry3d& current,
-                                        const Eigen::Isometry3d& desired,
-                                        const Eigen::Matrix<double, 6, 1>& desired_twist,
-                                        OrientationError type) {
-  const Eigen::Matrix3d R = current.linear(), Rd = desired.linear();
-  ErrorKinematics k;
-  k.error.head<3>() = desired.translation() - current.translation();
-  k.jacobian_map.setIdentity();
-  k.feedforward = desired_twist;
-  switch (type) {
-    case OrientationError::kEulerZyz: {
-      const Eigen::Vector3d phi = euler_zyz_from_rotation(R);
-      const Eigen::Vector3d phi_d = euler_zyz_from_rotation(Rd);
-      k.error.tail<3>() = euler_zyz_error(R, Rd);
-      k.jacobian_map.bottomRightCorner<3, 3>() = euler_zyz_rate_matrix(phi).inverse();
-      k.feedforward.tail<3>() = euler_zyz_rate_matrix(phi_d).inverse() * desired_twist.tail<3>();
-      break;
-    }
-    case OrientationError::kAngleAxis: {
-      const Eigen::Matrix3d L = angle_axis_error_matrix(R, Rd);
-      k.error.tail<3>() = angle_axis_error(R, Rd);
-      k.jacobian_map.bottomRightCorner<3, 3>() = L;
-      k.feedforward.tail<3>() = L.transpose() * desired_twist.tail<3>();
-      break;
-    }
-    case OrientationError::kQuaternion: {
-      const Eigen::Matrix3d L = quaternion_error_matrix(R, Rd);
-      k.error.tail<3>() = quaternion_error(R, Rd);
-      k.jacobian_map.bottomRightCorner<3, 3>() = L;
-      k.feedforward.tail<3>() = L.transpose() * desired_twist.tail<3>();
-      break;
-    }
-  }
-  return k;
-}
+ErrorKinematics error_kinematics(const Eigen::Isometry3d& current, const Eigen::Isometry3d& desired,
+                                 const Eigen::Matrix<double, 6, 1>& desired_twist,
+                                 OrientationError type);
 
 /// [e_P; e_O] only.
-inline Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& current,
-                                              const Eigen::Isometry3d& desired,
-                                              OrientationError type) {
-  return error_kinematics(current, desired, Eigen::Matrix<double, 6, 1>::Zero(), type).error;
-}
+Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& current,
+                                       const Eigen::Isometry3d& desired, OrientationError type);
 
 /// The rotation angle (rad, in [0, pi]) between R and R_d, a variant-free orientation distance
 /// for checks and reports.
-inline double rotation_angle_between(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
-  return Eigen::AngleAxisd(R.transpose() * R_d).angle();
-}
+double rotation_angle_between(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
 
 /// theta r for R_d R^T = R(theta, r), theta in [0, pi] (base frame): the variant-free
 /// orientation error, in rad, that the position-level solver's tolerance applies to.
-inline Eigen::Vector3d rotation_vector_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d) {
-  const Eigen::AngleAxisd aa(R_d * R.transpose());
-  return aa.angle() * aa.axis();
-}
+Eigen::Vector3d rotation_vector_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_d);
 
 }  // namespace dyngen

@@ -1,5 +1,6 @@
 // Redundancy resolution, damped least squares and singularity analysis over a Model
-// (dyngen/model.hpp). Header-only: templates over the Jacobian's Eigen type and over the model.
+// (dyngen/model.hpp): thin templates over the Jacobian's Eigen type and over the model, on top of
+// the compiled linalg:: functions (linear_algebra.hpp).
 //
 // Following Siciliano et al., *Robotics*: redundancy (Sec. 3.4), kinematic singularities
 // (Sec. 3.3), manipulability ellipsoids (Sec. 3.9), redundant manipulators (Sec. 3.5.1) and the
@@ -23,17 +24,17 @@
 // any m x n J. RowMask is the run-time counterpart, for options structs (inverse_kinematics.hpp).
 //
 // Sizes: everything is fixed-size (or bounded by 6 rows) for a generated model, so nothing here
-// touches the heap; SingularityAnalysis is the exception (dynamic sizes, it is a diagnostic).
+// touches the heap; SingularityAnalysis is the exception (dynamic sizes, it is a diagnostic). The
+// decompositions are the linalg:: functions compiled once in the runtime library
+// (linear_algebra.hpp, at most kMaxJoints joints); the templates copy J into a bounded matrix and
+// the result into the types below.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <Eigen/LU>
-#include <Eigen/SVD>
-#include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "dyngen/linear_algebra.hpp"
 #include "dyngen/manipulability.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/task_jacobian.hpp"
@@ -58,47 +59,43 @@ inline int mask_dimension(RowMask rows) {
   return m;
 }
 
-namespace detail {
+/// Throws std::invalid_argument unless `rows` is a non-empty subset of the 6 twist rows.
+void check_row_mask(RowMask rows);
 
-// Eigen requires row-major storage for compile-time row vectors and column-major for column
-// vectors; everything else is column-major here.
+// ---- Result types -------------------------------------------------------------------------------
+
+/// A plain matrix, column-major (Eigen requires row-major storage for compile-time row vectors).
 template <int Rows, int Cols, int MaxRows = Rows, int MaxCols = Cols>
-using Mat =
+using PlainMatrix =
     Eigen::Matrix<double, Rows, Cols, (Rows == 1 && Cols != 1) ? Eigen::RowMajor : Eigen::ColMajor,
                   MaxRows, MaxCols>;
 
-// Shapes derived from a task Jacobian J (m x n): J^T (n x m), m x m, n x n, m-vector, n-vector.
+// Shapes derived from a task Jacobian J (m x n): J^T (n x m), m x m, n x n, n-vector, and the
+// rows of a 6-row matrix selected by a RowMask. Fixed-size where J is.
 template <class D>
-using TransposeOf = Mat<D::ColsAtCompileTime, D::RowsAtCompileTime, D::MaxColsAtCompileTime,
-                        D::MaxRowsAtCompileTime>;
+using TransposeOf = PlainMatrix<D::ColsAtCompileTime, D::RowsAtCompileTime, D::MaxColsAtCompileTime,
+                                D::MaxRowsAtCompileTime>;
 template <class D>
-using TaskSquareOf = Mat<D::RowsAtCompileTime, D::RowsAtCompileTime, D::MaxRowsAtCompileTime,
-                         D::MaxRowsAtCompileTime>;
+using TaskSquareOf = PlainMatrix<D::RowsAtCompileTime, D::RowsAtCompileTime,
+                                 D::MaxRowsAtCompileTime, D::MaxRowsAtCompileTime>;
 template <class D>
-using JointSquareOf = Mat<D::ColsAtCompileTime, D::ColsAtCompileTime, D::MaxColsAtCompileTime,
-                          D::MaxColsAtCompileTime>;
+using JointSquareOf = PlainMatrix<D::ColsAtCompileTime, D::ColsAtCompileTime,
+                                  D::MaxColsAtCompileTime, D::MaxColsAtCompileTime>;
 template <class D>
-using JointVectorOf = Mat<D::ColsAtCompileTime, 1, D::MaxColsAtCompileTime, 1>;
+using JointVectorOf = PlainMatrix<D::ColsAtCompileTime, 1, D::MaxColsAtCompileTime, 1>;
 template <class D>
-using RowsOf = Mat<Eigen::Dynamic, D::ColsAtCompileTime, 6, D::MaxColsAtCompileTime>;
+using SelectedRowsOf =
+    PlainMatrix<Eigen::Dynamic, D::ColsAtCompileTime, 6, D::MaxColsAtCompileTime>;
 /// A task-space vector of up to 6 entries (run-time size).
-using RowsVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 6, 1>;
-
-inline void check_rows(RowMask rows) {
-  if (rows == 0 || (rows & ~kAllRows) != 0)
-    throw std::invalid_argument(
-        "dyngen: a row mask must be a non-empty subset of the 6 twist rows");
-}
-
-}  // namespace detail
+using SelectedRowsVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 6, 1>;
 
 /// The rows of a 6-row matrix or vector (a Jacobian, a twist) selected by `rows`, in order.
 template <class Derived>
-detail::RowsOf<Derived> select_rows(const Eigen::MatrixBase<Derived>& M, RowMask rows) {
+SelectedRowsOf<Derived> select_rows(const Eigen::MatrixBase<Derived>& M, RowMask rows) {
   static_assert(Derived::RowsAtCompileTime == 6 || Derived::RowsAtCompileTime == Eigen::Dynamic,
                 "select_rows expects a 6-row matrix");
-  detail::check_rows(rows);
-  detail::RowsOf<Derived> out(mask_dimension(rows), M.cols());
+  check_row_mask(rows);
+  SelectedRowsOf<Derived> out(mask_dimension(rows), M.cols());
   int k = 0;
   for (int i = 0; i < 6; ++i)
     if ((rows >> i) & 1u) out.row(k++) = M.row(i);
@@ -111,22 +108,17 @@ detail::RowsOf<Derived> select_rows(const Eigen::MatrixBase<Derived>& M, RowMask
 /// minimum-norm qd with J qd = v. Requires m <= n and J of full row rank; near a singularity its
 /// entries grow like 1/sigma_min (see damped_least_squares_inverse).
 template <class Derived>
-detail::TransposeOf<Derived> right_pseudo_inverse(const Eigen::MatrixBase<Derived>& J) {
-  // (J J^T) is symmetric, so J^+ = ((J J^T)^-1 J)^T: one LDLT solve, no explicit inverse.
-  const detail::TaskSquareOf<Derived> JJt = J * J.transpose();
-  return JJt.ldlt().solve(J.derived()).transpose();
+TransposeOf<Derived> right_pseudo_inverse(const Eigen::MatrixBase<Derived>& J) {
+  return linalg::right_pseudo_inverse(linalg::bounded(J));
 }
 
 /// Weighted right pseudo-inverse W^-1 J^T (J W^-1 J^T)^-1 (Sec. 3.5.1,
 /// Lagrange multipliers): qd = J^#_W v minimises 1/2 qd^T W qd subject to J qd = v.
 /// W: n x n symmetric positive definite (e.g. the mass matrix, or per-joint costs).
 template <class Derived, class WDerived>
-detail::TransposeOf<Derived> weighted_right_pseudo_inverse(const Eigen::MatrixBase<Derived>& J,
-                                                           const Eigen::MatrixBase<WDerived>& W) {
-  const detail::JointSquareOf<Derived> Wd = W;
-  const detail::TransposeOf<Derived> Winv_Jt = Wd.ldlt().solve(J.transpose());
-  const detail::TaskSquareOf<Derived> M = J * Winv_Jt;  // J W^-1 J^T, symmetric
-  return M.ldlt().solve(Winv_Jt.transpose()).transpose();
+TransposeOf<Derived> weighted_right_pseudo_inverse(const Eigen::MatrixBase<Derived>& J,
+                                                   const Eigen::MatrixBase<WDerived>& W) {
+  return linalg::weighted_right_pseudo_inverse(linalg::bounded(J), linalg::bounded(W));
 }
 
 /// Damped least-squares inverse J* = J^T (J J^T + k^2 I)^-1 (Sec. 3.5.2): qd = J* v minimises
@@ -134,45 +126,32 @@ detail::TransposeOf<Derived> weighted_right_pseudo_inverse(const Eigen::MatrixBa
 /// configuration and |J* v| <= |v| / (2k). For m > n the identical (J^T J + k^2 I)^-1 J^T is used
 /// (it is the least-squares left inverse at k = 0).
 template <class Derived>
-detail::TransposeOf<Derived> damped_least_squares_inverse(const Eigen::MatrixBase<Derived>& J,
-                                                          double k2) {
-  if (J.rows() <= J.cols()) {
-    detail::TaskSquareOf<Derived> A = J * J.transpose();
-    A.diagonal().array() += k2;
-    return A.ldlt().solve(J.derived()).transpose();
-  }
-  detail::JointSquareOf<Derived> A = J.transpose() * J;
-  A.diagonal().array() += k2;
-  return A.ldlt().solve(J.transpose());
+TransposeOf<Derived> damped_least_squares_inverse(const Eigen::MatrixBase<Derived>& J, double k2) {
+  return linalg::damped_least_squares_inverse(linalg::bounded(J), k2);
 }
 
 /// Pseudo-inverse from the SVD, V Sigma^+ U^T with 1/sigma_i only for sigma_i > tolerance
 /// (Sec. 3.5: the general form, defined at singularities too, where it
 /// drops the lost directions instead of blowing up).
 template <class Derived>
-detail::TransposeOf<Derived> svd_pseudo_inverse(const Eigen::MatrixBase<Derived>& J,
-                                                double tolerance = 1e-12) {
-  using Plain = typename Derived::PlainObject;
-  const Eigen::JacobiSVD<Plain> svd(J.derived(), Eigen::ComputeThinU | Eigen::ComputeThinV);
-  auto inv = svd.singularValues().eval();
-  for (Eigen::Index i = 0; i < inv.size(); ++i) inv(i) = inv(i) > tolerance ? 1.0 / inv(i) : 0.0;
-  return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+TransposeOf<Derived> svd_pseudo_inverse(const Eigen::MatrixBase<Derived>& J,
+                                        double tolerance = 1e-12) {
+  return linalg::svd_pseudo_inverse(linalg::bounded(J), tolerance);
 }
 
 /// Null-space projector I - J_inv J for a generalised inverse J_inv of J (J^+ or J^#_W): it maps
 /// any qd_a into N(J), so that J (I - J_inv J) qd_a = 0 (Sec. 3.5.1).
 template <class Derived, class InvDerived>
-detail::JointSquareOf<Derived> null_space_projector(const Eigen::MatrixBase<Derived>& J,
-                                                    const Eigen::MatrixBase<InvDerived>& J_inv) {
-  detail::JointSquareOf<Derived> P = -(J_inv * J);
-  P.diagonal().array() += 1.0;
-  return P;
+JointSquareOf<Derived> null_space_projector(const Eigen::MatrixBase<Derived>& J,
+                                            const Eigen::MatrixBase<InvDerived>& J_inv) {
+  return linalg::null_space_projector(linalg::bounded(J), linalg::bounded(J_inv));
 }
 
 /// I - J^+ J with the right pseudo-inverse: the orthogonal projector onto N(J).
 template <class Derived>
-detail::JointSquareOf<Derived> null_space_projector(const Eigen::MatrixBase<Derived>& J) {
-  return null_space_projector(J, right_pseudo_inverse(J));
+JointSquareOf<Derived> null_space_projector(const Eigen::MatrixBase<Derived>& J) {
+  const linalg::Matrix Jb = linalg::bounded(J);
+  return linalg::null_space_projector(Jb, linalg::right_pseudo_inverse(Jb));
 }
 
 // ---- Singularities and damping ----------------------------------------------------------------
@@ -181,11 +160,7 @@ detail::JointSquareOf<Derived> null_space_projector(const Eigen::MatrixBase<Deri
 /// rank J < min(m, n)).
 template <class Derived>
 double smallest_singular_value(const Eigen::MatrixBase<Derived>& J) {
-  using Plain = typename Derived::PlainObject;
-  const Eigen::JacobiSVD<Plain> svd(J.derived());
-  // JacobiSVD returns exactly min(m, n) values, sorted in decreasing order.
-  const auto& sigma = svd.singularValues();
-  return sigma(sigma.size() - 1);
+  return linalg::smallest_singular_value(linalg::bounded(J));
 }
 
 /// Variable damping near singularities (Nakamura & Hanafusa 1986; Maciejewski & Klein 1988):
@@ -206,45 +181,22 @@ inline double damping_factor(double sigma_min, const DampingOptions& options) {
 
 /// J* with the variable damping of DampingOptions; `k2_out` (optional) receives k^2.
 template <class Derived>
-detail::TransposeOf<Derived> adaptive_damped_inverse(const Eigen::MatrixBase<Derived>& J,
-                                                     const DampingOptions& options = {},
-                                                     double* k2_out = nullptr) {
-  const double k2 = damping_factor(smallest_singular_value(J), options);
+TransposeOf<Derived> adaptive_damped_inverse(const Eigen::MatrixBase<Derived>& J,
+                                             const DampingOptions& options = {},
+                                             double* k2_out = nullptr) {
+  const linalg::Matrix Jb = linalg::bounded(J);
+  const double k2 = damping_factor(linalg::smallest_singular_value(Jb), options);
   if (k2_out != nullptr) *k2_out = k2;
-  return damped_least_squares_inverse(J, k2);
+  return linalg::damped_least_squares_inverse(Jb, k2);
 }
 
-/// What the SVD of a task Jacobian says about a configuration (dynamic sizes: a diagnostic).
-struct SingularityAnalysis {
-  Eigen::VectorXd singular_values;  ///< the min(m, n) singular values, decreasing
-  double sigma_min = 0.0;           ///< the smallest of them
-  int rank = 0;                     ///< number of singular values above the threshold
-  bool singular = false;            ///< rank < min(m, n)
-  /// m x k: unit task-space directions (left singular vectors) that the end effector cannot move
-  /// along: those with sigma_i <= threshold, plus, when m > n, the m - n directions outside
-  /// R(J) altogether. Orthonormal; J^T u ~ 0 for each (Sec. 3.8.1: N(J^T), the wrenches the
-  /// structure absorbs, is the orthogonal complement of R(J)).
-  Eigen::MatrixXd lost_directions;
-};
-
-/// Rank, smallest singular value and lost directions of J; `threshold` (same units as the
-/// singular values) decides what counts as zero.
+/// Rank, smallest singular value and lost directions of J (SingularityAnalysis,
+/// linear_algebra.hpp); `threshold` (same units as the singular values) decides what counts as
+/// zero.
 template <class Derived>
 SingularityAnalysis analyze_singularity(const Eigen::MatrixBase<Derived>& J,
                                         double threshold = 1e-6) {
-  const Eigen::MatrixXd Jd = J;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jd, Eigen::ComputeFullU);
-  SingularityAnalysis out;
-  out.singular_values = svd.singularValues();
-  out.sigma_min = out.singular_values(out.singular_values.size() - 1);  // sorted, decreasing
-  const int p = static_cast<int>(out.singular_values.size());
-  const int m = static_cast<int>(Jd.rows());
-  out.rank = 0;
-  for (int i = 0; i < p; ++i) out.rank += out.singular_values(i) > threshold ? 1 : 0;
-  out.singular = out.rank < p;
-  // Singular values are sorted, so the lost directions are the trailing columns of U.
-  out.lost_directions = svd.matrixU().rightCols(m - out.rank);
-  return out;
+  return linalg::analyze_singularity(linalg::bounded(J), threshold);
 }
 
 /// The model-level analysis of the task rows at q.
@@ -297,30 +249,20 @@ JointVector<Model> manipulability_gradient(const Model& model, const JointVector
 /// Joint-limit distance w(q) = -1/(2n) sum_i ((q_i - qbar_i) / (q_iM - q_im))^2, qbar_i the
 /// middle of the range (Sec. 3.5.1): 0 at the middle of every range, decreasing towards the
 /// limits. Joints without limits (HUGE_VAL) contribute nothing; n stays the number of joints.
-template <class Model>
-double joint_limit_objective(const Model& model, const JointVector<Model>& q) {
-  const int n = model.dof();
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double lo = model.position_lower(i), hi = model.position_upper(i);
-    if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) continue;
-    const double r = (q(i) - 0.5 * (lo + hi)) / (hi - lo);
-    sum += r * r;
-  }
-  return -sum / (2.0 * n);
-}
+/// Compiled in the runtime library on the model's KinematicsView (model.hpp).
+double joint_limit_objective(const KinematicsView& model, const linalg::VectorRef& q);
 
 /// Exact (dw/dq)^T of joint_limit_objective: -(q_i - qbar_i) / (n (q_iM - q_im)^2).
+linalg::Vector joint_limit_gradient(const KinematicsView& model, const linalg::VectorRef& q);
+
+template <class Model>
+double joint_limit_objective(const Model& model, const JointVector<Model>& q) {
+  return joint_limit_objective(kinematics_view(model), q);
+}
+
 template <class Model>
 JointVector<Model> joint_limit_gradient(const Model& model, const JointVector<Model>& q) {
-  const int n = model.dof();
-  JointVector<Model> grad = zero_joint_vector(model);
-  for (int i = 0; i < n; ++i) {
-    const double lo = model.position_lower(i), hi = model.position_upper(i);
-    if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) continue;
-    grad(i) = -(q(i) - 0.5 * (lo + hi)) / (n * (hi - lo) * (hi - lo));
-  }
-  return grad;
+  return joint_limit_gradient(kinematics_view(model), q);
 }
 
 /// Distance from the tool origin to a point obstacle o, w(q) = |p(q) - o| (m). The book's measure

@@ -13,12 +13,13 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <stdexcept>
-#include <string>
 
 #include "dyngen/model.hpp"
 
 namespace dyngen {
+
+/// Throws the std::invalid_argument of checked_task_row for the row r.
+[[noreturn]] void throw_not_a_task_row(int r);
 
 /// The rows of the 6 x n geometric Jacobian (0-2: linear velocity of the tool origin, 3-5:
 /// angular velocity, base frame) that define an m-dimensional task, in the task's order.
@@ -44,18 +45,12 @@ using TaskVector = Eigen::Matrix<double, M, 1>;
 template <int M>
 using TaskMatrix = Eigen::Matrix<double, M, M>;
 
-namespace detail {
-
-/// The row index r of a task, checked (and returned) where it is used, so that the compiler sees
-/// the bound on the access path.
+/// r if it is a row of the 6 x n Jacobian (0-5); throws std::invalid_argument otherwise. Inline
+/// and called where a task row is used, so that the compiler sees the bound on the access path.
 inline int checked_task_row(int r) {
-  if (r < 0 || r > 5)
-    throw std::invalid_argument("task row " + std::to_string(r) +
-                                " is not a row of the 6 x n Jacobian (0-5)");
+  if (r < 0 || r > 5) throw_not_a_task_row(r);
   return r;
 }
-
-}  // namespace detail
 
 /// The rows `rows` of the geometric Jacobian at q. Throws std::invalid_argument for a row outside
 /// 0-5.
@@ -65,7 +60,7 @@ TaskJacobian<Model, M> task_jacobian(const Model& model, const JointVector<Model
   const Jacobian<Model> full = jacobian(model, q);
   TaskJacobian<Model, M> J(M, model.dof());
   for (int i = 0; i < M; ++i)
-    J.row(i) = full.row(detail::checked_task_row(rows.index[static_cast<size_t>(i)]));
+    J.row(i) = full.row(checked_task_row(rows.index[static_cast<size_t>(i)]));
   return J;
 }
 
@@ -75,8 +70,7 @@ TaskVector<M> task_jacobian_dot_qd(const Model& model, const JointVector<Model>&
                                    const JointVector<Model>& qd, const TaskRows<M>& rows) {
   const Vector6 full = jacobian_dot_qd(model, q, qd);
   TaskVector<M> a;
-  for (int i = 0; i < M; ++i)
-    a[i] = full[detail::checked_task_row(rows.index[static_cast<size_t>(i)])];
+  for (int i = 0; i < M; ++i) a[i] = full[checked_task_row(rows.index[static_cast<size_t>(i)])];
   return a;
 }
 

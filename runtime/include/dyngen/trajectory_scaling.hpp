@@ -33,13 +33,14 @@
 //
 // Samples: the nominal trajectory is given at times r_k in [0, tbar_f]; the limits are checked at
 // the samples only (sample densely enough to see the peaks). Offline tool: allocates.
+//
+// The templates here evaluate the model at the samples; the search over the constraints is
+// model-independent and compiled once in the runtime library (scale_constraints).
 #pragma once
 
 #include <Eigen/Core>
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <utility>
 #include <vector>
 
 #include "dyngen/model.hpp"
@@ -105,43 +106,18 @@ TrajectorySample<Model> scale_sample(const TrajectorySample<Model>& nominal, dou
   return s;
 }
 
-namespace detail {
-
-/// tau_i(c) = a c^2 + b c + d for one sample and joint, with its limit.
+/// tau_i(c) = a c^2 + b c + d of one joint at one sample, with its limit (|tau_i(c)| <= limit).
 struct ScalingConstraint {
   double a, b, d, limit;
   int joint, sample;
   double torque(double c) const { return (a * c + b) * c + d; }
 };
 
-/// Positive real roots of a c^2 + b c + e = 0 appended to `roots` (stable formula; linear if
-/// a = 0).
-inline void append_positive_roots(double a, double b, double e, std::vector<double>& roots) {
-  if (a == 0.0) {
-    if (b != 0.0 && -e / b > 0.0) roots.push_back(-e / b);
-    return;
-  }
-  const double discriminant = b * b - 4.0 * a * e;
-  if (discriminant < 0.0) return;
-  const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
-  const double r1 = q / a;
-  if (r1 > 0.0) roots.push_back(r1);
-  if (q != 0.0) {
-    const double r2 = e / q;
-    if (r2 > 0.0) roots.push_back(r2);
-  }
-}
-
-/// |tau(c)| <= limit for every constraint, to rounding (the roots make one hold with equality).
-inline bool scaling_feasible(const std::vector<ScalingConstraint>& constraints, double c) {
-  for (const ScalingConstraint& k : constraints) {
-    const double size = std::abs(k.a) * c * c + std::abs(k.b) * c + std::abs(k.d) + k.limit;
-    if (std::abs(k.torque(c)) > k.limit + 1e-12 * size) return false;
-  }
-  return true;
-}
-
-}  // namespace detail
+/// The fastest uniform scaling c that meets every constraint, for a nominal trajectory of the
+/// given duration (see the top of this file): the model-independent half of scale_trajectory,
+/// compiled in the runtime library.
+TrajectoryScaling scale_constraints(const std::vector<ScalingConstraint>& constraints,
+                                    double duration);
 
 /// The uniform time scaling r = c t of the sampled trajectory (samples at increasing r in [0,
 /// duration]) that meets |tau_i| <= limits_i at every sample, the fastest such (see the top of
@@ -158,12 +134,8 @@ TrajectoryScaling scale_trajectory(const Model& model,
   if (limits.size() != n || !(limits.array() > 0.0).all())
     throw std::invalid_argument("scale_trajectory: one limit > 0 per joint");
 
-  TrajectoryScaling result;
-  result.duration = duration;
-
   // The quadratic tau(c) = a c^2 + b c + d of every (sample, joint) with a finite limit.
-  std::vector<detail::ScalingConstraint> constraints;
-  double worst_static = 0.0;
+  std::vector<ScalingConstraint> constraints;
   for (size_t k = 0; k < samples.size(); ++k) {
     const TrajectorySample<Model>& s = samples[k];
     if (s.q.size() != n || s.qd.size() != n || s.qdd.size() != n)
@@ -183,73 +155,9 @@ TrajectoryScaling scale_trajectory(const Model& model,
     for (int i = 0; i < n; ++i) {
       if (std::isinf(limits[i])) continue;
       constraints.push_back({a[i], b[i], d[i], limits[i], i, static_cast<int>(k)});
-      const double ratio = std::abs(d[i]) / limits[i];
-      if (ratio > 1.0 && ratio > worst_static) {
-        worst_static = ratio;
-        result.gravity_within_limits = false;
-        result.gravity_joint = i;
-        result.gravity_sample = static_cast<int>(k);
-      }
     }
   }
-
-  // The supremum of each constraint's feasible set bounds the answer: for c above the smallest
-  // of them, some constraint fails. Constraints that do not depend on c bound nothing.
-  double upper = HUGE_VAL;
-  double lower = 0.0;
-  std::vector<double> breakpoints;
-  for (const detail::ScalingConstraint& k : constraints) {
-    if (k.a == 0.0 && k.b == 0.0) {
-      if (std::abs(k.d) > k.limit) return result;  // at rest and over the limit: no c helps
-      continue;
-    }
-    const size_t first = breakpoints.size();
-    detail::append_positive_roots(k.a, k.b, k.d - k.limit, breakpoints);
-    detail::append_positive_roots(k.a, k.b, k.d + k.limit, breakpoints);
-    // |tau(c)| grows without bound, so the constraint fails beyond its largest root (and
-    // everywhere if it has none).
-    if (breakpoints.size() == first) return result;
-    upper = std::min(upper, *std::max_element(breakpoints.begin() + first, breakpoints.end()));
-    if (std::abs(k.d) > k.limit)  // fails as c -> 0: feasible only from its smallest root on
-      lower = std::max(lower, *std::min_element(breakpoints.begin() + first, breakpoints.end()));
-  }
-  if (upper == HUGE_VAL) {  // nothing depends on c, and the limits hold
-    result.feasible = true;
-    result.c = HUGE_VAL;
-    result.min_duration = 0.0;
-    return result;
-  }
-  if (lower > upper) return result;
-
-  // Every boundary of the feasible set is a breakpoint: the largest feasible one in [lower,
-  // upper] is the supremum, the smallest the infimum.
-  std::sort(breakpoints.begin(), breakpoints.end());
-  breakpoints.erase(std::upper_bound(breakpoints.begin(), breakpoints.end(), upper),
-                    breakpoints.end());
-  breakpoints.erase(breakpoints.begin(),
-                    std::lower_bound(breakpoints.begin(), breakpoints.end(), lower));
-  const auto largest = std::find_if(breakpoints.rbegin(), breakpoints.rend(), [&](double c) {
-    return detail::scaling_feasible(constraints, c);
-  });
-  if (largest == breakpoints.rend()) return result;
-  result.feasible = true;
-  result.c = *largest;
-  result.min_duration = duration / result.c;
-  if (lower > 0.0)
-    result.c_min = *std::find_if(breakpoints.begin(), breakpoints.end(), [&](double c) {
-      return detail::scaling_feasible(constraints, c);
-    });
-
-  double worst = -1.0;
-  for (const detail::ScalingConstraint& k : constraints) {
-    const double ratio = std::abs(k.torque(result.c)) / k.limit;
-    if (ratio > worst) {
-      worst = ratio;
-      result.limiting_joint = k.joint;
-      result.limiting_sample = k.sample;
-    }
-  }
-  return result;
+  return scale_constraints(constraints, duration);
 }
 
 /// As above with the model's effort limits.
