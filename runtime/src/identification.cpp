@@ -42,7 +42,9 @@ IdentificationResult identify(const Eigen::MatrixXd& w, const Eigen::VectorXd& t
 }
 
 double condition_number(const Eigen::MatrixXd& w) {
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(w);
+  // Singular values only, of a tall W: a QR first, then Jacobi on the p x p factor. (BDCSVD,
+  // meant for large square problems, costs more to compile than all the rest of this file.)
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(w);
   const Eigen::VectorXd& s = svd.singularValues();
   if (s.size() == 0) return std::numeric_limits<double>::infinity();
   const double smallest = s[s.size() - 1];
