@@ -21,7 +21,7 @@ function(dyngen_generator_layer name directory)
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PUBLIC DYNGEN_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(${name} PRIVATE dyngen_warnings)
+  target_link_libraries(${name} PRIVATE dyngen_warnings dyngen_optimisation)
 endfunction()
 
 dyngen_generator_layer(dyngen_model model)
@@ -36,7 +36,7 @@ target_link_libraries(dyngen_core INTERFACE dyngen_emit)
 
 add_executable(dyngen cli/main.cpp)
 add_executable(dyngen::dyngen ALIAS dyngen)
-target_link_libraries(dyngen PRIVATE dyngen_emit CLI11::CLI11 dyngen_warnings)
+target_link_libraries(dyngen PRIVATE dyngen_emit CLI11::CLI11 dyngen_warnings dyngen_optimisation)
 # The executable finds its templates at <bin>/../share/dyngen/templates, in the build tree as
 # after installation; no absolute path is compiled in. The copies are build outputs of their
 # own, so that editing a template updates them (and regenerates the models that use them).

@@ -5,7 +5,8 @@ add_library(dyngen::runtime ALIAS dyngen_runtime)
 target_include_directories(dyngen_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:dyngen_warnings>)
+target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen
+                      PRIVATE $<BUILD_INTERFACE:dyngen_warnings> $<BUILD_INTERFACE:dyngen_optimisation>)
 set_target_properties(dyngen_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(dyngen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -16,5 +17,5 @@ if(PROJECT_IS_TOP_LEVEL)
 else()
   add_executable(dyngen-plot EXCLUDE_FROM_ALL tools/dyngen_plot.cpp)
 endif()
-target_link_libraries(dyngen-plot PRIVATE dyngen_runtime dyngen_warnings)
+target_link_libraries(dyngen-plot PRIVATE dyngen_runtime dyngen_warnings dyngen_optimisation)
 set_target_properties(dyngen-plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
