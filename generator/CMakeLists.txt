@@ -22,6 +22,10 @@ function(dyngen_generator_layer name directory)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PUBLIC DYNGEN_VERSION="${PROJECT_VERSION}")
   target_link_libraries(${name} PRIVATE dyngen_warnings dyngen_optimisation)
+  # GiNaC's and fmt's headers are a third of a generator file's compile time: parsed once per
+  # library (kinematics.cpp: 3.1 s, 1.8 s with the precompiled header).
+  target_precompile_headers(${name} PRIVATE <ginac/ginac.h> <fmt/format.h> <map> <string>
+                            <vector>)
 endfunction()
 
 dyngen_generator_layer(dyngen_model model)

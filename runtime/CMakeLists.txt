@@ -7,6 +7,9 @@ target_include_directories(dyngen_runtime PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen
                       PRIVATE $<BUILD_INTERFACE:dyngen_warnings> $<BUILD_INTERFACE:dyngen_optimisation>)
+# Eigen's headers parsed once for the library (rnea.cpp: 6.6 s, 3.8 s with the precompiled
+# header).
+target_precompile_headers(dyngen_runtime PRIVATE <Eigen/Dense> <string> <vector>)
 set_target_properties(dyngen_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(dyngen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
