@@ -6,7 +6,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -46,8 +45,9 @@ JointVector<Model> random_q(const Model& model, Random& rng) {
   return q;
 }
 
-// The reference solves and SVDs of the checks below, on dynamic-size matrices: one instantiation
-// of each decomposition in this file instead of one per model and task dimension (compile time).
+// The reference solves and SVDs of the checks below, on dynamic-size matrices. The SVD is the one
+// compiled once in the runtime library (linear_algebra.hpp), the solves are instantiated once in
+// this file: not one instantiation per model and task dimension (compile time).
 Eigen::MatrixXd llt_solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
   return A.llt().solve(b);
 }
@@ -58,8 +58,7 @@ Eigen::MatrixXd lu_solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& b) {
 
 /// sigma_min / sigma_max of J.
 double inverse_condition(const Eigen::MatrixXd& J) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-  const auto& s = svd.singularValues();
+  const Eigen::VectorXd s = linalg::analyze_singularity(J, 0.0).singular_values;
   return s[s.size() - 1] / s[0];
 }
 

@@ -5,9 +5,7 @@
 // planar two-link arm.
 #include <gtest/gtest.h>
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -48,20 +46,34 @@ JointVector<Model> random_vector(const Model& model, Random& rng, double half_wi
 }
 
 /// 1 / condition number of J (0 at a singularity).
-template <class Derived>
-double inverse_condition(const Eigen::MatrixBase<Derived>& J) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd{Eigen::MatrixXd(J)};
-  const auto& s = svd.singularValues();
+double inverse_condition(const Eigen::MatrixXd& J) {
+  const Eigen::VectorXd s = linalg::analyze_singularity(J, 0.0).singular_values;
   return s[s.size() - 1] / s[0];
 }
 
-// The reference factorisations of the checks below, on dynamic-size matrices: one instantiation
-// of each decomposition in this file instead of one per model and task dimension (compile time).
+// The reference factorisations of the checks below, on dynamic-size matrices. The SVD and the
+// Cholesky solve are those compiled once in the runtime library (linear_algebra.hpp), the LU is
+// instantiated once in this file: not one instantiation per model and task dimension (compile
+// time).
 Eigen::VectorXd llt_solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
-  return A.llt().solve(b);
+  return linalg::solve_mass_matrix(A, b);
 }
 
-bool is_positive_definite(const Eigen::MatrixXd& A) { return A.llt().info() == Eigen::Success; }
+/// An orthonormal basis of the null space of a full-row-rank J (m x n): the trailing n - m right
+/// singular vectors of J, i.e. left singular vectors of J^T.
+Eigen::MatrixXd null_space_basis(const Eigen::MatrixXd& J) {
+  linalg::Matrix V;
+  linalg::Vector sigma;
+  linalg::left_singular(J.transpose(), V, sigma);
+  return V.rightCols(J.cols() - J.rows());
+}
+
+/// Sylvester's criterion: a symmetric A is positive definite iff its leading minors are positive.
+bool is_positive_definite(const Eigen::MatrixXd& A) {
+  for (Eigen::Index k = 1; k <= A.rows(); ++k)
+    if (!(A.topLeftCorner(k, k).determinant() > 0.0)) return false;
+  return true;
+}
 
 /// A square matrix's LU factorisation, for x = A^-1 b by solve().
 struct Lu {
@@ -70,11 +82,10 @@ struct Lu {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
 };
 
-/// Joint accelerations of the model under tau (no contact): B qdd = tau - h, by LLT.
-template <class Model>
-JointVector<Model> joint_acceleration(const Model& model, const JointVector<Model>& q,
-                                      const JointVector<Model>& qd, const JointVector<Model>& tau) {
-  return llt_solve(mass_matrix(model, q), tau - nonlinear_effects(model, q, qd));
+/// Joint accelerations under tau (no contact): B qdd = tau - h, by LLT.
+Eigen::VectorXd joint_acceleration(const Eigen::MatrixXd& B, const Eigen::VectorXd& h,
+                                   const Eigen::VectorXd& tau) {
+  return llt_solve(B, tau - h);
 }
 
 /// near_relative on dynamic-size copies: its comparison and failure printing are instantiated once
@@ -89,13 +100,17 @@ struct Worst {
   const char* what;
   double value = 0.0;
   void see(double actual) { value = std::max(value, actual); }
-  template <class A, class E>
-  void see(const Eigen::MatrixBase<A>& actual, const Eigen::MatrixBase<E>& expected) {
-    const double scale = std::max(expected.template lpNorm<Eigen::Infinity>(), 1e-300);
-    see((actual - expected).template lpNorm<Eigen::Infinity>() / scale);
+  void see(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected) {
+    const double scale = std::max(expected.lpNorm<Eigen::Infinity>(), 1e-300);
+    see((actual - expected).lpNorm<Eigen::Infinity>() / scale);
   }
   ~Worst() { std::cout << "[ measured ] " << what << ": " << value << "\n"; }
 };
+
+// The checks below work on dynamic-size copies of the model's quantities (Eigen::MatrixXd,
+// Eigen::VectorXd): each product and comparison is then instantiated once in this file instead of
+// once per model and task dimension (compile time). Only the calls into the model and the
+// library's templates depend on the model's types.
 
 /// The identities every operational-space model satisfies, redundant or not, at random states.
 template <class Model, int M>
@@ -108,47 +123,56 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
       reproduce{"  task-space ID with tau_0 = joint torque"};
   for (int k = 0; k < kStates; ++k) {
     const JointVector<Model> q = random_q(model, rng), qd = random_vector(model, rng, 1.0);
-    const auto J = task_jacobian(model, q, rows);
-    if (inverse_condition(J) < 1e-3) continue;  // away from the task's singularities
-    SCOPED_TRACE(::testing::Message() << "q = " << q.transpose() << ", qd = " << qd.transpose());
+    if (inverse_condition(task_jacobian(model, q, rows)) < 1e-3)
+      continue;  // away from the task's singularities
+    SCOPED_TRACE(::testing::Message() << "q = " << Eigen::VectorXd(q).transpose()
+                                      << ", qd = " << Eigen::VectorXd(qd).transpose());
     const auto os = operational_space(model, q, qd, rows);
-    const TaskMatrix<M> I_m = TaskMatrix<M>::Identity();
+    const Eigen::MatrixXd J = os.J, Jbar = os.Jbar, N = os.N, B_A = os.B_A;
+    const Eigen::MatrixXd I_m = Eigen::MatrixXd::Identity(M, M);
 
     // Jbar is a right inverse of J, and Jbar^T a generalised inverse of J^T (both Penrose
     // conditions that do not need symmetry): J^T Jbar^T J^T = J^T, Jbar^T J^T Jbar^T = Jbar^T.
-    EXPECT_TRUE(near(os.J * os.Jbar, I_m, kTol));
-    consistency.see(os.J * os.Jbar, I_m);
-    const auto JbarT = os.Jbar_transpose();
-    EXPECT_TRUE(near(os.J.transpose() * JbarT * os.J.transpose(), os.J.transpose(), kTol));
-    EXPECT_TRUE(near(JbarT * os.J.transpose() * JbarT, JbarT, kTol));
+    const Eigen::MatrixXd J_Jbar = J * Jbar;
+    EXPECT_TRUE(near(J_Jbar, I_m, kTol));
+    consistency.see(J_Jbar, I_m);
+    const Eigen::MatrixXd JbarT = os.Jbar_transpose(), JT = J.transpose();
+    EXPECT_TRUE(near(Eigen::MatrixXd(JT * JbarT * JT), JT, kTol));
+    EXPECT_TRUE(near(Eigen::MatrixXd(JbarT * JT * JbarT), JbarT, kTol));
     // B_A is symmetric positive definite.
-    EXPECT_TRUE(near(os.B_A, os.B_A.transpose(), 1e-14));
-    EXPECT_TRUE(is_positive_definite(os.B_A));
+    EXPECT_TRUE(near(B_A, B_A.transpose(), 1e-14));
+    EXPECT_TRUE(is_positive_definite(B_A));
 
     // Dynamically consistent: Jbar is the B-weighted right inverse, so Jbar x is B-orthogonal to
     // every joint velocity in null(J) (the weighted minimum-norm solution of Sec. 3.5.1
     // with W = B).
-    const JointMatrix<Model> B = mass_matrix(model, q);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(os.J), Eigen::ComputeFullV);
-    for (int j = M; j < n; ++j) {
-      const Eigen::VectorXd z = svd.matrixV().col(j);  // J z = 0
+    const JointMatrix<Model> B_fixed = mass_matrix(model, q);
+    const Eigen::MatrixXd B = B_fixed;
+    const Eigen::VectorXd h = nonlinear_effects(model, q, qd);
+    const Eigen::MatrixXd null_J = null_space_basis(J);
+    for (int j = 0; j < n - M; ++j) {
+      const Eigen::VectorXd z = null_J.col(j);  // J z = 0
       const double b_orthogonality =
-          (z.transpose() * B * os.Jbar).template lpNorm<Eigen::Infinity>() / B.norm();
+          (z.transpose() * B_fixed * os.Jbar).template lpNorm<Eigen::Infinity>() / B.norm();
       EXPECT_LT(b_orthogonality, kTol);
       weighted.see(b_orthogonality);
     }
 
     // Null-space torques produce no task acceleration: J qdd + Jdot qd is the same with and
     // without N tau_0, while qdd itself changes (the internal motion is there).
-    const JointVector<Model> tau = random_vector(model, rng, 50.0),
-                             tau_0 = random_vector(model, rng, 50.0);
-    const auto Jdot_qd = task_jacobian_dot_qd(model, q, qd, rows);
-    const JointVector<Model> qdd = joint_acceleration(model, q, qd, tau);
-    const JointVector<Model> qdd_0 =
-        joint_acceleration(model, q, qd, JointVector<Model>(tau + os.N * tau_0));
-    const TaskVector<M> xdd = os.J * qdd + Jdot_qd;
-    EXPECT_TRUE(near(TaskVector<M>(os.J * qdd_0 + Jdot_qd), xdd, kTol));
-    null_space.see(TaskVector<M>(os.J * qdd_0 + Jdot_qd), xdd);
+    const Eigen::VectorXd tau = random_vector(model, rng, 50.0),
+                          tau_0 = random_vector(model, rng, 50.0);
+    const Eigen::VectorXd Jdot_qd = task_jacobian_dot_qd(model, q, qd, rows);
+    const Eigen::VectorXd qdd = joint_acceleration(B, h, tau);
+    // (These products in the model's fixed-size types: the reported errors are those of that
+    // arithmetic.)
+    const Eigen::VectorXd qdd_0 = joint_acceleration(
+        B, h, JointVector<Model>(JointVector<Model>(tau) + os.N * JointVector<Model>(tau_0)));
+    const TaskVector<M> Jdot_qd_fixed(Jdot_qd);
+    const Eigen::VectorXd xdd = TaskVector<M>(os.J * JointVector<Model>(qdd) + Jdot_qd_fixed),
+                          xdd_0 = TaskVector<M>(os.J * JointVector<Model>(qdd_0) + Jdot_qd_fixed);
+    EXPECT_TRUE(near(xdd_0, xdd, kTol));
+    null_space.see(xdd_0, xdd);
     if (n > M) {
       EXPECT_GT((qdd_0 - qdd).norm(), 1e-3 * qdd.norm());
     }
@@ -156,8 +180,9 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
     // Task-space inverse dynamics tracks the commanded task acceleration, whatever tau_0.
     TaskVector<M> xdd_d(M);
     for (int i = 0; i < M; ++i) xdd_d[i] = rng.uniform(-3, 3);
-    const JointVector<Model> tau_task = task_space_inverse_dynamics(os, xdd_d, tau_0);
-    const TaskVector<M> achieved = os.J * joint_acceleration(model, q, qd, tau_task) + Jdot_qd;
+    const Eigen::VectorXd tau_task =
+        task_space_inverse_dynamics(os, xdd_d, JointVector<Model>(tau_0));
+    const Eigen::VectorXd achieved = J * joint_acceleration(B, h, tau_task) + Jdot_qd;
     EXPECT_TRUE(near(achieved, xdd_d, kTol));
     tracking.see(achieved, xdd_d);
 
@@ -165,8 +190,8 @@ void expect_operational_space_identities(const Model& model, const TaskRows<M>& 
     // xdd it produces returns that torque exactly: J^T Jbar^T tau + N tau = tau (Sec. 7.8:
     // gamma_A = Jbar^T (B qdd + C qd + g)). This needs mu to carry the same velocity torques as
     // the model.
-    const JointVector<Model> tau_joint = inverse_dynamics(model, q, qd, qdd);
-    const JointVector<Model> tau_back = task_space_inverse_dynamics(os, xdd, tau_joint);
+    const JointVector<Model> tau_joint = inverse_dynamics(model, q, qd, JointVector<Model>(qdd));
+    const Eigen::VectorXd tau_back = task_space_inverse_dynamics(os, TaskVector<M>(xdd), tau_joint);
     EXPECT_TRUE(near(tau_back, tau_joint, kTol));
     reproduce.see(tau_back, tau_joint);
   }
@@ -205,39 +230,40 @@ void expect_non_redundant_closed_forms(const Model& model, const TaskRows<M>& ro
   int checked = 0;
   for (int k = 0; k < kStates; ++k) {
     const JointVector<Model> q = random_q(model, rng), qd = random_vector(model, rng, 1.0);
-    const auto J = task_jacobian(model, q, rows);
-    if (inverse_condition(J) < 1e-3) continue;
+    if (inverse_condition(task_jacobian(model, q, rows)) < 1e-3) continue;
     ++checked;
-    SCOPED_TRACE(::testing::Message() << "q = " << q.transpose() << ", qd = " << qd.transpose());
+    SCOPED_TRACE(::testing::Message() << "q = " << Eigen::VectorXd(q).transpose()
+                                      << ", qd = " << Eigen::VectorXd(qd).transpose());
     const auto os = operational_space(model, q, qd, rows);
-    const Eigen::Matrix<double, M, M> Jm = os.J;
+    const Eigen::MatrixXd Jm = os.J, B_A = os.B_A;
     const Lu lu(Jm), luT(Jm.transpose());
-    const Eigen::Matrix<double, M, M> B = mass_matrix(model, q);
+    const JointMatrix<Model> B_fixed = mass_matrix(model, q);
+    const Eigen::MatrixXd B = B_fixed;
     // J^-T B J^-1 = (J^-T (J^-T B)^T)^T ... written with solves only.
-    const Eigen::Matrix<double, M, M> JmT_B = luT.solve(B);                         // J^-T B
-    const Eigen::Matrix<double, M, M> expected_B_A = luT.solve(JmT_B.transpose());  // J^-T B J^-1
-    EXPECT_TRUE(near(os.B_A, expected_B_A, kTol));
-    mass.see(os.B_A, expected_B_A);
+    const Eigen::MatrixXd JmT_B = luT.solve(B);                         // J^-T B
+    const Eigen::MatrixXd expected_B_A = luT.solve(JmT_B.transpose());  // J^-T B J^-1
+    EXPECT_TRUE(near(B_A, expected_B_A, kTol));
+    mass.see(B_A, expected_B_A);
 
-    const TaskVector<M> Jdot_qd = task_jacobian_dot_qd(model, q, qd, rows);
-    const JointVector<Model> c = coriolis_vector(model, q, qd), tau_f = friction(model, qd);
-    const TaskVector<M> expected_mu = luT.solve(c + tau_f) - os.B_A * Jdot_qd;
-    EXPECT_TRUE(near(os.mu, expected_mu, kTol));
-    velocity.see(os.mu, expected_mu);
+    const Eigen::VectorXd Jdot_qd = task_jacobian_dot_qd(model, q, qd, rows);
+    const Eigen::VectorXd c = coriolis_vector(model, q, qd), tau_f = friction(model, qd);
+    const Eigen::VectorXd mu = os.mu, g_A = os.g_A;
+    const Eigen::VectorXd expected_mu = luT.solve(c + tau_f) - B_A * Jdot_qd;
+    EXPECT_TRUE(near(mu, expected_mu, kTol));
+    velocity.see(mu, expected_mu);
     // The book's own C_A xd (no friction) is mu without the friction torques' share.
-    EXPECT_TRUE(near(TaskVector<M>(os.mu - luT.solve(tau_f)),
-                     TaskVector<M>(luT.solve(c) - os.B_A * Jdot_qd), kTol));
-    const TaskVector<M> expected_g_A = luT.solve(gravity(model, q));
-    EXPECT_TRUE(near(os.g_A, expected_g_A, kTol));
-    grav.see(os.g_A, expected_g_A);
-    EXPECT_LT(os.N.template lpNorm<Eigen::Infinity>(), kTol);
-    EXPECT_TRUE(near(os.Jbar, TaskMatrix<M>(lu.solve(TaskMatrix<M>::Identity())), kTol));
+    EXPECT_TRUE(near(mu - luT.solve(tau_f), luT.solve(c) - B_A * Jdot_qd, kTol));
+    const Eigen::VectorXd expected_g_A = luT.solve(gravity(model, q));
+    EXPECT_TRUE(near(g_A, expected_g_A, kTol));
+    grav.see(g_A, expected_g_A);
+    EXPECT_LT(Eigen::MatrixXd(os.N).lpNorm<Eigen::Infinity>(), kTol);
+    EXPECT_TRUE(near(os.Jbar, lu.solve(Eigen::MatrixXd::Identity(M, M)), kTol));
 
     TaskVector<M> xdd;
     for (int i = 0; i < M; ++i) xdd[i] = rng.uniform(-3, 3);
-    const JointVector<Model> qdd = lu.solve(xdd - Jdot_qd);
-    const JointVector<Model> expected_tau = inverse_dynamics(model, q, qd, qdd);
-    const JointVector<Model> tau = task_space_inverse_dynamics(os, xdd);
+    const JointVector<Model> qdd = lu.solve(Eigen::VectorXd(xdd) - Jdot_qd);
+    const Eigen::VectorXd expected_tau = inverse_dynamics(model, q, qd, qdd);
+    const Eigen::VectorXd tau = task_space_inverse_dynamics(os, xdd);
     EXPECT_TRUE(near(tau, expected_tau, kTol));
     id.see(tau, expected_tau);
   }
