@@ -117,7 +117,9 @@ set_tests_properties(consumer.touch_robot_regenerates consumer.bad_usage PROPERT
   FIXTURES_REQUIRED consumer_package)
 # The subdirectory build compiles the generator again (without flags, as a project that sets no
 # build type does: see run_consumer.cmake).
-set_tests_properties(consumer.add_subdirectory PROPERTIES TIMEOUT 1500)
+# The longest test: COST makes CTest start it first, also on a fresh build without cost data,
+# so that the others run beside it.
+set_tests_properties(consumer.add_subdirectory PROPERTIES TIMEOUT 1500 COST 10000)
 set_tests_properties(consumer.find_package consumer.touch_robot_regenerates consumer.bad_usage
                      consumer.add_subdirectory PROPERTIES LABELS integration)
 

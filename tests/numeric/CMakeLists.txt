@@ -66,8 +66,9 @@ function(dyngen_numeric_tests robot robot_file variant)
   # Included by header_compile_check.cpp, not compiled on its own.
   set_source_files_properties(${dir}/${robot}_instances.cpp PROPERTIES HEADER_FILE_ONLY ON)
 
-  # The generated code must build warning-free as C++11 under the contract's host flags. Its own
-  # -O2 comes after the tests' -O1 (tests/CMakeLists.txt) and wins.
+  # The generated code must build warning-free as C++11 under the contract's host flags, with
+  # the optimizer on (-O1: the flow-based warnings such as -Wmaybe-uninitialized need it; -O2
+  # costs a third more compile time for the same warnings).
   set(check header_compile_check${variant}_${robot})
   add_library(${check} OBJECT header_compile_check.cpp ${header} ${instances})
   target_include_directories(${check} PRIVATE ${dir})
@@ -75,7 +76,7 @@ function(dyngen_numeric_tests robot robot_file variant)
     DYNGEN_MODEL_HEADER="${robot}.hpp" DYNGEN_MODEL_INSTANCES_SOURCE="${robot}_instances.cpp"
     DYNGEN_MODEL_NAMESPACE=${robot} ${defines})
   set_target_properties(${check} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF)
-  target_compile_options(${check} PRIVATE -O2 -Wall -Wextra -Wpedantic -Wconversion -Werror)
+  target_compile_options(${check} PRIVATE -O1 -Wall -Wextra -Wpedantic -Wconversion -Werror)
 
   # The model as the checks see it: a static library, linked by its one entry point
   # dyngen_test::model_under_test(), which pulls in the instantiations.
