@@ -4,9 +4,11 @@
 # CTest test: `ninja peer_bench peer_bench_callgrind` builds it.
 #
 # It reuses the tests' support library (the runtime chain from a URDF) and the tests/peers
-# loaders, so it needs the test build and Google Benchmark; without them it is skipped.
+# loaders, so it needs the test build with the peer libraries found, and Google Benchmark;
+# without them it is skipped.
 if(NOT TARGET dyngen_test_support OR NOT TARGET dyngen_peer_mujoco)
-  message(STATUS "bench: peer_bench needs DYNGEN_BUILD_TESTS=ON (the tests/peers loaders); skipped")
+  message(STATUS "bench: peer_bench needs DYNGEN_BUILD_TESTS=ON and the peer libraries "
+                 "(tests/peers: MuJoCo, DART, KDL); skipped")
   return()
 endif()
 find_package(benchmark QUIET)
@@ -19,7 +21,7 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
 endif()
 
 # The peer libraries, as tests/peers finds them (its imported targets are local to its directory;
-# its CMakeLists.txt has already failed the configure if one is missing).
+# dyngen_peer_mujoco exists only when tests/peers found them all).
 find_package(DART CONFIG REQUIRED COMPONENTS utils-urdf)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DYNGEN_BENCH_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
