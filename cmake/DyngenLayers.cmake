@@ -1,9 +1,10 @@
 # dyngen_check_layers(<root> <layer>...): the generator's layers, lowest first. A source file of
 # a layer may include headers of its own layer and of the layers before it, never of a later
-# one; configuring fails naming the file, the line and the include otherwise. (The libraries
+# one; configuring fails naming the file and the include otherwise. (The libraries
 # enforce the same at link time for calls; this catches header-only uses too.)
 function(dyngen_check_layers root)
   set(layers ${ARGN})
+  list(JOIN layers ", " layer_list)
   list(LENGTH layers count)
   math(EXPR last "${count} - 1")
   foreach(index RANGE ${last})
@@ -27,7 +28,7 @@ function(dyngen_check_layers root)
         list(GET includes 0 first)
         file(RELATIVE_PATH relative ${root} ${file})
         message(FATAL_ERROR "generator/${relative}: the ${layer} layer includes a higher layer: "
-                            "${first} (layers, lowest first: ${layers})")
+                            "${first} (layers, lowest first: ${layer_list})")
       endif()
     endforeach()
   endforeach()
