@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/exact_number.hpp"
+#include "symbolic/common_products.hpp"
 
 namespace dyngen::emit {
 
@@ -68,7 +69,10 @@ Formulations mass_matrix(EmitContext& c) {
   // an addition, so one with many times the recursive form's operations in terms cannot win,
   // and deriving it would take minutes past 10 joints (the 7-joint arms' are within it). The
   // small arms' expanded C and tau need the closed-form B whatever it costs (it is small).
-  const long recursive_cost = c.writer.cost(f.candidates.front().program, n).total();
+  // Shared here once: cost() and choose() then find it shared.
+  StraightLineProgram& crba = f.candidates.front().program;
+  crba = symbolic::share_common_products(crba);
+  const long recursive_cost = c.writer.cost(crba, n).total();
   const std::size_t budget =
       static_cast<std::size_t>(kExpandedTermsPerRecursiveOp * recursive_cost);
   const symbolic::JointSpaceDynamics& dynamics = d.closed_forms();
@@ -335,7 +339,7 @@ std::vector<FunctionSpec> make_table() {
   t.push_back(function("gravity", "/// Gravity torques g(q) = dU/dq (n).\n",
                        {{q, out("g", kJointVector)}}, {"q"}, gravity));
   t.push_back(custom(
-      function("friction",
+      function(kFrictionFunction,
                "/// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at "
                "qd = 0.\n",
                {{qd, out("tau_f", kJointVector)}}, {}, {}),

@@ -64,6 +64,9 @@ struct FunctionSpec {
   std::function<std::string(EmitContext&, OpCount&)> custom_body;
 };
 
+/// The function that the entries with `adds_friction` call (emitted whenever one of them is).
+inline constexpr const char* kFrictionFunction = "friction";
+
 /// Every function the generator can emit, in the order it emits them.
 const std::vector<FunctionSpec>& function_table();
 

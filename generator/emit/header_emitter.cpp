@@ -179,7 +179,8 @@ std::vector<const FunctionSpec*> wanted_functions(const EmitOptions& options) {
     friction_called = friction_called || (spec.adds_friction && requested(spec));
   std::vector<const FunctionSpec*> wanted;
   for (const FunctionSpec& spec : function_table())
-    if (requested(spec) || (spec.name == "friction" && friction_called)) wanted.push_back(&spec);
+    if (requested(spec) || (spec.name == kFrictionFunction && friction_called))
+      wanted.push_back(&spec);
   return wanted;
 }
 
@@ -302,7 +303,7 @@ std::string emit_functions(const std::vector<const FunctionSpec*>& wanted, EmitC
     const double derived_before = context.derivation.seconds_derived();
     const auto start = std::chrono::steady_clock::now();
     EmittedFunction f = emit_function(*spec, context, friction_call);
-    if (spec->name == "friction") {
+    if (spec->name == kFrictionFunction) {
       friction_call = f.summary.ops;
       friction_call.additions += context.derivation.dof();
     }

@@ -1,10 +1,8 @@
 // The report (emit/report_emitter.hpp) over one Derivation: printed for geometry whose exact
-// values hold surds, and consistent with the header derived from the same object.
+// values hold surds, and sharing the closed-form B with the header without changing it.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <string>
-#include <vector>
 
 #include "emit/report_emitter.hpp"
 #include "model/robot_loader.hpp"
@@ -25,22 +23,19 @@ TEST(Report, PrintsSurdsOfTheExactGeometry) {
   EXPECT_NE(report.find("\\sqrt{2}"), std::string::npos) << report;
 }
 
-// The report reads the derivation the header would: what the header derived is not derived
-// again (each derivation step reports once).
-TEST(Report, DerivesNothingTheDerivationAlreadyHas) {
+// The report derives B in closed form without a budget; the header asks for it with one. The
+// answer to the budgeted question must not depend on who derived B first, or the header would
+// change with --report: once B is derived, a budget it exceeds still gets "no".
+TEST(Report, ClosedFormBudgetAnswersAlikeWhoeverDerivedFirst) {
   const model::RobotModel robot = model::load_robot(kQuarterTurn, {}, {}, "");
-  std::vector<std::string> steps;
-  symbolic::Derivation derivation(robot, false,
-                                  [&](const std::string& step, double) { steps.push_back(step); });
-  derivation.jacobian();
-  derivation.base_parameters();
-  const std::size_t before = steps.size();
-  generate_report(derivation, {}, {});
-  for (std::size_t k = before; k < steps.size(); ++k) {
-    EXPECT_NE(steps[k], "derive Jacobian");
-    EXPECT_NE(steps[k], "derive regressor and base parameters");
-  }
-  EXPECT_EQ(std::count(steps.begin(), steps.end(), "derive closed forms (g, U)"), 1);
+  symbolic::Derivation fresh(robot, false);
+  EXPECT_FALSE(fresh.closed_form_inertia(1));
+  symbolic::Derivation reported(robot, false);
+  generate_report(reported, {}, {});
+  EXPECT_TRUE(reported.closed_forms().has_inertia());
+  EXPECT_FALSE(reported.closed_form_inertia(1));
+  EXPECT_TRUE(reported.closed_form_inertia(1000000));
+  EXPECT_TRUE(fresh.closed_form_inertia(1000000));
 }
 
 }  // namespace
