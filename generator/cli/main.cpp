@@ -117,6 +117,41 @@ void check_chain_options(const std::string& robot_file, const dyngen::model::Urd
                                    " is a robot.yaml, which describes its chain itself");
 }
 
+/// Robots with at most this many named frames get all of them by default.
+constexpr std::size_t kDefaultFrameLimit = 24;
+
+/// A command-line choice that only the loaded robot can refute (an unknown --frames name).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The indices of the frames --frames names (or the default), in the robot's frame order for
+/// "all", in the given order otherwise.
+std::vector<int> chosen_frames(const dyngen::model::RobotModel& robot,
+                               const std::vector<std::string>& requested) {
+  std::vector<int> all;
+  for (size_t f = 0; f < robot.frames.size(); ++f) all.push_back(static_cast<int>(f));
+  if (requested.empty()) return robot.frames.size() <= kDefaultFrameLimit ? all : std::vector<int>{};
+  if (requested.size() == 1 && requested.front() == "all") return all;
+  if (requested.size() == 1 && requested.front() == "none") return {};
+  std::vector<int> chosen;
+  for (const std::string& name : requested) {
+    const auto found = std::find_if(robot.frames.begin(), robot.frames.end(),
+                                    [&](const dyngen::model::NamedFrame& f) { return f.name == name; });
+    if (found == robot.frames.end()) {
+      std::string names;
+      for (const dyngen::model::NamedFrame& f : robot.frames) names += (names.empty() ? "" : ", ") + f.name;
+      throw UsageError("--frames: no frame named \"" + name + "\" in " + robot.source_file +
+                       (names.empty() ? " (it has no named frames)" : " (its frames: " + names + ")"));
+    }
+    const int index = static_cast<int>(found - robot.frames.begin());
+    if (std::find(chosen.begin(), chosen.end(), index) != chosen.end())
+      throw UsageError("--frames: \"" + name + "\" is named twice");
+    chosen.push_back(index);
+  }
+  return chosen;
+}
+
 /// Runs `body` and maps what it throws to the documented exit status and message.
 template <class Body>
 int run_reporting_errors(const std::string& robot_file, Body body) {
@@ -131,6 +166,9 @@ int run_reporting_errors(const std::string& robot_file, Body body) {
   } catch (const OutputError& e) {
     std::cerr << "dyngen: error: " << e.what() << '\n';
     return kExitOutputError;
+  } catch (const UsageError& e) {
+    std::cerr << "dyngen: error: " << e.what() << '\n';
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "dyngen: internal error: " << e.what() << '\n';
     return kExitInternalError;
@@ -180,7 +218,7 @@ struct GenerateRequest {
   std::string robot_file, output_directory, template_directory, report_file, overlay_file;
   std::string model_name, cpp_namespace;
   bool quiet = false, symbolic_parameters = false, christoffel = false, eigen = false;
-  std::vector<std::string> selected_functions, instantiated_scalars;
+  std::vector<std::string> selected_functions, instantiated_scalars, frames;
   dyngen::model::UrdfOptions urdf;
 };
 
@@ -203,10 +241,11 @@ void add_generate_options(CLI::App& app, GenerateRequest& r) {
   app.add_option("--report", r.report_file,
                  "Also (or, without -o, only) write a Markdown report with every "
                  "entry of J, B, C and g in closed form (LaTeX math)");
-  app.add_option("--root", r.urdf.root, "URDF: first link of the chain (default: the tree's root)");
+  app.add_option("--root", r.urdf.root,
+                 "URDF: the link the model starts from (default: the tree's root)");
   app.add_option("--tip", r.urdf.tip,
-                 "URDF: last link of the chain (default: the only leaf; an error lists the "
-                 "candidates)");
+                 "URDF: model only the chain from the root to this link (default: the whole "
+                 "tree, every joint in depth-first order, docs/robot-format.md)");
   app.add_option("--overlay", r.overlay_file,
                  "YAML file adding motors, friction, limits, a payload or gravity to the robot "
                  "file without editing it (docs/robot-format.md, \"Overlay\")");
@@ -226,6 +265,12 @@ void add_generate_options(CLI::App& app, GenerateRequest& r) {
                  "Only these functions, comma-separated (default: all but christoffel_symbols; "
                  "friction comes with the functions that call it): " +
                      function_list)
+      ->delimiter(',');
+  app.add_option("--frames", r.frames,
+                 "Named frames whose pose, Jacobians and Jdot qd are emitted (frame_poses, ...), "
+                 "comma-separated: names from the robot file's frames: (every URDF link is one), "
+                 "all, or none (default: all when there are at most " +
+                     std::to_string(kDefaultFrameLimit) + ", else none)")
       ->delimiter(',');
   app.add_option("--instantiate", r.instantiated_scalars,
                  "Also write <name>_instances.hpp/.cpp: every function explicitly instantiated for "
@@ -295,6 +340,7 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
   // One derivation for everything this run writes: the header, the adaptor and the report read
   // the same programs and closed forms.
   dyngen::symbolic::Derivation derivation(robot, r.symbolic_parameters, stage);
+  derivation.choose_frames(chosen_frames(robot, r.frames));
   if (!r.output_directory.empty()) {
     dyngen::emit::EmitOptions options;
     options.template_directory = r.template_directory.empty()
@@ -367,7 +413,8 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "convert") return convert(argc - 1, argv + 1);
   CLI::App app{
       "dyngen " DYNGEN_VERSION
-      " - derives the closed-form kinematic and dynamic model of a serial manipulator exactly\n"
+      " - derives the closed-form kinematic and dynamic model of a robot arm (a serial chain or a\n"
+      "tree) exactly "
       "(GiNaC, exact rationals) and writes it as a dependency-free C++ header.\n\n"
       "Exit status: 0 success, 1 bad robot file, 2 bad command line, 3 output not writable,\n"
       "4 internal error.\n\n"

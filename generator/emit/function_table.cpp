@@ -400,6 +400,46 @@ std::vector<FunctionSpec> make_table() {
                        "/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every "
                        "mass at the base origin.\n",
                        {{q}, "energy"}, {"q"}, potential_energy));
+  // The named frames' functions come last: the temporaries they create would otherwise shift
+  // the numbering (and GiNaC's term order) of every function after them.
+  const Shape stacked_jacobians{Extent::kFrameTwistRows, Extent::kDof};
+  FunctionSpec poses = kinematic(function(
+      "frame_poses",
+      "/// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the order of\n"
+      "/// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].\n",
+      {{q, out("poses", {Extent::kFramePoseRows, Extent::kFour})}}, {"q"},
+      derived<&Derivation::frame_poses>));
+  FunctionSpec jacobians = kinematic(function(
+      "frame_jacobians",
+      "/// The chosen frames' geometric Jacobians, world-aligned (Pinocchio's LOCAL_WORLD_ALIGNED):\n"
+      "/// block f (rows 6 f .. 6 f + 5 of 6 kNumFrames x n, row-major) maps qd to the velocity of\n"
+      "/// the frame's origin (rows 0-2) and its angular velocity (rows 3-5), world axes; columns of\n"
+      "/// joints that do not move the frame are zero.\n",
+      {{q, out("J", stacked_jacobians)}}, {"q"}, derived<&Derivation::frame_jacobians>));
+  FunctionSpec local = kinematic(function(
+      "frame_jacobians_local",
+      "/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is\n"
+      "/// diag(R_f^T, R_f^T) times frame_jacobians' block f, R_f the frame's world orientation.\n",
+      {{q, out("J", stacked_jacobians)}}, {"q"}, derived<&Derivation::frame_jacobians_local>));
+  FunctionSpec dot = kinematic(function(
+      "frame_jacobians_dot_qd",
+      "/// Jdot(q, qd) qd per chosen frame (6 kNumFrames, world-aligned): the acceleration of the\n"
+      "/// frame's origin (rows 0-2) and its angular acceleration (rows 3-5) at qdd = 0.\n",
+      {{q, qd, out("out", {Extent::kFrameTwistRows})}}, {"q", "qd"},
+      derived<&Derivation::frame_jacobians_dot_qd>));
+  FunctionSpec wrenches = with_friction(function(
+      "inverse_dynamics_with_wrenches",
+      "/// tau = inverse_dynamics(q, qd, qdd) + sum_f J_f^T h_f (n): h_f = wrenches[6 f .. 6 f + 5]\n"
+      "/// is the wrench the robot exerts ON the environment at frame f (Siciliano et al.'s h_e:\n"
+      "/// force, N, then moment about the frame's origin, N m, world axes; J_f from\n"
+      "/// frame_jacobians). A wrench the environment applies to the robot (Pinocchio's fext,\n"
+      "/// MuJoCo's xfrc_applied about the frame origin) is -h_f.\n",
+      {{q, qd, qdd, in("wrenches", {Extent::kFrameTwistRows}), out("tau", kJointVector)}},
+      {"q", "qdd", "wrenches"}, derived<&Derivation::inverse_dynamics_with_wrenches>));
+  for (FunctionSpec* f : {&poses, &jacobians, &local, &dot, &wrenches}) {
+    f->needs_frames = true;
+    t.push_back(*f);
+  }
   return t;
 }
 

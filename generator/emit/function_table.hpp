@@ -52,6 +52,8 @@ struct FunctionSpec {
   ParameterUse parameters = ParameterUse::kDynamic;
   /// Needs masses and inertias (a kinematics-only robot file cannot give the function).
   bool needs_mass_properties = true;
+  /// About the chosen named frames (Derivation::chosen_frames): emitted only when there are some.
+  bool needs_frames = false;
   /// Emitted only when asked for by name or by its option (christoffel_symbols: --christoffel).
   bool on_request_only = false;
   /// Adds friction(qd) to its last output (the friction entry must come before it).

@@ -121,6 +121,11 @@ bool FunctionWriter::input_used(const std::string& input, const std::set<std::st
       if (used.count(p.get_name())) return true;
     return false;
   }
+  if (input != "q" && input != "qd" && input != "qdd") {
+    // An array input whose symbols are named as its entries, e.g. wrenches[3].
+    const auto first = used.lower_bound(input + "[");
+    return first != used.end() && first->compare(0, input.size() + 1, input + "[") == 0;
+  }
   for (int i = 0; i < symbols_.dof(); ++i) {
     const symbolic::JointSymbols& js = symbols_.joint(i);
     if (input == "q" &&

@@ -47,16 +47,20 @@ std::string traits_text(const model::RobotModel& robot) {
     effort.push_back(value(j.limits.effort, HUGE_VAL));
     names += (names.empty() ? "\"" : ", \"") + j.name + "\"";
   }
-  std::string joint_types;
+  std::string joint_types, parents;
   for (const model::Joint& j : robot.joints)
     joint_types += std::string(joint_types.empty() ? "" : ", ") +
                    (j.type == model::JointType::kRevolute ? "'R'" : "'P'");
+  for (int i = 0; i < n; ++i) parents += fmt::format("{}{}", i ? ", " : "", robot.parent(i));
   return fmt::format(
       "/// Joint metadata (HUGE_VAL where the robot file gives no limit).\n"
       "constexpr int kDof = {0};\n"
       "constexpr const char* kRobotName = \"{1}\";\n"
       "constexpr const char* kJointNames[kDof] = {{{2}}};\n"
       "constexpr char kJointTypes[kDof] = {{{3}}};  // 'R' revolute, 'P' prismatic\n"
+      "/// The joint whose link carries joint i (-1: the base); parents come first, so a serial\n"
+      "/// chain has kParent[i] = i - 1.\n"
+      "constexpr int kParent[kDof] = {{{8}}};\n"
       "constexpr double kPositionLower[kDof] = {{{4}}};\n"
       "constexpr double kPositionUpper[kDof] = {{{5}}};\n"
       "constexpr double kVelocityLimit[kDof] = {{{6}}};\n"
@@ -66,11 +70,32 @@ std::string traits_text(const model::RobotModel& robot) {
       "  static constexpr int kDof = {0};\n"
       "}};\n",
       n, robot.name, names, joint_types, double_array(lower), double_array(upper),
-      double_array(velocity), double_array(effort));
+      double_array(velocity), double_array(effort), parents);
+}
+
+/// The chosen named frames: their number, names, links and indices (nothing when none).
+std::string frames_text(const model::RobotModel& robot, const std::vector<int>& chosen) {
+  if (chosen.empty()) return "";
+  std::string names, links, indices;
+  for (size_t k = 0; k < chosen.size(); ++k) {
+    const model::NamedFrame& frame = robot.frames[static_cast<size_t>(chosen[k])];
+    names += fmt::format("{}\"{}\"", k ? ", " : "", frame.name);
+    links += fmt::format("{}{}", k ? ", " : "", frame.link);
+    indices += fmt::format("constexpr int {} = {};\n", frame.name, k);
+  }
+  return fmt::format(
+      "/// The named frames the frame_* functions cover, in this order; kFrameLink[f]: the joint\n"
+      "/// whose link carries frame f (-1: the base).\n"
+      "constexpr int kNumFrames = {};\n"
+      "constexpr const char* kFrameNames[kNumFrames] = {{{}}};\n"
+      "constexpr int kFrameLink[kNumFrames] = {{{}}};\n"
+      "/// Each frame's index: poses + 16 * frames::<name>.\n"
+      "namespace frames {{\n{}}}  // namespace frames\n\n",
+      chosen.size(), names, links, indices);
 }
 
 /// The standard parameter vector's names and the robot file's values (dynamic_parameters.hpp).
-std::string parameters_text(const symbolic::DynamicParameters& parameters) {
+std::string parameters_text(const symbolic::DynamicParameters& parameters, bool tree) {
   std::string names;
   std::vector<double> values;
   for (int k = 0; k < parameters.size(); ++k) {
@@ -79,7 +104,7 @@ std::string parameters_text(const symbolic::DynamicParameters& parameters) {
   }
   return fmt::format(
       "/// The standard dynamic parameters: per link i [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz,\n"
-      "/// Izz, Im] (link i with the rotor of joint i+1 it carries; first moments m*l_C and the\n"
+      "/// Izz, Im] (link i with the {}; first moments m*l_C and the\n"
       "/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin\n"
       "/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb\n"
       "/// torque for qd > 0 and for qd < 0){}. kParams: the robot file's values.\n"
@@ -87,6 +112,7 @@ std::string parameters_text(const symbolic::DynamicParameters& parameters) {
       "constexpr int kNumParams = {};\n"
       "constexpr const char* kParamNames[kNumParams] = {{{}}};\n"
       "constexpr double kParams[kNumParams] = {{{}}};\n",
+      tree ? "rotors of the joints it carries" : "rotor of joint i+1 it carries",
       parameters.has_lengths() ? ",\n/// then the lengths the robot file marks as symbols" : "",
       parameters.standard_size(), parameters.size(), names, double_array(values));
 }
@@ -165,12 +191,13 @@ std::string model_struct(const std::vector<FunctionSummary>& functions,
 
 /// Which of the table's functions `options` asks for: all but the on-request ones by default,
 /// else those named; a function that another one calls (friction) comes with it.
-std::vector<const FunctionSpec*> wanted_functions(const EmitOptions& options) {
+std::vector<const FunctionSpec*> wanted_functions(const EmitOptions& options, bool frames_chosen) {
   const auto named = [&](const std::string& name) {
     return std::find(options.functions.begin(), options.functions.end(), name) !=
            options.functions.end();
   };
   const auto requested = [&](const FunctionSpec& spec) {
+    if (spec.needs_frames && !frames_chosen) return false;
     if (spec.on_request_only) return options.christoffel || named(spec.name);
     return options.functions.empty() || named(spec.name);
   };
@@ -190,6 +217,7 @@ ExtentSizes extent_sizes(symbolic::Derivation& derivation, const Signature& sign
   sizes.dof = static_cast<std::size_t>(derivation.dof());
   sizes.params = static_cast<std::size_t>(derivation.parameters().size());
   sizes.standard_params = static_cast<std::size_t>(derivation.parameters().standard_size());
+  sizes.frames = derivation.chosen_frames().size();
   for (const Argument& a : signature.arguments)
     if (a.shape.rows == Extent::kBaseParams || a.shape.cols == Extent::kBaseParams)
       sizes.base_params = derivation.base_parameters().names.size();
@@ -362,7 +390,8 @@ std::pair<std::string, std::string> namespace_lines(const std::string& qualified
 GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOptions& options,
                                 const StageObserver& on_stage) {
   const model::RobotModel& robot = derivation.robot();
-  const std::vector<const FunctionSpec*> wanted = wanted_functions(options);
+  const std::vector<const FunctionSpec*> wanted =
+      wanted_functions(options, !derivation.chosen_frames().empty());
   for (const FunctionSpec* spec : wanted)
     if (spec->needs_mass_properties) model::require_mass_properties(robot, spec->name);
   const FunctionWriter writer(derivation.symbols(), derivation.parameters());
@@ -384,7 +413,8 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
       {"name", robot.name},
       {"dof", std::to_string(robot.dof())},
       {"traits",
-       traits_text(robot) + "\n" + parameters_text(derivation.parameters()) +
+       traits_text(robot) + "\n" + frames_text(robot, derivation.chosen_frames()) +
+           parameters_text(derivation.parameters(), robot.is_tree()) +
            (base_parameters ? "\n" + base_parameters_text(derivation.base_parameters()) : "")},
       {"namespace_open", namespace_lines(qualified_namespace(robot, options)).first},
       {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},

@@ -22,6 +22,10 @@ std::string extent_text(Extent extent) {
       return "kNumStandardParams";
     case Extent::kBaseParams:
       return "kNumBaseParams";
+    case Extent::kFramePoseRows:
+      return "4 * kNumFrames";
+    case Extent::kFrameTwistRows:
+      return "6 * kNumFrames";
   }
   return "?";  // unreachable: every enumerator is handled above
 }
@@ -44,6 +48,10 @@ std::size_t extent_value(Extent extent, const ExtentSizes& sizes) {
       return sizes.standard_params;
     case Extent::kBaseParams:
       return sizes.base_params;
+    case Extent::kFramePoseRows:
+      return 4 * sizes.frames;
+    case Extent::kFrameTwistRows:
+      return 6 * sizes.frames;
   }
   return 0;  // unreachable
 }

@@ -63,21 +63,30 @@ bool has_mass_or_inertia(const LinkInertial& link) {
   return false;
 }
 
-/// Whether joint i moves anything: a link from i on, the rotor it spins, or a rotor carried by
-/// a link from i on (Siciliano et al., Sec. 7.1.1: rotor i+1 rides on link i).
-bool moves_something(const std::vector<Joint>& joints, size_t i) {
-  if (const auto& m = joints[i].motor;
+/// Whether joint i moves anything: a link it moves, the rotor it spins, or a rotor carried by a
+/// link it moves (Siciliano et al., Sec. 7.1.1: the rotor of joint k rides on k's parent link).
+bool moves_something(const RobotModel& robot, int i) {
+  if (const auto& m = robot.joints[static_cast<size_t>(i)].motor;
       m && !(m->inertia.is_zero() && m->transverse_inertia.is_zero()))
     return true;
-  for (size_t k = i; k < joints.size(); ++k) {
-    if (has_mass_or_inertia(joints[k].link)) return true;
-    if (const auto& m = joints[k].motor;
+  for (int k = i; k < robot.dof(); ++k) {
+    if (!robot.moves(i, k)) continue;
+    const Joint& joint = robot.joints[static_cast<size_t>(k)];
+    if (has_mass_or_inertia(joint.link)) return true;
+    if (const auto& m = joint.motor;
         k > i && m &&
         !(m->mass.is_zero() && m->inertia.is_zero() && m->transverse_inertia.is_zero()))
       return true;
   }
   return false;
 }
+
+/// Where the frame after an element of the description sits: in the link of a moving joint (its
+/// index in RobotModel::joints) or the base, at `offset` from that link's frame.
+struct Attachment {
+  int link = kBaseLink;
+  ExactTransform offset;
+};
 
 }  // namespace
 
@@ -105,42 +114,75 @@ RobotModel assemble_robot(const RobotDescription& description) {
   robot.source_file = description.source_file;
   robot.source_sha256 = description.source_sha256;
   robot.gravity = description.gravity;
+  if (description.base) robot.base = from_origin(*description.base);
   robot.lengths = description.lengths;
 
-  ExactTransform pending;  // from the last moving link's frame (or the base) to the current one
+  std::vector<Attachment> after(description.joints.size());
+  // The attachment of the frame an element (or a named frame) with parent `parent` starts from.
+  const auto start_of = [&](int parent, int index, const std::string& path) -> Attachment {
+    if (parent == kPreviousJoint) parent = index - 1;
+    if (parent == kBaseLink || parent < 0) return {};
+    if (parent >= index)
+      throw InputError({description.source_file, 1, 1}, path,
+                       "the parent is not written before the joint (parents come first)");
+    return after[static_cast<size_t>(parent)];
+  };
   std::vector<const ChainJoint*> moving;
-  for (const ChainJoint& element : description.joints) {
+  for (size_t k = 0; k < description.joints.size(); ++k) {
+    const ChainJoint& element = description.joints[k];
+    const Attachment start = start_of(element.parent, static_cast<int>(k), element.path);
     const LinkInertial body = element.body ? in_parent_frame(*element.body) : LinkInertial{};
     if (element.fixed) {
-      pending = compose(pending, from_origin(element.joint.origin));
-      if (!robot.joints.empty())
-        robot.joints.back().link = combined(robot.joints.back().link, moved(body, pending));
+      after[k] = {start.link, compose(start.offset, from_origin(element.joint.origin))};
+      if (start.link != kBaseLink) {
+        LinkInertial& link = robot.joints[static_cast<size_t>(start.link)].link;
+        link = combined(link, moved(body, after[k].offset));
+      }
       continue;
     }
     if (element.missing_inertial) robot.missing_inertials.push_back(*element.missing_inertial);
     Joint joint = element.joint;
-    joint.placement = compose(pending, joint.placement);
+    joint.placement = compose(start.offset, joint.placement);
+    joint.parent = start.link;
     joint.link = body;
+    after[k] = {robot.dof(), ExactTransform{}};
     robot.joints.push_back(joint);
     moving.push_back(&element);
-    pending = ExactTransform{};
   }
   if (robot.joints.empty())
     throw InputError({description.source_file, 1, 1}, "", "the chain has no moving joint");
 
+  // The tool sits after the last element, which must be on the last moving joint's link.
+  const Attachment end = after.back();
+  const int last = robot.dof() - 1;
+  if (end.link != last && (description.tool || description.payload))
+    throw InputError(robot.joints.back().location, moving.back()->path,
+                     "the tool (or payload) follows a fixed joint that is not on the link of the "
+                     "last moving joint \"" +
+                         robot.joints.back().name +
+                         "\"; name a frame for it instead (frames:, docs/robot-format.md)");
+  const ExactTransform trailing = end.link == last ? end.offset : ExactTransform{};
   const ExactTransform tool =
-      description.tool ? compose(pending, from_origin(*description.tool)) : pending;
+      description.tool ? compose(trailing, from_origin(*description.tool)) : trailing;
   if (description.payload)
     robot.joints.back().link =
         combined(robot.joints.back().link, moved(in_parent_frame(*description.payload), tool));
   if (!is_identity(tool)) robot.tool = tool;
 
-  for (size_t i = 0; i < robot.joints.size() && !robot.kinematics_only(); ++i)
-    if (!moves_something(robot.joints, i))
-      throw InputError(robot.joints[i].location, moving[i]->path,
-                       "joint \"" + robot.joints[i].name +
-                           "\" moves no mass and no inertia: its link and every link after it "
-                           "are massless, so B(q) would be singular; give a link after it mass "
+  for (const FrameDescription& frame : description.frames) {
+    const Attachment start =
+        start_of(frame.parent, static_cast<int>(description.joints.size()), frame.path);
+    robot.frames.push_back({frame.name, start.link, compose(start.offset, from_origin(frame.origin)),
+                            frame.location});
+  }
+
+  for (int i = 0; i < robot.dof() && !robot.kinematics_only(); ++i)
+    if (!moves_something(robot, i))
+      throw InputError(robot.joints[static_cast<size_t>(i)].location,
+                       moving[static_cast<size_t>(i)]->path,
+                       "joint \"" + robot.joints[static_cast<size_t>(i)].name +
+                           "\" moves no mass and no inertia: its link and every link it carries "
+                           "are massless, so B(q) would be singular; give one of them mass "
                            "properties (or a rotor inertia to the joint's motor)");
   return robot;
 }

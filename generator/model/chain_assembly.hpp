@@ -25,7 +25,10 @@ struct InertialDescription {
 /// One joint as written, before fixed joints are merged away.
 struct ChainJoint {
   Joint joint;         ///< kind, frame, motor, friction, limits, location; `joint.link` unused
-  bool fixed = false;  ///< rigid: its transform and body join the link before it
+  bool fixed = false;  ///< rigid: its transform and body join the link of its parent
+  /// The element (index in RobotDescription::joints, smaller than this one's) whose link carries
+  /// this joint, kBaseLink, or kPreviousJoint (the element before it: a serial chain).
+  int parent = kPreviousJoint;
   std::optional<InertialDescription> body;  ///< the link after the joint; none: massless
   /// Set when the file gives the moving link no mass properties at all (URDF without
   /// <inertial>): the model is kinematics-only.
@@ -33,24 +36,38 @@ struct ChainJoint {
   std::string path;  ///< for messages: joints[3], joint[panda_joint4]
 };
 
+/// A named frame as written: fixed in the link after element `parent` (or in the base), at
+/// `origin` from that link's frame.
+struct FrameDescription {
+  std::string name;
+  int parent = kBaseLink;  ///< index in RobotDescription::joints, or kBaseLink
+  OriginXyzRpy origin;
+  SourceLocation location;
+  std::string path;  ///< for messages: frames[2], link[panda_hand]
+};
+
 struct RobotDescription {
   std::string name;
   std::string source_file;
   std::string source_sha256;
-  ExVec3 gravity{0, 0, 0};
-  std::vector<ChainJoint> joints;
+  ExVec3 gravity{0, 0, 0};                ///< in the world frame
+  std::optional<OriginXyzRpy> base;       ///< world <- base; none: they coincide
+  std::vector<ChainJoint> joints;         ///< every parent before its children
+  std::vector<FrameDescription> frames;
   std::optional<OriginXyzRpy> tool;            ///< after the last joint (fixed ones included)
   std::optional<InertialDescription> payload;  ///< a rigid body in the tool frame
   std::vector<LengthParameter> lengths;
   std::vector<InputWarning> warnings;  ///< in file order, for the command line to print
 };
 
-/// The model: each fixed joint's transform is composed into the next moving joint's placement
-/// (or into the tool after the last one) and the body it carries is combined exactly (parallel
-/// axes) with the moving link before it; bodies fixed before the first moving joint belong to
-/// the base and do not move. Throws InputError when the chain has no moving joint, or a joint
-/// moves neither mass nor inertia (its row of B(q) would vanish; not checked for a
-/// kinematics-only model, whose dynamics cannot be generated anyway).
+/// The model: each fixed joint's transform is composed into the placements of the moving joints
+/// it carries (and of the frames and the tool after it), and the body it carries is combined
+/// exactly (parallel axes) with the moving link it is fixed to; bodies fixed to the base do not
+/// move. Each moving joint's parent becomes the moving joint whose link carries it. The tool
+/// (and payload) belong to the link of the last moving joint. Throws InputError when there is no
+/// moving joint, a parent index is not smaller than its child's, the tool follows a fixed joint
+/// on another branch, or a joint moves neither mass nor inertia (its row of B(q) would vanish;
+/// not checked for a kinematics-only model, whose dynamics cannot be generated anyway).
 RobotModel assemble_robot(const RobotDescription& description);
 
 /// Throws InputError at the first link without mass properties, if any, saying that `needed_by`

@@ -86,8 +86,17 @@ struct Limits {
   std::optional<GiNaC::ex> effort;        ///< N m or N, > 0
 };
 
+/// Joint::parent of a joint carried by the base.
+constexpr int kBaseLink = -1;
+/// Joint::parent of a joint carried by the link of the joint before it (a serial chain), the
+/// default so that a hand-built chain needs no parents.
+constexpr int kPreviousJoint = -2;
+
 struct Joint {
   std::string name;
+  /// The joint whose link carries this one (its index in RobotModel::joints, always smaller than
+  /// this joint's), kBaseLink, or kPreviousJoint. Read it through RobotModel::parent().
+  int parent = kPreviousJoint;
   JointType type = JointType::kRevolute;
   FrameConvention convention = FrameConvention::kStandardDH;
   DhParameters dh;      ///< used by kStandardDH and kModifiedDH
@@ -123,12 +132,28 @@ struct MissingInertial {
   SourceLocation location;  ///< where the link is written
 };
 
+/// A frame fixed in a link (robot.yaml `frames:`, a URDF link): a sensor, a tool, a collision
+/// body. Its pose and Jacobians can be generated (`--frames`).
+struct NamedFrame {
+  std::string name;         ///< unique among the frames; a C++ identifier
+  int link = kBaseLink;     ///< the joint whose link carries it, or kBaseLink
+  ExactTransform placement;  ///< link frame <- named frame
+  SourceLocation location;
+};
+
 struct RobotModel {
   std::string name;           ///< a C++ identifier; the stem of the file in robots/
   std::string source_file;    ///< as given on the command line (for messages)
   std::string source_sha256;  ///< of the file's bytes (for the generated banner)
-  ExVec3 gravity{0, 0, 0};    ///< m/s^2, gravitational acceleration in the base frame
+  ExVec3 gravity{0, 0, 0};    ///< m/s^2, gravitational acceleration in the world frame
+  /// world <- base: where the robot's base frame stands in the world (identity: they coincide).
+  /// Poses and Jacobians are reported in the world frame.
+  ExactTransform base;
+  /// Joints in an order where every parent comes before its children (a depth-first order for a
+  /// URDF); a serial chain has parent(i) = i - 1.
   std::vector<Joint> joints;
+  /// Frames fixed in the links, in file order (a URDF: every link, in the joints' order).
+  std::vector<NamedFrame> frames;
   std::optional<ExactTransform> tool;  ///< tool frame in the last link frame
   /// The marked lengths, in the order of first appearance. The fields that use one hold its
   /// symbol when the file was loaded with LoadOptions::length_symbols, its value otherwise.
@@ -138,6 +163,23 @@ struct RobotModel {
 
   bool kinematics_only() const { return !missing_inertials.empty(); }
   int dof() const { return static_cast<int>(joints.size()); }
+  /// The joint whose link carries joint i, or kBaseLink.
+  int parent(int i) const {
+    const int p = joints[static_cast<size_t>(i)].parent;
+    return p == kPreviousJoint ? i - 1 : p;
+  }
+  /// Whether some joint has a parent other than the joint before it.
+  bool is_tree() const {
+    for (int i = 0; i < dof(); ++i)
+      if (parent(i) != i - 1) return true;
+    return false;
+  }
+  /// Whether joint `ancestor` moves the link of joint i (i itself included).
+  bool moves(int ancestor, int i) const {
+    for (int k = i; k >= 0; k = parent(k))
+      if (k == ancestor) return true;
+    return false;
+  }
 };
 
 }  // namespace dyngen::model

@@ -220,7 +220,7 @@ struct UrdfTree {
   std::map<std::string, Element> links;
   std::map<std::string, JointEntry> joints;
   std::map<std::string, std::string> parent_joint;           ///< child link -> joint
-  std::map<std::string, std::vector<std::string>> children;  ///< link -> joints
+  std::map<std::string, std::vector<std::string>> children;  ///< link -> joints, in file order
 };
 
 std::string comma_list(const std::vector<std::string>& words) {
@@ -247,8 +247,8 @@ UrdfTree read_tree(const UrdfReader& in, const Element& robot_element) {
     static const std::set<std::string> supported = {"revolute", "continuous", "prismatic", "fixed"};
     if (!supported.count(j.type))
       in.fail(joint, "unsupported joint type \"" + j.type +
-                         "\" (dyngen models serial chains of revolute, continuous, prismatic and "
-                         "fixed joints)");
+                         "\" (dyngen models trees of revolute, continuous, prismatic and fixed "
+                         "joints)");
     const Element parent = in.child(joint, "parent"), child = in.child(joint, "child");
     if (parent.xml == nullptr) in.fail(joint, "missing <parent link=...>");
     if (child.xml == nullptr) in.fail(joint, "missing <child link=...>");
@@ -261,8 +261,8 @@ UrdfTree read_tree(const UrdfReader& in, const Element& robot_element) {
                          tree.parent_joint[j.child] + "\" (a URDF is a tree: one parent per link)");
     tree.parent_joint[j.child] = name;
     tree.joints.emplace(name, j);
+    tree.children[j.parent].push_back(name);
   }
-  for (const auto& [name, j] : tree.joints) tree.children[j.parent].push_back(name);
   return tree;
 }
 
@@ -319,22 +319,29 @@ std::string chain_root(const UrdfReader& in, const UrdfTree& tree, const Element
   return roots.front();
 }
 
-std::string chain_tip(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
-                      const std::string& root, const std::string& requested) {
-  if (!requested.empty()) {
-    if (!tree.links.count(requested))
-      in.fail(robot_element, "--tip: no link named \"" + requested + "\"");
-    return requested;
+void check_link_named(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
+                      const std::string& option, const std::string& link) {
+  if (!tree.links.count(link))
+    in.fail(robot_element, option + ": no link named \"" + link + "\"");
+}
+
+/// The joints below `root`, depth first (preorder), the joints leaving each link in file order:
+/// the documented joint order of a URDF read whole (docs/robot-format.md).
+std::vector<std::string> joints_depth_first(const UrdfTree& tree, const std::string& root) {
+  std::vector<std::string> order;
+  std::vector<std::string> stack;
+  const auto push_children = [&](const std::string& link) {
+    if (const auto c = tree.children.find(link); c != tree.children.end())
+      for (auto j = c->second.rbegin(); j != c->second.rend(); ++j) stack.push_back(*j);
+  };
+  push_children(root);
+  while (!stack.empty()) {
+    const std::string joint = stack.back();
+    stack.pop_back();
+    order.push_back(joint);
+    push_children(tree.joints.at(joint).child);
   }
-  std::vector<std::string> leaves;
-  for (const std::string& link : links_below(tree, {root}))
-    if (!tree.children.count(link)) leaves.push_back(link);
-  if (leaves.size() != 1)
-    in.fail(robot_element,
-            "the tree from \"" + root +
-                "\" branches: choose the chain's last link with --tip (candidates: " +
-                comma_list(leaves) + ")");
-  return leaves.front();
+  return order;
 }
 
 /// The joints from `root` to `tip`.
@@ -434,10 +441,9 @@ ChainJoint read_moving_joint(const UrdfReader& in, const UrdfTree& tree, const s
   return element;
 }
 
-/// A fixed joint of the chain; before the first moving joint its body is part of the base and
-/// never moves.
-ChainJoint read_fixed_joint(const UrdfReader& in, const UrdfTree& tree, const std::string& name,
-                            bool after_moving_joint) {
+/// A fixed joint of the tree; assemble_robot() leaves the body of one fixed to the base out (it
+/// never moves).
+ChainJoint read_fixed_joint(const UrdfReader& in, const UrdfTree& tree, const std::string& name) {
   const JointEntry& j = tree.joints.at(name);
   ChainJoint element;
   element.path = j.element.path;
@@ -446,9 +452,28 @@ ChainJoint read_fixed_joint(const UrdfReader& in, const UrdfTree& tree, const st
   element.joint.convention = FrameConvention::kGeneral;
   element.joint.origin = in.origin(j.element);
   element.joint.location = {in.file_, j.element.xml->Row(), j.element.xml->Column()};
-  std::optional<InertialDescription> body = read_inertial(in, tree.links.at(j.child));
-  if (after_moving_joint) element.body = std::move(body);
+  element.body = read_inertial(in, tree.links.at(j.child));
   return element;
+}
+
+/// Every link is a named frame (its link frame), after the element whose child it is.
+void add_link_frame(const UrdfTree& tree, const std::string& link, int element,
+                    RobotDescription& robot) {
+  const TiXmlElement* xml = tree.links.at(link).xml;
+  std::string name = to_identifier(link);
+  // Two links whose names differ only in characters C++ does not allow: number the later one.
+  const auto taken = [&](const std::string& candidate) {
+    for (const FrameDescription& f : robot.frames)
+      if (f.name == candidate) return true;
+    return false;
+  };
+  for (int suffix = 2; taken(name); ++suffix) name = to_identifier(link) + "_" + std::to_string(suffix);
+  FrameDescription frame;
+  frame.name = name;
+  frame.parent = element;
+  frame.location = {robot.source_file, xml->Row(), xml->Column()};
+  frame.path = "link[" + link + "]";
+  robot.frames.push_back(frame);
 }
 
 /// urdfdom, the reference parser, must accept the file too (after dyngen's own checks, which
@@ -486,24 +511,36 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
 
   const UrdfTree tree = read_tree(in, robot_element);
   const std::string root = chain_root(in, tree, robot_element, options.root);
-  const std::string tip = chain_tip(in, tree, robot_element, root, options.tip);
-  const std::vector<std::string> path = chain_path(in, tree, robot_element, root, tip);
+  if (!options.tip.empty()) check_link_named(in, tree, robot_element, "--tip", options.tip);
+  // The whole tree below the root, or with --tip the chain from the root to the tip.
+  const std::vector<std::string> path =
+      options.tip.empty() ? joints_depth_first(tree, root)
+                          : chain_path(in, tree, robot_element, root, options.tip);
 
   RobotDescription robot;
   robot.name = model_name(in, robot_element);
   robot.source_file = display_name;
   robot.source_sha256 = sha256_hex(text);
   robot.gravity = options.gravity;
+  // Each joint's parent is the joint whose child link is its parent link (the root: the base).
+  std::map<std::string, int> element_of_link;
+  add_link_frame(tree, root, kBaseLink, robot);
   bool moving_seen = false;
   for (const std::string& name : path) {
-    const bool fixed = tree.joints.at(name).type == "fixed";
-    robot.joints.push_back(fixed ? read_fixed_joint(in, tree, name, moving_seen)
-                                 : read_moving_joint(in, tree, name));
+    const JointEntry& entry = tree.joints.at(name);
+    const bool fixed = entry.type == "fixed";
+    robot.joints.push_back(fixed ? read_fixed_joint(in, tree, name) : read_moving_joint(in, tree, name));
+    const auto parent = element_of_link.find(entry.parent);
+    robot.joints.back().parent = parent == element_of_link.end() ? kBaseLink : parent->second;
+    element_of_link[entry.child] = static_cast<int>(robot.joints.size()) - 1;
+    add_link_frame(tree, entry.child, element_of_link[entry.child], robot);
     moving_seen = moving_seen || !fixed;
   }
   if (!moving_seen)
-    in.fail(robot_element,
-            "the chain from \"" + root + "\" to \"" + tip + "\" has no moving joint");
+    in.fail(robot_element, options.tip.empty()
+                               ? "the tree below \"" + root + "\" has no moving joint"
+                               : "the chain from \"" + root + "\" to \"" + options.tip +
+                                     "\" has no moving joint");
   read_transmissions(in, robot_element, robot);
   check_with_urdfdom(in, text, robot_element);
   robot.warnings = std::move(in.warnings_);

@@ -1,7 +1,9 @@
-// Reading a URDF (the format most robots arrive in): the serial chain from a root link to a tip
-// link, revolute, continuous, prismatic and fixed joints, link inertials with their frames,
-// limits, and SimpleTransmissions (gear ratio, rotor inertia). assemble_robot() then merges the
-// fixed joints into the links before them (bodies combined exactly) or into the tool frame.
+// Reading a URDF (the format most robots arrive in): the whole tree below the root link (every
+// joint, depth first, the joints leaving a link in file order), or with --tip the chain from the
+// root to the tip; revolute, continuous, prismatic and fixed joints, link inertials with their
+// frames, limits, and SimpleTransmissions (gear ratio, rotor inertia). Every link becomes a named
+// frame. assemble_robot() then merges the fixed joints into the links that carry them (bodies
+// combined exactly).
 //
 // Numbers: every decimal string stays exact. Angles near a multiple of pi/12 are taken as that
 // multiple (model/angle_snap.hpp: silently within 1e-9 rad, printing noise; with a warning within
@@ -21,7 +23,7 @@ namespace dyngen::model {
 
 struct UrdfOptions {
   std::string root;  ///< first link of the chain (default: the tree's root)
-  std::string tip;   ///< last link (default: the only leaf; an error lists them if several)
+  std::string tip;   ///< last link of a chain (default: none, the whole tree below the root)
   /// Rounded angles within this many rad of a multiple of pi/12 are snapped to it, with a
   /// warning (model/angle_snap.hpp; 0: only printing noise below 1e-9 rad).
   double snap_tolerance = kDefaultSnapTolerance;

@@ -295,10 +295,13 @@ class RobotParser {
     RobotDescription robot;
     const Field root{document, "", document.Mark()};
     const Mapping top =
-        in_.mapping(root, {"name", "gravity", "joints", "tool", "payload"},
-                    "a mapping with keys name, gravity, joints (and optional tool, payload)");
+        in_.mapping(root, {"name", "gravity", "base", "joints", "tool", "payload", "frames"},
+                    "a mapping with keys name, gravity, joints (and optional base, tool, payload, "
+                    "frames)");
     robot.name = in_.identifier(top.required("name"));
     robot.gravity = gravity(top.required("gravity"));
+    if (const std::optional<Field> base = top.optional("base"))
+      robot.base = origin(*base, "a mapping {xyz: [x, y, z], rpy: [r, p, y]} (the base in the world)");
 
     const Field joints_field = top.required("joints");
     const std::vector<Field> joint_fields =
@@ -306,6 +309,8 @@ class RobotParser {
     if (joint_fields.empty())
       in_.fail(joints_field, "expected a non-empty list of joints, got an empty list");
     for (const Field& joint_field : joint_fields) robot.joints.push_back(joint(joint_field));
+    for (size_t k = 0; k < robot.joints.size(); ++k)
+      if (parent_fields_[k]) robot.joints[k].parent = joint_parent(*parent_fields_[k], k);
     if (std::none_of(robot.joints.begin(), robot.joints.end(),
                      [](const ChainJoint& j) { return !j.fixed; }))
       in_.fail(joints_field,
@@ -315,6 +320,9 @@ class RobotParser {
       robot.tool = origin(*tool, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
     if (const std::optional<Field> payload = top.optional("payload"))
       robot.payload = inertial(*payload);
+    if (const std::optional<Field> frames_field = top.optional("frames"))
+      for (const Field& frame_field : in_.sequence(*frames_field, "a list of frames"))
+        robot.frames.push_back(frame(frame_field));
     robot.lengths = lengths_;
     robot.warnings = std::move(warnings_);
     return robot;
@@ -385,10 +393,14 @@ class RobotParser {
     joint.location = in_.location(field.mark);
     const Mapping keys = in_.mapping(
         field,
-        {"name", "type", "dh", "mdh", "origin", "axis", "link", "motor", "friction", "limits"},
+        {"name", "type", "parent", "dh", "mdh", "origin", "axis", "link", "motor", "friction",
+         "limits"},
         "a joint mapping {name, type, dh | mdh | origin + axis, link, ...}");
     const Field name = keys.required("name");
     joint.name = in_.identifier(name);
+    if (joint.name == kBaseName)
+      in_.fail(name, "\"base\" names the robot's base (parent: base); choose another joint name");
+    parent_fields_.push_back(keys.optional("parent"));
     // Joint names become C++ names in the generated code, so they must be unique.
     for (std::size_t earlier = 0; earlier < joint_names_.size(); ++earlier)
       if (joint_names_[earlier].node.Scalar() == joint.name)
@@ -432,6 +444,70 @@ class RobotParser {
     if (const std::optional<Field> limits_field = keys.optional("limits"))
       joint.limits = limits(*limits_field);
     return element;
+  }
+
+  /// `parent:` of joints[k]: a joint written before it, or base.
+  int joint_parent(const Field& field, size_t k) {
+    const int parent = named_parent(field, "a joint written before this one, or base");
+    if (parent == kBaseLink || parent < static_cast<int>(k)) return parent;
+    // A later joint: either the parents loop back here, or the file lists a child first.
+    std::vector<std::string> loop{joint_names_[k].node.Scalar()};
+    for (int at = parent, steps = 0; steps <= static_cast<int>(joint_names_.size()); ++steps) {
+      loop.push_back(joint_names_[static_cast<size_t>(at)].node.Scalar());
+      if (at == static_cast<int>(k))
+        in_.fail(field, "the parents form a cycle: " + joined(loop, " -> ") +
+                            " (a robot is a tree: each chain of parents ends at base)");
+      const std::optional<Field>& next = parent_fields_[static_cast<size_t>(at)];
+      const int up = next ? index_of_joint(next->node.IsScalar() ? next->node.Scalar() : "")
+                          : at - 1;
+      if (up < 0) break;
+      at = up;
+    }
+    in_.fail(field, "joint " + in_quotes(field.node.Scalar()) + " is written after this one; list "
+                        "every parent before its children");
+  }
+
+  /// The index of the joint named `name`, kBaseLink for "base", -3 when there is none.
+  int index_of_joint(const std::string& name) const {
+    if (name == kBaseName) return kBaseLink;
+    for (size_t i = 0; i < joint_names_.size(); ++i)
+      if (joint_names_[i].node.Scalar() == name) return static_cast<int>(i);
+    return -3;
+  }
+
+  /// A `parent:` field: the name of a joint of the file, or base.
+  int named_parent(const Field& field, const std::string& expected) {
+    const std::string name = in_.scalar(field, expected);
+    const int index = index_of_joint(name);
+    if (index == -3) {
+      std::vector<std::string> names{std::string(kBaseName)};
+      for (const Field& n : joint_names_) names.push_back(n.node.Scalar());
+      in_.fail(field, "no joint named " + in_quotes(name) + "; expected " + expected + " (" +
+                          joined(names, ", ") + ")");
+    }
+    return index;
+  }
+
+  /// One entry of `frames:` {name, parent, origin}.
+  FrameDescription frame(const Field& field) {
+    FrameDescription result;
+    result.path = field.path;
+    result.location = in_.location(field.mark);
+    const Mapping keys =
+        in_.mapping(field, {"name", "parent", "origin"}, "a frame mapping {name, parent, origin}");
+    const Field name = keys.required("name");
+    result.name = in_.identifier(name);
+    for (size_t earlier = 0; earlier < frame_names_.size(); ++earlier)
+      if (frame_names_[earlier].node.Scalar() == result.name)
+        in_.fail(name, "duplicate frame name " + in_quotes(result.name) + " (already used by frames[" +
+                           std::to_string(earlier) + "] at line " +
+                           std::to_string(in_.location(frame_names_[earlier].mark).line) + ")");
+    frame_names_.push_back(name);
+    result.parent = named_parent(keys.required("parent", "the joint whose link carries the frame, or base"),
+                                 "the joint whose link carries the frame, or base");
+    if (const std::optional<Field> origin_field = keys.optional("origin"))
+      result.origin = origin(*origin_field, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+    return result;
   }
 
   /// Exactly one of dh, mdh, origin + axis.
@@ -668,7 +744,10 @@ class RobotParser {
 
   Reader in_;
   LoadOptions options_;
+  static constexpr const char* kBaseName = "base";
   std::vector<Field> joint_names_;  ///< of the joints read so far, in order
+  std::vector<std::optional<Field>> parent_fields_;  ///< `parent:` of each joint read so far
+  std::vector<Field> frame_names_;
   std::vector<LengthParameter> lengths_;
   std::vector<InputWarning> warnings_;
 };

@@ -98,8 +98,15 @@ std::string write_robot_yaml(const RobotDescription& robot) {
       << ").\n# Same model as the original: every number is exact. Format: docs/robot-format.md.\n";
   out << "name: " << to_identifier(robot.name) << "\n";
   out << "gravity: " << list(robot.gravity) << "\n";
+  if (robot.base) out << "base: " << origin_text(*robot.base) << "\n";
+  // `parent:` names the element; the default (the element before) is left out.
+  const auto parent_text = [&](int parent) {
+    return parent == kBaseLink ? std::string("base")
+                               : to_identifier(robot.joints[static_cast<size_t>(parent)].joint.name);
+  };
   out << "joints:\n";
-  for (const ChainJoint& element : robot.joints) {
+  for (size_t k = 0; k < robot.joints.size(); ++k) {
+    const ChainJoint& element = robot.joints[k];
     const Joint& j = element.joint;
     if (j.convention != FrameConvention::kGeneral)
       throw std::invalid_argument("write_robot_yaml: only origin + axis joints are written");
@@ -110,6 +117,9 @@ std::string write_robot_yaml(const RobotDescription& robot) {
             : j.type == JointType::kPrismatic ? "prismatic"
                                               : "revolute")
         << "\n";
+    const int implied = static_cast<int>(k) - 1 < 0 ? kBaseLink : static_cast<int>(k) - 1;
+    if (element.parent != kPreviousJoint && element.parent != implied)
+      out << "    parent: " << parent_text(element.parent) << "\n";
     out << "    origin: " << origin_text(j.origin) << "\n";
     if (!element.fixed) out << "    axis: " << list(j.axis) << "\n";
     if (element.missing_inertial)
@@ -155,6 +165,10 @@ std::string write_robot_yaml(const RobotDescription& robot) {
   }
   if (robot.tool) out << "tool: " << origin_text(*robot.tool) << "\n";
   if (robot.payload) out << "payload: " << inertial_text(*robot.payload) << "\n";
+  if (!robot.frames.empty()) out << "frames:\n";
+  for (const FrameDescription& frame : robot.frames)
+    out << "  - {name: " << frame.name << ", parent: " << parent_text(frame.parent)
+        << ", origin: " << origin_text(frame.origin) << "}\n";
   return out.str();
 }
 

@@ -12,6 +12,7 @@ ChainGeometry chain_geometry(const model::RobotModel& robot, const SymbolTable& 
   ChainGeometry chain;
   for (int i = 0; i < robot.dof(); ++i) {
     const model::Joint& joint = robot.joints[static_cast<size_t>(i)];
+    chain.parent.push_back(robot.parent(i));
     const ExactTransform a = link_transform(joint, symbols.joint(i));
     chain.transform.push_back(algebra ? algebra->transform(a) : a);
     const MotionAxis axis = motion_axis_in_link(joint);
@@ -19,6 +20,12 @@ ChainGeometry chain_geometry(const model::RobotModel& robot, const SymbolTable& 
     chain.rotor.push_back(rotor_of(joint, parameters, i));
   }
   return chain;
+}
+
+ExVec3 gravity_in_base(const model::RobotModel& robot) {
+  ExVec3 g = model::multiply(transpose(robot.base.rotation), robot.gravity);
+  for (ex& component : g) component = component.expand();
+  return g;
 }
 
 std::vector<SpatialInertia> composite_bodies(
@@ -29,12 +36,12 @@ std::vector<SpatialInertia> composite_bodies(
   std::vector<SpatialInertia> composite(n);
   for (size_t k = n; k-- > 0;) {
     composite[k] = parameters.carried_body(static_cast<int>(k));
-    if (k + 1 < n) {
-      const ExactTransform& a = chain.transform[k + 1];
-      composite[k] =
-          algebra.add(composite[k], parts == CompositeParts::kAll
-                                        ? algebra.inertia_to_parent(a, composite[k + 1])
-                                        : algebra.moments_to_parent(a, composite[k + 1]));
+    for (size_t c = k + 1; c < n; ++c) {
+      if (chain.parent[c] != static_cast<int>(k)) continue;
+      const ExactTransform& a = chain.transform[c];
+      composite[k] = algebra.add(composite[k], parts == CompositeParts::kAll
+                                                   ? algebra.inertia_to_parent(a, composite[c])
+                                                   : algebra.moments_to_parent(a, composite[c]));
     }
     if (keep_going && !keep_going(k, composite[k])) return {};
   }
@@ -50,22 +57,25 @@ bool joint_space_inertia_terms(const SpatialAlgebra& algebra, const ChainGeometr
   // (after carrying it down to frame j) is b_ji.
   for (size_t i = 0; i < n; ++i) {
     ForceVector f = algebra.apply(composite[i], chain.axis[i]);
-    for (size_t j = i + 1; j-- > 0;) {
-      if (!add(j, i, algebra.dot(chain.axis[j], f), InertiaTerm::kLinks)) return false;
-      if (j > 0) f = algebra.force_to_parent(chain.transform[j], f);
+    for (int j = static_cast<int>(i); j >= 0; j = chain.parent[static_cast<size_t>(j)]) {
+      const size_t at = static_cast<size_t>(j);
+      if (!add(at, i, algebra.dot(chain.axis[at], f), InertiaTerm::kLinks)) return false;
+      if (chain.parent[at] >= 0) f = algebra.force_to_parent(chain.transform[at], f);
     }
   }
   // The rotors' spin (rotor.hpp): reflected inertia on b_ii, and the momentum k_r I_m z_m per
-  // unit qd_i, on link i-1, carried down to each joint below.
+  // unit qd_i, on the parent link, carried down to each joint below.
   for (size_t i = 0; i < n; ++i) {
     const std::optional<Rotor>& rotor = chain.rotor[i];
     if (!rotor) continue;
     if (!add(i, i, rotor->reflected_inertia(), InertiaTerm::kReflectedInertia)) return false;
     ForceVector spin;
     spin.moment = rotor->spin_momentum_per_rate();
-    for (size_t j = i; j-- > 0;) {
-      if (!add(j, i, algebra.dot(chain.axis[j], spin), InertiaTerm::kSpinCoupling)) return false;
-      if (j > 0) spin = algebra.force_to_parent(chain.transform[j], spin);
+    for (int j = chain.parent[i]; j >= 0; j = chain.parent[static_cast<size_t>(j)]) {
+      const size_t at = static_cast<size_t>(j);
+      if (!add(at, i, algebra.dot(chain.axis[at], spin), InertiaTerm::kSpinCoupling))
+        return false;
+      if (chain.parent[at] >= 0) spin = algebra.force_to_parent(chain.transform[at], spin);
     }
   }
   return true;
@@ -75,10 +85,12 @@ std::vector<ex> composite_gravity_torques(const SpatialAlgebra& algebra, const C
                                           const std::vector<SpatialInertia>& composite,
                                           const ExVec3& gravity) {
   std::vector<ex> g;
-  ExVec3 gravity_in_link = gravity;
+  std::vector<ExVec3> gravity_in(composite.size());
   for (size_t i = 0; i < composite.size(); ++i) {
-    gravity_in_link =
-        algebra.vec(model::multiply(transpose(chain.transform[i].rotation), gravity_in_link));
+    const int parent = chain.parent[i];
+    const ExVec3& above = parent < 0 ? gravity : gravity_in[static_cast<size_t>(parent)];
+    gravity_in[i] = algebra.vec(model::multiply(transpose(chain.transform[i].rotation), above));
+    const ExVec3& gravity_in_link = gravity_in[i];
     ForceVector w;
     w.force = scale(composite[i].mass, gravity_in_link);
     w.moment = cross(composite[i].first_moment, gravity_in_link);

@@ -18,8 +18,10 @@
 
 namespace dyngen::symbolic {
 
-/// The chain as the recursions read it, joint i in link frame i.
+/// The tree as the recursions read it, joint i in link frame i. A serial chain has
+/// parent[i] = i - 1; every recursion below walks parents, so chains are the special case.
 struct ChainGeometry {
+  std::vector<int> parent;                  ///< joint carrying joint i, or model::kBaseLink
   std::vector<ExactTransform> transform;    ///< A_i: frame i in frame i-1
   std::vector<MotionVector> axis;           ///< S_i in frame i
   std::vector<std::optional<Rotor>> rotor;  ///< of joint i
@@ -37,13 +39,16 @@ enum class CompositeParts {
   kMassAndFirstMoment,  ///< what gravity needs (the tensors are what grows with the joints)
 };
 
-/// composite[i]: links i..n with the rotors they carry, in frame i, from the tip down:
-/// I^c_i = I_i + X*_{i+1} I^c_{i+1}. `keep_going(k, composite[k])` may stop the pass (a size
+/// composite[i]: link i and every link it carries (its subtree) with the rotors they carry, in
+/// frame i, from the tips down: I^c_i = I_i + sum over the children c of X*_c I^c_c. `keep_going(k, composite[k])` may stop the pass (a size
 /// budget): the result is then empty.
 std::vector<SpatialInertia> composite_bodies(
     const SpatialAlgebra& algebra, const ChainGeometry& chain, const DynamicParameters& parameters,
     CompositeParts parts = CompositeParts::kAll,
     const std::function<bool(std::size_t k, const SpatialInertia& composite)>& keep_going = {});
+
+/// Gravity in the base frame: the world's gravity turned by the base placement's rotation.
+ExVec3 gravity_in_base(const model::RobotModel& robot);
 
 /// Where a term of b_ji comes from.
 enum class InertiaTerm {
@@ -52,15 +57,17 @@ enum class InertiaTerm {
   kSpinCoupling,      ///< S_j . X*... k_r I_m z_m of rotor i, j < i
 };
 
-/// The terms of B: add(j, i, term, kind) for j <= i, the links' first (i ascending, j
-/// descending), then the rotors'. Stops and returns false when `add` returns false.
+/// The terms of B: add(j, i, term, kind) for j an ancestor of i (or i), the links' first (i
+/// ascending, j walking down to the base), then the rotors'. The other entries are structurally
+/// zero (joints on different branches) and never added. Stops and returns false when `add`
+/// returns false.
 bool joint_space_inertia_terms(
     const SpatialAlgebra& algebra, const ChainGeometry& chain,
     const std::vector<SpatialInertia>& composite,
     const std::function<bool(std::size_t j, std::size_t i, const GiNaC::ex& term,
                              InertiaTerm kind)>& add);
 
-/// -S_i . (h^c_i x g^i; m^c_i g^i) per joint, g^i = E_i^T g^{i-1} (g^0 = `gravity`): the gravity
+/// -S_i . (h^c_i x g^i; m^c_i g^i) per joint, g^i = E_i^T g^{parent} (g^0 = `gravity`): the gravity
 /// torques before the caller's last simplification (Sec. 7.1.3).
 std::vector<GiNaC::ex> composite_gravity_torques(const SpatialAlgebra& algebra,
                                                  const ChainGeometry& chain,

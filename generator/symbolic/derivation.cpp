@@ -1,9 +1,12 @@
 #include "symbolic/derivation.hpp"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "model/joint_geometry.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/recursive_dynamics.hpp"
 #include "symbolic/regressor.hpp"
@@ -73,6 +76,64 @@ const T& Derivation::once(std::optional<T>& slot, const std::string& step, Deriv
     if (observer_) observer_("derive " + step, seconds - nested);
   }
   return *slot;
+}
+
+void Derivation::choose_frames(std::vector<int> frames) {
+  if (frame_poses_ || frame_jacobians_ || frame_jacobians_local_ || frame_jacobians_dot_qd_ ||
+      inverse_dynamics_with_wrenches_)
+    throw std::logic_error("Derivation::choose_frames after a frame program was derived");
+  for (int f : frames)
+    if (f < 0 || f >= static_cast<int>(robot_.frames.size()))
+      throw std::out_of_range("Derivation::choose_frames: no frame " + std::to_string(f));
+  chosen_frames_ = std::move(frames);
+}
+
+const StraightLineProgram& Derivation::frame_poses() {
+  return once(frame_poses_, "frame poses",
+              [&] { return frame_poses_program(robot_, symbols_, chosen_frames_); });
+}
+
+const StraightLineProgram& Derivation::frame_jacobians() {
+  return once(frame_jacobians_, "frame Jacobians (world-aligned)", [&] {
+    return frame_jacobians_program(robot_, symbols_, chosen_frames_, FrameAxes::kWorldAligned);
+  });
+}
+
+const StraightLineProgram& Derivation::frame_jacobians_local() {
+  return once(frame_jacobians_local_, "frame Jacobians (local)", [&] {
+    return frame_jacobians_program(robot_, symbols_, chosen_frames_, FrameAxes::kLocal);
+  });
+}
+
+const StraightLineProgram& Derivation::frame_jacobians_dot_qd() {
+  return once(frame_jacobians_dot_qd_, "frame Jdot qd",
+              [&] { return frame_jacobians_dot_qd_program(robot_, symbols_, chosen_frames_); });
+}
+
+const StraightLineProgram& Derivation::inverse_dynamics_with_wrenches() {
+  return once(inverse_dynamics_with_wrenches_, "Newton-Euler with frame wrenches", [&] {
+    StraightLineProgram program;
+    const auto [qd, qdd] = joint_motion_rates(symbols_, JointMotion::kGeneral);
+    std::vector<ex> tau =
+        newton_euler_classical(program, robot_, symbols_, parameters_, qd, qdd, true);
+    // Created here, after every other symbol, so that no other function's text depends on them.
+    std::vector<GiNaC::symbol> wrench;
+    for (size_t k = 0; k < 6 * chosen_frames_.size(); ++k)
+      wrench.emplace_back("wrenches[" + std::to_string(k) + "]");
+    const ChainFrames frames = chain_frames(robot_, symbols_, program);
+    const size_t n = static_cast<size_t>(dof());
+    for (size_t f = 0; f < chosen_frames_.size(); ++f) {
+      const model::NamedFrame& frame = robot_.frames[static_cast<size_t>(chosen_frames_[f])];
+      const model::ExactTransform pose = model::compose(
+          frames.link[static_cast<size_t>(frame.link + 1)], frame.placement);
+      const std::vector<ex> jac = point_jacobian(robot_, frames, frame.link, pose.translation);
+      for (size_t i = 0; i < n; ++i)
+        for (size_t r = 0; r < 6; ++r) tau[i] += jac[r * n + i] * wrench[6 * f + r];
+    }
+    for (ex& t : tau) t = program.define(t.expand());
+    program.set_outputs(tau);
+    return program;
+  });
 }
 
 const StraightLineProgram& Derivation::forward_kinematics() {

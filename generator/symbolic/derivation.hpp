@@ -63,6 +63,24 @@ class Derivation {
   const StraightLineProgram& jacobian();
   const StraightLineProgram& jacobian_dot_qd();
 
+  /// The named frames (indices in robot().frames) the frame programs cover, in their order.
+  /// Chosen before any frame program is derived; none by default.
+  void choose_frames(std::vector<int> frames);
+  const std::vector<int>& chosen_frames() const { return chosen_frames_; }
+  /// Outputs the chosen frames' 4x4 poses in the world (stacked, 4 F x 4 row-major).
+  const StraightLineProgram& frame_poses();
+  /// Outputs their Jacobians, 6 F x n row-major, world-aligned (Pinocchio's LOCAL_WORLD_ALIGNED).
+  const StraightLineProgram& frame_jacobians();
+  /// Outputs their Jacobians in each frame's own axes (Pinocchio's LOCAL).
+  const StraightLineProgram& frame_jacobians_local();
+  /// Outputs Jdot qd per frame (6 F), world-aligned.
+  const StraightLineProgram& frame_jacobians_dot_qd();
+  /// Outputs tau = ID(q, qd, qdd) + sum_f J_f^T h_f (n, no friction): the wrenches h_f (force,
+  /// then moment about the frame's origin, world axes; the input symbols print as
+  /// `wrenches[6 f + k]`) exerted by the robot on the environment at the chosen frames
+  /// (Siciliano et al., *Robotics*, Sec. 7.5.2: h_e, as tau = ... + J^T h_e).
+  const StraightLineProgram& inverse_dynamics_with_wrenches();
+
   /// The closed forms (Sec. 7.1): g and U at once, B and C on demand (JointSpaceDynamics).
   const JointSpaceDynamics& closed_forms();
   /// Derives B in closed form unless it grows past `max_terms` terms
@@ -110,6 +128,9 @@ class Derivation {
   double seconds_derived_ = 0;
 
   std::optional<StraightLineProgram> forward_kinematics_, jacobian_, jacobian_dot_qd_;
+  std::vector<int> chosen_frames_;
+  std::optional<StraightLineProgram> frame_poses_, frame_jacobians_, frame_jacobians_local_,
+      frame_jacobians_dot_qd_, inverse_dynamics_with_wrenches_;
   std::optional<JointSpaceDynamics> closed_forms_;
   std::optional<StraightLineProgram> composite_rigid_body_, composite_gravity_;
   std::map<std::tuple<NewtonEulerForm, JointMotion, bool>, std::optional<StraightLineProgram>>

@@ -21,24 +21,28 @@ RigidBodyInertia body_about_origin(const ex& mass, const ExVec3& com, const ExMa
   return b;
 }
 
-RigidBodyInertia link_with_next_rotor(const model::RobotModel& robot, size_t link) {
-  const model::Joint& joint = robot.joints[link];
+/// Link `link` with the rotors it carries: those of the joints it carries (Siciliano et al.,
+/// *Robotics*, Sec. 7.1.1: the rotor of joint k is mounted on k's parent link).
+RigidBodyInertia link_with_carried_rotors(const model::RobotModel& robot, int link) {
+  const model::Joint& joint = robot.joints[static_cast<size_t>(link)];
   RigidBodyInertia body = body_about_origin(joint.link.mass, joint.link.com, joint.link.inertia);
-  if (link + 1 >= robot.joints.size() || !robot.joints[link + 1].motor) return body;
-  const model::Joint& next = robot.joints[link + 1];
-  // The rotor is axisymmetric: I_t (1 - z z^T) + I_m z z^T about its centre.
-  const ExVec3 z = model::motor_axis_in_parent(next);
-  ExMat3 tensor;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      tensor[i][j] = (next.motor->transverse_inertia * ((i == j ? 1 : 0) - z[i] * z[j]) +
-                      next.motor->inertia * z[i] * z[j])
-                         .expand();
-  const RigidBodyInertia rotor =
-      body_about_origin(next.motor->mass, model::motor_position_in_parent(next), tensor);
-  body.mass = (body.mass + rotor.mass).expand();
-  body.first_moment = add(body.first_moment, rotor.first_moment);
-  body.inertia = add(body.inertia, rotor.inertia);
+  for (int k = link + 1; k < robot.dof(); ++k) {
+    const model::Joint& carried = robot.joints[static_cast<size_t>(k)];
+    if (robot.parent(k) != link || !carried.motor) continue;
+    // The rotor is axisymmetric: I_t (1 - z z^T) + I_m z z^T about its centre.
+    const ExVec3 z = model::motor_axis_in_parent(carried);
+    ExMat3 tensor;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        tensor[i][j] = (carried.motor->transverse_inertia * ((i == j ? 1 : 0) - z[i] * z[j]) +
+                        carried.motor->inertia * z[i] * z[j])
+                           .expand();
+    const RigidBodyInertia rotor =
+        body_about_origin(carried.motor->mass, model::motor_position_in_parent(carried), tensor);
+    body.mass = (body.mass + rotor.mass).expand();
+    body.first_moment = add(body.first_moment, rotor.first_moment);
+    body.inertia = add(body.inertia, rotor.inertia);
+  }
   return body;
 }
 
@@ -61,7 +65,7 @@ DynamicParameters DynamicParameters::from_model(const model::RobotModel& robot) 
   const size_t n = robot.joints.size();
   for (size_t i = 0; i < n; ++i) {
     const model::Joint& joint = robot.joints[i];
-    p.bodies_.push_back(link_with_next_rotor(robot, i));
+    p.bodies_.push_back(link_with_carried_rotors(robot, static_cast<int>(i)));
     p.rotors_.push_back(joint.motor ? joint.motor->inertia : ex(0));
     p.friction_.push_back(
         {joint.friction.viscous, joint.friction.coulomb_positive, joint.friction.coulomb_negative});

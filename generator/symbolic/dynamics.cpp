@@ -42,18 +42,29 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
   // Gravity needs the composites' masses and first moments only.
   const std::vector<SpatialInertia> composite =
       composite_bodies(algebra, chain_, parameters, CompositeParts::kMassAndFirstMoment);
-  g_ = composite_gravity_torques(algebra, chain_, composite, robot.gravity);
+  const ExVec3 gravity = gravity_in_base(robot);
+  g_ = composite_gravity_torques(algebra, chain_, composite, gravity);
   for (ex& g : g_) g = trig_reduce(g, symbols);
-  // U = -g0^T (sum of first moments in the base frame) = -g0^T (E_1 h_1 + m_1 p_1) of composite 1.
+  // U = -g0^T (sum of first moments in the base frame): the composites of the joints on the
+  // base, carried to it, and the rotors the base carries (constants, kept so that U is the total
+  // potential); the base placement adds -g^T t_base per kilogram.
   potential_ = 0;
-  if (n_ > 0) {
-    const SpatialInertia in_base = algebra.moments_to_parent(chain_.transform[0], composite[0]);
-    potential_ = trig_reduce(-dot(robot.gravity, in_base.first_moment), symbols);
-    // The rotor of joint 1 sits on the base: a constant, kept so that U is the total potential.
-    if (robot.joints[0].motor)
-      potential_ -= robot.joints[0].motor->mass *
-                    dot(robot.gravity, model::motor_position_in_parent(robot.joints[0]));
+  ex mass = 0;
+  for (int r = 0; r < n_; ++r) {
+    if (chain_.parent[static_cast<size_t>(r)] >= 0) continue;
+    const SpatialInertia in_base =
+        algebra.moments_to_parent(chain_.transform[static_cast<size_t>(r)],
+                                  composite[static_cast<size_t>(r)]);
+    potential_ += trig_reduce(-dot(gravity, in_base.first_moment), symbols);
+    mass += in_base.mass;
+    if (const auto& motor = robot.joints[static_cast<size_t>(r)].motor) {
+      potential_ -= motor->mass * dot(gravity, model::motor_position_in_parent(
+                                                    robot.joints[static_cast<size_t>(r)]));
+      mass += motor->mass;
+    }
   }
+  const ex placement = dot(robot.gravity, robot.base.translation).expand();
+  if (!placement.is_zero()) potential_ = (potential_ - mass * placement).expand();
 }
 
 bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) const {

@@ -66,16 +66,17 @@ ExVec3 define_vector(const ExVec3& v, StraightLineProgram& program) {
 ChainFrames chain_frames(const model::RobotModel& robot, const SymbolTable& symbols,
                          StraightLineProgram& program) {
   ChainFrames frames;
-  frames.link.push_back(ExactTransform{});
+  frames.link.push_back(robot.base);
   for (int i = 0; i < robot.dof(); ++i) {
     const model::Joint& joint = robot.joints[static_cast<size_t>(i)];
     const model::JointGeometry g = model::joint_geometry(joint);
-    const ExactTransform joint_frame = model::compose(frames.link.back(), g.pre);
+    const ExactTransform& parent = frames.link[static_cast<size_t>(robot.parent(i) + 1)];
+    const ExactTransform joint_frame = model::compose(parent, g.pre);
     frames.joint_axis.push_back(
         define_vector(model::multiply(joint_frame.rotation, g.axis), program));
     frames.joint_point.push_back(define_vector(joint_frame.translation, program));
     const ExactTransform a = link_transform(joint, symbols.joint(i));
-    frames.link.push_back(define_transform(model::compose(frames.link.back(), a), program));
+    frames.link.push_back(define_transform(model::compose(parent, a), program));
   }
   const ExactTransform tool = robot.tool ? *robot.tool : ExactTransform{};
   frames.tool = define_transform(model::compose(frames.link.back(), tool), program);
@@ -96,16 +97,16 @@ StraightLineProgram forward_kinematics_program(const model::RobotModel& robot,
   return program;
 }
 
-StraightLineProgram jacobian_program(const model::RobotModel& robot, const SymbolTable& symbols) {
-  StraightLineProgram program;
-  const ChainFrames frames = chain_frames(robot, symbols, program);
+std::vector<ex> point_jacobian(const model::RobotModel& robot, const ChainFrames& frames, int link,
+                               const model::ExVec3& point) {
   const int n = robot.dof();
   std::vector<ex> jac(static_cast<size_t>(6 * n), 0);
   for (int i = 0; i < n; ++i) {
+    if (link < 0 || !robot.moves(i, link)) continue;  // another branch: the column is zero
     const ExVec3& z = frames.joint_axis[static_cast<size_t>(i)];
     ExVec3 linear = z, angular{0, 0, 0};
     if (robot.joints[static_cast<size_t>(i)].type == model::JointType::kRevolute) {
-      linear = cross(z, sub(frames.tool.translation, frames.joint_point[static_cast<size_t>(i)]));
+      linear = cross(z, sub(point, frames.joint_point[static_cast<size_t>(i)]));
       angular = z;
     }
     for (int r = 0; r < 3; ++r) {
@@ -113,7 +114,99 @@ StraightLineProgram jacobian_program(const model::RobotModel& robot, const Symbo
       jac[static_cast<size_t>((r + 3) * n + i)] = angular[r];
     }
   }
-  program.set_outputs(jac);
+  return jac;
+}
+
+StraightLineProgram jacobian_program(const model::RobotModel& robot, const SymbolTable& symbols) {
+  StraightLineProgram program;
+  const ChainFrames frames = chain_frames(robot, symbols, program);
+  program.set_outputs(point_jacobian(robot, frames, robot.dof() - 1, frames.tool.translation));
+  return program;
+}
+
+namespace {
+
+/// world <- the named frame, named in `program`.
+ExactTransform named_frame_pose(const ChainFrames& frames, const model::NamedFrame& frame,
+                                StraightLineProgram& program) {
+  return define_transform(
+      model::compose(frames.link[static_cast<size_t>(frame.link + 1)], frame.placement), program);
+}
+
+/// d/dt of every output of `program` (a function of q) along qd, contracted with qd:
+/// sum_c d(out_{r c})/dt qd_c for a 6 x n block per frame.
+std::vector<ex> time_derivative_times_qd(StraightLineProgram& program, const std::vector<ex>& jac,
+                                         const SymbolTable& symbols, int n) {
+  ProgramDifferentiator time(program, time_seeds(symbols));
+  const size_t rows = jac.size() / static_cast<size_t>(n);
+  std::vector<ex> out(rows, 0);
+  for (size_t r = 0; r < rows; ++r) {
+    ex sum = 0;
+    for (int c = 0; c < n; ++c)
+      sum += time.derivative(jac[r * static_cast<size_t>(n) + static_cast<size_t>(c)]) *
+             symbols.joint(c).qd;
+    out[r] = sum.expand();
+  }
+  return out;
+}
+
+}  // namespace
+
+StraightLineProgram frame_poses_program(const model::RobotModel& robot, const SymbolTable& symbols,
+                                        const std::vector<int>& chosen) {
+  StraightLineProgram program;
+  const ChainFrames frames = chain_frames(robot, symbols, program);
+  std::vector<ex> poses;
+  for (int f : chosen) {
+    const ExactTransform pose =
+        named_frame_pose(frames, robot.frames[static_cast<size_t>(f)], program);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) poses.push_back(pose.rotation[i][j]);
+      poses.push_back(pose.translation[i]);
+    }
+    for (int j = 0; j < 4; ++j) poses.push_back(j == 3 ? 1 : 0);
+  }
+  program.set_outputs(poses);
+  return program;
+}
+
+StraightLineProgram frame_jacobians_program(const model::RobotModel& robot,
+                                            const SymbolTable& symbols,
+                                            const std::vector<int>& chosen, FrameAxes axes) {
+  StraightLineProgram program;
+  const ChainFrames frames = chain_frames(robot, symbols, program);
+  const size_t n = static_cast<size_t>(robot.dof());
+  std::vector<ex> stacked;
+  for (int f : chosen) {
+    const model::NamedFrame& frame = robot.frames[static_cast<size_t>(f)];
+    const ExactTransform pose = named_frame_pose(frames, frame, program);
+    std::vector<ex> jac = point_jacobian(robot, frames, frame.link, pose.translation);
+    if (axes == FrameAxes::kLocal) {
+      // The same twist in the frame's own axes: R^T times each 3-row block, column by column.
+      std::vector<ex> local(jac.size(), 0);
+      for (size_t block = 0; block < 2; ++block)
+        for (size_t c = 0; c < n; ++c)
+          for (size_t r = 0; r < 3; ++r) {
+            ex sum = 0;
+            for (size_t k = 0; k < 3; ++k)
+              sum += pose.rotation[k][r] * jac[(3 * block + k) * n + c];
+            local[(3 * block + r) * n + c] = program.define(sum.expand());
+          }
+      jac = std::move(local);
+    }
+    stacked.insert(stacked.end(), jac.begin(), jac.end());
+  }
+  program.set_outputs(stacked);
+  return program;
+}
+
+StraightLineProgram frame_jacobians_dot_qd_program(const model::RobotModel& robot,
+                                                   const SymbolTable& symbols,
+                                                   const std::vector<int>& chosen) {
+  StraightLineProgram program =
+      frame_jacobians_program(robot, symbols, chosen, FrameAxes::kWorldAligned);
+  const std::vector<ex> jac = program.outputs();
+  program.set_outputs(time_derivative_times_qd(program, jac, symbols, robot.dof()));
   return program;
 }
 

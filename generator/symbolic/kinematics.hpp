@@ -45,6 +45,35 @@ StraightLineProgram forward_kinematics_program(const model::RobotModel& robot,
 /// Outputs: the 6 x n row-major geometric Jacobian (rows 0-2 linear, 3-5 angular, base frame).
 StraightLineProgram jacobian_program(const model::RobotModel& robot, const SymbolTable& symbols);
 
+/// The 6 x n world-aligned geometric Jacobian (row-major) of a point fixed in the link of joint
+/// `link` (kBaseLink: all zero); the columns of joints that do not move that link are zero.
+std::vector<GiNaC::ex> point_jacobian(const model::RobotModel& robot, const ChainFrames& frames,
+                                      int link, const model::ExVec3& point);
+
+/// The components of a frame's Jacobian, named as Pinocchio names them.
+enum class FrameAxes {
+  /// LOCAL_WORLD_ALIGNED: the velocity of the frame's origin and the angular velocity, world
+  /// axes (the book's geometric Jacobian, Sec. 3.1.3).
+  kWorldAligned,
+  /// LOCAL: the same twist in the frame's own axes (R^T times each 3-row block).
+  kLocal,
+};
+
+/// Outputs: for each of `chosen` (indices in robot.frames), its 4x4 row-major pose in the world.
+StraightLineProgram frame_poses_program(const model::RobotModel& robot, const SymbolTable& symbols,
+                                        const std::vector<int>& chosen);
+
+/// Outputs: the chosen frames' 6 x n Jacobians stacked (6 F x n row-major).
+StraightLineProgram frame_jacobians_program(const model::RobotModel& robot,
+                                            const SymbolTable& symbols,
+                                            const std::vector<int>& chosen, FrameAxes axes);
+
+/// Outputs: Jdot qd (6 per frame, world-aligned): the frame origin's acceleration and the angular
+/// acceleration at qdd = 0, by differentiating the Jacobians along qd.
+StraightLineProgram frame_jacobians_dot_qd_program(const model::RobotModel& robot,
+                                                   const SymbolTable& symbols,
+                                                   const std::vector<int>& chosen);
+
 /// Outputs: Jdot qd (6), by differentiating the Jacobian program along qd (d/dt).
 StraightLineProgram jacobian_dot_qd_program(const model::RobotModel& robot,
                                             const SymbolTable& symbols);

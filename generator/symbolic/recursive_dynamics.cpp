@@ -1,5 +1,7 @@
 #include "symbolic/recursive_dynamics.hpp"
 
+#include <algorithm>
+
 #include "model/joint_geometry.hpp"
 #include "symbolic/composite_bodies.hpp"
 #include "symbolic/dynamics.hpp"
@@ -28,17 +30,23 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
   const size_t n = static_cast<size_t>(robot.dof());
 
   // Forward pass. The base accelerates upwards at -g0 so that gravity acts on every body
-  // (Siciliano et al., *Robotics*, Sec. 7.5.2: initial condition pdd_0 - g_0).
-  MotionVector velocity_parent, acceleration_parent;
-  if (with_gravity) acceleration_parent.linear = scale(-1, robot.gravity);
+  // (Siciliano et al., *Robotics*, Sec. 7.5.2: initial condition pdd_0 - g_0). Each link starts
+  // from its parent's motion (the base's for a joint on the base).
+  MotionVector base_velocity, base_acceleration;
+  if (with_gravity) base_acceleration.linear = scale(-1, gravity_in_base(robot));
   std::vector<MotionVector> velocity(n), acceleration(n);
   std::vector<ForceVector> force(n);
   std::vector<ex> rotor_torque(n, 0);
-  std::vector<ForceVector> rotor_moment(n);  // on link i-1 from the rotor of joint i
+  std::vector<ForceVector> rotor_moment(n);  // on the parent link from the rotor of joint i
   for (size_t i = 0; i < n; ++i) {
+    const int parent = chain.parent[i];
+    const MotionVector& velocity_parent =
+        parent < 0 ? base_velocity : velocity[static_cast<size_t>(parent)];
+    const MotionVector& acceleration_parent =
+        parent < 0 ? base_acceleration : acceleration[static_cast<size_t>(parent)];
     if (const std::optional<Rotor>& rotor = chain.rotor[i]) {  // rotor.hpp
       rotor_torque[i] = program.define(rotor->joint_torque(acceleration_parent.angular, qdd[i]));
-      if (i > 0)
+      if (parent >= 0)
         rotor_moment[i].moment =
             algebra.vec(rotor->moment_on_carrier(velocity_parent.angular, qd[i], qdd[i]));
     }
@@ -52,18 +60,19 @@ std::vector<ex> newton_euler(StraightLineProgram& program, const model::RobotMod
     const SpatialInertia body = parameters.carried_body(static_cast<int>(i));
     force[i] = algebra.add(algebra.apply(body, acceleration[i]),
                            algebra.cross_force(velocity[i], algebra.apply(body, velocity[i])));
-    velocity_parent = velocity[i];
-    acceleration_parent = acceleration[i];
   }
 
-  // Backward pass: tau_i = S_i . f_i, f_{i-1} += X* f_i.
+  // Backward pass: tau_i = S_i . f_i, f_parent += X* f_i.
   std::vector<ex> tau(n, 0);
   for (size_t i = n; i-- > 0;) {
-    if (i + 1 < n && chain.rotor[i + 1]) force[i] = algebra.add(force[i], rotor_moment[i + 1]);
+    for (size_t c = i + 1; c < n; ++c)
+      if (chain.parent[c] == static_cast<int>(i) && chain.rotor[c])
+        force[i] = algebra.add(force[i], rotor_moment[c]);
     tau[i] = program.define((algebra.dot(chain.axis[i], force[i]) + rotor_torque[i]).expand());
-    if (i > 0)
-      force[i - 1] =
-          algebra.add(force[i - 1], algebra.force_to_parent(chain.transform[i], force[i]));
+    if (const int parent = chain.parent[i]; parent >= 0)
+      force[static_cast<size_t>(parent)] =
+          algebra.add(force[static_cast<size_t>(parent)],
+                      algebra.force_to_parent(chain.transform[i], force[i]));
   }
   return tau;
 }
@@ -96,19 +105,29 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
       for (int c = 0; c < 3; ++c) u[r][c] = program.define((s[r][c] + ww[r][c]).expand());
     return u;
   };
-  ExVec3 omega_parent{0, 0, 0}, omega_dot_parent{0, 0, 0};
-  ExMat3 u_parent{};
-  ExVec3 acc_parent = with_gravity ? scale(-1, robot.gravity) : ExVec3{0, 0, 0};
+  // Each link starts from its parent's motion (the base's, at rest, for a joint on the base).
+  const ExVec3 base_omega{0, 0, 0}, base_omega_dot{0, 0, 0};
+  const ExMat3 base_u{};
+  const ExVec3 base_acc = with_gravity ? scale(-1, gravity_in_base(robot)) : ExVec3{0, 0, 0};
+  std::vector<ExVec3> omegas(n), omega_dots(n), accs(n);
+  std::vector<ExMat3> us(n);
   std::vector<ForceVector> body_force(n);
   std::vector<ex> rotor_torque(n, 0);
   std::vector<ExVec3> rotor_moment(n, ExVec3{0, 0, 0});
   for (size_t i = 0; i < n; ++i) {
+    const int parent = chain.parent[i];
+    const size_t p = static_cast<size_t>(std::max(parent, 0));
+    const ExVec3& omega_parent = parent < 0 ? base_omega : omegas[p];
+    const ExVec3& omega_dot_parent = parent < 0 ? base_omega_dot : omega_dots[p];
+    const ExMat3& u_parent = parent < 0 ? base_u : us[p];
+    const ExVec3& acc_parent = parent < 0 ? base_acc : accs[p];
     const model::Joint& joint = robot.joints[i];
     const model::JointGeometry g = model::joint_geometry(joint);
     const ExactTransform& a = chain.transform[i];
     if (const std::optional<Rotor>& rotor = chain.rotor[i]) {  // rotor.hpp
       rotor_torque[i] = program.define(rotor->joint_torque(omega_dot_parent, qdd[i]));
-      if (i > 0) rotor_moment[i] = name(rotor->moment_on_carrier(omega_parent, qd[i], qdd[i]));
+      if (parent >= 0)
+        rotor_moment[i] = name(rotor->moment_on_carrier(omega_parent, qd[i], qdd[i]));
     }
     // The joint-frame origin is a point of link i-1 (the joint axis passes through it).
     ExVec3 acc_joint = acc_parent;
@@ -141,20 +160,21 @@ std::vector<ex> newton_euler_classical(StraightLineProgram& program, const model
     f.moment = name(add(add(model::multiply(body.inertia, omega_dot),
                             cross(omega, name(model::multiply(body.inertia, omega)))),
                         cross(h, acc)));
-    omega_parent = omega;
-    omega_dot_parent = omega_dot;
-    u_parent = u;
-    acc_parent = acc;
+    omegas[i] = omega;
+    omega_dots[i] = omega_dot;
+    us[i] = u;
+    accs[i] = acc;
   }
 
   // Backward recursion (7.112-7.114).
   std::vector<ex> tau(n, 0);
   for (size_t i = n; i-- > 0;) {
     ForceVector& f = body_force[i];
-    if (i + 1 < n) {
-      const ForceVector child = algebra.force_to_parent(chain.transform[i + 1], body_force[i + 1]);
+    for (size_t c = i + 1; c < n; ++c) {
+      if (chain.parent[c] != static_cast<int>(i)) continue;
+      const ForceVector child = algebra.force_to_parent(chain.transform[c], body_force[c]);
       f.force = name(add(f.force, child.force));
-      f.moment = name(add(add(f.moment, child.moment), rotor_moment[i + 1]));
+      f.moment = name(add(add(f.moment, child.moment), rotor_moment[c]));
     }
     tau[i] = program.define((algebra.dot(chain.axis[i], f) + rotor_torque[i]).expand());
   }
@@ -169,7 +189,7 @@ std::vector<ex> composite_gravity(StraightLineProgram& program, const model::Rob
   // emitted, but they are numbered: without them the emitted temporaries would be renumbered
   // and every generated header would change for nothing.
   const std::vector<SpatialInertia> composite = composite_bodies(algebra, chain, parameters);
-  std::vector<ex> g = composite_gravity_torques(algebra, chain, composite, robot.gravity);
+  std::vector<ex> g = composite_gravity_torques(algebra, chain, composite, gravity_in_base(robot));
   for (ex& torque : g) torque = program.define(torque.expand());
   return g;
 }

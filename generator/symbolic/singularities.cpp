@@ -85,6 +85,10 @@ std::optional<JacobianDeterminant> square_jacobian_determinant(const model::Robo
     for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
       const model::ExVec3& z = axis[i];
       const unsigned c = static_cast<unsigned>(i);
+      if (!robot.moves(static_cast<int>(i), n - 1)) {  // another branch than the tool's
+        for (unsigned k = 0; k < 6; ++k) J(k, c) = 0;
+        continue;
+      }
       if (robot.joints[i].type == model::JointType::kRevolute) {
         ex r[3];
         for (size_t k = 0; k < 3; ++k) r[k] = reference[k] - point[i][k];
