@@ -24,6 +24,9 @@ constexpr int kDof = 3;
 constexpr const char* kRobotName = "anthropomorphic3";
 constexpr const char* kJointNames[kDof] = {"joint1", "joint2", "joint3"};
 constexpr char kJointTypes[kDof] = {'R', 'R', 'R'};  // 'R' revolute, 'P' prismatic
+/// The joint whose link carries joint i (-1: the base); parents come first, so a serial
+/// chain has kParent[i] = i - 1.
+constexpr int kParent[kDof] = {-1, 0, 1};
 constexpr double kPositionLower[kDof] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
 constexpr double kPositionUpper[kDof] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
 constexpr double kVelocityLimit[kDof] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};

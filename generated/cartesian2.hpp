@@ -24,6 +24,9 @@ constexpr int kDof = 2;
 constexpr const char* kRobotName = "cartesian2";
 constexpr const char* kJointNames[kDof] = {"joint1", "joint2"};
 constexpr char kJointTypes[kDof] = {'P', 'P'};  // 'R' revolute, 'P' prismatic
+/// The joint whose link carries joint i (-1: the base); parents come first, so a serial
+/// chain has kParent[i] = i - 1.
+constexpr int kParent[kDof] = {-1, 0};
 constexpr double kPositionLower[kDof] = {0, 0};
 constexpr double kPositionUpper[kDof] = {1, 0.8};
 constexpr double kVelocityLimit[kDof] = {0.5, 0.5};

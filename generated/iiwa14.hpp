@@ -24,6 +24,9 @@ constexpr int kDof = 7;
 constexpr const char* kRobotName = "iiwa14";
 constexpr const char* kJointNames[kDof] = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4", "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
 constexpr char kJointTypes[kDof] = {'R', 'R', 'R', 'R', 'R', 'R', 'R'};  // 'R' revolute, 'P' prismatic
+/// The joint whose link carries joint i (-1: the base); parents come first, so a serial
+/// chain has kParent[i] = i - 1.
+constexpr int kParent[kDof] = {-1, 0, 1, 2, 3, 4, 5};
 constexpr double kPositionLower[kDof] = {-2.9670597283903604, -2.0943951023931957, -2.9670597283903604, -2.0943951023931957, -2.9670597283903604, -2.0943951023931957, -3.0543261909900767};
 constexpr double kPositionUpper[kDof] = {2.9670597283903604, 2.0943951023931957, 2.9670597283903604, 2.0943951023931957, 2.9670597283903604, 2.0943951023931957, 3.0543261909900767};
 constexpr double kVelocityLimit[kDof] = {10, 10, 10, 10, 10, 10, 10};

@@ -24,6 +24,9 @@ constexpr int kDof = 7;
 constexpr const char* kRobotName = "panda";
 constexpr const char* kJointNames[kDof] = {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
 constexpr char kJointTypes[kDof] = {'R', 'R', 'R', 'R', 'R', 'R', 'R'};  // 'R' revolute, 'P' prismatic
+/// The joint whose link carries joint i (-1: the base); parents come first, so a serial
+/// chain has kParent[i] = i - 1.
+constexpr int kParent[kDof] = {-1, 0, 1, 2, 3, 4, 5};
 constexpr double kPositionLower[kDof] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
 constexpr double kPositionUpper[kDof] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
 constexpr double kVelocityLimit[kDof] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};

@@ -24,6 +24,9 @@ constexpr int kDof = 6;
 constexpr const char* kRobotName = "puma560";
 constexpr const char* kJointNames[kDof] = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6"};
 constexpr char kJointTypes[kDof] = {'R', 'R', 'R', 'R', 'R', 'R'};  // 'R' revolute, 'P' prismatic
+/// The joint whose link carries joint i (-1: the base); parents come first, so a serial
+/// chain has kParent[i] = i - 1.
+constexpr int kParent[kDof] = {-1, 0, 1, 2, 3, 4};
 constexpr double kPositionLower[kDof] = {-2.792526803190927, -1.9198621771937625, -2.356194490192345, -4.642575810304916, -1.7453292519943295, -4.642575810304916};
 constexpr double kPositionUpper[kDof] = {2.792526803190927, 1.9198621771937625, 2.356194490192345, 4.642575810304916, 1.7453292519943295, 4.642575810304916};
 constexpr double kVelocityLimit[kDof] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL};

@@ -24,6 +24,9 @@ constexpr int kDof = 6;
 constexpr const char* kRobotName = "ur5";
 constexpr const char* kJointNames[kDof] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
 constexpr char kJointTypes[kDof] = {'R', 'R', 'R', 'R', 'R', 'R'};  // 'R' revolute, 'P' prismatic
+/// The joint whose link carries joint i (-1: the base); parents come first, so a serial
+/// chain has kParent[i] = i - 1.
+constexpr int kParent[kDof] = {-1, 0, 1, 2, 3, 4};
 constexpr double kPositionLower[kDof] = {-6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586, -6.283185307179586};
 constexpr double kPositionUpper[kDof] = {6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586, 6.283185307179586};
 constexpr double kVelocityLimit[kDof] = {3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793};

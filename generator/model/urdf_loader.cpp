@@ -313,8 +313,8 @@ std::string chain_root(const UrdfReader& in, const UrdfTree& tree, const Element
             "(a URDF is a tree)");
   if (roots.size() > 1)
     in.fail(robot_element,
-            "the links form several trees: choose the chain's first link with "
-            "--root (links without a parent: " +
+            "the links form several trees (more than one root): choose the model's root link "
+            "with --root (links without a parent: " +
                 comma_list(roots) + ")");
   return roots.front();
 }

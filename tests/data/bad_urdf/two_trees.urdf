@@ -1,4 +1,4 @@
-<!-- expect: robot: the links form several trees: choose the chain's first link with --root (links without a parent: base, table) -->
+<!-- expect: robot: the links form several trees (more than one root): choose the model's root link with --root (links without a parent: base, table) -->
 <robot name="arm">
   <link name="base"/>
   <link name="table"/>

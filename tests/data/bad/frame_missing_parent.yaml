@@ -1,0 +1,10 @@
+# expect: frames[0].parent: missing required key "parent"
+name: tree
+gravity: [0, 0, -9.81]
+joints:
+  - name: shoulder
+    type: revolute
+    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}
+    link: {mass: 1, com: [0.1, 0, 0], inertia: {xx: 0.01, yy: 0.01, zz: 0.01}}
+frames:
+  - {name: camera, origin: {xyz: [0.1, 0, 0]}}

@@ -1,0 +1,13 @@
+# expect: joints[0].parent: the parents form a cycle: shoulder -> elbow -> shoulder
+name: tree
+gravity: [0, 0, -9.81]
+joints:
+  - name: shoulder
+    parent: elbow
+    type: revolute
+    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}
+    link: {mass: 1, com: [0.1, 0, 0], inertia: {xx: 0.01, yy: 0.01, zz: 0.01}}
+  - name: elbow
+    type: revolute
+    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}
+    link: {mass: 1, com: [0.1, 0, 0], inertia: {xx: 0.01, yy: 0.01, zz: 0.01}}

@@ -1,0 +1,18 @@
+# expect: joints[0].parent: joint "wrist" is written after this one; list every parent before its children
+name: tree
+gravity: [0, 0, -9.81]
+joints:
+  - name: shoulder
+    parent: wrist
+    type: revolute
+    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}
+    link: {mass: 1, com: [0.1, 0, 0], inertia: {xx: 0.01, yy: 0.01, zz: 0.01}}
+  - name: elbow
+    parent: base
+    type: revolute
+    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}
+    link: {mass: 1, com: [0.1, 0, 0], inertia: {xx: 0.01, yy: 0.01, zz: 0.01}}
+  - name: wrist
+    type: revolute
+    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}
+    link: {mass: 1, com: [0.1, 0, 0], inertia: {xx: 0.01, yy: 0.01, zz: 0.01}}
