@@ -189,6 +189,51 @@ std::string base_parameter_table(const model::RobotModel& robot,
 namespace {
 
 /// The header's functions: cost as emitted and, where formulations competed, which one won.
+/// The joints' parents, which joints move each named frame, and the block structure of B: the
+/// entries of joints on different branches are structurally zero (neither moves the other's
+/// link). Only for trees and robots with named frames, so a chain's report is what it was.
+std::string tree_structure(const model::RobotModel& robot) {
+  if (!robot.is_tree() && robot.frames.empty()) return "";
+  const int n = robot.dof();
+  const auto name_of = [&](int joint) {
+    return joint < 0 ? std::string("base") : robot.joints[static_cast<size_t>(joint)].name;
+  };
+  const auto movers = [&](int link) {
+    std::string list;
+    for (int j = 0; j < n; ++j)
+      if (link >= 0 && robot.moves(j, link)) list += (list.empty() ? "" : ", ") + name_of(j);
+    return list.empty() ? std::string("none (fixed in the base)") : list;
+  };
+  std::string out =
+      "## Tree structure\n\n"
+      "Each joint is carried by the link of its parent (kParent in the header; parents come "
+      "first).\n\n| joint | parent | joints that move its link |\n|---|---|---|\n";
+  for (int i = 0; i < n; ++i)
+    out += fmt::format("| {} | {} | {} |\n", name_of(i), name_of(robot.parent(i)), movers(i));
+  if (!robot.frames.empty()) {
+    out += "\n| frame | fixed in the link of | joints that move it |\n|---|---|---|\n";
+    for (const model::NamedFrame& f : robot.frames)
+      out += fmt::format("| {} | {} | {} |\n", f.name, name_of(f.link), movers(f.link));
+  }
+  int zeros = 0;
+  std::string pattern;
+  for (int i = 0; i < n; ++i) {
+    std::string row;
+    for (int j = 0; j < n; ++j) {
+      const bool coupled = robot.moves(i, j) || robot.moves(j, i);
+      zeros += coupled ? 0 : 1;
+      row += coupled ? "x" : ".";
+    }
+    pattern += row + "\n";
+  }
+  out += fmt::format(
+      "\nBlock structure of B(q) (x: an entry that can be nonzero; .: structurally zero, joints "
+      "on different branches, never computed: the generated code writes exact zeros); {} of the {} "
+      "entries are structurally zero.\n\n```\n{}```\n\n",
+      zeros, n * n, pattern);
+  return out;
+}
+
 std::string generated_code_table(const std::vector<FunctionSummary>& functions) {
   std::string out =
       "## Generated code\n\n"
@@ -244,6 +289,7 @@ std::string generate_report(symbolic::Derivation& derivation, const ReportOption
           : "Every parameter has its robot file value: coefficients are exact where short "
             "(integers, short decimals, small fractions), otherwise rounded to 6 significant "
             "digits here (the generated header keeps them to double precision).");
+  out += tree_structure(robot);
   if (parameters.is_symbolic()) out += parameter_table(parameters);
 
   // J: the closed form of each entry of the Jacobian program.
