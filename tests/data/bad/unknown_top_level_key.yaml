@@ -1,4 +1,4 @@
-# expect: unknown key "base" (allowed keys: name, gravity, joints, tool, payload)
+# expect: unknown key "world" (allowed keys: name, gravity, base, joints, tool, payload, frames)
 name: arm
 gravity: [0, 0, -9.81]
 joints:
@@ -16,4 +16,4 @@ joints:
       mass: 1.5
       com: [-0.2, 0, 0]
       inertia: {xx: 0.001, yy: 0.02, zz: 0.02}
-base: {xyz: [0, 0, 0]}
+world: {xyz: [0, 0, 0]}
