@@ -151,6 +151,81 @@ class EchelonForm {
   std::vector<std::vector<ex>> rows_;
 };
 
+/// The reduced row echelon form of the sampled rows, computed separately on each block of the
+/// regressor: rows (joints) and columns (parameters) linked by an entry that is not zero at every
+/// sample. Joints on different branches from the base (two arms of a dual-arm robot on a fixed
+/// body) share no column, so each block is reduced alone: the result is the one elimination of
+/// all rows gives, at a fraction of the cost (it grows like the cube of the size).
+class SplitEchelonForm {
+ public:
+  /// `rows`: the samples' rows in `order` (row k is joint k % n); `nonzero`: per entry of Y
+  /// (joint-major, standard column order), whether it was nonzero at some sample.
+  SplitEchelonForm(const std::vector<std::vector<ex>>& rows, size_t n,
+                   const std::vector<bool>& nonzero, const std::vector<size_t>& order) {
+    const size_t columns = order.size();
+    // Union-find over n joints and `columns` positions.
+    std::vector<size_t> up(n + columns);
+    for (size_t k = 0; k < up.size(); ++k) up[k] = k;
+    const auto find = [&](size_t k) {
+      while (up[k] != k) k = up[k] = up[up[k]];
+      return k;
+    };
+    for (size_t i = 0; i < n; ++i)
+      for (size_t c = 0; c < columns; ++c)
+        if (nonzero[i * columns + order[c]]) up[find(i)] = find(n + c);
+    std::vector<size_t> block_of_root(up.size(), columns + n);
+    block_.assign(columns, 0);
+    local_.assign(columns, 0);
+    for (size_t c = 0; c < columns; ++c) {
+      size_t& block = block_of_root[find(n + c)];
+      if (block == columns + n) {
+        block = positions_.size();
+        positions_.emplace_back();
+      }
+      block_[c] = block;
+      local_[c] = positions_[block].size();
+      positions_[block].push_back(c);
+    }
+    for (const std::vector<size_t>& p : positions_) forms_.emplace_back(p.size());
+    for (size_t r = 0; r < rows.size(); ++r) {
+      const size_t joint = r % n;
+      const size_t root = find(joint);
+      if (root == joint && block_of_root[root] == columns + n) continue;  // a joint with no column
+      const size_t block = block_of_root[root];
+      std::vector<ex> local(positions_[block].size());
+      for (size_t k = 0; k < local.size(); ++k) local[k] = rows[r][positions_[block][k]];
+      forms_[block].add(std::move(local));
+    }
+    for (size_t block = 0; block < forms_.size(); ++block)
+      for (size_t row = 0; row < forms_[block].rank(); ++row)
+        pivots_.push_back({positions_[block][forms_[block].pivots()[row]], block, row});
+    std::sort(pivots_.begin(), pivots_.end(),
+              [](const Pivot& a, const Pivot& b) { return a.position < b.position; });
+  }
+
+  /// The pivot columns' positions in `order`, ascending.
+  std::vector<size_t> pivots() const {
+    std::vector<size_t> p;
+    for (const Pivot& pivot : pivots_) p.push_back(pivot.position);
+    return p;
+  }
+  /// Entry of the b-th pivot row (as pivots() lists them) in the column at position d.
+  ex entry(size_t b, size_t d) const {
+    const Pivot& pivot = pivots_[b];
+    if (block_[d] != pivot.block) return 0;
+    return forms_[pivot.block].entry(pivot.row, local_[d]);
+  }
+
+ private:
+  struct Pivot {
+    size_t position, block, row;
+  };
+  std::vector<size_t> block_, local_;  ///< per position in `order`: its block and index there
+  std::vector<std::vector<size_t>> positions_;  ///< per block: its positions, ascending
+  std::vector<EchelonForm> forms_;
+  std::vector<Pivot> pivots_;
+};
+
 }  // namespace
 
 BaseParameters base_parameters(const StraightLineProgram& regressor, const SymbolTable& symbols,
@@ -174,7 +249,6 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
     for (const size_t k : per_link) order.push_back(link * DynamicParameters::kPerLink + k);
   for (size_t c = n * DynamicParameters::kPerLink; c < columns; ++c) order.push_back(c);
 
-  EchelonForm echelon(columns);
   auto sample = [&] { return evaluate.outputs(states.next()); };
   auto permuted_row = [&](const std::vector<ex>& y, size_t i) {
     std::vector<ex> row(columns);
@@ -183,14 +257,16 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
   };
   // Enough samples to reach the full rank with margin: the rank stops growing long before.
   const size_t samples = (columns + n - 1) / n + 4;
+  std::vector<std::vector<ex>> sampled_rows;
   std::vector<bool> nonzero(n * columns, false);
   for (size_t s = 0; s < samples; ++s) {
     const std::vector<ex> y = sample();
     for (size_t k = 0; k < y.size(); ++k)
       if (!y[k].is_zero()) nonzero[k] = true;
-    for (size_t i = 0; i < n; ++i) echelon.add(permuted_row(y, i));
+    for (size_t i = 0; i < n; ++i) sampled_rows.push_back(permuted_row(y, i));
   }
-  const std::vector<size_t>& pivots = echelon.pivots();  // positions in `order`
+  const SplitEchelonForm echelon(sampled_rows, n, nonzero, order);
+  const std::vector<size_t> pivots = echelon.pivots();  // positions in `order`
   std::vector<bool> is_pivot(columns, false);
   for (size_t p : pivots) is_pivot[p] = true;
   // Base parameters listed in the standard order.
