@@ -7,6 +7,7 @@
 #                                             # library (<name>_instances.hpp declares them)
 #                    [OUTPUT_DIR <dir>]       # default: ${CMAKE_CURRENT_BINARY_DIR}/dyngen/<target>
 #                    [FUNCTIONS <function>...]  # default: all (see dyngen --help)
+#                    [FRAMES <frame>...|all|none]  # named frames of frame_poses, ... (--frames)
 #                    [OVERLAY <overlay.yaml>] # motors, friction, limits, payload (dyngen --overlay)
 #                    [EIGEN]                  # also <name>_eigen.hpp (links Eigen3::Eigen)
 #                    [SYMBOLIC_PARAMS]        # parameters as a `params` argument
@@ -24,7 +25,7 @@ include_guard(GLOBAL)
 
 function(dyngen_add_model target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "EIGEN;SYMBOLIC_PARAMS"
-                        "ROBOT;NAME;NAMESPACE;OUTPUT_DIR;OVERLAY" "SCALAR;FUNCTIONS;OPTIONS")
+                        "ROBOT;NAME;NAMESPACE;OUTPUT_DIR;OVERLAY" "SCALAR;FUNCTIONS;FRAMES;OPTIONS")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "dyngen_add_model(${target}): unknown arguments ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -71,6 +72,10 @@ function(dyngen_add_model target)
   if(arg_FUNCTIONS)
     list(JOIN arg_FUNCTIONS "," functions)
     list(APPEND command --functions ${functions})
+  endif()
+  if(arg_FRAMES)
+    list(JOIN arg_FRAMES "," frames)
+    list(APPEND command --frames ${frames})
   endif()
   if(arg_OVERLAY)
     get_filename_component(overlay "${arg_OVERLAY}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
