@@ -64,7 +64,7 @@ constexpr double kParams[kNumParams] = {10.8, 0, 0, 3.4, 1.532, 0, 0, 1.5001, 0,
 constexpr int kNumBaseParams = 46;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Izz1R", "mx2R", "my2", "Ixx2R", "Ixy2", "Ixz2R", "Iyz2", "Izz2R", "mx3", "my3", "Ixx3R", "Ixy3", "Ixz3", "Iyz3", "Izz3", "Im3", "mx4R", "my4", "Ixx4R", "Ixy4", "Ixz4R", "Iyz4", "Izz4R", "mx5", "my5", "Ixx5R", "Ixy5", "Ixz5", "Iyz5", "Izz5", "Im5", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// Tool frame in the world frame: pose (4x4 row-major) from q (n).
 template <class T>
 void forward_kinematics(const T* q, T* pose) {
   using std::cos;
@@ -110,7 +110,7 @@ void forward_kinematics(const T* q, T* pose) {
 }
 
 /// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// angular velocity, world-frame components.
 template <class T>
 void jacobian(const T* q, T* J) {
   using std::cos;
@@ -160,7 +160,7 @@ void jacobian(const T* q, T* J) {
 }
 
 /// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, world frame).
 template <class T>
 void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   using std::cos;

@@ -131,18 +131,22 @@ std::vector<int> chosen_frames(const dyngen::model::RobotModel& robot,
                                const std::vector<std::string>& requested) {
   std::vector<int> all;
   for (size_t f = 0; f < robot.frames.size(); ++f) all.push_back(static_cast<int>(f));
-  if (requested.empty()) return robot.frames.size() <= kDefaultFrameLimit ? all : std::vector<int>{};
+  if (requested.empty())
+    return robot.frames.size() <= kDefaultFrameLimit ? all : std::vector<int>{};
   if (requested.size() == 1 && requested.front() == "all") return all;
   if (requested.size() == 1 && requested.front() == "none") return {};
   std::vector<int> chosen;
   for (const std::string& name : requested) {
-    const auto found = std::find_if(robot.frames.begin(), robot.frames.end(),
-                                    [&](const dyngen::model::NamedFrame& f) { return f.name == name; });
+    const auto found =
+        std::find_if(robot.frames.begin(), robot.frames.end(),
+                     [&](const dyngen::model::NamedFrame& f) { return f.name == name; });
     if (found == robot.frames.end()) {
       std::string names;
-      for (const dyngen::model::NamedFrame& f : robot.frames) names += (names.empty() ? "" : ", ") + f.name;
-      throw UsageError("--frames: no frame named \"" + name + "\" in " + robot.source_file +
-                       (names.empty() ? " (it has no named frames)" : " (its frames: " + names + ")"));
+      for (const dyngen::model::NamedFrame& f : robot.frames)
+        names += (names.empty() ? "" : ", ") + f.name;
+      throw UsageError(
+          "--frames: no frame named \"" + name + "\" in " + robot.source_file +
+          (names.empty() ? " (it has no named frames)" : " (its frames: " + names + ")"));
     }
     const int index = static_cast<int>(found - robot.frames.begin());
     if (std::find(chosen.begin(), chosen.end(), index) != chosen.end())

@@ -403,19 +403,23 @@ std::vector<FunctionSpec> make_table() {
   // The named frames' functions come last: the temporaries they create would otherwise shift
   // the numbering (and GiNaC's term order) of every function after them.
   const Shape stacked_jacobians{Extent::kFrameTwistRows, Extent::kDof};
-  FunctionSpec poses = kinematic(function(
-      "frame_poses",
-      "/// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the order of\n"
-      "/// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].\n",
-      {{q, out("poses", {Extent::kFramePoseRows, Extent::kFour})}}, {"q"},
-      derived<&Derivation::frame_poses>));
-  FunctionSpec jacobians = kinematic(function(
-      "frame_jacobians",
-      "/// The chosen frames' geometric Jacobians, world-aligned (Pinocchio's LOCAL_WORLD_ALIGNED):\n"
-      "/// block f (rows 6 f .. 6 f + 5 of 6 kNumFrames x n, row-major) maps qd to the velocity of\n"
-      "/// the frame's origin (rows 0-2) and its angular velocity (rows 3-5), world axes; columns of\n"
-      "/// joints that do not move the frame are zero.\n",
-      {{q, out("J", stacked_jacobians)}}, {"q"}, derived<&Derivation::frame_jacobians>));
+  FunctionSpec poses = kinematic(
+      function("frame_poses",
+               "/// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the "
+               "order of\n"
+               "/// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].\n",
+               {{q, out("poses", {Extent::kFramePoseRows, Extent::kFour})}}, {"q"},
+               derived<&Derivation::frame_poses>));
+  FunctionSpec jacobians = kinematic(function("frame_jacobians",
+                                              "/// The chosen frames' geometric Jacobians, "
+                                              "world-aligned (Pinocchio's LOCAL_WORLD_ALIGNED):\n"
+                                              "/// block f (rows 6 f .. 6 f + 5 of 6 kNumFrames x "
+                                              "n, row-major) maps qd to the velocity of\n"
+                                              "/// the frame's origin (rows 0-2) and its angular "
+                                              "velocity (rows 3-5), world axes; columns of\n"
+                                              "/// joints that do not move the frame are zero.\n",
+                                              {{q, out("J", stacked_jacobians)}}, {"q"},
+                                              derived<&Derivation::frame_jacobians>));
   FunctionSpec local = kinematic(function(
       "frame_jacobians_local",
       "/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is\n"
@@ -429,7 +433,8 @@ std::vector<FunctionSpec> make_table() {
       derived<&Derivation::frame_jacobians_dot_qd>));
   FunctionSpec wrenches = with_friction(function(
       "inverse_dynamics_with_wrenches",
-      "/// tau = inverse_dynamics(q, qd, qdd) + sum_f J_f^T h_f (n): h_f = wrenches[6 f .. 6 f + 5]\n"
+      "/// tau = inverse_dynamics(q, qd, qdd) + sum_f J_f^T h_f (n): h_f = wrenches[6 f .. 6 f + "
+      "5]\n"
       "/// is the wrench the robot exerts ON the environment at frame f (Siciliano et al.'s h_e:\n"
       "/// force, N, then moment about the frame's origin, N m, world axes; J_f from\n"
       "/// frame_jacobians). A wrench the environment applies to the robot (Pinocchio's fext,\n"

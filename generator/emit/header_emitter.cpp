@@ -284,6 +284,19 @@ std::string function_body(const FunctionSpec& spec, EmitContext& context, bool w
   return body;
 }
 
+/// `spec`'s documentation for `robot`: where the robot file places the base in the world, the
+/// tool's pose and Jacobians are the world's (symbolic/kinematics.hpp), and the text says so.
+std::string documentation(const FunctionSpec& spec, const model::RobotModel& robot) {
+  std::string doc = spec.doc;
+  if (!robot.base_is_placed()) return doc;
+  for (const auto& [base, world] :
+       {std::pair<std::string, std::string>{"base frame", "world frame"},
+        {"base-frame", "world-frame"}})
+    for (size_t at = doc.find(base); at != std::string::npos; at = doc.find(base, at))
+      doc.replace(at, base.size(), world);
+  return doc;
+}
+
 /// `spec` emitted: the function, and where it takes `params` first, the overload with the
 /// original signature that passes the robot file's values.
 EmittedFunction emit_function(const FunctionSpec& spec, EmitContext& context,
@@ -296,9 +309,10 @@ EmittedFunction emit_function(const FunctionSpec& spec, EmitContext& context,
       function_body(spec, context, f.summary.takes_parameters, friction_call, f.summary);
   const Signature& signature = spec.signature;
   const std::string result = result_type(signature);
+  const std::string doc = documentation(spec, context.derivation.robot());
   if (!f.summary.takes_parameters) {
-    f.text = fmt::format("{}template <class T>\n{} {}({}) {{\n{}}}\n\n", spec.doc, result,
-                         spec.name, parameter_list(signature), body);
+    f.text = fmt::format("{}template <class T>\n{} {}({}) {{\n{}}}\n\n", doc, result, spec.name,
+                         parameter_list(signature), body);
     return f;
   }
   f.text = fmt::format(
@@ -307,7 +321,7 @@ EmittedFunction emit_function(const FunctionSpec& spec, EmitContext& context,
       "/// {2} with the robot file's parameters kParams.\n"
       "template <class T>\n{1} {2}({5}) {{\n"
       "  T params[kNumParams];\n  default_parameters(params);\n  {6}{2}(params, {7});\n}}\n\n",
-      spec.doc, result, spec.name, parameter_list(with_parameter_argument(signature)), body,
+      doc, result, spec.name, parameter_list(with_parameter_argument(signature)), body,
       parameter_list(signature), signature.scalar_result.empty() ? "" : "return ",
       call_list(signature));
   return f;

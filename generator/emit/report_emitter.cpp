@@ -302,8 +302,9 @@ std::string generate_report(symbolic::Derivation& derivation, const ReportOption
                                               jacobian.outputs()[static_cast<size_t>(r * n + c)]),
                                           symbols))});
   out += writer.matrix("Geometric Jacobian J(q)",
-                       "Rows 1-3: linear velocity of the tool origin ($J_P$); rows 4-6: angular "
-                       "velocity ($J_O$); base-frame components.",
+                       std::string("Rows 1-3: linear velocity of the tool origin ($J_P$); rows "
+                                   "4-6: angular velocity ($J_O$); ") +
+                           (robot.base_is_placed() ? "world" : "base") + "-frame components.",
                        j, 6, n);
   done("report: Jacobian");
   out += writer.singularities(symbolic::square_jacobian_determinant(robot, symbols), n);

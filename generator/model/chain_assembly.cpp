@@ -172,8 +172,8 @@ RobotModel assemble_robot(const RobotDescription& description) {
   for (const FrameDescription& frame : description.frames) {
     const Attachment start =
         start_of(frame.parent, static_cast<int>(description.joints.size()), frame.path);
-    robot.frames.push_back({frame.name, start.link, compose(start.offset, from_origin(frame.origin)),
-                            frame.location});
+    robot.frames.push_back(
+        {frame.name, start.link, compose(start.offset, from_origin(frame.origin)), frame.location});
   }
 
   for (int i = 0; i < robot.dof() && !robot.kinematics_only(); ++i)

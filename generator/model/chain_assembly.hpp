@@ -50,9 +50,9 @@ struct RobotDescription {
   std::string name;
   std::string source_file;
   std::string source_sha256;
-  ExVec3 gravity{0, 0, 0};                ///< in the world frame
-  std::optional<OriginXyzRpy> base;       ///< world <- base; none: they coincide
-  std::vector<ChainJoint> joints;         ///< every parent before its children
+  ExVec3 gravity{0, 0, 0};           ///< in the world frame
+  std::optional<OriginXyzRpy> base;  ///< world <- base; none: they coincide
+  std::vector<ChainJoint> joints;    ///< every parent before its children
   std::vector<FrameDescription> frames;
   std::optional<OriginXyzRpy> tool;            ///< after the last joint (fixed ones included)
   std::optional<InertialDescription> payload;  ///< a rigid body in the tool frame

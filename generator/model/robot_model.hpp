@@ -135,8 +135,8 @@ struct MissingInertial {
 /// A frame fixed in a link (robot.yaml `frames:`, a URDF link): a sensor, a tool, a collision
 /// body. Its pose and Jacobians can be generated (`--frames`).
 struct NamedFrame {
-  std::string name;         ///< unique among the frames; a C++ identifier
-  int link = kBaseLink;     ///< the joint whose link carries it, or kBaseLink
+  std::string name;          ///< unique among the frames; a C++ identifier
+  int link = kBaseLink;      ///< the joint whose link carries it, or kBaseLink
   ExactTransform placement;  ///< link frame <- named frame
   SourceLocation location;
 };
@@ -167,6 +167,15 @@ struct RobotModel {
   int parent(int i) const {
     const int p = joints[static_cast<size_t>(i)].parent;
     return p == kPreviousJoint ? i - 1 : p;
+  }
+  /// Whether the robot file places the base away from the world frame (`base:`).
+  bool base_is_placed() const {
+    for (int i = 0; i < 3; ++i) {
+      if (!base.translation[i].is_zero()) return true;
+      for (int k = 0; k < 3; ++k)
+        if (!(base.rotation[i][k] - (i == k ? 1 : 0)).is_zero()) return true;
+    }
+    return false;
   }
   /// Whether some joint has a parent other than the joint before it.
   bool is_tree() const {

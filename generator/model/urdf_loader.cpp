@@ -321,8 +321,7 @@ std::string chain_root(const UrdfReader& in, const UrdfTree& tree, const Element
 
 void check_link_named(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
                       const std::string& option, const std::string& link) {
-  if (!tree.links.count(link))
-    in.fail(robot_element, option + ": no link named \"" + link + "\"");
+  if (!tree.links.count(link)) in.fail(robot_element, option + ": no link named \"" + link + "\"");
 }
 
 /// The joints below `root`, depth first (preorder), the joints leaving each link in file order:
@@ -467,7 +466,8 @@ void add_link_frame(const UrdfTree& tree, const std::string& link, int element,
       if (f.name == candidate) return true;
     return false;
   };
-  for (int suffix = 2; taken(name); ++suffix) name = to_identifier(link) + "_" + std::to_string(suffix);
+  for (int suffix = 2; taken(name); ++suffix)
+    name = to_identifier(link) + "_" + std::to_string(suffix);
   FrameDescription frame;
   frame.name = name;
   frame.parent = element;
@@ -529,7 +529,8 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
   for (const std::string& name : path) {
     const JointEntry& entry = tree.joints.at(name);
     const bool fixed = entry.type == "fixed";
-    robot.joints.push_back(fixed ? read_fixed_joint(in, tree, name) : read_moving_joint(in, tree, name));
+    robot.joints.push_back(fixed ? read_fixed_joint(in, tree, name)
+                                 : read_moving_joint(in, tree, name));
     const auto parent = element_of_link.find(entry.parent);
     robot.joints.back().parent = parent == element_of_link.end() ? kBaseLink : parent->second;
     element_of_link[entry.child] = static_cast<int>(robot.joints.size()) - 1;
@@ -537,10 +538,10 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
     moving_seen = moving_seen || !fixed;
   }
   if (!moving_seen)
-    in.fail(robot_element, options.tip.empty()
-                               ? "the tree below \"" + root + "\" has no moving joint"
-                               : "the chain from \"" + root + "\" to \"" + options.tip +
-                                     "\" has no moving joint");
+    in.fail(robot_element,
+            options.tip.empty()
+                ? "the tree below \"" + root + "\" has no moving joint"
+                : "the chain from \"" + root + "\" to \"" + options.tip + "\" has no moving joint");
   read_transmissions(in, robot_element, robot);
   check_with_urdfdom(in, text, robot_element);
   robot.warnings = std::move(in.warnings_);

@@ -301,7 +301,8 @@ class RobotParser {
     robot.name = in_.identifier(top.required("name"));
     robot.gravity = gravity(top.required("gravity"));
     if (const std::optional<Field> base = top.optional("base"))
-      robot.base = origin(*base, "a mapping {xyz: [x, y, z], rpy: [r, p, y]} (the base in the world)");
+      robot.base =
+          origin(*base, "a mapping {xyz: [x, y, z], rpy: [r, p, y]} (the base in the world)");
 
     const Field joints_field = top.required("joints");
     const std::vector<Field> joint_fields =
@@ -391,11 +392,11 @@ class RobotParser {
     element.path = field.path;
     Joint& joint = element.joint;
     joint.location = in_.location(field.mark);
-    const Mapping keys = in_.mapping(
-        field,
-        {"name", "type", "parent", "dh", "mdh", "origin", "axis", "link", "motor", "friction",
-         "limits"},
-        "a joint mapping {name, type, dh | mdh | origin + axis, link, ...}");
+    const Mapping keys =
+        in_.mapping(field,
+                    {"name", "type", "parent", "dh", "mdh", "origin", "axis", "link", "motor",
+                     "friction", "limits"},
+                    "a joint mapping {name, type, dh | mdh | origin + axis, link, ...}");
     const Field name = keys.required("name");
     joint.name = in_.identifier(name);
     if (joint.name == kBaseName)
@@ -458,12 +459,13 @@ class RobotParser {
         in_.fail(field, "the parents form a cycle: " + joined(loop, " -> ") +
                             " (a robot is a tree: each chain of parents ends at base)");
       const std::optional<Field>& next = parent_fields_[static_cast<size_t>(at)];
-      const int up = next ? index_of_joint(next->node.IsScalar() ? next->node.Scalar() : "")
-                          : at - 1;
+      const int up =
+          next ? index_of_joint(next->node.IsScalar() ? next->node.Scalar() : "") : at - 1;
       if (up < 0) break;
       at = up;
     }
-    in_.fail(field, "joint " + in_quotes(field.node.Scalar()) + " is written after this one; list "
+    in_.fail(field, "joint " + in_quotes(field.node.Scalar()) +
+                        " is written after this one; list "
                         "every parent before its children");
   }
 
@@ -499,12 +501,13 @@ class RobotParser {
     result.name = in_.identifier(name);
     for (size_t earlier = 0; earlier < frame_names_.size(); ++earlier)
       if (frame_names_[earlier].node.Scalar() == result.name)
-        in_.fail(name, "duplicate frame name " + in_quotes(result.name) + " (already used by frames[" +
-                           std::to_string(earlier) + "] at line " +
+        in_.fail(name, "duplicate frame name " + in_quotes(result.name) +
+                           " (already used by frames[" + std::to_string(earlier) + "] at line " +
                            std::to_string(in_.location(frame_names_[earlier].mark).line) + ")");
     frame_names_.push_back(name);
-    result.parent = named_parent(keys.required("parent", "the joint whose link carries the frame, or base"),
-                                 "the joint whose link carries the frame, or base");
+    result.parent =
+        named_parent(keys.required("parent", "the joint whose link carries the frame, or base"),
+                     "the joint whose link carries the frame, or base");
     if (const std::optional<Field> origin_field = keys.optional("origin"))
       result.origin = origin(*origin_field, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
     return result;
@@ -745,7 +748,7 @@ class RobotParser {
   Reader in_;
   LoadOptions options_;
   static constexpr const char* kBaseName = "base";
-  std::vector<Field> joint_names_;  ///< of the joints read so far, in order
+  std::vector<Field> joint_names_;                   ///< of the joints read so far, in order
   std::vector<std::optional<Field>> parent_fields_;  ///< `parent:` of each joint read so far
   std::vector<Field> frame_names_;
   std::vector<LengthParameter> lengths_;

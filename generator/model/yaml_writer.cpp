@@ -101,8 +101,9 @@ std::string write_robot_yaml(const RobotDescription& robot) {
   if (robot.base) out << "base: " << origin_text(*robot.base) << "\n";
   // `parent:` names the element; the default (the element before) is left out.
   const auto parent_text = [&](int parent) {
-    return parent == kBaseLink ? std::string("base")
-                               : to_identifier(robot.joints[static_cast<size_t>(parent)].joint.name);
+    return parent == kBaseLink
+               ? std::string("base")
+               : to_identifier(robot.joints[static_cast<size_t>(parent)].joint.name);
   };
   out << "joints:\n";
   for (size_t k = 0; k < robot.joints.size(); ++k) {

@@ -73,8 +73,7 @@ bool joint_space_inertia_terms(const SpatialAlgebra& algebra, const ChainGeometr
     spin.moment = rotor->spin_momentum_per_rate();
     for (int j = chain.parent[i]; j >= 0; j = chain.parent[static_cast<size_t>(j)]) {
       const size_t at = static_cast<size_t>(j);
-      if (!add(at, i, algebra.dot(chain.axis[at], spin), InertiaTerm::kSpinCoupling))
-        return false;
+      if (!add(at, i, algebra.dot(chain.axis[at], spin), InertiaTerm::kSpinCoupling)) return false;
       if (chain.parent[at] >= 0) spin = algebra.force_to_parent(chain.transform[at], spin);
     }
   }

@@ -40,8 +40,8 @@ enum class CompositeParts {
 };
 
 /// composite[i]: link i and every link it carries (its subtree) with the rotors they carry, in
-/// frame i, from the tips down: I^c_i = I_i + sum over the children c of X*_c I^c_c. `keep_going(k, composite[k])` may stop the pass (a size
-/// budget): the result is then empty.
+/// frame i, from the tips down: I^c_i = I_i + sum over the children c of X*_c I^c_c. `keep_going(k,
+/// composite[k])` may stop the pass (a size budget): the result is then empty.
 std::vector<SpatialInertia> composite_bodies(
     const SpatialAlgebra& algebra, const ChainGeometry& chain, const DynamicParameters& parameters,
     CompositeParts parts = CompositeParts::kAll,

@@ -124,8 +124,8 @@ const StraightLineProgram& Derivation::inverse_dynamics_with_wrenches() {
     const size_t n = static_cast<size_t>(dof());
     for (size_t f = 0; f < chosen_frames_.size(); ++f) {
       const model::NamedFrame& frame = robot_.frames[static_cast<size_t>(chosen_frames_[f])];
-      const model::ExactTransform pose = model::compose(
-          frames.link[static_cast<size_t>(frame.link + 1)], frame.placement);
+      const model::ExactTransform pose =
+          model::compose(frames.link[static_cast<size_t>(frame.link + 1)], frame.placement);
       const std::vector<ex> jac = point_jacobian(robot_, frames, frame.link, pose.translation);
       for (size_t i = 0; i < n; ++i)
         for (size_t r = 0; r < 6; ++r) tau[i] += jac[r * n + i] * wrench[6 * f + r];

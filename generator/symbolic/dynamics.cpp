@@ -52,14 +52,14 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
   ex mass = 0;
   for (int r = 0; r < n_; ++r) {
     if (chain_.parent[static_cast<size_t>(r)] >= 0) continue;
-    const SpatialInertia in_base =
-        algebra.moments_to_parent(chain_.transform[static_cast<size_t>(r)],
-                                  composite[static_cast<size_t>(r)]);
+    const SpatialInertia in_base = algebra.moments_to_parent(
+        chain_.transform[static_cast<size_t>(r)], composite[static_cast<size_t>(r)]);
     potential_ += trig_reduce(-dot(gravity, in_base.first_moment), symbols);
     mass += in_base.mass;
     if (const auto& motor = robot.joints[static_cast<size_t>(r)].motor) {
-      potential_ -= motor->mass * dot(gravity, model::motor_position_in_parent(
-                                                    robot.joints[static_cast<size_t>(r)]));
+      potential_ -=
+          motor->mass *
+          dot(gravity, model::motor_position_in_parent(robot.joints[static_cast<size_t>(r)]));
       mass += motor->mass;
     }
   }

@@ -20,10 +20,13 @@ JointLimits JointLimits::none(int n) {
   return {lower, upper, upper, upper};
 }
 
-ChainModel::ChainModel(Chain chain) : chain_(std::move(chain)), limits_(JointLimits::none(dof())) {}
+ChainModel::ChainModel(Chain chain) : chain_(std::move(chain)), limits_(JointLimits::none(dof())) {
+  detail::check_tree(chain_);
+}
 
 ChainModel::ChainModel(Chain chain, JointLimits limits)
     : chain_(std::move(chain)), limits_(std::move(limits)) {
+  detail::check_tree(chain_);
   const size_t n = static_cast<size_t>(dof());
   if (limits_.position_lower.size() != n || limits_.position_upper.size() != n ||
       limits_.velocity.size() != n || limits_.effort.size() != n)
@@ -47,20 +50,26 @@ void ChainModel::jacobian(const double* q, double* J) const {
 
 void ChainModel::jacobian_dot_qd(const double* q, const double* qd, double* out) const {
   // Jdot qd is the tool frame's acceleration at qdd = 0 with the base at rest (no gravity): the
-  // forward Newton-Euler recursion (7.107)-(7.109) gives link n's, carried to the tool origin r
-  // by a_tool = a_n + omegadot x r + omega x (omega x r).
+  // forward Newton-Euler recursion (7.107)-(7.109) gives that of the last joint's link, along its
+  // parent path, carried to the tool origin r by a_tool = a_n + omegadot x r + omega x (omega x r)
+  // and rotated into the world frame.
+  Eigen::Map<Vector6> result(out);
+  const int n = dof();
+  if (n == 0) {
+    result.setZero();
+    return;
+  }
   std::vector<detail::NewtonEulerLink> links;
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dof());
-  detail::newton_euler_forward(chain_, Eigen::Map<const Eigen::VectorXd>(q, dof()),
-                               Eigen::Map<const Eigen::VectorXd>(qd, dof()), zero,
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  detail::newton_euler_forward(chain_, Eigen::Map<const Eigen::VectorXd>(q, n),
+                               Eigen::Map<const Eigen::VectorXd>(qd, n), zero,
                                Eigen::Vector3d::Zero(), links);
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // R_0^n
-  for (const detail::NewtonEulerLink& link : links) rotation = rotation * link.rotation;
+  Eigen::Matrix3d rotation = chain_.base.linear();  // R_world^n
+  for (const int j : detail::parent_path(chain_, n)) rotation = rotation * links[j].rotation;
   const detail::NewtonEulerLink& last = links.back();
   const Eigen::Vector3d r = chain_.tool.translation();
   const Eigen::Vector3d linear =
       last.acceleration + last.omega_dot.cross(r) + last.omega.cross(last.omega.cross(r));
-  Eigen::Map<Vector6> result(out);
   result.head<3>() = rotation * linear;
   result.tail<3>() = rotation * last.omega_dot;
 }

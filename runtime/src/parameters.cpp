@@ -14,8 +14,10 @@ BodyInertia carried_body(const Chain& chain, int i) {
   body.mass = joint.mass;
   body.first_moment = joint.mass * joint.com;
   body.inertia_origin = joint.inertia + joint.mass * steiner(joint.com);
-  if (i + 1 < chain.dof()) {
-    const RotorParameters& rotor = chain.joints[static_cast<size_t>(i + 1)].rotor;
+  // The rotors of the joints link i carries (joint i+1 for a serial chain), mounted on it.
+  for (int child = i + 1; child < chain.dof(); ++child) {
+    if (chain.parent(child) != i) continue;
+    const RotorParameters& rotor = chain.joints[static_cast<size_t>(child)].rotor;
     body.mass += rotor.mass;
     body.first_moment += rotor.mass * rotor.position;
     body.inertia_origin += detail::rotor_inertia(rotor) + rotor.mass * steiner(rotor.position);

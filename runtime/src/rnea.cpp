@@ -5,6 +5,10 @@
 
 // Where this departs from the book's standard-DH recursion (Siciliano et al., *Robotics*,
 // Sec. 7.5.2, eqs. (7.107)-(7.114)), and why (see the comments at each equation):
+//  * A tree: "i-1" below is the parent link of joint i, link parent(i) (the base for kBaseLink);
+//    the forward recursion reads the parent's values, the backward one adds each link's force
+//    and moment (and the spin terms of the rotors it carries) into its parent's. A serial chain
+//    gives the book's recursion, operation for operation.
 //  * z_0, the joint axis in frame i-1, becomes R_pre axis; in frame i it is the constant
 //    R_post^T axis.
 //  * (7.109), revolute: the book rotates link i about o_{i-1}, which for standard DH lies on the
@@ -15,7 +19,10 @@
 //    the axis.
 //  * The body of (7.110)-(7.113) is kept in first-moment form (m_i r_{i,Ci} and the inertia about
 //    o_i), equivalent to the book's COM form but defined for a massless body.
-//  * The terminal wrench is the tool's, moved from the tool origin to o_n.
+//  * The terminal wrenches: the tool's, moved from the tool origin to the origin of the last
+//    joint's link, and those of the named frames, each moved to the origin of its link.
+//  * Gravity is given in the world frame; the base frame, where the recursion starts, sees
+//    R_base^T g_0.
 
 namespace dyngen {
 
@@ -29,13 +36,16 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
   const int n = chain.dof();
   links.resize(n);
   // Initial conditions: omega_0 = omegadot_0 = 0 and pdd_0 - g_0 (Sec. 7.5.2).
-  Eigen::Vector3d omega_parent = Eigen::Vector3d::Zero();      // omega_{i-1}^{i-1}
-  Eigen::Vector3d omega_dot_parent = Eigen::Vector3d::Zero();  // omegadot_{i-1}^{i-1}
-  Eigen::Vector3d acc_parent = base_acceleration;              // pdd_{i-1}^{i-1} - g_0^{i-1}
+  const Eigen::Vector3d base_at_rest = Eigen::Vector3d::Zero();
 
   for (int i = 0; i < n; ++i) {
     const ChainJoint& joint = chain.joints[i];
     NewtonEulerLink& link = links[i];
+    const int parent = chain.parent(i);
+    // omega_{i-1}^{i-1}, omegadot_{i-1}^{i-1}, pdd_{i-1}^{i-1} - g_0^{i-1}: the parent link's.
+    const Eigen::Vector3d& omega_parent = parent < 0 ? base_at_rest : links[parent].omega;
+    const Eigen::Vector3d& omega_dot_parent = parent < 0 ? base_at_rest : links[parent].omega_dot;
+    const Eigen::Vector3d& acc_parent = parent < 0 ? base_acceleration : links[parent].acceleration;
     const Eigen::Isometry3d transform = joint_transform(joint, q[i]);
     const Eigen::Matrix3d rotation = transform.linear();  // R_i^{i-1}
     const Eigen::Matrix3d rotation_t = rotation.transpose();
@@ -100,30 +110,27 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
                           link.omega_dot.cross(link.r_parent) +
                           link.omega.cross(link.omega.cross(link.r_parent));
     }
-
-    omega_parent = link.omega;
-    omega_dot_parent = link.omega_dot;
-    acc_parent = link.acceleration;
   }
 }
 
 void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& qd,
                            const Eigen::Ref<const Eigen::VectorXd>& qdd,
                            const std::vector<NewtonEulerLink>& links,
-                           const Eigen::Vector3d& terminal_force,
-                           const Eigen::Vector3d& terminal_moment,
+                           const std::vector<LinkWrench>& external,
                            Eigen::Ref<Eigen::VectorXd> tau) {
   const int n = chain.dof();
-  // R_{i+1}^i f_{i+1}^{i+1} and R_{i+1}^i mu_{i+1}^{i+1}, the latter about o_i: the wrench link
-  // i exerts on link i+1 (on the environment for i = n), in frame i.
-  Eigen::Vector3d force_child = terminal_force;
-  Eigen::Vector3d moment_child = terminal_moment;
+  // Per link i, in frame i: sum_c R_c^i f_c^c and sum_c R_c^i mu_c^c over its children c (the
+  // latter about o_i), the wrench link i exerts on the links it carries (link i+1 of a serial
+  // chain: the book's R_{i+1}^i f_{i+1}^{i+1}, R_{i+1}^i mu_{i+1}^{i+1}), plus what it exerts on
+  // the environment.
+  std::vector<LinkWrench> carried = external.empty() ? std::vector<LinkWrench>(n) : external;
+  // Per link i: the spin terms of the rotors it carries, (7.113), last line.
+  std::vector<Eigen::Vector3d> spin_moment(n, Eigen::Vector3d::Zero());
 
   for (int i = n - 1; i >= 0; --i) {
     const ChainJoint& joint = chain.joints[i];
     const NewtonEulerLink& link = links[i];
-    const bool has_next = i + 1 < n;
-    const RotorParameters* next_rotor = has_next ? &chain.joints[i + 1].rotor : nullptr;
+    const int parent = chain.parent(i);
     const BodyInertia body = carried_body(chain, i);
 
     // Inertial force and moment (about o_i) of the body, from (7.110) multiplied by m_i:
@@ -136,20 +143,25 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
                                        w.cross(w.cross(body.first_moment));
     Eigen::Vector3d body_moment = body.inertia_origin * dw + w.cross(body.inertia_origin * w) +
                                   body.first_moment.cross(link.acceleration);
-    // (7.113), last line: the spin of rotor i+1 relative to link i,
-    //   k_{r,i+1} qdd_{i+1} I_{m,i+1} z_{m,i+1} + k_{r,i+1} qd_{i+1} I_{m,i+1} omega_i x z_{m,i+1}.
-    if (next_rotor != nullptr && next_rotor->gear_ratio != 0.0 && next_rotor->inertia != 0.0) {
-      const double spin = next_rotor->gear_ratio * next_rotor->inertia;
-      body_moment += spin * (qdd[i + 1] * next_rotor->axis + qd[i + 1] * w.cross(next_rotor->axis));
+    body_moment += spin_moment[i];
+
+    // (7.113), last line, for rotor i on link i-1 (added to that link's body): its spin relative
+    // to link i-1, k_ri qdd_i I_mi z_mi + k_ri qd_i I_mi omega_{i-1} x z_mi (frame i-1). A rotor
+    // on the base only spins: its torque is all in (7.114).
+    const RotorParameters& rotor = joint.rotor;
+    if (parent >= 0 && rotor.gear_ratio != 0.0 && rotor.inertia != 0.0) {
+      const double spin = rotor.gear_ratio * rotor.inertia;
+      spin_moment[parent] +=
+          spin * (qdd[i] * rotor.axis + qd[i] * links[parent].omega.cross(rotor.axis));
     }
 
-    // (7.112) f_i = R_{i+1}^i f_{i+1} + m_i pdd_Ci.
-    const Eigen::Vector3d force = force_child + body_force;
+    // (7.112) f_i = R_{i+1}^i f_{i+1} + m_i pdd_Ci (summed over the children).
+    const Eigen::Vector3d force = carried[i].force + body_force;
     // (7.113) mu_i (about o_{i-1}) = -f_i x (r_{i-1,i} + r_{i,Ci}) + R mu_{i+1}
     //   + R f_{i+1} x r_{i,Ci} + bar I_i omegadot_i + omega_i x (bar I_i omega_i) + spin terms;
     // by (7.112), -f_i x r_{i,Ci} + R f_{i+1} x r_{i,Ci} = r_{i,Ci} x m_i pdd_Ci, so this is
     //   mu_i = R mu_{i+1} + r_{i-1,i} x f_i + (body moment about o_i) + spin terms.
-    const Eigen::Vector3d moment = moment_child + link.r_parent.cross(force) + body_moment;
+    const Eigen::Vector3d moment = carried[i].moment + link.r_parent.cross(force) + body_moment;
 
     // (7.114) tau_i = f_i^T z (prismatic) or mu_i^T z (revolute), + k_ri I_mi omegadot_mi^T z_mi.
     // Generalisation: the book's mu_i is about o_{i-1}, which lies on the axis of joint i only for
@@ -160,8 +172,11 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
                                   : link.axis.dot(force);
     tau[i] = joint_load + link.rotor_torque;
 
-    force_child = link.rotation * force;
-    moment_child = link.rotation * moment;
+    // Link i-1 exerts f_i, mu_i on link i: into its sum, in frame i-1 (the base takes the rest).
+    if (parent >= 0) {
+      carried[parent].force += link.rotation * force;
+      carried[parent].moment += link.rotation * moment;
+    }
   }
 }
 
@@ -179,6 +194,36 @@ void add_friction(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q
 
 }  // namespace detail
 
+namespace {
+
+/// R_world^link for the link of joint `joint`: Chain::base's rotation times the R_i^{i-1} of the
+/// forward recursion along the parent path.
+Eigen::Matrix3d world_from_link(const Chain& chain,
+                                const std::vector<detail::NewtonEulerLink>& links, int joint) {
+  Eigen::Matrix3d rotation = chain.base.linear();
+  for (const int j : detail::parent_path(chain, joint + 1)) rotation = rotation * links[j].rotation;
+  return rotation;
+}
+
+/// Adds to `on_link` the wrench h (InverseDynamicsOptions::tool_wrench's convention) at the frame
+/// `placement` (link frame <- frame) of the link of joint `joint`, moved to the link frame: the
+/// force rotated into link axes, the moment rotated and moved from the frame origin p to o:
+/// mu + p x f.
+void add_wrench(const Chain& chain, const std::vector<detail::NewtonEulerLink>& links, int joint,
+                const Eigen::Isometry3d& placement, const Vector6& h, WrenchFrame components,
+                detail::LinkWrench& on_link) {
+  const Eigen::Matrix3d to_link =
+      components == WrenchFrame::kLocal
+          ? Eigen::Matrix3d(placement.linear())
+          : Eigen::Matrix3d(world_from_link(chain, links, joint).transpose());
+  const Eigen::Vector3d force = to_link * h.head<3>();
+  const Eigen::Vector3d moment = to_link * h.tail<3>() + placement.translation().cross(force);
+  on_link.force += force;
+  on_link.moment += moment;
+}
+
+}  // namespace
+
 Eigen::VectorXd inverse_dynamics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  const Eigen::Ref<const Eigen::VectorXd>& qd,
                                  const Eigen::Ref<const Eigen::VectorXd>& qdd,
@@ -186,49 +231,70 @@ Eigen::VectorXd inverse_dynamics(const Chain& chain, const Eigen::Ref<const Eige
   detail::check_size(chain, q, "q");
   detail::check_size(chain, qd, "qd");
   detail::check_size(chain, qdd, "qdd");
+  detail::check_tree(chain);
+  for (const FrameWrench& wrench : options.frame_wrenches)
+    detail::checked_frame(chain, wrench.frame);
   const int n = chain.dof();
   std::vector<detail::NewtonEulerLink> links;
+  // pdd_0 - g_0 in the base frame: the world's gravity seen from the placed base.
   const Eigen::Vector3d base_acceleration =
-      options.include_gravity ? Eigen::Vector3d(-chain.gravity) : Eigen::Vector3d::Zero();
+      options.include_gravity ? Eigen::Vector3d(-(chain.base.linear().transpose() * chain.gravity))
+                              : Eigen::Vector3d::Zero();
   detail::newton_euler_forward(chain, q, qd, qdd, base_acceleration, links);
 
-  // Terminal condition [f_{n+1}; mu_{n+1}]: h_e in frame n, the moment moved from the tool origin
-  // p_t to o_n: mu_{n+1} = mu_e + p_t x f_e.
-  Eigen::Vector3d force = options.tool_wrench.head<3>();
-  Eigen::Vector3d moment = options.tool_wrench.tail<3>();
-  if (!options.tool_wrench.isZero(0.0) && n > 0) {
-    Eigen::Matrix3d to_last_link;  // frame of tool_wrench -> frame n
-    if (options.wrench_frame == WrenchFrame::kTool) {
-      to_last_link = chain.tool.linear();
-    } else {
-      Eigen::Matrix3d base_from_last = Eigen::Matrix3d::Identity();  // R_0^n
-      for (const detail::NewtonEulerLink& link : links)
-        base_from_last = base_from_last * link.rotation;
-      to_last_link = base_from_last.transpose();
+  // Terminal conditions: h_e on the last joint's link, in its frame, the moment moved from the
+  // tool origin p_t to the link origin: mu_{n+1} = mu_e + p_t x f_e; each frame wrench likewise
+  // on the link that carries its frame.
+  std::vector<detail::LinkWrench> external;
+  const bool tool_wrench = !options.tool_wrench.isZero(0.0);
+  if (n > 0 && (tool_wrench || !options.frame_wrenches.empty())) {
+    external.resize(n);
+    if (tool_wrench)
+      add_wrench(chain, links, n - 1, chain.tool, options.tool_wrench, options.wrench_frame,
+                 external[n - 1]);
+    for (const FrameWrench& wrench : options.frame_wrenches) {
+      const Frame& frame = chain.frames[static_cast<size_t>(wrench.frame)];
+      if (frame.link == kBaseLink) continue;  // borne by the base
+      add_wrench(chain, links, frame.link, frame.placement, wrench.wrench, wrench.components,
+                 external[frame.link]);
     }
-    force = to_last_link * force;
-    moment = to_last_link * moment + chain.tool.translation().cross(force);
   }
 
   Eigen::VectorXd tau(n);
-  detail::newton_euler_backward(chain, qd, qdd, links, force, moment, tau);
+  detail::newton_euler_backward(chain, qd, qdd, links, external, tau);
   if (options.include_friction) detail::add_friction(chain, qd, tau);
+  return tau;
+}
+
+Eigen::VectorXd external_wrench_torques(const Chain& chain,
+                                        const Eigen::Ref<const Eigen::VectorXd>& q,
+                                        const std::vector<FrameWrench>& frame_wrenches) {
+  detail::check_size(chain, q, "q");
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(chain.dof());
+  for (const FrameWrench& wrench : frame_wrenches) {
+    // J_local^T h_local = J_wa^T diag(R, R) h_local = J_wa^T h_world.
+    const JacobianFrame axes = wrench.components == WrenchFrame::kLocal
+                                   ? JacobianFrame::kLocal
+                                   : JacobianFrame::kLocalWorldAligned;
+    tau.noalias() += frame_jacobian(chain, q, wrench.frame, axes).transpose() * wrench.wrench;
+  }
   return tau;
 }
 
 Eigen::MatrixXd mass_matrix(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q) {
   detail::check_size(chain, q, "q");
+  detail::check_tree(chain);
   const int n = chain.dof();
   Eigen::MatrixXd b(n, n);
   const Eigen::VectorXd qd = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd qdd = Eigen::VectorXd::Zero(n);
   std::vector<detail::NewtonEulerLink> links;
   links.reserve(n);
+  const std::vector<detail::LinkWrench> no_wrench;
   for (int i = 0; i < n; ++i) {
     qdd[i] = 1.0;
     detail::newton_euler_forward(chain, q, qd, qdd, Eigen::Vector3d::Zero(), links);
-    detail::newton_euler_backward(chain, qd, qdd, links, Eigen::Vector3d::Zero(),
-                                  Eigen::Vector3d::Zero(), b.col(i));
+    detail::newton_euler_backward(chain, qd, qdd, links, no_wrench, b.col(i));
     qdd[i] = 0.0;
   }
   return b;

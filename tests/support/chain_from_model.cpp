@@ -29,14 +29,20 @@ Eigen::Isometry3d to_isometry(const model::ExactTransform& t) {
 
 }  // namespace
 
+static_assert(model::kBaseLink == kBaseLink, "a parent or frame link on the base maps as is");
+
 Chain chain_from_model(const model::RobotModel& model) {
   Chain chain;
-  chain.gravity = to_vector(model.gravity);
+  chain.gravity = to_vector(model.gravity);  // world frame in both
+  chain.base = to_isometry(model.base);
   chain.tool = model.tool ? to_isometry(*model.tool) : Eigen::Isometry3d::Identity();
   chain.joints.reserve(model.joints.size());
-  for (const model::Joint& joint : model.joints) {
+  for (int i = 0; i < model.dof(); ++i) {
+    const model::Joint& joint = model.joints[static_cast<size_t>(i)];
     ChainJoint out;
     out.name = joint.name;
+    // Resolved: kPreviousJoint becomes i - 1.
+    out.parent = model.parent(i);
     out.kind =
         joint.type == model::JointType::kRevolute ? JointKind::kRevolute : JointKind::kPrismatic;
     const model::JointGeometry geometry = model::joint_geometry(joint);
@@ -63,6 +69,9 @@ Chain chain_from_model(const model::RobotModel& model) {
     out.coulomb_negative = model::to_double(joint.friction.coulomb_negative);
     chain.joints.push_back(std::move(out));
   }
+  chain.frames.reserve(model.frames.size());
+  for (const model::NamedFrame& frame : model.frames)
+    chain.frames.push_back(Frame{frame.name, frame.link, to_isometry(frame.placement)});
   return chain;
 }
 

@@ -10,8 +10,9 @@ namespace dyngen {
 /// (model::to_double), the frame convention mapped to pre/axis/post by model::joint_geometry, the
 /// motor defaults (rotor at the joint origin, spinning about the joint axis) applied by
 /// model::motor_position_in_parent / motor_axis_in_parent. A joint without a motor gets a zero
-/// rotor; no tool gives the identity. Throws std::invalid_argument if a value is not a real
-/// constant.
+/// rotor; no tool gives the identity. The tree (each joint's parent, resolved by
+/// RobotModel::parent), the base placement, the named frames and the world-frame gravity map one
+/// to one. Throws std::invalid_argument if a value is not a real constant.
 Chain chain_from_model(const model::RobotModel& model);
 
 }  // namespace dyngen

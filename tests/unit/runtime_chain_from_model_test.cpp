@@ -179,5 +179,64 @@ TEST(RuntimeChainFromModel, ExplicitMotorPlacementAndNoMotor) {
   EXPECT_EQ(chain.joints[1].rotor.mass, 0.0);
 }
 
+TEST(RuntimeChainFromModel, TreeBasePlacementAndFrames) {
+  // The planar arm (URDF-style joints) with a third joint on the base, the base turned by pi/2
+  // about z and moved, two named frames: parents resolved, the base and the frames rounded, and
+  // the arm's dynamics unchanged by the massless extra joint (gravity turned with the base).
+  model::RobotModel m = planar_model(model::FrameConvention::kGeneral);
+  model::Joint extra = m.joints[0];
+  extra.name = "extra";
+  extra.parent = model::kBaseLink;
+  extra.motor.reset();
+  extra.link.mass = 0;
+  extra.link.com = {0, 0, 0};
+  extra.link.inertia = {model::ExVec3{0, 0, 0}, model::ExVec3{0, 0, 0}, model::ExVec3{0, 0, 0}};
+  extra.origin.xyz = {0, 1, 0};
+  m.joints.push_back(extra);
+  m.base.rotation = {model::ExVec3{0, -1, 0}, model::ExVec3{1, 0, 0}, model::ExVec3{0, 0, 1}};
+  m.base.translation = {1, 2, numeric(1, 3)};
+  m.gravity = {numeric(981, 100), 0, 0};  // the arm's -y, turned by the base
+  model::NamedFrame sensor;
+  sensor.name = "sensor";
+  sensor.link = 1;
+  sensor.placement.translation = {numeric(1, 2), 0, 0};
+  model::NamedFrame on_base;
+  on_base.name = "on_base";
+  m.frames = {sensor, on_base};
+
+  const Chain chain = chain_from_model(m);
+  ASSERT_EQ(chain.dof(), 3);
+  EXPECT_EQ(chain.parent(0), kBaseLink);
+  EXPECT_EQ(chain.parent(1), 0);
+  EXPECT_EQ(chain.parent(2), kBaseLink);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  base.translation() = Eigen::Vector3d(1, 2, 1.0 / 3.0);
+  EXPECT_TRUE(
+      near_relative(Eigen::Matrix4d(chain.base.matrix()), Eigen::Matrix4d(base.matrix()), 0.0));
+  ASSERT_EQ(chain.frames.size(), 2u);
+  EXPECT_EQ(chain.frames[0].name, "sensor");
+  EXPECT_EQ(chain.frames[0].link, 1);
+  EXPECT_TRUE(
+      near_relative(chain.frames[0].placement.translation(), Eigen::Vector3d(0.5, 0, 0), 0.0));
+  EXPECT_EQ(chain.frames[1].link, kBaseLink);
+
+  const PlanarArm p;
+  Random rng(43);
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::Vector3d q = rng.vector(kPi), qd = rng.vector(3.0), qdd = rng.vector(5.0);
+    const Eigen::Vector2d q2 = q.head<2>(), qd2 = qd.head<2>(), qdd2 = qdd.head<2>();
+    EXPECT_TRUE(near_relative(Eigen::Vector2d(inverse_dynamics(chain, q, qd, qdd).head<2>()),
+                              p.tau(q2, qd2, qdd2), 1e-12));
+    // The sensor at the middle of link 2 (URDF frame at joint 2), in the world.
+    const Eigen::Vector3d sensor_in_base(std::cos(q[0]) + 0.5 * std::cos(q[0] + q[1]),
+                                         std::sin(q[0]) + 0.5 * std::sin(q[0] + q[1]), 0.3);
+    EXPECT_TRUE(
+        near_relative(frame_pose(chain, q, 0).translation(), base * sensor_in_base, 1e-12, 1.0));
+    EXPECT_TRUE(near_relative(Eigen::Matrix4d(frame_pose(chain, q, 1).matrix()),
+                              Eigen::Matrix4d(base.matrix()), 0.0));
+  }
+}
+
 }  // namespace
 }  // namespace dyngen::test

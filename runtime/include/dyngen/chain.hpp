@@ -1,11 +1,16 @@
-// A numeric serial chain: the runtime's own, GiNaC-free view of a robot, used by the recursive
-// Newton-Euler checker and the other runtime algorithms.
+// A numeric kinematic tree: the runtime's own, GiNaC-free view of a robot, used by the recursive
+// Newton-Euler checker and the other runtime algorithms. A serial chain is the special case
+// where every joint is carried by the link of the joint before it.
 //
-// Each joint i moves link i relative to link i-1 (link 0 is the base):
+// Each joint i moves link i relative to its parent link, the link of joint parent(i) or the base
+// (for a serial chain, link i-1; link 0 is the base):
 //   A_i(q_i) = pre_i * Motion(axis_i, q_i) * post_i
 // with pre/post fixed transforms and Motion a rotation about / translation along `axis`
 // (unit, in the joint frame = the frame after `pre`). Standard DH, modified DH and URDF-style
 // joints all map to this form (see generator/model/joint_geometry.hpp).
+//
+// The base frame stands in the world at Chain::base; every pose, Jacobian and wrench the runtime
+// reports or takes is in the world frame unless stated (the two coincide by default).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,10 +20,18 @@
 
 namespace dyngen {
 
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+/// ChainJoint::parent (and Frame::link) of something carried by the base.
+constexpr int kBaseLink = -1;
+/// ChainJoint::parent of a joint carried by the link of the joint before it (a serial chain), the
+/// default, so that a hand-built serial chain needs no parents.
+constexpr int kPreviousJoint = -2;
+
 enum class JointKind { kRevolute, kPrismatic };
 
 /// Rotor of the motor that drives a joint; it is mounted on the parent link (Siciliano et al.,
-/// *Robotics*, Sec. 7.1.1).
+/// *Robotics*, Sec. 7.1.1), the base for a joint carried by the base.
 struct RotorParameters {
   double gear_ratio = 0.0;          ///< k_r (signed)
   double inertia = 0.0;             ///< I_m about the spin axis, kg m^2
@@ -30,6 +43,9 @@ struct RotorParameters {
 
 struct ChainJoint {
   std::string name;
+  /// The joint whose link carries this one (an index smaller than this joint's), kBaseLink, or
+  /// kPreviousJoint (the default: the joint before it). Read it through Chain::parent().
+  int parent = kPreviousJoint;
   JointKind kind = JointKind::kRevolute;
   Eigen::Isometry3d pre = Eigen::Isometry3d::Identity();   ///< parent link frame <- joint frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< unit, joint frame
@@ -46,12 +62,31 @@ struct ChainJoint {
   double coulomb_negative = 0.0;  ///< friction torque when qd < 0 (= -F_s if symmetric)
 };
 
+/// A frame fixed in a link (a sensor, a contact point, a second tool): frame_pose() and
+/// frame_jacobian() (kinematics.hpp) and the frame wrenches of inverse_dynamics() (rnea.hpp)
+/// refer to it by its index in Chain::frames.
+struct Frame {
+  std::string name;
+  int link = kBaseLink;  ///< the joint whose link carries it, or kBaseLink
+  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< link frame <- this frame
+};
+
 struct Chain {
+  /// In topological order: parent(i) < i for every joint (checked where the algorithms start).
   std::vector<ChainJoint> joints;
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< base frame, m/s^2
-  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  ///< last link frame <- tool frame
+  std::vector<Frame> frames;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< world <- base frame
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  ///< world frame, m/s^2
+  /// Fixed in the link of the last joint (the base for a chain without joints): link frame <-
+  /// tool frame.
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
 
   int dof() const { return static_cast<int>(joints.size()); }
+  /// The joint whose link carries joint i (kPreviousJoint resolved to i - 1), or kBaseLink.
+  int parent(int i) const {
+    const int p = joints[static_cast<size_t>(i)].parent;
+    return p == kPreviousJoint ? i - 1 : p;
+  }
 };
 
 }  // namespace dyngen

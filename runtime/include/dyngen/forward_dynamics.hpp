@@ -5,6 +5,9 @@
 //   tau'(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) + J^T(q) h_e
 // The model's nonlinear_effects() is exactly C qd + F_v qd + f_s(qd) + g, so only J^T h_e is added
 // here, and only when h_e != 0 (the Jacobian costs about as much as B for a generated model).
+// Wrenches at other frames than the tool enter as their joint-space image tau_external =
+// sum_f J_f^T h_f, which the caller computes (for a Chain: external_wrench_torques(), rnea.hpp;
+// for a generated model from its frame Jacobians), with the same convention as J^T h_e.
 //
 // B is symmetric positive definite for any physical parameter set (it is the kinetic-energy
 // metric, Sec. 7.1.1: T = 1/2 qd^T B qd > 0 for qd != 0), so it is factored
@@ -73,6 +76,21 @@ JointVector<Model> forward_dynamics(const Model& model, const JointVector<Model>
   return linalg::solve_mass_matrix(linalg::bounded(B), rhs);
 }
 
+/// forward_dynamics() with, besides the tool wrench, the joint-space image tau_external (n, N m or
+/// N per joint) of wrenches the robot exerts on its environment elsewhere:
+///   qdd = B^-1 (tau - C qd - F_v qd - f_s(qd) - g - J^T h_e - tau_external),
+/// tau_external = sum_f J_f^T h_f with h_f = [f; mu] exerted *by the robot* at frame f, J_f that
+/// frame's world-aligned geometric Jacobian (for a Chain: external_wrench_torques(), rnea.hpp).
+/// So it inverts inverse_dynamics() with the same wrenches (InverseDynamicsOptions::frame_wrenches
+/// for a Chain, or the overload below). No heap for a fixed-size model.
+template <class Model>
+JointVector<Model> forward_dynamics(const Model& model, const JointVector<Model>& q,
+                                    const JointVector<Model>& qd, const JointVector<Model>& tau,
+                                    const Vector6& tool_wrench,
+                                    const JointVector<Model>& tau_external) {
+  return forward_dynamics(model, q, qd, JointVector<Model>(tau - tau_external), tool_wrench);
+}
+
 /// The torques/forces the joints need for the motion (q, qd, qdd) against the wrench h_e (same
 /// convention as forward_dynamics): tau = B qdd + C qd + F_v qd + f_s(qd) + g + J^T h_e, the
 /// inverse of forward_dynamics. Without a wrench it is model.inverse_dynamics().
@@ -82,6 +100,19 @@ JointVector<Model> inverse_dynamics(const Model& model, const JointVector<Model>
                                     const Vector6& tool_wrench) {
   JointVector<Model> tau = inverse_dynamics(model, q, qd, qdd);
   if (!tool_wrench.isZero(0.0)) tau.noalias() += jacobian(model, q).transpose() * tool_wrench;
+  return tau;
+}
+
+/// inverse_dynamics() with the tool wrench and the joint-space image tau_external of other
+/// wrenches (forward_dynamics()'s convention): ... + J^T h_e + tau_external, the inverse of the
+/// forward_dynamics() above.
+template <class Model>
+JointVector<Model> inverse_dynamics(const Model& model, const JointVector<Model>& q,
+                                    const JointVector<Model>& qd, const JointVector<Model>& qdd,
+                                    const Vector6& tool_wrench,
+                                    const JointVector<Model>& tau_external) {
+  JointVector<Model> tau = inverse_dynamics(model, q, qd, qdd, tool_wrench);
+  tau += tau_external;
   return tau;
 }
 

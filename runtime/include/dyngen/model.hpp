@@ -4,8 +4,8 @@
 //
 //   Model::kDof                       joints (a constant), or Eigen::Dynamic and then m.dof()
 //   m.dof()
-//   m.forward_kinematics(q, pose)     4x4 row-major, tool frame in the base frame
-//   m.jacobian(q, J)                  6 x n row-major; rows 0-2 linear, 3-5 angular, base frame
+//   m.forward_kinematics(q, pose)     4x4 row-major, tool frame in the world frame
+//   m.jacobian(q, J)                  6 x n row-major; rows 0-2 linear, 3-5 angular, world frame
 //   m.jacobian_dot_qd(q, qd, a)       Jdot qd (6)
 //   m.mass_matrix(q, B)               n x n row-major, rotors included
 //   m.nonlinear_effects(q, qd, h)     C qd + F_v qd + f_s(qd) + g
@@ -19,6 +19,9 @@
 // with static members; ChainModel gives it to a numeric Chain through the runtime's Newton-Euler,
 // where no generated model exists. The helpers below turn the array interface into fixed-size
 // Eigen types (no heap for a generated model) or dynamic ones (ChainModel).
+//
+// The world frame is the robot's base frame unless the robot places its base elsewhere
+// (Chain::base, a robot file's base placement): then poses and Jacobians are the world's.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,15 +40,19 @@ struct JointLimits {
   static JointLimits none(int n);
 };
 
-/// A numeric Chain as a Model (see above), through the runtime's Newton-Euler, kinematics and
-/// energies. Holds a copy of the chain. O(n^2) per mass matrix: for checks and for robots without
-/// a generated model.
+/// A numeric Chain (a serial chain or a tree) as a Model (see above), through the runtime's
+/// Newton-Euler, kinematics and energies; the tool is Chain::tool, on the last joint's link. Holds
+/// a copy of the chain. O(n^2) per mass matrix: for checks and for robots without a generated
+/// model.
 class ChainModel {
  public:
   static constexpr int kDof = Eigen::Dynamic;
 
+  /// Throws std::invalid_argument unless the joints are in topological order (detail::check_tree,
+  /// kinematics.hpp).
   explicit ChainModel(Chain chain);
-  /// Throws std::invalid_argument unless every vector of `limits` has chain.dof() entries.
+  /// Throws std::invalid_argument unless every vector of `limits` has chain.dof() entries (and as
+  /// the constructor above).
   ChainModel(Chain chain, JointLimits limits);
 
   const Chain& chain() const { return chain_; }
@@ -86,7 +93,6 @@ using JointMatrix = Eigen::Matrix<double, Model::kDof, Model::kDof,
 template <class Model>
 using Jacobian =
     Eigen::Matrix<double, 6, Model::kDof, Model::kDof == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
-using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 /// A zero joint vector of the model's size.
 template <class Model>
@@ -156,7 +162,7 @@ Vector6 jacobian_dot_qd(const Model& model, const JointVector<Model>& q,
   return a;
 }
 
-/// The tool frame's pose in the base frame.
+/// The tool frame's pose in the world frame.
 template <class Model>
 Eigen::Isometry3d tool_pose(const Model& model, const JointVector<Model>& q) {
   Eigen::Matrix<double, 4, 4, Eigen::RowMajor> pose;

@@ -1,7 +1,8 @@
 // The standard dynamic parameters of a chain (Siciliano et al., *Robotics*, Sec. 7.2.2), in
 // the order of a generated model's kParams / kParamNames:
 //   per link i: [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz, Im]
-//     link i with the rotor of joint i+1 it carries, first moments m l_C and the inertia matrix
+//     link i with the rotors of the joints it carries (joint i+1 for a serial chain; over a tree
+//     every joint whose parent is i), first moments m l_C and the inertia matrix
 //     about the origin of link frame i (Ixy = I(0,1) = -sum m x y), Im the spin inertia of the
 //     rotor that drives joint i;
 //   then per joint i: [Fv, Fcp, Fcn] (viscous; Coulomb torque for qd > 0 and for qd < 0).
@@ -17,8 +18,9 @@ namespace dyngen {
 constexpr int kParametersPerLink = 11;
 constexpr int kParametersPerJoint = 3;
 
-/// Mass properties of the body moved by joint i: link i plus the rotor of joint i+1, which is
-/// mounted on it (Sec. 7.2.2, link i together with rotor i+1: m_i = m_li + m_m(i+1)), as mass,
+/// Mass properties of the body moved by joint i: link i plus the rotors mounted on it, those of
+/// the joints it carries (Sec. 7.2.2, link i together with rotor i+1: m_i = m_li + m_m(i+1), for
+/// a serial chain; over a tree every joint j with Chain::parent(j) = i), as mass,
 /// first moment m_i r_{i,Ci} and inertia about o_i (the book's hat I_i), all in frame i, so that
 /// a massless body needs no division by m_i.
 struct BodyInertia {
