@@ -22,6 +22,11 @@ namespace {
 /// holds 9 200 terms against 454 recursive operations (20 per operation).
 constexpr long kExpandedTermsPerRecursiveOp = 25;
 
+/// Past this many joints the expanded closed form of B is not derived: it cannot compete (YuMi's
+/// two arms, 18 joints: 28 966 operations against the recursion's 1 478, and 4 s of the
+/// generation). The 7-joint arms' (within the budget) stay candidates.
+constexpr int kExpandedInertiaMaxJoints = 12;
+
 /// The fully expanded closed forms of C (and of tau through it) grow like n^5: they are only
 /// considered where they can compete with the recursive formulations.
 bool expanded_coriolis(const Derivation& d) { return d.dof() <= 4; }
@@ -75,6 +80,11 @@ Formulations mass_matrix(EmitContext& c) {
   const long recursive_cost = c.writer.cost(crba, n).total();
   const std::size_t budget =
       static_cast<std::size_t>(kExpandedTermsPerRecursiveOp * recursive_cost);
+  if (n > kExpandedInertiaMaxJoints) {
+    f.note = fmt::format(" (expanded closed form not derived past {} joints)",
+                         kExpandedInertiaMaxJoints);
+    return f;
+  }
   const symbolic::JointSpaceDynamics& dynamics = d.closed_forms();
   if (expanded_coriolis(d) ? d.closed_form_inertia() : d.closed_form_inertia(budget)) {
     std::vector<ex> b;
