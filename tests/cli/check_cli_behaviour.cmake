@@ -10,6 +10,10 @@
 #               bad values are usage errors naming the option, nothing written
 #   report      --report alone writes only the report (planar arm: the book's c_{12}); with -o
 #               both files; on a bad robot file neither
+#   frames      a tree with named frames (robots/dual_arm_torso.yaml): by default every frame's
+#               functions; --frames picks (in the order given), none drops them; an unknown or
+#               repeated name is a usage error naming --frames and the robot's frames, nothing
+#               written
 set(robot ${SOURCE_DIR}/tests/data/good/minimal.yaml)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -20,7 +24,7 @@ if(CASE STREQUAL "help")
   execute_process(COMMAND ${DYNGEN} --help RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   expect("status EQUAL 0")
   foreach(option -o,--output --report --symbolic-params --christoffel --eigen --overlay --templates -q,--quiet
-                 --name --namespace --functions
+                 --name --namespace --functions --frames --root --tip
                  --version "Exit status")
     string(FIND "${out}" "${option}" at)
     expect("NOT at EQUAL -1")
@@ -135,6 +139,42 @@ elseif(CASE STREQUAL "select")
     expect("NOT at EQUAL -1")
     expect("NOT EXISTS ${WORK_DIR}/bad")
   endforeach()
+elseif(CASE STREQUAL "frames")
+  set(tree ${SOURCE_DIR}/robots/dual_arm_torso.yaml)
+  execute_process(COMMAND ${DYNGEN} ${tree} -o ${WORK_DIR}/all -q RESULT_VARIABLE status)
+  expect("status EQUAL 0")
+  file(READ ${WORK_DIR}/all/dual_arm_torso.hpp header)
+  foreach(text "kNumFrames = 3;" "constexpr int camera = 2;" "void frame_poses("
+               "void frame_jacobians_local(" "void inverse_dynamics_with_wrenches(")
+    string(FIND "${header}" "${text}" at)
+    expect("NOT at EQUAL -1")
+  endforeach()
+  execute_process(COMMAND ${DYNGEN} ${tree} -o ${WORK_DIR}/two -q --frames camera,left_tool
+                  RESULT_VARIABLE status)
+  expect("status EQUAL 0")
+  file(READ ${WORK_DIR}/two/dual_arm_torso.hpp header)
+  string(FIND "${header}" "kFrameNames[kNumFrames] = {\"camera\", \"left_tool\"};" at)
+  expect("NOT at EQUAL -1")
+  execute_process(COMMAND ${DYNGEN} ${tree} -o ${WORK_DIR}/none -q --frames none
+                  RESULT_VARIABLE status)
+  expect("status EQUAL 0")
+  file(READ ${WORK_DIR}/none/dual_arm_torso.hpp header)
+  string(FIND "${header}" "frame_poses" at)
+  expect("at EQUAL -1")
+  foreach(bad "elbow" "camera,camera")
+    execute_process(COMMAND ${DYNGEN} ${tree} -o ${WORK_DIR}/bad -q --frames ${bad}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    expect("status EQUAL 2")
+    string(FIND "${err}" "--frames" at)
+    expect("NOT at EQUAL -1")
+    expect("NOT EXISTS ${WORK_DIR}/bad/dual_arm_torso.hpp")
+  endforeach()
+  string(FIND "${err}" "named twice" at)
+  expect("NOT at EQUAL -1")
+  execute_process(COMMAND ${DYNGEN} ${tree} -o ${WORK_DIR}/bad -q --frames elbow
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${err}" "its frames: left_tool, right_tool, camera" at)
+  expect("NOT at EQUAL -1")
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()
