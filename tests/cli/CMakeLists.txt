@@ -62,6 +62,19 @@ foreach(urdf IN LISTS DYNGEN_SAMPLE_URDFS)
   endif()
 endforeach()
 
+# The trees (robots/urdf/trees/): every joint's parent, every link's frame and the fixed joints
+# between them survive the conversion (kinematics, B, g, inverse dynamics and the frame
+# functions compared; the regressor's base parameters take seconds on these and add nothing).
+file(GLOB DYNGEN_TREE_URDFS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/trees/*.urdf)
+foreach(urdf IN LISTS DYNGEN_TREE_URDFS)
+  get_filename_component(robot ${urdf} NAME_WE)
+  add_test(NAME cli.convert.tree_${robot}
+    COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DURDF=${urdf}
+            -DFUNCTIONS=forward_kinematics,jacobian,mass_matrix,gravity,inverse_dynamics,frame_poses,frame_jacobians,inverse_dynamics_with_wrenches
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/convert_tree_${robot}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_convert.cmake)
+endforeach()
+
 # dyngen-plot (runtime/tools): manipulability ellipses of a planar arm as SVG; bad arguments exit 2.
 add_test(NAME cli.dyngen_plot
   COMMAND ${CMAKE_COMMAND} -DDYNGEN_PLOT=$<TARGET_FILE:dyngen-plot>
