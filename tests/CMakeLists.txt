@@ -127,8 +127,8 @@ set_tests_properties(consumer.find_package consumer.touch_robot_regenerates cons
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/numeric/CMakeLists.txt)
   add_subdirectory(numeric)
 endif()
-# The _urdf models of numeric/ against MuJoCo, DART and KDL (left out, and reported as skipped,
-# without the libraries).
+# The _urdf and _tree models of numeric/ against MuJoCo, DART and KDL (left out, and reported as
+# skipped, without the libraries).
 add_subdirectory(peers)
 
 # The generated headers on firmware targets: Cortex-M4F compile, symbols, size and stack; float

@@ -1,5 +1,6 @@
-# For every robot in robots/: generate its header at build time with the real dyngen executable,
-# then check every generated function against the runtime's Newton-Euler checker.
+# For every robot in robots/ (YAML), robots/urdf/ and robots/urdf/trees/: generate its header at
+# build time with the real dyngen executable, then check every generated function against the
+# runtime's Newton-Euler checker.
 file(GLOB DYNGEN_SAMPLE_ROBOTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml)
 file(GLOB DYNGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
 
@@ -23,14 +24,15 @@ endforeach()
 # warning-free as C++11 under the contract's strictest host flags and holds the explicit
 # instantiations (dyngen --instantiate double,float) that everything else links;
 # dyngen_model<variant>_<robot> adds the description (model_under_test.cpp, which sees the header
-# through the extern templates of <robot>_instances.hpp). The _urdf variant's library is also the
-# model of the peer cross-checks (tests/peers).
+# through the extern templates of <robot>_instances.hpp). The _urdf and _tree variants' libraries
+# are also the models of the peer cross-checks (tests/peers).
 function(dyngen_numeric_tests robot robot_file variant)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated${variant})
   set(header ${dir}/${robot}.hpp)
   set(instances ${dir}/${robot}_instances.hpp ${dir}/${robot}_instances.cpp)
   set(flags)
   set(defines)
+  set(instantiate double,float)
   if(variant STREQUAL "_params")
     set(flags --symbolic-params --christoffel)
     set(defines DYNGEN_SYMBOLIC_PARAMS=1 DYNGEN_CHRISTOFFEL=1)
@@ -55,11 +57,29 @@ function(dyngen_numeric_tests robot robot_file variant)
   if(variant_text)
     set(variant_text "(${variant_text}) ")
   endif()
+  # _tree: a kinematic tree of robots/urdf/trees/, read whole, with the functions of
+  # DYNGEN_TREE_FUNCTIONS and, where DYNGEN_TREE_FRAMES_<robot> lists some, those frames only,
+  # instantiated for double only: the checks of what is left out (C, the regressors, float) run
+  # on the other robots, and the whole set would cost CI a minute for yumi alone. --name: the
+  # file stem, since panda_with_fingers.urdf is <robot name="panda">.
+  if(variant STREQUAL "_tree")
+    list(JOIN DYNGEN_TREE_FUNCTIONS "," functions)
+    set(flags --name ${robot} --functions ${functions})
+    set(variant_text "(the tree functions")
+    if(DEFINED DYNGEN_TREE_FRAMES_${robot})
+      list(JOIN DYNGEN_TREE_FRAMES_${robot} "," frames)
+      list(APPEND flags --frames ${frames})
+      string(APPEND variant_text ", some frames")
+    endif()
+    string(APPEND variant_text ") ")
+    set(instantiate double)
+    set(defines DYNGEN_FUNCTION_SUBSET=1 DYNGEN_DOUBLE_ONLY=1)
+  endif()
   # --instantiate changes nothing in <robot>.hpp; it only adds the two instance files.
   add_custom_command(
     OUTPUT ${header} ${eigen_header} ${instances}
     COMMAND $<TARGET_FILE:dyngen> ${robot_file} -o ${dir} --quiet ${flags}
-            --instantiate double,float
+            --instantiate ${instantiate}
     DEPENDS dyngen ${robot_file} ${overlay} ${DYNGEN_TEMPLATE_FILES}
     COMMENT "dyngen: generating ${variant_text}${robot}.hpp"
     VERBATIM)
@@ -100,7 +120,7 @@ function(dyngen_numeric_tests robot robot_file variant)
   gtest_discover_tests(${test} TEST_PREFIX "${robot}${prefix_variant}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS fast)
 
-  if(NOT variant STREQUAL "_params")
+  if(NOT variant STREQUAL "_params" AND NOT variant STREQUAL "_tree")  # _tree: no regressors
     set(identification test_identification${variant}_${robot})
     add_executable(${identification})
     target_link_libraries(${identification} PRIVATE dyngen_identification_checks ${model})
@@ -122,4 +142,23 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_URDFS)
   if(EXISTS ${robot_dir}/${robot}_overlay.yaml)
     dyngen_numeric_tests(${robot} ${robot_file} "_overlay")
   endif()
+endforeach()
+
+# The kinematic trees (robots/urdf/trees/SOURCES.md): the suite of _urdf on the functions below,
+# with the frame checks (frame_* against the runtime, finite differences, J^T h) and the
+# structural zeros of a tree; the peer cross-checks (tests/peers) link the same model. yumi's 23
+# links would double its frame functions' compile time: its frames are the base, each arm's
+# first, middle and last link, each gripper's base and fingers.
+set(DYNGEN_TREE_FUNCTIONS
+  forward_kinematics jacobian jacobian_dot_qd mass_matrix gravity inverse_dynamics coriolis_vector
+  nonlinear_effects kinetic_energy potential_energy frame_poses frame_jacobians
+  frame_jacobians_local frame_jacobians_dot_qd inverse_dynamics_with_wrenches)
+set(DYNGEN_TREE_FRAMES_yumi
+  world yumi_body yumi_link_1_r yumi_link_4_r yumi_link_7_r gripper_r_base gripper_r_finger_r
+  gripper_r_finger_l yumi_link_1_l yumi_link_4_l gripper_l_base gripper_l_finger_r
+  gripper_l_finger_l)
+file(GLOB DYNGEN_SAMPLE_TREES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/trees/*.urdf)
+foreach(robot_file IN LISTS DYNGEN_SAMPLE_TREES)
+  get_filename_component(robot ${robot_file} NAME_WE)
+  dyngen_numeric_tests(${robot} ${robot_file} "_tree")
 endforeach()

@@ -1,8 +1,10 @@
-// Every generated function of one robot against the runtime's numeric Newton-Euler checker, plus
-// the structural properties of the model. Compiled once, against the model-independent description
-// of support/model_under_test.hpp; each robot variant links it with its own model_under_test.cpp
-// (see CMakeLists.txt). The checks of functions only some variants have (--symbolic-params,
-// --christoffel, --eigen) are registered only for those variants.
+// Every generated function of one robot against the runtime's numeric Newton-Euler checker
+// (GeneratedModel), plus the structural properties of the model and the identities between its
+// functions (GeneratedModelAlone, which needs no runtime). Compiled once, against the
+// model-independent description of support/model_under_test.hpp; each robot variant links it with
+// its own model_under_test.cpp (see CMakeLists.txt). The checks of functions only some variants
+// have (--symbolic-params, --christoffel, --eigen, named frames, a --functions subset) are
+// registered only for those variants.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -45,12 +47,11 @@ template <class A, class B>
          << expected;
 }
 
-class GeneratedModel : public ::testing::Test {
+/// The generated functions alone: the checks of them against each other (finite differences,
+/// identities, structure), which need nothing of the runtime.
+class GeneratedModelAlone : public ::testing::Test {
  protected:
-  GeneratedModel()
-      : n_(model().dof),
-        chain_(dyngen::chain_from_model(
-            dyngen::model::load_robot(model().robot_file, {}, {}, model().overlay_file))) {}
+  GeneratedModelAlone() : n_(model().dof) {}
 
   /// A random state inside the position limits where they exist.
   void random_state(Vector& q, Vector& qd, Vector& qdd) {
@@ -110,21 +111,85 @@ class GeneratedModel : public ::testing::Test {
     return tau;
   }
 
+  // The frame functions: kNumFrames blocks of 4 (poses) or 6 (Jacobians, Jdot qd) rows.
+  static int frames() { return model().num_frames; }
+
+  static Matrix frame_poses(const Vector& q) {
+    Matrix p(4 * frames(), 4);
+    model().frame_poses(q.data(), p.data());
+    return p;
+  }
+
+  Matrix frame_jacobians(const Vector& q) const {
+    Matrix j(6 * frames(), n_);
+    model().frame_jacobians(q.data(), j.data());
+    return j;
+  }
+
+  Matrix frame_jacobians_local(const Vector& q) const {
+    Matrix j(6 * frames(), n_);
+    model().frame_jacobians_local(q.data(), j.data());
+    return j;
+  }
+
+  static Vector frame_jacobians_dot_qd(const Vector& q, const Vector& qd) {
+    Vector a(6 * frames());
+    model().frame_jacobians_dot_qd(q.data(), qd.data(), a.data());
+    return a;
+  }
+
+  /// Random wrenches at every frame (forces in [-20, 20] N, moments in [-2, 2] N m), kNumFrames
+  /// rows of 6 (the layout of inverse_dynamics_with_wrenches).
+  Matrix random_wrenches() {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Matrix h(frames(), 6);
+    for (int f = 0; f < frames(); ++f)
+      for (int k = 0; k < 6; ++k) h(f, k) = (k < 3 ? 20.0 : 2.0) * unit(rng_);
+    return h;
+  }
+
   const int n_;
-  dyngen::Chain chain_;
   std::mt19937 rng_{20261213};
 };
 
-/// Registers GeneratedModel.<name> (a subclass with the test's body) where `available`: the
-/// checks of the functions a variant's header has, the set each variant's own copy of this file
-/// compiled with #ifdef before it was compiled once.
-template <class Test>
-bool register_if(bool available, const char* name, int line) {
+/// The generated functions against the runtime's numeric model of the robot file (Newton-Euler,
+/// kinematics, energies over the Chain that tests/support/chain_from_model builds).
+class GeneratedModel : public GeneratedModelAlone {
+ protected:
+  GeneratedModel()
+      : chain_(dyngen::chain_from_model(
+            dyngen::model::load_robot(model().robot_file, {}, {}, model().overlay_file))) {}
+
+  /// The index in chain_.frames of the header's frame f (the header names a subset, --frames).
+  int chain_frame(int f) const {
+    for (std::size_t k = 0; k < chain_.frames.size(); ++k)
+      if (chain_.frames[k].name == model().frame_names[f]) return static_cast<int>(k);
+    ADD_FAILURE() << "the chain has no frame " << model().frame_names[f];
+    return 0;
+  }
+
+  dyngen::Chain chain_;
+};
+
+/// Registers Fixture.<name> (a subclass with the test's body) where `available`: the checks of
+/// the functions a variant's header has, the set each variant's own copy of this file compiled
+/// with #ifdef before it was compiled once.
+template <class Fixture, class Test>
+bool register_if(bool available, const char* fixture, const char* name, int line) {
   if (available)
-    ::testing::RegisterTest("GeneratedModel", name, nullptr, nullptr, __FILE__, line,
-                            []() -> GeneratedModel* { return new Test; });
+    ::testing::RegisterTest(fixture, name, nullptr, nullptr, __FILE__, line,
+                            []() -> Fixture* { return new Test; });
   return available;
 }
+
+/// TEST_F(Fixture, Name), registered only where `available`.
+#define TEST_F_IF(available, Fixture, Name)                                           \
+  class Fixture##_##Name : public Fixture {                                           \
+    void TestBody() override;                                                         \
+  };                                                                                  \
+  const bool k##Fixture##_##Name =                                                    \
+      register_if<Fixture, Fixture##_##Name>((available), #Fixture, #Name, __LINE__); \
+  void Fixture##_##Name::TestBody()
 
 TEST_F(GeneratedModel, InverseDynamicsMatchesNewtonEuler) {
   for (int s = 0; s < kStates; ++s) {
@@ -144,7 +209,8 @@ TEST_F(GeneratedModel, MassMatrixMatchesNewtonEulerColumns) {
   }
 }
 
-TEST_F(GeneratedModel, CoriolisAndGravityMatchNewtonEulerWithZeroAcceleration) {
+TEST_F_IF(model().coriolis_matrix != nullptr, GeneratedModel,
+          CoriolisAndGravityMatchNewtonEulerWithZeroAcceleration) {
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
@@ -157,7 +223,7 @@ TEST_F(GeneratedModel, CoriolisAndGravityMatchNewtonEulerWithZeroAcceleration) {
 }
 
 // The controller-loop functions: C qd without forming C, h = C qd + friction + g, and B with h
-// in one pass, against Newton-Euler and the friction of the chain.
+// in one pass (where the header has it), against Newton-Euler and the friction of the chain.
 TEST_F(GeneratedModel, CoriolisVectorAndNonlinearEffectsMatchNewtonEuler) {
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
@@ -170,6 +236,7 @@ TEST_F(GeneratedModel, CoriolisVectorAndNonlinearEffectsMatchNewtonEuler) {
         dyngen::nonlinear_effects(chain_, q, qd) + dyngen::friction_torque(chain_, qd);
     model().nonlinear_effects(q.data(), qd.data(), h.data());
     EXPECT_TRUE(close(h, expected_h)) << "state " << s;
+    if (!model().mass_matrix_and_nonlinear_effects) continue;
     Matrix b = matrix();
     model().mass_matrix_and_nonlinear_effects(q.data(), qd.data(), b.data(), h_fused.data());
     EXPECT_TRUE(close(b, dyngen::mass_matrix(chain_, q))) << "state " << s;
@@ -230,13 +297,7 @@ TEST_F(GeneratedModel, ModelStructAgreesWithChainModel) {
 // The Eigen adaptor returns exactly what the array functions write (same code, no copy in
 // between), in fixed-size types (their sizes are asserted in model_under_test.cpp). Both call the
 // one instantiation of each function (header_compile_check.cpp), so equality is exact.
-class EigenAdaptorMatchesArrayFunctions : public GeneratedModel {
-  void TestBody() override;
-};
-const bool kEigenAdaptorTest = register_if<EigenAdaptorMatchesArrayFunctions>(
-    model().eigen != nullptr, "EigenAdaptorMatchesArrayFunctions", __LINE__);
-
-void EigenAdaptorMatchesArrayFunctions::TestBody() {
+TEST_F_IF(model().eigen != nullptr, GeneratedModel, EigenAdaptorMatchesArrayFunctions) {
   const dyngen_test::EigenAdaptor& eigen = *model().eigen;
   for (int s = 0; s < 10; ++s) {
     Vector q, qd, qdd;
@@ -314,7 +375,7 @@ TEST_F(GeneratedModel, MassMatrixIsSymmetricPositiveDefinite) {
 
 // Bdot - 2C skew-symmetric (Siciliano et al., *Robotics*, Sec. 7.2.1), with
 // Bdot = sum_k dB/dq_k qd_k by central differences of the generated B along qd.
-TEST_F(GeneratedModel, BdotMinusTwoCIsSkewSymmetric) {
+TEST_F_IF(model().coriolis_matrix != nullptr, GeneratedModel, BdotMinusTwoCIsSkewSymmetric) {
   const double h = 1e-6;
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
@@ -379,7 +440,8 @@ TEST_F(GeneratedModel, JacobianDotQdMatchesFiniteDifferences) {
 
 // The contract: the same template instantiates for float without double arithmetic (the float
 // instantiation is header_compile_check.cpp's, compiled with the contract's strict flags).
-TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
+TEST_F_IF(model().inverse_dynamics_float != nullptr, GeneratedModel,
+          FloatInstantiationAgreesWithDouble) {
   Vector q, qd, qdd;
   random_state(q, qd, qdd);
   const Vector tau = inverse_dynamics(q, qd, qdd);
@@ -390,7 +452,7 @@ TEST_F(GeneratedModel, FloatInstantiationAgreesWithDouble) {
 }
 
 // Linearity in the parameters (Sec. 7.2.2): Y kParams = tau, with friction.
-TEST_F(GeneratedModel, RegressorTimesParametersIsInverseDynamics) {
+TEST_F_IF(model().regressor != nullptr, GeneratedModel, RegressorTimesParametersIsInverseDynamics) {
   const int p = model().num_standard_params;
   const Eigen::Map<const Eigen::VectorXd> params(model().params, p);
   for (int s = 0; s < kStates; ++s) {
@@ -405,7 +467,8 @@ TEST_F(GeneratedModel, RegressorTimesParametersIsInverseDynamics) {
 
 // The base parameters: Yb base_parameters(kParams) = tau; Yb has full column rank over stacked
 // random states; kNumBaseParams is the numeric rank of the stacked full regressor.
-TEST_F(GeneratedModel, BaseRegressorIsFullRankAndReproducesTorques) {
+TEST_F_IF(model().regressor&& model().base_regressor&& model().base_parameters, GeneratedModel,
+          BaseRegressorIsFullRankAndReproducesTorques) {
   const int p = model().num_standard_params, b = model().num_base_params;
   Eigen::VectorXd base(b);
   model().base_parameters(model().params, base.data());
@@ -445,14 +508,8 @@ TEST_F(GeneratedModel, ParameterVectorMatchesChain) {
 // With --symbolic-params one header serves any parameter values: a chain with every mass, first
 // moment, inertia, rotor inertia and friction coefficient changed must still agree with the
 // runtime's Newton-Euler when its parameter vector is passed.
-class OtherParametersMatchNewtonEulerOfTheChangedChain : public GeneratedModel {
-  void TestBody() override;
-};
-const bool kOtherParametersTest = register_if<OtherParametersMatchNewtonEulerOfTheChangedChain>(
-    model().with_parameters != nullptr, "OtherParametersMatchNewtonEulerOfTheChangedChain",
-    __LINE__);
-
-void OtherParametersMatchNewtonEulerOfTheChangedChain::TestBody() {
+TEST_F_IF(model().with_parameters != nullptr, GeneratedModel,
+          OtherParametersMatchNewtonEulerOfTheChangedChain) {
   const dyngen_test::WithParameters& with = *model().with_parameters;
   std::uniform_real_distribution<double> factor(0.5, 1.5), shift(-0.05, 0.05);
   dyngen::Chain changed = chain_;
@@ -500,13 +557,8 @@ void OtherParametersMatchNewtonEulerOfTheChangedChain::TestBody() {
 
 // christoffel_symbols: c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i) against central
 // differences of the generated B, symmetric in j, k, and C_ij = sum_k c_ijk qd_k.
-class ChristoffelSymbolsMatchDerivativesOfB : public GeneratedModel {
-  void TestBody() override;
-};
-const bool kChristoffelTest = register_if<ChristoffelSymbolsMatchDerivativesOfB>(
-    model().christoffel_symbols != nullptr, "ChristoffelSymbolsMatchDerivativesOfB", __LINE__);
-
-void ChristoffelSymbolsMatchDerivativesOfB::TestBody() {
+TEST_F_IF(model().christoffel_symbols != nullptr, GeneratedModel,
+          ChristoffelSymbolsMatchDerivativesOfB) {
   const double h = 1e-6;
   const int n = n_;
   for (int s = 0; s < kStates / 10; ++s) {
@@ -537,6 +589,187 @@ void ChristoffelSymbolsMatchDerivativesOfB::TestBody() {
         }
     EXPECT_LE(error, 1e-7 * scale) << "state " << s;
     EXPECT_TRUE(close(c_from_gamma, c)) << "state " << s;
+  }
+}
+
+// ---- Trees and named frames --------------------------------------------------------------------
+
+/// The axial vector of the skew part of dR R^T: the angular velocity whose rotation rate is dR.
+Eigen::Vector3d angular_rate(const Eigen::Matrix3d& dr, const Eigen::Matrix3d& r) {
+  const Eigen::Matrix3d w = dr * r.transpose();
+  return Eigen::Vector3d(w(2, 1), w(0, 2), w(1, 0));
+}
+
+// kParent describes a tree with parents first, and what the functions compute follows it exactly:
+// B couples no two joints on different branches (neither on the other's path to the base), a
+// Jacobian column is zero for a joint off its frame's path, and a frame's pose does not depend on
+// such a joint at all. The generated code has literal zeros there and never reads those joints, so
+// every comparison is exact. (A serial chain has no such pairs: only kParent is checked there.)
+TEST_F(GeneratedModelAlone, EntriesAcrossBranchesAreExactZeros) {
+  // on_path[j][i]: joint j moves the link of joint i (j is i or one of its ancestors).
+  std::vector<std::vector<bool>> on_path(n_, std::vector<bool>(n_, false));
+  for (int i = 0; i < n_; ++i) {
+    ASSERT_GE(model().parent[i], -1);
+    ASSERT_LT(model().parent[i], i) << "parents come first";
+    for (int k = i; k >= 0; k = model().parent[k]) on_path[k][i] = true;
+  }
+  const auto moves = [&](int joint, int link) { return link >= 0 && on_path[joint][link]; };
+  for (int s = 0; s < 10; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix b = mass_matrix(q);
+    for (int i = 0; i < n_; ++i)
+      for (int j = 0; j < n_; ++j)
+        if (!moves(i, j) && !moves(j, i)) {
+          EXPECT_EQ(b(i, j), 0.0) << "B(" << i << ", " << j << ")";
+        }
+    const Jacobian j_tool = jacobian(q);  // the tool is on the last joint's link
+    for (int j = 0; j < n_; ++j)
+      if (!moves(j, n_ - 1)) {
+        EXPECT_TRUE(j_tool.col(j).isZero(0.0)) << "J column " << j;
+      }
+    if (!model().frame_poses || !model().frame_jacobians) continue;
+    const Matrix poses = frame_poses(q), jf = frame_jacobians(q);
+    for (int f = 0; f < frames(); ++f) {
+      const int link = model().frame_link[f];
+      // Every joint off the frame's path moved at once: the pose must not change by a bit.
+      Vector moved = q;
+      for (int j = 0; j < n_; ++j)
+        if (!moves(j, link)) moved[j] += 0.1 * (j + 1);
+      EXPECT_EQ(Matrix(frame_poses(moved).middleRows(4 * f, 4)), Matrix(poses.middleRows(4 * f, 4)))
+          << model().frame_names[f];
+      for (int j = 0; j < n_; ++j) {
+        if (!moves(j, link)) {
+          EXPECT_TRUE(jf.block(6 * f, j, 6, 1).isZero(0.0))
+              << model().frame_names[f] << ", column " << j;
+        }
+      }
+    }
+  }
+}
+
+// Each frame's Jacobian against central differences of frame_poses: linear rows dp/dq, angular
+// rows the axial vector of dR/dq R^T (as the tool's Jacobian above).
+TEST_F_IF(model().frame_poses&& model().frame_jacobians, GeneratedModelAlone,
+          FrameJacobiansMatchFiniteDifferencesOfFramePoses) {
+  const double h = 1e-6;
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix p = frame_poses(q);
+    Matrix numeric(6 * frames(), n_);
+    for (int k = 0; k < n_; ++k) {
+      Vector dq = Vector::Zero(n_);
+      dq[k] = h;
+      const Matrix dp = (frame_poses(q + dq) - frame_poses(q - dq)) / (2 * h);
+      for (int f = 0; f < frames(); ++f) {
+        numeric.block<3, 1>(6 * f, k) = dp.block<3, 1>(4 * f, 3);
+        numeric.block<3, 1>(6 * f + 3, k) =
+            angular_rate(dp.block<3, 3>(4 * f, 0), p.block<3, 3>(4 * f, 0));
+      }
+    }
+    EXPECT_TRUE(close(frame_jacobians(q), numeric, 1e-7)) << "state " << s;
+  }
+}
+
+// Pinocchio's LOCAL: block f is diag(R_f^T, R_f^T) times the world-aligned block, R_f from
+// frame_poses.
+TEST_F_IF(model().frame_poses&& model().frame_jacobians&& model().frame_jacobians_local,
+          GeneratedModelAlone, LocalFrameJacobiansAreWorldAlignedOnesInFrameAxes) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix p = frame_poses(q), world = frame_jacobians(q);
+    Matrix expected(6 * frames(), n_);
+    for (int f = 0; f < frames(); ++f) {
+      const Eigen::Matrix3d rt = p.block<3, 3>(4 * f, 0).transpose();
+      expected.middleRows(6 * f, 3) = rt * world.middleRows(6 * f, 3);
+      expected.middleRows(6 * f + 3, 3) = rt * world.middleRows(6 * f + 3, 3);
+    }
+    EXPECT_TRUE(close(frame_jacobians_local(q), expected)) << "state " << s;
+  }
+}
+
+// Jdot qd per frame against central differences of frame_jacobians along qd.
+TEST_F_IF(model().frame_jacobians&& model().frame_jacobians_dot_qd, GeneratedModelAlone,
+          FrameJacobiansDotQdMatchFiniteDifferences) {
+  const double h = 1e-6;
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Vector expected =
+        (frame_jacobians(q + h * qd) - frame_jacobians(q - h * qd)) / (2 * h) * qd;
+    EXPECT_TRUE(close(frame_jacobians_dot_qd(q, qd), expected, 1e-7)) << "state " << s;
+  }
+}
+
+// tau = inverse_dynamics + sum_f J_f^T h_f, J_f from frame_jacobians.
+TEST_F_IF(model().frame_jacobians&& model().inverse_dynamics_with_wrenches, GeneratedModelAlone,
+          InverseDynamicsWithWrenchesAddsJacobianTransposeWrenches) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix h = random_wrenches();
+    Vector tau = vector();
+    model().inverse_dynamics_with_wrenches(q.data(), qd.data(), qdd.data(), h.data(), tau.data());
+    const Matrix j = frame_jacobians(q);
+    Vector expected = inverse_dynamics(q, qd, qdd);
+    for (int f = 0; f < frames(); ++f)
+      expected += j.middleRows(6 * f, 6).transpose() * h.row(f).transpose();
+    EXPECT_TRUE(close(tau, expected)) << "state " << s;
+  }
+}
+
+// The frame functions against the runtime's frame_pose, frame_jacobian (both axes) and
+// frame_jacobian_dot_qd of the chain's frame of the same name.
+TEST_F_IF(model().frame_poses != nullptr, GeneratedModel, FrameKinematicsMatchChain) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix poses = frame_poses(q);
+    const Matrix world = model().frame_jacobians ? frame_jacobians(q) : Matrix();
+    const Matrix local = model().frame_jacobians_local ? frame_jacobians_local(q) : Matrix();
+    const Vector jdot_qd =
+        model().frame_jacobians_dot_qd ? frame_jacobians_dot_qd(q, qd) : Vector();
+    for (int f = 0; f < frames(); ++f) {
+      const int k = chain_frame(f);
+      const char* name = model().frame_names[f];
+      EXPECT_TRUE(
+          close(Matrix(poses.middleRows(4 * f, 4)), dyngen::frame_pose(chain_, q, k).matrix()))
+          << name << ", state " << s;
+      if (model().frame_jacobians) {
+        EXPECT_TRUE(close(Matrix(world.middleRows(6 * f, 6)), dyngen::frame_jacobian(chain_, q, k)))
+            << name << ", state " << s;
+      }
+      if (model().frame_jacobians_local) {
+        EXPECT_TRUE(close(Matrix(local.middleRows(6 * f, 6)),
+                          dyngen::frame_jacobian(chain_, q, k, dyngen::JacobianFrame::kLocal)))
+            << name << ", state " << s;
+      }
+      if (model().frame_jacobians_dot_qd) {
+        EXPECT_TRUE(close(Vector(jdot_qd.segment(6 * f, 6)),
+                          dyngen::frame_jacobian_dot_qd(chain_, q, qd, k)))
+            << name << ", state " << s;
+      }
+    }
+  }
+}
+
+// inverse_dynamics_with_wrenches against the runtime's Newton-Euler with the same wrenches at the
+// chain's frames (applied inside its backward recursion, not through J^T).
+TEST_F_IF(model().inverse_dynamics_with_wrenches != nullptr, GeneratedModel,
+          InverseDynamicsWithWrenchesMatchesNewtonEuler) {
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    const Matrix h = random_wrenches();
+    Vector tau = vector();
+    model().inverse_dynamics_with_wrenches(q.data(), qd.data(), qdd.data(), h.data(), tau.data());
+    dyngen::InverseDynamicsOptions options;
+    for (int f = 0; f < frames(); ++f)
+      options.frame_wrenches.push_back(
+          {chain_frame(f), dyngen::Vector6(h.row(f).transpose()), dyngen::WrenchFrame::kWorld});
+    EXPECT_TRUE(close(tau, dyngen::inverse_dynamics(chain_, q, qd, qdd, options))) << "state " << s;
   }
 }
 

@@ -6,9 +6,15 @@
 // instantiations of <robot>_instances.cpp (dyngen --instantiate double,float) are defined here,
 // and the tests (model_under_test.cpp, through the extern templates of <robot>_instances.hpp)
 // link them instead of compiling the header again.
+//
+// DYNGEN_FUNCTION_SUBSET: a header generated with --functions (and instantiated for the types
+// its variant lists): the explicit instantiations of <robot>_instances.cpp, which are every
+// function the header has for every listed type, are the whole check; instantiate_all below
+// calls the full set.
 #include DYNGEN_MODEL_HEADER
 #include DYNGEN_MODEL_INSTANCES_SOURCE
 
+#ifndef DYNGEN_FUNCTION_SUBSET
 namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
 
 template <class T>
@@ -53,3 +59,4 @@ void instantiate_all() {
 
 template void instantiate_all<float>();
 template void instantiate_all<double>();
+#endif

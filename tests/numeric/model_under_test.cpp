@@ -8,7 +8,10 @@
 //
 // Defines (tests/numeric/CMakeLists.txt): DYNGEN_MODEL_INSTANCES_HEADER, DYNGEN_MODEL_NAMESPACE,
 // DYNGEN_ROBOT_FILE, and per variant DYNGEN_OVERLAY_FILE, DYNGEN_SYMBOLIC_PARAMS,
-// DYNGEN_CHRISTOFFEL, DYNGEN_EIGEN_HEADER.
+// DYNGEN_CHRISTOFFEL, DYNGEN_EIGEN_HEADER, DYNGEN_DOUBLE_ONLY (dyngen --instantiate double: no
+// float instantiation to point at). Which of the functions that --functions can leave out, and of
+// the constants that come with some of them, the header has is found out here (see "What a
+// header may leave out"), so that no variant needs to say.
 #include DYNGEN_MODEL_INSTANCES_HEADER
 #ifdef DYNGEN_EIGEN_HEADER
 #include DYNGEN_EIGEN_HEADER
@@ -26,6 +29,35 @@
 
 namespace model = dyngen_models::DYNGEN_MODEL_NAMESPACE;
 
+// ---- What a header may leave out ---------------------------------------------------------------
+//
+// The constants that come with the named frames (kNumFrames, kFrameNames, kFrameLink) and with the
+// base-parameter functions (kNumBaseParams, kBaseParamNames). Unqualified lookup from
+// dyngen_models::dyngen_test_probe finds the header's constant where it declares one (the
+// using-directive makes the header's names appear as if declared in dyngen_models, which is
+// searched before the global namespace) and this fallback (unnamed namespace, global scope)
+// otherwise. Nothing else here names them unqualified.
+namespace {
+constexpr int kNumFrames = 0;
+constexpr const char* const* kFrameNames = nullptr;
+constexpr const int* kFrameLink = nullptr;
+constexpr int kNumBaseParams = 0;
+constexpr const char* const* kBaseParamNames = nullptr;
+}  // namespace
+
+namespace dyngen_models {
+namespace dyngen_test_probe {
+using namespace DYNGEN_MODEL_NAMESPACE;
+constexpr int num_frames = kNumFrames;
+constexpr const char* const* frame_names = kFrameNames;
+constexpr const int* frame_link = kFrameLink;
+constexpr int num_base_params = kNumBaseParams;
+constexpr const char* const* base_param_names = kBaseParamNames;
+}  // namespace dyngen_test_probe
+}  // namespace dyngen_models
+
+namespace probe = dyngen_models::dyngen_test_probe;
+
 namespace {
 
 static_assert(model::Traits::kDof == model::kDof, "Traits::kDof is the robot's");
@@ -33,6 +65,38 @@ static_assert(model::Model::kDof == model::kDof, "Model::kDof is the robot's");
 
 using Model = model::Model;
 using JointVector = dyngen::JointVector<Model>;
+
+// The functions --functions can leave out (and the frame functions, which a robot without named
+// frames has not): the header's struct Model has a static member for each function it has, so
+// optional_function<Type, Optional_<name>>() is &Model::<name><double> as a `Type` (the
+// static_cast picks the array overload where --symbolic-params adds one), or null. The member
+// forwards to the header's function, whose instantiation <robot>_instances.hpp declares extern.
+#define DYNGEN_OPTIONAL_FUNCTION(name)                                                          \
+  template <class Type, class M, class = void>                                                  \
+  struct Optional_##name {                                                                      \
+    static constexpr Type get() { return nullptr; }                                             \
+  };                                                                                            \
+  template <class Type, class M>                                                                \
+  struct Optional_##name<Type, M,                                                               \
+                         std::void_t<decltype(static_cast<Type>(&M::template name<double>))>> { \
+    static constexpr Type get() { return static_cast<Type>(&M::template name<double>); }        \
+  };
+DYNGEN_OPTIONAL_FUNCTION(coriolis_matrix)
+DYNGEN_OPTIONAL_FUNCTION(mass_matrix_and_nonlinear_effects)
+DYNGEN_OPTIONAL_FUNCTION(regressor)
+DYNGEN_OPTIONAL_FUNCTION(base_regressor)
+DYNGEN_OPTIONAL_FUNCTION(base_parameters)
+DYNGEN_OPTIONAL_FUNCTION(frame_poses)
+DYNGEN_OPTIONAL_FUNCTION(frame_jacobians)
+DYNGEN_OPTIONAL_FUNCTION(frame_jacobians_local)
+DYNGEN_OPTIONAL_FUNCTION(frame_jacobians_dot_qd)
+DYNGEN_OPTIONAL_FUNCTION(inverse_dynamics_with_wrenches)
+#undef DYNGEN_OPTIONAL_FUNCTION
+
+template <class Type, template <class, class, class> class Optional>
+constexpr Type optional_function() {
+  return Optional<Type, Model, void>::get();
+}
 
 /// An input array as the fixed-size vector the templates take.
 JointVector joint_vector(const double* x) { return Eigen::Map<const JointVector>(x); }
@@ -172,9 +236,13 @@ dyngen_test::ModelUnderTest describe() {
   m.effort_limit = model::kEffortLimit;
   m.num_standard_params = model::kNumStandardParams;
   m.num_params = model::kNumParams;
-  m.num_base_params = model::kNumBaseParams;
+  m.num_base_params = probe::num_base_params;
   m.params = model::kParams;
-  m.base_param_names = model::kBaseParamNames;
+  m.base_param_names = probe::base_param_names;
+  m.parent = model::kParent;
+  m.num_frames = probe::num_frames;
+  m.frame_names = probe::frame_names;
+  m.frame_link = probe::frame_link;
   m.robot_file = DYNGEN_ROBOT_FILE;
   m.overlay_file = DYNGEN_OVERLAY_FILE;
 
@@ -184,21 +252,35 @@ dyngen_test::ModelUnderTest describe() {
   m.mass_matrix = &model::mass_matrix<double>;
   m.gravity = &model::gravity<double>;
   m.friction = &model::friction<double>;
-  m.coriolis_matrix = &model::coriolis_matrix<double>;
   m.coriolis_vector = &model::coriolis_vector<double>;
   m.nonlinear_effects = &model::nonlinear_effects<double>;
   m.jacobian_dot_qd = &model::jacobian_dot_qd<double>;
   m.inverse_dynamics = &model::inverse_dynamics<double>;
-  m.regressor = &model::regressor<double>;
-  m.base_regressor = &model::base_regressor<double>;
-  m.mass_matrix_and_nonlinear_effects = &model::mass_matrix_and_nonlinear_effects<double>;
-  m.base_parameters = &model::base_parameters<double>;
   m.kinetic_energy = &model::kinetic_energy<double>;
   m.potential_energy = &model::potential_energy<double>;
+#ifndef DYNGEN_DOUBLE_ONLY
   m.inverse_dynamics_float = &model::inverse_dynamics<float>;
+#endif
 #ifdef DYNGEN_CHRISTOFFEL
   m.christoffel_symbols = &model::christoffel_symbols<double>;
 #endif
+  using dyngen_test::ConfigurationFunction;
+  using dyngen_test::MotionFunction;
+  using dyngen_test::StateFunction;
+  m.coriolis_matrix = optional_function<StateFunction, Optional_coriolis_matrix>();
+  m.regressor = optional_function<MotionFunction, Optional_regressor>();
+  m.base_regressor = optional_function<MotionFunction, Optional_base_regressor>();
+  m.mass_matrix_and_nonlinear_effects =
+      optional_function<dyngen_test::FusedFunction, Optional_mass_matrix_and_nonlinear_effects>();
+  m.base_parameters =
+      optional_function<void (*)(const double*, double*), Optional_base_parameters>();
+  m.frame_poses = optional_function<ConfigurationFunction, Optional_frame_poses>();
+  m.frame_jacobians = optional_function<ConfigurationFunction, Optional_frame_jacobians>();
+  m.frame_jacobians_local =
+      optional_function<ConfigurationFunction, Optional_frame_jacobians_local>();
+  m.frame_jacobians_dot_qd = optional_function<StateFunction, Optional_frame_jacobians_dot_qd>();
+  m.inverse_dynamics_with_wrenches =
+      optional_function<dyngen_test::WrenchFunction, Optional_inverse_dynamics_with_wrenches>();
 
   m.model_struct = model_struct();
 #ifdef DYNGEN_SYMBOLIC_PARAMS

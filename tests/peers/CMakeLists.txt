@@ -1,6 +1,7 @@
-# For every URDF in robots/urdf/: the header dyngen generates from it at build time (the numeric
-# tests' _urdf variant, tests/numeric/CMakeLists.txt, generated and compiled once for both) against
-# three independent dynamics libraries (MuJoCo, DART, Orocos KDL) that load the same URDF.
+# For every URDF in robots/urdf/ and robots/urdf/trees/: the header dyngen generates from it at
+# build time (the numeric tests' _urdf or _tree variant, tests/numeric/CMakeLists.txt, generated and
+# compiled once for both) against three independent dynamics libraries (MuJoCo, DART, Orocos KDL)
+# that load the same URDF.
 # scripts/packages.txt installs them, and CI runs these tests; without them the tests are left out,
 # the configure says which are missing, and the CTest test peers.missing_libraries reports them as
 # skipped.
@@ -70,11 +71,17 @@ target_link_libraries(dyngen_peer_checks PUBLIC dyngen_peers GTest::gtest_main
                       PRIVATE dyngen_warnings)
 
 file(GLOB DYNGEN_PEER_URDFS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/*.urdf)
-foreach(robot_file IN LISTS DYNGEN_PEER_URDFS)
+file(GLOB DYNGEN_PEER_TREES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/trees/*.urdf)
+foreach(robot_file IN LISTS DYNGEN_PEER_URDFS DYNGEN_PEER_TREES)
   get_filename_component(robot ${robot_file} NAME_WE)
+  get_filename_component(robot_dir ${robot_file} DIRECTORY)
+  set(model dyngen_model_urdf_${robot})
+  if(robot_dir MATCHES "/trees$")
+    set(model dyngen_model_tree_${robot})
+  endif()
   set(test test_peers_${robot})
   add_executable(${test})
-  target_link_libraries(${test} PRIVATE dyngen_peer_checks dyngen_model_urdf_${robot})
+  target_link_libraries(${test} PRIVATE dyngen_peer_checks ${model})
   gtest_discover_tests(${test} TEST_PREFIX "peers.${robot}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS integration)
 endforeach()

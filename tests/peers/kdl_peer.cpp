@@ -1,14 +1,20 @@
-// Orocos KDL as a peer. Debian ships no kdl_parser, so the KDL::Chain is built here from the URDF
-// (read with urdfdom) the way kdl_parser builds it: one segment per joint on the root -> tip path.
+// Orocos KDL as a peer. Debian ships no kdl_parser, so the KDL::Tree is built here from the URDF
+// (read with urdfdom) the way kdl_parser's treeFromUrdfModel builds it: one segment per URDF link
+// below the root, named after the link, hooked to its parent link's segment, carrying the joint
+// that leads to it. Kinematics and inverse dynamics come from KDL's tree solvers for every robot;
+// B and g from ChainDynParam where the tree is a chain (KDL has no tree counterpart; an algorithm
+// of its own next to the Newton-Euler one), else from TreeIdSolver_RNE (see mass_matrix).
 #include <urdf_parser/urdf_parser.h>
 
-#include <algorithm>
+#include <functional>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/tree.hpp>
+#include <kdl/treefksolverpos_recursive.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
+#include <kdl/treejnttojacsolver.hpp>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -63,133 +69,233 @@ KDL::Joint to_kdl(const urdf::Joint& joint) {
   }
 }
 
-KDL::Chain chain_from_urdf(const Robot& robot) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(robot.urdf_path);
-  if (!model) throw std::runtime_error("urdfdom could not parse " + robot.urdf_path);
-  std::vector<urdf::LinkConstSharedPtr> path;  // tip -> root, the root excluded
-  for (urdf::LinkConstSharedPtr link = model->getLink(robot.tip_link);
-       link && link->name != robot.root_link; link = link->getParent())
-    path.push_back(link);
-  std::reverse(path.begin(), path.end());
-  KDL::Chain chain;
-  for (const urdf::LinkConstSharedPtr& link : path) {
-    // A link without <inertial> is massless, as in kdl_parser.
-    const KDL::RigidBodyInertia inertia =
-        link->inertial ? to_kdl(*link->inertial) : KDL::RigidBodyInertia::Zero();
-    chain.addSegment(KDL::Segment(link->name, to_kdl(*link->parent_joint),
-                                  to_kdl(link->parent_joint->parent_to_joint_origin_transform),
-                                  inertia));
-  }
-  return chain;
+/// The segment of every link below the root, hooked depth first (kdl_parser's construction). A
+/// link without <inertial> is massless, as in kdl_parser; the root's inertia (if any) never
+/// enters, the root being fixed.
+KDL::Tree tree_from_urdf(const urdf::ModelInterface& model) {
+  KDL::Tree tree(model.getRoot()->name);
+  const std::function<void(const urdf::LinkConstSharedPtr&)> add =
+      [&](const urdf::LinkConstSharedPtr& parent) {
+        for (const urdf::LinkSharedPtr& link : parent->child_links) {
+          const KDL::RigidBodyInertia inertia =
+              link->inertial ? to_kdl(*link->inertial) : KDL::RigidBodyInertia::Zero();
+          const KDL::Segment segment(link->name, to_kdl(*link->parent_joint),
+                                     to_kdl(link->parent_joint->parent_to_joint_origin_transform),
+                                     inertia);
+          if (!tree.addSegment(segment, parent->name))
+            throw std::runtime_error("KDL peer: cannot add segment " + link->name);
+          add(link);
+        }
+      };
+  add(model.getRoot());
+  return tree;
 }
 
 // The URDF's gravity (dyngen's): (0, 0, -9.81) m/s^2 in the root frame. KDL's solvers take the
 // gravitational acceleration itself (they accelerate the base by -g internally), so the vector
-// is passed as is, and both ChainIdSolver_RNE and ChainDynParam::JntToGravity then return the
-// torques that hold the robot against gravity, dyngen's sign.
+// is passed as is, and TreeIdSolver_RNE and ChainDynParam::JntToGravity then return the torques
+// that hold the robot against gravity, dyngen's sign.
 const KDL::Vector kGravity(0.0, 0.0, -9.81);
+
+/// dyngen's index -> KDL's: q_nr of each joint's segment in the tree, or its index along a chain.
+std::vector<int> index_by_name(const std::map<std::string, int>& kdl, const Robot& robot) {
+  std::vector<int> out;
+  for (const std::string& name : robot.joint_names) {
+    const auto found = kdl.find(name);
+    if (found == kdl.end()) throw std::runtime_error("KDL peer: no joint " + name);
+    out.push_back(found->second);
+  }
+  return out;
+}
 
 class KdlPeer final : public Peer {
  public:
   friend KdlObjects peers::load_kdl(const Robot& robot);
 
   explicit KdlPeer(const Robot& robot)
-      : chain_(chain_from_urdf(robot)),
-        n_(chain_.getNrOfJoints()),
-        fk_(chain_),
-        jac_(chain_),
-        dyn_(chain_, kGravity),
-        rne_(chain_, kGravity) {
+      : urdf_(parse(robot.urdf_path)),
+        tree_(tree_from_urdf(*urdf_)),
+        n_(tree_.getNrOfJoints()),
+        tool_(robot.tip_link),
+        fk_(tree_),
+        jac_(tree_),
+        rne_(tree_, kGravity),
+        rne_without_gravity_(tree_, KDL::Vector::Zero()) {
     if (n_ != robot.joint_names.size())
-      throw std::runtime_error("KDL peer: the chain has a different number of joints");
-    // KDL numbers the movable joints along the chain; map them to dyngen's order by name.
-    std::map<std::string, int> by_name;
-    for (const KDL::Segment& segment : chain_.segments)
-      if (segment.getJoint().getType() != KDL::Joint::Fixed) {
-        const int index = static_cast<int>(by_name.size());
-        by_name[segment.getJoint().getName()] = index;
-      }
-    for (const std::string& name : robot.joint_names) {
-      const auto found = by_name.find(name);
-      if (found == by_name.end()) throw std::runtime_error("KDL peer: no joint " + name);
-      kdl_index_.push_back(found->second);
+      throw std::runtime_error("KDL peer: the tree has a different number of joints");
+    // KDL numbers the movable joints in the order their segments were added; map them to dyngen's
+    // order by name.
+    std::map<std::string, int> q_nr;
+    for (const auto& [name, element] : tree_.getSegments()) {
+      const KDL::Joint& joint = GetTreeElementSegment(element).getJoint();
+      if (joint.getType() != KDL::Joint::Fixed)
+        q_nr[joint.getName()] = static_cast<int>(GetTreeElementQNr(element));
     }
+    tree_index_ = index_by_name(q_nr, robot);
+
+    // A serial robot: its chain, for ChainDynParam (and for bench/peer_bench).
+    KDL::Chain chain;
+    if (!tree_.getChain(robot.root_link, robot.tip_link, chain))
+      throw std::runtime_error("KDL peer: no chain to " + robot.tip_link);
+    if (chain.getNrOfJoints() == n_) {
+      chain_.emplace(chain);
+      std::map<std::string, int> along;
+      for (const KDL::Segment& segment : chain_->segments)
+        if (segment.getJoint().getType() != KDL::Joint::Fixed) {
+          const int index = static_cast<int>(along.size());
+          along[segment.getJoint().getName()] = index;
+        }
+      chain_index_ = index_by_name(along, robot);
+      dyn_.emplace(*chain_, kGravity);
+    }
+
+    // KDL's solvers know no friction: urdfdom's reading of <dynamics damping friction>.
+    damping_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n_));
+    coulomb_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n_));
+    for (std::size_t i = 0; i < n_; ++i)
+      if (const urdf::JointDynamicsSharedPtr& d = urdf_->getJoint(robot.joint_names[i])->dynamics) {
+        damping_[static_cast<Eigen::Index>(i)] = d->damping;
+        coulomb_[static_cast<Eigen::Index>(i)] = d->friction;
+      }
   }
 
   Eigen::Matrix4d forward_kinematics(const Eigen::VectorXd& q) override {
-    KDL::Frame tool;
-    check(fk_.JntToCart(to_kdl(q), tool), "JntToCart");
-    Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+    return link_pose(q, tool_);
+  }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) override { return link_jacobian(q, tool_); }
+
+  bool has_link(const std::string& link) const override {
+    return tree_.getSegments().count(link) != 0;
+  }
+
+  Eigen::Matrix4d link_pose(const Eigen::VectorXd& q, const std::string& link) override {
+    const KDL::Frame frame = pose(to_kdl(q), link);
+    Eigen::Matrix4d out = Eigen::Matrix4d::Identity();
     for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) pose(row, col) = tool.M(row, col);
-      pose(row, 3) = tool.p[row];
+      for (int col = 0; col < 3; ++col) out(row, col) = frame.M(row, col);
+      out(row, 3) = frame.p[row];
     }
-    return pose;
+    return out;
   }
 
-  // KDL's Jacobian is already dyngen's: twist rows (linear; angular), reference point the tool
-  // origin, base-frame components.
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) override {
-    KDL::Jacobian j(n_);
-    check(jac_.JntToJac(to_kdl(q), j), "JntToJac");
-    return from_kdl_columns(j.data);
+  // TreeJntToJacSolver's Jacobian is already dyngen's: twist rows (linear; angular), reference
+  // point the segment's frame origin, base-frame components; it fills only the columns of the
+  // joints on the segment's path.
+  Eigen::MatrixXd link_jacobian(const Eigen::VectorXd& q, const std::string& link) override {
+    KDL::Jacobian j(static_cast<unsigned int>(n_));
+    KDL::SetToZero(j);
+    check(jac_.JntToJac(to_kdl(q), j, link), "JntToJac");
+    Eigen::MatrixXd out(6, n_);
+    for (std::size_t i = 0; i < n_; ++i) out.col(i) = j.data.col(tree_index_[i]);
+    return out;
   }
 
+  // A chain: ChainDynParam's composite-rigid-body B. A tree: column j is the Newton-Euler torque
+  // of qdd = e_j at rest without gravity.
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) override {
-    KDL::JntSpaceInertiaMatrix b(n_);
-    check(dyn_.JntToMass(to_kdl(q), b), "JntToMass");
     Eigen::MatrixXd out(n_, n_);
-    for (std::size_t i = 0; i < n_; ++i)
-      for (std::size_t j = 0; j < n_; ++j) out(i, j) = b(kdl_index_[i], kdl_index_[j]);
+    if (dyn_) {
+      KDL::JntSpaceInertiaMatrix b(static_cast<unsigned int>(n_));
+      KDL::JntArray qc(static_cast<unsigned int>(n_));
+      for (std::size_t i = 0; i < n_; ++i) qc(chain_index_[i]) = q[static_cast<Eigen::Index>(i)];
+      check(dyn_->JntToMass(qc, b), "JntToMass");
+      for (std::size_t i = 0; i < n_; ++i)
+        for (std::size_t j = 0; j < n_; ++j) out(i, j) = b(chain_index_[i], chain_index_[j]);
+      return out;
+    }
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n_));
+    for (std::size_t j = 0; j < n_; ++j)
+      out.col(j) = rne(rne_without_gravity_, q, zero,
+                       Eigen::VectorXd::Unit(static_cast<Eigen::Index>(n_), j), {});
     return out;
   }
 
   Eigen::VectorXd gravity(const Eigen::VectorXd& q) override {
-    KDL::JntArray g(n_);
-    check(dyn_.JntToGravity(to_kdl(q), g), "JntToGravity");
-    return from_kdl(g);
+    if (dyn_) {
+      KDL::JntArray qc(static_cast<unsigned int>(n_)), g(static_cast<unsigned int>(n_));
+      for (std::size_t i = 0; i < n_; ++i) qc(chain_index_[i]) = q[static_cast<Eigen::Index>(i)];
+      check(dyn_->JntToGravity(qc, g), "JntToGravity");
+      Eigen::VectorXd out(n_);
+      for (std::size_t i = 0; i < n_; ++i) out[static_cast<Eigen::Index>(i)] = g(chain_index_[i]);
+      return out;
+    }
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n_));
+    return rne(rne_, q, zero, zero, {});
   }
 
   Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                    const Eigen::VectorXd& qdd) override {
-    KDL::JntArray tau(n_);
-    const KDL::Wrenches no_external(chain_.getNrOfSegments(), KDL::Wrench::Zero());
-    check(rne_.CartToJnt(to_kdl(q), to_kdl(qd), to_kdl(qdd), no_external, tau), "CartToJnt");
-    return from_kdl(tau);
+    return rne(rne_, q, qd, qdd, {});
+  }
+
+  // TreeIdSolver_RNE's f_ext is the wrench the environment applies *to* each segment, in the
+  // segment's frame about its origin (the solver subtracts it from the segment's force): the
+  // robot's wrench h at the link's frame, world axes, is -R^T h there.
+  Eigen::VectorXd inverse_dynamics_with_wrenches(const Eigen::VectorXd& q,
+                                                 const Eigen::VectorXd& qd,
+                                                 const Eigen::VectorXd& qdd,
+                                                 const std::vector<LinkWrench>& wrenches) override {
+    KDL::WrenchMap external;
+    for (const auto& [link, h] : wrenches) {
+      const KDL::Rotation world_from_link = pose(to_kdl(q), link).M;
+      const KDL::Wrench in_world(KDL::Vector(h[0], h[1], h[2]), KDL::Vector(h[3], h[4], h[5]));
+      KDL::Wrench& on_link = external.emplace(link, KDL::Wrench::Zero()).first->second;
+      on_link = on_link - world_from_link.Inverse(in_world);
+    }
+    return rne(rne_, q, qd, qdd, external);
+  }
+
+  Eigen::VectorXd friction(const Eigen::VectorXd& qd) override {
+    return viscous_and_coulomb(damping_, coulomb_, qd);
   }
 
  private:
+  static urdf::ModelInterfaceSharedPtr parse(const std::string& path) {
+    urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
+    if (!model) throw std::runtime_error("urdfdom could not parse " + path);
+    return model;
+  }
+
   static void check(int status, const char* what) {
     if (status < 0)
       throw std::runtime_error(std::string("KDL ") + what + " failed with " +
                                std::to_string(status));
   }
 
-  KDL::JntArray to_kdl(const Eigen::VectorXd& v) const {
-    KDL::JntArray out(n_);
-    for (std::size_t i = 0; i < n_; ++i) out(kdl_index_[i]) = v[i];
-    return out;
+  KDL::Frame pose(const KDL::JntArray& q, const std::string& link) {
+    KDL::Frame frame;
+    check(fk_.JntToCart(q, frame, link), "JntToCart");
+    return frame;
   }
 
-  Eigen::VectorXd from_kdl(const KDL::JntArray& v) const {
+  Eigen::VectorXd rne(KDL::TreeIdSolver_RNE& solver, const Eigen::VectorXd& q,
+                      const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                      const KDL::WrenchMap& external) {
+    KDL::JntArray tau(static_cast<unsigned int>(n_));
+    check(solver.CartToJnt(to_kdl(q), to_kdl(qd), to_kdl(qdd), external, tau), "CartToJnt");
     Eigen::VectorXd out(n_);
-    for (std::size_t i = 0; i < n_; ++i) out[i] = v(kdl_index_[i]);
+    for (std::size_t i = 0; i < n_; ++i) out[static_cast<Eigen::Index>(i)] = tau(tree_index_[i]);
     return out;
   }
 
-  Eigen::MatrixXd from_kdl_columns(const Eigen::MatrixXd& m) const {
-    Eigen::MatrixXd out(m.rows(), n_);
-    for (std::size_t i = 0; i < n_; ++i) out.col(i) = m.col(kdl_index_[i]);
+  KDL::JntArray to_kdl(const Eigen::VectorXd& v) const {
+    KDL::JntArray out(static_cast<unsigned int>(n_));
+    for (std::size_t i = 0; i < n_; ++i) out(tree_index_[i]) = v[static_cast<Eigen::Index>(i)];
     return out;
   }
 
-  KDL::Chain chain_;
+  urdf::ModelInterfaceSharedPtr urdf_;
+  KDL::Tree tree_;
   std::size_t n_;
-  std::vector<int> kdl_index_;  // kdl_index_[i]: KDL's index of dyngen's joint i
-  KDL::ChainFkSolverPos_recursive fk_;
-  KDL::ChainJntToJacSolver jac_;
-  KDL::ChainDynParam dyn_;
-  KDL::ChainIdSolver_RNE rne_;
+  std::string tool_;
+  std::vector<int> tree_index_;      // tree_index_[i]: KDL's q_nr of dyngen's joint i
+  std::optional<KDL::Chain> chain_;  // the root -> tip chain, when it holds every joint
+  std::vector<int> chain_index_;     // chain_index_[i]: the chain's index of dyngen's joint i
+  KDL::TreeFkSolverPos_recursive fk_;
+  KDL::TreeJntToJacSolver jac_;
+  KDL::TreeIdSolver_RNE rne_, rne_without_gravity_;
+  std::optional<KDL::ChainDynParam> dyn_;  // on chain_, which it keeps a reference to
+  Eigen::VectorXd damping_, coulomb_;      // urdfdom's, dyngen's order
 };
 
 }  // namespace
@@ -199,8 +305,12 @@ std::unique_ptr<Peer> make_kdl_peer(const Robot& robot) { return std::make_uniqu
 KdlObjects load_kdl(const Robot& robot) {
   auto peer = std::make_unique<KdlPeer>(robot);
   KdlObjects out;
-  out.chain = &peer->chain_;
-  out.kdl_index = peer->kdl_index_;
+  out.tree = &peer->tree_;
+  out.tree_index = peer->tree_index_;
+  if (peer->chain_) {
+    out.chain = &*peer->chain_;
+    out.kdl_index = peer->chain_index_;
+  }
   out.owner = std::move(peer);
   return out;
 }

@@ -111,13 +111,14 @@ struct MujocoInput {
 
 /// MuJoCo's URDF importer fuses every link reached through a fixed joint into its parent by
 /// default (compiler fusestatic="true"), and with it the tool frames panda_hand_tcp, ee_link and
-/// iiwa_link_ee; <mujoco><compiler fusestatic="false"/> keeps them as bodies (welded, no dof),
-/// so the tool pose and Jacobian come from the tool body itself. The dynamics do not change
-/// either way. The file itself is left untouched: the patched text goes to MuJoCo through its
-/// virtual file system.
+/// iiwa_link_ee and link frames such as yumi's gripper_r_base; <mujoco><compiler
+/// fusestatic="false"/> keeps them as bodies (welded, no dof), so every URDF link has its body
+/// and the tool pose and Jacobian come from the tool body itself. The dynamics do not change
+/// either way. The file itself is left untouched: the patched text (without its shapes, see
+/// urdf_without_geometry) goes to MuJoCo through its virtual file system.
 MujocoInput mujoco_urdf(const Robot& robot) {
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(robot.urdf_path.c_str()) != tinyxml2::XML_SUCCESS)
+  if (doc.Parse(urdf_without_geometry(robot.urdf_path).c_str()) != tinyxml2::XML_SUCCESS)
     throw std::runtime_error("MuJoCo peer: cannot read " + robot.urdf_path);
   tinyxml2::XMLElement* root = doc.FirstChildElement("robot");
   if (!root) throw std::runtime_error("MuJoCo peer: no <robot> in " + robot.urdf_path);
@@ -184,18 +185,11 @@ class MujocoPeer final : public Peer {
       if (body > 0) set_principal_inertia(m, body, inertia);  // body 0, the world, never moves
     }
 
-    // MuJoCo's URDF importer reads <dynamics damping friction> into dof_damping and
-    // dof_frictionloss and has its own armature (rotor inertia added to the diagonal of M);
-    // dyngen's URDFs have none of these, so zero them whatever the importer's defaults.
-    for (int i = 0; i < m->nv; ++i)
-      m->dof_armature[i] = m->dof_damping[i] = m->dof_frictionloss[i] = 0.0;
-    for (int j = 0; j < m->njnt; ++j) m->jnt_stiffness[j] = 0.0;
-    m->opt.gravity[0] = 0.0;
-    m->opt.gravity[1] = 0.0;
-    m->opt.gravity[2] = -9.81;
-
     if (m->nv != static_cast<int>(robot.joint_names.size()))
       throw std::runtime_error("MuJoCo peer: the model has a different number of dofs");
+    // MuJoCo (2.2) ignores <mimic>: every joint is a dof of its own, none coupled by an equality
+    // constraint (none of which would enter mj_rne anyway).
+    if (m->neq != 0) throw std::runtime_error("MuJoCo peer: the model has equality constraints");
     // MuJoCo numbers dofs in body-tree order; map them to dyngen's order by name.
     for (const std::string& name : robot.joint_names) {
       const int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
@@ -203,39 +197,40 @@ class MujocoPeer final : public Peer {
       qpos_index_.push_back(m->jnt_qposadr[joint]);
       dof_index_.push_back(m->jnt_dofadr[joint]);
     }
-    // The URDF root link is MuJoCo's world body (a link named "world", as iiwa14's) or a body
-    // welded to it at the origin, so world coordinates are dyngen's base frame.
-    tool_ = mj_name2id(m, mjOBJ_BODY, robot.tip_link.c_str());
-    if (tool_ < 0) throw std::runtime_error("MuJoCo peer: no body " + robot.tip_link);
-  }
 
-  Eigen::Matrix4d forward_kinematics(const Eigen::VectorXd& q) override {
-    set_state(q);
-    mj_kinematics(model_.get(), data_.get());
-    Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
-    for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) pose(row, col) = data_->xmat[9 * tool_ + 3 * row + col];
-      pose(row, 3) = data_->xpos[3 * tool_ + row];
+    // MuJoCo's URDF importer reads <dynamics damping friction> into dof_damping and
+    // dof_frictionloss (kept for friction()) and has its own armature (rotor inertia added to the
+    // diagonal of M); the rigid-body quantities exclude them all, so zero them whatever the
+    // importer's defaults.
+    damping_.resize(m->nv);
+    coulomb_.resize(m->nv);
+    for (int i = 0; i < m->nv; ++i) {
+      damping_[i] = m->dof_damping[dof_index_[static_cast<size_t>(i)]];
+      coulomb_[i] = m->dof_frictionloss[dof_index_[static_cast<size_t>(i)]];
     }
-    return pose;
+    for (int i = 0; i < m->nv; ++i)
+      m->dof_armature[i] = m->dof_damping[i] = m->dof_frictionloss[i] = 0.0;
+    for (int j = 0; j < m->njnt; ++j) m->jnt_stiffness[j] = 0.0;
+    m->opt.gravity[0] = 0.0;
+    m->opt.gravity[1] = 0.0;
+    m->opt.gravity[2] = -9.81;
+
+    // The URDF root link is MuJoCo's world body (a link named "world", as iiwa14's and yumi's) or
+    // a body welded to it at the origin, so world coordinates are dyngen's base frame.
+    tool_ = body(robot.tip_link);
   }
 
-  // mj_jacBody: the Jacobian of the tool body's frame origin (xpos), linear (jacp) and angular
-  // (jacr) parts as separate 3 x nv world-frame blocks; stacked linear first as dyngen's.
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) override {
-    set_state(q);
-    mj_kinematics(model_.get(), data_.get());
-    mj_comPos(model_.get(), data_.get());  // mj_jac works from cdof and subtree_com
-    const int nv = model_->nv;
-    std::vector<mjtNum> jacp(3 * nv), jacr(3 * nv);
-    mj_jacBody(model_.get(), data_.get(), jacp.data(), jacr.data(), tool_);
-    Eigen::MatrixXd j(6, nv);
-    for (int i = 0; i < nv; ++i)
-      for (int row = 0; row < 3; ++row) {
-        j(row, i) = jacp[row * nv + dof_index_[i]];
-        j(row + 3, i) = jacr[row * nv + dof_index_[i]];
-      }
-    return j;
+  Eigen::Matrix4d forward_kinematics(const Eigen::VectorXd& q) override { return pose(q, tool_); }
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) override { return body_jacobian(q, tool_); }
+
+  bool has_link(const std::string& link) const override {
+    return mj_name2id(model_.get(), mjOBJ_BODY, link.c_str()) >= 0;
+  }
+  Eigen::Matrix4d link_pose(const Eigen::VectorXd& q, const std::string& link) override {
+    return pose(q, body(link));
+  }
+  Eigen::MatrixXd link_jacobian(const Eigen::VectorXd& q, const std::string& link) override {
+    return body_jacobian(q, body(link));
   }
 
   Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) override {
@@ -255,14 +250,28 @@ class MujocoPeer final : public Peer {
   // MuJoCo's bias force at rest is gravity alone, with dyngen's sign (qfrc_bias is the force
   // the actuators must supply: M qacc + qfrc_bias = qfrc_applied).
   Eigen::VectorXd gravity(const Eigen::VectorXd& q) override {
-    return rne(q, Eigen::VectorXd::Zero(q.size()), Eigen::VectorXd::Zero(q.size()), false);
+    return rne(q, Eigen::VectorXd::Zero(q.size()), Eigen::VectorXd::Zero(q.size()), false, {});
   }
 
   // mj_rne with flg_acc = 1 is M qacc + C qvel + gravity, the smooth inverse dynamics without
   // mj_inverse's constraint, passive and armature terms.
   Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                    const Eigen::VectorXd& qdd) override {
-    return rne(q, qd, qdd, true);
+    return rne(q, qd, qdd, true, {});
+  }
+
+  // mj_rne takes no Cartesian forces (xfrc_applied enters only mj_fwdAcceleration); mj_applyFT
+  // turns each wrench, applied at the body's frame origin, into MuJoCo's generalized force
+  // J_p^T f + J_r^T mu, which the actuators must supply on top.
+  Eigen::VectorXd inverse_dynamics_with_wrenches(const Eigen::VectorXd& q,
+                                                 const Eigen::VectorXd& qd,
+                                                 const Eigen::VectorXd& qdd,
+                                                 const std::vector<LinkWrench>& wrenches) override {
+    return rne(q, qd, qdd, true, wrenches);
+  }
+
+  Eigen::VectorXd friction(const Eigen::VectorXd& qd) override {
+    return viscous_and_coulomb(damping_, coulomb_, qd);
   }
 
  private:
@@ -273,12 +282,48 @@ class MujocoPeer final : public Peer {
     void operator()(mjData* d) const { mj_deleteData(d); }
   };
 
+  int body(const std::string& link) const {
+    const int id = mj_name2id(model_.get(), mjOBJ_BODY, link.c_str());
+    if (id < 0) throw std::runtime_error("MuJoCo peer: no body " + link);
+    return id;
+  }
+
   void set_state(const Eigen::VectorXd& q) {
     for (std::size_t i = 0; i < qpos_index_.size(); ++i) data_->qpos[qpos_index_[i]] = q[i];
   }
 
+  Eigen::Matrix4d pose(const Eigen::VectorXd& q, int body) {
+    set_state(q);
+    mj_kinematics(model_.get(), data_.get());
+    Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) pose(row, col) = data_->xmat[9 * body + 3 * row + col];
+      pose(row, 3) = data_->xpos[3 * body + row];
+    }
+    return pose;
+  }
+
+  // mj_jacBody: the Jacobian of the body's frame origin (xpos), linear (jacp) and angular (jacr)
+  // parts as separate 3 x nv world-frame blocks; stacked linear first as dyngen's.
+  Eigen::MatrixXd body_jacobian(const Eigen::VectorXd& q, int body) {
+    set_state(q);
+    mj_kinematics(model_.get(), data_.get());
+    mj_comPos(model_.get(), data_.get());  // mj_jac works from cdof and subtree_com
+    const int nv = model_->nv;
+    std::vector<mjtNum> jacp(3 * nv), jacr(3 * nv);
+    mj_jacBody(model_.get(), data_.get(), jacp.data(), jacr.data(), body);
+    Eigen::MatrixXd j(6, nv);
+    for (int i = 0; i < nv; ++i)
+      for (int row = 0; row < 3; ++row) {
+        j(row, i) = jacp[row * nv + dof_index_[i]];
+        j(row + 3, i) = jacr[row * nv + dof_index_[i]];
+      }
+    return j;
+  }
+
   Eigen::VectorXd rne(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                      const Eigen::VectorXd& qdd, bool with_acceleration) {
+                      const Eigen::VectorXd& qdd, bool with_acceleration,
+                      const std::vector<LinkWrench>& wrenches) {
     set_state(q);
     for (std::size_t i = 0; i < dof_index_.size(); ++i) {
       data_->qvel[dof_index_[i]] = qd[i];
@@ -290,6 +335,15 @@ class MujocoPeer final : public Peer {
     const int nv = model_->nv;
     std::vector<mjtNum> tau(nv);
     mj_rne(model_.get(), data_.get(), with_acceleration ? 1 : 0, tau.data());
+    for (const auto& [link, wrench] : wrenches) {
+      const int id = body(link);
+      mjtNum force[3], torque[3];
+      for (int k = 0; k < 3; ++k) {
+        force[k] = wrench[k];
+        torque[k] = wrench[k + 3];
+      }
+      mj_applyFT(model_.get(), data_.get(), force, torque, data_->xpos + 3 * id, id, tau.data());
+    }
     Eigen::VectorXd out(nv);
     for (int i = 0; i < nv; ++i) out[i] = tau[dof_index_[i]];
     return out;
@@ -298,6 +352,7 @@ class MujocoPeer final : public Peer {
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;
   std::vector<int> qpos_index_, dof_index_;  // MuJoCo's addresses of dyngen's joint i
+  Eigen::VectorXd damping_, coulomb_;        // as the importer read them, dyngen's order
   int tool_ = -1;
 };
 

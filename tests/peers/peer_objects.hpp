@@ -9,6 +9,7 @@
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 #include <kdl/chain.hpp>
+#include <kdl/tree.hpp>
 #include <memory>
 #include <vector>
 
@@ -16,8 +17,9 @@
 
 namespace peers {
 
-/// The peer's mjModel (URDF patched, inertias re-diagonalized, armature, damping, friction and
-/// stiffness zeroed, gravity (0, 0, -9.81)). `owner` keeps it alive; make your own mjData.
+/// The peer's mjModel (URDF patched and without shapes, inertias re-diagonalized, armature,
+/// damping, friction and stiffness zeroed, gravity (0, 0, -9.81)). `owner` keeps it alive; make
+/// your own mjData.
 struct MujocoObjects {
   std::unique_ptr<Peer> owner;
   const mjModel* model = nullptr;
@@ -25,8 +27,8 @@ struct MujocoObjects {
   int tool = -1;                           ///< body id of dyngen's tool frame
 };
 
-/// The peer's Skeleton (welded root, massless links massless, no damping, springs or friction,
-/// gravity (0, 0, -9.81)).
+/// The peer's Skeleton (welded root, massless links massless, every joint a FORCE joint, no
+/// damping, springs or friction, gravity (0, 0, -9.81)).
 struct DartObjects {
   std::unique_ptr<Peer> owner;
   dart::dynamics::SkeletonPtr skeleton;
@@ -34,12 +36,15 @@ struct DartObjects {
   dart::dynamics::BodyNode* tool = nullptr;
 };
 
-/// The peer's Chain (kdl_parser's construction, inertias in link frames, no joint inertia).
-/// KDL's solvers keep a reference to it: `owner` must outlive them.
+/// The peer's Tree (kdl_parser's construction, inertias in link frames, no joint inertia) and,
+/// for a serial robot, its root -> tip Chain. KDL's solvers keep a reference to them: `owner`
+/// must outlive them.
 struct KdlObjects {
   std::unique_ptr<Peer> owner;
-  const KDL::Chain* chain = nullptr;
-  std::vector<int> kdl_index;  ///< KDL's index of dyngen's joint i
+  const KDL::Tree* tree = nullptr;
+  std::vector<int> tree_index;        ///< the tree's q_nr of dyngen's joint i
+  const KDL::Chain* chain = nullptr;  ///< null when the tree branches
+  std::vector<int> kdl_index;         ///< the chain's index of dyngen's joint i (empty without one)
 };
 
 /// The gravitational acceleration KDL's solvers get in tests/peers (the URDF's, dyngen's).

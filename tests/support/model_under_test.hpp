@@ -6,7 +6,10 @@
 // Every function is the generated one for T = double (T = float where named), with the header's
 // array layouts: matrices row-major, the 4x4 pose homogeneous, J 6 x n with the linear rows first.
 // A function the header does not have (a variant without --symbolic-params, --christoffel or
-// --eigen) is a null pointer, and the checks of it are not registered.
+// --eigen, a robot without named frames, a variant whose --functions leaves it out) is a null
+// pointer, and the checks of it are not registered. Every variant has at least the functions of
+// the runtime's model interface (dyngen/model.hpp: kinematics, B, g, friction, the inverse
+// dynamics, C qd, h and the energies), which ModelStruct needs.
 #pragma once
 
 namespace dyngen_test {
@@ -15,6 +18,8 @@ using ConfigurationFunction = void (*)(const double* q, double* out);
 using StateFunction = void (*)(const double* q, const double* qd, double* out);
 using MotionFunction = void (*)(const double* q, const double* qd, const double* qdd, double* out);
 using FusedFunction = void (*)(const double* q, const double* qd, double* B, double* h);
+using WrenchFunction = void (*)(const double* q, const double* qd, const double* qdd,
+                                const double* wrenches, double* tau);
 
 /// The overloads of --symbolic-params, which take the parameter vector (kNumParams) first.
 struct WithParameters {
@@ -71,9 +76,18 @@ struct ModelUnderTest {
   const double* effort_limit;
   int num_standard_params;  ///< the regressor's columns
   int num_params;           ///< kParams' entries (marked lengths follow with --symbolic-params)
-  int num_base_params;
-  const double* params;  ///< kParams
-  const char* const* base_param_names;
+  int num_base_params;      ///< 0 without the base-parameter functions
+  const double* params;     ///< kParams
+  const char* const* base_param_names;  ///< null without the base-parameter functions
+  /// kParent[i]: the joint whose link carries joint i (< i), or -1 for the base; i - 1 for a
+  /// serial chain.
+  const int* parent;
+
+  // The named frames of the frame_* functions (kNumFrames, kFrameNames, kFrameLink): 0 and null
+  // when the header has none.
+  int num_frames;
+  const char* const* frame_names;
+  const int* frame_link;  ///< the joint whose link carries frame f, or -1 for the base
 
   // What dyngen generated the header from, for the runtime's reference chain.
   const char* robot_file;
@@ -88,10 +102,18 @@ struct ModelUnderTest {
   void (*base_parameters)(const double* standard, double* base);
   double (*kinetic_energy)(const double* q, const double* qd);
   double (*potential_energy)(const double* q);
-  /// inverse_dynamics for T = float.
+  /// inverse_dynamics for T = float; null for a variant instantiated for double only.
   void (*inverse_dynamics_float)(const float* q, const float* qd, const float* qdd, float* tau);
   /// --christoffel: Gamma[(i * n + j) * n + k] = c_ijk; null without.
   ConfigurationFunction christoffel_symbols;
+
+  // The frame functions (null without frames): poses[16 f + 4 r + c] world poses; J (6 kNumFrames
+  // x n, row-major) world-aligned, or in each frame's own axes (local); Jdot qd (6 kNumFrames,
+  // world-aligned); tau + sum_f J_f^T h_f with wrenches[6 f ...] the wrench the robot exerts at
+  // frame f (force, then moment about its origin, world axes).
+  ConfigurationFunction frame_poses, frame_jacobians, frame_jacobians_local;
+  StateFunction frame_jacobians_dot_qd;
+  WrenchFunction inverse_dynamics_with_wrenches;
 
   ModelStruct model_struct;
   const WithParameters* with_parameters;  ///< null without --symbolic-params
