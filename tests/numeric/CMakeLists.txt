@@ -52,7 +52,12 @@ function(dyngen_numeric_tests robot robot_file variant)
     set(flags --overlay ${overlay})
     set(defines DYNGEN_OVERLAY_FILE="${overlay}")
   endif()
-  # _urdf: the same suite on the URDFs in robots/urdf/ (read by dyngen's URDF importer).
+  # _urdf: the same suite on the URDFs in robots/urdf/ (read by dyngen's URDF importer). Their
+  # links' frame functions (every link is a named frame) are left out: a third of each header's
+  # compile time, and the frame checks run on the trees and on dual_arm_torso.yaml.
+  if(variant STREQUAL "_urdf" OR variant STREQUAL "_overlay")
+    list(APPEND flags --frames none)
+  endif()
   string(REPLACE ";" " " variant_text "${flags}")
   if(variant_text)
     set(variant_text "(${variant_text}) ")
