@@ -1,5 +1,6 @@
 # peer_bench: dyngen's generated code against its runtime Newton-Euler, Orocos KDL, DART and
-# MuJoCo on the URDF robots (see peer_bench.cpp; bench/run_peer_bench.sh runs it). Excluded from
+# MuJoCo on the URDF robots and the kinematic trees of robots/urdf/trees/ (see peer_bench.cpp;
+# bench/run_peer_bench.sh runs it). Excluded from
 # the default build (the top-level CMakeLists.txt adds this directory EXCLUDE_FROM_ALL) and not a
 # CTest test: `ninja peer_bench peer_bench_callgrind` builds it.
 #
@@ -42,6 +43,25 @@ foreach(robot IN LISTS DYNGEN_BENCH_ROBOTS)
     VERBATIM)
 endforeach()
 
+# The kinematic trees of robots/urdf/trees/ (issue 16), read whole, with the functions
+# tree_kernels.cpp times and the one named frame (a URDF link) whose pose and Jacobian it times:
+# frame_poses and frame_jacobians then compute that frame alone, as each peer's call does.
+# --name: panda_with_fingers.urdf's <robot name="panda"> would clash with the serial panda.
+set(DYNGEN_BENCH_TREES yumi panda_with_fingers)
+set(DYNGEN_BENCH_TREE_FRAME_yumi yumi_link_7_r)
+set(DYNGEN_BENCH_TREE_FRAME_panda_with_fingers panda_hand)
+set(DYNGEN_BENCH_TREE_FUNCTIONS inverse_dynamics,mass_matrix,gravity,frame_poses,frame_jacobians)
+foreach(robot IN LISTS DYNGEN_BENCH_TREES)
+  set(urdf ${PROJECT_SOURCE_DIR}/robots/urdf/trees/${robot}.urdf)
+  add_custom_command(
+    OUTPUT ${DYNGEN_BENCH_GENERATED}/${robot}.hpp
+    COMMAND $<TARGET_FILE:dyngen> ${urdf} -o ${DYNGEN_BENCH_GENERATED} --quiet --name ${robot}
+            --functions ${DYNGEN_BENCH_TREE_FUNCTIONS} --frames ${DYNGEN_BENCH_TREE_FRAME_${robot}}
+    DEPENDS dyngen ${urdf} ${DYNGEN_BENCH_TEMPLATE_FILES}
+    COMMENT "dyngen: generating ${robot}.hpp (tree) for the peer benchmark"
+    VERBATIM)
+endforeach()
+
 # One executable per instruction set: `peer_bench` is timed, compiled for this machine;
 # `peer_bench_callgrind` is the same code without AVX-512, which valgrind cannot execute, for the
 # instruction counts. Both -O3 (CMake's Release) plus the given flags, for the generated code, the
@@ -55,15 +75,22 @@ function(dyngen_add_peer_bench target)
   set(flags ${ARGN})
   set(definitions EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
   set(objects)
-  foreach(robot IN LISTS DYNGEN_BENCH_ROBOTS)
+  foreach(robot IN LISTS DYNGEN_BENCH_ROBOTS DYNGEN_BENCH_TREES)
     set(lib ${target}_${robot})
-    add_library(${lib} OBJECT generated_kernels.cpp ${DYNGEN_BENCH_GENERATED}/${robot}.hpp)
+    if(robot IN_LIST DYNGEN_BENCH_TREES)
+      set(kernels tree_kernels.cpp)
+      set(urdf ${PROJECT_SOURCE_DIR}/robots/urdf/trees/${robot}.urdf)
+    else()
+      set(kernels generated_kernels.cpp)
+      set(urdf ${PROJECT_SOURCE_DIR}/robots/urdf/${robot}.urdf)
+    endif()
+    add_library(${lib} OBJECT ${kernels} ${DYNGEN_BENCH_GENERATED}/${robot}.hpp)
     target_include_directories(${lib} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_include_directories(${lib} SYSTEM PRIVATE ${DYNGEN_BENCH_GENERATED})
     target_compile_definitions(${lib} PRIVATE
       DYNGEN_MODEL_HEADER="${robot}.hpp"
       DYNGEN_MODEL_NAMESPACE=${robot}
-      DYNGEN_URDF_FILE="${PROJECT_SOURCE_DIR}/robots/urdf/${robot}.urdf"
+      DYNGEN_URDF_FILE="${urdf}"
       ${definitions})
     target_compile_options(${lib} PRIVATE ${flags})
     target_link_libraries(${lib} PRIVATE Eigen3::Eigen benchmark::benchmark dyngen_warnings)

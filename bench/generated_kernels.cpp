@@ -35,8 +35,9 @@ using bench::States;
 constexpr int kDof = model::kDof;
 constexpr int kParams = model::kNumStandardParams;
 
-const double* const kIn = nullptr;
-double* const kOut = nullptr;
+// Only named in unevaluated decltype operands (hence maybe_unused: clang warns otherwise).
+[[maybe_unused]] const double* const kIn = nullptr;
+[[maybe_unused]] double* const kOut = nullptr;
 constexpr bool kHasCoriolisVector =
     !std::is_same_v<decltype(model::coriolis_vector(kIn, kIn, kOut)), model::NotGenerated>;
 constexpr bool kHasNonlinearEffects =
@@ -176,7 +177,8 @@ std::vector<Kernel> generated_kernels(std::shared_ptr<const States> st) {
        std::vector<std::string>(model::kJointNames, model::kJointNames + kDof),
        std::vector<double>(model::kPositionLower, model::kPositionLower + kDof),
        std::vector<double>(model::kPositionUpper, model::kPositionUpper + kDof),
-       std::vector<double>(model::kParams, model::kParams + model::kNumParams), generated_kernels});
+       std::vector<double>(model::kParams, model::kParams + model::kNumParams), generated_kernels,
+       /*frame=*/""});
   return true;
 }();
 

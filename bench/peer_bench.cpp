@@ -1,9 +1,12 @@
 // dyngen's generated code against dyngen's runtime Newton-Euler, Orocos KDL, DART and MuJoCo, on
-// the four URDF robots: time per call at random states (Google Benchmark), after checking that
-// every implementation agrees with dyngen. See bench/run_peer_bench.sh, which runs it all.
+// the four serial URDF robots and the two kinematic trees of robots/urdf/trees/ (tree_kernels.cpp:
+// inverse dynamics, mass matrix, gravity and one named frame's pose and Jacobian): time per call
+// at random states (Google Benchmark), after checking that every implementation agrees with
+// dyngen. See bench/run_peer_bench.sh, which runs it all.
 //
 //   peer_bench [--check-only] [Google Benchmark flags]
-//   peer_bench --callgrind IMPL ROBOT QUANTITY CALLS     (each of the first three may be "all")
+//   peer_bench --callgrind IMPL ROBOT QUANTITY CALLS     (each of the first three "all", a name
+//                                                        or a comma-separated list of names)
 //
 // The callgrind mode is for `valgrind --tool=callgrind --instr-atstart=no`: after the setup and
 // the agreement check it switches instrumentation on and, for every selected kernel, warms it up,
@@ -149,8 +152,16 @@ bool check_agreement(const std::vector<Robot>& robots) {
 
 int run_callgrind(const std::vector<Robot>& robots, const std::string& impl,
                   const std::string& robot_name, const std::string& quantity, long calls) {
+  // "all", one name, or a comma-separated list of names.
   const auto matches = [](const std::string& pattern, const std::string& s) {
-    return pattern == "all" || pattern == s;
+    if (pattern == "all") return true;
+    std::size_t begin = 0;
+    while (begin <= pattern.size()) {
+      const std::size_t end = std::min(pattern.find(',', begin), pattern.size());
+      if (pattern.compare(begin, end - begin, s) == 0) return true;
+      begin = end + 1;
+    }
+    return false;
   };
   const long sweeps = std::max(1L, (calls + kStates - 1) / kStates);
   int selected = 0;
@@ -200,6 +211,10 @@ int run(int argc, char** argv) {
       benchmark::RegisterBenchmark(name_of(k).c_str(), [&k](benchmark::State& state) {
         while (state.KeepRunningBatch(kStates)) k.sweep();
       });
+  // The named frame of each tree's frame_pose and frame_jacobian, for peer_report.py.
+  for (const Robot& robot : robots)
+    if (robot.entry->is_tree())
+      benchmark::AddCustomContext("frame_" + robot.entry->name, robot.entry->frame);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

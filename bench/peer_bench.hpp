@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -44,7 +45,9 @@ inline void escape(const void* output) {
 }
 
 /// A kernel from a per-state call and a reader of its result. The call is a template argument,
-/// so sweep's loop inlines it: no indirect call per state, only one per sweep.
+/// so sweep's loop inlines it: no indirect call per state, only one per sweep. The reader takes
+/// no argument, or the state s when the conversion to dyngen's quantity needs the state (a peer
+/// whose timed torque lacks the URDF's joint damping adds it there, outside the timed code).
 template <class Call, class Read>
 Kernel make_kernel(std::string robot, std::string quantity, std::string impl,
                    std::shared_ptr<const States> states, Call call, Read read) {
@@ -54,7 +57,10 @@ Kernel make_kernel(std::string robot, std::string quantity, std::string impl,
   };
   k.value = [call, read](int s) mutable {
     call(s);
-    return Eigen::MatrixXd(read());
+    if constexpr (std::is_invocable_v<Read&, int>)
+      return Eigen::MatrixXd(read(s));
+    else
+      return Eigen::MatrixXd(read());
   };
   return k;
 }
@@ -67,6 +73,13 @@ struct RobotEntry {
   std::vector<double> position_lower, position_upper;
   std::vector<double> standard_params;  ///< kParams: Y(q, qd, qdd) * these = inverse dynamics
   std::function<std::vector<Kernel>(std::shared_ptr<const States>)> generated_kernels;
+  /// Empty for a serial robot (the quantities of generated_kernels.cpp, the tool frame's pose and
+  /// Jacobian). For a kinematic tree (tree_kernels.cpp): the named frame (a URDF link) whose pose
+  /// and Jacobian are timed as frame_pose and frame_jacobian, next to the tree's
+  /// inverse_dynamics, mass_matrix and gravity; the peers then time these five only.
+  std::string frame;
+
+  bool is_tree() const { return !frame.empty(); }
 };
 
 /// Every robot, filled before main by the per-robot translation units.

@@ -13,8 +13,13 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
+#include <kdl/tree.hpp>
+#include <kdl/treefksolverpos_recursive.hpp>
+#include <kdl/treeidsolver_recursive_newton_euler.hpp>
+#include <kdl/treejnttojacsolver.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -64,6 +69,33 @@ Eigen::MatrixXd side_by_side(const Eigen::MatrixXd& b, const Eigen::MatrixXd& h)
   return out;
 }
 
+/// Which quantities a robot's kernels time. A serial robot: every quantity but the frame ones
+/// (its tool's pose and Jacobian are forward_kinematics and jacobian). A tree: the five of
+/// tree_kernels.cpp, the named frame's pose and Jacobian standing for the tool's.
+bool wanted(const RobotEntry& robot, const std::string& quantity) {
+  const bool frame_quantity = quantity == "frame_pose" || quantity == "frame_jacobian";
+  if (!robot.is_tree()) return !frame_quantity;
+  return frame_quantity || quantity == "inverse_dynamics" || quantity == "mass_matrix" ||
+         quantity == "gravity";
+}
+
+/// The names the pose and Jacobian kernels go by: the tool's for a serial robot, the named
+/// frame's for a tree.
+const char* pose_quantity(const RobotEntry& robot) {
+  return robot.is_tree() ? "frame_pose" : "forward_kinematics";
+}
+const char* jacobian_quantity(const RobotEntry& robot) {
+  return robot.is_tree() ? "frame_jacobian" : "jacobian";
+}
+
+/// The joint friction the library read from the URDF (<dynamics damping friction>, dyngen's
+/// order) at state s: dyngen's inverse dynamics includes it, the libraries' rigid-body solvers
+/// do not, so their torque gets it added for the agreement check only (the timed code is the
+/// library's solver alone). Zero for the serial URDFs, which have none.
+Eigen::VectorXd peer_friction(peers::Peer& peer, const States& st, int s) {
+  return peer.friction(Eigen::Map<const Eigen::VectorXd>(st.qd_at(s), st.dof));
+}
+
 }  // namespace
 
 // ---- dyngen's runtime: the numeric reference the generated code is tested against. Its API
@@ -77,7 +109,8 @@ std::vector<Kernel> runtime_kernels(const RobotEntry& robot, std::shared_ptr<con
   using Vec = Eigen::Map<const Eigen::VectorXd>;
   std::vector<Kernel> out;
   const auto add = [&](const char* quantity, auto call, auto read) {
-    out.push_back(make_kernel(robot.name, quantity, "runtime_NE", st, call, read));
+    if (wanted(robot, quantity))
+      out.push_back(make_kernel(robot.name, quantity, "runtime_NE", st, call, read));
   };
   {
     auto tau = std::make_shared<Eigen::VectorXd>();
@@ -170,6 +203,29 @@ std::vector<Kernel> runtime_kernels(const RobotEntry& robot, std::shared_ptr<con
         },
         [pose] { return pose->matrix(); });
   }
+  if (robot.is_tree()) {
+    // The named frame, by its index in Chain::frames (every URDF link is one).
+    int frame = -1;
+    for (std::size_t f = 0; f < chain->frames.size(); ++f)
+      if (chain->frames[f].name == robot.frame) frame = static_cast<int>(f);
+    if (frame < 0) throw std::runtime_error("runtime: no frame " + robot.frame);
+    auto pose = std::make_shared<Eigen::Isometry3d>();
+    add(
+        "frame_pose",
+        [=](int s) {
+          *pose = dyngen::frame_pose(*chain, Vec(st->q_at(s), n), frame);
+          escape(pose->data());
+        },
+        [pose] { return pose->matrix(); });
+    auto j = std::make_shared<Eigen::Matrix<double, 6, Eigen::Dynamic>>();
+    add(
+        "frame_jacobian",
+        [=](int s) {
+          *j = dyngen::frame_jacobian(*chain, Vec(st->q_at(s), n), frame);
+          escape(j->data());
+        },
+        [j] { return *j; });
+  }
   return out;
 }
 
@@ -183,8 +239,12 @@ void kdl_check(int status, const char* what) {
 
 }  // namespace
 
+std::vector<Kernel> kdl_tree_kernels(const RobotEntry& robot, std::shared_ptr<const States> st);
+
 std::vector<Kernel> kdl_kernels(const RobotEntry& robot, std::shared_ptr<const States> st) {
+  if (robot.is_tree()) return kdl_tree_kernels(robot, st);
   auto objects = std::make_shared<peers::KdlObjects>(peers::load_kdl(describe(robot)));
+  if (!objects->chain) throw std::runtime_error("KDL: " + robot.name + " is not a chain");
   const KDL::Chain& chain = *objects->chain;
   const Index& index = objects->kdl_index;
   const int n = st->dof;
@@ -226,7 +286,10 @@ std::vector<Kernel> kdl_kernels(const RobotEntry& robot, std::shared_ptr<const S
                     "CartToJnt");
           escape(b->tau.data.data());
         },
-        [b, index] { return vector_back(b->tau.data.data(), index); });
+        [b, index, objects, st](int s) {
+          return Eigen::MatrixXd(vector_back(b->tau.data.data(), index) +
+                                 peer_friction(*objects->owner, *st, s));
+        });
   }
   auto dyn = std::make_shared<KDL::ChainDynParam>(chain, gravity);
   {
@@ -339,6 +402,160 @@ std::vector<Kernel> kdl_kernels(const RobotEntry& robot, std::shared_ptr<const S
   return out;
 }
 
+// ---- Orocos KDL on a kinematic tree: the tree solvers (TreeIdSolver_RNE,
+// TreeFkSolverPos_recursive, TreeJntToJacSolver) on the KDL::Tree tests/peers builds (kdl_parser's
+// construction). KDL has no
+// tree counterpart of ChainDynParam (no mass matrix, gravity or Coriolis solver for a Tree), and
+// ChainDynParam cannot serve a branching tree (no root -> tip chain holds every joint): the mass
+// matrix is n TreeIdSolver_RNE calls without gravity at rest, qdd = e_j giving column j, and
+// gravity one call with qd = qdd = 0, as a KDL user on a tree would compute them.
+
+std::vector<Kernel> kdl_tree_kernels(const RobotEntry& robot, std::shared_ptr<const States> st) {
+  auto objects = std::make_shared<peers::KdlObjects>(peers::load_kdl(describe(robot)));
+  const KDL::Tree& tree = *objects->tree;
+  const Index& index = objects->tree_index;
+  const int n = st->dof;
+  if (static_cast<int>(tree.getNrOfJoints()) != n)
+    throw std::runtime_error("KDL: the tree has a different number of joints");
+  if (!tree.getSegments().count(robot.frame))
+    throw std::runtime_error("KDL: no segment " + robot.frame);
+  const auto to_kdl = [&](const double* v) {
+    KDL::JntArray a(n);
+    a.data = permuted(v, index);
+    return a;
+  };
+  struct KdlStates {
+    std::vector<KDL::JntArray> q, qd, qdd;
+  };
+  auto ks = std::make_shared<KdlStates>();
+  for (int s = 0; s < st->count; ++s) {
+    ks->q.push_back(to_kdl(st->q_at(s)));
+    ks->qd.push_back(to_kdl(st->qd_at(s)));
+    ks->qdd.push_back(to_kdl(st->qdd_at(s)));
+  }
+  const KDL::Vector gravity = peers::kdl_gravity();
+  const std::string frame = robot.frame;
+
+  std::vector<Kernel> out;
+  const auto add = [&](const char* quantity, auto call, auto read) {
+    out.push_back(make_kernel(robot.name, quantity, "KDL", st, call, read));
+  };
+  {
+    struct Buffers {
+      KDL::TreeIdSolver_RNE solver;
+      KDL::WrenchMap no_external;
+      KDL::JntArray tau;
+    };
+    auto b = std::make_shared<Buffers>(
+        Buffers{KDL::TreeIdSolver_RNE(tree, gravity), KDL::WrenchMap(), KDL::JntArray(n)});
+    add(
+        "inverse_dynamics",
+        [objects, ks, b](int s) {
+          kdl_check(b->solver.CartToJnt(ks->q[s], ks->qd[s], ks->qdd[s], b->no_external, b->tau),
+                    "CartToJnt");
+          escape(b->tau.data.data());
+        },
+        [b, index, objects, st](int s) {
+          return Eigen::MatrixXd(vector_back(b->tau.data.data(), index) +
+                                 peer_friction(*objects->owner, *st, s));
+        });
+  }
+  {
+    // Column j of B: the torque of qdd = e_j at rest without gravity (unit accelerations
+    // prepared in KDL's joint order; the column lands in B's KDL-ordered column j).
+    struct Buffers {
+      KDL::TreeIdSolver_RNE solver;
+      KDL::WrenchMap no_external;
+      KDL::JntArray zero, tau;
+      std::vector<KDL::JntArray> unit;
+      KDL::JntSpaceInertiaMatrix m;
+    };
+    auto b = std::make_shared<Buffers>(Buffers{KDL::TreeIdSolver_RNE(tree, KDL::Vector::Zero()),
+                                               KDL::WrenchMap(),
+                                               KDL::JntArray(n),
+                                               KDL::JntArray(n),
+                                               {},
+                                               KDL::JntSpaceInertiaMatrix(n)});
+    for (int j = 0; j < n; ++j) {
+      b->unit.emplace_back(n);
+      b->unit.back()(j) = 1.0;
+    }
+    add(
+        "mass_matrix",
+        [objects, ks, b, n](int s) {
+          for (int j = 0; j < n; ++j) {
+            kdl_check(b->solver.CartToJnt(ks->q[s], b->zero, b->unit[j], b->no_external, b->tau),
+                      "CartToJnt");
+            b->m.data.col(j) = b->tau.data;
+          }
+          escape(b->m.data.data());
+        },
+        [b, index] { return matrix_back(b->m.data, index); });
+  }
+  {
+    struct Buffers {
+      KDL::TreeIdSolver_RNE solver;
+      KDL::WrenchMap no_external;
+      KDL::JntArray zero, g;
+    };
+    auto b =
+        std::make_shared<Buffers>(Buffers{KDL::TreeIdSolver_RNE(tree, gravity), KDL::WrenchMap(),
+                                          KDL::JntArray(n), KDL::JntArray(n)});
+    add(
+        "gravity",
+        [objects, ks, b](int s) {
+          kdl_check(b->solver.CartToJnt(ks->q[s], b->zero, b->zero, b->no_external, b->g),
+                    "CartToJnt");
+          escape(b->g.data.data());
+        },
+        [b, index] { return vector_back(b->g.data.data(), index); });
+  }
+  {
+    struct Buffers {
+      KDL::TreeFkSolverPos_recursive solver;
+      KDL::Frame pose;
+    };
+    auto b = std::make_shared<Buffers>(Buffers{KDL::TreeFkSolverPos_recursive(tree), {}});
+    add(
+        "frame_pose",
+        [objects, ks, b, frame](int s) {
+          kdl_check(b->solver.JntToCart(ks->q[s], b->pose, frame), "JntToCart");
+          escape(&b->pose);
+        },
+        [b] {
+          Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+          for (int row = 0; row < 3; ++row) {
+            for (int col = 0; col < 3; ++col) pose(row, col) = b->pose.M(row, col);
+            pose(row, 3) = b->pose.p[row];
+          }
+          return pose;
+        });
+  }
+  {
+    // TreeJntToJacSolver fills the columns of the joints on the segment's path (and zeroes the
+    // Jacobian first); its rows are dyngen's (linear; angular), about the segment's origin, base
+    // axes.
+    struct Buffers {
+      KDL::TreeJntToJacSolver solver;
+      KDL::Jacobian j;
+    };
+    auto b = std::make_shared<Buffers>(Buffers{KDL::TreeJntToJacSolver(tree), KDL::Jacobian(n)});
+    KDL::SetToZero(b->j);
+    add(
+        "frame_jacobian",
+        [objects, ks, b, frame](int s) {
+          kdl_check(b->solver.JntToJac(ks->q[s], b->j, frame), "JntToJac");
+          escape(b->j.data.data());
+        },
+        [b, index] {
+          Eigen::MatrixXd j(6, index.size());
+          for (std::size_t i = 0; i < index.size(); ++i) j.col(i) = b->j.data.col(index[i]);
+          return j;
+        });
+  }
+  return out;
+}
+
 // ---- DART: one Skeleton shared by the kernels; every call sets all the state its quantity
 // depends on (DART caches results until a setter dirties them), so nothing carries over.
 
@@ -355,11 +572,15 @@ std::vector<Kernel> dart_kernels(const RobotEntry& robot, std::shared_ptr<const 
     ds->qdd.push_back(permuted(st->qdd_at(s), index));
   }
   dart::dynamics::Skeleton* sk = objects->skeleton.get();
-  const dart::dynamics::BodyNode* tool = objects->tool;
+  // The tool, or a tree's named frame: the body of that URDF link.
+  const dart::dynamics::BodyNode* tool =
+      robot.is_tree() ? sk->getBodyNode(robot.frame) : objects->tool;
+  if (!tool) throw std::runtime_error("DART: no body " + robot.frame);
 
   std::vector<Kernel> out;
   const auto add = [&](const char* quantity, auto call, auto read) {
-    out.push_back(make_kernel(robot.name, quantity, "DART", st, call, read));
+    if (wanted(robot, quantity))
+      out.push_back(make_kernel(robot.name, quantity, "DART", st, call, read));
   };
   {
     auto tau = std::make_shared<Eigen::VectorXd>();
@@ -374,7 +595,10 @@ std::vector<Kernel> dart_kernels(const RobotEntry& robot, std::shared_ptr<const 
           *tau = sk->getForces();
           escape(tau->data());
         },
-        [tau, index] { return vector_back(tau->data(), index); });
+        [tau, index, objects, st](int s) {
+          return Eigen::MatrixXd(vector_back(tau->data(), index) +
+                                 peer_friction(*objects->owner, *st, s));
+        });
   }
   {
     auto m = std::make_shared<const Eigen::MatrixXd*>();
@@ -443,7 +667,7 @@ std::vector<Kernel> dart_kernels(const RobotEntry& robot, std::shared_ptr<const 
     // Returned by value (a heap-allocated 6 x n), DART's API for a world-frame Jacobian.
     auto j = std::make_shared<dart::math::Jacobian>();
     add(
-        "jacobian",
+        jacobian_quantity(robot),
         [objects, ds, sk, tool, j](int s) {
           sk->setPositions(ds->q[s]);
           *j = sk->getWorldJacobian(tool);
@@ -462,7 +686,7 @@ std::vector<Kernel> dart_kernels(const RobotEntry& robot, std::shared_ptr<const 
   {
     auto pose = std::make_shared<const Eigen::Isometry3d*>();
     add(
-        "forward_kinematics",
+        pose_quantity(robot),
         [objects, ds, sk, tool, pose](int s) {
           sk->setPositions(ds->q[s]);
           *pose = &tool->getWorldTransform();
@@ -509,7 +733,10 @@ std::vector<Kernel> mujoco_kernels(const RobotEntry& robot, std::shared_ptr<cons
   auto objects = std::make_shared<const peers::MujocoObjects>(peers::load_mujoco(describe(robot)));
   const mjModel* model = objects->model;
   const int nv = model->nv;
-  const int tool = objects->tool;
+  // The tool, or a tree's named frame: the body of that URDF link.
+  const int tool =
+      robot.is_tree() ? mj_name2id(model, mjOBJ_BODY, robot.frame.c_str()) : objects->tool;
+  if (tool < 0) throw std::runtime_error("MuJoCo: no body " + robot.frame);
   const Index& dof_index = objects->dof_index;
   if (model->nq != nv) throw std::runtime_error("MuJoCo: expected only hinge/slide joints");
 
@@ -555,7 +782,8 @@ std::vector<Kernel> mujoco_kernels(const RobotEntry& robot, std::shared_ptr<cons
 
   std::vector<Kernel> out;
   const auto add = [&](const char* quantity, auto call, auto read) {
-    out.push_back(make_kernel(robot.name, quantity, "MuJoCo", st, call, read));
+    if (wanted(robot, quantity))
+      out.push_back(make_kernel(robot.name, quantity, "MuJoCo", st, call, read));
   };
   {
     auto k = kernel(nv, 0, false);
@@ -570,7 +798,10 @@ std::vector<Kernel> mujoco_kernels(const RobotEntry& robot, std::shared_ptr<cons
           mj_rne(k->m, d, 1, k->out.data());
           escape(k->out.data());
         },
-        [k, dof_index] { return vector_back(k->out.data(), dof_index); });
+        [k, dof_index, objects, st](int s) {
+          return Eigen::MatrixXd(vector_back(k->out.data(), dof_index) +
+                                 peer_friction(*objects->owner, *st, s));
+        });
   }
   {
     auto k = kernel(nv * nv, 0, false);
@@ -640,7 +871,7 @@ std::vector<Kernel> mujoco_kernels(const RobotEntry& robot, std::shared_ptr<cons
     // mj_jacBody: the tool body's origin, linear and angular parts as 3 x nv row-major blocks.
     auto k = kernel(3 * nv, 3 * nv, false);
     add(
-        "jacobian",
+        jacobian_quantity(robot),
         [k, set_state, tool](int s) {
           mjData* d = k->d.get();
           set_state(d, s, false, false);
@@ -663,7 +894,7 @@ std::vector<Kernel> mujoco_kernels(const RobotEntry& robot, std::shared_ptr<cons
   {
     auto k = kernel(0, 0, false);
     add(
-        "forward_kinematics",
+        pose_quantity(robot),
         [k, set_state](int s) {
           mjData* d = k->d.get();
           set_state(d, s, false, false);

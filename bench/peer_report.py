@@ -5,7 +5,10 @@
 
 Median ns per call for each (robot, quantity, implementation), the ratio of the fastest peer
 (KDL, DART, MuJoCo, dyngen's runtime Newton-Euler) to dyngen's generated code, instructions per
-call (callgrind dump total / calls), and the issue's targets, met or missed.
+call (callgrind dump total / calls), and the issue's targets, met or missed. The serial robots
+and the kinematic trees (issue 16: inverse dynamics, mass matrix, gravity, one named frame's pose
+and Jacobian, with every peer's ratio to dyngen) get tables of their own; a robot absent from the
+timings (a run filtered to some robots) is left out.
 """
 import json
 import pathlib
@@ -20,6 +23,8 @@ QUANTITIES = [
     "regressor",
 ]
 ROBOTS = ["puma560", "ur5", "panda", "iiwa14"]
+TREES = ["yumi", "panda_with_fingers"]
+TREE_QUANTITIES = ["inverse_dynamics", "mass_matrix", "gravity", "frame_pose", "frame_jacobian"]
 
 
 def timings(path):
@@ -59,9 +64,7 @@ def fmt_ratio(v):
     return "" if v is None else f"{v:.1f}x"
 
 
-def main():
-    times, context = timings(sys.argv[1])
-    counts = instructions(sys.argv[2])
+def serial_tables(times, counts):
     print("Median CPU ns per call over the repetitions (256 random states cycled); in parentheses, "
           "instructions per call (callgrind). *fastest peer / dyngen*: the fastest of runtime NE, "
           "KDL, DART and MuJoCo divided by dyngen's generated code (higher is better for dyngen).")
@@ -131,6 +134,68 @@ def main():
         for name, _, met, shown in checks:
             print(f"| {robot} | {name} | {shown} | {'met' if met else 'missed'} |")
     print()
+
+
+def tree_tables(times, counts, context):
+    trees = [t for t in TREES if any(k[0] == t for k in times)]
+    frames = {t: context.get(f"frame_{t}", "?") for t in trees}
+    print("Trees (issue 16): median CPU ns per call over the repetitions (256 random states "
+          "cycled); in parentheses, instructions per call (callgrind). frame_pose and "
+          "frame_jacobian are those of the named frame given with the robot.")
+    print()
+    print("| robot (frame) | quantity | " + " | ".join(IMPLS) + " |")
+    print("|---|---|" + "---|" * len(IMPLS))
+    for robot in trees:
+        for quantity in TREE_QUANTITIES:
+            cells = []
+            for i in IMPLS:
+                t, n = times.get((robot, quantity, i)), counts.get((robot, quantity, i))
+                cells.append("" if t is None else fmt_ns(t) + ("" if n is None else f" ({n:,.0f})"))
+            print(f"| {robot} ({frames[robot]}) | {quantity} | " + " | ".join(cells) + " |")
+    print()
+    print("Each peer's time per call over dyngen's (higher is better for dyngen); in parentheses "
+          "the same ratio of instructions per call.")
+    print()
+    print("| robot | quantity | " + " | ".join(f"{i} / dyngen" for i in PEERS) + " |")
+    print("|---|---|" + "---|" * len(PEERS))
+    for robot in trees:
+        for quantity in TREE_QUANTITIES:
+            gen = times.get((robot, quantity, "dyngen"))
+            gen_n = counts.get((robot, quantity, "dyngen"))
+            cells = []
+            for i in PEERS:
+                t, n = times.get((robot, quantity, i)), counts.get((robot, quantity, i))
+                cell = fmt_ratio(t / gen) if t and gen else ""
+                if n and gen_n:
+                    cell += f" ({n / gen_n:.1f}x)"
+                cells.append(cell)
+            print(f"| {robot} | {quantity} | " + " | ".join(cells) + " |")
+    print()
+    print("Target (ratio of median times):")
+    print()
+    print("| robot | target | measured | |")
+    print("|---|---|---|---|")
+    for robot in trees:
+        gen, kdl = times.get((robot, "inverse_dynamics", "dyngen")), times.get(
+            (robot, "inverse_dynamics", "KDL"))
+        if not gen or not kdl:
+            continue
+        gen_n, kdl_n = counts.get((robot, "inverse_dynamics", "dyngen")), counts.get(
+            (robot, "inverse_dynamics", "KDL"))
+        shown = f"{kdl / gen:.1f}x" + (f"; instructions {kdl_n / gen_n:.2f}x" if gen_n and kdl_n
+                                       else "")
+        print(f"| {robot} | inverse_dynamics >= 10x faster than KDL's TreeIdSolver_RNE | {shown} "
+              f"| {'met' if kdl / gen >= 10 else 'missed'} |")
+    print()
+
+
+def main():
+    times, context = timings(sys.argv[1])
+    counts = instructions(sys.argv[2])
+    if any(k[0] in ROBOTS for k in times):
+        serial_tables(times, counts)
+    if any(k[0] in TREES for k in times):
+        tree_tables(times, counts, context)
     print(f"Google Benchmark context: {context.get('num_cpus')} CPUs at "
           f"{context.get('mhz_per_cpu')} MHz, date {context.get('date')} (libbenchmark itself is "
           f"Debian's {context.get('library_build_type')} build; the timed code is -O3).")

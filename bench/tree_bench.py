@@ -8,7 +8,8 @@ the op counts of the tree and of the one arm, their ratio (2.0 is twice one arm:
 what its branches cost, not what a chain of all its joints would), and the generation time (the
 median of --runs runs, CPU seconds of the dyngen process).
 
-Usage: bench/tree_bench.py [--dyngen build/bin/dyngen] [--runs 3] [--urdf robots/urdf/yumi.urdf]
+Usage: bench/tree_bench.py [--dyngen build/bin/dyngen] [--runs 3]
+                          [--urdf robots/urdf/trees/yumi.urdf]
 Prints Markdown on stdout (for bench/RESULTS.md).
 """
 import argparse
@@ -64,7 +65,8 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--dyngen", default=os.path.join(ROOT, "build", "bin", "dyngen"))
     parser.add_argument("--runs", type=int, default=3)
-    parser.add_argument("--urdf", default=os.path.join(ROOT, "robots", "urdf", "yumi.urdf"))
+    parser.add_argument("--urdf",
+                        default=os.path.join(ROOT, "robots", "urdf", "trees", "yumi.urdf"))
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as work:
         arm = os.path.join(work, "yumi_right_arm.urdf")
