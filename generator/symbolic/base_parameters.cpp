@@ -1,9 +1,12 @@
 #include "symbolic/base_parameters.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "symbolic/modular_echelon.hpp"
 
 namespace dyngen::symbolic {
 
@@ -141,6 +144,18 @@ class EchelonForm {
     rows_.insert(rows_.begin() + static_cast<long>(at), std::move(row));
   }
 
+  /// The form of rows already reduced (modular_reduced_echelon_form's, in pivot order).
+  static EchelonForm from_reduced(size_t columns, std::vector<std::vector<ex>> rows) {
+    EchelonForm form(columns);
+    for (std::vector<ex>& row : rows) {
+      size_t pivot = 0;
+      while (pivot < columns && row[pivot].is_zero()) ++pivot;
+      form.pivots_.push_back(pivot);
+      form.rows_.push_back(std::move(row));
+    }
+    return form;
+  }
+
   size_t rank() const { return pivots_.size(); }
   const std::vector<size_t>& pivots() const { return pivots_; }
   const ex& entry(size_t row, size_t column) const { return rows_[row][column]; }
@@ -160,8 +175,11 @@ class SplitEchelonForm {
  public:
   /// `rows`: the samples' rows in `order` (row k is joint k % n); `nonzero`: per entry of Y
   /// (joint-major, standard column order), whether it was nonzero at some sample.
+  /// `modular`: each block by modular_reduced_echelon_form where its entries are rational
+  /// (the same form, without the exact elimination's growing fractions), exactly otherwise.
   SplitEchelonForm(const std::vector<std::vector<ex>>& rows, size_t n,
-                   const std::vector<bool>& nonzero, const std::vector<size_t>& order) {
+                   const std::vector<bool>& nonzero, const std::vector<size_t>& order,
+                   bool modular) {
     const size_t columns = order.size();
     // Union-find over n joints and `columns` positions.
     std::vector<size_t> up(n + columns);
@@ -186,7 +204,7 @@ class SplitEchelonForm {
       local_[c] = positions_[block].size();
       positions_[block].push_back(c);
     }
-    for (const std::vector<size_t>& p : positions_) forms_.emplace_back(p.size());
+    std::vector<std::vector<std::vector<ex>>> block_rows(positions_.size());
     for (size_t r = 0; r < rows.size(); ++r) {
       const size_t joint = r % n;
       const size_t root = find(joint);
@@ -194,7 +212,18 @@ class SplitEchelonForm {
       const size_t block = block_of_root[root];
       std::vector<ex> local(positions_[block].size());
       for (size_t k = 0; k < local.size(); ++k) local[k] = rows[r][positions_[block][k]];
-      forms_[block].add(std::move(local));
+      block_rows[block].push_back(std::move(local));
+    }
+    for (size_t block = 0; block < positions_.size(); ++block) {
+      const size_t width = positions_[block].size();
+      if (modular)
+        if (std::optional<std::vector<std::vector<ex>>> reduced =
+                modular_reduced_echelon_form(block_rows[block], width)) {
+          forms_.push_back(EchelonForm::from_reduced(width, std::move(*reduced)));
+          continue;
+        }
+      forms_.emplace_back(width);
+      for (std::vector<ex>& row : block_rows[block]) forms_.back().add(std::move(row));
     }
     for (size_t block = 0; block < forms_.size(); ++block)
       for (size_t row = 0; row < forms_[block].rank(); ++row)
@@ -226,6 +255,57 @@ class SplitEchelonForm {
   std::vector<Pivot> pivots_;
 };
 
+/// The base parameters the reduced form gives: each pivot column's parameter plus the exact
+/// multiples of the dependent columns it absorbs, listed in the standard order.
+BaseParameters grouping(const SplitEchelonForm& echelon, const std::vector<size_t>& order,
+                        const DynamicParameters& parameters) {
+  const size_t columns = order.size();
+  const std::vector<size_t> pivots = echelon.pivots();  // positions in `order`
+  std::vector<bool> is_pivot(columns, false);
+  for (size_t p : pivots) is_pivot[p] = true;
+  std::vector<size_t> rows(pivots.size());
+  for (size_t b = 0; b < rows.size(); ++b) rows[b] = b;
+  std::sort(rows.begin(), rows.end(),
+            [&](size_t a, size_t b) { return order[pivots[a]] < order[pivots[b]]; });
+  BaseParameters base;
+  for (const size_t b : rows) {
+    const int index = static_cast<int>(order[pivots[b]]);
+    base.independent.push_back(index);
+    std::vector<std::pair<int, ex>> terms{{index, 1}};
+    // Column d = sum_b entry(b, d) column(pivot b), so pi_d joins base b with that coefficient.
+    std::vector<std::pair<int, ex>> joined;
+    for (size_t d = pivots[b] + 1; d < columns; ++d)
+      if (!is_pivot[d] && !echelon.entry(b, d).is_zero())
+        joined.emplace_back(static_cast<int>(order[d]), echelon.entry(b, d));
+    std::sort(joined.begin(), joined.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    terms.insert(terms.end(), joined.begin(), joined.end());
+    const std::string& name = parameters.names()[static_cast<size_t>(index)];
+    base.names.push_back(terms.size() > 1 ? name + "R" : name);
+    base.combination.push_back(std::move(terms));
+  }
+  return base;
+}
+
+/// The first column (position in `order`) that is not its combination of the pivot columns in
+/// one of `rows` (fresh samples, in `order`), or none.
+std::optional<size_t> failed_regrouping(const SplitEchelonForm& echelon,
+                                        const std::vector<std::vector<std::vector<ex>>>& samples) {
+  const std::vector<size_t> pivots = echelon.pivots();
+  for (const auto& rows : samples)
+    for (const std::vector<ex>& row : rows) {
+      std::vector<bool> is_pivot(row.size(), false);
+      for (size_t p : pivots) is_pivot[p] = true;
+      for (size_t d = 0; d < row.size(); ++d) {
+        if (is_pivot[d]) continue;
+        ex combined = 0;
+        for (size_t b = 0; b < pivots.size(); ++b) combined += echelon.entry(b, d) * row[pivots[b]];
+        if (!simplified(combined - row[d]).is_zero()) return d;
+      }
+    }
+  return std::nullopt;
+}
+
 }  // namespace
 
 BaseParameters base_parameters(const StraightLineProgram& regressor, const SymbolTable& symbols,
@@ -255,6 +335,11 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
     for (size_t c = 0; c < columns; ++c) row[c] = y[i * columns + order[c]];
     return row;
   };
+  auto permuted_rows = [&](const std::vector<ex>& y) {
+    std::vector<std::vector<ex>> rows;
+    for (size_t i = 0; i < n; ++i) rows.push_back(permuted_row(y, i));
+    return rows;
+  };
   // Enough samples to reach the full rank with margin: the rank stops growing long before.
   const size_t samples = (columns + n - 1) / n + 4;
   std::vector<std::vector<ex>> sampled_rows;
@@ -265,56 +350,28 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
       if (!y[k].is_zero()) nonzero[k] = true;
     for (size_t i = 0; i < n; ++i) sampled_rows.push_back(permuted_row(y, i));
   }
-  const SplitEchelonForm echelon(sampled_rows, n, nonzero, order);
-  const std::vector<size_t> pivots = echelon.pivots();  // positions in `order`
-  std::vector<bool> is_pivot(columns, false);
-  for (size_t p : pivots) is_pivot[p] = true;
-  // Base parameters listed in the standard order.
-  std::vector<size_t> rows(pivots.size());
-  for (size_t b = 0; b < rows.size(); ++b) rows[b] = b;
-  std::sort(rows.begin(), rows.end(),
-            [&](size_t a, size_t b) { return order[pivots[a]] < order[pivots[b]]; });
-  BaseParameters base;
-  for (const size_t b : rows) {
-    const int index = static_cast<int>(order[pivots[b]]);
-    base.independent.push_back(index);
-    std::vector<std::pair<int, ex>> terms{{index, 1}};
-    // Column d = sum_b entry(b, d) column(pivot b), so pi_d joins base b with that coefficient.
-    std::vector<std::pair<int, ex>> joined;
-    for (size_t d = pivots[b] + 1; d < columns; ++d)
-      if (!is_pivot[d] && !echelon.entry(b, d).is_zero())
-        joined.emplace_back(static_cast<int>(order[d]), echelon.entry(b, d));
-    std::sort(joined.begin(), joined.end(),
-              [](const auto& x, const auto& y) { return x.first < y.first; });
-    terms.insert(terms.end(), joined.begin(), joined.end());
-    const std::string& name = parameters.names()[static_cast<size_t>(index)];
-    base.names.push_back(terms.size() > 1 ? name + "R" : name);
-    base.combination.push_back(std::move(terms));
-  }
-  // Confirm on fresh samples: every column equals its combination of the base columns, and the
-  // entries found zero are zero.
-  for (size_t k = 0; k < nonzero.size(); ++k) base.zero_entries.push_back(!nonzero[k]);
-  for (int check = 0; check < 2; ++check) {
-    const std::vector<ex> y = sample();
-    for (size_t k = 0; k < y.size(); ++k)
-      if (!nonzero[k] && !y[k].is_zero())
+  const std::vector<ex> first_check = sample(), second_check = sample();
+  for (const std::vector<ex>* y : {&first_check, &second_check})
+    for (size_t k = 0; k < y->size(); ++k)
+      if (!nonzero[k] && !(*y)[k].is_zero())
         throw std::runtime_error(
             "base parameters: an entry of Y zero at every sample is not zero "
             "at a fresh one (please report)");
-    for (size_t i = 0; i < n; ++i) {
-      const std::vector<ex> row = permuted_row(y, i);
-      for (size_t d = 0; d < columns; ++d) {
-        if (is_pivot[d]) continue;
-        ex combined = 0;
-        for (size_t b = 0; b < pivots.size(); ++b) combined += echelon.entry(b, d) * row[pivots[b]];
-        if (!simplified(combined - row[d]).is_zero())
-          throw std::runtime_error("base parameters: the regrouping of " +
-                                   parameters.names()[order[d]] +
-                                   " does not hold at a fresh sample (please report)");
-      }
-    }
+  // Modular first (fast); if the grouping does not hold at the fresh samples (a reconstruction
+  // that settled on a wrong fraction), reduced again exactly.
+  for (const bool modular : {true, false}) {
+    const SplitEchelonForm echelon(sampled_rows, n, nonzero, order, modular);
+    BaseParameters base = grouping(echelon, order, parameters);
+    for (size_t k = 0; k < nonzero.size(); ++k) base.zero_entries.push_back(!nonzero[k]);
+    const std::optional<size_t> broken =
+        failed_regrouping(echelon, {permuted_rows(first_check), permuted_rows(second_check)});
+    if (!broken) return base;
+    if (!modular)
+      throw std::runtime_error("base parameters: the regrouping of " +
+                               parameters.names()[order[*broken]] +
+                               " does not hold at a fresh sample (please report)");
   }
-  return base;
+  throw std::logic_error("base parameters: unreachable");
 }
 
 }  // namespace dyngen::symbolic
