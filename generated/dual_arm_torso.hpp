@@ -3097,7 +3097,7 @@ void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const
   const T c4 = cos(q[3]);
   const T s5 = sin(q[4]);
   const T c5 = cos(q[4]);
-  // Total ops: 507 (291 mul, 206 add, 0 div, 10 trig)
+  // Total ops: 494 (274 mul, 210 add, 0 div, 10 trig)
   const T u0 = c1*wrenches[1];
   const T u1 = c1*wrenches[2];
   const T u2 = c1*wrenches[7];
@@ -3275,12 +3275,8 @@ void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const
   const T t213 = T(0.3)*t210 + t207;
   const T t214 = -T(0.3)*s2 + T(1.3);
   const T t215 = c3*t208 + s3*t209;
-  const T u16 = t215*u5;
   const T t217 = c3*t210 + s3*t211;
-  const T u17 = t217*u1;
   const T t219 = -c2*s3 - c3*s2;
-  const T u18 = t219*u0;
-  const T u19 = t219*u4;
   const T t221 = T(0.2)*c1 + T(0.5);
   const T t222 = T(0.2)*s1;
   const T t223 = -c4*s1;
@@ -3291,33 +3287,45 @@ void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const
   const T t228 = T(0.3)*t225 + t222;
   const T t229 = -T(0.3)*s4 + T(1.3);
   const T t230 = c5*t223 + s5*t224;
-  const T u20 = t230*u7;
   const T t232 = c5*t225 + s5*t226;
-  const T u21 = t232*u3;
   const T t234 = -c4*s5 - c5*s4;
-  const T u22 = t234*u2;
-  const T u23 = t234*u6;
-  const T t236 = -T(0.1)*c1*wrenches[12] - T(0.1)*s1*wrenches[13] + T(0.25)*t215*wrenches[1] - T(0.25)*t217*wrenches[0] + 
-      T(0.25)*t230*wrenches[7] - T(0.25)*t232*wrenches[6] - T(0.5)*wrenches[1] - T(0.5)*wrenches[7] + 
-      t205 + t212*wrenches[1] - t213*wrenches[0] + t227*wrenches[7] - 
-      t228*wrenches[6] + wrenches[11] + wrenches[17] + wrenches[5];
-  const T t237 = T(0.25)*u16 - T(0.25)*u17 + T(0.25)*u18 - T(0.25)*u19 - 
-      T(1.3)*u0 + T(1.3)*u4 + t184 - t206*u5 + 
-      t207*u1 + t212*u5 - t213*u1 + t214*u0 - 
-      t214*u4 - u15 - u8;
-  const T t238 = T(0.25)*u16 - T(0.25)*u17 + T(0.25)*u18 - T(0.25)*u19 + 
-      t172 - u15 - u8;
-  const T t239 = T(0.25)*u20 - T(0.25)*u21 + T(0.25)*u22 - T(0.25)*u23 - 
-      T(1.3)*u2 + T(1.3)*u6 + t171 - t221*u7 + 
-      t222*u3 + t227*u7 - t228*u3 + t229*u2 - 
-      t229*u6 - u14 - u9;
-  const T t240 = T(0.25)*u20 - T(0.25)*u21 + T(0.25)*u22 - T(0.25)*u23 + 
-      t159 - u14 - u9;
-  tau[0] = t236;
-  tau[1] = t237;
-  tau[2] = t238;
-  tau[3] = t239;
-  tau[4] = t240;
+  const T t236 = T(0.25)*t215 + t212;
+  const T u16 = t236*u5;
+  const T t237 = T(0.25)*t217 + t213;
+  const T u17 = t237*u1;
+  const T t238 = T(0.25)*t219 + t214;
+  const T u18 = t238*u0;
+  const T u19 = t238*u4;
+  const T t239 = T(0.25)*t230 + t227;
+  const T u20 = t239*u7;
+  const T t240 = T(0.25)*t232 + t228;
+  const T u21 = t240*u3;
+  const T t241 = T(0.25)*t234 + t229;
+  const T u22 = t241*u2;
+  const T u23 = t241*u6;
+  const T t244 = -T(0.1)*s1 + T(0.5);
+  const T t247 = T(0.1)*c1;
+  const T t249 = -T(0.5)*wrenches[13] - T(0.5)*wrenches[1] - T(0.5)*wrenches[7] + t205 + 
+      t236*wrenches[1] - t237*wrenches[0] + t239*wrenches[7] - t240*wrenches[6] + 
+      t244*wrenches[13] - t247*wrenches[12] + wrenches[11] + wrenches[17] + 
+      wrenches[5];
+  const T t250 = -T(1.3)*u0 + T(1.3)*u4 + t184 - t206*u5 + 
+      t207*u1 - u15 + u16 - u17 + 
+      u18 - u19 - u8;
+  const T t251 = t172 - t212*u5 + t213*u1 - t214*u0 + 
+      t214*u4 - u15 + u16 - u17 + 
+      u18 - u19 - u8;
+  const T t252 = -T(1.3)*u2 + T(1.3)*u6 + t171 - t221*u7 + 
+      t222*u3 - u14 + u20 - u21 + 
+      u22 - u23 - u9;
+  const T t253 = t159 - t227*u7 + t228*u3 - t229*u2 + 
+      t229*u6 - u14 + u20 - u21 + 
+      u22 - u23 - u9;
+  tau[0] = t249;
+  tau[1] = t250;
+  tau[2] = t251;
+  tau[3] = t252;
+  tau[4] = t253;
   T tau_f[5];
   friction(qd, tau_f);
   for (int i = 0; i < 5; ++i) tau[i] += tau_f[i];

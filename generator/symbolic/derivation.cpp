@@ -6,7 +6,6 @@
 #include <utility>
 #include <vector>
 
-#include "model/joint_geometry.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/recursive_dynamics.hpp"
 #include "symbolic/regressor.hpp"
@@ -120,17 +119,10 @@ const StraightLineProgram& Derivation::inverse_dynamics_with_wrenches() {
     std::vector<GiNaC::symbol> wrench;
     for (size_t k = 0; k < 6 * chosen_frames_.size(); ++k)
       wrench.emplace_back("wrenches[" + std::to_string(k) + "]");
-    const ChainFrames frames = chain_frames(robot_, symbols_, program);
-    const size_t n = static_cast<size_t>(dof());
-    for (size_t f = 0; f < chosen_frames_.size(); ++f) {
-      const model::NamedFrame& frame = robot_.frames[static_cast<size_t>(chosen_frames_[f])];
-      const model::ExactTransform pose =
-          model::compose(frames.link[static_cast<size_t>(frame.link + 1)], frame.placement);
-      const std::vector<ex> jac = point_jacobian(robot_, frames, frame.link, pose.translation);
-      for (size_t i = 0; i < n; ++i)
-        for (size_t r = 0; r < 6; ++r) tau[i] += jac[r * n + i] * wrench[6 * f + r];
-    }
-    for (ex& t : tau) t = program.define(t.expand());
+    const std::vector<ex> external =
+        frame_wrench_torques(robot_, symbols_, chosen_frames_, wrench, program);
+    for (size_t i = 0; i < tau.size(); ++i)
+      tau[i] = program.define((tau[i] + external[i]).expand());
     program.set_outputs(tau);
     return program;
   });

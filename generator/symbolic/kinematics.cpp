@@ -133,8 +133,8 @@ ExactTransform named_frame_pose(const ChainFrames& frames, const model::NamedFra
       model::compose(frames.link[static_cast<size_t>(frame.link + 1)], frame.placement), program);
 }
 
-/// d/dt of every output of `program` (a function of q) along qd, contracted with qd:
-/// sum_c d(out_{r c})/dt qd_c for a 6 x n block per frame.
+/// d/dt of every entry of `jac` (rows x n, row-major, functions of q named in `program`) along
+/// qd, contracted with qd: row r of Jdot qd is sum_c d(jac_{r c})/dt qd_c.
 std::vector<ex> time_derivative_times_qd(StraightLineProgram& program, const std::vector<ex>& jac,
                                          const SymbolTable& symbols, int n) {
   ProgramDifferentiator time(program, time_seeds(symbols));
@@ -170,34 +170,55 @@ StraightLineProgram frame_poses_program(const model::RobotModel& robot, const Sy
   return program;
 }
 
+std::vector<ex> frame_jacobian(const model::RobotModel& robot, const ChainFrames& frames,
+                               const model::NamedFrame& frame, FrameAxes axes,
+                               StraightLineProgram& program) {
+  const ExactTransform pose = named_frame_pose(frames, frame, program);
+  std::vector<ex> jac = point_jacobian(robot, frames, frame.link, pose.translation);
+  if (axes == FrameAxes::kWorldAligned) return jac;
+  // The same twist in the frame's own axes: R^T times each 3-row block, column by column.
+  const size_t n = static_cast<size_t>(robot.dof());
+  std::vector<ex> local(jac.size(), 0);
+  for (size_t block = 0; block < 2; ++block)
+    for (size_t c = 0; c < n; ++c)
+      for (size_t r = 0; r < 3; ++r) {
+        ex sum = 0;
+        for (size_t k = 0; k < 3; ++k) sum += pose.rotation[k][r] * jac[(3 * block + k) * n + c];
+        local[(3 * block + r) * n + c] = program.define(sum.expand());
+      }
+  return local;
+}
+
 StraightLineProgram frame_jacobians_program(const model::RobotModel& robot,
                                             const SymbolTable& symbols,
                                             const std::vector<int>& chosen, FrameAxes axes) {
   StraightLineProgram program;
   const ChainFrames frames = chain_frames(robot, symbols, program);
-  const size_t n = static_cast<size_t>(robot.dof());
   std::vector<ex> stacked;
   for (int f : chosen) {
-    const model::NamedFrame& frame = robot.frames[static_cast<size_t>(f)];
-    const ExactTransform pose = named_frame_pose(frames, frame, program);
-    std::vector<ex> jac = point_jacobian(robot, frames, frame.link, pose.translation);
-    if (axes == FrameAxes::kLocal) {
-      // The same twist in the frame's own axes: R^T times each 3-row block, column by column.
-      std::vector<ex> local(jac.size(), 0);
-      for (size_t block = 0; block < 2; ++block)
-        for (size_t c = 0; c < n; ++c)
-          for (size_t r = 0; r < 3; ++r) {
-            ex sum = 0;
-            for (size_t k = 0; k < 3; ++k)
-              sum += pose.rotation[k][r] * jac[(3 * block + k) * n + c];
-            local[(3 * block + r) * n + c] = program.define(sum.expand());
-          }
-      jac = std::move(local);
-    }
+    const std::vector<ex> jac =
+        frame_jacobian(robot, frames, robot.frames[static_cast<size_t>(f)], axes, program);
     stacked.insert(stacked.end(), jac.begin(), jac.end());
   }
   program.set_outputs(stacked);
   return program;
+}
+
+std::vector<ex> frame_wrench_torques(const model::RobotModel& robot, const SymbolTable& symbols,
+                                     const std::vector<int>& chosen,
+                                     const std::vector<GiNaC::symbol>& wrenches,
+                                     StraightLineProgram& program) {
+  const ChainFrames frames = chain_frames(robot, symbols, program);
+  const size_t n = static_cast<size_t>(robot.dof());
+  std::vector<ex> tau(n, 0);
+  for (size_t f = 0; f < chosen.size(); ++f) {
+    const std::vector<ex> jac =
+        frame_jacobian(robot, frames, robot.frames[static_cast<size_t>(chosen[f])],
+                       FrameAxes::kWorldAligned, program);
+    for (size_t i = 0; i < n; ++i)
+      for (size_t r = 0; r < 6; ++r) tau[i] += jac[r * n + i] * wrenches[6 * f + r];
+  }
+  return tau;
 }
 
 StraightLineProgram frame_jacobians_dot_qd_program(const model::RobotModel& robot,
@@ -214,16 +235,7 @@ StraightLineProgram jacobian_dot_qd_program(const model::RobotModel& robot,
                                             const SymbolTable& symbols) {
   StraightLineProgram program = jacobian_program(robot, symbols);
   const std::vector<ex> jac = program.outputs();
-  ProgramDifferentiator time(program, time_seeds(symbols));
-  const int n = robot.dof();
-  std::vector<ex> out(6, 0);
-  for (int r = 0; r < 6; ++r) {
-    ex sum = 0;
-    for (int c = 0; c < n; ++c)
-      sum += time.derivative(jac[static_cast<size_t>(r * n + c)]) * symbols.joint(c).qd;
-    out[static_cast<size_t>(r)] = sum.expand();
-  }
-  program.set_outputs(out);
+  program.set_outputs(time_derivative_times_qd(program, jac, symbols, robot.dof()));
   return program;
 }
 

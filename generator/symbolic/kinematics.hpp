@@ -59,6 +59,20 @@ enum class FrameAxes {
   kLocal,
 };
 
+/// The 6 x n Jacobian (row-major) of a named frame with `axes`, its pose named in `program`.
+std::vector<GiNaC::ex> frame_jacobian(const model::RobotModel& robot, const ChainFrames& frames,
+                                      const model::NamedFrame& frame, FrameAxes axes,
+                                      StraightLineProgram& program);
+
+/// sum_f J_f^T h_f (n) over the `chosen` frames, J_f world-aligned and h_f = wrenches[6 f ..
+/// 6 f + 5] (the wrench the robot exerts on the environment: force, then moment about the
+/// frame's origin, world axes), every intermediate named in `program`.
+std::vector<GiNaC::ex> frame_wrench_torques(const model::RobotModel& robot,
+                                            const SymbolTable& symbols,
+                                            const std::vector<int>& chosen,
+                                            const std::vector<GiNaC::symbol>& wrenches,
+                                            StraightLineProgram& program);
+
 /// Outputs: for each of `chosen` (indices in robot.frames), its 4x4 row-major pose in the world.
 StraightLineProgram frame_poses_program(const model::RobotModel& robot, const SymbolTable& symbols,
                                         const std::vector<int>& chosen);
