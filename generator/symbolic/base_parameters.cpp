@@ -288,15 +288,15 @@ BaseParameters grouping(const SplitEchelonForm& echelon, const std::vector<size_
 }
 
 /// The first column (position in `order`) that is not its combination of the pivot columns in
-/// one of `rows` (fresh samples, in `order`), or none.
-std::optional<size_t> failed_regrouping(const SplitEchelonForm& echelon,
+/// one of `samples` (each the rows of a fresh sample, in `order`, `columns` wide), or none.
+std::optional<size_t> failed_regrouping(const SplitEchelonForm& echelon, size_t columns,
                                         const std::vector<std::vector<std::vector<ex>>>& samples) {
   const std::vector<size_t> pivots = echelon.pivots();
+  std::vector<bool> is_pivot(columns, false);
+  for (size_t p : pivots) is_pivot[p] = true;
   for (const auto& rows : samples)
     for (const std::vector<ex>& row : rows) {
-      std::vector<bool> is_pivot(row.size(), false);
-      for (size_t p : pivots) is_pivot[p] = true;
-      for (size_t d = 0; d < row.size(); ++d) {
+      for (size_t d = 0; d < columns; ++d) {
         if (is_pivot[d]) continue;
         ex combined = 0;
         for (size_t b = 0; b < pivots.size(); ++b) combined += echelon.entry(b, d) * row[pivots[b]];
@@ -348,7 +348,7 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
     const std::vector<ex> y = sample();
     for (size_t k = 0; k < y.size(); ++k)
       if (!y[k].is_zero()) nonzero[k] = true;
-    for (size_t i = 0; i < n; ++i) sampled_rows.push_back(permuted_row(y, i));
+    for (std::vector<ex>& row : permuted_rows(y)) sampled_rows.push_back(std::move(row));
   }
   const std::vector<ex> first_check = sample(), second_check = sample();
   for (const std::vector<ex>* y : {&first_check, &second_check})
@@ -363,8 +363,8 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
     const SplitEchelonForm echelon(sampled_rows, n, nonzero, order, modular);
     BaseParameters base = grouping(echelon, order, parameters);
     for (size_t k = 0; k < nonzero.size(); ++k) base.zero_entries.push_back(!nonzero[k]);
-    const std::optional<size_t> broken =
-        failed_regrouping(echelon, {permuted_rows(first_check), permuted_rows(second_check)});
+    const std::optional<size_t> broken = failed_regrouping(
+        echelon, columns, {permuted_rows(first_check), permuted_rows(second_check)});
     if (!broken) return base;
     if (!modular)
       throw std::runtime_error("base parameters: the regrouping of " +
