@@ -299,12 +299,17 @@ std::vector<std::string> tree_roots(const UrdfReader& in, const UrdfTree& tree) 
   return roots;
 }
 
+/// Throws at the <robot> element unless the file has a link named `link` (given to `option`).
+void check_link_named(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
+                      const std::string& option, const std::string& link) {
+  if (!tree.links.count(link)) in.fail(robot_element, option + ": no link named \"" + link + "\"");
+}
+
 std::string chain_root(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
                        const std::string& requested) {
   const std::vector<std::string> roots = tree_roots(in, tree);
   if (!requested.empty()) {
-    if (!tree.links.count(requested))
-      in.fail(robot_element, "--root: no link named \"" + requested + "\"");
+    check_link_named(in, tree, robot_element, "--root", requested);
     return requested;
   }
   if (roots.empty())
@@ -317,11 +322,6 @@ std::string chain_root(const UrdfReader& in, const UrdfTree& tree, const Element
             "with --root (links without a parent: " +
                 comma_list(roots) + ")");
   return roots.front();
-}
-
-void check_link_named(const UrdfReader& in, const UrdfTree& tree, const Element& robot_element,
-                      const std::string& option, const std::string& link) {
-  if (!tree.links.count(link)) in.fail(robot_element, option + ": no link named \"" + link + "\"");
 }
 
 /// The joints below `root`, depth first (preorder), the joints leaving each link in file order:
