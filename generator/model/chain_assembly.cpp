@@ -121,7 +121,7 @@ RobotModel assemble_robot(const RobotDescription& description) {
   // The attachment of the frame an element (or a named frame) with parent `parent` starts from.
   const auto start_of = [&](int parent, int index, const std::string& path) -> Attachment {
     if (parent == kPreviousJoint) parent = index - 1;
-    if (parent == kBaseLink || parent < 0) return {};
+    if (parent < 0) return {};  // kBaseLink, or the first element's previous one
     if (parent >= index)
       throw InputError({description.source_file, 1, 1}, path,
                        "the parent is not written before the joint (parents come first)");
