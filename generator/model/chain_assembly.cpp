@@ -1,6 +1,7 @@
 #include "model/chain_assembly.hpp"
 
 #include "model/input_error.hpp"
+#include "model/joint_couplings.hpp"
 #include "model/joint_geometry.hpp"
 #include "model/vector_algebra.hpp"
 
@@ -128,6 +129,7 @@ RobotModel assemble_robot(const RobotDescription& description) {
     return after[static_cast<size_t>(parent)];
   };
   std::vector<const ChainJoint*> moving;
+  std::vector<int> moving_index(description.joints.size(), -1);  // element -> moving joint
   for (size_t k = 0; k < description.joints.size(); ++k) {
     const ChainJoint& element = description.joints[k];
     const Attachment start = start_of(element.parent, static_cast<int>(k), element.path);
@@ -146,6 +148,7 @@ RobotModel assemble_robot(const RobotDescription& description) {
     joint.parent = start.link;
     joint.link = body;
     after[k] = {robot.dof(), ExactTransform{}};
+    moving_index[k] = robot.dof();
     robot.joints.push_back(joint);
     moving.push_back(&element);
   }
@@ -175,6 +178,8 @@ RobotModel assemble_robot(const RobotDescription& description) {
     robot.frames.push_back(
         {frame.name, start.link, compose(start.offset, from_origin(frame.origin)), frame.location});
   }
+
+  resolve_couplings(description, moving_index, robot);
 
   for (int i = 0; i < robot.dof() && !robot.kinematics_only(); ++i)
     if (!moves_something(robot, i))

@@ -22,6 +22,15 @@ struct InertialDescription {
   ExMat3 inertia{};
 };
 
+/// A coupling as written (robot.yaml `coupling:`, URDF <mimic>): q = sum coefficient * q_element
+/// + offset over elements of RobotDescription::joints, which may be coupled themselves.
+struct CouplingDescription {
+  std::vector<std::pair<int, GiNaC::ex>> terms;  ///< (element index, exact coefficient)
+  GiNaC::ex offset = 0;
+  SourceLocation location;
+  std::string path;  ///< for messages: joints[2].coupling, joint[gripper_r_joint_m].mimic
+};
+
 /// One joint as written, before fixed joints are merged away.
 struct ChainJoint {
   Joint joint;         ///< kind, frame, motor, friction, limits, location; `joint.link` unused
@@ -33,6 +42,8 @@ struct ChainJoint {
   /// Set when the file gives the moving link no mass properties at all (URDF without
   /// <inertial>): the model is kinematics-only.
   std::optional<MissingInertial> missing_inertial;
+  /// Set for a dependent joint (model::JointCoupling after assembly).
+  std::optional<CouplingDescription> coupling;
   std::string path;  ///< for messages: joints[3], joint[panda_joint4]
 };
 
@@ -67,7 +78,8 @@ struct RobotDescription {
 /// (and payload) belong to the link of the last moving joint. Throws InputError when there is no
 /// moving joint, a parent index is not smaller than its child's, the tool follows a fixed joint
 /// on another branch, or a joint moves neither mass nor inertia (its row of B(q) would vanish;
-/// not checked for a kinematics-only model, whose dynamics cannot be generated anyway).
+/// not checked for a kinematics-only model, whose dynamics cannot be generated anyway); and, for
+/// couplings, as resolve_couplings() (model/joint_couplings.hpp).
 RobotModel assemble_robot(const RobotDescription& description);
 
 /// Throws InputError at the first link without mass properties, if any, saying that `needed_by`

@@ -92,6 +92,24 @@ constexpr int kBaseLink = -1;
 /// default so that a hand-built chain needs no parents.
 constexpr int kPreviousJoint = -2;
 
+/// One term of a JointCoupling: coefficient * q_joint.
+struct CouplingTerm {
+  int joint = 0;  ///< an independent joint (index in RobotModel::joints)
+  GiNaC::ex coefficient = 1;
+};
+
+/// A joint whose coordinate is an exact affine function of independent joints' coordinates, as
+/// the parallelogram arm's closure makes theta_2' = theta_1'' - theta_1' (Siciliano et al.,
+/// *Robotics*, Sec. 7.3.3), or a URDF <mimic>: q_j = sum_k coefficient_k q_{joint_k} + offset.
+/// The model is then reduced to the independent coordinates (B_a = A^T B A, A = dq/dq_a).
+struct JointCoupling {
+  /// Independent joints only (couplings that name coupled joints are resolved on assembly), each
+  /// once, in index order; no term: the joint is held at `offset`.
+  std::vector<CouplingTerm> terms;
+  GiNaC::ex offset = 0;  ///< rad or m, exact
+  SourceLocation location;
+};
+
 struct Joint {
   std::string name;
   /// The joint whose link carries this one (its index in RobotModel::joints, always smaller than
@@ -109,6 +127,8 @@ struct Joint {
   std::optional<Motor> motor;
   Friction friction;
   Limits limits;
+  /// Set for a dependent joint: its coordinate follows the independent joints'.
+  std::optional<JointCoupling> coupling;
   SourceLocation location;  ///< where the joint entry starts
 };
 
@@ -176,6 +196,19 @@ struct RobotModel {
         if (!(base.rotation[i][k] - (i == k ? 1 : 0)).is_zero()) return true;
     }
     return false;
+  }
+  /// Whether some joint's coordinate is coupled to others' (the model is reduced).
+  bool is_coupled() const {
+    for (const Joint& joint : joints)
+      if (joint.coupling) return true;
+    return false;
+  }
+  /// The joints whose coordinates are the model's (every joint when nothing is coupled).
+  std::vector<int> independent_joints() const {
+    std::vector<int> independent;
+    for (int i = 0; i < dof(); ++i)
+      if (!joints[static_cast<size_t>(i)].coupling) independent.push_back(i);
+    return independent;
   }
   /// Whether some joint has a parent other than the joint before it.
   bool is_tree() const {

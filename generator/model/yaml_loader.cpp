@@ -22,6 +22,7 @@
 
 #include "model/angle_snap.hpp"
 #include "model/chain_assembly.hpp"
+#include "model/coupling_expression.hpp"
 #include "model/cpp_identifier.hpp"
 #include "model/exact_number.hpp"
 #include "model/inertia_check.hpp"
@@ -312,6 +313,8 @@ class RobotParser {
     for (const Field& joint_field : joint_fields) robot.joints.push_back(joint(joint_field));
     for (size_t k = 0; k < robot.joints.size(); ++k)
       if (parent_fields_[k]) robot.joints[k].parent = joint_parent(*parent_fields_[k], k);
+    for (size_t k = 0; k < robot.joints.size(); ++k)
+      if (coupling_fields_[k]) robot.joints[k].coupling = coupling(*coupling_fields_[k]);
     if (std::none_of(robot.joints.begin(), robot.joints.end(),
                      [](const ChainJoint& j) { return !j.fixed; }))
       in_.fail(joints_field,
@@ -395,13 +398,14 @@ class RobotParser {
     const Mapping keys =
         in_.mapping(field,
                     {"name", "type", "parent", "dh", "mdh", "origin", "axis", "link", "motor",
-                     "friction", "limits"},
+                     "friction", "limits", "coupling"},
                     "a joint mapping {name, type, dh | mdh | origin + axis, link, ...}");
     const Field name = keys.required("name");
     joint.name = in_.identifier(name);
     if (joint.name == kBaseName)
       in_.fail(name, "\"base\" names the robot's base (parent: base); choose another joint name");
     parent_fields_.push_back(keys.optional("parent"));
+    coupling_fields_.push_back(keys.optional("coupling"));
     // Joint names become C++ names in the generated code, so they must be unique.
     for (std::size_t earlier = 0; earlier < joint_names_.size(); ++earlier)
       if (joint_names_[earlier].node.Scalar() == joint.name)
@@ -425,7 +429,7 @@ class RobotParser {
     if (element.fixed) {
       // A rigid connection (a flange, a tool changer, a URDF fixed joint): a transform and
       // optionally the body it carries, merged into the link before it.
-      for (const char* key : {"dh", "mdh", "axis", "motor", "friction", "limits"})
+      for (const char* key : {"dh", "mdh", "axis", "motor", "friction", "limits", "coupling"})
         if (keys.has(key))
           in_.fail(keys.key_mark(key), field.path + "." + key,
                    "a fixed joint has only name, type, origin and link, got " + in_quotes(key));
@@ -467,6 +471,24 @@ class RobotParser {
     in_.fail(field, "joint " + in_quotes(field.node.Scalar()) +
                         " is written after this one; list "
                         "every parent before its children");
+  }
+
+  /// `coupling:` of a joint: its coordinate as an affine combination of other joints' (any joint
+  /// of the file; model/coupling_expression.hpp).
+  CouplingDescription coupling(const Field& field) {
+    const std::string text = in_.scalar(
+        field, "an affine combination of joints, such as \"theta1pp - theta1p\" or \"pi - q2\"");
+    std::string problem;
+    const AffineCombination combination = parse_affine_combination(
+        text, [&](const std::string& name) { return index_of_joint(name) >= 0; }, problem);
+    if (!problem.empty()) in_.fail(field, problem);
+    CouplingDescription result;
+    result.location = in_.location(field.mark);
+    result.path = field.path;
+    result.offset = combination.offset;
+    for (const auto& [name, coefficient] : combination.terms)
+      result.terms.emplace_back(index_of_joint(name), coefficient);
+    return result;
   }
 
   /// The index of the joint named `name`, kBaseLink for "base", -3 when there is none.
@@ -748,8 +770,9 @@ class RobotParser {
   Reader in_;
   LoadOptions options_;
   static constexpr const char* kBaseName = "base";
-  std::vector<Field> joint_names_;                   ///< of the joints read so far, in order
-  std::vector<std::optional<Field>> parent_fields_;  ///< `parent:` of each joint read so far
+  std::vector<Field> joint_names_;                     ///< of the joints read so far, in order
+  std::vector<std::optional<Field>> coupling_fields_;  ///< `coupling:` of each joint read so far
+  std::vector<std::optional<Field>> parent_fields_;    ///< `parent:` of each joint read so far
   std::vector<Field> frame_names_;
   std::vector<LengthParameter> lengths_;
   std::vector<InputWarning> warnings_;

@@ -1,0 +1,157 @@
+#include "model/joint_couplings.hpp"
+
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "model/input_error.hpp"
+
+namespace dyngen::model {
+
+using GiNaC::ex;
+
+namespace {
+
+/// A coupling over moving joints: joint -> coefficient, and the offset.
+struct Affine {
+  std::map<int, ex> terms;
+  ex offset = 0;
+};
+
+class CouplingResolver {
+ public:
+  CouplingResolver(const RobotDescription& description, const std::vector<int>& moving_index,
+                   const RobotModel& robot)
+      : description_(description), robot_(robot), written_(robot.joints.size()) {
+    for (size_t k = 0; k < description.joints.size(); ++k)
+      if (moving_index[k] >= 0 && description.joints[k].coupling)
+        written_[static_cast<size_t>(moving_index[k])] =
+            written_in_moving_joints(*description.joints[k].coupling, moving_index);
+  }
+
+  /// Joint i's coordinate in independent joints only (itself when it is independent).
+  Affine resolved(int i) {
+    const auto known = resolved_.find(i);
+    if (known != resolved_.end()) return known->second;
+    const std::optional<Affine>& written = written_[static_cast<size_t>(i)];
+    if (!written) return {{{i, ex(1)}}, 0};
+    for (size_t k = 0; k < path_.size(); ++k)
+      if (path_[k] == i) fail_cycle(k);
+    path_.push_back(i);
+    Affine result;
+    result.offset = written->offset;
+    for (const auto& [joint, coefficient] : written->terms) {
+      const Affine through = resolved(joint);
+      result.offset += coefficient * through.offset;
+      for (const auto& [independent, c] : through.terms)
+        result.terms[independent] += coefficient * c;
+    }
+    path_.pop_back();
+    for (auto it = result.terms.begin(); it != result.terms.end();)
+      it = (it->second = it->second.expand()).is_zero() ? result.terms.erase(it) : std::next(it);
+    result.offset = result.offset.expand();
+    return resolved_[i] = result;
+  }
+
+  const CouplingDescription& written_coupling(int i) const {
+    return *description_.joints[static_cast<size_t>(element_of(i))].coupling;
+  }
+
+ private:
+  Affine written_in_moving_joints(const CouplingDescription& coupling,
+                                  const std::vector<int>& moving_index) const {
+    Affine affine;
+    affine.offset = coupling.offset;
+    for (const auto& [element, coefficient] : coupling.terms) {
+      const int joint = moving_index[static_cast<size_t>(element)];
+      if (joint < 0)
+        throw InputError(coupling.location, coupling.path,
+                         "names the fixed joint \"" +
+                             description_.joints[static_cast<size_t>(element)].joint.name +
+                             "\"; a coupling is written in moving joints");
+      affine.terms[joint] += coefficient;
+    }
+    return affine;
+  }
+
+  int element_of(int i) const {
+    const std::string& name = robot_.joints[static_cast<size_t>(i)].name;
+    for (size_t k = 0; k < description_.joints.size(); ++k)
+      if (!description_.joints[k].fixed && description_.joints[k].joint.name == name)
+        return static_cast<int>(k);
+    return -1;
+  }
+
+  [[noreturn]] void fail_cycle(size_t from) const {
+    std::string loop;
+    for (size_t k = from; k < path_.size(); ++k)
+      loop += robot_.joints[static_cast<size_t>(path_[k])].name + " -> ";
+    loop += robot_.joints[static_cast<size_t>(path_[from])].name;
+    const CouplingDescription& at = written_coupling(path_[from]);
+    throw InputError(at.location, at.path,
+                     "the couplings depend on themselves: " + loop +
+                         " (write each dependent joint in terms of independent ones)");
+  }
+
+  const RobotDescription& description_;
+  const RobotModel& robot_;
+  std::vector<std::optional<Affine>> written_;  // per moving joint, as written
+  std::map<int, Affine> resolved_;
+  std::vector<int> path_;  // the joints being resolved, outermost first
+};
+
+std::string to_text(const ex& value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+/// Throws unless the reduced model can represent joint i's coupling exactly.
+void check_representable(const RobotModel& robot, int i, const Affine& affine,
+                         const CouplingDescription& written) {
+  const Joint& joint = robot.joints[static_cast<size_t>(i)];
+  for (const auto& [k, coefficient] : affine.terms) {
+    const Joint& independent = robot.joints[static_cast<size_t>(k)];
+    const auto fail = [&](const std::string& why) {
+      throw InputError(
+          written.location, written.path,
+          "joint \"" + joint.name + "\" coupled to \"" + independent.name + "\": " + why);
+    };
+    if (!GiNaC::is_a<GiNaC::numeric>(coefficient) ||
+        !GiNaC::ex_to<GiNaC::numeric>(coefficient).is_rational())
+      fail("the coefficient must be a rational number, got " + to_text(coefficient));
+    if (joint.type != independent.type)
+      fail(
+          "a revolute and a prismatic joint cannot be coupled (a rack and pinion is not "
+          "supported yet)");
+    if (joint.type == JointType::kRevolute &&
+        !GiNaC::ex_to<GiNaC::numeric>(coefficient).is_integer())
+      fail(
+          "a revolute joint's coefficient must be an integer (so that its sine and cosine are "
+          "polynomials in the independent joint's), got " +
+          to_text(coefficient));
+  }
+}
+
+}  // namespace
+
+void resolve_couplings(const RobotDescription& description, const std::vector<int>& moving_index,
+                       RobotModel& robot) {
+  CouplingResolver resolver(description, moving_index, robot);
+  std::vector<std::optional<JointCoupling>> couplings(robot.joints.size());
+  for (size_t k = 0; k < description.joints.size(); ++k) {
+    if (moving_index[k] < 0 || !description.joints[k].coupling) continue;
+    const int i = moving_index[k];
+    const Affine affine = resolver.resolved(i);
+    check_representable(robot, i, affine, *description.joints[k].coupling);
+    JointCoupling coupling;
+    for (const auto& [joint, coefficient] : affine.terms)
+      coupling.terms.push_back({joint, coefficient});
+    coupling.offset = affine.offset;
+    coupling.location = description.joints[k].coupling->location;
+    couplings[static_cast<size_t>(i)] = coupling;
+  }
+  for (size_t i = 0; i < couplings.size(); ++i) robot.joints[i].coupling = couplings[i];
+}
+
+}  // namespace dyngen::model
