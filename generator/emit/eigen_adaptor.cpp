@@ -64,7 +64,7 @@ std::string generate_eigen_adaptor(const model::RobotModel& robot, const EmitOpt
       {"source", std::filesystem::path(robot.source_file).filename().string()},
       {"sha256", robot.source_sha256},
       {"name", robot.name},
-      {"dof", std::to_string(robot.dof())},
+      {"dof", std::to_string(header.dof)},
       {"header", header.file_name},
       {"namespace_open", namespace_lines(qualified).first},
       {"namespace_close", namespace_lines(qualified).second},

@@ -140,24 +140,67 @@ Formulations gravity(EmitContext& c) {
           ""};
 }
 
+/// qd of tree joint j in the model's coordinates: qd[i], or a coupled joint's combination.
+std::string joint_velocity_text(const symbolic::CoupledCoordinates& coupling, int j) {
+  std::string sum;
+  int terms = 0;
+  for (int i = 0; i < coupling.reduced().dof(); ++i) {
+    const ex& a = coupling.a(j, i);
+    if (a.is_zero()) continue;
+    const double k = model::to_double(a);
+    const std::string scale = std::fabs(k) == 1.0 ? "" : CppPrinter::literal(std::fabs(k)) + "*";
+    sum += fmt::format("{}{}qd[{}]", sum.empty() ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + "),
+                       scale, i);
+    ++terms;
+  }
+  if (sum.empty()) return "T(0)";
+  return terms == 1 && sum[0] != '-' ? sum : "(" + sum + ")";
+}
+
+/// Tree joint j's friction torque at velocity `v` (empty when it has none).
+std::string joint_friction_text(EmitContext& c, int j, const std::string& v, OpCount& ops) {
+  const symbolic::JointFriction& f = c.derivation.parameters().friction(j);
+  std::string term;
+  if (!f.viscous.is_zero()) {
+    term = fmt::format("{}*{}", c.writer.print(f.viscous), v);
+    ++ops.multiplications;
+  }
+  if (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero()) {
+    if (!term.empty()) {
+      term += " + ";
+      ++ops.additions;
+    }
+    term += fmt::format("({0} > T(0) ? {1} : ({0} < T(0) ? {2} : T(0)))", v,
+                        c.writer.print(f.coulomb_positive), c.writer.print(f.coulomb_negative));
+  }
+  return term;
+}
+
 std::string friction_body(EmitContext& c, OpCount& ops) {
   const symbolic::DynamicParameters& parameters = c.derivation.parameters();
+  const symbolic::CoupledCoordinates& coupling = c.derivation.coupling();
+  std::vector<std::string> tree_terms;
+  for (int j = 0; j < coupling.tree().dof(); ++j)
+    tree_terms.push_back(joint_friction_text(c, j, joint_velocity_text(coupling, j), ops));
+  // tau_f = A^T tau_f,tree(A qd): each tree joint's friction torque on the coordinates moving it.
   std::string body;
   bool any = false;
   for (int i = 0; i < c.derivation.dof(); ++i) {
-    const symbolic::JointFriction& f = parameters.friction(i);
     std::string term;
-    if (!f.viscous.is_zero()) {
-      term = fmt::format("{}*qd[{}]", c.writer.print(f.viscous), i);
-      ++ops.multiplications;
-    }
-    if (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero()) {
-      if (!term.empty()) {
-        term += " + ";
-        ++ops.additions;
+    for (int j = 0; j < coupling.tree().dof(); ++j) {
+      const ex& a = coupling.a(j, i);
+      if (a.is_zero() || tree_terms[static_cast<size_t>(j)].empty()) continue;
+      const std::string& t = tree_terms[static_cast<size_t>(j)];
+      if (coupling.trivial()) {
+        term = t;
+        continue;
       }
-      term += fmt::format("(qd[{0}] > T(0) ? {1} : (qd[{0}] < T(0) ? {2} : T(0)))", i,
-                          c.writer.print(f.coulomb_positive), c.writer.print(f.coulomb_negative));
+      const double k = model::to_double(a);
+      const std::string scale = std::fabs(k) == 1.0 ? "" : CppPrinter::literal(std::fabs(k)) + "*";
+      if (!term.empty()) ++ops.additions;
+      if (!scale.empty()) ++ops.multiplications;
+      term += fmt::format("{}{}({})", term.empty() ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + "),
+                          scale, t);
     }
     if (term.empty())
       term = "T(0)";

@@ -33,11 +33,55 @@ std::string double_array(const std::vector<double>& values) {
   return s;
 }
 
+/// A coupled robot's tree of all its joints and the couplings (nothing when none is coupled).
+std::string coupling_text(const model::RobotModel& robot, const std::vector<int>& independent) {
+  if (!robot.is_coupled()) return "";
+  std::string names, parents, offsets;
+  std::vector<double> a;
+  for (int j = 0; j < robot.dof(); ++j) {
+    const model::Joint& joint = robot.joints[static_cast<size_t>(j)];
+    names += fmt::format("{}\"{}\"", j ? ", " : "", joint.name);
+    parents += fmt::format("{}{}", j ? ", " : "", robot.parent(j));
+    offsets += fmt::format(
+        "{}{}", j ? ", " : "",
+        CppPrinter::number(joint.coupling ? model::to_double(joint.coupling->offset) : 0.0));
+    for (const int i : independent) {
+      double coefficient = i == j ? 1.0 : 0.0;
+      if (joint.coupling)
+        for (const model::CouplingTerm& term : joint.coupling->terms)
+          if (term.joint == i) coefficient = model::to_double(term.coefficient);
+      a.push_back(coefficient);
+    }
+  }
+  return fmt::format(
+      "\n/// Coupled joints (robot file `coupling:`, URDF <mimic>): the model is the tree of all\n"
+      "/// kNumTreeJoints joints reduced to the kDof independent ones (Siciliano et al., Sec.\n"
+      "/// 7.3.3): q_tree = kCoupling q + kCouplingOffset (kCoupling kNumTreeJoints x kDof\n"
+      "/// row-major, = dq_tree/dq), and B = A^T B_tree A, tau = A^T tau_tree with A = kCoupling.\n"
+      "/// kTreeParent: as kParent, over the tree's joints.\n"
+      "constexpr int kNumTreeJoints = {};\n"
+      "constexpr const char* kTreeJointNames[kNumTreeJoints] = {{{}}};\n"
+      "constexpr int kTreeParent[kNumTreeJoints] = {{{}}};\n"
+      "constexpr double kCoupling[kNumTreeJoints * kDof] = {{{}}};\n"
+      "constexpr double kCouplingOffset[kNumTreeJoints] = {{{}}};\n",
+      robot.dof(), names, parents, double_array(a), offsets);
+}
+
+/// The nearest ancestor of joint i that is independent, as its index among them (-1: the base).
+int independent_parent(const model::RobotModel& robot, const std::vector<int>& independent, int i) {
+  for (int k = robot.parent(i); k >= 0; k = robot.parent(k))
+    for (size_t a = 0; a < independent.size(); ++a)
+      if (independent[a] == k) return static_cast<int>(a);
+  return -1;
+}
+
 std::string traits_text(const model::RobotModel& robot) {
-  const int n = robot.dof();
+  const std::vector<int> independent = robot.independent_joints();
+  const int n = static_cast<int>(independent.size());
   std::vector<double> lower, upper, velocity, effort;
-  std::string names;
-  for (const model::Joint& j : robot.joints) {
+  std::string names, joint_types, parents;
+  for (const int i : independent) {
+    const model::Joint& j = robot.joints[static_cast<size_t>(i)];
     const auto value = [](const std::optional<ex>& v, double fallback) {
       return v ? model::to_double(*v) : fallback;
     };
@@ -46,31 +90,32 @@ std::string traits_text(const model::RobotModel& robot) {
     velocity.push_back(value(j.limits.velocity, HUGE_VAL));
     effort.push_back(value(j.limits.effort, HUGE_VAL));
     names += (names.empty() ? "\"" : ", \"") + j.name + "\"";
-  }
-  std::string joint_types, parents;
-  for (const model::Joint& j : robot.joints)
     joint_types += std::string(joint_types.empty() ? "" : ", ") +
                    (j.type == model::JointType::kRevolute ? "'R'" : "'P'");
-  for (int i = 0; i < n; ++i) parents += fmt::format("{}{}", i ? ", " : "", robot.parent(i));
+    parents +=
+        fmt::format("{}{}", parents.empty() ? "" : ", ", independent_parent(robot, independent, i));
+  }
   return fmt::format(
-      "/// Joint metadata (HUGE_VAL where the robot file gives no limit).\n"
-      "constexpr int kDof = {0};\n"
-      "constexpr const char* kRobotName = \"{1}\";\n"
-      "constexpr const char* kJointNames[kDof] = {{{2}}};\n"
-      "constexpr char kJointTypes[kDof] = {{{3}}};  // 'R' revolute, 'P' prismatic\n"
-      "/// The joint whose link carries joint i (-1: the base); parents come first, so a serial\n"
-      "/// chain has kParent[i] = i - 1.\n"
-      "constexpr int kParent[kDof] = {{{8}}};\n"
-      "constexpr double kPositionLower[kDof] = {{{4}}};\n"
-      "constexpr double kPositionUpper[kDof] = {{{5}}};\n"
-      "constexpr double kVelocityLimit[kDof] = {{{6}}};\n"
-      "constexpr double kEffortLimit[kDof] = {{{7}}};\n\n"
-      "/// Sizes for generic code: Traits::kDof.\n"
-      "struct Traits {{\n"
-      "  static constexpr int kDof = {0};\n"
-      "}};\n",
-      n, robot.name, names, joint_types, double_array(lower), double_array(upper),
-      double_array(velocity), double_array(effort), parents);
+             "/// Joint metadata (HUGE_VAL where the robot file gives no limit).\n"
+             "constexpr int kDof = {0};\n"
+             "constexpr const char* kRobotName = \"{1}\";\n"
+             "constexpr const char* kJointNames[kDof] = {{{2}}};\n"
+             "constexpr char kJointTypes[kDof] = {{{3}}};  // 'R' revolute, 'P' prismatic\n"
+             "/// The joint whose link carries joint i (-1: the base); parents come first, so a "
+             "serial\n"
+             "/// chain has kParent[i] = i - 1.\n"
+             "constexpr int kParent[kDof] = {{{8}}};\n"
+             "constexpr double kPositionLower[kDof] = {{{4}}};\n"
+             "constexpr double kPositionUpper[kDof] = {{{5}}};\n"
+             "constexpr double kVelocityLimit[kDof] = {{{6}}};\n"
+             "constexpr double kEffortLimit[kDof] = {{{7}}};\n\n"
+             "/// Sizes for generic code: Traits::kDof.\n"
+             "struct Traits {{\n"
+             "  static constexpr int kDof = {0};\n"
+             "}};\n",
+             n, robot.name, names, joint_types, double_array(lower), double_array(upper),
+             double_array(velocity), double_array(effort), parents) +
+         coupling_text(robot, independent);
 }
 
 /// The chosen named frames: their number, names, links and indices (nothing when none).
@@ -85,13 +130,14 @@ std::string frames_text(const model::RobotModel& robot, const std::vector<int>& 
   }
   return fmt::format(
       "/// The named frames the frame_* functions cover, in this order; kFrameLink[f]: the joint\n"
-      "/// whose link carries frame f (-1: the base).\n"
+      "/// whose link carries frame f (-1: the base{}).\n"
       "constexpr int kNumFrames = {};\n"
       "constexpr const char* kFrameNames[kNumFrames] = {{{}}};\n"
       "constexpr int kFrameLink[kNumFrames] = {{{}}};\n"
       "/// Each frame's index: poses + 16 * frames::<name>.\n"
       "namespace frames {{\n{}}}  // namespace frames\n\n",
-      chosen.size(), names, links, indices);
+      robot.is_coupled() ? "; an index in kTreeJointNames" : "", chosen.size(), names, links,
+      indices);
 }
 
 /// The standard parameter vector's names and the robot file's values (dynamic_parameters.hpp).
@@ -412,8 +458,9 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
   EmitContext context{derivation, writer};
   GeneratedHeader out;
   out.file_name = robot.name + ".hpp";
+  out.dof = derivation.dof();
   std::string functions = emit_functions(wanted, context, on_stage, out);
-  functions += model_struct(out.functions, qualified_namespace(robot, options), robot.dof());
+  functions += model_struct(out.functions, qualified_namespace(robot, options), derivation.dof());
   // The base parameters' names come with any function of the regressor family.
   const bool base_parameters =
       std::any_of(wanted.begin(), wanted.end(), [](const FunctionSpec* spec) {
@@ -425,7 +472,7 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
       {"source", std::filesystem::path(robot.source_file).filename().string()},
       {"sha256", robot.source_sha256},
       {"name", robot.name},
-      {"dof", std::to_string(robot.dof())},
+      {"dof", std::to_string(derivation.dof())},
       {"traits",
        traits_text(robot) + "\n" + frames_text(robot, derivation.chosen_frames()) +
            parameters_text(derivation.parameters(), robot.is_tree()) +

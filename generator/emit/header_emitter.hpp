@@ -61,6 +61,7 @@ std::vector<Signature> overload_signatures(const FunctionSummary& f);
 struct GeneratedHeader {
   std::string file_name;  ///< <robot name>.hpp
   std::string text;
+  int dof = 0;  ///< kDof: the model's coordinates (a coupled robot's independent joints)
   std::vector<FunctionSummary> functions;
 };
 

@@ -325,9 +325,11 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
   // regroups masses and Iyy into them.
   std::vector<size_t> order;
   const size_t per_link[DynamicParameters::kPerLink] = {4, 5, 6, 8, 9, 7, 1, 2, 3, 0, 10};
-  for (size_t link = 0; link < n; ++link)
+  // Every link of the tree (a coupled robot has more links than coordinates, n).
+  const size_t links = columns / (DynamicParameters::kPerLink + DynamicParameters::kPerJoint);
+  for (size_t link = 0; link < links; ++link)
     for (const size_t k : per_link) order.push_back(link * DynamicParameters::kPerLink + k);
-  for (size_t c = n * DynamicParameters::kPerLink; c < columns; ++c) order.push_back(c);
+  for (size_t c = links * DynamicParameters::kPerLink; c < columns; ++c) order.push_back(c);
 
   auto sample = [&] { return evaluate.outputs(states.next()); };
   auto permuted_row = [&](const std::vector<ex>& y, size_t i) {

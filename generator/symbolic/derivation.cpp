@@ -56,6 +56,7 @@ const char* motion_name(JointMotion motion) {
 Derivation::Derivation(const model::RobotModel& robot, bool symbolic_parameters, Observer observer)
     : robot_(robot),
       symbols_(robot),
+      coupling_(robot, symbols_),
       parameters_(symbolic_parameters ? DynamicParameters::symbolic(robot)
                                       : DynamicParameters::from_model(robot)),
       observer_(std::move(observer)) {}
@@ -77,6 +78,45 @@ const T& Derivation::once(std::optional<T>& slot, const std::string& step, Deriv
   return *slot;
 }
 
+template <class Derive>
+const StraightLineProgram& Derivation::once_reduced(std::optional<StraightLineProgram>& slot,
+                                                    const std::string& step, Outputs outputs,
+                                                    Derive derive) {
+  return once(slot, step, [&] { return reduced(derive(), outputs); });
+}
+
+StraightLineProgram Derivation::reduced(StraightLineProgram tree, Outputs outputs) const {
+  if (coupling_.trivial()) return tree;
+  const std::vector<ex>& out = tree.outputs();
+  const size_t n = static_cast<size_t>(robot_.dof());
+  const auto split = out.begin() + static_cast<std::ptrdiff_t>(std::min(n * n, out.size()));
+  std::vector<ex> projected;
+  switch (outputs) {
+    case Outputs::kInvariant:
+      projected = out;
+      break;
+    case Outputs::kColumns:
+      projected = coupling_.times_a(out, out.size() / n);
+      break;
+    case Outputs::kRows:
+      projected = coupling_.a_transpose_times(out, out.size() / n);
+      break;
+    case Outputs::kCongruence:
+      projected = coupling_.congruence(out);
+      break;
+    case Outputs::kMassAndTorques: {
+      projected = coupling_.congruence({out.begin(), split});
+      const std::vector<ex> h = coupling_.a_transpose_times({split, out.end()}, 1);
+      projected.insert(projected.end(), h.begin(), h.end());
+      break;
+    }
+    case Outputs::kChristoffel:
+      projected = coupling_.christoffel(out);
+      break;
+  }
+  return coupling_.reduced_program(tree, projected);
+}
+
 void Derivation::choose_frames(std::vector<int> frames) {
   if (frame_poses_ || frame_jacobians_ || frame_jacobians_local_ || frame_jacobians_dot_qd_ ||
       inverse_dynamics_with_wrenches_)
@@ -88,63 +128,66 @@ void Derivation::choose_frames(std::vector<int> frames) {
 }
 
 const StraightLineProgram& Derivation::frame_poses() {
-  return once(frame_poses_, "frame poses",
-              [&] { return frame_poses_program(robot_, symbols_, chosen_frames_); });
+  return once_reduced(frame_poses_, "frame poses", Outputs::kInvariant,
+                      [&] { return frame_poses_program(robot_, symbols_, chosen_frames_); });
 }
 
 const StraightLineProgram& Derivation::frame_jacobians() {
-  return once(frame_jacobians_, "frame Jacobians (world-aligned)", [&] {
+  return once_reduced(frame_jacobians_, "frame Jacobians (world-aligned)", Outputs::kColumns, [&] {
     return frame_jacobians_program(robot_, symbols_, chosen_frames_, FrameAxes::kWorldAligned);
   });
 }
 
 const StraightLineProgram& Derivation::frame_jacobians_local() {
-  return once(frame_jacobians_local_, "frame Jacobians (local)", [&] {
+  return once_reduced(frame_jacobians_local_, "frame Jacobians (local)", Outputs::kColumns, [&] {
     return frame_jacobians_program(robot_, symbols_, chosen_frames_, FrameAxes::kLocal);
   });
 }
 
 const StraightLineProgram& Derivation::frame_jacobians_dot_qd() {
-  return once(frame_jacobians_dot_qd_, "frame Jdot qd",
-              [&] { return frame_jacobians_dot_qd_program(robot_, symbols_, chosen_frames_); });
-}
-
-const StraightLineProgram& Derivation::inverse_dynamics_with_wrenches() {
-  return once(inverse_dynamics_with_wrenches_, "Newton-Euler with frame wrenches", [&] {
-    StraightLineProgram program;
-    const auto [qd, qdd] = joint_motion_rates(symbols_, JointMotion::kGeneral);
-    std::vector<ex> tau =
-        newton_euler_classical(program, robot_, symbols_, parameters_, qd, qdd, true);
-    // Created here, after every other symbol, so that no other function's text depends on them.
-    std::vector<GiNaC::symbol> wrench;
-    for (size_t k = 0; k < 6 * chosen_frames_.size(); ++k)
-      wrench.emplace_back("wrenches[" + std::to_string(k) + "]");
-    const std::vector<ex> external =
-        frame_wrench_torques(robot_, symbols_, chosen_frames_, wrench, program);
-    for (size_t i = 0; i < tau.size(); ++i)
-      tau[i] = program.define((tau[i] + external[i]).expand());
-    program.set_outputs(tau);
-    return program;
+  return once_reduced(frame_jacobians_dot_qd_, "frame Jdot qd", Outputs::kInvariant, [&] {
+    return frame_jacobians_dot_qd_program(robot_, symbols_, chosen_frames_);
   });
 }
 
+const StraightLineProgram& Derivation::inverse_dynamics_with_wrenches() {
+  return once_reduced(
+      inverse_dynamics_with_wrenches_, "Newton-Euler with frame wrenches", Outputs::kRows, [&] {
+        StraightLineProgram program;
+        const auto [qd, qdd] = joint_motion_rates(symbols_, JointMotion::kGeneral);
+        std::vector<ex> tau =
+            newton_euler_classical(program, robot_, symbols_, parameters_, qd, qdd, true);
+        // Created here, after every other symbol, so that no other function's text depends on them.
+        std::vector<GiNaC::symbol> wrench;
+        for (size_t k = 0; k < 6 * chosen_frames_.size(); ++k)
+          wrench.emplace_back("wrenches[" + std::to_string(k) + "]");
+        const std::vector<ex> external =
+            frame_wrench_torques(robot_, symbols_, chosen_frames_, wrench, program);
+        for (size_t i = 0; i < tau.size(); ++i)
+          tau[i] = program.define((tau[i] + external[i]).expand());
+        program.set_outputs(tau);
+        return program;
+      });
+}
+
 const StraightLineProgram& Derivation::forward_kinematics() {
-  return once(forward_kinematics_, "forward kinematics",
-              [&] { return forward_kinematics_program(robot_, symbols_); });
+  return once_reduced(forward_kinematics_, "forward kinematics", Outputs::kInvariant,
+                      [&] { return forward_kinematics_program(robot_, symbols_); });
 }
 
 const StraightLineProgram& Derivation::jacobian() {
-  return once(jacobian_, "Jacobian", [&] { return jacobian_program(robot_, symbols_); });
+  return once_reduced(jacobian_, "Jacobian", Outputs::kColumns,
+                      [&] { return jacobian_program(robot_, symbols_); });
 }
 
 const StraightLineProgram& Derivation::jacobian_dot_qd() {
-  return once(jacobian_dot_qd_, "Jdot qd",
-              [&] { return jacobian_dot_qd_program(robot_, symbols_); });
+  return once_reduced(jacobian_dot_qd_, "Jdot qd", Outputs::kInvariant,
+                      [&] { return jacobian_dot_qd_program(robot_, symbols_); });
 }
 
 const JointSpaceDynamics& Derivation::closed_forms() {
   return once(closed_forms_, "closed forms (g, U)",
-              [&] { return JointSpaceDynamics(robot_, symbols_, parameters_); });
+              [&] { return JointSpaceDynamics(robot_, coupling_, parameters_); });
 }
 
 bool Derivation::closed_form_inertia(std::optional<std::size_t> max_terms) {
@@ -161,7 +204,7 @@ bool Derivation::closed_form_inertia(std::optional<std::size_t> max_terms) {
 }
 
 const StraightLineProgram& Derivation::composite_rigid_body() {
-  return once(composite_rigid_body_, "composite-rigid-body B", [&] {
+  return once_reduced(composite_rigid_body_, "composite-rigid-body B", Outputs::kCongruence, [&] {
     return program_of([&](StraightLineProgram& p) {
       return symbolic::composite_rigid_body(p, robot_, symbols_, parameters_);
     });
@@ -169,7 +212,7 @@ const StraightLineProgram& Derivation::composite_rigid_body() {
 }
 
 const StraightLineProgram& Derivation::composite_gravity() {
-  return once(composite_gravity_, "composite first moments g", [&] {
+  return once_reduced(composite_gravity_, "composite first moments g", Outputs::kRows, [&] {
     return program_of([&](StraightLineProgram& p) {
       return symbolic::composite_gravity(p, robot_, symbols_, parameters_);
     });
@@ -181,7 +224,7 @@ const StraightLineProgram& Derivation::newton_euler(NewtonEulerForm form, JointM
   const std::string step =
       std::string(form == NewtonEulerForm::kLinkFrame ? "link-frame" : "spatial") +
       " Newton-Euler, " + motion_name(motion) + (gravity ? "" : ", no gravity");
-  return once(newton_euler_[{form, motion, gravity}], step, [&] {
+  return once_reduced(newton_euler_[{form, motion, gravity}], step, Outputs::kRows, [&] {
     // Not a structured binding: C++17 lambdas cannot capture one.
     const std::pair<std::vector<ex>, std::vector<ex>> rates = joint_motion_rates(symbols_, motion);
     const std::vector<ex>& qd = rates.first;
@@ -197,7 +240,7 @@ const StraightLineProgram& Derivation::newton_euler(NewtonEulerForm form, JointM
 const StraightLineProgram& Derivation::newton_euler_with_composite_gravity(JointMotion motion) {
   const std::string step = std::string("link-frame Newton-Euler, ") + motion_name(motion) +
                            ", + composite first moments";
-  return once(newton_euler_with_composite_gravity_[motion], step, [&] {
+  return once_reduced(newton_euler_with_composite_gravity_[motion], step, Outputs::kRows, [&] {
     // Not a structured binding: C++17 lambdas cannot capture one.
     const std::pair<std::vector<ex>, std::vector<ex>> rates = joint_motion_rates(symbols_, motion);
     const std::vector<ex>& qd = rates.first;
@@ -219,13 +262,14 @@ const StraightLineProgram& Derivation::mass_matrix_and_velocity_terms(VelocityTe
       {VelocityTerms::kSpatial, "spatial Newton-Euler"},
       {VelocityTerms::kLinkFrameAndCompositeFirstMoments,
        "link-frame Newton-Euler + composite first moments"}};
-  return once(
-      mass_matrix_and_velocity_terms_[velocity], "B and C qd + g by " + kNames.at(velocity), [&] {
+  return once_reduced(
+      mass_matrix_and_velocity_terms_[velocity], "B and C qd + g by " + kNames.at(velocity),
+      Outputs::kMassAndTorques, [&] {
         return program_of([&](StraightLineProgram& p) {
           std::vector<ex> outputs =
               symbolic::composite_rigid_body(p, robot_, symbols_, parameters_);
           const std::vector<ex> qd = joint_rates(symbols_, false);
-          const std::vector<ex> zero(static_cast<size_t>(dof()), ex(0));
+          const std::vector<ex> zero(static_cast<size_t>(robot_.dof()), ex(0));
           std::vector<ex> h;
           if (velocity == VelocityTerms::kSpatial) {
             h = symbolic::newton_euler(p, robot_, symbols_, parameters_, qd, zero, true);
@@ -252,14 +296,14 @@ const StraightLineProgram& Derivation::kinetic_energy() {
     ex t = 0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        t += b[static_cast<size_t>(i * n + j)] * symbols_.joint(i).qd * symbols_.joint(j).qd;
+        t += b[static_cast<size_t>(i * n + j)] * symbols().joint(i).qd * symbols().joint(j).qd;
     kinetic.set_outputs({(t / 2).expand()});
     return kinetic;
   });
 }
 
 const StraightLineProgram& Derivation::christoffel_symbols() {
-  return once(christoffel_symbols_, "Christoffel symbols", [&] {
+  return once_reduced(christoffel_symbols_, "Christoffel symbols", Outputs::kChristoffel, [&] {
     return program_of([&](StraightLineProgram& p) {
       return symbolic::christoffel_symbols(p, robot_, symbols_, parameters_);
     });
@@ -267,7 +311,7 @@ const StraightLineProgram& Derivation::christoffel_symbols() {
 }
 
 const StraightLineProgram& Derivation::christoffel_coriolis() {
-  return once(christoffel_coriolis_, "C from d(B qd)/dq", [&] {
+  return once_reduced(christoffel_coriolis_, "C from d(B qd)/dq", Outputs::kCongruence, [&] {
     return program_of([&](StraightLineProgram& p) {
       return symbolic::christoffel_coriolis(p, robot_, symbols_, parameters_);
     });
@@ -284,11 +328,11 @@ const DynamicParameters& Derivation::regressor_parameters() {
 const StraightLineProgram& Derivation::regressor() {
   const DynamicParameters& columns = regressor_parameters();
   return once(regressor_, "regressor and base parameters", [&] {
-    StraightLineProgram y = regressor_program(robot_, symbols_, columns);
+    StraightLineProgram y = reduced(regressor_program(robot_, symbols_, columns), Outputs::kRows);
     // The exact samples of the base-parameter search also tell which entries of Y are
     // identically zero without simplifying to 0 (differences of equal named quantities): they
     // become exact zeros instead of round-off noise.
-    base_parameters_ = symbolic::base_parameters(y, symbols_, columns);
+    base_parameters_ = symbolic::base_parameters(y, symbols(), columns);
     std::vector<ex> outputs = y.outputs();
     for (size_t k = 0; k < outputs.size(); ++k)
       if (base_parameters_->zero_entries[k]) outputs[k] = 0;

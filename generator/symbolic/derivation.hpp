@@ -14,6 +14,7 @@
 
 #include "model/robot_model.hpp"
 #include "symbolic/base_parameters.hpp"
+#include "symbolic/coupled_coordinates.hpp"
 #include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/dynamics.hpp"
 #include "symbolic/joint_symbols.hpp"
@@ -51,9 +52,13 @@ class Derivation {
   Derivation(const model::RobotModel& robot, bool symbolic_parameters, Observer observer = {});
 
   const model::RobotModel& robot() const { return robot_; }
-  const SymbolTable& symbols() const { return symbols_; }
+  /// The symbols of the model's coordinates: every joint's, or a coupled robot's independent
+  /// joints' (its reduced model, coupled_coordinates.hpp: every program below is reduced).
+  const SymbolTable& symbols() const { return coupling_.reduced(); }
+  /// The reduction of the tree of all joints to the model's coordinates.
+  const CoupledCoordinates& coupling() const { return coupling_; }
   const DynamicParameters& parameters() const { return parameters_; }
-  int dof() const { return robot_.dof(); }
+  int dof() const { return symbols().dof(); }
   /// The seconds spent deriving so far (so that callers can tell their own time from it).
   double seconds_derived() const { return seconds_derived_; }
 
@@ -121,8 +126,26 @@ class Derivation {
   template <class T, class Derive>
   const T& once(std::optional<T>& slot, const std::string& step, Derive derive);
 
+  /// What a program's outputs are, for its reduction to the independent coordinates.
+  enum class Outputs {
+    kInvariant,       ///< poses, energies, accelerations: the same in both coordinates
+    kColumns,         ///< rows x n (Jacobians): times A
+    kRows,            ///< n x columns (torques, the regressor): A^T times
+    kCongruence,      ///< n x n (B, C): A^T M A
+    kMassAndTorques,  ///< B (n x n) then h (n)
+    kChristoffel,     ///< c_ijk, n^3
+  };
+  /// once() for a program derived on the tree, reduced.
+  template <class Derive>
+  const StraightLineProgram& once_reduced(std::optional<StraightLineProgram>& slot,
+                                          const std::string& step, Outputs outputs, Derive derive);
+  /// `tree` (over every joint's symbols) in the model's coordinates; itself when nothing is
+  /// coupled.
+  StraightLineProgram reduced(StraightLineProgram tree, Outputs outputs) const;
+
   const model::RobotModel& robot_;
-  const SymbolTable symbols_;
+  const SymbolTable symbols_;  ///< every joint's: the tree the programs are derived on
+  const CoupledCoordinates coupling_;
   const DynamicParameters parameters_;
   Observer observer_;
   double seconds_derived_ = 0;

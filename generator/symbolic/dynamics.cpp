@@ -31,12 +31,15 @@ std::size_t term_count(const RigidBodyInertia& body) {
 
 }  // namespace
 
-JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols,
+JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot,
+                                       const CoupledCoordinates& coupling,
                                        const DynamicParameters& parameters)
-    : symbols_(symbols),
+    : coupling_(coupling),
       parameters_(parameters),
-      n_(robot.dof()),
-      chain_(chain_geometry(robot, symbols, parameters)) {
+      n_(coupling.reduced().dof()),
+      chain_(chain_geometry(robot, coupling.tree(), parameters)) {
+  const SymbolTable& symbols = coupling_.tree();
+  const int tree_n = robot.dof();
   // The closed forms: every intermediate result is reduced to the trigonometric normal form.
   const SpatialAlgebra algebra([&symbols](const ex& e) { return trig_reduce(e, symbols); });
   // Gravity needs the composites' masses and first moments only.
@@ -50,7 +53,7 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
   // potential); the base placement adds -g^T t_base per kilogram.
   potential_ = 0;
   ex mass = 0;
-  for (int r = 0; r < n_; ++r) {
+  for (int r = 0; r < tree_n; ++r) {
     if (chain_.parent[static_cast<size_t>(r)] >= 0) continue;
     const SpatialInertia in_base = algebra.moments_to_parent(
         chain_.transform[static_cast<size_t>(r)], composite[static_cast<size_t>(r)]);
@@ -65,14 +68,19 @@ JointSpaceDynamics::JointSpaceDynamics(const model::RobotModel& robot, const Sym
   }
   const ex placement = dot(robot.gravity, robot.base.translation).expand();
   if (!placement.is_zero()) potential_ = (potential_ - mass * placement).expand();
+  if (coupling.trivial()) return;
+  g_ = coupling.a_transpose_times(g_, 1);
+  for (ex& g : g_) g = coupling.reduced_expression(g);
+  potential_ = coupling.reduced_expression(potential_);
 }
 
 bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) const {
   // Derived already (with no budget or a larger one): the answer a derivation with this budget
   // would have given, so that it does not depend on which caller derived B first.
   if (!b_.empty()) return !max_terms || peak_terms_ <= *max_terms;
-  const size_t n = static_cast<size_t>(n_);
-  const SpatialAlgebra algebra([this](const ex& e) { return trig_reduce(e, symbols_); });
+  const size_t n = static_cast<size_t>(coupling_.tree().dof());
+  const auto tree_index = [n](size_t i, size_t j) { return i <= j ? i * n + j : j * n + i; };
+  const SpatialAlgebra algebra([this](const ex& e) { return trig_reduce(e, coupling_.tree()); });
   std::size_t terms = 0, peak = 0;
   // Every size the budget is checked against; the largest is kept with B (peak_terms_).
   const auto exceeds = [&](std::size_t size) {
@@ -108,16 +116,26 @@ bool JointSpaceDynamics::derive_inertia(std::optional<std::size_t> max_terms) co
   const bool within_budget = joint_space_inertia_terms(
       algebra, chain_, composite,
       [&](std::size_t j, std::size_t i, const ex& term, InertiaTerm kind) {
-        ex& entry = b[index(static_cast<int>(j), static_cast<int>(i))];
+        ex& entry = b[tree_index(j, i)];
         entry = (entry + term).expand();
         // The rotors' terms are few and known small: the budget is on the links'.
         return kind != InertiaTerm::kLinks || !over_budget(term_count(entry));
       });
   if (!within_budget) return false;
-  for (auto& e : b) e = trig_reduce(e, symbols_);
-  b_ = std::move(b);
+  for (auto& e : b) e = trig_reduce(e, coupling_.tree());
+  b_ = coupling_.trivial() ? std::move(b) : reduced_inertia(b);
   peak_terms_ = peak;
   return true;
+}
+
+std::vector<ex> JointSpaceDynamics::reduced_inertia(const std::vector<ex>& tree_upper) const {
+  const size_t n = static_cast<size_t>(coupling_.tree().dof());
+  std::vector<ex> full(n * n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) full[i * n + j] = tree_upper[i <= j ? i * n + j : j * n + i];
+  std::vector<ex> b = coupling_.congruence(full);
+  for (ex& e : b) e = coupling_.reduced_expression(e);
+  return b;
 }
 
 const ex& JointSpaceDynamics::inertia_derivative(int i, int j, int k) const {
@@ -130,7 +148,7 @@ const ex& JointSpaceDynamics::inertia_derivative(int i, int j, int k) const {
       for (int c = r; c < n_; ++c)
         for (int q = 0; q < n_; ++q)
           db_[index(r, c) * n + static_cast<size_t>(q)] =
-              trig_reduce(symbols_.diff_q(b_[index(r, c)], q), symbols_);
+              trig_reduce(coupling_.reduced().diff_q(b_[index(r, c)], q), coupling_.reduced());
   }
   return db_[index(i, j) * static_cast<size_t>(n_) + static_cast<size_t>(k)];
 }
@@ -146,7 +164,7 @@ ex JointSpaceDynamics::coriolis(int i, int j) const {
   ex c = 0;
   // The Christoffel symbols are in normal form (c_i at most linear in every term), and so is any
   // linear combination of them: expanding is enough.
-  for (int k = 0; k < n_; ++k) c += christoffel(i, j, k) * symbols_.joint(k).qd;
+  for (int k = 0; k < n_; ++k) c += christoffel(i, j, k) * coupling_.reduced().joint(k).qd;
   return c.expand();
 }
 
@@ -160,7 +178,7 @@ StraightLineProgram JointSpaceDynamics::coriolis_program() const {
       ex cij = 0;
       for (int k = 0; k < n_; ++k) {
         const ex cijk = ((d(i, j, k) + d(i, k, j) - d(j, k, i)) / 2).expand();
-        cij += cijk * symbols_.joint(k).qd;
+        cij += cijk * coupling_.reduced().joint(k).qd;
       }
       c[static_cast<size_t>(i * n_ + j)] = cij.expand();
     }

@@ -11,6 +11,7 @@
 
 #include "model/robot_model.hpp"
 #include "symbolic/composite_bodies.hpp"
+#include "symbolic/coupled_coordinates.hpp"
 #include "symbolic/dynamic_parameters.hpp"
 #include "symbolic/joint_symbols.hpp"
 #include "symbolic/spatial_algebra.hpp"
@@ -21,7 +22,9 @@ namespace dyngen::symbolic {
 class JointSpaceDynamics {
  public:
   /// Derives g and U in closed form (cheap: composite masses and first moments only).
-  JointSpaceDynamics(const model::RobotModel& robot, const SymbolTable& symbols,
+  /// The model's coordinates are `coupling`'s reduced ones (every joint's when nothing is
+  /// coupled): B, g and U are derived on the tree and reduced (coupled_coordinates.hpp).
+  JointSpaceDynamics(const model::RobotModel& robot, const CoupledCoordinates& coupling,
                      const DynamicParameters& parameters);
 
   int dof() const { return n_; }
@@ -57,10 +60,14 @@ class JointSpaceDynamics {
   StraightLineProgram coriolis_program() const;
 
  private:
+  /// A^T B A of the tree's B (upper triangle used), in normal form.
+  std::vector<GiNaC::ex> reduced_inertia(const std::vector<GiNaC::ex>& tree_upper) const;
   size_t index(int i, int j) const { return static_cast<size_t>(i <= j ? i * n_ + j : j * n_ + i); }
 
   // Copies: B is derived on demand, possibly after the caller's temporaries are gone.
-  const SymbolTable& symbols_;  ///< must outlive this object
+  // A copy (its tree symbols must outlive this object); the model's coordinates are
+  // coupling_.reduced(), every joint's coupling_.tree().
+  CoupledCoordinates coupling_;
   DynamicParameters parameters_;
   int n_;
   ChainGeometry chain_;                 // link transforms A_i(q_i), joint axes and rotors

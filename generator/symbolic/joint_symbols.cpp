@@ -22,6 +22,10 @@ SymbolTable::SymbolTable(const model::RobotModel& robot) {
   }
 }
 
+SymbolTable::SymbolTable(const SymbolTable& from, const std::vector<int>& joints) {
+  for (const int j : joints) joints_.push_back(from.joint(j));
+}
+
 GiNaC::ex SymbolTable::diff_q(const GiNaC::ex& expr, int i) const {
   const JointSymbols& js = joint(i);
   if (!js.revolute) return expr.diff(js.q);

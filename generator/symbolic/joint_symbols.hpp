@@ -26,6 +26,9 @@ struct JointSymbols {
 class SymbolTable {
  public:
   explicit SymbolTable(const model::RobotModel& robot);
+  /// The symbols of `joints` of `from` (the same symbols, renumbered): a coupled robot's
+  /// independent joints (coupled_coordinates.hpp).
+  SymbolTable(const SymbolTable& from, const std::vector<int>& joints);
 
   int dof() const { return static_cast<int>(joints_.size()); }
   const JointSymbols& joint(int i) const { return joints_.at(static_cast<size_t>(i)); }

@@ -48,7 +48,8 @@ TEST(SymbolicSeedModels, PlanarTwoLinkArmWithMotors) {
   robot.joints = {planar_joint("j1", a1, l1, ml1, il1, kr1, im1, mm1),
                   planar_joint("j2", a2, l2, ml2, il2, kr2, im2, mm2)};
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols),
+                               DynamicParameters::from_model(robot));
   const ex c1 = symbols.joint(0).c, s1 = symbols.joint(0).s, c2 = symbols.joint(1).c,
            s2 = symbols.joint(1).s;
   const ex c12 = c1 * c2 - s1 * s2;
@@ -84,7 +85,8 @@ TEST(SymbolicSeedModels, PlanarTwoLinkBdotMinusTwoCIsSkewSymmetric) {
   robot.joints = {planar_joint("j1", a1, l1, m1, i1, k1, im1, mm1),
                   planar_joint("j2", a2, l2, m2, i2, k2, im2, mm2)};
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols),
+                               DynamicParameters::from_model(robot));
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) {
       auto bdot = [&](int r, int c) {
@@ -117,7 +119,8 @@ TEST(SymbolicSeedModels, CartesianTwoLinkArm) {
   j2.motor = model::Motor{kr2, im2, mm2, 0, std::nullopt, std::nullopt};
   robot.joints = {j1, j2};
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols),
+                               DynamicParameters::from_model(robot));
   EXPECT_TRUE((dyn.inertia(0, 0) - (ml1 + mm2 + kr1 * kr1 * im1 + ml2)).expand().is_zero())
       << dyn.inertia(0, 0);
   EXPECT_TRUE(dyn.inertia(0, 1).is_zero()) << dyn.inertia(0, 1);
@@ -231,7 +234,8 @@ TEST(SymbolicSeedModels, SquareJacobianDeterminantInFactors) {
 TEST(SymbolicSeedModels, AnthropomorphicArmBdotMinusTwoCIsSkewSymmetric) {
   const model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols),
+                               DynamicParameters::from_model(robot));
   for (int i = 0; i < 3; ++i)
     for (int j = i; j < 3; ++j) {
       auto n = [&](int r, int c) {
@@ -250,7 +254,7 @@ TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
   const model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
   const SymbolTable symbols(robot);
   const DynamicParameters parameters = DynamicParameters::from_model(robot);
-  const JointSpaceDynamics dyn(robot, symbols, parameters);
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols), parameters);
   auto closed = [&](const StraightLineProgram& p, const ex& e) {
     return trig_reduce(p.inline_temporaries(e), symbols);
   };
@@ -309,8 +313,8 @@ TEST(SymbolicSeedModels, SymbolicParametersReproduceTheModelExactly) {
   EXPECT_EQ(symbolic.names()[10], "Im1");
   EXPECT_EQ(symbolic.names()[3 * 11 + 1], "Fcp1");
 
-  const JointSpaceDynamics expected(robot, symbols, numeric);
-  const JointSpaceDynamics parametric(robot, symbols, symbolic);
+  const JointSpaceDynamics expected(robot, CoupledCoordinates(robot, symbols), numeric);
+  const JointSpaceDynamics parametric(robot, CoupledCoordinates(robot, symbols), symbolic);
   StraightLineProgram rnea;
   std::vector<ex> qd, qdd;
   for (int i = 0; i < 3; ++i) {
@@ -349,7 +353,8 @@ TEST(SymbolicSeedModels, PlanarTwoLinkGravityReadsLikeTheSeed) {
   robot.joints = {planar_joint("j1", a1, l1, ml1, il1, kr1, im1, mm1),
                   planar_joint("j2", a2, l2, ml2, il2, kr2, im2, mm2)};
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols),
+                               DynamicParameters::from_model(robot));
   const ReadableTrig trig(symbols);
   const emit::LatexPrinter latex(symbols, trig);
   const ex g1 = trig.rewrite(dyn.gravity(0)), g2 = trig.rewrite(dyn.gravity(1));
@@ -391,7 +396,8 @@ TEST(SymbolicSeedModels, DisplayFormIsExactOnPuma560) {
   const model::RobotModel robot =
       model::load_robot_yaml(std::string(DYNGEN_SOURCE_DIR) + "/robots/puma560.yaml");
   const SymbolTable symbols(robot);
-  const JointSpaceDynamics dyn(robot, symbols, DynamicParameters::from_model(robot));
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols),
+                               DynamicParameters::from_model(robot));
   const ReadableTrig trig(symbols);
   size_t folded = 0;
   for (int i = 0; i < robot.dof(); ++i) {
