@@ -188,11 +188,15 @@ int convert(int argc, char** argv) {
       "dyngen convert"};
   std::string robot_file, output_file, overlay_file;
   dyngen::model::UrdfOptions urdf;
+  bool ignore_mimic = false;
   app.add_option("robot", robot_file, "robot.urdf")->required();
   app.add_option("-o,--output", output_file, "The robot.yaml to write (replaced atomically)")
       ->required();
   app.add_option("--root", urdf.root, "First link of the chain (default: the tree's root)");
   app.add_option("--tip", urdf.tip, "Last link of the chain (default: the only leaf)");
+  app.add_flag("--ignore-mimic", ignore_mimic,
+               "Read <mimic> joints as independent joints (default: each follows the joint it "
+               "names)");
   app.add_option("--overlay", overlay_file,
                  "YAML overlay whose motors, friction, limits, payload and gravity are written "
                  "into the result");
@@ -205,6 +209,7 @@ int convert(int argc, char** argv) {
     const int status = app.exit(e);
     return status == 0 ? 0 : kExitUsage;
   }
+  urdf.mimic = !ignore_mimic;
   return run_reporting_errors(robot_file, [&] {
     dyngen::model::LoadOptions options;
     options.snap_tolerance = urdf.snap_tolerance;
@@ -222,6 +227,7 @@ struct GenerateRequest {
   std::string robot_file, output_directory, template_directory, report_file, overlay_file;
   std::string model_name, cpp_namespace;
   bool quiet = false, symbolic_parameters = false, christoffel = false, eigen = false;
+  bool ignore_mimic = false;
   std::vector<std::string> selected_functions, instantiated_scalars, frames;
   dyngen::model::UrdfOptions urdf;
 };
@@ -250,6 +256,9 @@ void add_generate_options(CLI::App& app, GenerateRequest& r) {
   app.add_option("--tip", r.urdf.tip,
                  "URDF: model only the chain from the root to this link (default: the whole "
                  "tree, every joint in depth-first order, docs/robot-format.md)");
+  app.add_flag("--ignore-mimic", r.ignore_mimic,
+               "URDF: read <mimic> joints as independent joints (default: each follows the "
+               "joint it names, and the model is reduced to the independent joints)");
   app.add_option("--overlay", r.overlay_file,
                  "YAML file adding motors, friction, limits, a payload or gravity to the robot "
                  "file without editing it (docs/robot-format.md, \"Overlay\")");
@@ -391,8 +400,10 @@ int generate(const GenerateRequest& r) {
   dyngen::model::LoadOptions load_options;
   load_options.length_symbols = r.symbolic_parameters;
   load_options.snap_tolerance = r.urdf.snap_tolerance;
+  dyngen::model::UrdfOptions urdf = r.urdf;
+  urdf.mimic = !r.ignore_mimic;
   dyngen::model::RobotModel robot = dyngen::model::assemble_robot(
-      load_description(r.robot_file, load_options, r.urdf, r.overlay_file));
+      load_description(r.robot_file, load_options, urdf, r.overlay_file));
   if (!r.model_name.empty()) robot.name = r.model_name;
   log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate", seconds(),
                   robot.name, robot.dof()));

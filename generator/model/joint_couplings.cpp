@@ -110,6 +110,14 @@ std::string to_text(const ex& value) {
 void check_representable(const RobotModel& robot, int i, const Affine& affine,
                          const CouplingDescription& written) {
   const Joint& joint = robot.joints[static_cast<size_t>(i)];
+  const Friction& friction = joint.friction;
+  if (affine.terms.size() > 1 &&
+      (!friction.coulomb_positive.is_zero() || !friction.coulomb_negative.is_zero()))
+    throw InputError(written.location, written.path,
+                     "joint \"" + joint.name +
+                         "\" follows several joints and has Coulomb friction, whose sign would "
+                         "depend on a combination of their velocities (not supported; viscous "
+                         "friction is)");
   for (const auto& [k, coefficient] : affine.terms) {
     const Joint& independent = robot.joints[static_cast<size_t>(k)];
     const auto fail = [&](const std::string& why) {

@@ -476,6 +476,31 @@ void add_link_frame(const UrdfTree& tree, const std::string& link, int element,
   robot.frames.push_back(frame);
 }
 
+/// The coupling of each moving joint with a <mimic joint multiplier offset> (multiplier 1 and
+/// offset 0 by default, as urdfdom reads them); the joint it names must be in `path`.
+void read_mimics(const UrdfReader& in, const UrdfTree& tree, const std::vector<std::string>& path,
+                 RobotDescription& robot) {
+  for (size_t k = 0; k < path.size(); ++k) {
+    const Element mimic = in.child(tree.joints.at(path[k]).element, "mimic");
+    if (mimic.xml == nullptr) continue;
+    const std::string followed = in.attribute(mimic, "joint");
+    const auto at = std::find(path.begin(), path.end(), followed);
+    if (at == path.end())
+      in.fail({mimic.xml, mimic.path + ".joint"},
+              tree.joints.count(followed)
+                  ? "mimics joint \"" + followed + "\", which is not in the chain read (--tip)"
+                  : "mimics joint \"" + followed + "\", which the file does not have");
+    CouplingDescription coupling;
+    coupling.location = {in.file_, mimic.xml->Row(), mimic.xml->Column()};
+    coupling.path = mimic.path;
+    const ex multiplier =
+        mimic.xml->Attribute("multiplier") ? in.number(mimic, "multiplier") : ex(1);
+    coupling.terms.emplace_back(static_cast<int>(at - path.begin()), multiplier);
+    if (mimic.xml->Attribute("offset")) coupling.offset = in.number(mimic, "offset");
+    robot.joints[k].coupling = coupling;
+  }
+}
+
 /// urdfdom, the reference parser, must accept the file too (after dyngen's own checks, which
 /// name a line: urdfdom checks what is left).
 void check_with_urdfdom(const UrdfReader& in, const std::string& text,
@@ -543,6 +568,7 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
                 ? "the tree below \"" + root + "\" has no moving joint"
                 : "the chain from \"" + root + "\" to \"" + options.tip + "\" has no moving joint");
   read_transmissions(in, robot_element, robot);
+  if (options.mimic) read_mimics(in, tree, path, robot);
   check_with_urdfdom(in, text, robot_element);
   robot.warnings = std::move(in.warnings_);
   return robot;

@@ -27,6 +27,9 @@ struct UrdfOptions {
   /// Rounded angles within this many rad of a multiple of pi/12 are snapped to it, with a
   /// warning (model/angle_snap.hpp; 0: only printing noise below 1e-9 rad).
   double snap_tolerance = kDefaultSnapTolerance;
+  /// Each <mimic> makes its joint follow the one it names (a coupling: q = multiplier q_joint +
+  /// offset, model/joint_couplings.hpp); false reads mimic joints as independent ones.
+  bool mimic = true;
   /// Gravity in the root frame (URDF has none).
   ExVec3 gravity{0, 0, GiNaC::numeric(-981, 100)};
 };

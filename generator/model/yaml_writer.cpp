@@ -105,6 +105,17 @@ std::string write_robot_yaml(const RobotDescription& robot) {
                ? std::string("base")
                : to_identifier(robot.joints[static_cast<size_t>(parent)].joint.name);
   };
+  // `coupling:` as its affine combination of the elements it names (a URDF <mimic>).
+  const auto coupling_text = [&](const CouplingDescription& coupling) {
+    std::string text;
+    for (const auto& [element, coefficient] : coupling.terms) {
+      const std::string name = to_identifier(robot.joints[static_cast<size_t>(element)].joint.name);
+      text += (text.empty() ? "" : " + ") +
+              (coefficient.is_equal(1) ? name : exact_number_text(coefficient) + "*" + name);
+    }
+    if (!coupling.offset.is_zero()) text += " + " + exact_number_text(coupling.offset);
+    return text;
+  };
   out << "joints:\n";
   for (size_t k = 0; k < robot.joints.size(); ++k) {
     const ChainJoint& element = robot.joints[k];
@@ -122,6 +133,7 @@ std::string write_robot_yaml(const RobotDescription& robot) {
     if (element.parent != kPreviousJoint && element.parent != implied)
       out << "    parent: " << parent_text(element.parent) << "\n";
     out << "    origin: " << origin_text(j.origin) << "\n";
+    if (element.coupling) out << "    coupling: " << coupling_text(*element.coupling) << "\n";
     if (!element.fixed) out << "    axis: " << list(j.axis) << "\n";
     if (element.missing_inertial)
       // Left for the user to fill in: loading reports each ~ as the field still to write.

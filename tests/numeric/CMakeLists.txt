@@ -11,7 +11,10 @@ file(GLOB DYNGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/template
 # tests they register statically are all there (a static library would drop them).
 add_library(dyngen_numeric_checks OBJECT generated_model_test.cpp)
 add_library(dyngen_identification_checks OBJECT identification_test.cpp)
-foreach(checks IN ITEMS dyngen_numeric_checks dyngen_identification_checks)
+# A coupled robot's reduced model has fewer coordinates than its tree of joints: its own checks,
+# against the tree's runtime model with the coupling imposed.
+add_library(dyngen_coupled_checks OBJECT coupled_model_test.cpp)
+foreach(checks IN ITEMS dyngen_numeric_checks dyngen_identification_checks dyngen_coupled_checks)
   target_link_libraries(${checks} PUBLIC dyngen_test_support GTest::gtest_main
                         PRIVATE dyngen_warnings)
 endforeach()
@@ -67,9 +70,19 @@ function(dyngen_numeric_tests robot robot_file variant)
   # instantiated for double only: the checks of what is left out (C, the regressors, float) run
   # on the other robots, and the whole set would cost CI a minute for yumi alone. --name: the
   # file stem, since panda_with_fingers.urdf is <robot name="panda">.
+  # _mimic: the same tree with its <mimic> couplings imposed (the default), the model functions
+  # only, checked by the coupled checks; _tree reads the mimic joints as independent ones (the
+  # peers' model).
+  if(variant STREQUAL "_mimic")
+    list(JOIN DYNGEN_MIMIC_FUNCTIONS "," functions)
+    set(flags --name ${robot} --functions ${functions} --frames none)
+    set(variant_text "(the model functions, mimic joints coupled) ")
+    set(instantiate double)
+    set(defines DYNGEN_FUNCTION_SUBSET=1 DYNGEN_DOUBLE_ONLY=1)
+  endif()
   if(variant STREQUAL "_tree")
     list(JOIN DYNGEN_TREE_FUNCTIONS "," functions)
-    set(flags --name ${robot} --functions ${functions})
+    set(flags --name ${robot} --functions ${functions} --ignore-mimic)
     set(variant_text "(the tree functions")
     if(DEFINED DYNGEN_TREE_FRAMES_${robot})
       list(JOIN DYNGEN_TREE_FRAMES_${robot} "," frames)
@@ -121,11 +134,16 @@ function(dyngen_numeric_tests robot robot_file variant)
   endif()
   set(test test_generated${variant}_${robot})
   add_executable(${test})
-  target_link_libraries(${test} PRIVATE dyngen_numeric_checks ${model})
+  set(checks dyngen_numeric_checks)
+  if(variant STREQUAL "_mimic" OR robot IN_LIST DYNGEN_COUPLED_ROBOTS)
+    set(checks dyngen_coupled_checks)
+  endif()
+  target_link_libraries(${test} PRIVATE ${checks} ${model})
   gtest_discover_tests(${test} TEST_PREFIX "${robot}${prefix_variant}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS fast)
 
-  if(NOT variant STREQUAL "_params" AND NOT variant STREQUAL "_tree")  # _tree: no regressors
+  if(NOT variant STREQUAL "_params" AND NOT variant STREQUAL "_tree" AND
+     NOT checks STREQUAL "dyngen_coupled_checks")  # _tree: no regressors
     set(identification test_identification${variant}_${robot})
     add_executable(${identification})
     target_link_libraries(${identification} PRIVATE dyngen_identification_checks ${model})
@@ -134,6 +152,15 @@ function(dyngen_numeric_tests robot robot_file variant)
   endif()
 endfunction()
 
+# The robot files with couplings (a `coupling:` key).
+set(DYNGEN_COUPLED_ROBOTS)
+foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
+  file(STRINGS ${robot_file} coupling_lines REGEX "^ *coupling:")
+  if(coupling_lines)
+    get_filename_component(robot ${robot_file} NAME_WE)
+    list(APPEND DYNGEN_COUPLED_ROBOTS ${robot})
+  endif()
+endforeach()
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
   get_filename_component(robot ${robot_file} NAME_WE)
   dyngen_numeric_tests(${robot} ${robot_file} "")
@@ -163,7 +190,14 @@ set(DYNGEN_TREE_FRAMES_yumi
   gripper_r_finger_l yumi_link_1_l yumi_link_4_l gripper_l_base gripper_l_finger_r
   gripper_l_finger_l)
 file(GLOB DYNGEN_SAMPLE_TREES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/trees/*.urdf)
+set(DYNGEN_MIMIC_FUNCTIONS
+  forward_kinematics jacobian jacobian_dot_qd mass_matrix gravity inverse_dynamics coriolis_vector
+  nonlinear_effects kinetic_energy potential_energy)
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_TREES)
   get_filename_component(robot ${robot_file} NAME_WE)
   dyngen_numeric_tests(${robot} ${robot_file} "_tree")
+  file(STRINGS ${robot_file} mimic_lines REGEX "<mimic ")
+  if(mimic_lines)
+    dyngen_numeric_tests(${robot} ${robot_file} "_mimic")
+  endif()
 endforeach()
