@@ -1,5 +1,6 @@
 #include "model/joint_couplings.hpp"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
@@ -160,6 +161,13 @@ void resolve_couplings(const RobotDescription& description, const std::vector<in
     couplings[static_cast<size_t>(i)] = coupling;
   }
   for (size_t i = 0; i < couplings.size(); ++i) robot.joints[i].coupling = couplings[i];
+  if (robot.is_coupled() && robot.independent_joints().empty()) {
+    const auto first = std::find_if(description.joints.begin(), description.joints.end(),
+                                    [](const ChainJoint& j) { return j.coupling.has_value(); });
+    throw InputError(first->coupling->location, first->coupling->path,
+                     "every joint is coupled (the model would have no coordinates); leave at "
+                     "least one independent");
+  }
 }
 
 }  // namespace dyngen::model
