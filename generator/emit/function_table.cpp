@@ -498,6 +498,31 @@ std::vector<FunctionSpec> make_table() {
     f->needs_frames = true;
     t.push_back(*f);
   }
+  // The loop closures' functions, last for the same reason.
+  FunctionSpec residual = kinematic(
+      function("loop_residual",
+               "/// The loop closures' residual phi(q) (kNumLoopRows, kLoopNames in order): zero "
+               "when every loop\n/// is closed. A point loop: p_a - p_b (world; planar: the two "
+               "in-plane components);\n/// a frame loop: p_a - p_b, then 1/2 vee(R_a R_b^T - R_b "
+               "R_a^T).\n",
+               {{q, out("phi", {Extent::kLoopRows})}}, {"q"}, derived<&Derivation::loop_residual>));
+  FunctionSpec constraint_jacobian = kinematic(
+      function("loop_jacobian",
+               "/// J_c(q) (kNumLoopRows x n row-major): the matching rows of J_a - J_b "
+               "(world-aligned frame\n/// Jacobians), so that the loops stay closed when J_c qd "
+               "= 0.\n",
+               {{q, out("Jc", {Extent::kLoopRows, Extent::kDof})}}, {"q"},
+               derived<&Derivation::loop_jacobian>));
+  FunctionSpec constraint_dot = kinematic(function(
+      "loop_jacobian_dot_qd",
+      "/// Jdot_c(q, qd) qd (kNumLoopRows): the acceleration constraint is J_c qdd + Jdot_c qd = "
+      "0.\n",
+      {{q, qd, out("out", {Extent::kLoopRows})}}, {"q", "qd"},
+      derived<&Derivation::loop_jacobian_dot_qd>));
+  for (FunctionSpec* f : {&residual, &constraint_jacobian, &constraint_dot}) {
+    f->needs_loops = true;
+    t.push_back(*f);
+  }
   return t;
 }
 

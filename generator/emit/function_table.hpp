@@ -54,6 +54,8 @@ struct FunctionSpec {
   bool needs_mass_properties = true;
   /// About the chosen named frames (Derivation::chosen_frames): emitted only when there are some.
   bool needs_frames = false;
+  /// Only for a robot with loop closures (model::RobotModel::loops).
+  bool needs_loops = false;
   /// Emitted only when asked for by name or by its option (christoffel_symbols: --christoffel).
   bool on_request_only = false;
   /// Adds friction(qd) to its last output (the friction entry must come before it).

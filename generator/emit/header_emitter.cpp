@@ -15,6 +15,7 @@
 #include "model/chain_assembly.hpp"
 #include "model/exact_number.hpp"
 #include "symbolic/common_products.hpp"
+#include "symbolic/loop_constraints.hpp"
 
 namespace dyngen::emit {
 
@@ -140,6 +141,32 @@ std::string frames_text(const model::RobotModel& robot, const std::vector<int>& 
       indices);
 }
 
+/// The loop closures and the actuated joints (nothing for a robot without loops).
+std::string loops_text(const model::RobotModel& robot) {
+  if (robot.loops.empty()) return "";
+  const std::vector<int> independent = robot.independent_joints();
+  std::string names, rows, actuated;
+  for (size_t l = 0; l < robot.loops.size(); ++l) {
+    names += fmt::format("{}\"{}\"", l ? ", " : "", robot.loops[l].name);
+    rows += fmt::format("{}{}", l ? ", " : "", robot.loops[l].rows());
+  }
+  for (size_t k = 0; k < robot.actuated.size(); ++k) {
+    const auto at = std::find(independent.begin(), independent.end(), robot.actuated[k]);
+    actuated += fmt::format("{}{}", k ? ", " : "", at - independent.begin());
+  }
+  return fmt::format(
+      "/// The loop closures (loop_residual, loop_jacobian, loop_jacobian_dot_qd): the robot is\n"
+      "/// its open tree plus phi(q) = 0, kLoopRowCounts[l] equations per loop, stacked in this\n"
+      "/// order; kActuated: the joints with a motor (the others are passive).\n"
+      "constexpr int kNumLoops = {};\n"
+      "constexpr const char* kLoopNames[kNumLoops] = {{{}}};\n"
+      "constexpr int kLoopRowCounts[kNumLoops] = {{{}}};\n"
+      "constexpr int kNumLoopRows = {};\n"
+      "constexpr int kNumActuated = {};\n"
+      "constexpr int kActuated[kNumActuated] = {{{}}};\n\n",
+      robot.loops.size(), names, rows, symbolic::loop_rows(robot), robot.actuated.size(), actuated);
+}
+
 /// The standard parameter vector's names and the robot file's values (dynamic_parameters.hpp).
 std::string parameters_text(const symbolic::DynamicParameters& parameters, bool tree) {
   std::string names;
@@ -237,13 +264,15 @@ std::string model_struct(const std::vector<FunctionSummary>& functions,
 
 /// Which of the table's functions `options` asks for: all but the on-request ones by default,
 /// else those named; a function that another one calls (friction) comes with it.
-std::vector<const FunctionSpec*> wanted_functions(const EmitOptions& options, bool frames_chosen) {
+std::vector<const FunctionSpec*> wanted_functions(const EmitOptions& options, bool frames_chosen,
+                                                  bool has_loops) {
   const auto named = [&](const std::string& name) {
     return std::find(options.functions.begin(), options.functions.end(), name) !=
            options.functions.end();
   };
   const auto requested = [&](const FunctionSpec& spec) {
     if (spec.needs_frames && !frames_chosen) return false;
+    if (spec.needs_loops && !has_loops) return false;
     if (spec.on_request_only) return options.christoffel || named(spec.name);
     return options.functions.empty() || named(spec.name);
   };
@@ -264,6 +293,7 @@ ExtentSizes extent_sizes(symbolic::Derivation& derivation, const Signature& sign
   sizes.params = static_cast<std::size_t>(derivation.parameters().size());
   sizes.standard_params = static_cast<std::size_t>(derivation.parameters().standard_size());
   sizes.frames = derivation.chosen_frames().size();
+  sizes.loop_rows = static_cast<std::size_t>(symbolic::loop_rows(derivation.robot()));
   for (const Argument& a : signature.arguments)
     if (a.shape.rows == Extent::kBaseParams || a.shape.cols == Extent::kBaseParams)
       sizes.base_params = derivation.base_parameters().names.size();
@@ -451,7 +481,7 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
                                 const StageObserver& on_stage) {
   const model::RobotModel& robot = derivation.robot();
   const std::vector<const FunctionSpec*> wanted =
-      wanted_functions(options, !derivation.chosen_frames().empty());
+      wanted_functions(options, !derivation.chosen_frames().empty(), !robot.loops.empty());
   for (const FunctionSpec* spec : wanted)
     if (spec->needs_mass_properties) model::require_mass_properties(robot, spec->name);
   const FunctionWriter writer(derivation.symbols(), derivation.parameters());
@@ -475,7 +505,7 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
       {"dof", std::to_string(derivation.dof())},
       {"traits",
        traits_text(robot) + "\n" + frames_text(robot, derivation.chosen_frames()) +
-           parameters_text(derivation.parameters(), robot.is_tree()) +
+           loops_text(robot) + parameters_text(derivation.parameters(), robot.is_tree()) +
            (base_parameters ? "\n" + base_parameters_text(derivation.base_parameters()) : "")},
       {"namespace_open", namespace_lines(qualified_namespace(robot, options)).first},
       {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},

@@ -26,6 +26,8 @@ std::string extent_text(Extent extent) {
       return "4 * kNumFrames";
     case Extent::kFrameTwistRows:
       return "6 * kNumFrames";
+    case Extent::kLoopRows:
+      return "kNumLoopRows";
   }
   return "?";  // unreachable: every enumerator is handled above
 }
@@ -52,6 +54,8 @@ std::size_t extent_value(Extent extent, const ExtentSizes& sizes) {
       return 4 * sizes.frames;
     case Extent::kFrameTwistRows:
       return 6 * sizes.frames;
+    case Extent::kLoopRows:
+      return sizes.loop_rows;
   }
   return 0;  // unreachable
 }

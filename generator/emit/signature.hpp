@@ -23,11 +23,12 @@ enum class Extent {
   kBaseParams,      ///< kNumBaseParams
   kFramePoseRows,   ///< 4 * kNumFrames (the chosen frames' poses, stacked)
   kFrameTwistRows,  ///< 6 * kNumFrames (their Jacobians' rows, Jdot qd, wrenches)
+  kLoopRows,        ///< kNumLoopRows (the loop closures' equations, stacked)
 };
 
 /// The sizes the extents stand for in one generated header.
 struct ExtentSizes {
-  std::size_t dof = 0, params = 0, standard_params = 0, base_params = 0, frames = 0;
+  std::size_t dof = 0, params = 0, standard_params = 0, base_params = 0, frames = 0, loop_rows = 0;
 };
 
 /// The C++ constant expression of an extent in the generated header ("kDof", "6").

@@ -3,6 +3,7 @@
 #include "model/input_error.hpp"
 #include "model/joint_couplings.hpp"
 #include "model/joint_geometry.hpp"
+#include "model/loop_closures.hpp"
 #include "model/vector_algebra.hpp"
 
 namespace dyngen::model {
@@ -180,6 +181,7 @@ RobotModel assemble_robot(const RobotDescription& description) {
   }
 
   resolve_couplings(description, moving_index, robot);
+  resolve_loops(description, robot);
 
   for (int i = 0; i < robot.dof() && !robot.kinematics_only(); ++i)
     if (!moves_something(robot, i))

@@ -57,6 +57,16 @@ struct FrameDescription {
   std::string path;  ///< for messages: frames[2], link[panda_hand]
 };
 
+/// A loop closure as written: frames and joints by name (resolved on assembly).
+struct LoopDescription {
+  std::string name;
+  std::string frame_a, frame_b;
+  LoopConstraint constraint = LoopConstraint::kPoint;
+  int normal_axis = 2;
+  SourceLocation location;
+  std::string path;  ///< for messages: loops[0]
+};
+
 struct RobotDescription {
   std::string name;
   std::string source_file;
@@ -65,6 +75,10 @@ struct RobotDescription {
   std::optional<OriginXyzRpy> base;  ///< world <- base; none: they coincide
   std::vector<ChainJoint> joints;    ///< every parent before its children
   std::vector<FrameDescription> frames;
+  std::vector<LoopDescription> loops;
+  /// The actuated joints by name (robot.yaml `actuated:`), with where the list is written.
+  std::vector<std::string> actuated;
+  SourceLocation actuated_location;
   std::optional<OriginXyzRpy> tool;            ///< after the last joint (fixed ones included)
   std::optional<InertialDescription> payload;  ///< a rigid body in the tool frame
   std::vector<LengthParameter> lengths;

@@ -161,6 +161,34 @@ struct NamedFrame {
   SourceLocation location;
 };
 
+/// What a loop closure makes coincide (robot.yaml `loops:`).
+enum class LoopConstraint {
+  kPlanarPoint,  ///< the two frames' origins, in a world plane: 2 equations
+  kPoint,        ///< the two frames' origins: 3 equations
+  kFrame,        ///< the two frames, origin and axes: 6 equations
+};
+
+/// A closed kinematic loop, declared on the open tree as the coincidence of two named frames on
+/// different branches (Siciliano et al., *Robotics*, Sec. 7.3.3, closed chains: the tree is the
+/// loop cut open; phi(q) = 0 closes it again). The generated code gives phi, its Jacobian J_c and
+/// Jdot_c qd; the runtime closes, projects and simulates.
+struct LoopClosure {
+  std::string name;  ///< unique among the loops; a C++ identifier
+  int frame_a = 0;   ///< index in RobotModel::frames
+  int frame_b = 0;   ///< index in RobotModel::frames
+  LoopConstraint constraint = LoopConstraint::kPoint;
+  /// kPlanarPoint: the world axis normal to the plane (0 x, 1 y, 2 z); the two others are the
+  /// equations.
+  int normal_axis = 2;
+  SourceLocation location;
+
+  int rows() const {
+    return constraint == LoopConstraint::kPlanarPoint ? 2
+           : constraint == LoopConstraint::kPoint     ? 3
+                                                      : 6;
+  }
+};
+
 struct RobotModel {
   std::string name;           ///< a C++ identifier; the stem of the file in robots/
   std::string source_file;    ///< as given on the command line (for messages)
@@ -174,6 +202,11 @@ struct RobotModel {
   std::vector<Joint> joints;
   /// Frames fixed in the links, in file order (a URDF: every link, in the joints' order).
   std::vector<NamedFrame> frames;
+  /// The loop closures, in file order; empty for a tree.
+  std::vector<LoopClosure> loops;
+  /// The actuated joints of a robot with loops (indices in joints, independent ones), in file
+  /// order; the others are passive.
+  std::vector<int> actuated;
   std::optional<ExactTransform> tool;  ///< tool frame in the last link frame
   /// The marked lengths, in the order of first appearance. The fields that use one hold its
   /// symbol when the file was loaded with LoadOptions::length_symbols, its value otherwise.

@@ -295,10 +295,11 @@ class RobotParser {
   RobotDescription parse(const YAML::Node& document) {
     RobotDescription robot;
     const Field root{document, "", document.Mark()};
-    const Mapping top =
-        in_.mapping(root, {"name", "gravity", "base", "joints", "tool", "payload", "frames"},
-                    "a mapping with keys name, gravity, joints (and optional base, tool, payload, "
-                    "frames)");
+    const Mapping top = in_.mapping(
+        root,
+        {"name", "gravity", "base", "joints", "tool", "payload", "frames", "loops", "actuated"},
+        "a mapping with keys name, gravity, joints (and optional base, tool, payload, "
+        "frames, loops, actuated)");
     robot.name = in_.identifier(top.required("name"));
     robot.gravity = gravity(top.required("gravity"));
     if (const std::optional<Field> base = top.optional("base"))
@@ -327,6 +328,14 @@ class RobotParser {
     if (const std::optional<Field> frames_field = top.optional("frames"))
       for (const Field& frame_field : in_.sequence(*frames_field, "a list of frames"))
         robot.frames.push_back(frame(frame_field));
+    if (const std::optional<Field> loops_field = top.optional("loops"))
+      for (const Field& loop_field : in_.sequence(*loops_field, "a list of loops"))
+        robot.loops.push_back(loop(loop_field));
+    if (const std::optional<Field> actuated = top.optional("actuated")) {
+      robot.actuated_location = in_.location(actuated->mark);
+      for (const Field& joint_field : in_.sequence(*actuated, "a list of joint names"))
+        robot.actuated.push_back(in_.identifier(joint_field));
+    }
     robot.lengths = lengths_;
     robot.warnings = std::move(warnings_);
     return robot;
@@ -532,6 +541,47 @@ class RobotParser {
                      "the joint whose link carries the frame, or base");
     if (const std::optional<Field> origin_field = keys.optional("origin"))
       result.origin = origin(*origin_field, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+    return result;
+  }
+
+  /// One entry of `loops:` {name, frames: [a, b], constraint, plane}.
+  LoopDescription loop(const Field& field) {
+    LoopDescription result;
+    result.path = field.path;
+    result.location = in_.location(field.mark);
+    const Mapping keys = in_.mapping(field, {"name", "frames", "constraint", "plane"},
+                                     "a loop mapping {name, frames: [a, b], constraint, plane}");
+    result.name = in_.identifier(keys.required("name"));
+    const std::vector<Field> frames =
+        in_.sequence(keys.required("frames", "the two frames the loop makes coincide"),
+                     "a list of two frame names [a, b]", 2);
+    result.frame_a = in_.identifier(frames[0]);
+    result.frame_b = in_.identifier(frames[1]);
+    const std::string kConstraints = "planar_point, point or frame";
+    const Field constraint = keys.required("constraint", kConstraints);
+    const std::string kind = in_.scalar(constraint, kConstraints);
+    if (kind == "planar_point")
+      result.constraint = LoopConstraint::kPlanarPoint;
+    else if (kind == "point")
+      result.constraint = LoopConstraint::kPoint;
+    else if (kind == "frame")
+      result.constraint = LoopConstraint::kFrame;
+    else
+      in_.fail(constraint, "expected " + kConstraints + ", got " + in_quotes(kind));
+    if (const std::optional<Field> plane = keys.optional("plane")) {
+      const std::string kPlanes = "xy, yz or zx (the world plane of a planar_point loop)";
+      const std::string name = in_.scalar(*plane, kPlanes);
+      if (result.constraint != LoopConstraint::kPlanarPoint)
+        in_.fail(*plane, "only a planar_point loop has a plane");
+      if (name == "xy")
+        result.normal_axis = 2;
+      else if (name == "yz")
+        result.normal_axis = 0;
+      else if (name == "zx")
+        result.normal_axis = 1;
+      else
+        in_.fail(*plane, "expected " + kPlanes + ", got " + in_quotes(name));
+    }
     return result;
   }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "symbolic/kinematics.hpp"
+#include "symbolic/loop_constraints.hpp"
 #include "symbolic/recursive_dynamics.hpp"
 #include "symbolic/regressor.hpp"
 
@@ -168,6 +169,21 @@ const StraightLineProgram& Derivation::inverse_dynamics_with_wrenches() {
         program.set_outputs(tau);
         return program;
       });
+}
+
+const StraightLineProgram& Derivation::loop_residual() {
+  return once_reduced(loop_residual_, "loop residual phi", Outputs::kInvariant,
+                      [&] { return loop_residual_program(robot_, symbols_); });
+}
+
+const StraightLineProgram& Derivation::loop_jacobian() {
+  return once_reduced(loop_jacobian_, "loop Jacobian J_c", Outputs::kColumns,
+                      [&] { return loop_jacobian_program(robot_, symbols_); });
+}
+
+const StraightLineProgram& Derivation::loop_jacobian_dot_qd() {
+  return once_reduced(loop_jacobian_dot_qd_, "loop Jdot_c qd", Outputs::kInvariant,
+                      [&] { return loop_jacobian_dot_qd_program(robot_, symbols_); });
 }
 
 const StraightLineProgram& Derivation::forward_kinematics() {

@@ -86,6 +86,12 @@ class Derivation {
   /// (Siciliano et al., *Robotics*, Sec. 7.5.2: h_e, as tau = ... + J^T h_e).
   const StraightLineProgram& inverse_dynamics_with_wrenches();
 
+  // Loop closures (loop_constraints.hpp), for a robot with loops: phi(q), J_c (rows x n) and
+  // Jdot_c qd, the loops stacked in file order.
+  const StraightLineProgram& loop_residual();
+  const StraightLineProgram& loop_jacobian();
+  const StraightLineProgram& loop_jacobian_dot_qd();
+
   /// The closed forms (Sec. 7.1): g and U at once, B and C on demand (JointSpaceDynamics).
   const JointSpaceDynamics& closed_forms();
   /// Derives B in closed form unless it grows past `max_terms` terms
@@ -154,6 +160,7 @@ class Derivation {
   std::vector<int> chosen_frames_;
   std::optional<StraightLineProgram> frame_poses_, frame_jacobians_, frame_jacobians_local_,
       frame_jacobians_dot_qd_, inverse_dynamics_with_wrenches_;
+  std::optional<StraightLineProgram> loop_residual_, loop_jacobian_, loop_jacobian_dot_qd_;
   std::optional<JointSpaceDynamics> closed_forms_;
   std::optional<StraightLineProgram> composite_rigid_body_, composite_gravity_;
   std::map<std::tuple<NewtonEulerForm, JointMotion, bool>, std::optional<StraightLineProgram>>

@@ -1,0 +1,29 @@
+# expect: loops[0].plane: only a planar_point loop has a plane
+name: linkage
+gravity: [0, -9.81, 0]
+joints:
+  - name: crank
+    type: revolute
+    parent: base
+    origin: {}
+    axis: [0, 0, 1]
+    link: {mass: 0.5, com: [0.05, 0, 0], inertia: {xx: 0.00001, yy: 0.0004, zz: 0.0004}}
+  - name: coupler
+    type: revolute
+    parent: crank
+    origin: {xyz: [0.1, 0, 0]}
+    axis: [0, 0, 1]
+    link: {mass: 1.0, com: [0.175, 0, 0], inertia: {xx: 0.00002, yy: 0.01, zz: 0.01}}
+  - name: rocker
+    type: revolute
+    parent: base
+    origin: {xyz: [0.4, 0, 0]}
+    axis: [0, 0, 1]
+    link: {mass: 0.8, com: [0.15, 0, 0], inertia: {xx: 0.00002, yy: 0.006, zz: 0.006}}
+frames:
+  - {name: coupler_tip, parent: coupler, origin: {xyz: [0.35, 0, 0]}}
+  - {name: coupler_mid, parent: coupler, origin: {xyz: [0.2, 0, 0]}}
+  - {name: rocker_tip, parent: rocker, origin: {xyz: [0.3, 0, 0]}}
+loops:
+  - {name: pin, frames: [coupler_tip, rocker_tip], constraint: point, plane: xy}
+actuated: [crank]
