@@ -690,6 +690,52 @@ TEST_F_IF(model().frame_poses&& model().frame_jacobians&& model().frame_jacobian
   }
 }
 
+// The loop closures: J_c is phi's derivative and Jdot_c qd the rate of J_c along qd (central
+// differences; the robots' loops are point loops, for which d phi/dt = J_c qd everywhere), and
+// phi is the difference of the runtime's frame positions.
+TEST_F_IF(model().loop_residual != nullptr, GeneratedModel, LoopFunctionsMatchFiniteDifferences) {
+  const int rows = model().num_loop_rows;
+  const auto phi = [&](const Vector& q) {
+    Vector out(rows);
+    model().loop_residual(q.data(), out.data());
+    return out;
+  };
+  const auto jc = [&](const Vector& q) {
+    Matrix out(rows, n_);
+    model().loop_jacobian(q.data(), out.data());
+    return out;
+  };
+  const double h = 1e-6;
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    Matrix numeric(rows, n_);
+    for (int k = 0; k < n_; ++k) {
+      Vector dq = Vector::Zero(n_);
+      dq[k] = h;
+      numeric.col(k) = (phi(q + dq) - phi(q - dq)) / (2 * h);
+    }
+    EXPECT_TRUE(close(jc(q), numeric, 1e-7)) << "state " << s;
+    Vector jdot_qd(rows);
+    model().loop_jacobian_dot_qd(q.data(), qd.data(), jdot_qd.data());
+    const Vector expected = (jc(q + h * qd) - jc(q - h * qd)) / (2 * h) * qd;
+    EXPECT_TRUE(close(jdot_qd, expected, 1e-7)) << "state " << s;
+  }
+  const dyngen::model::RobotModel robot = dyngen::model::load_robot(model().robot_file);
+  int row = 0;
+  Vector q, qd, qdd;
+  random_state(q, qd, qdd);
+  const Vector residual = phi(q);
+  for (const dyngen::model::LoopClosure& loop : robot.loops) {
+    const Eigen::Vector3d gap = dyngen::frame_pose(chain_, q, loop.frame_a).translation() -
+                                dyngen::frame_pose(chain_, q, loop.frame_b).translation();
+    for (int k = 0; k < 3; ++k)
+      if (loop.constraint != dyngen::model::LoopConstraint::kPlanarPoint || k != loop.normal_axis)
+        EXPECT_NEAR(residual[row++], gap[k], 1e-12);
+  }
+  EXPECT_EQ(row, rows);
+}
+
 // Jdot qd per frame against central differences of frame_jacobians along qd.
 TEST_F_IF(model().frame_jacobians&& model().frame_jacobians_dot_qd, GeneratedModelAlone,
           FrameJacobiansDotQdMatchFiniteDifferences) {

@@ -43,6 +43,7 @@ constexpr const char* const* kFrameNames = nullptr;
 constexpr const int* kFrameLink = nullptr;
 constexpr int kNumBaseParams = 0;
 constexpr const char* const* kBaseParamNames = nullptr;
+constexpr int kNumLoopRows = 0;
 }  // namespace
 
 namespace dyngen_models {
@@ -53,6 +54,7 @@ constexpr const char* const* frame_names = kFrameNames;
 constexpr const int* frame_link = kFrameLink;
 constexpr int num_base_params = kNumBaseParams;
 constexpr const char* const* base_param_names = kBaseParamNames;
+constexpr int num_loop_rows = kNumLoopRows;
 }  // namespace dyngen_test_probe
 }  // namespace dyngen_models
 
@@ -91,6 +93,9 @@ DYNGEN_OPTIONAL_FUNCTION(frame_jacobians)
 DYNGEN_OPTIONAL_FUNCTION(frame_jacobians_local)
 DYNGEN_OPTIONAL_FUNCTION(frame_jacobians_dot_qd)
 DYNGEN_OPTIONAL_FUNCTION(inverse_dynamics_with_wrenches)
+DYNGEN_OPTIONAL_FUNCTION(loop_residual)
+DYNGEN_OPTIONAL_FUNCTION(loop_jacobian)
+DYNGEN_OPTIONAL_FUNCTION(loop_jacobian_dot_qd)
 #undef DYNGEN_OPTIONAL_FUNCTION
 
 template <class Type, template <class, class, class> class Optional>
@@ -243,6 +248,7 @@ dyngen_test::ModelUnderTest describe() {
   m.num_frames = probe::num_frames;
   m.frame_names = probe::frame_names;
   m.frame_link = probe::frame_link;
+  m.num_loop_rows = probe::num_loop_rows;
   m.robot_file = DYNGEN_ROBOT_FILE;
   m.overlay_file = DYNGEN_OVERLAY_FILE;
 
@@ -281,6 +287,10 @@ dyngen_test::ModelUnderTest describe() {
   m.frame_jacobians_dot_qd = optional_function<StateFunction, Optional_frame_jacobians_dot_qd>();
   m.inverse_dynamics_with_wrenches =
       optional_function<dyngen_test::WrenchFunction, Optional_inverse_dynamics_with_wrenches>();
+
+  m.loop_residual = optional_function<ConfigurationFunction, Optional_loop_residual>();
+  m.loop_jacobian = optional_function<ConfigurationFunction, Optional_loop_jacobian>();
+  m.loop_jacobian_dot_qd = optional_function<StateFunction, Optional_loop_jacobian_dot_qd>();
 
   m.model_struct = model_struct();
 #ifdef DYNGEN_SYMBOLIC_PARAMS

@@ -115,6 +115,12 @@ struct ModelUnderTest {
   StateFunction frame_jacobians_dot_qd;
   WrenchFunction inverse_dynamics_with_wrenches;
 
+  // The loop closures (null and 0 without loops): phi (num_loop_rows), J_c (num_loop_rows x n
+  // row-major), Jdot_c qd.
+  int num_loop_rows;
+  ConfigurationFunction loop_residual, loop_jacobian;
+  StateFunction loop_jacobian_dot_qd;
+
   ModelStruct model_struct;
   const WithParameters* with_parameters;  ///< null without --symbolic-params
   const EigenAdaptor* eigen;              ///< null without --eigen
