@@ -7,10 +7,12 @@
 // must coincide at every state: the couplings do close the loop.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <random>
 #include <string>
 
+#include "dyngen/closed_chain.hpp"
 #include "dyngen/kinematics.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/rnea.hpp"
@@ -77,6 +79,39 @@ class CoupledModel : public ::testing::Test {
       qdd(i) = 2 * unit(rng_);
     }
   }
+  /// The chain's frames named closure_on_* (the parallelogram's two sides of its closure point).
+  std::vector<int> closure_frames() const {
+    std::vector<int> frames;
+    for (size_t f = 0; f < chain_.frames.size(); ++f)
+      if (chain_.frames[f].name.rfind("closure_on_", 0) == 0) frames.push_back(static_cast<int>(f));
+    return frames;
+  }
+
+  void expect_constrained_dynamics_agree(const dyngen::ClosedChain& closed) {
+    const std::vector<int> independent = robot_.independent_joints();
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int s = 0; s < kStates; ++s) {
+      Vector q, qd, qdd;
+      random_state(q, qd, qdd);
+      Vector tau(n_);
+      for (int i = 0; i < n_; ++i) tau(i) = 5 * unit(rng_);
+      Matrix b = matrix(n_, n_);
+      Vector h(n_);
+      model().mass_matrix(q.data(), b.data());
+      model().nonlinear_effects(q.data(), qd.data(), h.data());
+      const Vector reduced = b.llt().solve(tau - h);
+      Vector tau_tree = Vector::Zero(robot_.dof());
+      for (int i = 0; i < n_; ++i) tau_tree(independent[static_cast<size_t>(i)]) = tau(i);
+      const dyngen::ConstrainedDynamics constrained =
+          dyngen::constrained_forward_dynamics(closed, tree(q), rates(qd), tau_tree);
+      Vector independent_qdd(n_);
+      for (int i = 0; i < n_; ++i)
+        independent_qdd(i) = constrained.qdd(independent[static_cast<size_t>(i)]);
+      EXPECT_TRUE(close(independent_qdd, reduced, 1e-9)) << "state " << s;
+      EXPECT_TRUE(close(constrained.qdd, Vector(a_ * reduced), 1e-9)) << "state " << s;
+    }
+  }
+
   Vector tree(const Vector& q) const { return a_ * q + b_; }
   Vector rates(const Vector& qd) const { return a_ * qd; }
   Matrix matrix(int rows, int cols) const { return Matrix::Zero(rows, cols); }
@@ -118,6 +153,33 @@ TEST_F(CoupledModel, DynamicsAreTheTreesProjected) {
     const double t = model().kinetic_energy(q.data(), qd.data());
     EXPECT_NEAR(t, 0.5 * qd.dot(b * qd), 1e-10 * (1 + std::abs(t)));
   }
+}
+
+// The reduced model's forward dynamics, B^-1 (tau - h), is the runtime's constrained forward
+// dynamics of the open tree with the couplings as constraints (KKT, dyngen/closed_chain.hpp),
+// the torques on the independent joints, none on the coupled ones.
+TEST_F(CoupledModel, ForwardDynamicsIsTheConstrainedTreesWithCouplings) {
+  std::vector<dyngen::JointCoupling> couplings;
+  for (int j = 0; j < robot_.dof(); ++j)
+    if (const auto& coupling = robot_.joints[static_cast<size_t>(j)].coupling) {
+      dyngen::JointCoupling c{j, {}, dyngen::model::to_double(coupling->offset)};
+      for (const auto& term : coupling->terms)
+        c.terms.emplace_back(term.joint, dyngen::model::to_double(term.coefficient));
+      couplings.push_back(c);
+    }
+  const dyngen::ClosedChain closed(chain_, {}, couplings, robot_.independent_joints());
+  expect_constrained_dynamics_agree(closed);
+}
+
+// The same with the parallelogram closed as an implicit loop instead (its two closure_on_*
+// frames coincide in the plane), on the tree without couplings: the explicit reduction and the
+// runtime's loop closure describe one mechanism.
+TEST_F(CoupledModel, ForwardDynamicsIsTheConstrainedTreesWithTheClosureLoop) {
+  const std::vector<int> closure = closure_frames();
+  if (closure.size() != 2) GTEST_SKIP() << "no pair of closure_on_* frames";
+  const dyngen::LoopClosure loop{closure[0], closure[1], dyngen::LoopConstraint::kPlanarPoint, 2};
+  const dyngen::ClosedChain closed(chain_, {loop}, {}, robot_.independent_joints());
+  expect_constrained_dynamics_agree(closed);
 }
 
 TEST_F(CoupledModel, KinematicsAreTheTreesProjected) {
