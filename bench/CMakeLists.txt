@@ -47,6 +47,8 @@ endforeach()
 # tree_kernels.cpp times and the one named frame (a URDF link) whose pose and Jacobian it times:
 # frame_poses and frame_jacobians then compute that frame alone, as each peer's call does.
 # --name: panda_with_fingers.urdf's <robot name="panda"> would clash with the serial panda.
+# --ignore-mimic: the peers drive the mimic fingers as independent joints, so the timed models
+# have every joint (the coupled model is smaller still).
 set(DYNGEN_BENCH_TREES yumi panda_with_fingers)
 set(DYNGEN_BENCH_TREE_FRAME_yumi yumi_link_7_r)
 set(DYNGEN_BENCH_TREE_FRAME_panda_with_fingers panda_hand)
@@ -56,7 +58,7 @@ foreach(robot IN LISTS DYNGEN_BENCH_TREES)
   add_custom_command(
     OUTPUT ${DYNGEN_BENCH_GENERATED}/${robot}.hpp
     COMMAND $<TARGET_FILE:dyngen> ${urdf} -o ${DYNGEN_BENCH_GENERATED} --quiet --name ${robot}
-            --functions ${DYNGEN_BENCH_TREE_FUNCTIONS} --frames ${DYNGEN_BENCH_TREE_FRAME_${robot}}
+            --ignore-mimic --functions ${DYNGEN_BENCH_TREE_FUNCTIONS} --frames ${DYNGEN_BENCH_TREE_FRAME_${robot}}
     DEPENDS dyngen ${urdf} ${DYNGEN_BENCH_TEMPLATE_FILES}
     COMMENT "dyngen: generating ${robot}.hpp (tree) for the peer benchmark"
     VERBATIM)

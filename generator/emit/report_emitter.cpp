@@ -255,7 +255,9 @@ std::string coupled_joints(const symbolic::Derivation& derivation) {
       "coordinates $q_a$ (Siciliano et al., *Robotics*, Sec. 7.3.3): with $q = A q_a + b$,\n"
       "$B_a = A^T B A$, $C_a = A^T C A$ (the Christoffel symbols of $B_a$; $A$ is constant), "
       "$g_a = A^T g$, $\\tau_a = A^T \\tau$, $J_a = J A$. Every matrix below is the reduced "
-      "model's.\n\n| joint | coordinate |\n|---|---|\n";
+      "model's, in the independent coordinates (where a coupling subtracts angles, $c_i c_j + s_i "
+      "s_j$ is $\\cos(q_i - q_j)$ and $s_i c_j - c_i s_j$ is $\\sin(q_i - q_j)$).\n\n"
+      "| joint | coordinate |\n|---|---|\n";
   for (int j = 0; j < robot.dof(); ++j) {
     const model::Joint& joint = robot.joints[static_cast<size_t>(j)];
     std::string value;

@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "dyngen/closed_chain.hpp"
 #include "dyngen/kinematics.hpp"
 #include "dyngen/model.hpp"
 #include "dyngen/parameters.hpp"
@@ -721,19 +722,37 @@ TEST_F_IF(model().loop_residual != nullptr, GeneratedModel, LoopFunctionsMatchFi
     const Vector expected = (jc(q + h * qd) - jc(q - h * qd)) / (2 * h) * qd;
     EXPECT_TRUE(close(jdot_qd, expected, 1e-7)) << "state " << s;
   }
+}
+
+// The generated loop functions are the runtime's closed chain's (dyngen/closed_chain.hpp) on the
+// robot file's tree and loops: phi, J_c and Jdot_c qd at random states.
+TEST_F_IF(model().loop_residual != nullptr, GeneratedModel,
+          LoopFunctionsMatchTheRuntimeClosedChain) {
   const dyngen::model::RobotModel robot = dyngen::model::load_robot(model().robot_file);
-  int row = 0;
-  Vector q, qd, qdd;
-  random_state(q, qd, qdd);
-  const Vector residual = phi(q);
+  std::vector<dyngen::LoopClosure> loops;
   for (const dyngen::model::LoopClosure& loop : robot.loops) {
-    const Eigen::Vector3d gap = dyngen::frame_pose(chain_, q, loop.frame_a).translation() -
-                                dyngen::frame_pose(chain_, q, loop.frame_b).translation();
-    for (int k = 0; k < 3; ++k)
-      if (loop.constraint != dyngen::model::LoopConstraint::kPlanarPoint || k != loop.normal_axis)
-        EXPECT_NEAR(residual[row++], gap[k], 1e-12);
+    const dyngen::LoopConstraint kind =
+        loop.constraint == dyngen::model::LoopConstraint::kPlanarPoint
+            ? dyngen::LoopConstraint::kPlanarPoint
+        : loop.constraint == dyngen::model::LoopConstraint::kPoint ? dyngen::LoopConstraint::kPoint
+                                                                   : dyngen::LoopConstraint::kFrame;
+    loops.push_back({loop.frame_a, loop.frame_b, kind, loop.normal_axis});
   }
-  EXPECT_EQ(row, rows);
+  const dyngen::ClosedChain closed(chain_, loops, {}, robot.actuated);
+  const int rows = model().num_loop_rows;
+  ASSERT_EQ(closed.rows(), rows);
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    Vector phi(rows), jdot_qd(rows);
+    Matrix jc(rows, n_);
+    model().loop_residual(q.data(), phi.data());
+    model().loop_jacobian(q.data(), jc.data());
+    model().loop_jacobian_dot_qd(q.data(), qd.data(), jdot_qd.data());
+    EXPECT_TRUE(close(phi, closed.residual(q))) << "state " << s;
+    EXPECT_TRUE(close(jc, Matrix(closed.constraint_jacobian(q)))) << "state " << s;
+    EXPECT_TRUE(close(jdot_qd, closed.constraint_jacobian_dot_qd(q, qd))) << "state " << s;
+  }
 }
 
 // Jdot qd per frame against central differences of frame_jacobians along qd.

@@ -374,7 +374,7 @@ TEST(YamlLoaderErrors, TopLevelNotAMapping) {
   EXPECT_TRUE(
       FailsWith("- name: arm\n", "", 1, 1,
                 "expected a mapping with keys name, gravity, joints (and optional base, tool, "
-                "payload, frames), got a list of 1 item"));
+                "payload, frames, loops, actuated), got a list of 1 item"));
   EXPECT_TRUE(FailsWith("just a sentence\n", "", 1, 1, "got \"just a sentence\""));
 }
 
@@ -382,10 +382,10 @@ TEST(YamlLoaderErrors, UnknownKeys) {
   EXPECT_TRUE(
       FailsWith(JointWith("") + "colour: red\n", "colour", 8, 1,
                 "unknown key \"colour\" (allowed keys: name, gravity, base, joints, tool, payload, "
-                "frames)"));
+                "frames, loops, actuated)"));
   EXPECT_TRUE(FailsWith(JointWith("    mass: 3\n"), "joints[0].mass", 8, 5,
                         "unknown key \"mass\" (allowed keys: name, type, parent, dh, mdh, "
-                        "origin, axis, link, motor, friction, limits)"));
+                        "origin, axis, link, motor, friction, limits, coupling)"));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: revolute\n"
                               "    dh: {a: 0, alpha: 0, d: 0, theta: 0, offset: 0}\n"),
                         "joints[0].dh.offset", 6, 42,

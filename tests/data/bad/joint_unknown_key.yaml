@@ -1,4 +1,4 @@
-# expect: joints[1].offset: unknown key "offset" (allowed keys: name, type, parent, dh, mdh, origin, axis, link, motor, friction, limits)
+# expect: joints[1].offset: unknown key "offset" (allowed keys: name, type, parent, dh, mdh, origin, axis, link, motor, friction, limits, coupling)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

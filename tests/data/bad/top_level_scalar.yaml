@@ -1,2 +1,2 @@
-# expect: expected a mapping with keys name, gravity, joints (and optional base, tool, payload, frames), got "arm"
+# expect: expected a mapping with keys name, gravity, joints (and optional base, tool, payload, frames, loops, actuated), got "arm"
 arm

@@ -1,4 +1,4 @@
-# expect: unknown key "world" (allowed keys: name, gravity, base, joints, tool, payload, frames)
+# expect: unknown key "world" (allowed keys: name, gravity, base, joints, tool, payload, frames, loops, actuated)
 name: arm
 gravity: [0, 0, -9.81]
 joints:
