@@ -62,10 +62,12 @@ TEST(CommonProducts, NamesRepeatedProductsOnceAndKeepValues) {
   std::set<std::string> known = {"x", "y", "z", "w"};
   for (const auto& a : shared.assignments()) {
     for (GiNaC::const_preorder_iterator it = a.value.preorder_begin(); it != a.value.preorder_end();
-         ++it)
-      if (GiNaC::is_a<symbol>(*it))
+         ++it) {
+      if (GiNaC::is_a<symbol>(*it)) {
         EXPECT_TRUE(known.count(GiNaC::ex_to<symbol>(*it).get_name()))
             << a.name << " reads " << *it << " before it is defined";
+      }
+    }
     known.insert(a.name.get_name());
   }
 }
