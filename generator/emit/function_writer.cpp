@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "model/exact_number.hpp"
 #include "symbolic/common_products.hpp"
 
 namespace dyngen::emit {
@@ -126,6 +129,9 @@ bool FunctionWriter::input_used(const std::string& input, const std::set<std::st
     const auto first = used.lower_bound(input + "[");
     return first != used.end() && first->compare(0, input.size() + 1, input + "[") == 0;
   }
+  if (input == "q")
+    for (const symbolic::AngleFollower& f : symbols_.followers())
+      if (used.count(f.s.get_name()) || used.count(f.c.get_name())) return true;
   for (int i = 0; i < symbols_.dof(); ++i) {
     const symbolic::JointSymbols& js = symbols_.joint(i);
     if (input == "q" &&
@@ -155,8 +161,35 @@ std::string FunctionWriter::trig_preamble(const std::set<std::string>& used, OpC
       ++ops.trig;
     }
   }
+  for (const symbolic::AngleFollower& f : symbols_.followers()) {
+    const bool sine = used.count(f.s.get_name()) > 0, cosine = used.count(f.c.get_name()) > 0;
+    if (!sine && !cosine) continue;
+    const std::string angle = follower_angle(f, ops);
+    if (sine) decl += fmt::format("  const T {} = sin({});\n", f.s.get_name(), angle);
+    if (cosine) decl += fmt::format("  const T {} = cos({});\n", f.c.get_name(), angle);
+    ops.trig += (sine ? 1 : 0) + (cosine ? 1 : 0);
+  }
   if (decl.empty()) return decl;
   return "  using std::cos;\n  using std::sin;\n" + decl;
+}
+
+// sum_k a_k q[k] + offset, as C++ (counted once per function even if both sin and cos use it).
+std::string FunctionWriter::follower_angle(const symbolic::AngleFollower& f, OpCount& ops) {
+  std::string angle;
+  for (size_t t = 0; t < f.terms.size(); ++t) {
+    const double k = model::to_double(f.terms[t].second);
+    const bool unit = std::fabs(k) == 1.0;
+    angle += fmt::format("{}{}q[{}]", t == 0 ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + "),
+                         unit ? "" : CppPrinter::literal(std::fabs(k)) + "*", f.terms[t].first);
+    if (!unit) ++ops.multiplications;
+    if (t > 0) ++ops.additions;
+  }
+  if (!f.offset.is_zero()) {
+    const double b = model::to_double(f.offset);
+    angle += fmt::format(" {} {}", b < 0 ? "-" : "+", CppPrinter::literal(std::fabs(b)));
+    ++ops.additions;
+  }
+  return angle;
 }
 
 }  // namespace dyngen::emit

@@ -53,6 +53,7 @@ class FunctionWriter {
       const symbolic::SymbolTable& symbols, const symbolic::DynamicParameters& parameters);
   bool input_used(const std::string& input, const std::set<std::string>& used) const;
   std::string trig_preamble(const std::set<std::string>& used, OpCount& ops) const;
+  static std::string follower_angle(const symbolic::AngleFollower& f, OpCount& ops);
 
   const symbolic::SymbolTable& symbols_;
   const symbolic::DynamicParameters& parameters_;

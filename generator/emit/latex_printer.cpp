@@ -58,6 +58,23 @@ std::string LatexPrinter::number(const GiNaC::numeric& value) {
   return text.substr(0, e) + " \\cdot 10^{" + std::to_string(std::stoi(text.substr(e + 1))) + "}";
 }
 
+/// A follower's angle, sum_k a_k q_k + offset, in LaTeX.
+std::string LatexPrinter::follower_angle(const symbolic::AngleFollower& f) const {
+  std::string angle;
+  for (const auto& [joint, coefficient] : f.terms) {
+    const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(coefficient);
+    const std::string scale = abs(k) == 1 ? "" : number(abs(k)) + " ";
+    angle += (angle.empty() ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + ")) + scale +
+             fmt::format("q_{{{}}}", joint + 1);
+  }
+  if (!f.offset.is_zero()) {
+    std::ostringstream offset;
+    offset << GiNaC::latex << f.offset;
+    angle += " + " + offset.str();
+  }
+  return angle;
+}
+
 std::string LatexPrinter::symbol(const std::string& name, int& rank) const {
   bool is_cosine = false;
   const std::string angle = trig_.angle_of(name, is_cosine);
@@ -65,6 +82,11 @@ std::string LatexPrinter::symbol(const std::string& name, int& rank) const {
     rank = 1;
     return fmt::format("{}_{{{}}}", is_cosine ? "c" : "s", angle);
   }
+  for (const symbolic::AngleFollower& f : symbols_.followers())
+    if (name == f.s.get_name() || name == f.c.get_name()) {
+      rank = 1;
+      return fmt::format("\\{}({})", name == f.s.get_name() ? "sin" : "cos", follower_angle(f));
+    }
   for (int i = 0; i < symbols_.dof(); ++i) {
     const symbolic::JointSymbols& js = symbols_.joint(i);
     rank = 2;

@@ -32,6 +32,7 @@ class LatexPrinter {
   };
   Factor factor(const GiNaC::ex& e) const;
   std::string symbol(const std::string& name, int& rank) const;
+  std::string follower_angle(const symbolic::AngleFollower& f) const;
 
   const symbolic::SymbolTable& symbols_;
   const symbolic::ReadableTrig& trig_;

@@ -133,16 +133,6 @@ void check_representable(const RobotModel& robot, int i, const Affine& affine,
       fail(
           "a revolute and a prismatic joint cannot be coupled (a rack and pinion is not "
           "supported yet)");
-    // (c + i s)^n is expanded: a gear of more teeth than this is not a joint coupling.
-    if (joint.type == JointType::kRevolute && abs(coefficient) > 64)
-      fail("a revolute joint's coefficient must be at most 64 in magnitude, got " +
-           to_text(coefficient));
-    if (joint.type == JointType::kRevolute &&
-        !GiNaC::ex_to<GiNaC::numeric>(coefficient).is_integer())
-      fail(
-          "a revolute joint's coefficient must be an integer (so that its sine and cosine are "
-          "polynomials in the independent joint's), got " +
-          to_text(coefficient));
   }
 }
 

@@ -14,9 +14,7 @@ namespace dyngen::model {
 /// `moving_index[k]` is element k's moving joint, -1 for a fixed one). A coupling that names a
 /// coupled joint is resolved through it. Throws InputError, located at the coupling, for a
 /// coupling that names a fixed joint, couplings that depend on themselves (the cycle spelled
-/// out), a non-rational coefficient, a revolute joint coupled to a revolute one with a
-/// non-integer coefficient (its sine and cosine would not be polynomials in the independent
-/// joints'), or a revolute joint coupled to a prismatic one.
+/// out), a non-rational coefficient, or a revolute joint coupled to a prismatic one.
 void resolve_couplings(const RobotDescription& description, const std::vector<int>& moving_index,
                        RobotModel& robot);
 

@@ -100,6 +100,13 @@ class ExactStates {
       in[js.moving_positive.get_name()] = rate > 0 ? 1 : 0;
       in[js.moving_negative.get_name()] = rate < 0 ? 1 : 0;
     }
+    // An angle follower's sine and cosine: a point of the unit circle of their own (the same
+    // rational parametrisation), as generic as the joints'.
+    for (const AngleFollower& f : symbols_.followers()) {
+      const GiNaC::numeric t(small(9), 1 + static_cast<long>(rng_() % 9));
+      in[f.s.get_name()] = 2 * t / (1 + t * t);
+      in[f.c.get_name()] = (1 - t * t) / (1 + t * t);
+    }
     return in;
   }
 

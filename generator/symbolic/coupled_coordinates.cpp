@@ -27,6 +27,19 @@ Phasor power(const Phasor& unit, long n) {
   return result;
 }
 
+/// Up to this many turns per turn of an independent joint, a revolute joint's sine and cosine
+/// are expanded as polynomials in the independent ones' ((c + i s)^n); past it, or for a
+/// coefficient that is not an integer, they are an AngleFollower's symbols.
+constexpr long kMaxPolynomialMultiple = 8;
+
+bool small_integer_coefficients(const model::JointCoupling& coupling) {
+  for (const model::CouplingTerm& term : coupling.terms) {
+    const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(term.coefficient);
+    if (!k.is_integer() || abs(k) > kMaxPolynomialMultiple) return false;
+  }
+  return true;
+}
+
 bool is_trivial(const ex& value) {
   if (GiNaC::is_a<GiNaC::numeric>(value) || GiNaC::is_a<GiNaC::symbol>(value)) return true;
   return GiNaC::is_a<GiNaC::mul>(value) && value.nops() == 2 && value.op(1).is_equal(-1) &&
@@ -58,6 +71,8 @@ void CoupledCoordinates::define_dependent(const model::RobotModel& robot, int j)
   const size_t n_a = independent_.size();
   ex qd = 0, qdd = 0, q = coupling.offset;
   Phasor rotation{GiNaC::cos(coupling.offset), GiNaC::sin(coupling.offset)};
+  AngleFollower follower{dependent.s, dependent.c, {}, coupling.offset};
+  const bool polynomial = dependent.revolute && small_integer_coefficients(coupling);
   for (const model::CouplingTerm& term : coupling.terms) {
     size_t i = 0;
     while (independent_[i] != term.joint) ++i;
@@ -65,17 +80,20 @@ void CoupledCoordinates::define_dependent(const model::RobotModel& robot, int j)
     const JointSymbols& from = tree_.joint(term.joint);
     qd += term.coefficient * from.qd;
     qdd += term.coefficient * from.qdd;
-    if (dependent.revolute)
+    follower.terms.emplace_back(static_cast<int>(i), term.coefficient);
+    if (polynomial)
       rotation = times(rotation, power({from.c, from.s},
                                        GiNaC::ex_to<GiNaC::numeric>(term.coefficient).to_long()));
-    else
+    else if (!dependent.revolute)
       q += term.coefficient * from.q;
   }
   std::vector<std::pair<GiNaC::symbol, ex>> values{{dependent.qd, qd.expand()},
                                                    {dependent.qdd, qdd.expand()}};
-  if (dependent.revolute) {
+  if (polynomial) {
     values.emplace_back(dependent.c, trig_reduce(rotation.first, reduced_));
     values.emplace_back(dependent.s, trig_reduce(rotation.second, reduced_));
+  } else if (dependent.revolute) {
+    reduced_.add_follower(follower);  // s_j and c_j stay symbols, computed from the angle
   } else {
     values.emplace_back(dependent.q, q.expand());
   }

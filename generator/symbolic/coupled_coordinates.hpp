@@ -5,9 +5,10 @@
 // q(q_a), as in Sec. 7.3.3):
 //   B_a = A^T B A,   C_a = A^T C A (Christoffel symbols of B_a, Adot = 0),   g_a = A^T g,
 //   tau_a = A^T tau,   Y_a = A^T Y,   J_a = J A,   Jdot_a qd_a = Jdot qd.
-// A dependent revolute joint's sine and cosine are polynomials in the independent joints' (the
-// coefficients are integers: model/joint_couplings.hpp), so the reduced closed forms keep the
-// trigonometric normal form and its exact zeros.
+// A dependent revolute joint's sine and cosine are polynomials in the independent joints' where
+// the coefficients are small integers (the parallelogram's +-1), so the reduced closed forms keep
+// the trigonometric normal form and its exact zeros; otherwise (a mimic at 0.5) they are symbols
+// of their own, an AngleFollower of the reduced SymbolTable, computed from the affine angle.
 #pragma once
 
 #include <ginac/ginac.h>

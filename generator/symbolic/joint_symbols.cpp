@@ -29,13 +29,18 @@ SymbolTable::SymbolTable(const SymbolTable& from, const std::vector<int>& joints
 GiNaC::ex SymbolTable::diff_q(const GiNaC::ex& expr, int i) const {
   const JointSymbols& js = joint(i);
   if (!js.revolute) return expr.diff(js.q);
-  return (js.c * expr.diff(js.s) - js.s * expr.diff(js.c)).expand();
+  GiNaC::ex d = js.c * expr.diff(js.s) - js.s * expr.diff(js.c);
+  for (const AngleFollower& f : followers_)
+    for (const auto& [joint, coefficient] : f.terms)
+      if (joint == i) d += coefficient * (f.c * expr.diff(f.s) - f.s * expr.diff(f.c));
+  return d.expand();
 }
 
 std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> SymbolTable::sin_cos_pairs() const {
   std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> pairs;
   for (const JointSymbols& js : joints_)
     if (js.revolute) pairs.emplace_back(js.s, js.c);
+  for (const AngleFollower& f : followers_) pairs.emplace_back(f.s, f.c);
   return pairs;
 }
 

@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/robot_model.hpp"
@@ -23,6 +24,16 @@ struct JointSymbols {
   GiNaC::symbol moving_positive, moving_negative;
 };
 
+/// A revolute joint coupled to independent ones with a coefficient that is not a small integer
+/// (a mimic finger at 0.5, a distal phalanx at 2/3): its sine and cosine are not polynomials in
+/// theirs, so they are symbols of their own, computed from the angle sum terms + offset, with
+/// d s = c d(angle) and d c = -s d(angle) (coupled_coordinates.hpp).
+struct AngleFollower {
+  GiNaC::symbol s, c;
+  std::vector<std::pair<int, GiNaC::ex>> terms;  ///< (joint of this table, exact coefficient)
+  GiNaC::ex offset = 0;
+};
+
 class SymbolTable {
  public:
   explicit SymbolTable(const model::RobotModel& robot);
@@ -33,14 +44,19 @@ class SymbolTable {
   int dof() const { return static_cast<int>(joints_.size()); }
   const JointSymbols& joint(int i) const { return joints_.at(static_cast<size_t>(i)); }
 
-  /// d expr / d q_i, using d s_i = c_i dq_i and d c_i = -s_i dq_i for a revolute joint.
+  /// d expr / d q_i, using d s_i = c_i dq_i and d c_i = -s_i dq_i for a revolute joint (and the
+  /// same, times the coefficient, for the angle followers of joint i).
   GiNaC::ex diff_q(const GiNaC::ex& expr, int i) const;
 
-  /// Every revolute joint's (s_i, c_i), for trigonometric reduction.
+  /// Every revolute joint's (s_i, c_i), then every angle follower's, for trigonometric reduction.
   std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>> sin_cos_pairs() const;
+
+  void add_follower(AngleFollower follower) { followers_.push_back(std::move(follower)); }
+  const std::vector<AngleFollower>& followers() const { return followers_; }
 
  private:
   std::vector<JointSymbols> joints_;
+  std::vector<AngleFollower> followers_;
 };
 
 }  // namespace dyngen::symbolic
