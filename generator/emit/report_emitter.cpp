@@ -38,9 +38,25 @@ std::string index_pair(int i, int j, int n) {
   return n >= 10 ? fmt::format("{},{}", i + 1, j + 1) : fmt::format("{}{}", i + 1, j + 1);
 }
 
+/// The pairs of coordinates (earlier first) on different branches of the tree: neither moves the
+/// other's link. Their angle difference is the relative angle of a closed chain's two sides (the
+/// parallelogram's theta_1'' - theta_1'), which the display form may fold.
+std::vector<std::pair<int, int>> branch_pairs(const symbolic::Derivation& derivation) {
+  const model::RobotModel& robot = derivation.robot();
+  const symbolic::CoupledCoordinates& coupling = derivation.coupling();
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < derivation.dof(); ++i)
+    for (int j = i + 1; j < derivation.dof(); ++j) {
+      const int a = coupling.tree_joint(i), b = coupling.tree_joint(j);
+      if (!robot.moves(a, b) && !robot.moves(b, a)) pairs.emplace_back(i, j);
+    }
+  return pairs;
+}
+
 class ReportWriter {
  public:
-  ReportWriter(const symbolic::SymbolTable& symbols) : trig_(symbols), latex_(symbols, trig_) {}
+  ReportWriter(const symbolic::SymbolTable& symbols, std::vector<std::pair<int, int>> differences)
+      : trig_(symbols, std::move(differences)), latex_(symbols, trig_) {}
 
   /// A matrix section: every entry short enough in full, then a table of all sizes.
   std::string matrix(const std::string& title, const std::string& intro,
@@ -255,8 +271,8 @@ std::string coupled_joints(const symbolic::Derivation& derivation) {
       "coordinates $q_a$ (Siciliano et al., *Robotics*, Sec. 7.3.3): with $q = A q_a + b$,\n"
       "$B_a = A^T B A$, $C_a = A^T C A$ (the Christoffel symbols of $B_a$; $A$ is constant), "
       "$g_a = A^T g$, $\\tau_a = A^T \\tau$, $J_a = J A$. Every matrix below is the reduced "
-      "model's, in the independent coordinates (where a coupling subtracts angles, $c_i c_j + s_i "
-      "s_j$ is $\\cos(q_i - q_j)$ and $s_i c_j - c_i s_j$ is $\\sin(q_i - q_j)$).\n\n"
+      "model's, in the independent coordinates; where two of them are on different branches, "
+      "$c_{2-1} = \\cos(q_2 - q_1)$ and $s_{2-1} = \\sin(q_2 - q_1)$ (their relative angle).\n\n"
       "| joint | coordinate |\n|---|---|\n";
   for (int j = 0; j < robot.dof(); ++j) {
     const model::Joint& joint = robot.joints[static_cast<size_t>(j)];
@@ -311,7 +327,7 @@ std::string generate_report(symbolic::Derivation& derivation, const ReportOption
   const int n = derivation.dof();
   const symbolic::SymbolTable& symbols = derivation.symbols();
   const symbolic::DynamicParameters& parameters = derivation.parameters();
-  const ReportWriter writer(symbols);
+  const ReportWriter writer(symbols, branch_pairs(derivation));
 
   std::string joints;
   for (const int i : robot.independent_joints()) {

@@ -34,9 +34,15 @@ std::string joint_digits(int first, int last) {
   return digits;
 }
 
+/// "2-1" for q_2 - q_1 (0-based joints in, 1-based out).
+std::string difference_digits(int later, int earlier) {
+  return std::to_string(later + 1) + "-" + std::to_string(earlier + 1);
+}
+
 }  // namespace
 
-ReadableTrig::ReadableTrig(const SymbolTable& symbols) : symbols_(symbols) {}
+ReadableTrig::ReadableTrig(const SymbolTable& symbols, std::vector<std::pair<int, int>> differences)
+    : symbols_(symbols), allowed_differences_(std::move(differences)) {}
 
 const ReadableTrig::AngleSum& ReadableTrig::atom(int first, int last) const {
   const auto key = std::make_pair(first, last);
@@ -53,7 +59,22 @@ const ReadableTrig::AngleSum& ReadableTrig::atom(int first, int last) const {
   return atoms_.emplace(key, a).first->second;
 }
 
+const ReadableTrig::AngleSum& ReadableTrig::atom_difference(int later, int earlier) const {
+  const auto key = std::make_pair(later, earlier);
+  auto found = differences_.find(key);
+  if (found != differences_.end()) return found->second;
+  const std::string digits = difference_digits(later, earlier);
+  AngleSum a{later, earlier, GiNaC::symbol("difference_s_" + digits),
+             GiNaC::symbol("difference_c_" + digits)};
+  return differences_.emplace(key, a).first->second;
+}
+
 std::string ReadableTrig::angle_of(const std::string& name, bool& is_cosine) const {
+  for (const auto& [key, a] : differences_)
+    if (name == a.sin.get_name() || name == a.cos.get_name()) {
+      is_cosine = name == a.cos.get_name();
+      return difference_digits(a.first, a.last);
+    }
   for (const auto& [key, a] : atoms_) {
     if (name == a.sin.get_name() || name == a.cos.get_name()) {
       is_cosine = name == a.cos.get_name();
@@ -72,12 +93,17 @@ std::string ReadableTrig::angle_of(const std::string& name, bool& is_cosine) con
 }
 
 // Groups the terms by their exponents of (c_A, s_A, c_B, s_B); a group's coefficient is the sum
-// of the rest of its terms. K c_A c_B - K s_A s_B (times any common factor) becomes K c_{A+B},
-// K s_A c_B + K c_A s_B becomes K s_{A+B}; K is made of the terms present in both groups.
-ex ReadableTrig::fold(const ex& e, const AngleSum& a, const AngleSum& b) const {
+// of the rest of its terms. A sum: K c_A c_B - K s_A s_B (times any common factor) becomes
+// K c_{A+B}, K s_A c_B + K c_A s_B becomes K s_{A+B}. A difference (A and B single joints):
+// K c_A c_B + K s_A s_B becomes K c_{B-A}, K c_A s_B - K s_A c_B becomes K s_{B-A}. K is made of
+// the terms present in both groups.
+ex ReadableTrig::fold(const ex& e, const AngleSum& a, const AngleSum& b, bool difference) const {
   using Key = std::array<int, 4>;
   const std::array<GiNaC::symbol, 4> base = {a.cos, a.sin, b.cos, b.sin};
-  const AngleSum& sum = atom(a.first, b.last);
+  const std::pair<GiNaC::symbol, GiNaC::symbol> target =
+      difference ? std::make_pair(atom_difference(b.first, a.first).cos,
+                                  atom_difference(b.first, a.first).sin)
+                 : std::make_pair(atom(a.first, b.last).cos, atom(a.first, b.last).sin);
   auto monomial = [&](const Key& k) {
     ex m = 1;
     for (size_t i = 0; i < 4; ++i) m *= GiNaC::pow(base[i], k[i]);
@@ -99,31 +125,34 @@ ex ReadableTrig::fold(const ex& e, const AngleSum& a, const AngleSum& b) const {
       if (in_y.count((sign * t).expand())) k += t;
     return k;
   };
-  auto pass = [&](bool cosine) {
+  // One pattern: the factors the group's key needs (`first`, `second`: indices in `base`), the
+  // partner's key (the key moved by `shift`), the sign between the two coefficients and the
+  // folded symbol.
+  auto pass = [&](size_t first, size_t second, const Key& shift, int sign, const ex& folded_as) {
     std::vector<Key> keys;
     for (const auto& entry : groups) keys.push_back(entry.first);
     for (const Key& k : keys) {
+      if (k[first] < 1 || k[second] < 1) continue;
       Key partner = k, rest = k;
-      if (cosine) {  // c_A c_B with s_A s_B
-        if (k[0] < 1 || k[2] < 1) continue;
-        partner = {k[0] - 1, k[1] + 1, k[2] - 1, k[3] + 1};
-        rest = {k[0] - 1, k[1], k[2] - 1, k[3]};
-      } else {  // s_A c_B with c_A s_B
-        if (k[1] < 1 || k[2] < 1) continue;
-        partner = {k[0] + 1, k[1] - 1, k[2] - 1, k[3] + 1};
-        rest = {k[0], k[1] - 1, k[2] - 1, k[3]};
-      }
+      for (size_t i = 0; i < 4; ++i) partner[i] += shift[i];
+      --rest[first];
+      --rest[second];
       const auto other = groups.find(partner);
       if (other == groups.end()) continue;
-      const ex shared = common(groups[k], other->second, cosine ? -1 : 1);
+      const ex shared = common(groups[k], other->second, sign);
       if (shared.is_zero()) continue;
       groups[k] = (groups[k] - shared).expand();
-      other->second = (other->second - (cosine ? -shared : shared)).expand();
-      folded += shared * monomial(rest) * (cosine ? sum.cos : sum.sin);
+      other->second = (other->second - sign * shared).expand();
+      folded += shared * monomial(rest) * folded_as;
     }
   };
-  pass(true);
-  pass(false);
+  if (difference) {
+    pass(0, 2, {-1, 1, -1, 1}, 1, target.first);    // c_A c_B with s_A s_B
+    pass(0, 3, {-1, 1, 1, -1}, -1, target.second);  // c_A s_B with s_A c_B
+  } else {
+    pass(0, 2, {-1, 1, -1, 1}, -1, target.first);  // c_A c_B with s_A s_B
+    pass(1, 2, {1, -1, -1, 1}, 1, target.second);  // s_A c_B with c_A s_B
+  }
   ex result = folded;
   for (const auto& [k, coefficient] : groups) result += coefficient * monomial(k);
   return result.expand();
@@ -161,13 +190,28 @@ ex ReadableTrig::rewrite(const ex& e) const {
           const AngleSum& b = atom(mid + 1, last);
           if (!best.has(a.cos) && !best.has(a.sin)) continue;
           if (!best.has(b.cos) && !best.has(b.sin)) continue;
-          const ex candidate = fold(best, a, b);
+          const ex candidate = fold(best, a, b, false);
           if (term_count(candidate) < term_count(best)) {
             best = candidate;
             changed = true;
           }
         }
       }
+    // Differences of two joints (cos(q_2 - q_1), as couplings such as the parallelogram's make
+    // them), where no sum shortens the entry further.
+    for (const auto& [earlier, later] : allowed_differences_) {
+      if (changed) break;
+      if (!revolute_run(earlier, earlier) || !revolute_run(later, later)) continue;
+      const AngleSum& a = atom(earlier, earlier);
+      const AngleSum& b = atom(later, later);
+      if (!best.has(a.cos) && !best.has(a.sin)) continue;
+      if (!best.has(b.cos) && !best.has(b.sin)) continue;
+      const ex candidate = fold(best, a, b, true);
+      if (term_count(candidate) < term_count(best)) {
+        best = candidate;
+        changed = true;
+      }
+    }
   }
   return best;
 }
@@ -187,6 +231,12 @@ ex ReadableTrig::normal_form(const ex& display) const {
     const ex cos_rest = ex(rest.cos).subs(expansion), sin_rest = ex(rest.sin).subs(expansion);
     expansion[a.cos] = (j.c * cos_rest - j.s * sin_rest).expand();
     expansion[a.sin] = (j.s * cos_rest + j.c * sin_rest).expand();
+  }
+  for (const auto& [key, a] : differences_) {
+    const JointSymbols& later = symbols_.joint(key.first);
+    const JointSymbols& earlier = symbols_.joint(key.second);
+    expansion[a.cos] = (later.c * earlier.c + later.s * earlier.s).expand();
+    expansion[a.sin] = (later.s * earlier.c - later.c * earlier.s).expand();
   }
   return trig_reduce(display.subs(expansion), symbols_);
 }

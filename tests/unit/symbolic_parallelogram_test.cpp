@@ -12,6 +12,7 @@
 
 #include "model/robot_loader.hpp"
 #include "symbolic/derivation.hpp"
+#include "symbolic/readable_trig.hpp"
 #include "symbolic/trig_reduce.hpp"
 
 namespace dyngen::symbolic {
@@ -87,6 +88,12 @@ TEST_F(Parallelogram, ReducedInertiaAndGravityAreTheBooks) {
   EXPECT_EQ(trig_reduce(reduced(dynamics.inertia(0, 1)) - b12, q), 0);
   EXPECT_EQ(trig_reduce(reduced(dynamics.inertia(1, 0)) - b12, q), 0);
   EXPECT_EQ(trig_reduce(reduced(dynamics.inertia(1, 1)) - b22, q), 0);
+  // The report's display form writes b_a12 as the book does, K cos(theta1'' - theta1'), and
+  // expands back to it exactly.
+  const ReadableTrig display(q, {{0, 1}});
+  const ex shown = display.rewrite(reduced(dynamics.inertia(0, 1)));
+  for (const ex& trig : {c1, s1, c2, s2}) EXPECT_FALSE(shown.has(trig)) << shown;
+  EXPECT_EQ(trig_reduce(display.normal_form(shown) - b12, q), 0);
 
   const ex g = GiNaC::numeric(981, 100);  // g0 = [0, -9.81, 0]
   const ex g1 = (l1p.m * l1p.l + l2p.m * a1p - l3p.m * lbar3p) * g * c1;
