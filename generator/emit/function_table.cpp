@@ -29,7 +29,10 @@ constexpr int kExpandedInertiaMaxJoints = 12;
 
 /// The fully expanded closed forms of C (and of tau through it) grow like n^5: they are only
 /// considered where they can compete with the recursive formulations.
-bool expanded_coriolis(const Derivation& d) { return d.dof() <= 4; }
+/// Counted on the tree of all joints: a coupled robot's closed forms are derived on it and then
+/// reduced, so their cost is the tree's (a 6-joint tree with 3 coordinates is a 6-joint
+/// derivation).
+bool expanded_coriolis(const Derivation& d) { return d.robot().dof() <= 4; }
 
 Argument in(const std::string& name, Shape shape) { return {name, Direction::kIn, shape}; }
 Argument out(const std::string& name, Shape shape, bool symmetric = false) {
@@ -80,7 +83,7 @@ Formulations mass_matrix(EmitContext& c) {
   const long recursive_cost = c.writer.cost(crba, n).total();
   const std::size_t budget =
       static_cast<std::size_t>(kExpandedTermsPerRecursiveOp * recursive_cost);
-  if (n > kExpandedInertiaMaxJoints) {
+  if (d.robot().dof() > kExpandedInertiaMaxJoints) {
     f.note = fmt::format(" (expanded closed form not derived past {} joints)",
                          kExpandedInertiaMaxJoints);
     return f;
