@@ -359,10 +359,15 @@ Formulations derived(EmitContext& c) {
   return single((c.derivation.*Program)());
 }
 
-std::vector<FunctionSpec> make_table() {
-  const Argument q = in("q", kJointVector), qd = in("qd", kJointVector),
-                 qdd = in("qdd", kJointVector);
-  std::vector<FunctionSpec> t;
+/// q, qd and qdd: the joint-vector inputs of most functions.
+struct JointInputs {
+  Argument q = in("q", kJointVector), qd = in("qd", kJointVector), qdd = in("qdd", kJointVector);
+};
+
+/// The kinematic functions of the tool (Sec. 3.1.3, 3.1.4).
+void add_kinematics(std::vector<FunctionSpec>& t) {
+  const JointInputs inputs;
+  const Argument &q = inputs.q, &qd = inputs.qd;
   t.push_back(kinematic(function(
       "forward_kinematics", "/// Tool frame in the base frame: pose (4x4 row-major) from q (n).\n",
       {{q, out("pose", {Extent::kFour, Extent::kFour})}}, {"q"},
@@ -377,6 +382,12 @@ std::vector<FunctionSpec> make_table() {
       "/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,\n"
       "/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).\n",
       {{q, qd, out("out", {Extent::kSix})}}, {"q", "qd"}, derived<&Derivation::jacobian_dot_qd>)));
+}
+
+/// B, C, g, friction, the inverse dynamics and the controller-loop terms (Sec. 7.1, 7.5).
+void add_joint_space_dynamics(std::vector<FunctionSpec>& t) {
+  const JointInputs inputs;
+  const Argument &q = inputs.q, &qd = inputs.qd, &qdd = inputs.qdd;
   t.push_back(function("mass_matrix",
                        "/// Inertia matrix B(q) (n x n row-major), motor rotors included.\n",
                        {{q, out("B", kJointMatrix, true)}}, {"q"}, mass_matrix));
@@ -419,6 +430,12 @@ std::vector<FunctionSpec> make_table() {
       "/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.\n",
       {{q, qd, out("B", kJointMatrix, true), out("h", kJointVector)}}, {"q", "qd"},
       mass_matrix_and_nonlinear_effects)));
+}
+
+/// The regressors and the base parameters (Sec. 7.2.2, 7.4).
+void add_identification(std::vector<FunctionSpec>& t) {
+  const JointInputs inputs;
+  const Argument &q = inputs.q, &qd = inputs.qd, &qdd = inputs.qdd;
   // The regressors read the dynamic parameters only through symbolic lengths (their columns
   // are the parameters), but need the robot's mass properties to be a complete model.
   FunctionSpec regressor = kinematic(function(
@@ -450,12 +467,24 @@ std::vector<FunctionSpec> make_table() {
       base_parameters_body);
   base_parameters.parameters = ParameterUse::kArgument;
   t.push_back(base_parameters);
+}
+
+/// The kinetic and potential energies.
+void add_energies(std::vector<FunctionSpec>& t) {
+  const JointInputs inputs;
+  const Argument &q = inputs.q, &qd = inputs.qd;
   t.push_back(function("kinetic_energy", "/// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).\n",
                        {{q, qd}, "energy"}, {"q"}, derived<&Derivation::kinetic_energy>));
   t.push_back(function("potential_energy",
                        "/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every "
                        "mass at the base origin.\n",
                        {{q}, "energy"}, {"q"}, potential_energy));
+}
+
+/// The named frames' functions.
+void add_frame_functions(std::vector<FunctionSpec>& t) {
+  const JointInputs inputs;
+  const Argument &q = inputs.q, &qd = inputs.qd, &qdd = inputs.qdd;
   // The named frames' functions come last: the temporaries they create would otherwise shift
   // the numbering (and GiNaC's term order) of every function after them.
   const Shape stacked_jacobians{Extent::kFrameTwistRows, Extent::kDof};
@@ -501,6 +530,12 @@ std::vector<FunctionSpec> make_table() {
     f->needs_frames = true;
     t.push_back(*f);
   }
+}
+
+/// The loop closures' functions.
+void add_loop_functions(std::vector<FunctionSpec>& t) {
+  const JointInputs inputs;
+  const Argument &q = inputs.q, &qd = inputs.qd;
   // The loop closures' functions, last for the same reason.
   FunctionSpec residual = kinematic(
       function("loop_residual",
@@ -526,6 +561,16 @@ std::vector<FunctionSpec> make_table() {
     f->needs_loops = true;
     t.push_back(*f);
   }
+}
+
+std::vector<FunctionSpec> make_table() {
+  std::vector<FunctionSpec> t;
+  add_kinematics(t);
+  add_joint_space_dynamics(t);
+  add_identification(t);
+  add_energies(t);
+  add_frame_functions(t);
+  add_loop_functions(t);
   return t;
 }
 
