@@ -22,6 +22,7 @@
 
 #include "emit/cpp_printer.hpp"
 #include "emit/eigen_adaptor.hpp"
+#include "emit/function_table.hpp"
 #include "emit/header_emitter.hpp"
 #include "emit/instantiation_emitter.hpp"
 #include "emit/report_emitter.hpp"
@@ -154,6 +155,23 @@ std::vector<int> chosen_frames(const dyngen::model::RobotModel& robot,
     chosen.push_back(index);
   }
   return chosen;
+}
+
+/// A --functions name the robot cannot have: a frame function without chosen frames, a loop
+/// function without loops (emitting nothing for it would look like success).
+void check_selected_functions_apply(const dyngen::model::RobotModel& robot, bool frames_chosen,
+                                    const std::vector<std::string>& selected) {
+  for (const dyngen::emit::FunctionSpec& spec : dyngen::emit::function_table()) {
+    if (std::find(selected.begin(), selected.end(), spec.name) == selected.end()) continue;
+    if (spec.needs_frames && !frames_chosen)
+      throw UsageError("--functions: " + spec.name + " needs named frames, and " +
+                       robot.source_file +
+                       (robot.frames.empty() ? " has none (frames: in robot.yaml)"
+                                             : " has none chosen (--frames)"));
+    if (spec.needs_loops && robot.loops.empty())
+      throw UsageError("--functions: " + spec.name + " needs loop closures, and " +
+                       robot.source_file + " has none (loops: in robot.yaml)");
+  }
 }
 
 /// Runs `body` and maps what it throws to the documented exit status and message.
@@ -354,6 +372,7 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
   // the same programs and closed forms.
   dyngen::symbolic::Derivation derivation(robot, r.symbolic_parameters, stage);
   derivation.choose_frames(chosen_frames(robot, r.frames));
+  check_selected_functions_apply(robot, !derivation.chosen_frames().empty(), r.selected_functions);
   if (!r.output_directory.empty()) {
     dyngen::emit::EmitOptions options;
     options.template_directory = r.template_directory.empty()

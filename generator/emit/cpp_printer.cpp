@@ -40,6 +40,10 @@ std::string CppPrinter::number(double value) {
 
 std::string CppPrinter::literal(double value) { return "T(" + number(value) + ")"; }
 
+model::SignedTerm CppPrinter::scaled(double k, const std::string& name) {
+  return {k < 0, std::fabs(k) == 1.0 ? name : literal(std::fabs(k)) + "*" + name};
+}
+
 namespace {
 
 bool is_small_integer_power(const ex& e, long& exponent) {

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/signed_sum.hpp"
+
 namespace dyngen::emit {
 
 /// Operation counts of straight-line code, as reported in the generated comments.
@@ -43,6 +45,8 @@ class CppPrinter {
 
   /// "T(0.0825)", "T(2)": the shortest text that reads back as the same double.
   static std::string literal(double value);
+  /// k*name as a term of model::signed_sum: "name" for |k| = 1, else "<literal |k|>*name".
+  static model::SignedTerm scaled(double k, const std::string& name);
   /// The shortest decimal text that reads back as the same double ("0.0825", "2"). Throws
   /// NonFiniteConstant for inf and NaN, which no C++ literal spells: the header would not compile.
   static std::string number(double value);

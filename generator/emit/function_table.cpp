@@ -145,30 +145,38 @@ Formulations gravity(EmitContext& c) {
 
 /// qd of tree joint j in the model's coordinates: qd[i], or a coupled joint's combination.
 std::string joint_velocity_text(const symbolic::CoupledCoordinates& coupling, int j) {
-  std::string sum;
-  int terms = 0;
+  std::vector<model::SignedTerm> terms;
   for (int i = 0; i < coupling.reduced().dof(); ++i) {
     const ex& a = coupling.a(j, i);
-    if (a.is_zero()) continue;
-    const double k = model::to_double(a);
-    const std::string scale = std::fabs(k) == 1.0 ? "" : CppPrinter::literal(std::fabs(k)) + "*";
-    sum += fmt::format("{}{}qd[{}]", sum.empty() ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + "),
-                       scale, i);
-    ++terms;
+    if (!a.is_zero())
+      terms.push_back(CppPrinter::scaled(model::to_double(a), fmt::format("qd[{}]", i)));
   }
-  if (sum.empty()) return "T(0)";
-  return terms == 1 && sum[0] != '-' ? sum : "(" + sum + ")";
+  if (terms.empty()) return "T(0)";
+  const std::string sum = model::signed_sum(terms);
+  return terms.size() == 1 && !terms[0].negative ? sum : "(" + sum + ")";
+}
+
+/// How many of the model's coordinates move tree joint j (1 for an independent joint).
+int coordinates_moving(const symbolic::CoupledCoordinates& coupling, int j) {
+  int count = 0;
+  for (int i = 0; i < coupling.reduced().dof(); ++i)
+    if (!coupling.a(j, i).is_zero()) ++count;
+  return count;
 }
 
 /// Tree joint j's friction torque at velocity `v` (empty when it has none).
 std::string joint_friction_text(EmitContext& c, int j, const std::string& v, OpCount& ops) {
   const symbolic::JointFriction& f = c.derivation.parameters().friction(j);
+  // A joint following several coordinates has no Coulomb term: the sign of a combination of
+  // velocities is not a function of the coordinates' own indicators, so the regressor gives its
+  // Coulomb parameters zero columns (symbolic/coupled_coordinates.cpp) and so does this.
+  const bool coulomb = coordinates_moving(c.derivation.coupling(), j) <= 1;
   std::string term;
   if (!f.viscous.is_zero()) {
     term = fmt::format("{}*{}", c.writer.print(f.viscous), v);
     ++ops.multiplications;
   }
-  if (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero()) {
+  if (coulomb && (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero())) {
     if (!term.empty()) {
       term += " + ";
       ++ops.additions;
@@ -190,6 +198,7 @@ std::string friction_body(EmitContext& c, OpCount& ops) {
   bool any = false;
   for (int i = 0; i < c.derivation.dof(); ++i) {
     std::string term;
+    std::vector<model::SignedTerm> terms;
     for (int j = 0; j < coupling.tree().dof(); ++j) {
       const ex& a = coupling.a(j, i);
       if (a.is_zero() || tree_terms[static_cast<size_t>(j)].empty()) continue;
@@ -199,12 +208,11 @@ std::string friction_body(EmitContext& c, OpCount& ops) {
         continue;
       }
       const double k = model::to_double(a);
-      const std::string scale = std::fabs(k) == 1.0 ? "" : CppPrinter::literal(std::fabs(k)) + "*";
-      if (!term.empty()) ++ops.additions;
-      if (!scale.empty()) ++ops.multiplications;
-      term += fmt::format("{}{}({})", term.empty() ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + "),
-                          scale, t);
+      terms.push_back(CppPrinter::scaled(k, "(" + t + ")"));
+      if (terms.size() > 1) ++ops.additions;
+      if (std::fabs(k) != 1.0) ++ops.multiplications;
     }
+    if (!terms.empty()) term = model::signed_sum(terms);
     if (term.empty())
       term = "T(0)";
     else

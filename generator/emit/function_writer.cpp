@@ -175,21 +175,18 @@ std::string FunctionWriter::trig_preamble(const std::set<std::string>& used, OpC
 
 // sum_k a_k q[k] + offset, as C++ (counted once per function even if both sin and cos use it).
 std::string FunctionWriter::follower_angle(const symbolic::AngleFollower& f, OpCount& ops) {
-  std::string angle;
-  for (size_t t = 0; t < f.terms.size(); ++t) {
-    const double k = model::to_double(f.terms[t].second);
-    const bool unit = std::fabs(k) == 1.0;
-    angle += fmt::format("{}{}q[{}]", t == 0 ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + "),
-                         unit ? "" : CppPrinter::literal(std::fabs(k)) + "*", f.terms[t].first);
-    if (!unit) ++ops.multiplications;
-    if (t > 0) ++ops.additions;
+  std::vector<model::SignedTerm> terms;
+  for (const auto& [joint, coefficient] : f.terms) {
+    const double k = model::to_double(coefficient);
+    terms.push_back(CppPrinter::scaled(k, fmt::format("q[{}]", joint)));
+    if (std::fabs(k) != 1.0) ++ops.multiplications;
   }
   if (!f.offset.is_zero()) {
     const double b = model::to_double(f.offset);
-    angle += fmt::format(" {} {}", b < 0 ? "-" : "+", CppPrinter::literal(std::fabs(b)));
-    ++ops.additions;
+    terms.push_back({b < 0, CppPrinter::literal(std::fabs(b))});
   }
-  return angle;
+  ops.additions += static_cast<int>(terms.size()) - 1;
+  return model::signed_sum(terms);
 }
 
 }  // namespace dyngen::emit

@@ -35,7 +35,8 @@ std::string double_array(const std::vector<double>& values) {
 }
 
 /// A coupled robot's tree of all its joints and the couplings (nothing when none is coupled).
-std::string coupling_text(const model::RobotModel& robot, const std::vector<int>& independent) {
+std::string coupling_text(const model::RobotModel& robot,
+                          const symbolic::CoupledCoordinates& coupling) {
   if (!robot.is_coupled()) return "";
   std::string names, parents, offsets;
   std::vector<double> a;
@@ -46,13 +47,8 @@ std::string coupling_text(const model::RobotModel& robot, const std::vector<int>
     offsets += fmt::format(
         "{}{}", j ? ", " : "",
         CppPrinter::number(joint.coupling ? model::to_double(joint.coupling->offset) : 0.0));
-    for (const int i : independent) {
-      double coefficient = i == j ? 1.0 : 0.0;
-      if (joint.coupling)
-        for (const model::CouplingTerm& term : joint.coupling->terms)
-          if (term.joint == i) coefficient = model::to_double(term.coefficient);
-      a.push_back(coefficient);
-    }
+    for (int i = 0; i < coupling.reduced().dof(); ++i)
+      a.push_back(model::to_double(coupling.a(j, i)));
   }
   return fmt::format(
       "\n/// Coupled joints (robot file `coupling:`, URDF <mimic>): the model is the tree of all\n"
@@ -76,7 +72,8 @@ int independent_parent(const model::RobotModel& robot, const std::vector<int>& i
   return -1;
 }
 
-std::string traits_text(const model::RobotModel& robot) {
+std::string traits_text(const model::RobotModel& robot,
+                        const symbolic::CoupledCoordinates& coupling) {
   const std::vector<int> independent = robot.independent_joints();
   const int n = static_cast<int>(independent.size());
   std::vector<double> lower, upper, velocity, effort;
@@ -116,7 +113,7 @@ std::string traits_text(const model::RobotModel& robot) {
              "}};\n",
              n, robot.name, names, joint_types, double_array(lower), double_array(upper),
              double_array(velocity), double_array(effort), parents) +
-         coupling_text(robot, independent);
+         coupling_text(robot, coupling);
 }
 
 /// The chosen named frames: their number, names, links and indices (nothing when none).
@@ -504,8 +501,9 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
       {"name", robot.name},
       {"dof", std::to_string(derivation.dof())},
       {"traits",
-       traits_text(robot) + "\n" + frames_text(robot, derivation.chosen_frames()) +
-           loops_text(robot) + parameters_text(derivation.parameters(), robot.is_tree()) +
+       traits_text(robot, derivation.coupling()) + "\n" +
+           frames_text(robot, derivation.chosen_frames()) + loops_text(robot) +
+           parameters_text(derivation.parameters(), robot.is_tree()) +
            (base_parameters ? "\n" + base_parameters_text(derivation.base_parameters()) : "")},
       {"namespace_open", namespace_lines(qualified_namespace(robot, options)).first},
       {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},

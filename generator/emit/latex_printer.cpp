@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "model/exact_number.hpp"
+
 namespace dyngen::emit {
 
 using GiNaC::ex;
@@ -59,20 +61,34 @@ std::string LatexPrinter::number(const GiNaC::numeric& value) {
 }
 
 /// A follower's angle, sum_k a_k q_k + offset, in LaTeX.
+std::string LatexPrinter::exact(const GiNaC::ex& value) {
+  if (GiNaC::is_a<GiNaC::numeric>(value)) return number(GiNaC::ex_to<GiNaC::numeric>(value));
+  std::ostringstream text;
+  text << GiNaC::latex << value;
+  return text.str();
+}
+
+model::SignedTerm LatexPrinter::signed_constant(const GiNaC::ex& value) {
+  // Compared as a double: GiNaC's `value < 0` is false for a non-numeric constant (-pi/2).
+  const bool negative = model::to_double(value) < 0;
+  return {negative, exact(negative ? -value : value)};
+}
+
+model::SignedTerm LatexPrinter::scaled(const GiNaC::ex& k, const std::string& name) {
+  model::SignedTerm term = signed_constant(k);
+  if (term.magnitude == "1")
+    term.magnitude = name;
+  else
+    term.magnitude += " " + name;
+  return term;
+}
+
 std::string LatexPrinter::follower_angle(const symbolic::AngleFollower& f) const {
-  std::string angle;
-  for (const auto& [joint, coefficient] : f.terms) {
-    const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(coefficient);
-    const std::string scale = abs(k) == 1 ? "" : number(abs(k)) + " ";
-    angle += (angle.empty() ? (k < 0 ? "-" : "") : (k < 0 ? " - " : " + ")) + scale +
-             fmt::format("q_{{{}}}", joint + 1);
-  }
-  if (!f.offset.is_zero()) {
-    std::ostringstream offset;
-    offset << GiNaC::latex << f.offset;
-    angle += " + " + offset.str();
-  }
-  return angle;
+  std::vector<model::SignedTerm> terms;
+  for (const auto& [joint, coefficient] : f.terms)
+    terms.push_back(scaled(coefficient, fmt::format("q_{{{}}}", joint + 1)));
+  if (!f.offset.is_zero()) terms.push_back(signed_constant(f.offset));
+  return model::signed_sum(terms);
 }
 
 std::string LatexPrinter::symbol(const std::string& name, int& rank) const {

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "model/signed_sum.hpp"
 #include "symbolic/joint_symbols.hpp"
 #include "symbolic/readable_trig.hpp"
 
@@ -24,6 +25,12 @@ class LatexPrinter {
   /// A rational as LaTeX: integers and short decimals exactly, small fractions as \frac, anything
   /// longer to 6 significant digits.
   static std::string number(const GiNaC::numeric& value);
+  /// An exact constant: number() for a rational, GiNaC's LaTeX otherwise (\frac{\pi}{2}).
+  static std::string exact(const GiNaC::ex& value);
+  /// A constant as a term of model::signed_sum: its sign and exact() of its magnitude.
+  static model::SignedTerm signed_constant(const GiNaC::ex& value);
+  /// k name as a term of model::signed_sum: "name" for |k| = 1, else "<number |k|> name".
+  static model::SignedTerm scaled(const GiNaC::ex& k, const std::string& name);
 
  private:
   struct Factor {

@@ -253,12 +253,6 @@ std::string tree_structure(const model::RobotModel& robot) {
   return out;
 }
 
-std::string latex_text(const GiNaC::ex& value) {
-  std::ostringstream text;
-  text << GiNaC::latex << value;
-  return text.str();
-}
-
 /// The couplings and the reduction (Siciliano et al., Sec. 7.3.3): what a reader needs to read
 /// B, C and g below as the reduced model's. Nothing for a robot without couplings.
 std::string coupled_joints(const symbolic::Derivation& derivation) {
@@ -271,22 +265,32 @@ std::string coupled_joints(const symbolic::Derivation& derivation) {
       "coordinates $q_a$ (Siciliano et al., *Robotics*, Sec. 7.3.3): with $q = A q_a + b$,\n"
       "$B_a = A^T B A$, $C_a = A^T C A$ (the Christoffel symbols of $B_a$; $A$ is constant), "
       "$g_a = A^T g$, $\\tau_a = A^T \\tau$, $J_a = J A$. Every matrix below is the reduced "
-      "model's, in the independent coordinates; where two of them are on different branches, "
-      "$c_{2-1} = \\cos(q_2 - q_1)$ and $s_{2-1} = \\sin(q_2 - q_1)$ (their relative angle).\n\n"
-      "| joint | coordinate |\n|---|---|\n";
+      "model's, in the independent coordinates";
+  // The relative-angle notation is used only for revolute coordinates on different branches
+  // (ReportWriter); the example is the first such pair.
+  const auto revolute = [&](int i) {
+    return robot.joints[static_cast<size_t>(coupling.tree_joint(i))].type ==
+           model::JointType::kRevolute;
+  };
+  for (const auto& [i, j] : branch_pairs(derivation)) {
+    if (!revolute(i) || !revolute(j)) continue;
+    out += fmt::format(
+        "; where two of them are on different branches, $c_{{{0}-{1}}} = "
+        "\\cos(q_{{{0}}} - q_{{{1}}})$ and $s_{{{0}-{1}}} = \\sin(q_{{{0}}} - q_{{{1}}})$ (their "
+        "relative angle)",
+        j + 1, i + 1);
+    break;
+  }
+  out += ".\n\n| joint | coordinate |\n|---|---|\n";
   for (int j = 0; j < robot.dof(); ++j) {
     const model::Joint& joint = robot.joints[static_cast<size_t>(j)];
-    std::string value;
-    for (int i = 0; i < derivation.dof(); ++i) {
-      const GiNaC::ex& a = coupling.a(j, i);
-      if (a.is_zero()) continue;
-      const std::string name = fmt::format("q_{{{}}}", i + 1);
-      const std::string scale =
-          a.is_equal(1) || a.is_equal(-1) ? "" : latex_text(GiNaC::abs(a)) + " ";
-      value += (value.empty() ? (a < 0 ? "-" : "") : (a < 0 ? " - " : " + ")) + scale + name;
-    }
+    std::vector<model::SignedTerm> terms;
+    for (int i = 0; i < derivation.dof(); ++i)
+      if (const GiNaC::ex& a = coupling.a(j, i); !a.is_zero())
+        terms.push_back(LatexPrinter::scaled(a, fmt::format("q_{{{}}}", i + 1)));
     if (joint.coupling && !joint.coupling->offset.is_zero())
-      value += (value.empty() ? "" : " + ") + latex_text(joint.coupling->offset);
+      terms.push_back(LatexPrinter::signed_constant(joint.coupling->offset));
+    const std::string value = model::signed_sum(terms);
     out += fmt::format("| {} | ${}${} |\n", joint.name, value.empty() ? "0" : value,
                        joint.coupling ? "" : " (independent)");
   }

@@ -25,6 +25,22 @@ std::string trimmed(const std::string& text) {
 /// The signed terms of `text`, split at the + and - that join terms (not the sign of an
 /// exponent, as in 3.3e-05, nor one right after '*' or '/'). A term is left empty where a sign
 /// follows another or ends the text, for the caller to report.
+/// Whether `text` ends in a number's exponent mark ("2.5e", not the joint name "j2e"), so that a
+/// sign after it belongs to the number.
+bool ends_in_exponent_mark(const std::string& text) {
+  if (text.size() < 2 || (text.back() != 'e' && text.back() != 'E')) return false;
+  size_t start = text.size() - 1;
+  bool digit = false;
+  while (start > 0 &&
+         (std::isdigit(static_cast<unsigned char>(text[start - 1])) || text[start - 1] == '.')) {
+    digit = digit || text[start - 1] != '.';
+    --start;
+  }
+  if (!digit) return false;
+  const unsigned char before = start > 0 ? static_cast<unsigned char>(text[start - 1]) : ' ';
+  return !std::isalnum(before) && before != '_';
+}
+
 std::vector<std::pair<int, std::string>> signed_terms(const std::string& text) {
   std::vector<std::pair<int, std::string>> terms;
   int sign = 1;
@@ -32,8 +48,7 @@ std::vector<std::pair<int, std::string>> signed_terms(const std::string& text) {
   std::string current;
   for (const char ch : text) {
     const std::string before = trimmed(current);
-    const bool exponent = before.size() >= 2 && (before.back() == 'e' || before.back() == 'E') &&
-                          std::isdigit(static_cast<unsigned char>(before[before.size() - 2]));
+    const bool exponent = ends_in_exponent_mark(before);
     const bool after_operator = !before.empty() && (before.back() == '*' || before.back() == '/');
     if ((ch != '+' && ch != '-') || exponent || after_operator) {
       current += ch;

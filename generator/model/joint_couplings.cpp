@@ -1,10 +1,12 @@
 #include "model/joint_couplings.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
 
+#include "model/exact_number.hpp"
 #include "model/input_error.hpp"
 
 namespace dyngen::model {
@@ -12,6 +14,10 @@ namespace dyngen::model {
 using GiNaC::ex;
 
 namespace {
+
+/// The smallest coupling coefficient: a joint turning a millionth of another's angle is no
+/// mechanism, and smaller ones print as 0 in the generated code.
+constexpr double kMinCouplingCoefficient = 1e-6;
 
 /// A coupling over moving joints: joint -> coefficient, and the offset.
 struct Affine {
@@ -129,6 +135,14 @@ void check_representable(const RobotModel& robot, int i, const Affine& affine,
     if (!GiNaC::is_a<GiNaC::numeric>(coefficient) ||
         !GiNaC::ex_to<GiNaC::numeric>(coefficient).is_rational())
       fail("the coefficient must be a rational number, got " + to_text(coefficient));
+    // Past these the coefficient prints as 0 or overflows float in the generated code.
+    const double magnitude = std::fabs(to_double(coefficient));
+    if (magnitude < kMinCouplingCoefficient || magnitude > kMaxMagnitude) {
+      std::ostringstream shown;
+      shown << to_double(coefficient);
+      fail("expected a coefficient of magnitude between 1e-6 and 1e6, got " + shown.str() +
+           " (dyngen's input limit)");
+    }
     if (joint.type != independent.type)
       fail(
           "a revolute and a prismatic joint cannot be coupled (a rack and pinion is not "

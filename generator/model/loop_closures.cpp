@@ -22,12 +22,19 @@ int frame_named(const RobotModel& robot, const LoopDescription& loop, const std:
                    "no frame named \"" + name + "\" (the frames: " + frame_list(robot) + ")");
 }
 
-/// The joints that move frame f, as a membership mask.
+/// The independent coordinates that move frame f, as a membership mask over the tree's joints: a
+/// coupled joint moves the frame through the joints it follows, and a locked one (a coupling with
+/// no terms) not at all.
 std::vector<bool> movers(const RobotModel& robot, int f) {
   std::vector<bool> moving(static_cast<size_t>(robot.dof()), false);
   const int link = robot.frames[static_cast<size_t>(f)].link;
-  for (int j = 0; j < robot.dof() && link >= 0; ++j)
-    moving[static_cast<size_t>(j)] = robot.moves(j, link);
+  for (int j = 0; j < robot.dof() && link >= 0; ++j) {
+    if (!robot.moves(j, link)) continue;
+    const std::optional<JointCoupling>& coupling = robot.joints[static_cast<size_t>(j)].coupling;
+    if (!coupling) moving[static_cast<size_t>(j)] = true;
+    for (const CouplingTerm& term : coupling ? coupling->terms : std::vector<CouplingTerm>{})
+      moving[static_cast<size_t>(term.joint)] = true;
+  }
   return moving;
 }
 
@@ -46,8 +53,9 @@ LoopClosure resolved_loop(const RobotModel& robot, const LoopDescription& writte
   if (movers(robot, loop.frame_a) == movers(robot, loop.frame_b))
     throw InputError(written.location, written.path + ".frames",
                      "frames \"" + written.frame_a + "\" and \"" + written.frame_b +
-                         "\" are fixed in one link (no joint moves one without the other): the "
-                         "loop closes nothing; name frames on the two branches it joins");
+                         "\" move together (no independent joint moves one without the other: "
+                         "they are on one link, or only locked joints separate them): the loop "
+                         "closes nothing; name frames on the two branches it joins");
   return loop;
 }
 

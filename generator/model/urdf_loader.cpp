@@ -105,6 +105,20 @@ class UrdfReader {
     return result;
   }
 
+  /// A revolute joint's <mimic offset>, snapped like <origin rpy> (model/angle_snap.hpp):
+  /// 3.14159265 is pi. An offset kept as written costs nothing (the joint's sine and cosine are
+  /// then computed from its angle, symbolic/coupled_coordinates.cpp), so only a snap is reported.
+  ex mimic_offset(const Element& mimic) const {
+    const std::string text = mimic.xml->Attribute("offset");
+    const ex written = number(mimic, "offset", text);
+    SnappedAngle snapped = snap_angle(written, text, snap_tolerance_);
+    if (snapped.warning && !snapped.value.is_equal(written))
+      warnings_.push_back({{file_, mimic.xml->Row(), mimic.xml->Column()},
+                           mimic.path + ".offset",
+                           std::move(*snapped.warning)});
+    return snapped.value;
+  }
+
   /// The text of a child element (<mechanicalReduction>50</mechanicalReduction>) as a number.
   std::optional<ex> text_number(const Element& parent, const char* name) const {
     const Element e = child(parent, name);
@@ -481,8 +495,14 @@ void add_link_frame(const UrdfTree& tree, const std::string& link, int element,
 void read_mimics(const UrdfReader& in, const UrdfTree& tree, const std::vector<std::string>& path,
                  RobotDescription& robot) {
   for (size_t k = 0; k < path.size(); ++k) {
-    const Element mimic = in.child(tree.joints.at(path[k]).element, "mimic");
+    const JointEntry& joint = tree.joints.at(path[k]);
+    const Element mimic = in.child(joint.element, "mimic");
     if (mimic.xml == nullptr) continue;
+    if (mimic.xml->NextSiblingElement("mimic"))
+      in.fail({mimic.xml->NextSiblingElement("mimic"), mimic.path},
+              "a second <mimic>: a joint follows one joint");
+    if (joint.type == "fixed")
+      in.fail(mimic, "a fixed joint cannot mimic another (it does not move)");
     const std::string followed = in.attribute(mimic, "joint");
     const auto at = std::find(path.begin(), path.end(), followed);
     if (at == path.end())
@@ -496,7 +516,10 @@ void read_mimics(const UrdfReader& in, const UrdfTree& tree, const std::vector<s
     const ex multiplier =
         mimic.xml->Attribute("multiplier") ? in.number(mimic, "multiplier") : ex(1);
     coupling.terms.emplace_back(static_cast<int>(at - path.begin()), multiplier);
-    if (mimic.xml->Attribute("offset")) coupling.offset = in.number(mimic, "offset");
+    if (mimic.xml->Attribute("offset"))
+      coupling.offset = joint.type == "prismatic"
+                            ? in.number(mimic, "offset", mimic.xml->Attribute("offset"))
+                            : in.mimic_offset(mimic);
     robot.joints[k].coupling = coupling;
   }
 }

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "model/cpp_identifier.hpp"
+#include "model/exact_number.hpp"
 #include "model/input_error.hpp"
+#include "model/signed_sum.hpp"
 
 namespace dyngen::model {
 
@@ -107,14 +109,19 @@ std::string write_robot_yaml(const RobotDescription& robot) {
   };
   // `coupling:` as its affine combination of the elements it names (a URDF <mimic>).
   const auto coupling_text = [&](const CouplingDescription& coupling) {
-    std::string text;
+    std::vector<SignedTerm> terms;
     for (const auto& [element, coefficient] : coupling.terms) {
       const std::string name = to_identifier(robot.joints[static_cast<size_t>(element)].joint.name);
-      text += (text.empty() ? "" : " + ") +
-              (coefficient.is_equal(1) ? name : exact_number_text(coefficient) + "*" + name);
+      const bool negative = to_double(coefficient) < 0;
+      const GiNaC::ex magnitude = negative ? -coefficient : coefficient;
+      terms.push_back(
+          {negative, magnitude.is_equal(1) ? name : exact_number_text(magnitude) + "*" + name});
     }
-    if (!coupling.offset.is_zero()) text += " + " + exact_number_text(coupling.offset);
-    return text;
+    if (!coupling.offset.is_zero()) {
+      const bool negative = to_double(coupling.offset) < 0;
+      terms.push_back({negative, exact_number_text(negative ? -coupling.offset : coupling.offset)});
+    }
+    return signed_sum(terms);
   };
   out << "joints:\n";
   for (size_t k = 0; k < robot.joints.size(); ++k) {

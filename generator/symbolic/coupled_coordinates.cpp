@@ -27,17 +27,25 @@ Phasor power(const Phasor& unit, long n) {
   return result;
 }
 
-/// Up to this many turns per turn of an independent joint, a revolute joint's sine and cosine
-/// are expanded as polynomials in the independent ones' ((c + i s)^n); past it, or for a
-/// coefficient that is not an integer, they are an AngleFollower's symbols.
-constexpr long kMaxPolynomialMultiple = 8;
+/// Up to this total degree (the sum of |coefficient| over the terms), a revolute joint's sine and
+/// cosine are expanded as polynomials in the independent joints' ((c + i s)^n); past it, for a
+/// coefficient that is not an integer, or for an offset whose sine and cosine are not rational
+/// (0.5, pi/4: they would carry cos(1/2) or sqrt(2) into every expression and make the exact
+/// base-parameter step take minutes), they are an AngleFollower's symbols.
+constexpr long kMaxPolynomialDegree = 8;
 
-bool small_integer_coefficients(const model::JointCoupling& coupling) {
+bool has_polynomial_trig(const model::JointCoupling& coupling) {
+  GiNaC::numeric degree = 0;
   for (const model::CouplingTerm& term : coupling.terms) {
     const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(term.coefficient);
-    if (!k.is_integer() || abs(k) > kMaxPolynomialMultiple) return false;
+    if (!k.is_integer()) return false;
+    degree += abs(k);
   }
-  return true;
+  const auto rational = [](const ex& value) {
+    return GiNaC::is_a<GiNaC::numeric>(value) && GiNaC::ex_to<GiNaC::numeric>(value).is_rational();
+  };
+  return degree <= kMaxPolynomialDegree && rational(GiNaC::cos(coupling.offset)) &&
+         rational(GiNaC::sin(coupling.offset));
 }
 
 bool is_trivial(const ex& value) {
@@ -72,7 +80,7 @@ void CoupledCoordinates::define_dependent(const model::RobotModel& robot, int j)
   ex qd = 0, qdd = 0, q = coupling.offset;
   Phasor rotation{GiNaC::cos(coupling.offset), GiNaC::sin(coupling.offset)};
   AngleFollower follower{dependent.s, dependent.c, {}, coupling.offset};
-  const bool polynomial = dependent.revolute && small_integer_coefficients(coupling);
+  const bool polynomial = dependent.revolute && has_polynomial_trig(coupling);
   for (const model::CouplingTerm& term : coupling.terms) {
     size_t i = 0;
     while (independent_[i] != term.joint) ++i;

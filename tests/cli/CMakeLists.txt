@@ -62,6 +62,13 @@ foreach(urdf IN LISTS DYNGEN_SAMPLE_URDFS)
   endif()
 endforeach()
 
+# Mimic joints with negative multipliers and offsets: the couplings convert writes read back.
+add_test(NAME cli.convert.mimic_signs
+  COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen>
+          -DURDF=${PROJECT_SOURCE_DIR}/tests/data/coupled/mimic_signs.urdf
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/convert_mimic_signs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_convert.cmake)
+
 # The trees (robots/urdf/trees/): every joint's parent, every link's frame and the fixed joints
 # between them survive the conversion (kinematics, B, g, inverse dynamics and the frame
 # functions compared; the regressor's base parameters take seconds on these and add nothing).

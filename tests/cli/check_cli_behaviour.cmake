@@ -13,7 +13,7 @@
 #   frames      a tree with named frames (robots/dual_arm_torso.yaml): by default every frame's
 #               functions; --frames picks (in the order given), none drops them; an unknown or
 #               repeated name is a usage error naming --frames and the robot's frames, nothing
-#               written
+#               written; so is --functions naming a frame or loop function the robot has none for
 set(robot ${SOURCE_DIR}/tests/data/good/minimal.yaml)
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -175,6 +175,21 @@ elseif(CASE STREQUAL "frames")
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   string(FIND "${err}" "its frames: left_tool, right_tool, camera" at)
   expect("NOT at EQUAL -1")
+  # A frame or loop function asked for where there is none to emit: a usage error, not silence.
+  foreach(case "${tree};--frames;none;--functions;frame_poses;none chosen"
+               "${robot};--functions;frame_jacobians;has none (frames:"
+               "${robot};--functions;loop_residual;needs loop closures")
+    list(GET case 0 file)
+    list(SUBLIST case 1 -1 rest)
+    list(POP_BACK rest expected)
+    execute_process(COMMAND ${DYNGEN} ${file} -o ${WORK_DIR}/bad -q ${rest}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    expect("status EQUAL 2")
+    string(FIND "${err}" "${expected}" at)
+    expect("NOT at EQUAL -1")
+    file(GLOB written ${WORK_DIR}/bad/*.hpp)
+    expect("\"${written}\" STREQUAL \"\"")
+  endforeach()
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()

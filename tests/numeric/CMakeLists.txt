@@ -166,6 +166,11 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
   dyngen_numeric_tests(${robot} ${robot_file} "")
   dyngen_numeric_tests(${robot} ${robot_file} "_params")
 endforeach()
+# Couplings no sample robot has (offsets without rational sines, a large total degree): the
+# coupled checks, with numeric parameters.
+list(APPEND DYNGEN_COUPLED_ROBOTS offsets_and_degrees)
+dyngen_numeric_tests(offsets_and_degrees
+                     ${PROJECT_SOURCE_DIR}/tests/data/coupled/offsets_and_degrees.yaml "")
 file(GLOB DYNGEN_SAMPLE_URDFS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/*.urdf)
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_URDFS)
   get_filename_component(robot ${robot_file} NAME_WE)

@@ -232,6 +232,25 @@ TEST_F(CoupledModel, RegressorTimesParametersIsInverseDynamics) {
   }
 }
 
+// With --symbolic-params, Y params = tau at any parameter values, the Coulomb parameters of a joint
+// that follows several coordinates included (both leave them out: docs/robot-format.md).
+TEST_F(CoupledModel, RegressorTimesOtherParametersIsInverseDynamics) {
+  if (!model().regressor || !model().with_parameters) GTEST_SKIP() << "no --symbolic-params";
+  std::uniform_real_distribution<double> change(-1.0, 1.0);
+  Vector params = Eigen::Map<const Vector>(model().params, model().num_params);
+  for (int k = 0; k < model().num_standard_params; ++k) params(k) += change(rng_);  // lengths kept
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd;
+    random_state(q, qd, qdd);
+    Matrix y = matrix(n_, model().num_standard_params);
+    model().regressor(q.data(), qd.data(), qdd.data(), y.data());
+    Vector tau(n_);
+    model().with_parameters->inverse_dynamics(params.data(), q.data(), qd.data(), qdd.data(),
+                                              tau.data());
+    EXPECT_TRUE(close(Vector(y * params.head(model().num_standard_params)), tau)) << "state " << s;
+  }
+}
+
 // Bdot - 2C is skew-symmetric (Sec. 7.1.3) for the reduced C too; Bdot by central differences
 // of the generated B along qd.
 TEST_F(CoupledModel, BdotMinusTwoCIsSkewSymmetric) {

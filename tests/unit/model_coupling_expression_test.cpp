@@ -10,7 +10,7 @@ namespace dyngen::model {
 namespace {
 
 AffineCombination parsed(const std::string& text, std::string& problem) {
-  static const std::set<std::string> joints = {"theta1p", "theta1pp", "finger", "q2"};
+  static const std::set<std::string> joints = {"theta1p", "theta1pp", "finger", "q2", "j2e", "j1"};
   return parse_affine_combination(
       text, [](const std::string& name) { return joints.count(name) > 0; }, problem);
 }
@@ -48,6 +48,18 @@ TEST(CouplingExpression, SumsAJointWrittenTwiceAndReadsSignedCoefficients) {
   EXPECT_EQ(c.terms[1].second, GiNaC::numeric(-1, 2));
   (void)a;
   (void)b;
+}
+
+// A joint name ending in a digit and "e" is a name, not a number's exponent mark.
+TEST(CouplingExpression, ReadsASignAfterAJointNameEndingInE) {
+  std::string problem;
+  const AffineCombination a = parsed("j2e - j1 + 2.5e-1", problem);
+  EXPECT_EQ(problem, "");
+  ASSERT_EQ(a.terms.size(), 2u);
+  EXPECT_EQ(a.terms[0].first, "j2e");
+  EXPECT_EQ(a.terms[1].first, "j1");
+  EXPECT_EQ(a.terms[1].second, -1);
+  EXPECT_EQ(a.offset, GiNaC::numeric(1, 4));
 }
 
 TEST(CouplingExpression, RefusesWhatIsNotAnAffineCombination) {

@@ -1,4 +1,4 @@
-# expect: loops[0].frames: frames "coupler_tip" and "coupler_mid" are fixed in one link (no joint moves one without the other): the loop closes nothing
+# expect: loops[0].frames: frames "coupler_tip" and "coupler_mid" move together (no independent joint moves one without the other: they are on one link, or only locked joints separate them): the loop closes nothing
 name: linkage
 gravity: [0, -9.81, 0]
 joints:
