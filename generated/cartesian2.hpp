@@ -340,6 +340,108 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
+/// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+template <class T>
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 5 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 5 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  (void)q;
+  // Total ops: 5 (2 mul, 3 add, 0 div, 0 trig)
+  const T t5 = -T(313.92) + tau[0] - tau_f[0];
+  const T t6 = tau[1] - tau_f[1];
+  const T t7 = T(0.012195121951219513)*t5;
+  const T t8 = T(0.016666666666666666)*t6;
+  qdd[0] = t7;
+  qdd[1] = t8;
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  (void)q;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  Binv[0] = T(0.012195121951219513);
+  Binv[1] = T(0);
+  Binv[2] = Binv[1];
+  Binv[3] = T(0.016666666666666666);
+}
+
+/// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
+/// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
+/// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  (void)q;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  L[0] = T(1);
+  L[1] = T(0);
+  L[2] = T(0);
+  L[3] = T(1);
+  D[0] = T(82);
+  D[1] = T(60);
+}
+
+/// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
+template <class T>
+void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+  // Total ops: 6 (2 mul, 2 add, 2 div, 0 trig)
+  for (int i = 0; i < kDof; ++i) x[i] = b[i];
+  for (int k = kDof - 1; k >= 0; --k)  // L^T y = b
+    for (int i = k + 1; i < kDof; ++i) x[k] -= L[i * kDof + k] * x[i];
+  for (int i = 0; i < kDof; ++i) {  // L x = D^-1 y
+    x[i] /= D[i];
+    for (int j = 0; j < i; ++j) x[i] -= L[i * kDof + j] * x[j];
+  }
+}
+
+/// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
+/// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
+/// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 0 ops)
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  dtau_dq[0] = T(0);
+  dtau_dq[1] = T(0);
+  dtau_dq[2] = T(0);
+  dtau_dq[3] = T(0);
+  dtau_dqd[0] = T(0);
+  dtau_dqd[1] = T(0);
+  dtau_dqd[2] = T(0);
+  dtau_dqd[3] = T(0);
+}
+
+/// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
+/// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
+/// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 0 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  (void)q;
+  (void)qd;
+  (void)tau;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  dqdd_dq[0] = T(0);
+  dqdd_dq[1] = T(0);
+  dqdd_dq[2] = T(0);
+  dqdd_dq[3] = T(0);
+  dqdd_dqd[0] = T(0);
+  dqdd_dqd[1] = T(0);
+  dqdd_dqd[2] = T(0);
+  dqdd_dqd[3] = T(0);
+  dqdd_dtau[0] = T(0.012195121951219513);
+  dqdd_dtau[1] = T(0);
+  dqdd_dtau[2] = T(0);
+  dqdd_dtau[3] = T(0.016666666666666666);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -415,6 +517,30 @@ struct Model {
   template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::cartesian2::potential_energy(q);
+  }
+  template <class T>
+  static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::cartesian2::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void inverse_mass_matrix(const T* q, T* Binv) {
+    ::dyngen_models::cartesian2::inverse_mass_matrix(q, Binv);
+  }
+  template <class T>
+  static void mass_matrix_factor(const T* q, T* L, T* D) {
+    ::dyngen_models::cartesian2::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+    ::dyngen_models::cartesian2::mass_matrix_solve(L, D, b, x);
+  }
+  template <class T>
+  static void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::cartesian2::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::cartesian2::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
   }
 };
 

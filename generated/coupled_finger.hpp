@@ -796,6 +796,549 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
+/// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+template <class T>
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 145 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 125 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(T(0.6666666666666666)*q[1]);
+  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  // Total ops: 114 (59 mul, 47 add, 2 div, 6 trig)
+  const T qd3 = T(0.6666666666666666)*qd[1];
+  const T t0 = T(8e-05)*c3;
+  const T t1 = T(8e-05)*s3;
+  const T t2 = T(2e-04) + t0;
+  const T t10 = T(0.05)*t0 + T(6.06667e-06);
+  const T t11 = T(0.0001875) + t2;
+  const T t14 = T(3.125e-06) + t10;
+  const T t15 = c2*t11 - s2*t1;
+  const T t25 = T(0.09)*t15 + T(4.6575e-05) + t14;
+  const T t29 = T(2.035e-05) + t25;
+  const T t31 = T(0.045)*t15 + t14;
+  const T t32 = -T(8e-05)*s3;
+  const T t33 = T(0.025)*t0 + T(1.06667e-06);
+  const T t35 = c2*t0 + s2*t32;
+  const T t36 = T(0.045)*t35 + t33;
+  const T t37 = T(0.00025) + t29;
+  const T t38 = T(5e-06) + t31;
+  const T t39 = T(0.00025) + t14;
+  const T t40 = T(9.81)*s1;
+  const T t41 = T(9.81)*c1;
+  const T t42 = qd[0]*qd[0];
+  const T t46 = T(0.000675)*t41;
+  const T t47 = -T(0.045)*t42 + t40;
+  const T t48 = c2*t47 + s2*t41;
+  const T t49 = c2*t41 - s2*t47;
+  const T t50 = qd[0] + qd[1];
+  const T t51 = t50*t50;
+  const T t52 = -T(0.0001875)*t51 + T(0.015)*t48;
+  const T t53 = T(0.015)*t49;
+  const T t55 = T(0.0001875)*t49;
+  const T t56 = -T(0.025)*t51 + t48;
+  const T t57 = c3*t56 + s3*t49;
+  const T t58 = c3*t49 - s3*t56;
+  const T t59 = qd3 + t50;
+  const T t60 = t59*t59;
+  const T t61 = T(0.008)*t57 - T(8e-05)*t60;
+  const T t62 = T(0.008)*t58;
+  const T t64 = T(8e-05)*t58;
+  const T t65 = c3*t61 - s3*t62;
+  const T t66 = c3*t62 + s3*t61;
+  const T t67 = T(0.025)*t66 + t64;
+  const T t68 = t52 + t65;
+  const T t69 = t53 + t66;
+  const T t70 = t55 + t67;
+  const T t72 = c2*t69 + s2*t68;
+  const T t73 = T(0.045)*t72 + t70;
+  const T t76 = t46 + t73;
+  const T t79 = -t76 + tau[0] - tau_f[0];
+  const T t80 = -T(0.6666666666666666)*t64 - t70 + tau[1] - tau_f[1];
+  const T t81 = T(0.6666666666666666)*t36 + t38;
+  const T t82 = T(1.3333333333333333)*t33 + T(4.7407555555555556e-07) + t39;
+  const T t83 = (T(1)/(t82));
+  const T t84 = t81*t83;
+  const T t85 = t37 - t81*t84;
+  const T t86 = (T(1)/(t85));
+  const T t87 = t79 - t80*t84;
+  const T t88 = t86*t87;
+  const T t89 = t80*t83 - t84*t88;
+  qdd[0] = t88;
+  qdd[1] = t89;
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(T(0.6666666666666666)*q[1]);
+  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  // Total ops: 45 (19 mul, 20 add, 2 div, 4 trig)
+  const T t0 = T(8e-05)*c3;
+  const T t1 = T(8e-05)*s3;
+  const T t2 = T(2e-04) + t0;
+  const T t10 = T(0.05)*t0 + T(6.06667e-06);
+  const T t11 = T(0.0001875) + t2;
+  const T t14 = T(3.125e-06) + t10;
+  const T t15 = c2*t11 - s2*t1;
+  const T t25 = T(0.09)*t15 + T(4.6575e-05) + t14;
+  const T t29 = T(2.035e-05) + t25;
+  const T t31 = T(0.045)*t15 + t14;
+  const T t32 = -T(8e-05)*s3;
+  const T t33 = T(0.025)*t0 + T(1.06667e-06);
+  const T t35 = c2*t0 + s2*t32;
+  const T t36 = T(0.045)*t35 + t33;
+  const T t37 = T(0.00025) + t29;
+  const T t38 = T(5e-06) + t31;
+  const T t39 = T(0.00025) + t14;
+  const T t42 = T(0.6666666666666666)*t36 + t38;
+  const T t43 = T(1.3333333333333333)*t33 + T(4.7407555555555556e-07) + t39;
+  const T t44 = (T(1)/(t43));
+  const T t45 = t42*t44;
+  const T t46 = t37 - t42*t45;
+  const T t47 = (T(1)/(t46));
+  const T u0 = t45*t47;
+  const T t48 = -u0;
+  Binv[0] = t47;
+  Binv[1] = -u0;
+  Binv[2] = Binv[1];
+  Binv[3] = t44 - t45*t48;
+}
+
+/// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
+/// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
+/// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(T(0.6666666666666666)*q[1]);
+  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  // Total ops: 41 (17 mul, 19 add, 1 div, 4 trig)
+  const T t0 = T(8e-05)*c3;
+  const T t1 = T(8e-05)*s3;
+  const T t2 = T(2e-04) + t0;
+  const T t10 = T(0.05)*t0 + T(6.06667e-06);
+  const T t11 = T(0.0001875) + t2;
+  const T t14 = T(3.125e-06) + t10;
+  const T t15 = c2*t11 - s2*t1;
+  const T t25 = T(0.09)*t15 + T(4.6575e-05) + t14;
+  const T t29 = T(2.035e-05) + t25;
+  const T t31 = T(0.045)*t15 + t14;
+  const T t32 = -T(8e-05)*s3;
+  const T t33 = T(0.025)*t0 + T(1.06667e-06);
+  const T t35 = c2*t0 + s2*t32;
+  const T t36 = T(0.045)*t35 + t33;
+  const T t37 = T(0.00025) + t29;
+  const T t38 = T(5e-06) + t31;
+  const T t39 = T(0.00025) + t14;
+  const T t42 = T(0.6666666666666666)*t36 + t38;
+  const T t43 = T(1.3333333333333333)*t33 + T(4.7407555555555556e-07) + t39;
+  const T t44 = (T(1)/(t43));
+  const T t45 = t42*t44;
+  const T t46 = t37 - t42*t45;
+  L[0] = T(1);
+  L[1] = T(0);
+  L[2] = t45;
+  L[3] = T(1);
+  D[0] = t46;
+  D[1] = t43;
+}
+
+/// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
+template <class T>
+void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+  // Total ops: 6 (2 mul, 2 add, 2 div, 0 trig)
+  for (int i = 0; i < kDof; ++i) x[i] = b[i];
+  for (int k = kDof - 1; k >= 0; --k)  // L^T y = b
+    for (int i = k + 1; i < kDof; ++i) x[k] -= L[i * kDof + k] * x[i];
+  for (int i = 0; i < kDof; ++i) {  // L x = D^-1 y
+    x[i] /= D[i];
+    for (int j = 0; j < i; ++j) x[i] -= L[i * kDof + j] * x[j];
+  }
+}
+
+/// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
+/// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
+/// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 423 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(T(0.6666666666666666)*q[1]);
+  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  // Total ops: 241 (146 mul, 89 add, 0 div, 6 trig)
+  const T qd3 = T(0.6666666666666666)*qd[1];
+  const T qdd3 = T(0.6666666666666666)*qdd[1];
+  const T t1 = T(9.81)*s1;
+  const T t2 = T(9.81)*c1;
+  const T t3 = qd[0]*qd[0];
+  const T t10 = -T(0.045)*t3 + t1;
+  const T u0 = c2*t10;
+  const T t11 = T(0.045)*qdd[0] + t2;
+  const T u5 = s2*t11;
+  const T t12 = u0 + u5;
+  const T t13 = c2*t11 - s2*t10;
+  const T t14 = qd[0] + qd[1];
+  const T t15 = qdd[0] + qdd[1];
+  const T t16 = t14*t14;
+  const T t17 = -T(0.0001875)*t16 + T(0.015)*t12;
+  const T t18 = T(0.0001875)*t15 + T(0.015)*t13;
+  const T t21 = -T(0.025)*t16 + t12;
+  const T u2 = c3*t21;
+  const T t22 = T(0.025)*t15 + t13;
+  const T u7 = s3*t22;
+  const T t23 = u2 + u7;
+  const T t24 = c3*t22 - s3*t21;
+  const T t25 = qd3 + t14;
+  const T t26 = qdd3 + t15;
+  const T t27 = t25*t25;
+  const T t28 = T(0.008)*t23 - T(8e-05)*t27;
+  const T u3 = c3*t28;
+  const T u8 = s3*t28;
+  const T t29 = T(0.008)*t24 + T(8e-05)*t26;
+  const T u4 = c3*t29;
+  const T u9 = s3*t29;
+  const T t32 = u3 - u9;
+  const T t33 = u4 + u8;
+  const T t35 = t17 + t32;
+  const T u1 = c2*t35;
+  const T t36 = t18 + t33;
+  const T u6 = s2*t36;
+  const T t46 = -T(9.81)*s1;
+  const T t47 = c2*t46 - s2*t2;
+  const T t48 = T(0.0001875)*t47;
+  const T t49 = c2*t2 + s2*t46;
+  const T t50 = c3*t47 - s3*t49;
+  const T t51 = T(8e-05)*t50;
+  const T t52 = c3*t49 + s3*t47;
+  const T t53 = T(0.008)*t52;
+  const T t54 = T(0.008)*t50;
+  const T t55 = c3*t54 + s3*t53;
+  const T t56 = T(0.025)*t55 + t51;
+  const T t57 = t48 + t56;
+  const T t58 = T(0.015)*t49;
+  const T t59 = c3*t53 - s3*t54;
+  const T t60 = t58 + t59;
+  const T t61 = T(0.015)*t47;
+  const T t62 = t55 + t61;
+  const T t63 = c2*t62 + s2*t60;
+  const T t64 = T(0.045)*t63 + t57;
+  const T t65 = T(0.000675)*t46;
+  const T t66 = t64 + t65;
+  const T t67 = -u0 - u5;
+  const T t68 = T(0.0001875)*t67;
+  const T t69 = c3*t67 - s3*t13;
+  const T t70 = T(8e-05)*t69;
+  const T t71 = c3*t13 + s3*t67;
+  const T t72 = T(0.008)*t71;
+  const T t73 = T(0.008)*t69;
+  const T t74 = c3*t73 + s3*t72;
+  const T t75 = T(0.025)*t74 + t70;
+  const T t76 = t68 + t75;
+  const T t77 = T(0.015)*t13;
+  const T t78 = c3*t72 - s3*t73;
+  const T t79 = t77 + t78;
+  const T t80 = T(0.015)*t67;
+  const T t81 = t74 + t80;
+  const T t82 = c2*t81 + s2*t79 + u1 - u6;
+  const T t83 = T(0.045)*t82 + t76;
+  const T t84 = -u2 - u7;
+  const T t85 = T(8e-05)*t84;
+  const T t86 = T(0.008)*t24;
+  const T t87 = T(0.008)*t84;
+  const T t88 = c3*t87 + s3*t86 + u3 - u9;
+  const T t89 = T(0.025)*t88 + t85;
+  const T t90 = c3*t86 - s3*t87 - u4 - u8;
+  const T t91 = c2*t88 + s2*t90;
+  const T t92 = T(0.045)*t91 + t89;
+  const T t93 = T(2)*qd[0];
+  const T t94 = -T(0.045)*t93;
+  const T t95 = -s2*t94;
+  const T t96 = T(0.0001875)*t95;
+  const T t97 = c2*t94;
+  const T t98 = T(2)*t14;
+  const T t99 = -T(0.025)*t98 + t97;
+  const T t100 = c3*t95 - s3*t99;
+  const T t101 = T(8e-05)*t100;
+  const T t102 = c3*t99 + s3*t95;
+  const T t103 = T(2)*t25;
+  const T t104 = T(0.008)*t102 - T(8e-05)*t103;
+  const T t105 = T(0.008)*t100;
+  const T t106 = c3*t105 + s3*t104;
+  const T t107 = T(0.025)*t106 + t101;
+  const T t108 = t107 + t96;
+  const T t109 = -T(0.0001875)*t98 + T(0.015)*t97;
+  const T t110 = c3*t104 - s3*t105;
+  const T t111 = t109 + t110;
+  const T t112 = T(0.015)*t95;
+  const T t113 = t106 + t112;
+  const T t114 = c2*t113 + s2*t111;
+  const T t115 = T(0.045)*t114 + t108;
+  const T t116 = -T(0.025)*t98;
+  const T t117 = -s3*t116;
+  const T t118 = T(8e-05)*t117;
+  const T t119 = c3*t116;
+  const T t120 = T(0.008)*t119 - T(8e-05)*t103;
+  const T t121 = T(0.008)*t117;
+  const T t122 = c3*t121 + s3*t120;
+  const T t123 = T(0.025)*t122 + t118;
+  const T t124 = -T(0.0001875)*t98;
+  const T t125 = c3*t120 - s3*t121;
+  const T t126 = t124 + t125;
+  const T t127 = c2*t122 + s2*t126;
+  const T t128 = T(0.045)*t127 + t123;
+  const T t129 = -T(8e-05)*t103;
+  const T t130 = s3*t129;
+  const T t131 = T(0.025)*t130;
+  const T t132 = c3*t129;
+  const T t133 = c2*t130 + s2*t132;
+  const T t134 = T(0.045)*t133 + t131;
+  dtau_dq[0] = t66;
+  dtau_dq[1] = T(0.6666666666666666)*t92 + t83;
+  dtau_dq[2] = T(0.6666666666666666)*t51 + t57;
+  dtau_dq[3] = T(0.4444444444444444)*t85 + T(0.6666666666666666)*t70 + T(0.6666666666666666)*t89 + t76;
+  dtau_dqd[0] = T(5e-04) + t115;
+  dtau_dqd[1] = T(0.6666666666666666)*t134 + t128;
+  dtau_dqd[2] = T(0.6666666666666666)*t101 + t108;
+  dtau_dqd[3] = T(0.0003444444444444444) + T(0.6666666666666666)*t118 + T(0.6666666666666666)*t131 + t123;
+}
+
+/// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
+/// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
+/// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 547 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(T(0.6666666666666666)*q[1]);
+  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  // Total ops: 361 (211 mul, 142 add, 2 div, 6 trig)
+  const T qd3 = T(0.6666666666666666)*qd[1];
+  const T t0 = T(8e-05)*c3;
+  const T t1 = T(8e-05)*s3;
+  const T t2 = T(2e-04) + t0;
+  const T t10 = T(0.05)*t0 + T(6.06667e-06);
+  const T t11 = T(0.0001875) + t2;
+  const T t14 = T(3.125e-06) + t10;
+  const T t15 = c2*t11 - s2*t1;
+  const T t25 = T(0.09)*t15 + T(4.6575e-05) + t14;
+  const T t29 = T(2.035e-05) + t25;
+  const T t31 = T(0.045)*t15 + t14;
+  const T t32 = -T(8e-05)*s3;
+  const T t33 = T(0.025)*t0 + T(1.06667e-06);
+  const T t35 = c2*t0 + s2*t32;
+  const T t36 = T(0.045)*t35 + t33;
+  const T t37 = T(0.00025) + t29;
+  const T t38 = T(5e-06) + t31;
+  const T t39 = T(0.00025) + t14;
+  const T t40 = T(9.81)*s1;
+  const T t41 = T(9.81)*c1;
+  const T u3 = c2*t41;
+  const T u10 = s2*t41;
+  const T t42 = qd[0]*qd[0];
+  const T t46 = T(0.000675)*t41;
+  const T t47 = -T(0.045)*t42 + t40;
+  const T u0 = c2*t47;
+  const T u11 = s2*t47;
+  const T t48 = u0 + u10;
+  const T t49 = -u11 + u3;
+  const T t50 = qd[0] + qd[1];
+  const T t51 = t50*t50;
+  const T t52 = -T(0.0001875)*t51 + T(0.015)*t48;
+  const T t53 = T(0.015)*t49;
+  const T t55 = T(0.0001875)*t49;
+  const T t56 = -T(0.025)*t51 + t48;
+  const T t57 = c3*t56 + s3*t49;
+  const T t58 = c3*t49 - s3*t56;
+  const T t59 = qd3 + t50;
+  const T t60 = t59*t59;
+  const T t61 = T(0.008)*t57 - T(8e-05)*t60;
+  const T t62 = T(0.008)*t58;
+  const T t64 = T(8e-05)*t58;
+  const T t65 = c3*t61 - s3*t62;
+  const T t66 = c3*t62 + s3*t61;
+  const T t67 = T(0.025)*t66 + t64;
+  const T t68 = t52 + t65;
+  const T t69 = t53 + t66;
+  const T t70 = t55 + t67;
+  const T t72 = c2*t69 + s2*t68;
+  const T t73 = T(0.045)*t72 + t70;
+  const T t76 = t46 + t73;
+  const T t79 = -t76 + tau[0] - tau_f[0];
+  const T t80 = -T(0.6666666666666666)*t64 - t70 + tau[1] - tau_f[1];
+  const T t81 = T(0.6666666666666666)*t36 + t38;
+  const T t82 = T(1.3333333333333333)*t33 + T(4.7407555555555556e-07) + t39;
+  const T t83 = (T(1)/(t82));
+  const T t84 = t81*t83;
+  const T t85 = t37 - t81*t84;
+  const T t86 = (T(1)/(t85));
+  const T t87 = t79 - t80*t84;
+  const T t88 = t86*t87;
+  const T t89 = t80*t83 - t84*t88;
+  const T t90 = -t84*t86;
+  const T t91 = t83 - t84*t90;
+  const T t92 = T(0.6666666666666666)*t89;
+  const T t98 = T(0.045)*t88 + t41;
+  const T u12 = s2*t98;
+  const T t99 = u0 + u12;
+  const T t100 = c2*t98 - u11;
+  const T t101 = t88 + t89;
+  const T t102 = -T(0.0001875)*t51 + T(0.015)*t99;
+  const T t103 = T(0.0001875)*t101 + T(0.015)*t100;
+  const T t105 = -T(0.025)*t51 + t99;
+  const T u5 = c3*t105;
+  const T t106 = T(0.025)*t101 + t100;
+  const T u14 = s3*t106;
+  const T t107 = u14 + u5;
+  const T t108 = c3*t106 - s3*t105;
+  const T t109 = t101 + t92;
+  const T t110 = T(0.008)*t107 - T(8e-05)*t60;
+  const T u6 = c3*t110;
+  const T u15 = s3*t110;
+  const T t111 = T(0.008)*t108 + T(8e-05)*t109;
+  const T u7 = c3*t111;
+  const T u16 = s3*t111;
+  const T t113 = -u16 + u6;
+  const T t114 = u15 + u7;
+  const T t116 = t102 + t113;
+  const T u4 = c2*t116;
+  const T t117 = t103 + t114;
+  const T u13 = s2*t117;
+  const T t127 = -T(9.81)*s1;
+  const T t128 = c2*t127 - u10;
+  const T t129 = T(0.0001875)*t128;
+  const T t130 = s2*t127 + u3;
+  const T t131 = c3*t128 - s3*t130;
+  const T t132 = T(8e-05)*t131;
+  const T t133 = c3*t130 + s3*t128;
+  const T t134 = T(0.008)*t133;
+  const T t135 = T(0.008)*t131;
+  const T t136 = c3*t135 + s3*t134;
+  const T t137 = T(0.025)*t136 + t132;
+  const T t138 = t129 + t137;
+  const T t139 = T(0.015)*t130;
+  const T t140 = c3*t134 - s3*t135;
+  const T t141 = t139 + t140;
+  const T t142 = T(0.015)*t128;
+  const T t143 = t136 + t142;
+  const T t144 = c2*t143 + s2*t141;
+  const T t145 = T(0.045)*t144 + t138;
+  const T t146 = T(0.000675)*t127;
+  const T t147 = t145 + t146;
+  const T t148 = -u0 - u12;
+  const T t149 = T(0.0001875)*t148;
+  const T t150 = c3*t148 - s3*t100;
+  const T t151 = T(8e-05)*t150;
+  const T t152 = c3*t100 + s3*t148;
+  const T t153 = T(0.008)*t152;
+  const T t154 = T(0.008)*t150;
+  const T t155 = c3*t154 + s3*t153;
+  const T t156 = T(0.025)*t155 + t151;
+  const T t157 = t149 + t156;
+  const T t158 = T(0.015)*t100;
+  const T t159 = c3*t153 - s3*t154;
+  const T t160 = t158 + t159;
+  const T t161 = T(0.015)*t148;
+  const T t162 = t155 + t161;
+  const T t163 = c2*t162 + s2*t160 - u13 + u4;
+  const T t164 = T(0.045)*t163 + t157;
+  const T t165 = -u14 - u5;
+  const T t166 = T(8e-05)*t165;
+  const T t167 = T(0.008)*t108;
+  const T t168 = T(0.008)*t165;
+  const T t169 = c3*t168 + s3*t167 - u16 + u6;
+  const T t170 = T(0.025)*t169 + t166;
+  const T t171 = c3*t167 - s3*t168 - u15 - u7;
+  const T t172 = c2*t169 + s2*t171;
+  const T t173 = T(0.045)*t172 + t170;
+  const T t174 = T(2)*qd[0];
+  const T t175 = -T(0.045)*t174;
+  const T t176 = -s2*t175;
+  const T t177 = T(0.0001875)*t176;
+  const T t178 = c2*t175;
+  const T t179 = T(2)*t50;
+  const T t180 = -T(0.025)*t179 + t178;
+  const T t181 = c3*t176 - s3*t180;
+  const T t182 = T(8e-05)*t181;
+  const T t183 = c3*t180 + s3*t176;
+  const T t184 = T(2)*t59;
+  const T t185 = T(0.008)*t183 - T(8e-05)*t184;
+  const T t186 = T(0.008)*t181;
+  const T t187 = c3*t186 + s3*t185;
+  const T t188 = T(0.025)*t187 + t182;
+  const T t189 = t177 + t188;
+  const T t190 = -T(0.0001875)*t179 + T(0.015)*t178;
+  const T t191 = c3*t185 - s3*t186;
+  const T t192 = t190 + t191;
+  const T t193 = T(0.015)*t176;
+  const T t194 = t187 + t193;
+  const T t195 = c2*t194 + s2*t192;
+  const T t196 = T(0.045)*t195 + t189;
+  const T t197 = -T(0.025)*t179;
+  const T t198 = -s3*t197;
+  const T t199 = T(8e-05)*t198;
+  const T t200 = c3*t197;
+  const T t201 = T(0.008)*t200 - T(8e-05)*t184;
+  const T t202 = T(0.008)*t198;
+  const T t203 = c3*t202 + s3*t201;
+  const T t204 = T(0.025)*t203 + t199;
+  const T t205 = -T(0.0001875)*t179;
+  const T t206 = c3*t201 - s3*t202;
+  const T t207 = t205 + t206;
+  const T t208 = c2*t203 + s2*t207;
+  const T t209 = T(0.045)*t208 + t204;
+  const T t210 = -T(8e-05)*t184;
+  const T t211 = s3*t210;
+  const T t212 = T(0.025)*t211;
+  const T t213 = c3*t210;
+  const T t214 = c2*t211 + s2*t213;
+  const T t215 = T(0.045)*t214 + t212;
+  const T t216 = T(0.6666666666666666)*t173 + t164;
+  const T t217 = T(0.6666666666666666)*t132 + t138;
+  const T t218 = T(0.4444444444444444)*t166 + T(0.6666666666666666)*t151 + T(0.6666666666666666)*t170 + t157;
+  const T t219 = T(5e-04) + t196;
+  const T t220 = T(0.6666666666666666)*t215 + t209;
+  const T t221 = T(0.6666666666666666)*t182 + t189;
+  const T t222 = T(0.0003444444444444444) + T(0.6666666666666666)*t199 + T(0.6666666666666666)*t212 + t204;
+  dqdd_dq[0] = -t147*t86 - t217*t90;
+  dqdd_dq[1] = -t216*t86 - t218*t90;
+  dqdd_dq[2] = -t147*t90 - t217*t91;
+  dqdd_dq[3] = -t216*t90 - t218*t91;
+  dqdd_dqd[0] = -t219*t86 - t221*t90;
+  dqdd_dqd[1] = -t220*t86 - t222*t90;
+  dqdd_dqd[2] = -t219*t90 - t221*t91;
+  dqdd_dqd[3] = -t220*t90 - t222*t91;
+  dqdd_dtau[0] = t86;
+  dqdd_dtau[1] = t90;
+  dqdd_dtau[2] = t90;
+  dqdd_dtau[3] = t91;
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -871,6 +1414,30 @@ struct Model {
   template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::coupled_finger::potential_energy(q);
+  }
+  template <class T>
+  static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::coupled_finger::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void inverse_mass_matrix(const T* q, T* Binv) {
+    ::dyngen_models::coupled_finger::inverse_mass_matrix(q, Binv);
+  }
+  template <class T>
+  static void mass_matrix_factor(const T* q, T* L, T* D) {
+    ::dyngen_models::coupled_finger::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+    ::dyngen_models::coupled_finger::mass_matrix_solve(L, D, b, x);
+  }
+  template <class T>
+  static void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::coupled_finger::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::coupled_finger::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
   }
 };
 

@@ -1313,6 +1313,461 @@ void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
       qd[3]*t23 - qd[3]*t25;
 }
 
+/// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
+/// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+template <class T>
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 98 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 76 ops)
+  T tau_f[4];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s4 = sin(q[3]);
+  const T c4 = cos(q[3]);
+  // Total ops: 76 (42 mul, 28 add, 2 div, 4 trig)
+  const T t0 = T(0.06)*c4;
+  const T t10 = T(0.037) + T(0.5)*t0;
+  const T t14 = T(0.0125) + t10;
+  const T t15 = T(0.06)*c2;
+  const T t25 = T(0.037) + T(0.5)*t15;
+  const T t29 = T(0.0125) + t25;
+  const T t31 = T(0.012) + T(0.25)*t15;
+  const T t33 = T(0.012) + T(0.25)*t0;
+  const T t34 = qd[0]*qd[0];
+  const T t37 = -T(0.25)*t34;
+  const T t38 = c2*t37;
+  const T t39 = -s2*t37;
+  const T t40 = qd[0] + qd[1];
+  const T t41 = t40*t40;
+  const T t42 = -T(0.06)*t41 + T(0.4)*t38;
+  const T t43 = T(0.4)*t39;
+  const T t45 = T(0.06)*t39;
+  const T t46 = qd[2]*qd[2];
+  const T t49 = -T(0.25)*t46;
+  const T t50 = c4*t49;
+  const T t51 = -s4*t49;
+  const T t52 = qd[2] + qd[3];
+  const T t53 = t52*t52;
+  const T t54 = -T(0.06)*t53 + T(0.4)*t50;
+  const T t55 = T(0.4)*t51;
+  const T t57 = T(0.06)*t51;
+  const T t59 = c4*t55 + s4*t54;
+  const T t62 = T(0.25)*t59 + t57;
+  const T t66 = c2*t43 + s2*t42;
+  const T t69 = T(0.25)*t66 + t45;
+  const T t72 = -t69 + tau[0] - tau_f[0];
+  const T t73 = -t45 + tau[1] - tau_f[1];
+  const T t74 = -t62 + tau[2] - tau_f[2];
+  const T t75 = -t57 + tau[3] - tau_f[3];
+  const T t76 = T(83.33333333333333)*t33;
+  const T t77 = t14 - t33*t76;
+  const T t78 = (T(1)/(t77));
+  const T t79 = T(83.33333333333333)*t31;
+  const T t80 = t29 - t31*t79;
+  const T t81 = (T(1)/(t80));
+  const T t82 = t74 - t75*t76;
+  const T t83 = t72 - t73*t79;
+  const T t84 = t81*t83;
+  const T t85 = T(83.33333333333333)*t73 - t79*t84;
+  const T t86 = t78*t82;
+  const T t87 = T(83.33333333333333)*t75 - t76*t86;
+  qdd[0] = t84;
+  qdd[1] = t85;
+  qdd[2] = t86;
+  qdd[3] = t87;
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  using std::cos;
+  using std::sin;
+  const T c2 = cos(q[1]);
+  const T c4 = cos(q[3]);
+  // Total ops: 28 (14 mul, 10 add, 2 div, 2 trig)
+  const T t0 = T(0.06)*c4;
+  const T t10 = T(0.037) + T(0.5)*t0;
+  const T t14 = T(0.0125) + t10;
+  const T t15 = T(0.06)*c2;
+  const T t25 = T(0.037) + T(0.5)*t15;
+  const T t29 = T(0.0125) + t25;
+  const T t31 = T(0.012) + T(0.25)*t15;
+  const T t33 = T(0.012) + T(0.25)*t0;
+  const T t34 = T(83.33333333333333)*t33;
+  const T t35 = t14 - t33*t34;
+  const T t36 = (T(1)/(t35));
+  const T u0 = t34*t36;
+  const T t37 = T(83.33333333333333)*t31;
+  const T t38 = t29 - t31*t37;
+  const T t39 = (T(1)/(t38));
+  const T u1 = t37*t39;
+  const T t40 = -u1;
+  const T t41 = -u0;
+  Binv[0] = t39;
+  Binv[1] = -u1;
+  Binv[2] = T(0);
+  Binv[3] = T(0);
+  Binv[4] = Binv[1];
+  Binv[5] = T(83.33333333333333) - t37*t40;
+  Binv[6] = T(0);
+  Binv[7] = T(0);
+  Binv[8] = Binv[2];
+  Binv[9] = Binv[6];
+  Binv[10] = t36;
+  Binv[11] = -u0;
+  Binv[12] = Binv[3];
+  Binv[13] = Binv[7];
+  Binv[14] = Binv[11];
+  Binv[15] = T(83.33333333333333) - t34*t41;
+}
+
+/// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
+/// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
+/// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  using std::cos;
+  using std::sin;
+  const T c2 = cos(q[1]);
+  const T c4 = cos(q[3]);
+  // Total ops: 20 (10 mul, 8 add, 0 div, 2 trig)
+  const T t0 = T(0.06)*c4;
+  const T t10 = T(0.037) + T(0.5)*t0;
+  const T t14 = T(0.0125) + t10;
+  const T t15 = T(0.06)*c2;
+  const T t25 = T(0.037) + T(0.5)*t15;
+  const T t29 = T(0.0125) + t25;
+  const T t31 = T(0.012) + T(0.25)*t15;
+  const T t33 = T(0.012) + T(0.25)*t0;
+  const T t34 = T(83.33333333333333)*t33;
+  const T t35 = t14 - t33*t34;
+  const T t37 = T(83.33333333333333)*t31;
+  const T t38 = t29 - t31*t37;
+  L[0] = T(1);
+  L[1] = T(0);
+  L[2] = T(0);
+  L[3] = T(0);
+  L[4] = t37;
+  L[5] = T(1);
+  L[6] = T(0);
+  L[7] = T(0);
+  L[8] = T(0);
+  L[9] = T(0);
+  L[10] = T(1);
+  L[11] = T(0);
+  L[12] = T(0);
+  L[13] = T(0);
+  L[14] = t34;
+  L[15] = T(1);
+  D[0] = t38;
+  D[1] = T(0.012);
+  D[2] = t35;
+  D[3] = T(0.012);
+}
+
+/// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
+template <class T>
+void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+  // Total ops: 28 (12 mul, 12 add, 4 div, 0 trig)
+  for (int i = 0; i < kDof; ++i) x[i] = b[i];
+  for (int k = kDof - 1; k >= 0; --k)  // L^T y = b
+    for (int i = k + 1; i < kDof; ++i) x[k] -= L[i * kDof + k] * x[i];
+  for (int i = 0; i < kDof; ++i) {  // L x = D^-1 y
+    x[i] /= D[i];
+    for (int j = 0; j < i; ++j) x[i] -= L[i * kDof + j] * x[j];
+  }
+}
+
+/// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
+/// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
+/// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 202 ops)
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s4 = sin(q[3]);
+  const T c4 = cos(q[3]);
+  // Total ops: 102 (70 mul, 28 add, 0 div, 4 trig)
+  const T t0 = qd[0]*qd[0];
+  const T t5 = -T(0.25)*t0;
+  const T u0 = c2*t5;
+  const T t6 = T(0.25)*qdd[0];
+  const T u4 = s2*t6;
+  const T t7 = u0 + u4;
+  const T t8 = c2*t6 - s2*t5;
+  const T t9 = qd[0] + qd[1];
+  const T t10 = qdd[0] + qdd[1];
+  const T t11 = t9*t9;
+  const T t12 = -T(0.06)*t11 + T(0.4)*t7;
+  const T u1 = c2*t12;
+  const T t13 = T(0.06)*t10 + T(0.4)*t8;
+  const T u5 = s2*t13;
+  const T t16 = qd[2]*qd[2];
+  const T t21 = -T(0.25)*t16;
+  const T u2 = c4*t21;
+  const T t22 = T(0.25)*qdd[2];
+  const T u6 = s4*t22;
+  const T t23 = u2 + u6;
+  const T t24 = c4*t22 - s4*t21;
+  const T t25 = qd[2] + qd[3];
+  const T t26 = qdd[2] + qdd[3];
+  const T t27 = t25*t25;
+  const T t28 = -T(0.06)*t27 + T(0.4)*t23;
+  const T u3 = c4*t28;
+  const T t29 = T(0.06)*t26 + T(0.4)*t24;
+  const T u7 = s4*t29;
+  const T t50 = -u0 - u4;
+  const T t51 = T(0.06)*t50;
+  const T t52 = T(0.4)*t8;
+  const T t53 = T(0.4)*t50;
+  const T t54 = c2*t53 + s2*t52 + u1 - u5;
+  const T t55 = T(0.25)*t54 + t51;
+  const T t56 = -u2 - u6;
+  const T t57 = T(0.06)*t56;
+  const T t58 = T(0.4)*t24;
+  const T t59 = T(0.4)*t56;
+  const T t60 = c4*t59 + s4*t58 + u3 - u7;
+  const T t61 = T(0.25)*t60 + t57;
+  const T t62 = T(2)*qd[0];
+  const T t63 = -T(0.25)*t62;
+  const T t64 = -s2*t63;
+  const T t65 = T(0.06)*t64;
+  const T t66 = T(2)*t9;
+  const T t67 = c2*t63;
+  const T t68 = -T(0.06)*t66 + T(0.4)*t67;
+  const T t69 = T(0.4)*t64;
+  const T t70 = c2*t69 + s2*t68;
+  const T t71 = T(0.25)*t70 + t65;
+  const T t72 = -T(0.06)*t66;
+  const T t73 = s2*t72;
+  const T t74 = T(0.25)*t73;
+  const T t75 = T(2)*qd[2];
+  const T t76 = -T(0.25)*t75;
+  const T t77 = -s4*t76;
+  const T t78 = T(0.06)*t77;
+  const T t79 = c4*t76;
+  const T t80 = T(2)*t25;
+  const T t81 = -T(0.06)*t80 + T(0.4)*t79;
+  const T t82 = T(0.4)*t77;
+  const T t83 = c4*t82 + s4*t81;
+  const T t84 = T(0.25)*t83 + t78;
+  const T t85 = -T(0.06)*t80;
+  const T t86 = s4*t85;
+  const T t87 = T(0.25)*t86;
+  dtau_dq[0] = T(0);
+  dtau_dq[1] = t55;
+  dtau_dq[2] = T(0);
+  dtau_dq[3] = T(0);
+  dtau_dq[4] = T(0);
+  dtau_dq[5] = t51;
+  dtau_dq[6] = T(0);
+  dtau_dq[7] = T(0);
+  dtau_dq[8] = T(0);
+  dtau_dq[9] = T(0);
+  dtau_dq[10] = T(0);
+  dtau_dq[11] = t61;
+  dtau_dq[12] = T(0);
+  dtau_dq[13] = T(0);
+  dtau_dq[14] = T(0);
+  dtau_dq[15] = t57;
+  dtau_dqd[0] = t71;
+  dtau_dqd[1] = t74;
+  dtau_dqd[2] = T(0);
+  dtau_dqd[3] = T(0);
+  dtau_dqd[4] = t65;
+  dtau_dqd[5] = T(0);
+  dtau_dqd[6] = T(0);
+  dtau_dqd[7] = T(0);
+  dtau_dqd[8] = T(0);
+  dtau_dqd[9] = T(0);
+  dtau_dqd[10] = t84;
+  dtau_dqd[11] = t87;
+  dtau_dqd[12] = T(0);
+  dtau_dqd[13] = T(0);
+  dtau_dqd[14] = t78;
+  dtau_dqd[15] = T(0);
+}
+
+/// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
+/// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
+/// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 312 ops)
+  T tau_f[4];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s4 = sin(q[3]);
+  const T c4 = cos(q[3]);
+  // Total ops: 196 (126 mul, 64 add, 2 div, 4 trig)
+  const T t0 = T(0.06)*c4;
+  const T t10 = T(0.037) + T(0.5)*t0;
+  const T t14 = T(0.0125) + t10;
+  const T t15 = T(0.06)*c2;
+  const T t25 = T(0.037) + T(0.5)*t15;
+  const T t29 = T(0.0125) + t25;
+  const T t31 = T(0.012) + T(0.25)*t15;
+  const T t33 = T(0.012) + T(0.25)*t0;
+  const T t34 = qd[0]*qd[0];
+  const T t37 = -T(0.25)*t34;
+  const T u0 = c2*t37;
+  const T u4 = s2*t37;
+  const T t38 = u0;
+  const T t39 = -u4;
+  const T t40 = qd[0] + qd[1];
+  const T t41 = t40*t40;
+  const T t42 = -T(0.06)*t41 + T(0.4)*t38;
+  const T t43 = T(0.4)*t39;
+  const T t45 = T(0.06)*t39;
+  const T t46 = qd[2]*qd[2];
+  const T t49 = -T(0.25)*t46;
+  const T u1 = c4*t49;
+  const T u7 = s4*t49;
+  const T t50 = u1;
+  const T t51 = -u7;
+  const T t52 = qd[2] + qd[3];
+  const T t53 = t52*t52;
+  const T t54 = -T(0.06)*t53 + T(0.4)*t50;
+  const T t55 = T(0.4)*t51;
+  const T t57 = T(0.06)*t51;
+  const T t59 = c4*t55 + s4*t54;
+  const T t62 = T(0.25)*t59 + t57;
+  const T t66 = c2*t43 + s2*t42;
+  const T t69 = T(0.25)*t66 + t45;
+  const T t72 = -t69 + tau[0] - tau_f[0];
+  const T t73 = -t45 + tau[1] - tau_f[1];
+  const T t74 = -t62 + tau[2] - tau_f[2];
+  const T t75 = -t57 + tau[3] - tau_f[3];
+  const T t76 = T(83.33333333333333)*t33;
+  const T t77 = t14 - t33*t76;
+  const T t78 = (T(1)/(t77));
+  const T t79 = T(83.33333333333333)*t31;
+  const T t80 = t29 - t31*t79;
+  const T t81 = (T(1)/(t80));
+  const T t82 = t74 - t75*t76;
+  const T t83 = t72 - t73*t79;
+  const T t84 = t81*t83;
+  const T t85 = T(83.33333333333333)*t73 - t79*t84;
+  const T t86 = t78*t82;
+  const T t87 = T(83.33333333333333)*t75 - t76*t86;
+  const T t88 = -t79*t81;
+  const T t89 = -t76*t78;
+  const T t90 = T(83.33333333333333) - t79*t88;
+  const T t91 = T(83.33333333333333) - t76*t89;
+  const T t94 = T(0.25)*t84;
+  const T u5 = s2*t94;
+  const T t95 = u0 + u5;
+  const T t96 = c2*t94 - u4;
+  const T t97 = t84 + t85;
+  const T t98 = -T(0.06)*t41 + T(0.4)*t95;
+  const T u2 = c2*t98;
+  const T t99 = T(0.06)*t97 + T(0.4)*t96;
+  const T u6 = s2*t99;
+  const T t103 = T(0.25)*t86;
+  const T u8 = s4*t103;
+  const T t104 = u1 + u8;
+  const T t105 = c4*t103 - u7;
+  const T t106 = t86 + t87;
+  const T t107 = -T(0.06)*t53 + T(0.4)*t104;
+  const T u3 = c4*t107;
+  const T t108 = T(0.06)*t106 + T(0.4)*t105;
+  const T u9 = s4*t108;
+  const T t122 = -u0 - u5;
+  const T t123 = T(0.06)*t122;
+  const T t124 = T(0.4)*t96;
+  const T t125 = T(0.4)*t122;
+  const T t126 = c2*t125 + s2*t124 + u2 - u6;
+  const T t127 = T(0.25)*t126 + t123;
+  const T t128 = -u1 - u8;
+  const T t129 = T(0.06)*t128;
+  const T t130 = T(0.4)*t105;
+  const T t131 = T(0.4)*t128;
+  const T t132 = c4*t131 + s4*t130 + u3 - u9;
+  const T t133 = T(0.25)*t132 + t129;
+  const T t134 = T(2)*qd[0];
+  const T t135 = -T(0.25)*t134;
+  const T t136 = -s2*t135;
+  const T t137 = T(0.06)*t136;
+  const T t138 = T(2)*t40;
+  const T t139 = c2*t135;
+  const T t140 = -T(0.06)*t138 + T(0.4)*t139;
+  const T t141 = T(0.4)*t136;
+  const T t142 = c2*t141 + s2*t140;
+  const T t143 = T(0.25)*t142 + t137;
+  const T t144 = -T(0.06)*t138;
+  const T t145 = s2*t144;
+  const T t146 = T(0.25)*t145;
+  const T t147 = T(2)*qd[2];
+  const T t148 = -T(0.25)*t147;
+  const T t149 = -s4*t148;
+  const T t150 = T(0.06)*t149;
+  const T t151 = c4*t148;
+  const T t152 = T(2)*t52;
+  const T t153 = -T(0.06)*t152 + T(0.4)*t151;
+  const T t154 = T(0.4)*t149;
+  const T t155 = c4*t154 + s4*t153;
+  const T t156 = T(0.25)*t155 + t150;
+  const T t157 = -T(0.06)*t152;
+  const T t158 = s4*t157;
+  const T t159 = T(0.25)*t158;
+  dqdd_dq[0] = T(0);
+  dqdd_dq[1] = -t123*t88 - t127*t81;
+  dqdd_dq[2] = T(0);
+  dqdd_dq[3] = T(0);
+  dqdd_dq[4] = T(0);
+  dqdd_dq[5] = -t123*t90 - t127*t88;
+  dqdd_dq[6] = T(0);
+  dqdd_dq[7] = T(0);
+  dqdd_dq[8] = T(0);
+  dqdd_dq[9] = T(0);
+  dqdd_dq[10] = T(0);
+  dqdd_dq[11] = -t129*t89 - t133*t78;
+  dqdd_dq[12] = T(0);
+  dqdd_dq[13] = T(0);
+  dqdd_dq[14] = T(0);
+  dqdd_dq[15] = -t129*t91 - t133*t89;
+  dqdd_dqd[0] = -t137*t88 - t143*t81;
+  dqdd_dqd[1] = -t146*t81;
+  dqdd_dqd[2] = T(0);
+  dqdd_dqd[3] = T(0);
+  dqdd_dqd[4] = -t137*t90 - t143*t88;
+  dqdd_dqd[5] = -t146*t88;
+  dqdd_dqd[6] = T(0);
+  dqdd_dqd[7] = T(0);
+  dqdd_dqd[8] = T(0);
+  dqdd_dqd[9] = T(0);
+  dqdd_dqd[10] = -t150*t89 - t156*t78;
+  dqdd_dqd[11] = -t159*t78;
+  dqdd_dqd[12] = T(0);
+  dqdd_dqd[13] = T(0);
+  dqdd_dqd[14] = -t150*t91 - t156*t89;
+  dqdd_dqd[15] = -t159*t89;
+  dqdd_dtau[0] = t81;
+  dqdd_dtau[1] = t88;
+  dqdd_dtau[2] = T(0);
+  dqdd_dtau[3] = T(0);
+  dqdd_dtau[4] = t88;
+  dqdd_dtau[5] = t90;
+  dqdd_dtau[6] = T(0);
+  dqdd_dtau[7] = T(0);
+  dqdd_dtau[8] = T(0);
+  dqdd_dtau[9] = T(0);
+  dqdd_dtau[10] = t78;
+  dqdd_dtau[11] = t89;
+  dqdd_dtau[12] = T(0);
+  dqdd_dtau[13] = T(0);
+  dqdd_dtau[14] = t89;
+  dqdd_dtau[15] = t91;
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1420,6 +1875,30 @@ struct Model {
   template <class T>
   static void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::five_bar::loop_jacobian_dot_qd(q, qd, out);
+  }
+  template <class T>
+  static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::five_bar::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void inverse_mass_matrix(const T* q, T* Binv) {
+    ::dyngen_models::five_bar::inverse_mass_matrix(q, Binv);
+  }
+  template <class T>
+  static void mass_matrix_factor(const T* q, T* L, T* D) {
+    ::dyngen_models::five_bar::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+    ::dyngen_models::five_bar::mass_matrix_solve(L, D, b, x);
+  }
+  template <class T>
+  static void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::five_bar::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::five_bar::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
   }
 };
 

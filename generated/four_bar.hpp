@@ -1004,6 +1004,313 @@ void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[1] = qd[0]*t14 - qd[1]*t12 + qd[1]*t14 - qd[2]*t16;
 }
 
+/// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
+/// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+template <class T>
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 65 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 58 ops)
+  T tau_f[3];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T c3 = cos(q[2]);
+  // Total ops: 53 (27 mul, 20 add, 1 div, 5 trig)
+  const T t0 = T(0.175)*c2;
+  const T t10 = T(0.050825) + T(0.2)*t0;
+  const T t14 = T(0.001667) + t10;
+  const T t16 = T(0.040825) + T(0.1)*t0;
+  const T t17 = T(9.81)*s1;
+  const T t18 = T(9.81)*c1;
+  const T t19 = qd[0]*qd[0];
+  const T t23 = T(0.025)*t18;
+  const T t24 = -T(0.1)*t19 + t17;
+  const T t25 = c2*t24 + s2*t18;
+  const T t26 = c2*t18 - s2*t24;
+  const T t27 = qd[0] + qd[1];
+  const T t28 = t27*t27;
+  const T t29 = -T(0.175)*t28 + t25;
+  const T t31 = T(0.175)*t26;
+  const T t33 = T(9.81)*c3;
+  const T t38 = T(0.12)*t33;
+  const T t40 = c2*t26 + s2*t29;
+  const T t41 = T(0.1)*t40 + t31;
+  const T t44 = t23 + t41;
+  const T t45 = -t44 + tau[0] - tau_f[0];
+  const T t46 = -t31 + tau[1] - tau_f[1];
+  const T t47 = -t38 + tau[2] - tau_f[2];
+  const T t48 = T(24.49479485609308)*t16;
+  const T t49 = t14 - t16*t48;
+  const T t50 = (T(1)/(t49));
+  const T t51 = t45 - t46*t48;
+  const T t52 = t50*t51;
+  const T t53 = T(24.49479485609308)*t46 - t48*t52;
+  const T t54 = T(41.666666666666664)*t47;
+  qdd[0] = t52;
+  qdd[1] = t53;
+  qdd[2] = t54;
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  using std::cos;
+  using std::sin;
+  const T c2 = cos(q[1]);
+  // Total ops: 14 (7 mul, 5 add, 1 div, 1 trig)
+  const T t0 = T(0.175)*c2;
+  const T t10 = T(0.050825) + T(0.2)*t0;
+  const T t14 = T(0.001667) + t10;
+  const T t16 = T(0.040825) + T(0.1)*t0;
+  const T t17 = T(24.49479485609308)*t16;
+  const T t18 = t14 - t16*t17;
+  const T t19 = (T(1)/(t18));
+  const T u0 = t17*t19;
+  const T t20 = -u0;
+  Binv[0] = t19;
+  Binv[1] = -u0;
+  Binv[2] = T(0);
+  Binv[3] = Binv[1];
+  Binv[4] = T(24.49479485609308) - t17*t20;
+  Binv[5] = T(0);
+  Binv[6] = Binv[2];
+  Binv[7] = Binv[5];
+  Binv[8] = T(41.666666666666664);
+}
+
+/// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
+/// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
+/// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  using std::cos;
+  using std::sin;
+  const T c2 = cos(q[1]);
+  // Total ops: 10 (5 mul, 4 add, 0 div, 1 trig)
+  const T t0 = T(0.175)*c2;
+  const T t10 = T(0.050825) + T(0.2)*t0;
+  const T t14 = T(0.001667) + t10;
+  const T t16 = T(0.040825) + T(0.1)*t0;
+  const T t17 = T(24.49479485609308)*t16;
+  const T t18 = t14 - t16*t17;
+  L[0] = T(1);
+  L[1] = T(0);
+  L[2] = T(0);
+  L[3] = t17;
+  L[4] = T(1);
+  L[5] = T(0);
+  L[6] = T(0);
+  L[7] = T(0);
+  L[8] = T(1);
+  D[0] = t18;
+  D[1] = T(0.040825);
+  D[2] = T(0.024);
+}
+
+/// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
+template <class T>
+void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+  // Total ops: 15 (6 mul, 6 add, 3 div, 0 trig)
+  for (int i = 0; i < kDof; ++i) x[i] = b[i];
+  for (int k = kDof - 1; k >= 0; --k)  // L^T y = b
+    for (int i = k + 1; i < kDof; ++i) x[k] -= L[i * kDof + k] * x[i];
+  for (int i = 0; i < kDof; ++i) {  // L x = D^-1 y
+    x[i] /= D[i];
+    for (int j = 0; j < i; ++j) x[i] -= L[i * kDof + j] * x[j];
+  }
+}
+
+/// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
+/// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
+/// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 111 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  // Total ops: 69 (43 mul, 21 add, 0 div, 5 trig)
+  const T t0 = T(9.81)*s1;
+  const T t1 = T(9.81)*c1;
+  const T t2 = qd[0]*qd[0];
+  const T t7 = -T(0.1)*t2 + t0;
+  const T u0 = c2*t7;
+  const T t8 = T(0.1)*qdd[0] + t1;
+  const T u2 = s2*t8;
+  const T t9 = u0 + u2;
+  const T t10 = c2*t8 - s2*t7;
+  const T t11 = qd[0] + qd[1];
+  const T t12 = qdd[0] + qdd[1];
+  const T t13 = t11*t11;
+  const T t14 = -T(0.175)*t13 + t9;
+  const T u1 = c2*t14;
+  const T t15 = T(0.175)*t12 + t10;
+  const T u3 = s2*t15;
+  const T t31 = -T(9.81)*s1;
+  const T t32 = c2*t31 - s2*t1;
+  const T t33 = T(0.175)*t32;
+  const T t34 = c2*t1 + s2*t31;
+  const T t35 = c2*t32 + s2*t34;
+  const T t36 = T(0.1)*t35 + t33;
+  const T t37 = T(0.025)*t31;
+  const T t38 = t36 + t37;
+  const T t39 = -u0 - u2;
+  const T t40 = T(0.175)*t39;
+  const T t41 = c2*t39 + s2*t10 + u1 - u3;
+  const T t42 = T(0.1)*t41 + t40;
+  const T t43 = -T(9.81)*s3;
+  const T t44 = T(0.12)*t43;
+  const T t45 = T(2)*qd[0];
+  const T t46 = -T(0.1)*t45;
+  const T t47 = -s2*t46;
+  const T t48 = T(0.175)*t47;
+  const T t49 = T(2)*t11;
+  const T t50 = c2*t46;
+  const T t51 = -T(0.175)*t49 + t50;
+  const T t52 = c2*t47 + s2*t51;
+  const T t53 = T(0.1)*t52 + t48;
+  const T t54 = -T(0.175)*t49;
+  const T t55 = s2*t54;
+  const T t56 = T(0.1)*t55;
+  dtau_dq[0] = t38;
+  dtau_dq[1] = t42;
+  dtau_dq[2] = T(0);
+  dtau_dq[3] = t33;
+  dtau_dq[4] = t40;
+  dtau_dq[5] = T(0);
+  dtau_dq[6] = T(0);
+  dtau_dq[7] = T(0);
+  dtau_dq[8] = t44;
+  dtau_dqd[0] = t53;
+  dtau_dqd[1] = t56;
+  dtau_dqd[2] = T(0);
+  dtau_dqd[3] = t48;
+  dtau_dqd[4] = T(0);
+  dtau_dqd[5] = T(0);
+  dtau_dqd[6] = T(0);
+  dtau_dqd[7] = T(0);
+  dtau_dqd[8] = T(0);
+}
+
+/// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
+/// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
+/// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 177 ops)
+  T tau_f[3];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  // Total ops: 125 (75 mul, 44 add, 1 div, 5 trig)
+  const T t0 = T(0.175)*c2;
+  const T t10 = T(0.050825) + T(0.2)*t0;
+  const T t14 = T(0.001667) + t10;
+  const T t16 = T(0.040825) + T(0.1)*t0;
+  const T t17 = T(9.81)*s1;
+  const T t18 = T(9.81)*c1;
+  const T u1 = c2*t18;
+  const T u3 = s2*t18;
+  const T t19 = qd[0]*qd[0];
+  const T t23 = T(0.025)*t18;
+  const T t24 = -T(0.1)*t19 + t17;
+  const T u0 = c2*t24;
+  const T u4 = s2*t24;
+  const T t25 = u0 + u3;
+  const T t26 = u1 - u4;
+  const T t27 = qd[0] + qd[1];
+  const T t28 = t27*t27;
+  const T t29 = -T(0.175)*t28 + t25;
+  const T t31 = T(0.175)*t26;
+  const T t40 = c2*t26 + s2*t29;
+  const T t41 = T(0.1)*t40 + t31;
+  const T t44 = t23 + t41;
+  const T t45 = -t44 + tau[0] - tau_f[0];
+  const T t46 = -t31 + tau[1] - tau_f[1];
+  const T t48 = T(24.49479485609308)*t16;
+  const T t49 = t14 - t16*t48;
+  const T t50 = (T(1)/(t49));
+  const T t51 = t45 - t46*t48;
+  const T t52 = t50*t51;
+  const T t53 = T(24.49479485609308)*t46 - t48*t52;
+  const T t55 = -t48*t50;
+  const T t56 = T(24.49479485609308) - t48*t55;
+  const T t59 = T(0.1)*t52 + t18;
+  const T u5 = s2*t59;
+  const T t60 = u0 + u5;
+  const T t61 = c2*t59 - u4;
+  const T t62 = t52 + t53;
+  const T t63 = -T(0.175)*t28 + t60;
+  const T u2 = c2*t63;
+  const T t64 = T(0.175)*t62 + t61;
+  const T u6 = s2*t64;
+  const T t74 = -T(9.81)*s1;
+  const T t75 = c2*t74 - u3;
+  const T t76 = T(0.175)*t75;
+  const T t77 = s2*t74 + u1;
+  const T t78 = c2*t75 + s2*t77;
+  const T t79 = T(0.1)*t78 + t76;
+  const T t80 = T(0.025)*t74;
+  const T t81 = t79 + t80;
+  const T t82 = -u0 - u5;
+  const T t83 = T(0.175)*t82;
+  const T t84 = c2*t82 + s2*t61 + u2 - u6;
+  const T t85 = T(0.1)*t84 + t83;
+  const T t86 = -T(9.81)*s3;
+  const T t87 = T(0.12)*t86;
+  const T t88 = T(2)*qd[0];
+  const T t89 = -T(0.1)*t88;
+  const T t90 = -s2*t89;
+  const T t91 = T(0.175)*t90;
+  const T t92 = T(2)*t27;
+  const T t93 = c2*t89;
+  const T t94 = -T(0.175)*t92 + t93;
+  const T t95 = c2*t90 + s2*t94;
+  const T t96 = T(0.1)*t95 + t91;
+  const T t97 = -T(0.175)*t92;
+  const T t98 = s2*t97;
+  const T t99 = T(0.1)*t98;
+  dqdd_dq[0] = -t50*t81 - t55*t76;
+  dqdd_dq[1] = -t50*t85 - t55*t83;
+  dqdd_dq[2] = T(0);
+  dqdd_dq[3] = -t55*t81 - t56*t76;
+  dqdd_dq[4] = -t55*t85 - t56*t83;
+  dqdd_dq[5] = T(0);
+  dqdd_dq[6] = T(0);
+  dqdd_dq[7] = T(0);
+  dqdd_dq[8] = -T(41.666666666666664)*t87;
+  dqdd_dqd[0] = -t50*t96 - t55*t91;
+  dqdd_dqd[1] = -t50*t99;
+  dqdd_dqd[2] = T(0);
+  dqdd_dqd[3] = -t55*t96 - t56*t91;
+  dqdd_dqd[4] = -t55*t99;
+  dqdd_dqd[5] = T(0);
+  dqdd_dqd[6] = T(0);
+  dqdd_dqd[7] = T(0);
+  dqdd_dqd[8] = T(0);
+  dqdd_dtau[0] = t50;
+  dqdd_dtau[1] = t55;
+  dqdd_dtau[2] = T(0);
+  dqdd_dtau[3] = t55;
+  dqdd_dtau[4] = t56;
+  dqdd_dtau[5] = T(0);
+  dqdd_dtau[6] = T(0);
+  dqdd_dtau[7] = T(0);
+  dqdd_dtau[8] = T(41.666666666666664);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1111,6 +1418,30 @@ struct Model {
   template <class T>
   static void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::four_bar::loop_jacobian_dot_qd(q, qd, out);
+  }
+  template <class T>
+  static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::four_bar::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void inverse_mass_matrix(const T* q, T* Binv) {
+    ::dyngen_models::four_bar::inverse_mass_matrix(q, Binv);
+  }
+  template <class T>
+  static void mass_matrix_factor(const T* q, T* L, T* D) {
+    ::dyngen_models::four_bar::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+    ::dyngen_models::four_bar::mass_matrix_solve(L, D, b, x);
+  }
+  template <class T>
+  static void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::four_bar::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::four_bar::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
   }
 };
 

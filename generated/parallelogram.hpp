@@ -1086,6 +1086,617 @@ void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
 }
 
+/// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
+/// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+template <class T>
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 163 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 143 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 126 (61 mul, 59 add, 2 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = c1*s2;
+  const T u2 = c2*s1;
+  const T u3 = s1*s2;
+  const T qd3 = -qd[0] + qd[1];
+  const T c3 = u0 + u3;
+  const T s3 = u1 - u2;
+  const T qd4 = qd[0] - qd[1];
+  const T c4 = -u0 - u3;
+  const T s4 = u1 - u2;
+  const T t0 = T(1.35)*c4;
+  const T t1 = T(1.35)*s4;
+  const T t2 = T(0.75) + t0;
+  const T t10 = T(0.5)*t0 + T(0.945);
+  const T t11 = T(0.1875) + t2;
+  const T t14 = T(0.0314375) + t10;
+  const T t15 = c3*t11 - s3*t1;
+  const T t25 = T(0.72) + T(0.8)*t15 + t14;
+  const T t29 = T(0.22) + t25;
+  const T t31 = T(0.4)*t15 + t14;
+  const T t32 = -T(1.35)*s4;
+  const T t33 = T(0.25)*t0 + T(0.7575);
+  const T t35 = c3*t0 + s3*t32;
+  const T t36 = T(0.4)*t35 + t33;
+  const T t37 = T(9.81)*s1;
+  const T t38 = T(9.81)*c1;
+  const T t39 = qd[0]*qd[0];
+  const T t43 = T(0.8)*t38;
+  const T t45 = T(9.81)*c2;
+  const T t50 = T(0.1875)*t45;
+  const T t51 = -T(0.4)*t39 + t37;
+  const T t52 = c3*t51 + s3*t38;
+  const T t53 = c3*t38 - s3*t51;
+  const T t54 = qd3 + qd[0];
+  const T t55 = t54*t54;
+  const T t56 = -T(0.1875)*t55 + T(1.5)*t52;
+  const T t57 = T(1.5)*t53;
+  const T t59 = T(0.1875)*t53;
+  const T t60 = -T(0.25)*t55 + t52;
+  const T t61 = c4*t60 + s4*t53;
+  const T t62 = c4*t53 - s4*t60;
+  const T t63 = qd4 + t54;
+  const T t64 = t63*t63;
+  const T t65 = -T(1.35)*t64 + T(3)*t61;
+  const T t66 = T(3)*t62;
+  const T t68 = T(1.35)*t62;
+  const T t69 = c4*t65 - s4*t66;
+  const T t70 = c4*t66 + s4*t65;
+  const T t71 = T(0.25)*t70 + t68;
+  const T t72 = t56 + t69;
+  const T t73 = t57 + t70;
+  const T t74 = t59 + t71;
+  const T t76 = c3*t73 + s3*t72;
+  const T t77 = T(0.4)*t76 + t74;
+  const T t80 = t43 + t77;
+  const T t89 = -t68 + t74 - t80 + tau[0] - 
+      tau_f[0];
+  const T t90 = -t50 + t68 - t74 + tau[1] - 
+      tau_f[1];
+  const T t91 = T(0.7575) - T(2)*t31 - T(2)*t33 + T(2)*t36 + 
+      t14 + t29;
+  const T t92 = -T(0.7575) + T(2)*t33 - t14 + t31 - 
+      t36;
+  const T t93 = T(0.7889375) - T(2)*t33 + t14;
+  const T t94 = (T(1)/(t93));
+  const T t95 = t92*t94;
+  const T t96 = t91 - t92*t95;
+  const T t97 = (T(1)/(t96));
+  const T t98 = t89 - t90*t95;
+  const T t99 = t97*t98;
+  const T t100 = t90*t94 - t95*t99;
+  qdd[0] = t99;
+  qdd[1] = t100;
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 60 (25 mul, 29 add, 2 div, 4 trig)
+  const T u1 = c1*c2;
+  const T u2 = c1*s2;
+  const T u3 = c2*s1;
+  const T u4 = s1*s2;
+  const T c3 = u1 + u4;
+  const T s3 = u2 - u3;
+  const T c4 = -u1 - u4;
+  const T s4 = u2 - u3;
+  const T t0 = T(1.35)*c4;
+  const T t1 = T(1.35)*s4;
+  const T t2 = T(0.75) + t0;
+  const T t10 = T(0.5)*t0 + T(0.945);
+  const T t11 = T(0.1875) + t2;
+  const T t14 = T(0.0314375) + t10;
+  const T t15 = c3*t11 - s3*t1;
+  const T t25 = T(0.72) + T(0.8)*t15 + t14;
+  const T t29 = T(0.22) + t25;
+  const T t31 = T(0.4)*t15 + t14;
+  const T t32 = -T(1.35)*s4;
+  const T t33 = T(0.25)*t0 + T(0.7575);
+  const T t35 = c3*t0 + s3*t32;
+  const T t36 = T(0.4)*t35 + t33;
+  const T t45 = T(0.7575) - T(2)*t31 - T(2)*t33 + T(2)*t36 + 
+      t14 + t29;
+  const T t46 = -T(0.7575) + T(2)*t33 - t14 + t31 - 
+      t36;
+  const T t47 = T(0.7889375) - T(2)*t33 + t14;
+  const T t48 = (T(1)/(t47));
+  const T t49 = t46*t48;
+  const T t50 = t45 - t46*t49;
+  const T t51 = (T(1)/(t50));
+  const T u0 = t49*t51;
+  const T t52 = -u0;
+  Binv[0] = t51;
+  Binv[1] = -u0;
+  Binv[2] = Binv[1];
+  Binv[3] = t48 - t49*t52;
+}
+
+/// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
+/// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
+/// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 56 (23 mul, 28 add, 1 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = c1*s2;
+  const T u2 = c2*s1;
+  const T u3 = s1*s2;
+  const T c3 = u0 + u3;
+  const T s3 = u1 - u2;
+  const T c4 = -u0 - u3;
+  const T s4 = u1 - u2;
+  const T t0 = T(1.35)*c4;
+  const T t1 = T(1.35)*s4;
+  const T t2 = T(0.75) + t0;
+  const T t10 = T(0.5)*t0 + T(0.945);
+  const T t11 = T(0.1875) + t2;
+  const T t14 = T(0.0314375) + t10;
+  const T t15 = c3*t11 - s3*t1;
+  const T t25 = T(0.72) + T(0.8)*t15 + t14;
+  const T t29 = T(0.22) + t25;
+  const T t31 = T(0.4)*t15 + t14;
+  const T t32 = -T(1.35)*s4;
+  const T t33 = T(0.25)*t0 + T(0.7575);
+  const T t35 = c3*t0 + s3*t32;
+  const T t36 = T(0.4)*t35 + t33;
+  const T t45 = T(0.7575) - T(2)*t31 - T(2)*t33 + T(2)*t36 + 
+      t14 + t29;
+  const T t46 = -T(0.7575) + T(2)*t33 - t14 + t31 - 
+      t36;
+  const T t47 = T(0.7889375) - T(2)*t33 + t14;
+  const T t48 = (T(1)/(t47));
+  const T t49 = t46*t48;
+  const T t50 = t45 - t46*t49;
+  L[0] = T(1);
+  L[1] = T(0);
+  L[2] = t49;
+  L[3] = T(1);
+  D[0] = t50;
+  D[1] = t47;
+}
+
+/// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
+template <class T>
+void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+  // Total ops: 6 (2 mul, 2 add, 2 div, 0 trig)
+  for (int i = 0; i < kDof; ++i) x[i] = b[i];
+  for (int k = kDof - 1; k >= 0; --k)  // L^T y = b
+    for (int i = k + 1; i < kDof; ++i) x[k] -= L[i * kDof + k] * x[i];
+  for (int i = 0; i < kDof; ++i) {  // L x = D^-1 y
+    x[i] /= D[i];
+    for (int j = 0; j < i; ++j) x[i] -= L[i * kDof + j] * x[j];
+  }
+}
+
+/// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
+/// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
+/// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 453 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 269 (140 mul, 125 add, 0 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = c1*s2;
+  const T u2 = c2*s1;
+  const T u3 = s1*s2;
+  const T qd3 = -qd[0] + qd[1];
+  const T qdd3 = -qdd[0] + qdd[1];
+  const T c3 = u0 + u3;
+  const T s3 = u1 - u2;
+  const T qd4 = qd[0] - qd[1];
+  const T qdd4 = qdd[0] - qdd[1];
+  const T c4 = -u0 - u3;
+  const T s4 = u1 - u2;
+  const T t0 = T(9.81)*s1;
+  const T t1 = T(9.81)*c1;
+  const T t2 = qd[0]*qd[0];
+  const T t14 = -T(0.4)*t2 + t0;
+  const T u4 = c3*t14;
+  const T t15 = T(0.4)*qdd[0] + t1;
+  const T u6 = s3*t15;
+  const T t16 = u4 + u6;
+  const T t17 = c3*t15 - s3*t14;
+  const T t18 = qd3 + qd[0];
+  const T t19 = qdd3 + qdd[0];
+  const T t20 = t18*t18;
+  const T t21 = -T(0.1875)*t20 + T(1.5)*t16;
+  const T t22 = T(0.1875)*t19 + T(1.5)*t17;
+  const T t25 = -T(0.25)*t20 + t16;
+  const T u8 = c4*t25;
+  const T t26 = T(0.25)*t19 + t17;
+  const T u11 = s4*t26;
+  const T t27 = u11 + u8;
+  const T t28 = c4*t26 - s4*t25;
+  const T t29 = qd4 + t18;
+  const T t30 = qdd4 + t19;
+  const T t31 = t29*t29;
+  const T t32 = -T(1.35)*t31 + T(3)*t27;
+  const T u9 = c4*t32;
+  const T u12 = s4*t32;
+  const T t33 = T(1.35)*t30 + T(3)*t28;
+  const T u10 = c4*t33;
+  const T u13 = s4*t33;
+  const T t36 = -u13 + u9;
+  const T t37 = u10 + u12;
+  const T t39 = t21 + t36;
+  const T u5 = c3*t39;
+  const T t40 = t22 + t37;
+  const T u7 = s3*t40;
+  const T t48 = -T(9.81)*s1;
+  const T t49 = c3*t48 - s3*t1;
+  const T t50 = T(0.1875)*t49;
+  const T t51 = c3*t1 + s3*t48;
+  const T t52 = c4*t49 - s4*t51;
+  const T t53 = T(1.35)*t52;
+  const T t54 = c4*t51 + s4*t49;
+  const T t55 = T(3)*t54;
+  const T t56 = T(3)*t52;
+  const T t57 = c4*t56 + s4*t55;
+  const T t58 = T(0.25)*t57 + t53;
+  const T t59 = t50 + t58;
+  const T t60 = T(1.5)*t51;
+  const T t61 = c4*t55 - s4*t56;
+  const T t62 = t60 + t61;
+  const T t63 = T(1.5)*t49;
+  const T t64 = t57 + t63;
+  const T t65 = c3*t64 + s3*t62;
+  const T t66 = T(0.4)*t65 + t59;
+  const T t67 = T(0.8)*t48;
+  const T t68 = t66 + t67;
+  const T t69 = -T(9.81)*s2;
+  const T t70 = T(0.1875)*t69;
+  const T t71 = -u4 - u6;
+  const T t72 = T(0.1875)*t71;
+  const T t73 = c4*t71 - s4*t17;
+  const T t74 = T(1.35)*t73;
+  const T t75 = c4*t17 + s4*t71;
+  const T t76 = T(3)*t75;
+  const T t77 = T(3)*t73;
+  const T t78 = c4*t77 + s4*t76;
+  const T t79 = T(0.25)*t78 + t74;
+  const T t80 = t72 + t79;
+  const T t81 = T(1.5)*t17;
+  const T t82 = c4*t76 - s4*t77;
+  const T t83 = t81 + t82;
+  const T t84 = T(1.5)*t71;
+  const T t85 = t78 + t84;
+  const T t86 = c3*t85 + s3*t83 + u5 - u7;
+  const T t87 = T(0.4)*t86 + t80;
+  const T t88 = -u11 - u8;
+  const T t89 = T(1.35)*t88;
+  const T t90 = T(3)*t28;
+  const T t91 = T(3)*t88;
+  const T t92 = c4*t91 + s4*t90 - u13 + u9;
+  const T t93 = T(0.25)*t92 + t89;
+  const T t94 = c4*t90 - s4*t91 - u10 - u12;
+  const T t95 = c3*t92 + s3*t94;
+  const T t96 = T(0.4)*t95 + t93;
+  const T t97 = T(2)*qd[0];
+  const T t98 = -T(0.4)*t97;
+  const T t99 = -s3*t98;
+  const T t100 = T(0.1875)*t99;
+  const T t101 = c3*t98;
+  const T t102 = T(2)*t18;
+  const T t103 = -T(0.25)*t102 + t101;
+  const T t104 = c4*t99 - s4*t103;
+  const T t105 = T(1.35)*t104;
+  const T t106 = c4*t103 + s4*t99;
+  const T t107 = T(2)*t29;
+  const T t108 = -T(1.35)*t107 + T(3)*t106;
+  const T t109 = T(3)*t104;
+  const T t110 = c4*t109 + s4*t108;
+  const T t111 = T(0.25)*t110 + t105;
+  const T t112 = t100 + t111;
+  const T t113 = -T(0.1875)*t102 + T(1.5)*t101;
+  const T t114 = c4*t108 - s4*t109;
+  const T t115 = t113 + t114;
+  const T t116 = T(1.5)*t99;
+  const T t117 = t110 + t116;
+  const T t118 = c3*t117 + s3*t115;
+  const T t119 = T(0.4)*t118 + t112;
+  const T t120 = -T(0.25)*t102;
+  const T t121 = -s4*t120;
+  const T t122 = T(1.35)*t121;
+  const T t123 = c4*t120;
+  const T t124 = -T(1.35)*t107 + T(3)*t123;
+  const T t125 = T(3)*t121;
+  const T t126 = c4*t125 + s4*t124;
+  const T t127 = T(0.25)*t126 + t122;
+  const T t128 = -T(0.1875)*t102;
+  const T t129 = c4*t124 - s4*t125;
+  const T t130 = t128 + t129;
+  const T t131 = c3*t126 + s3*t130;
+  const T t132 = T(0.4)*t131 + t127;
+  const T t133 = -T(1.35)*t107;
+  const T t134 = s4*t133;
+  const T t135 = T(0.25)*t134;
+  const T t136 = c4*t133;
+  const T t137 = c3*t134 + s3*t136;
+  const T t138 = T(0.4)*t137 + t135;
+  dtau_dq[0] = t53 - t59 + t68 - t74 + 
+      t80 - t87 + t89 - t93 + 
+      t96;
+  dtau_dq[1] = t74 - t80 + t87 - t89 + 
+      t93 - t96;
+  dtau_dq[2] = -t53 + t59 + t74 - t80 - 
+      t89 + t93;
+  dtau_dq[3] = t70 - t74 + t80 + t89 - 
+      t93;
+  dtau_dqd[0] = t105 - t112 + t119 - t122 + 
+      t127 - t132 - t135 + t138;
+  dtau_dqd[1] = t122 - t127 + t132 + t135 - 
+      t138;
+  dtau_dqd[2] = -t105 + t112 + t122 - t127 + 
+      t135;
+  dtau_dqd[3] = -t122 + t127 - t135;
+}
+
+/// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
+/// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
+/// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 606 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 395 (205 mul, 184 add, 2 div, 4 trig)
+  const T u1 = c1*c2;
+  const T u2 = c1*s2;
+  const T u3 = c2*s1;
+  const T u4 = s1*s2;
+  const T qd3 = -qd[0] + qd[1];
+  const T c3 = u1 + u4;
+  const T s3 = u2 - u3;
+  const T qd4 = qd[0] - qd[1];
+  const T c4 = -u1 - u4;
+  const T s4 = u2 - u3;
+  const T t0 = T(1.35)*c4;
+  const T t1 = T(1.35)*s4;
+  const T t2 = T(0.75) + t0;
+  const T t10 = T(0.5)*t0 + T(0.945);
+  const T t11 = T(0.1875) + t2;
+  const T t14 = T(0.0314375) + t10;
+  const T t15 = c3*t11 - s3*t1;
+  const T t25 = T(0.72) + T(0.8)*t15 + t14;
+  const T t29 = T(0.22) + t25;
+  const T t31 = T(0.4)*t15 + t14;
+  const T t32 = -T(1.35)*s4;
+  const T t33 = T(0.25)*t0 + T(0.7575);
+  const T t35 = c3*t0 + s3*t32;
+  const T t36 = T(0.4)*t35 + t33;
+  const T t37 = T(9.81)*s1;
+  const T t38 = T(9.81)*c1;
+  const T u7 = c3*t38;
+  const T u11 = s3*t38;
+  const T t39 = qd[0]*qd[0];
+  const T t43 = T(0.8)*t38;
+  const T t45 = T(9.81)*c2;
+  const T t50 = T(0.1875)*t45;
+  const T t51 = -T(0.4)*t39 + t37;
+  const T u0 = c3*t51;
+  const T u12 = s3*t51;
+  const T t52 = u0 + u11;
+  const T t53 = -u12 + u7;
+  const T t54 = qd3 + qd[0];
+  const T t55 = t54*t54;
+  const T t56 = -T(0.1875)*t55 + T(1.5)*t52;
+  const T t57 = T(1.5)*t53;
+  const T t59 = T(0.1875)*t53;
+  const T t60 = -T(0.25)*t55 + t52;
+  const T t61 = c4*t60 + s4*t53;
+  const T t62 = c4*t53 - s4*t60;
+  const T t63 = qd4 + t54;
+  const T t64 = t63*t63;
+  const T t65 = -T(1.35)*t64 + T(3)*t61;
+  const T t66 = T(3)*t62;
+  const T t68 = T(1.35)*t62;
+  const T t69 = c4*t65 - s4*t66;
+  const T t70 = c4*t66 + s4*t65;
+  const T t71 = T(0.25)*t70 + t68;
+  const T t72 = t56 + t69;
+  const T t73 = t57 + t70;
+  const T t74 = t59 + t71;
+  const T t76 = c3*t73 + s3*t72;
+  const T t77 = T(0.4)*t76 + t74;
+  const T t80 = t43 + t77;
+  const T t89 = -t68 + t74 - t80 + tau[0] - 
+      tau_f[0];
+  const T t90 = -t50 + t68 - t74 + tau[1] - 
+      tau_f[1];
+  const T t91 = T(0.7575) - T(2)*t31 - T(2)*t33 + T(2)*t36 + 
+      t14 + t29;
+  const T t92 = -T(0.7575) + T(2)*t33 - t14 + t31 - 
+      t36;
+  const T t93 = T(0.7889375) - T(2)*t33 + t14;
+  const T t94 = (T(1)/(t93));
+  const T t95 = t92*t94;
+  const T t96 = t91 - t92*t95;
+  const T t97 = (T(1)/(t96));
+  const T t98 = t89 - t90*t95;
+  const T t99 = t97*t98;
+  const T t100 = t90*t94 - t95*t99;
+  const T t101 = -t95*t97;
+  const T t102 = -t101*t95 + t94;
+  const T t103 = t100 - t99;
+  const T t104 = -t100 + t99;
+  const T t109 = T(0.4)*t99 + t38;
+  const T u13 = s3*t109;
+  const T t110 = u0 + u13;
+  const T t111 = c3*t109 - u12;
+  const T t112 = t103 + t99;
+  const T t113 = -T(0.1875)*t55 + T(1.5)*t110;
+  const T t114 = T(0.1875)*t112 + T(1.5)*t111;
+  const T t116 = -T(0.25)*t55 + t110;
+  const T u18 = c4*t116;
+  const T t117 = T(0.25)*t112 + t111;
+  const T u14 = s3*t117;
+  const T t118 = u14 + u18;
+  const T t119 = c4*t117 - s3*t116;
+  const T t120 = t104 + t112;
+  const T t121 = -T(1.35)*t64 + T(3)*t118;
+  const T u15 = s3*t121;
+  const T u19 = c4*t121;
+  const T t122 = T(1.35)*t120 + T(3)*t119;
+  const T u16 = s3*t122;
+  const T u20 = c4*t122;
+  const T t124 = -u16 + u19;
+  const T t125 = u15 + u20;
+  const T t127 = t113 + t124;
+  const T u8 = c3*t127;
+  const T t128 = t114 + t125;
+  const T u17 = s3*t128;
+  const T t136 = -T(9.81)*s1;
+  const T t137 = c3*t136 - u11;
+  const T t138 = T(0.1875)*t137;
+  const T t139 = s3*t136 + u7;
+  const T t140 = c4*t137 - s3*t139;
+  const T t141 = T(1.35)*t140;
+  const T t142 = c4*t139 + s3*t137;
+  const T t143 = T(3)*t142;
+  const T t144 = T(3)*t140;
+  const T t145 = c4*t144 + s3*t143;
+  const T t146 = T(0.25)*t145 + t141;
+  const T t147 = t138 + t146;
+  const T t148 = T(1.5)*t139;
+  const T t149 = c4*t143 - s3*t144;
+  const T t150 = t148 + t149;
+  const T t151 = T(1.5)*t137;
+  const T t152 = t145 + t151;
+  const T t153 = c3*t152 + s3*t150;
+  const T t154 = T(0.4)*t153 + t147;
+  const T t155 = T(0.8)*t136;
+  const T t156 = t154 + t155;
+  const T t157 = -T(9.81)*s2;
+  const T t158 = T(0.1875)*t157;
+  const T t159 = -u0 - u13;
+  const T t160 = T(0.1875)*t159;
+  const T t161 = c4*t159 - s3*t111;
+  const T t162 = T(1.35)*t161;
+  const T t163 = c4*t111 + s3*t159;
+  const T t164 = T(3)*t163;
+  const T t165 = T(3)*t161;
+  const T t166 = c4*t165 + s3*t164;
+  const T t167 = T(0.25)*t166 + t162;
+  const T t168 = t160 + t167;
+  const T t169 = T(1.5)*t111;
+  const T t170 = c4*t164 - s3*t165;
+  const T t171 = t169 + t170;
+  const T t172 = T(1.5)*t159;
+  const T t173 = t166 + t172;
+  const T t174 = c3*t173 + s3*t171 - u17 + u8;
+  const T t175 = T(0.4)*t174 + t168;
+  const T t176 = -u14 - u18;
+  const T t177 = T(1.35)*t176;
+  const T t178 = T(3)*t119;
+  const T t179 = T(3)*t176;
+  const T t180 = c4*t179 + s3*t178 - u16 + u19;
+  const T t181 = T(0.25)*t180 + t177;
+  const T t182 = c4*t178 - s3*t179 - u15 - u20;
+  const T t183 = c3*t180 + s3*t182;
+  const T t184 = T(0.4)*t183 + t181;
+  const T t185 = T(2)*qd[0];
+  const T t186 = -T(0.4)*t185;
+  const T t187 = -s3*t186;
+  const T t188 = T(0.1875)*t187;
+  const T t189 = c3*t186;
+  const T t190 = T(2)*t54;
+  const T t191 = -T(0.25)*t190 + t189;
+  const T t192 = c4*t187 - s3*t191;
+  const T t193 = T(1.35)*t192;
+  const T t194 = c4*t191 + s3*t187;
+  const T t195 = T(2)*t63;
+  const T t196 = -T(1.35)*t195 + T(3)*t194;
+  const T t197 = T(3)*t192;
+  const T t198 = c4*t197 + s3*t196;
+  const T t199 = T(0.25)*t198 + t193;
+  const T t200 = t188 + t199;
+  const T t201 = -T(0.1875)*t190 + T(1.5)*t189;
+  const T t202 = c4*t196 - s3*t197;
+  const T t203 = t201 + t202;
+  const T t204 = T(1.5)*t187;
+  const T t205 = t198 + t204;
+  const T t206 = c3*t205 + s3*t203;
+  const T t207 = T(0.4)*t206 + t200;
+  const T t208 = -T(0.25)*t190;
+  const T t209 = -s3*t208;
+  const T t210 = T(1.35)*t209;
+  const T t211 = c4*t208;
+  const T t212 = -T(1.35)*t195 + T(3)*t211;
+  const T t213 = T(3)*t209;
+  const T t214 = c4*t213 + s3*t212;
+  const T t215 = T(0.25)*t214 + t210;
+  const T t216 = -T(0.1875)*t190;
+  const T t217 = c4*t212 - s3*t213;
+  const T t218 = t216 + t217;
+  const T t219 = c3*t214 + s3*t218;
+  const T t220 = T(0.4)*t219 + t215;
+  const T t221 = -T(1.35)*t195;
+  const T t222 = s3*t221;
+  const T t223 = T(0.25)*t222;
+  const T t224 = c4*t221;
+  const T t225 = c3*t222 + s3*t224;
+  const T t226 = T(0.4)*t225 + t223;
+  const T t227 = t141 - t147 + t156 - t162 + 
+      t168 - t175 + t177 - t181 + 
+      t184;
+  const T t228 = t162 - t168 + t175 - t177 + 
+      t181 - t184;
+  const T t229 = -t141 + t147 + t162 - t168 - 
+      t177 + t181;
+  const T t230 = t158 - t162 + t168 + t177 - 
+      t181;
+  const T t231 = t193 - t200 + t207 - t210 + 
+      t215 - t220 - t223 + t226;
+  const T t232 = t210 - t215 + t220 + t223 - 
+      t226;
+  const T t233 = -t193 + t200 + t210 - t215 + 
+      t223;
+  const T t234 = -t210 + t215 - t223;
+  dqdd_dq[0] = -t101*t229 - t227*t97;
+  dqdd_dq[1] = -t101*t230 - t228*t97;
+  dqdd_dq[2] = -t101*t227 - t102*t229;
+  dqdd_dq[3] = -t101*t228 - t102*t230;
+  dqdd_dqd[0] = -t101*t233 - t231*t97;
+  dqdd_dqd[1] = -t101*t234 - t232*t97;
+  dqdd_dqd[2] = -t101*t231 - t102*t233;
+  dqdd_dqd[3] = -t101*t232 - t102*t234;
+  dqdd_dtau[0] = t97;
+  dqdd_dtau[1] = t101;
+  dqdd_dtau[2] = t101;
+  dqdd_dtau[3] = t102;
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1181,6 +1792,30 @@ struct Model {
   template <class T>
   static void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
     ::dyngen_models::parallelogram::inverse_dynamics_with_wrenches(q, qd, qdd, wrenches, tau);
+  }
+  template <class T>
+  static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::parallelogram::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void inverse_mass_matrix(const T* q, T* Binv) {
+    ::dyngen_models::parallelogram::inverse_mass_matrix(q, Binv);
+  }
+  template <class T>
+  static void mass_matrix_factor(const T* q, T* L, T* D) {
+    ::dyngen_models::parallelogram::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+    ::dyngen_models::parallelogram::mass_matrix_solve(L, D, b, x);
+  }
+  template <class T>
+  static void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::parallelogram::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::parallelogram::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
   }
 };
 

@@ -530,6 +530,391 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
+/// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+template <class T>
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 99 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 84 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 80 (39 mul, 36 add, 1 div, 4 trig)
+  const T u0 = c2*c2;
+  const T u1 = s2*s2;
+  const T t0 = -T(25)*c2;
+  const T u3 = c2*t0;
+  const T t1 = -T(25)*s2;
+  const T u2 = s2*t1;
+  const T t2 = T(50)*c2 + t0;
+  const T t9 = T(2)*u2 + T(2)*u3 + T(22.5) + T(50)*u0 + 
+      T(50)*u1;
+  const T t10 = -T(25) + t2;
+  const T t13 = T(22.51) + t9;
+  const T t14 = t10 + t13;
+  const T t15 = T(105) + t10;
+  const T t16 = t14 + t15;
+  const T t17 = T(25)*c2;
+  const T t18 = -T(2.5) + c2*t17 - u2;
+  const T t19 = t17 + t18;
+  const T t20 = T(100) + t16;
+  const T t21 = T(1) + t19;
+  const T t22 = T(9.81)*s1;
+  const T t23 = T(9.81)*c1;
+  const T t24 = qd[0]*qd[0];
+  const T t25 = t22 - t24;
+  const T t27 = T(55)*t23;
+  const T t29 = -T(25)*t23;
+  const T t30 = c2*t25 + s2*t23;
+  const T t31 = c2*t23 - s2*t25;
+  const T t32 = qd[0] + qd[1];
+  const T t33 = t32*t32;
+  const T t34 = t30 - t33;
+  const T t35 = T(25)*t33 + T(50)*t34;
+  const T t36 = T(50)*t31;
+  const T t38 = -T(25)*t31;
+  const T t39 = t36 + t38;
+  const T t40 = c2*t35 - s2*t36;
+  const T t41 = c2*t36 + s2*t35;
+  const T t42 = c2*t41 - s2*t40 + t38;
+  const T t44 = t27 + t41;
+  const T t45 = t29 + t42;
+  const T t46 = t44 + t45;
+  const T t47 = -t46 + tau[0] - tau_f[0];
+  const T t48 = -t39 + tau[1] - tau_f[1];
+  const T t49 = T(0.00816326530612245)*t21;
+  const T t50 = t20 - t21*t49;
+  const T t51 = (T(1)/(t50));
+  const T t52 = t47 - t48*t49;
+  const T t53 = t51*t52;
+  const T t54 = T(0.00816326530612245)*t48 - t49*t53;
+  qdd[0] = t53;
+  qdd[1] = t54;
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 37 (17 mul, 17 add, 1 div, 2 trig)
+  const T u0 = c2*c2;
+  const T u1 = s2*s2;
+  const T t0 = -T(25)*c2;
+  const T u4 = c2*t0;
+  const T t1 = -T(25)*s2;
+  const T u2 = s2*t1;
+  const T t2 = T(50)*c2 + t0;
+  const T t9 = T(2)*u2 + T(2)*u4 + T(22.5) + T(50)*u0 + 
+      T(50)*u1;
+  const T t10 = -T(25) + t2;
+  const T t13 = T(22.51) + t9;
+  const T t14 = t10 + t13;
+  const T t15 = T(105) + t10;
+  const T t16 = t14 + t15;
+  const T t17 = T(25)*c2;
+  const T t18 = -T(2.5) + c2*t17 - u2;
+  const T t19 = t17 + t18;
+  const T t20 = T(100) + t16;
+  const T t21 = T(1) + t19;
+  const T t22 = T(0.00816326530612245)*t21;
+  const T t23 = t20 - t21*t22;
+  const T t24 = (T(1)/(t23));
+  const T u3 = t22*t24;
+  const T t25 = -u3;
+  Binv[0] = t24;
+  Binv[1] = -u3;
+  Binv[2] = Binv[1];
+  Binv[3] = T(0.00816326530612245) - t22*t25;
+}
+
+/// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
+/// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
+/// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 33 (15 mul, 16 add, 0 div, 2 trig)
+  const T u0 = c2*c2;
+  const T u1 = s2*s2;
+  const T t0 = -T(25)*c2;
+  const T u3 = c2*t0;
+  const T t1 = -T(25)*s2;
+  const T u2 = s2*t1;
+  const T t2 = T(50)*c2 + t0;
+  const T t9 = T(2)*u2 + T(2)*u3 + T(22.5) + T(50)*u0 + 
+      T(50)*u1;
+  const T t10 = -T(25) + t2;
+  const T t13 = T(22.51) + t9;
+  const T t14 = t10 + t13;
+  const T t15 = T(105) + t10;
+  const T t16 = t14 + t15;
+  const T t17 = T(25)*c2;
+  const T t18 = -T(2.5) + c2*t17 - u2;
+  const T t19 = t17 + t18;
+  const T t20 = T(100) + t16;
+  const T t21 = T(1) + t19;
+  const T t22 = T(0.00816326530612245)*t21;
+  const T t23 = t20 - t21*t22;
+  L[0] = T(1);
+  L[1] = T(0);
+  L[2] = t22;
+  L[3] = T(1);
+  D[0] = t23;
+  D[1] = T(122.5);
+}
+
+/// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
+template <class T>
+void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+  // Total ops: 6 (2 mul, 2 add, 2 div, 0 trig)
+  for (int i = 0; i < kDof; ++i) x[i] = b[i];
+  for (int k = kDof - 1; k >= 0; --k)  // L^T y = b
+    for (int i = k + 1; i < kDof; ++i) x[k] -= L[i * kDof + k] * x[i];
+  for (int i = 0; i < kDof; ++i) {  // L x = D^-1 y
+    x[i] /= D[i];
+    for (int j = 0; j < i; ++j) x[i] -= L[i * kDof + j] * x[j];
+  }
+}
+
+/// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
+/// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
+/// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 182 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 111 (62 mul, 45 add, 0 div, 4 trig)
+  const T t1 = T(9.81)*s1;
+  const T t2 = T(9.81)*c1;
+  const T t3 = qd[0]*qd[0];
+  const T t4 = t1 - t3;
+  const T u0 = c2*t4;
+  const T t5 = qdd[0] + t2;
+  const T u3 = s2*t5;
+  const T t11 = u0 + u3;
+  const T t12 = c2*t5 - s2*t4;
+  const T t13 = qd[0] + qd[1];
+  const T t14 = qdd[0] + qdd[1];
+  const T t15 = t13*t13;
+  const T t16 = t11 - t15;
+  const T t17 = t12 + t14;
+  const T t18 = T(25)*t15 + T(50)*t16;
+  const T u1 = c2*t18;
+  const T u4 = s2*t18;
+  const T t19 = -T(25)*t14 + T(50)*t17;
+  const T u2 = c2*t19;
+  const T u5 = s2*t19;
+  const T t24 = u1 - u5;
+  const T t25 = u2 + u4;
+  const T t32 = -T(9.81)*s1;
+  const T t33 = c2*t2 + s2*t32;
+  const T t34 = T(50)*t33;
+  const T t35 = c2*t32 - s2*t2;
+  const T t36 = T(50)*t35;
+  const T t37 = c2*t36 + s2*t34;
+  const T t38 = T(55)*t32;
+  const T t39 = t37 + t38;
+  const T t40 = -T(25)*t35;
+  const T t41 = c2*t34 - s2*t36;
+  const T t42 = c2*t37 - s2*t41 + t40;
+  const T t43 = -T(25)*t32;
+  const T t44 = t42 + t43;
+  const T t45 = t39 + t44;
+  const T t46 = t36 + t40;
+  const T t47 = T(50)*t12;
+  const T t48 = -u0 - u3;
+  const T t49 = T(50)*t48;
+  const T t50 = c2*t49 + s2*t47 + u1 - u5;
+  const T t51 = -T(25)*t48;
+  const T t52 = c2*t47 - s2*t49 - u2 - u4;
+  const T t53 = -c2*t24 + c2*t50 - s2*t25 - s2*t52 + 
+      t51;
+  const T t54 = t50 + t53;
+  const T t55 = t49 + t51;
+  const T t56 = T(2)*t13;
+  const T t57 = T(2)*qd[0];
+  const T t58 = -c2*t57;
+  const T t59 = -t56 + t58;
+  const T t60 = T(25)*t56 + T(50)*t59;
+  const T t61 = s2*t57;
+  const T t62 = T(50)*t61;
+  const T t63 = c2*t62 + s2*t60;
+  const T t64 = -T(25)*t61;
+  const T t65 = c2*t60 - s2*t62;
+  const T t66 = c2*t63 - s2*t65 + t64;
+  const T t67 = t63 + t66;
+  const T t68 = t62 + t64;
+  const T t69 = -T(25)*t56;
+  const T t70 = s2*t69;
+  const T t71 = c2*t69;
+  const T t72 = c2*t70 - s2*t71;
+  const T t73 = t70 + t72;
+  dtau_dq[0] = t45;
+  dtau_dq[1] = t54;
+  dtau_dq[2] = t46;
+  dtau_dq[3] = t55;
+  dtau_dqd[0] = t67;
+  dtau_dqd[1] = t73;
+  dtau_dqd[2] = t68;
+  dtau_dqd[3] = T(0);
+}
+
+/// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
+/// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
+/// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 278 ops)
+  T tau_f[2];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  // Total ops: 200 (109 mul, 86 add, 1 div, 4 trig)
+  const T u0 = c2*c2;
+  const T u2 = s2*s2;
+  const T t0 = -T(25)*c2;
+  const T u4 = c2*t0;
+  const T t1 = -T(25)*s2;
+  const T u3 = s2*t1;
+  const T t2 = T(50)*c2 + t0;
+  const T t9 = T(2)*u3 + T(2)*u4 + T(22.5) + T(50)*u0 + 
+      T(50)*u2;
+  const T t10 = -T(25) + t2;
+  const T t13 = T(22.51) + t9;
+  const T t14 = t10 + t13;
+  const T t15 = T(105) + t10;
+  const T t16 = t14 + t15;
+  const T t17 = T(25)*c2;
+  const T t18 = -T(2.5) + c2*t17 - u3;
+  const T t19 = t17 + t18;
+  const T t20 = T(100) + t16;
+  const T t21 = T(1) + t19;
+  const T t22 = T(9.81)*s1;
+  const T t23 = T(9.81)*c1;
+  const T u5 = c2*t23;
+  const T u8 = s2*t23;
+  const T t24 = qd[0]*qd[0];
+  const T t25 = t22 - t24;
+  const T u1 = c2*t25;
+  const T u9 = s2*t25;
+  const T t27 = T(55)*t23;
+  const T t29 = -T(25)*t23;
+  const T t30 = u1 + u8;
+  const T t31 = u5 - u9;
+  const T t32 = qd[0] + qd[1];
+  const T t33 = t32*t32;
+  const T t34 = t30 - t33;
+  const T t35 = T(25)*t33 + T(50)*t34;
+  const T t36 = T(50)*t31;
+  const T t38 = -T(25)*t31;
+  const T t39 = t36 + t38;
+  const T t40 = c2*t35 - s2*t36;
+  const T t41 = c2*t36 + s2*t35;
+  const T t42 = c2*t41 - s2*t40 + t38;
+  const T t44 = t27 + t41;
+  const T t45 = t29 + t42;
+  const T t46 = t44 + t45;
+  const T t47 = -t46 + tau[0] - tau_f[0];
+  const T t48 = -t39 + tau[1] - tau_f[1];
+  const T t49 = T(0.00816326530612245)*t21;
+  const T t50 = t20 - t21*t49;
+  const T t51 = (T(1)/(t50));
+  const T t52 = t47 - t48*t49;
+  const T t53 = t51*t52;
+  const T t54 = T(0.00816326530612245)*t48 - t49*t53;
+  const T t55 = -t49*t51;
+  const T t56 = T(0.00816326530612245) - t49*t55;
+  const T t58 = t23 + t53;
+  const T u10 = s2*t58;
+  const T t62 = u1 + u10;
+  const T t63 = c2*t58 - u9;
+  const T t64 = t53 + t54;
+  const T t65 = -t33 + t62;
+  const T t66 = t63 + t64;
+  const T t67 = T(25)*t33 + T(50)*t65;
+  const T u6 = c2*t67;
+  const T u11 = s2*t67;
+  const T t68 = -T(25)*t64 + T(50)*t66;
+  const T u7 = c2*t68;
+  const T u12 = s2*t68;
+  const T t72 = -u12 + u6;
+  const T t73 = u11 + u7;
+  const T t80 = -T(9.81)*s1;
+  const T t81 = s2*t80 + u5;
+  const T t82 = T(50)*t81;
+  const T t83 = c2*t80 - u8;
+  const T t84 = T(50)*t83;
+  const T t85 = c2*t84 + s2*t82;
+  const T t86 = T(55)*t80;
+  const T t87 = t85 + t86;
+  const T t88 = -T(25)*t83;
+  const T t89 = c2*t82 - s2*t84;
+  const T t90 = c2*t85 - s2*t89 + t88;
+  const T t91 = -T(25)*t80;
+  const T t92 = t90 + t91;
+  const T t93 = t87 + t92;
+  const T t94 = t84 + t88;
+  const T t95 = T(50)*t63;
+  const T t96 = -u1 - u10;
+  const T t97 = T(50)*t96;
+  const T t98 = c2*t97 + s2*t95 - u12 + u6;
+  const T t99 = -T(25)*t96;
+  const T t100 = c2*t95 - s2*t97 - u11 - u7;
+  const T t101 = -c2*t72 + c2*t98 - s2*t100 - s2*t73 + 
+      t99;
+  const T t102 = t101 + t98;
+  const T t103 = t97 + t99;
+  const T t104 = T(2)*t32;
+  const T t105 = T(2)*qd[0];
+  const T t106 = -c2*t105;
+  const T t107 = -t104 + t106;
+  const T t108 = T(25)*t104 + T(50)*t107;
+  const T t109 = s2*t105;
+  const T t110 = T(50)*t109;
+  const T t111 = c2*t110 + s2*t108;
+  const T t112 = -T(25)*t109;
+  const T t113 = c2*t108 - s2*t110;
+  const T t114 = c2*t111 - s2*t113 + t112;
+  const T t115 = t111 + t114;
+  const T t116 = t110 + t112;
+  const T t117 = -T(25)*t104;
+  const T t118 = s2*t117;
+  const T t119 = c2*t117;
+  const T t120 = c2*t118 - s2*t119;
+  const T t121 = t118 + t120;
+  dqdd_dq[0] = -t51*t93 - t55*t94;
+  dqdd_dq[1] = -t102*t51 - t103*t55;
+  dqdd_dq[2] = -t55*t93 - t56*t94;
+  dqdd_dq[3] = -t102*t55 - t103*t56;
+  dqdd_dqd[0] = -t115*t51 - t116*t55;
+  dqdd_dqd[1] = -t121*t51;
+  dqdd_dqd[2] = -t115*t55 - t116*t56;
+  dqdd_dqd[3] = -t121*t55;
+  dqdd_dtau[0] = t51;
+  dqdd_dtau[1] = t55;
+  dqdd_dtau[2] = t55;
+  dqdd_dtau[3] = t56;
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -605,6 +990,30 @@ struct Model {
   template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::planar2::potential_energy(q);
+  }
+  template <class T>
+  static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::planar2::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void inverse_mass_matrix(const T* q, T* Binv) {
+    ::dyngen_models::planar2::inverse_mass_matrix(q, Binv);
+  }
+  template <class T>
+  static void mass_matrix_factor(const T* q, T* L, T* D) {
+    ::dyngen_models::planar2::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+    ::dyngen_models::planar2::mass_matrix_solve(L, D, b, x);
+  }
+  template <class T>
+  static void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::planar2::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::planar2::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
   }
 };
 

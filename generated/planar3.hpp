@@ -990,6 +990,790 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
+/// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+template <class T>
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 234 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 195 ops)
+  T tau_f[3];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 186 (96 mul, 82 add, 2 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T u6 = t0*t0;
+  const T t1 = T(0.8)*s2;
+  const T u8 = t1*t1;
+  const T t2 = T(0.5)*c3;
+  const T u0 = c3*t2;
+  const T u10 = t2*t2;
+  const T t3 = T(0.5)*s3;
+  const T u1 = s3*t3;
+  const T u11 = t3*t3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T u2 = c2*t5;
+  const T u4 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u0 - T(2)*u1 + T(4)*u10 + 
+      T(4)*u11;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - u4;
+  const T u7 = t0*t18;
+  const T t19 = s2*t14 + u2;
+  const T u9 = t1*t19;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*u6 + T(12)*u8 + T(2)*u7 + T(2)*u9 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -s2*t38 - u2;
+  const T t41 = c2*t38 - u4;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + u0 + u1;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  const T t50 = T(9.81)*s1;
+  const T t51 = T(9.81)*c1;
+  const T t52 = qd[0]*qd[0];
+  const T t53 = t50 - t52;
+  const T t55 = T(10)*t51;
+  const T t57 = -T(5)*t51;
+  const T t58 = c2*t53 + s2*t51;
+  const T t59 = c2*t51 - s2*t53;
+  const T t60 = qd[0] + qd[1];
+  const T t61 = t60*t60;
+  const T t62 = -T(0.8)*t61 + t58;
+  const T t63 = T(3.2)*t61 + T(8)*t62;
+  const T t64 = T(8)*t59;
+  const T t66 = -T(3.2)*t59;
+  const T t67 = c3*t62 + s3*t59;
+  const T t68 = c3*t59 - s3*t62;
+  const T t69 = qd[2] + t60;
+  const T t70 = t69*t69;
+  const T t71 = -T(0.5)*t70 + t67;
+  const T t72 = T(4)*t71 + t70;
+  const T t73 = T(4)*t68;
+  const T t75 = T(0.5)*t73 - t68;
+  const T t76 = c3*t72 - s3*t73;
+  const T t77 = c3*t73 + s3*t72;
+  const T t78 = t2*t77 - t3*t76 - t68;
+  const T t79 = t63 + t76;
+  const T t80 = t64 + t77;
+  const T t81 = t66 + t78;
+  const T t82 = T(0.8)*t80 + t81;
+  const T t83 = c2*t79 - s2*t80;
+  const T t84 = c2*t80 + s2*t79;
+  const T t85 = t0*t84 - t1*t83 + t81;
+  const T t87 = t55 + t84;
+  const T t88 = t57 + t85;
+  const T t89 = t87 + t88;
+  const T t90 = -t89 + tau[0] - tau_f[0];
+  const T t91 = -t82 + tau[1] - tau_f[1];
+  const T t92 = -t75 + tau[2] - tau_f[2];
+  const T t93 = T(2.977667493796526)*t45;
+  const T t94 = t39 - t45*t93;
+  const T t95 = t43 - t49*t93;
+  const T t96 = T(2.977667493796526)*t49;
+  const T t97 = t36 - t49*t96;
+  const T t98 = (T(1)/(t94));
+  const T t99 = t95*t98;
+  const T t100 = -t95*t99 + t97;
+  const T t101 = (T(1)/(t100));
+  const T t102 = t91 - t92*t93;
+  const T t103 = -t102*t99 + t90 - t92*t96;
+  const T t104 = t101*t103;
+  const T t105 = t102*t98 - t104*t99;
+  const T t106 = T(2.977667493796526)*t92 - t104*t96 - t105*t93;
+  qdd[0] = t104;
+  qdd[1] = t105;
+  qdd[2] = t106;
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 106 (55 mul, 45 add, 2 div, 4 trig)
+  const T t0 = T(0.8)*c2;
+  const T u9 = t0*t0;
+  const T t1 = T(0.8)*s2;
+  const T u11 = t1*t1;
+  const T t2 = T(0.5)*c3;
+  const T u0 = c3*t2;
+  const T u13 = t2*t2;
+  const T t3 = T(0.5)*s3;
+  const T u1 = s3*t3;
+  const T u14 = t3*t3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T u5 = c2*t5;
+  const T u7 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u0 - T(2)*u1 + T(4)*u13 + 
+      T(4)*u14;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - u7;
+  const T u10 = t0*t18;
+  const T t19 = s2*t14 + u5;
+  const T u12 = t1*t19;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*u11 + T(12)*u9 + T(2)*u10 + T(2)*u12 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -s2*t38 - u5;
+  const T t41 = c2*t38 - u7;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + u0 + u1;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  const T t50 = T(2.977667493796526)*t45;
+  const T t51 = t39 - t45*t50;
+  const T t52 = t43 - t49*t50;
+  const T t53 = T(2.977667493796526)*t49;
+  const T t54 = t36 - t49*t53;
+  const T t55 = (T(1)/(t51));
+  const T u2 = t50*t55;
+  const T t56 = t52*t55;
+  const T t57 = -t52*t56 + t54;
+  const T t58 = (T(1)/(t57));
+  const T u3 = t56*t58;
+  const T t59 = t50*t56 - t53;
+  const T u4 = t58*t59;
+  const T t60 = -u3;
+  const T u15 = t59*t60;
+  const T t61 = u4;
+  const T t62 = -u2;
+  Binv[0] = t58;
+  Binv[1] = -u3;
+  Binv[2] = u4;
+  Binv[3] = Binv[1];
+  Binv[4] = t55 - t56*t60;
+  Binv[5] = u15 - u2;
+  Binv[6] = Binv[2];
+  Binv[7] = Binv[5];
+  Binv[8] = T(2.977667493796526) - t50*t62 + t59*t61;
+}
+
+/// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
+/// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
+/// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  using std::cos;
+  using std::sin;
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 92 (47 mul, 40 add, 1 div, 4 trig)
+  const T t0 = T(0.8)*c2;
+  const T u6 = t0*t0;
+  const T t1 = T(0.8)*s2;
+  const T u8 = t1*t1;
+  const T t2 = T(0.5)*c3;
+  const T u0 = c3*t2;
+  const T u10 = t2*t2;
+  const T t3 = T(0.5)*s3;
+  const T u1 = s3*t3;
+  const T u11 = t3*t3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T u2 = c2*t5;
+  const T u4 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u0 - T(2)*u1 + T(4)*u10 + 
+      T(4)*u11;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - u4;
+  const T u7 = t0*t18;
+  const T t19 = s2*t14 + u2;
+  const T u9 = t1*t19;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*u6 + T(12)*u8 + T(2)*u7 + T(2)*u9 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -s2*t38 - u2;
+  const T t41 = c2*t38 - u4;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + u0 + u1;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  const T t50 = T(2.977667493796526)*t45;
+  const T t51 = t39 - t45*t50;
+  const T t52 = t43 - t49*t50;
+  const T t53 = T(2.977667493796526)*t49;
+  const T t54 = t36 - t49*t53;
+  const T t55 = (T(1)/(t51));
+  const T t56 = t52*t55;
+  const T t57 = -t52*t56 + t54;
+  L[0] = T(1);
+  L[1] = T(0);
+  L[2] = T(0);
+  L[3] = t56;
+  L[4] = T(1);
+  L[5] = T(0);
+  L[6] = t53;
+  L[7] = t50;
+  L[8] = T(1);
+  D[0] = t57;
+  D[1] = t51;
+  D[2] = T(0.3358333333333333);
+}
+
+/// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
+template <class T>
+void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+  // Total ops: 15 (6 mul, 6 add, 3 div, 0 trig)
+  for (int i = 0; i < kDof; ++i) x[i] = b[i];
+  for (int k = kDof - 1; k >= 0; --k)  // L^T y = b
+    for (int i = k + 1; i < kDof; ++i) x[k] -= L[i * kDof + k] * x[i];
+  for (int i = 0; i < kDof; ++i) {  // L x = D^-1 y
+    x[i] /= D[i];
+    for (int j = 0; j < i; ++j) x[i] -= L[i * kDof + j] * x[j];
+  }
+}
+
+/// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
+/// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
+/// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 575 ops)
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 312 (176 mul, 130 add, 0 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T t1 = T(0.8)*s2;
+  const T t2 = T(0.5)*c3;
+  const T t3 = T(0.5)*s3;
+  const T t4 = T(9.81)*s1;
+  const T t5 = T(9.81)*c1;
+  const T t6 = qd[0]*qd[0];
+  const T t7 = t4 - t6;
+  const T u0 = c2*t7;
+  const T t8 = qdd[0] + t5;
+  const T u6 = s2*t8;
+  const T t13 = u0 + u6;
+  const T t14 = c2*t8 - s2*t7;
+  const T t15 = qd[0] + qd[1];
+  const T t16 = qdd[0] + qdd[1];
+  const T t17 = t15*t15;
+  const T t18 = -T(0.8)*t17 + t13;
+  const T u3 = c3*t18;
+  const T t19 = T(0.8)*t16 + t14;
+  const T u9 = s3*t19;
+  const T t20 = T(3.2)*t17 + T(8)*t18;
+  const T t21 = -T(3.2)*t16 + T(8)*t19;
+  const T t24 = u3 + u9;
+  const T t25 = c3*t19 - s3*t18;
+  const T t26 = qd[2] + t15;
+  const T t27 = qdd[2] + t16;
+  const T t28 = t26*t26;
+  const T t29 = -T(0.5)*t28 + t24;
+  const T t30 = T(0.5)*t27 + t25;
+  const T t31 = T(4)*t29 + t28;
+  const T u4 = c3*t31;
+  const T u10 = s3*t31;
+  const T t32 = T(4)*t30 - t27;
+  const T u5 = c3*t32;
+  const T u11 = s3*t32;
+  const T t36 = -u11 + u4;
+  const T t37 = u10 + u5;
+  const T t39 = t20 + t36;
+  const T u1 = c2*t39;
+  const T u7 = s2*t39;
+  const T t40 = t21 + t37;
+  const T u2 = c2*t40;
+  const T u8 = s2*t40;
+  const T t43 = u1 - u8;
+  const T t44 = u2 + u7;
+  const T t50 = -T(9.81)*s1;
+  const T t51 = T(10)*t50;
+  const T t52 = c2*t5 + s2*t50;
+  const T t53 = T(8)*t52;
+  const T t54 = c2*t50 - s2*t5;
+  const T t55 = c3*t52 + s3*t54;
+  const T t56 = T(4)*t55;
+  const T t57 = c3*t54 - s3*t52;
+  const T t58 = T(4)*t57;
+  const T t59 = c3*t56 - s3*t58;
+  const T t60 = t53 + t59;
+  const T t61 = T(8)*t54;
+  const T t62 = c3*t58 + s3*t56;
+  const T t63 = t61 + t62;
+  const T t64 = c2*t63 + s2*t60;
+  const T t65 = t51 + t64;
+  const T t66 = -T(5)*t50;
+  const T t67 = -T(3.2)*t54;
+  const T t68 = t2*t62 - t3*t59 - t57;
+  const T t69 = t67 + t68;
+  const T t70 = c2*t60 - s2*t63;
+  const T t71 = t0*t64 - t1*t70 + t69;
+  const T t72 = t66 + t71;
+  const T t73 = t65 + t72;
+  const T t74 = T(0.8)*t63 + t69;
+  const T t75 = T(0.5)*t58 - t57;
+  const T t76 = T(8)*t14;
+  const T t77 = -u0 - u6;
+  const T t78 = c3*t14 + s3*t77;
+  const T t79 = T(4)*t78;
+  const T t80 = c3*t77 - s3*t14;
+  const T t81 = T(4)*t80;
+  const T t82 = c3*t79 - s3*t81;
+  const T t83 = t76 + t82;
+  const T t84 = T(8)*t77;
+  const T t85 = c3*t81 + s3*t79;
+  const T t86 = t84 + t85;
+  const T t87 = c2*t86 + s2*t83 + u1 - u8;
+  const T t88 = -T(0.8)*s2;
+  const T t89 = -T(3.2)*t77;
+  const T t90 = t2*t85 - t3*t82 - t80;
+  const T t91 = t89 + t90;
+  const T t92 = c2*t83 - s2*t86 - u2 - u7;
+  const T t93 = -t0*t43 + t0*t87 - t1*t92 + t44*t88 + 
+      t91;
+  const T t94 = t87 + t93;
+  const T t95 = T(0.8)*t86 + t91;
+  const T t96 = T(0.5)*t81 - t80;
+  const T t97 = T(4)*t25;
+  const T t98 = -u3 - u9;
+  const T t99 = T(4)*t98;
+  const T t100 = c3*t97 - s3*t99 - u10 - u5;
+  const T t101 = c3*t99 + s3*t97 - u11 + u4;
+  const T t102 = c2*t101 + s2*t100;
+  const T t103 = -T(0.5)*s3;
+  const T t104 = -t100*t3 + t101*t2 + t103*t37 - t2*t36 - 
+      t98;
+  const T t105 = c2*t100 - s2*t101;
+  const T t106 = t0*t102 - t1*t105 + t104;
+  const T t107 = t102 + t106;
+  const T t108 = T(0.8)*t101 + t104;
+  const T t109 = T(0.5)*t99 - t98;
+  const T t110 = T(2)*t15;
+  const T t111 = T(2)*qd[0];
+  const T t112 = -c2*t111;
+  const T t113 = -T(0.8)*t110 + t112;
+  const T t114 = T(3.2)*t110 + T(8)*t113;
+  const T t115 = T(2)*t26;
+  const T t116 = s2*t111;
+  const T t117 = c3*t113 + s3*t116;
+  const T t118 = -T(0.5)*t115 + t117;
+  const T t119 = T(4)*t118 + t115;
+  const T t120 = c3*t116 - s3*t113;
+  const T t121 = T(4)*t120;
+  const T t122 = c3*t119 - s3*t121;
+  const T t123 = t114 + t122;
+  const T t124 = T(8)*t116;
+  const T t125 = c3*t121 + s3*t119;
+  const T t126 = t124 + t125;
+  const T t127 = c2*t126 + s2*t123;
+  const T t128 = -T(3.2)*t116;
+  const T t129 = -t120 - t122*t3 + t125*t2;
+  const T t130 = t128 + t129;
+  const T t131 = c2*t123 - s2*t126;
+  const T t132 = t0*t127 - t1*t131 + t130;
+  const T t133 = t127 + t132;
+  const T t134 = T(0.8)*t126 + t130;
+  const T t135 = T(0.5)*t121 - t120;
+  const T t136 = -T(0.8)*t110;
+  const T t137 = T(3.2)*t110 + T(8)*t136;
+  const T t138 = c3*t136;
+  const T t139 = -T(0.5)*t115 + t138;
+  const T t140 = T(4)*t139 + t115;
+  const T t141 = -s3*t136;
+  const T t142 = T(4)*t141;
+  const T t143 = c3*t140 - s3*t142;
+  const T t144 = t137 + t143;
+  const T t145 = c3*t142 + s3*t140;
+  const T t146 = c2*t145 + s2*t144;
+  const T t147 = -t141 - t143*t3 + t145*t2;
+  const T t148 = c2*t144 - s2*t145;
+  const T t149 = t0*t146 - t1*t148 + t147;
+  const T t150 = t146 + t149;
+  const T t151 = T(0.8)*t145 + t147;
+  const T t152 = T(0.5)*t142 - t141;
+  const T t153 = -T(0.5)*t115;
+  const T t154 = T(4)*t153 + t115;
+  const T t155 = c3*t154;
+  const T t156 = s3*t154;
+  const T t157 = c2*t156 + s2*t155;
+  const T t158 = -t155*t3 + t156*t2;
+  const T t159 = c2*t155 - s2*t156;
+  const T t160 = t0*t157 - t1*t159 + t158;
+  const T t161 = t157 + t160;
+  const T t162 = T(0.8)*t156 + t158;
+  dtau_dq[0] = t73;
+  dtau_dq[1] = t94;
+  dtau_dq[2] = t107;
+  dtau_dq[3] = t74;
+  dtau_dq[4] = t95;
+  dtau_dq[5] = t108;
+  dtau_dq[6] = t75;
+  dtau_dq[7] = t96;
+  dtau_dq[8] = t109;
+  dtau_dqd[0] = T(0.5) + t133;
+  dtau_dqd[1] = t150;
+  dtau_dqd[2] = t161;
+  dtau_dqd[3] = t134;
+  dtau_dqd[4] = T(0.5) + t151;
+  dtau_dqd[5] = t162;
+  dtau_dqd[6] = t135;
+  dtau_dqd[7] = t152;
+  dtau_dqd[8] = T(0.5);
+}
+
+/// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
+/// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
+/// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 843 ops)
+  T tau_f[3];
+  friction(qd, tau_f);
+  using std::cos;
+  using std::sin;
+  const T s1 = sin(q[0]);
+  const T c1 = cos(q[0]);
+  const T s2 = sin(q[1]);
+  const T c2 = cos(q[1]);
+  const T s3 = sin(q[2]);
+  const T c3 = cos(q[2]);
+  // Total ops: 579 (321 mul, 250 add, 2 div, 6 trig)
+  const T t0 = T(0.8)*c2;
+  const T u21 = t0*t0;
+  const T t1 = T(0.8)*s2;
+  const T u23 = t1*t1;
+  const T t2 = T(0.5)*c3;
+  const T u1 = c3*t2;
+  const T u25 = t2*t2;
+  const T t3 = T(0.5)*s3;
+  const T u2 = s3*t3;
+  const T u26 = t3*t3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T u3 = c2*t5;
+  const T u11 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u1 - T(2)*u2 + T(4)*u25 + 
+      T(4)*u26;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - u11;
+  const T u22 = t0*t18;
+  const T t19 = s2*t14 + u3;
+  const T u24 = t1*t19;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*u21 + T(12)*u23 + T(2)*u22 + T(2)*u24 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -s2*t38 - u3;
+  const T t41 = c2*t38 - u11;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + u1 + u2;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  const T t50 = T(9.81)*s1;
+  const T t51 = T(9.81)*c1;
+  const T u5 = c2*t51;
+  const T u13 = s2*t51;
+  const T t52 = qd[0]*qd[0];
+  const T t53 = t50 - t52;
+  const T u0 = c2*t53;
+  const T u14 = s2*t53;
+  const T t55 = T(10)*t51;
+  const T t57 = -T(5)*t51;
+  const T t58 = u0 + u13;
+  const T t59 = -u14 + u5;
+  const T t60 = qd[0] + qd[1];
+  const T t61 = t60*t60;
+  const T t62 = -T(0.8)*t61 + t58;
+  const T t63 = T(3.2)*t61 + T(8)*t62;
+  const T t64 = T(8)*t59;
+  const T t66 = -T(3.2)*t59;
+  const T t67 = c3*t62 + s3*t59;
+  const T t68 = c3*t59 - s3*t62;
+  const T t69 = qd[2] + t60;
+  const T t70 = t69*t69;
+  const T t71 = -T(0.5)*t70 + t67;
+  const T t72 = T(4)*t71 + t70;
+  const T t73 = T(4)*t68;
+  const T t75 = T(0.5)*t73 - t68;
+  const T t76 = c3*t72 - s3*t73;
+  const T t77 = c3*t73 + s3*t72;
+  const T t78 = t2*t77 - t3*t76 - t68;
+  const T t79 = t63 + t76;
+  const T t80 = t64 + t77;
+  const T t81 = t66 + t78;
+  const T t82 = T(0.8)*t80 + t81;
+  const T t83 = c2*t79 - s2*t80;
+  const T t84 = c2*t80 + s2*t79;
+  const T t85 = t0*t84 - t1*t83 + t81;
+  const T t87 = t55 + t84;
+  const T t88 = t57 + t85;
+  const T t89 = t87 + t88;
+  const T t90 = -t89 + tau[0] - tau_f[0];
+  const T t91 = -t82 + tau[1] - tau_f[1];
+  const T t92 = -t75 + tau[2] - tau_f[2];
+  const T t93 = T(2.977667493796526)*t45;
+  const T t94 = t39 - t45*t93;
+  const T t95 = t43 - t49*t93;
+  const T t96 = T(2.977667493796526)*t49;
+  const T t97 = t36 - t49*t96;
+  const T t98 = (T(1)/(t94));
+  const T u27 = t93*t98;
+  const T t99 = t95*t98;
+  const T t100 = -t95*t99 + t97;
+  const T t101 = (T(1)/(t100));
+  const T t102 = t91 - t92*t93;
+  const T t103 = -t102*t99 + t90 - t92*t96;
+  const T t104 = t101*t103;
+  const T t105 = t102*t98 - t104*t99;
+  const T t106 = T(2.977667493796526)*t92 - t104*t96 - t105*t93;
+  const T t107 = t93*t99 - t96;
+  const T t108 = -t101*t99;
+  const T t109 = t101*t107;
+  const T t110 = -u27;
+  const T t111 = -t108*t99 + t98;
+  const T t112 = t107*t108 - u27;
+  const T t113 = T(2.977667493796526) + t107*t109 - t110*t93;
+  const T t114 = t104 + t51;
+  const T u15 = s2*t114;
+  const T t117 = u0 + u15;
+  const T t118 = c2*t114 - u14;
+  const T t119 = t104 + t105;
+  const T t120 = -T(0.8)*t61 + t117;
+  const T u8 = c3*t120;
+  const T t121 = T(0.8)*t119 + t118;
+  const T u18 = s3*t121;
+  const T t122 = T(3.2)*t61 + T(8)*t120;
+  const T t123 = -T(3.2)*t119 + T(8)*t121;
+  const T t125 = u18 + u8;
+  const T t126 = c3*t121 - s3*t120;
+  const T t127 = t106 + t119;
+  const T t128 = -T(0.5)*t70 + t125;
+  const T t129 = T(0.5)*t127 + t126;
+  const T t130 = T(4)*t128 + t70;
+  const T u9 = c3*t130;
+  const T u19 = s3*t130;
+  const T t131 = T(4)*t129 - t127;
+  const T u10 = c3*t131;
+  const T u20 = s3*t131;
+  const T t134 = -u20 + u9;
+  const T t135 = u10 + u19;
+  const T t137 = t122 + t134;
+  const T u6 = c2*t137;
+  const T u16 = s2*t137;
+  const T t138 = t123 + t135;
+  const T u7 = c2*t138;
+  const T u17 = s2*t138;
+  const T t141 = -u17 + u6;
+  const T t142 = u16 + u7;
+  const T t148 = -T(9.81)*s1;
+  const T t149 = T(10)*t148;
+  const T t150 = s2*t148 + u5;
+  const T t151 = T(8)*t150;
+  const T t152 = c2*t148 - u13;
+  const T t153 = c3*t150 + s3*t152;
+  const T t154 = T(4)*t153;
+  const T t155 = c3*t152 - s3*t150;
+  const T t156 = T(4)*t155;
+  const T t157 = c3*t154 - s3*t156;
+  const T t158 = t151 + t157;
+  const T t159 = T(8)*t152;
+  const T t160 = c3*t156 + s3*t154;
+  const T t161 = t159 + t160;
+  const T t162 = c2*t161 + s2*t158;
+  const T t163 = t149 + t162;
+  const T t164 = -T(5)*t148;
+  const T t165 = -T(3.2)*t152;
+  const T t166 = -t155 - t157*t3 + t160*t2;
+  const T t167 = t165 + t166;
+  const T t168 = c2*t158 - s2*t161;
+  const T t169 = t0*t162 - t1*t168 + t167;
+  const T t170 = t164 + t169;
+  const T t171 = t163 + t170;
+  const T t172 = T(0.8)*t161 + t167;
+  const T t173 = T(0.5)*t156 - t155;
+  const T t174 = T(8)*t118;
+  const T t175 = -u0 - u15;
+  const T t176 = c3*t118 + s3*t175;
+  const T t177 = T(4)*t176;
+  const T t178 = c3*t175 - s3*t118;
+  const T t179 = T(4)*t178;
+  const T t180 = c3*t177 - s3*t179;
+  const T t181 = t174 + t180;
+  const T t182 = T(8)*t175;
+  const T t183 = c3*t179 + s3*t177;
+  const T t184 = t182 + t183;
+  const T t185 = c2*t184 + s2*t181 - u17 + u6;
+  const T t186 = -T(0.8)*s2;
+  const T t187 = -T(3.2)*t175;
+  const T t188 = -t178 - t180*t3 + t183*t2;
+  const T t189 = t187 + t188;
+  const T t190 = c2*t181 - s2*t184 - u16 - u7;
+  const T t191 = -t0*t141 + t0*t185 - t1*t190 + t142*t186 + 
+      t189;
+  const T t192 = t185 + t191;
+  const T t193 = T(0.8)*t184 + t189;
+  const T t194 = T(0.5)*t179 - t178;
+  const T t195 = T(4)*t126;
+  const T t196 = -u18 - u8;
+  const T t197 = T(4)*t196;
+  const T t198 = c3*t195 - s3*t197 - u10 - u19;
+  const T t199 = c3*t197 + s3*t195 - u20 + u9;
+  const T t200 = c2*t199 + s2*t198;
+  const T t201 = -T(0.5)*s3;
+  const T t202 = -t134*t2 + t135*t201 - t196 - t198*t3 + 
+      t199*t2;
+  const T t203 = c2*t198 - s2*t199;
+  const T t204 = t0*t200 - t1*t203 + t202;
+  const T t205 = t200 + t204;
+  const T t206 = T(0.8)*t199 + t202;
+  const T t207 = T(0.5)*t197 - t196;
+  const T t208 = T(2)*t60;
+  const T t209 = T(2)*qd[0];
+  const T t210 = -c2*t209;
+  const T t211 = -T(0.8)*t208 + t210;
+  const T t212 = T(3.2)*t208 + T(8)*t211;
+  const T t213 = T(2)*t69;
+  const T t214 = s2*t209;
+  const T t215 = c3*t211 + s3*t214;
+  const T t216 = -T(0.5)*t213 + t215;
+  const T t217 = T(4)*t216 + t213;
+  const T t218 = c3*t214 - s3*t211;
+  const T t219 = T(4)*t218;
+  const T t220 = c3*t217 - s3*t219;
+  const T t221 = t212 + t220;
+  const T t222 = T(8)*t214;
+  const T t223 = c3*t219 + s3*t217;
+  const T t224 = t222 + t223;
+  const T t225 = c2*t224 + s2*t221;
+  const T t226 = -T(3.2)*t214;
+  const T t227 = t2*t223 - t218 - t220*t3;
+  const T t228 = t226 + t227;
+  const T t229 = c2*t221 - s2*t224;
+  const T t230 = t0*t225 - t1*t229 + t228;
+  const T t231 = t225 + t230;
+  const T t232 = T(0.8)*t224 + t228;
+  const T t233 = T(0.5)*t219 - t218;
+  const T t234 = -T(0.8)*t208;
+  const T t235 = T(3.2)*t208 + T(8)*t234;
+  const T t236 = c3*t234;
+  const T t237 = -T(0.5)*t213 + t236;
+  const T t238 = T(4)*t237 + t213;
+  const T t239 = -s3*t234;
+  const T t240 = T(4)*t239;
+  const T t241 = c3*t238 - s3*t240;
+  const T t242 = t235 + t241;
+  const T t243 = c3*t240 + s3*t238;
+  const T t244 = c2*t243 + s2*t242;
+  const T t245 = t2*t243 - t239 - t241*t3;
+  const T t246 = c2*t242 - s2*t243;
+  const T t247 = t0*t244 - t1*t246 + t245;
+  const T t248 = t244 + t247;
+  const T t249 = T(0.8)*t243 + t245;
+  const T t250 = T(0.5)*t240 - t239;
+  const T t251 = -T(0.5)*t213;
+  const T t252 = T(4)*t251 + t213;
+  const T t253 = c3*t252;
+  const T t254 = s3*t252;
+  const T t255 = c2*t254 + s2*t253;
+  const T t256 = t2*t254 - t253*t3;
+  const T t257 = c2*t253 - s2*t254;
+  const T t258 = t0*t255 - t1*t257 + t256;
+  const T t259 = t255 + t258;
+  const T t260 = T(0.8)*t254 + t256;
+  const T t261 = T(0.5) + t231;
+  const T t262 = T(0.5) + t249;
+  dqdd_dq[0] = -t101*t171 - t108*t172 - t109*t173;
+  dqdd_dq[1] = -t101*t192 - t108*t193 - t109*t194;
+  dqdd_dq[2] = -t101*t205 - t108*t206 - t109*t207;
+  dqdd_dq[3] = -t108*t171 - t111*t172 - t112*t173;
+  dqdd_dq[4] = -t108*t192 - t111*t193 - t112*t194;
+  dqdd_dq[5] = -t108*t205 - t111*t206 - t112*t207;
+  dqdd_dq[6] = -t109*t171 - t112*t172 - t113*t173;
+  dqdd_dq[7] = -t109*t192 - t112*t193 - t113*t194;
+  dqdd_dq[8] = -t109*t205 - t112*t206 - t113*t207;
+  dqdd_dqd[0] = -t101*t261 - t108*t232 - t109*t233;
+  dqdd_dqd[1] = -t101*t248 - t108*t262 - t109*t250;
+  dqdd_dqd[2] = -T(0.5)*t109 - t101*t259 - t108*t260;
+  dqdd_dqd[3] = -t108*t261 - t111*t232 - t112*t233;
+  dqdd_dqd[4] = -t108*t248 - t111*t262 - t112*t250;
+  dqdd_dqd[5] = -T(0.5)*t112 - t108*t259 - t111*t260;
+  dqdd_dqd[6] = -t109*t261 - t112*t232 - t113*t233;
+  dqdd_dqd[7] = -t109*t248 - t112*t262 - t113*t250;
+  dqdd_dqd[8] = -T(0.5)*t113 - t109*t259 - t112*t260;
+  dqdd_dtau[0] = t101;
+  dqdd_dtau[1] = t108;
+  dqdd_dtau[2] = t109;
+  dqdd_dtau[3] = t108;
+  dqdd_dtau[4] = t111;
+  dqdd_dtau[5] = t112;
+  dqdd_dtau[6] = t109;
+  dqdd_dtau[7] = t112;
+  dqdd_dtau[8] = t113;
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1065,6 +1849,30 @@ struct Model {
   template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::planar3::potential_energy(q);
+  }
+  template <class T>
+  static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::planar3::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void inverse_mass_matrix(const T* q, T* Binv) {
+    ::dyngen_models::planar3::inverse_mass_matrix(q, Binv);
+  }
+  template <class T>
+  static void mass_matrix_factor(const T* q, T* L, T* D) {
+    ::dyngen_models::planar3::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
+    ::dyngen_models::planar3::mass_matrix_solve(L, D, b, x);
+  }
+  template <class T>
+  static void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::planar3::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::planar3::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
   }
 };
 

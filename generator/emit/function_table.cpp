@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "emit/function_spec_builders.hpp"
 #include "model/exact_number.hpp"
 #include "symbolic/common_products.hpp"
 
@@ -16,6 +17,8 @@ using symbolic::NewtonEulerForm;
 using symbolic::StraightLineProgram;
 
 namespace {
+
+using namespace entries;  // NOLINT(build/namespaces): the table's own vocabulary
 
 /// The size budget of an expanded closed-form candidate, in terms per operation of the recursive
 /// formulation it competes with (JointSpaceDynamics::derive_inertia); the Panda's expanded B
@@ -33,22 +36,6 @@ constexpr int kExpandedInertiaMaxJoints = 12;
 /// reduced, so their cost is the tree's (a 6-joint tree with 3 coordinates is a 6-joint
 /// derivation).
 bool expanded_coriolis(const Derivation& d) { return d.robot().dof() <= 4; }
-
-Argument in(const std::string& name, Shape shape) { return {name, Direction::kIn, shape}; }
-Argument out(const std::string& name, Shape shape, bool symmetric = false) {
-  return {name, Direction::kOut, shape, symmetric};
-}
-const Shape kJointVector{Extent::kDof};
-const Shape kJointMatrix{Extent::kDof, Extent::kDof};
-
-/// A program whose outputs are `outputs` (a closed form: no intermediates).
-StraightLineProgram closed_form(std::vector<ex> outputs) {
-  StraightLineProgram program;
-  program.set_outputs(std::move(outputs));
-  return program;
-}
-
-Formulations single(const StraightLineProgram& program) { return {{{"", program}}, false, ""}; }
 
 std::vector<ex> joint_rates(const Derivation& d) {
   std::vector<ex> qd;
@@ -329,49 +316,6 @@ Formulations potential_energy(EmitContext& c) {
   return single(closed_form({c.derivation.closed_forms().potential_energy()}));
 }
 
-/// An entry with the defaults of a function of the dynamics (reads the dynamic parameters,
-/// needs mass properties, computed from `formulations`); the table changes what differs.
-FunctionSpec function(std::string name, std::string doc, Signature signature,
-                      std::vector<std::string> program_inputs,
-                      std::function<Formulations(EmitContext&)> formulations) {
-  FunctionSpec f;
-  f.name = std::move(name);
-  f.doc = std::move(doc);
-  f.signature = std::move(signature);
-  f.program_inputs = std::move(program_inputs);
-  f.formulations = std::move(formulations);
-  return f;
-}
-
-/// A function of the kinematics: no mass properties, and `params` only for symbolic lengths.
-FunctionSpec kinematic(FunctionSpec f) {
-  f.parameters = ParameterUse::kLengths;
-  f.needs_mass_properties = false;
-  return f;
-}
-
-/// One that adds friction(qd) to its result.
-FunctionSpec with_friction(FunctionSpec f) {
-  f.adds_friction = true;
-  return f;
-}
-
-/// A program-less function whose body `custom_body` prints.
-FunctionSpec custom(FunctionSpec f, std::function<std::string(EmitContext&, OpCount&)> body) {
-  f.custom_body = std::move(body);
-  return f;
-}
-
-template <const StraightLineProgram& (Derivation::*Program)()>
-Formulations derived(EmitContext& c) {
-  return single((c.derivation.*Program)());
-}
-
-/// q, qd and qdd: the joint-vector inputs of most functions.
-struct JointInputs {
-  Argument q = in("q", kJointVector), qd = in("qd", kJointVector), qdd = in("qdd", kJointVector);
-};
-
 /// The kinematic functions of the tool (Sec. 3.1.3, 3.1.4).
 void add_kinematics(std::vector<FunctionSpec>& t) {
   const JointInputs inputs;
@@ -579,6 +523,7 @@ std::vector<FunctionSpec> make_table() {
   add_energies(t);
   add_frame_functions(t);
   add_loop_functions(t);
+  add_controller_functions(t);
   return t;
 }
 

@@ -22,6 +22,7 @@ enum class ParameterUse {
   kLengths,   ///< only the lengths the robot file marks as symbols (kinematics, regressors)
   kDynamic,   ///< the dynamic parameters: `params` whenever they are symbols
   kArgument,  ///< the standard parameter vector is its own argument, in every mode
+  kNone,      ///< none (mass_matrix_solve works on another function's results)
 };
 
 /// One way of computing a function, as a program whose outputs fill its output arrays in turn.
@@ -60,6 +61,9 @@ struct FunctionSpec {
   bool on_request_only = false;
   /// Adds friction(qd) to its last output (the friction entry must come before it).
   bool adds_friction = false;
+  /// Calls friction(qd) first, into a local tau_f that its program reads as the symbols
+  /// tau_f[i] (forward dynamics subtracts it from tau).
+  bool reads_friction = false;
   /// The inputs its program reads; one the chosen program does not read gets a (void) cast.
   std::vector<std::string> program_inputs;
   /// Its formulations; or, for a function that is not a program (friction, base_parameters),

@@ -275,7 +275,8 @@ std::vector<const FunctionSpec*> wanted_functions(const EmitOptions& options, bo
   };
   bool friction_called = false;
   for (const FunctionSpec& spec : function_table())
-    friction_called = friction_called || (spec.adds_friction && requested(spec));
+    friction_called =
+        friction_called || ((spec.adds_friction || spec.reads_friction) && requested(spec));
   std::vector<const FunctionSpec*> wanted;
   for (const FunctionSpec& spec : function_table())
     if (requested(spec) || (spec.name == kFrictionFunction && friction_called))
@@ -311,6 +312,7 @@ bool takes_parameters(const FunctionSpec& spec, const symbolic::DynamicParameter
     case ParameterUse::kLengths:
       return parameters.is_symbolic() && parameters.has_lengths();
     case ParameterUse::kArgument:
+    case ParameterUse::kNone:
       break;
   }
   return false;
@@ -322,6 +324,10 @@ std::string function_body(const FunctionSpec& spec, EmitContext& context, bool w
                           const OpCount& friction_call, FunctionSummary& summary) {
   OpCount& ops = summary.ops;
   ops = spec.adds_friction ? friction_call : OpCount{};
+  if (spec.reads_friction) {
+    ops = friction_call;
+    ops.additions -= context.derivation.dof();  // its program subtracts tau_f itself
+  }
   if (spec.custom_body) return spec.custom_body(context, ops);
   Formulations formulations = spec.formulations(context);
   const Signature& signature = spec.signature;
@@ -343,9 +349,12 @@ std::string function_body(const FunctionSpec& spec, EmitContext& context, bool w
   }
   std::vector<std::string> inputs = spec.program_inputs;
   if (with_parameters) inputs.push_back("params");
-  std::string body =
-      choice.comment + context.writer.body(formulations.candidates[choice.index].program, outputs,
-                                           inputs, ops, symmetric_n);
+  std::string body = choice.comment;
+  if (spec.reads_friction)
+    body += fmt::format("  T tau_f[{}];\n  friction({}qd, tau_f);\n", context.derivation.dof(),
+                        with_parameters ? "params, " : "");
+  body += context.writer.body(formulations.candidates[choice.index].program, outputs, inputs, ops,
+                              symmetric_n);
   if (spec.adds_friction)
     body += fmt::format(
         "  T tau_f[{0}];\n"

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "symbolic/dynamics_derivatives.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/loop_constraints.hpp"
 #include "symbolic/recursive_dynamics.hpp"
@@ -114,6 +115,12 @@ StraightLineProgram Derivation::reduced(StraightLineProgram tree, Outputs output
     case Outputs::kChristoffel:
       projected = coupling_.christoffel(out);
       break;
+    case Outputs::kTwoCongruences: {
+      projected = coupling_.congruence({out.begin(), split});
+      const std::vector<ex> second = coupling_.congruence({split, out.end()});
+      projected.insert(projected.end(), second.begin(), second.end());
+      break;
+    }
   }
   return coupling_.reduced_program(tree, projected);
 }
@@ -250,6 +257,22 @@ const StraightLineProgram& Derivation::newton_euler(NewtonEulerForm form, JointM
                  ? newton_euler_classical(p, robot_, symbols_, parameters_, qd, qdd, gravity)
                  : symbolic::newton_euler(p, robot_, symbols_, parameters_, qd, qdd, gravity);
     });
+  });
+}
+
+const StraightLineProgram& Derivation::inverse_dynamics_derivatives(NewtonEulerForm form) {
+  const std::string step = std::string("derivatives of the ") +
+                           (form == NewtonEulerForm::kLinkFrame ? "link-frame" : "spatial") +
+                           " Newton-Euler";
+  return once_reduced(inverse_dynamics_derivatives_[form], step, Outputs::kTwoCongruences, [&] {
+    const std::vector<ex> qd = joint_rates(symbols_, false), qdd = joint_rates(symbols_, true);
+    StraightLineProgram p = program_of([&](StraightLineProgram& program) {
+      return form == NewtonEulerForm::kLinkFrame
+                 ? newton_euler_classical(program, robot_, symbols_, parameters_, qd, qdd, true)
+                 : symbolic::newton_euler(program, robot_, symbols_, parameters_, qd, qdd, true);
+    });
+    differentiate_torques(p, symbols_);
+    return p;
   });
 }
 

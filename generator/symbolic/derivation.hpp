@@ -111,6 +111,10 @@ class Derivation {
   /// Outputs B (n x n row-major) and then the velocity terms C qd + g (n) of `velocity`, in one
   /// program: the link rotations, positions and velocities are computed once for both.
   const StraightLineProgram& mass_matrix_and_velocity_terms(VelocityTerms velocity);
+  /// Outputs dtau/dq then dtau/dqd (two n x n row-major blocks) of newton_euler(form, kGeneral,
+  /// with gravity), friction not included: the program differentiated joint by joint
+  /// (dynamics_derivatives.hpp), on the tree and then reduced (A^T M A, A constant).
+  const StraightLineProgram& inverse_dynamics_derivatives(NewtonEulerForm form);
   /// Outputs the kinetic energy 1/2 qd^T B qd, on the CRBA program.
   const StraightLineProgram& kinetic_energy();
   /// Outputs the Christoffel symbols c_ijk, n^3 entries at [(i n + j) n + k].
@@ -140,6 +144,7 @@ class Derivation {
     kCongruence,      ///< n x n (B, C): A^T M A
     kMassAndTorques,  ///< B (n x n) then h (n)
     kChristoffel,     ///< c_ijk, n^3
+    kTwoCongruences,  ///< two n x n blocks (dtau/dq, dtau/dqd): A^T M A each
   };
   /// once() for a program derived on the tree, reduced.
   template <class Derive>
@@ -167,6 +172,7 @@ class Derivation {
       newton_euler_;
   std::map<JointMotion, std::optional<StraightLineProgram>> newton_euler_with_composite_gravity_;
   std::map<VelocityTerms, std::optional<StraightLineProgram>> mass_matrix_and_velocity_terms_;
+  std::map<NewtonEulerForm, std::optional<StraightLineProgram>> inverse_dynamics_derivatives_;
   std::optional<StraightLineProgram> kinetic_energy_;
   std::optional<StraightLineProgram> christoffel_symbols_, christoffel_coriolis_;
   std::optional<DynamicParameters> regressor_parameters_;

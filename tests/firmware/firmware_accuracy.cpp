@@ -67,6 +67,9 @@ const Function kFunctions[] = {
     {"base_parameters", model::kNumBaseParams},
     {"kinetic_energy", 1},
     {"potential_energy", 1},
+    {"forward_dynamics", kDof},
+    {"inverse_mass_matrix", kMatrix},
+    {"mass_matrix_factor", kMatrix + kDof},
 };
 constexpr int kNumFunctions = sizeof(kFunctions) / sizeof(kFunctions[0]);
 
@@ -110,6 +113,12 @@ void evaluate(const S* q, const S* qd, const S* qdd, const S* params, S* out) {
   out[0] = dyngen_fw_kinetic_energy(q, qd);
   out += kFunctions[f++].outputs;
   out[0] = dyngen_fw_potential_energy(q);
+  out += kFunctions[f++].outputs;
+  dyngen_fw_forward_dynamics(q, qd, qdd, out);  // the state's qdd as the torques
+  out += kFunctions[f++].outputs;
+  dyngen_fw_inverse_mass_matrix(q, out);
+  out += kFunctions[f++].outputs;
+  dyngen_fw_mass_matrix_factor(q, out, out + kMatrix);
 }
 
 /// splitmix64: integer arithmetic only, so host and target draw the same bits; the mapping to

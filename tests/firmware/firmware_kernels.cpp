@@ -53,4 +53,13 @@ DYNGEN_FW_KERNEL S dyngen_fw_kinetic_energy(const S* q, const S* qd) {
   return model::kinetic_energy(q, qd);
 }
 DYNGEN_FW_KERNEL S dyngen_fw_potential_energy(const S* q) { return model::potential_energy(q); }
+DYNGEN_FW_KERNEL void dyngen_fw_forward_dynamics(const S* q, const S* qd, const S* tau, S* qdd) {
+  model::forward_dynamics(q, qd, tau, qdd);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_inverse_mass_matrix(const S* q, S* Binv) {
+  model::inverse_mass_matrix(q, Binv);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_mass_matrix_factor(const S* q, S* L, S* D) {
+  model::mass_matrix_factor(q, L, D);
+}
 }

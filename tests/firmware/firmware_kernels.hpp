@@ -37,4 +37,9 @@ void dyngen_fw_base_regressor(const dyngen_fw_scalar* q, const dyngen_fw_scalar*
 void dyngen_fw_base_parameters(const dyngen_fw_scalar* params, dyngen_fw_scalar* base);
 dyngen_fw_scalar dyngen_fw_kinetic_energy(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd);
 dyngen_fw_scalar dyngen_fw_potential_energy(const dyngen_fw_scalar* q);
+void dyngen_fw_forward_dynamics(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd,
+                                const dyngen_fw_scalar* tau, dyngen_fw_scalar* qdd);
+void dyngen_fw_inverse_mass_matrix(const dyngen_fw_scalar* q, dyngen_fw_scalar* Binv);
+void dyngen_fw_mass_matrix_factor(const dyngen_fw_scalar* q, dyngen_fw_scalar* L,
+                                  dyngen_fw_scalar* D);
 }

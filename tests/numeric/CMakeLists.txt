@@ -9,12 +9,15 @@ file(GLOB DYNGEN_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/template
 # each robot variant adds only model_under_test.cpp, which fills that description from its header.
 # OBJECT libraries: their objects are linked into every variant's executable whole, so that the
 # tests they register statically are all there (a static library would drop them).
-add_library(dyngen_numeric_checks OBJECT generated_model_test.cpp)
+add_library(dyngen_numeric_checks OBJECT generated_model_test.cpp controller_functions_test.cpp)
 add_library(dyngen_identification_checks OBJECT identification_test.cpp)
 # A coupled robot's reduced model has fewer coordinates than its tree of joints: its own checks,
 # against the tree's runtime model with the coupling imposed.
 add_library(dyngen_coupled_checks OBJECT coupled_model_test.cpp)
-foreach(checks IN ITEMS dyngen_numeric_checks dyngen_identification_checks dyngen_coupled_checks)
+# The derivatives against dual numbers and finite differences of the generated functions: both.
+add_library(dyngen_derivative_checks OBJECT derivatives_test.cpp)
+foreach(checks IN ITEMS dyngen_numeric_checks dyngen_identification_checks dyngen_coupled_checks
+                       dyngen_derivative_checks)
   target_link_libraries(${checks} PUBLIC dyngen_test_support GTest::gtest_main
                         PRIVATE dyngen_warnings)
 endforeach()
@@ -138,7 +141,7 @@ function(dyngen_numeric_tests robot robot_file variant)
   if(variant STREQUAL "_mimic" OR robot IN_LIST DYNGEN_COUPLED_ROBOTS)
     set(checks dyngen_coupled_checks)
   endif()
-  target_link_libraries(${test} PRIVATE ${checks} ${model})
+  target_link_libraries(${test} PRIVATE ${checks} dyngen_derivative_checks ${model})
   gtest_discover_tests(${test} TEST_PREFIX "${robot}${prefix_variant}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS fast)
 
@@ -189,7 +192,8 @@ endforeach()
 set(DYNGEN_TREE_FUNCTIONS
   forward_kinematics jacobian jacobian_dot_qd mass_matrix gravity inverse_dynamics coriolis_vector
   nonlinear_effects kinetic_energy potential_energy frame_poses frame_jacobians
-  frame_jacobians_local frame_jacobians_dot_qd inverse_dynamics_with_wrenches)
+  frame_jacobians_local frame_jacobians_dot_qd inverse_dynamics_with_wrenches forward_dynamics
+  inverse_mass_matrix mass_matrix_factor mass_matrix_solve)
 set(DYNGEN_TREE_FRAMES_yumi
   world yumi_body yumi_link_1_r yumi_link_4_r yumi_link_7_r gripper_r_base gripper_r_finger_r
   gripper_r_finger_l yumi_link_1_l yumi_link_4_l gripper_l_base gripper_l_finger_r
@@ -197,7 +201,7 @@ set(DYNGEN_TREE_FRAMES_yumi
 file(GLOB DYNGEN_SAMPLE_TREES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/trees/*.urdf)
 set(DYNGEN_MIMIC_FUNCTIONS
   forward_kinematics jacobian jacobian_dot_qd mass_matrix gravity inverse_dynamics coriolis_vector
-  nonlinear_effects kinetic_energy potential_energy)
+  nonlinear_effects kinetic_energy potential_energy forward_dynamics inverse_mass_matrix)
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_TREES)
   get_filename_component(robot ${robot_file} NAME_WE)
   dyngen_numeric_tests(${robot} ${robot_file} "_tree")

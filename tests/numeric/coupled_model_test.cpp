@@ -100,6 +100,16 @@ class CoupledModel : public ::testing::Test {
       model().mass_matrix(q.data(), b.data());
       model().nonlinear_effects(q.data(), qd.data(), h.data());
       const Vector reduced = b.llt().solve(tau - h);
+      if (model().forward_dynamics) {  // the generated B^-1 (tau - h), factored as L^T D L
+        Vector generated(n_);
+        model().forward_dynamics(q.data(), qd.data(), tau.data(), generated.data());
+        EXPECT_TRUE(close(generated, reduced)) << "state " << s;
+      }
+      if (model().inverse_mass_matrix) {
+        Matrix binv = matrix(n_, n_);
+        model().inverse_mass_matrix(q.data(), binv.data());
+        EXPECT_TRUE(close(Matrix(b * binv), Matrix(Matrix::Identity(n_, n_)))) << "state " << s;
+      }
       Vector tau_tree = Vector::Zero(robot_.dof());
       for (int i = 0; i < n_; ++i) tau_tree(independent[static_cast<size_t>(i)]) = tau(i);
       const dyngen::ConstrainedDynamics constrained =

@@ -22,6 +22,7 @@
 #include <type_traits>
 
 #include "dyngen/model.hpp"
+#include "support/dual.hpp"
 
 #ifndef DYNGEN_OVERLAY_FILE
 #define DYNGEN_OVERLAY_FILE ""  // the robot file alone
@@ -96,12 +97,68 @@ DYNGEN_OPTIONAL_FUNCTION(inverse_dynamics_with_wrenches)
 DYNGEN_OPTIONAL_FUNCTION(loop_residual)
 DYNGEN_OPTIONAL_FUNCTION(loop_jacobian)
 DYNGEN_OPTIONAL_FUNCTION(loop_jacobian_dot_qd)
+DYNGEN_OPTIONAL_FUNCTION(forward_dynamics)
+DYNGEN_OPTIONAL_FUNCTION(inverse_mass_matrix)
+DYNGEN_OPTIONAL_FUNCTION(mass_matrix_factor)
+DYNGEN_OPTIONAL_FUNCTION(mass_matrix_solve)
+DYNGEN_OPTIONAL_FUNCTION(inverse_dynamics_derivatives)
+DYNGEN_OPTIONAL_FUNCTION(forward_dynamics_derivatives)
 #undef DYNGEN_OPTIONAL_FUNCTION
 
 template <class Type, template <class, class, class> class Optional>
 constexpr Type optional_function() {
   return Optional<Type, Model, void>::get();
 }
+
+// ---- dual numbers through the templates --------------------------------------------------------
+
+using dyngen_test::Dual;
+constexpr int kN = model::kDof;
+
+/// x + eps dx, entry by entry.
+void dual_state(const double* x, const double* dx, Dual* out) {
+  for (int i = 0; i < kN; ++i) out[i] = Dual(x[i], dx[i]);
+}
+void split(const Dual* in, double* value, double* derivative) {
+  for (int i = 0; i < kN; ++i) value[i] = in[i].value, derivative[i] = in[i].derivative;
+}
+
+void inverse_dynamics_dual(const double* q, const double* qd, const double* qdd, const double* dq,
+                           const double* dqd, double* tau, double* dtau) {
+  static const double kZero[kN] = {};
+  Dual q_[kN], qd_[kN], qdd_[kN], tau_[kN];
+  dual_state(q, dq, q_);
+  dual_state(qd, dqd, qd_);
+  dual_state(qdd, kZero, qdd_);
+  model::inverse_dynamics(q_, qd_, qdd_, tau_);
+  split(tau_, tau, dtau);
+}
+
+/// forward_dynamics for T = Dual where the header has it (the static_cast picks the array
+/// overload where --symbolic-params adds one); null otherwise.
+using DualForwardDynamics = void (*)(const Dual*, const Dual*, const Dual*, Dual*);
+template <class M, class = void>
+struct ForwardDynamicsDual {
+  static constexpr decltype(dyngen_test::ModelUnderTest::forward_dynamics_dual) get() {
+    return nullptr;
+  }
+};
+template <class M>
+struct ForwardDynamicsDual<M, std::void_t<decltype(static_cast<DualForwardDynamics>(
+                                  &M::template forward_dynamics<Dual>))>> {
+  static void call(const double* q, const double* qd, const double* tau, const double* dq,
+                   const double* dqd, const double* dtau, double* qdd, double* dqdd) {
+    Dual q_[kN], qd_[kN], tau_[kN], qdd_[kN];
+    dual_state(q, dq, q_);
+    dual_state(qd, dqd, qd_);
+    dual_state(tau, dtau, tau_);
+    static_cast<DualForwardDynamics> (&M::template forward_dynamics<Dual>)(q_, qd_, tau_, qdd_);
+    split(qdd_, qdd, dqdd);
+  }
+  static constexpr decltype(dyngen_test::ModelUnderTest::forward_dynamics_dual) get() {
+    return &call;
+  }
+};
 
 /// An input array as the fixed-size vector the templates take.
 JointVector joint_vector(const double* x) { return Eigen::Map<const JointVector>(x); }
@@ -291,6 +348,19 @@ dyngen_test::ModelUnderTest describe() {
   m.loop_residual = optional_function<ConfigurationFunction, Optional_loop_residual>();
   m.loop_jacobian = optional_function<ConfigurationFunction, Optional_loop_jacobian>();
   m.loop_jacobian_dot_qd = optional_function<StateFunction, Optional_loop_jacobian_dot_qd>();
+
+  m.forward_dynamics = optional_function<decltype(m.forward_dynamics), Optional_forward_dynamics>();
+  m.inverse_mass_matrix = optional_function<ConfigurationFunction, Optional_inverse_mass_matrix>();
+  m.mass_matrix_factor =
+      optional_function<decltype(m.mass_matrix_factor), Optional_mass_matrix_factor>();
+  m.mass_matrix_solve =
+      optional_function<decltype(m.mass_matrix_solve), Optional_mass_matrix_solve>();
+  m.inverse_dynamics_derivatives = optional_function<decltype(m.inverse_dynamics_derivatives),
+                                                     Optional_inverse_dynamics_derivatives>();
+  m.forward_dynamics_derivatives = optional_function<decltype(m.forward_dynamics_derivatives),
+                                                     Optional_forward_dynamics_derivatives>();
+  m.inverse_dynamics_dual = &inverse_dynamics_dual;
+  m.forward_dynamics_dual = ForwardDynamicsDual<Model>::get();
 
   m.model_struct = model_struct();
 #ifdef DYNGEN_SYMBOLIC_PARAMS

@@ -121,6 +121,29 @@ struct ModelUnderTest {
   ConfigurationFunction loop_residual, loop_jacobian;
   StateFunction loop_jacobian_dot_qd;
 
+  // The controller functions (null where --functions leaves them out): qdd = forward_dynamics(q,
+  // qd, tau); B^-1 (n x n row-major); B = L^T D L (L n x n row-major, D n); x = B^-1 b from L, D.
+  void (*forward_dynamics)(const double* q, const double* qd, const double* tau, double* qdd);
+  ConfigurationFunction inverse_mass_matrix;
+  void (*mass_matrix_factor)(const double* q, double* L, double* D);
+  void (*mass_matrix_solve)(const double* L, const double* D, const double* b, double* x);
+  /// dtau_dq, dtau_dqd (n x n row-major each) at (q, qd, qdd).
+  void (*inverse_dynamics_derivatives)(const double* q, const double* qd, const double* qdd,
+                                       double* dtau_dq, double* dtau_dqd);
+  /// dqdd_dq, dqdd_dqd, dqdd_dtau (n x n row-major each) at (q, qd, tau).
+  void (*forward_dynamics_derivatives)(const double* q, const double* qd, const double* tau,
+                                       double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau);
+
+  // The generated inverse and forward dynamics evaluated for T = dyngen_test::Dual (support/
+  // dual.hpp) at x + eps dx: the value and its exact directional derivative along (dq, dqd, and
+  // dtau for the forward dynamics; qdd is held). forward_dynamics_dual is null without
+  // forward_dynamics.
+  void (*inverse_dynamics_dual)(const double* q, const double* qd, const double* qdd,
+                                const double* dq, const double* dqd, double* tau, double* dtau);
+  void (*forward_dynamics_dual)(const double* q, const double* qd, const double* tau,
+                                const double* dq, const double* dqd, const double* dtau,
+                                double* qdd, double* dqdd);
+
   ModelStruct model_struct;
   const WithParameters* with_parameters;  ///< null without --symbolic-params
   const EigenAdaptor* eigen;              ///< null without --eigen
