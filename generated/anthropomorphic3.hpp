@@ -52,17 +52,45 @@ constexpr double kParams[kNumParams] = {8, 0, -1.2, 0, 0.26, 0, 0, 0.04, 0, 0.26
 constexpr int kNumBaseParams = 24;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Iyy1R", "mx2R", "my2", "Ixx2R", "Ixy2", "Ixz2R", "Iyz2", "Izz2R", "mx3R", "my3", "Ixx3R", "Ixy3", "Ixz3R", "Iyz3", "Izz3R", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 3;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 6 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 43 (25 mul, 12 add, 0 div, 6 trig)
   const T u0 = c1*c2;
   const T u1 = c2*s1;
@@ -106,18 +134,32 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 45 (27 mul, 12 add, 0 div, 6 trig)
   const T u0 = c1*c2;
   const T u3 = c2*s1;
@@ -161,18 +203,32 @@ void jacobian(const T* q, T* J) {
   J[17] = T(0);
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 152 (97 mul, 49 add, 0 div, 6 trig)
   const T u0 = c1*qd[0];
   const T u1 = qd[0]*s1;
@@ -235,16 +291,30 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 87 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 87 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 29 (16 mul, 9 add, 0 div, 4 trig)
   const T u0 = s2*s2;
   const T u1 = c2*s2;
@@ -262,17 +332,29 @@ void mass_matrix(const T* q, T* B) {
   B[8] = T(0.32375);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 310 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 181 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 310 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 181 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 58 (40 mul, 14 add, 0 div, 4 trig)
   const T u0 = c2*s2;
   const T u1 = c3*s3;
@@ -302,22 +384,47 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[8] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over composite first moments: 24 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 35 ops) (chosen over Newton-Euler with qd = qdd = 0: 35 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: expanded closed form (chosen over composite first moments: 24 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 35 ops) (chosen over Newton-Euler with qd = qdd = 0: 35 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 14 (7 mul, 3 add, 0 div, 4 trig)
   const T u0 = c2*c3;
   const T u1 = s2*s3;
   g[0] = T(0);
   g[1] = T(11.772)*u0 - T(11.772)*u1 + T(53.955)*c2;
   g[2] = T(11.772)*u0 - T(11.772)*u1;
+}
+
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  gravity(trig, g);
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -331,15 +438,14 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114): 160 ops) (chosen over recursive Newton-Euler, spatial form: 236 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 176 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 156 (101 mul, 51 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[0]*s3;
@@ -384,16 +490,28 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 143 ops) (chosen over spatial Newton-Euler with qdd = 0: 191 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 143 ops) (chosen over spatial Newton-Euler with qdd = 0: 191 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 97 (65 mul, 28 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[0]*s3;
@@ -423,17 +541,29 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
       T(0.6)*u13 - T(0.6)*u14 - T(0.6325)*u15 - T(0.6325)*u16;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 147 ops) (chosen over spatial Newton-Euler with qdd = 0: 205 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 163 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 147 ops) (chosen over spatial Newton-Euler with qdd = 0: 205 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 163 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 112 (72 mul, 36 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[0]*s3;
@@ -469,17 +599,29 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 227 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 285 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 236 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 227 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 285 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 236 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 138 (89 mul, 45 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[0]*s3;
@@ -527,16 +669,28 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 264 (147 mul, 113 add, 0 div, 4 trig)
   const T u6 = qd[1]*qd[1];
   const T t0 = T(0.5)*c2;
@@ -821,16 +975,28 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[125] = (qd[2] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 197 (107 mul, 86 add, 0 div, 4 trig)
   const T u6 = qd[1]*qd[1];
   const T t0 = T(0.5)*c2;
@@ -1026,6 +1192,19 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[71] = (qd[2] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -1059,15 +1238,14 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 100 (60 mul, 36 add, 0 div, 4 trig)
   const T t0 = T(0.5)*c2;
   const T u5 = t0*t0;
@@ -1114,34 +1292,58 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 12 (5 mul, 3 add, 0 div, 4 trig)
   energy[0] = -T(11.772) + T(11.772)*c2*s3 + T(11.772)*c3*s2 + T(53.955)*s2;
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 303 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 254 ops)
   T tau_f[3];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 245 (143 mul, 96 add, 2 div, 4 trig)
   const T t0 = T(0.5)*c2;
   const T u6 = t0*t0;
@@ -1264,15 +1466,27 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[2] = t142;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 95 (54 mul, 35 add, 2 div, 4 trig)
   const T t0 = T(0.5)*c2;
   const T u6 = t0*t0;
@@ -1332,17 +1546,29 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[8] = T(3.088803088803089) - t48*t52;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 90 (52 mul, 34 add, 0 div, 4 trig)
   const T t0 = T(0.5)*c2;
   const T u5 = t0*t0;
@@ -1401,6 +1627,19 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[2] = T(0.32375);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1417,15 +1656,14 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 849 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 610 (358 mul, 248 add, 0 div, 4 trig)
   const T u12 = qd[0]*s2;
   const T u13 = qd[1]*s2;
@@ -1728,20 +1966,32 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[8] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 1077 ops)
   T tau_f[3];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 840 (487 mul, 347 add, 2 div, 4 trig)
   const T u19 = qd[0]*s2;
   const T u20 = qd[1]*s2;
@@ -2154,6 +2404,450 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[8] = t144;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 338 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 289 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 283 (169 mul, 108 add, 0 div, 6 trig)
+  const T u1 = c1*c2;
+  const T u4 = c2*s1;
+  const T u5 = c2*s3;
+  const T u8 = c3*s2;
+  const T t0 = T(0.5)*c2;
+  const T u18 = t0*t0;
+  const T t1 = T(0.5)*s2;
+  const T t2 = T(0.4)*c3;
+  const T u22 = t2*t2;
+  const T t3 = T(0.4)*s3;
+  const T u24 = t3*t3;
+  const T t4 = -T(1.2)*c3;
+  const T u23 = t2*t4;
+  const T t5 = -T(1.2)*s3;
+  const T u0 = t3*t5;
+  const T t6 = T(6)*t2 + t4;
+  const T t7 = T(6)*t3 + t5;
+  const T u14 = s2*t7;
+  const T t8 = T(0.0075)*c3;
+  const T t9 = -T(0.32375)*s3;
+  const T t10 = T(0.0075)*s3;
+  const T t11 = T(0.32375)*c3;
+  const T t12 = T(2)*u0 + T(6)*u24 + c3*t8 - s3*t9;
+  const T t13 = -T(6)*t2*t3 + c3*t9 + s3*t8 - t2*t5 - 
+      t3*t4;
+  const T u7 = c2*t13;
+  const T u15 = s2*t13;
+  const T t14 = T(2)*u23 + T(6)*u22 + c3*t11 + s3*t10;
+  const T t15 = T(0.32375) + T(2)*u0 + T(2)*u23 + T(6)*u22 + 
+      T(6)*u24;
+  const T t16 = -T(2.5) + t6;
+  const T t17 = T(0.0125) + t12;
+  const T t18 = T(0.8395833333333333) + t14;
+  const T t19 = T(0.8395833333333333) + t15;
+  const T t20 = c2*t16 - u14;
+  const T u19 = t0*t20;
+  const T t26 = s2*t17 + u7;
+  const T t27 = c2*t18 + u15;
+  const T t30 = T(16)*u18 + T(2)*u19 + c2*t27 + s2*t26;
+  const T t34 = T(0.04) + t30;
+  const T t36 = T(0.5)*t16 + t19;
+  const T t37 = T(8) + t16;
+  const T t38 = T(0.5)*t37 + t36;
+  const T t42 = T(1.2)*c3;
+  const T t43 = -T(0.15625) + t2*t42 - u0;
+  const T t44 = T(0.5)*t42 + t43;
+  const T t50 = qd[0]*s2;
+  const T u11 = qd[1]*t50;
+  const T t51 = c2*qd[0];
+  const T t52 = T(9.81)*s2;
+  const T t53 = T(9.81)*c2;
+  const T t54 = qd[1]*t51;
+  const T t55 = -u11;
+  const T t56 = t50*t51;
+  const T t57 = u11;
+  const T t59 = t51*t51;
+  const T t60 = qd[1]*qd[1];
+  const T t61 = -t59 - t60;
+  const T t64 = -t55 + t57;
+  const T t67 = T(0.5)*t61 + t52;
+  const T t68 = T(0.5)*t56 + t53;
+  const T t69 = T(0.5)*t64;
+  const T t71 = T(10)*t68 - T(2.5)*t56;
+  const T t72 = T(10)*t69 - T(2.5)*t64;
+  const T t73 = T(0.0125)*t50;
+  const T t74 = T(0.8395833333333333)*t51;
+  const T t75 = T(0.8395833333333333)*qd[1];
+  const T t76 = T(0.0125)*t54 - qd[1]*t74 + t51*t75;
+  const T t77 = T(0.8395833333333333)*t55 + T(2.5)*t69 + qd[1]*t73 - t50*t75;
+  const T t78 = -T(2.5)*t68 + t50*t74 - t51*t73;
+  const T t79 = c3*t50 + s3*t51;
+  const T t80 = c3*t51 - s3*t50;
+  const T t81 = c3*t54 + s3*t55;
+  const T t82 = c3*t55 - s3*t54;
+  const T t83 = c3*t67 + s3*t68;
+  const T t84 = c3*t68 - s3*t67;
+  const T t85 = qd[1] + qd[2];
+  const T t86 = qd[2]*t80 + t81;
+  const T t87 = -qd[2]*t79 + t82;
+  const T t88 = t79*t80;
+  const T t89 = t79*t85;
+  const T t92 = t80*t80;
+  const T t93 = t85*t85;
+  const T t94 = -t92 - t93;
+  const T t98 = -t87 + t89;
+  const T t101 = T(0.4)*t94 + t83;
+  const T t102 = T(0.4)*t88 + t84;
+  const T t103 = T(0.4)*t98 + t69;
+  const T t104 = -T(1.2)*t94 + T(6)*t101;
+  const T t105 = -T(1.2)*t88 + T(6)*t102;
+  const T t106 = -T(1.2)*t98 + T(6)*t103;
+  const T t107 = T(0.0075)*t79;
+  const T t108 = T(0.32375)*t80;
+  const T t109 = T(0.32375)*t85;
+  const T t110 = T(0.0075)*t86 - t108*t85 + t109*t80;
+  const T t111 = T(0.32375)*t87 + T(1.2)*t103 + t107*t85 - t109*t79;
+  const T t112 = -T(1.2)*t102 - t107*t80 + t108*t79;
+  const T t113 = T(0.4)*t105 + t112;
+  const T t114 = c3*t104 - s3*t105;
+  const T t115 = c3*t105 + s3*t104;
+  const T t116 = c3*t110 - s3*t111 + t106*t3;
+  const T t117 = c3*t111 + s3*t110 - t106*t2;
+  const T t118 = t112 - t114*t3 + t115*t2;
+  const T t120 = t115 + t71;
+  const T t121 = t106 + t72;
+  const T t122 = t116 + t76;
+  const T t123 = t117 + t77;
+  const T t124 = t118 + t78;
+  const T t125 = T(0.5)*t120 + t124;
+  const T t129 = c2*t123 + s2*t122 - t0*t121;
+  const T t132 = u1;
+  const T u9 = c3*t132;
+  const T t133 = -c1*s2;
+  const T u16 = s3*t133;
+  const T t134 = T(0.5)*u1;
+  const T t135 = u4;
+  const T u10 = c3*t135;
+  const T t136 = -s1*s2;
+  const T u17 = s3*t136;
+  const T t137 = T(0.5)*u4;
+  const T t138 = u16 + u9;
+  const T t139 = c3*t133 - s3*t132;
+  const T t140 = T(0.4)*u16 + T(0.4)*u9 + t134;
+  const T u2 = c1*t140;
+  const T t141 = u10 + u17;
+  const T t142 = c3*t136 - s3*t135;
+  const T t143 = T(0.4)*u10 + T(0.4)*u17 + t137;
+  const T u12 = s1*t143;
+  const T t144 = u5 + u8;
+  const T t145 = c2*c3 - s2*s3;
+  const T t146 = T(0.4)*u5 + T(0.4)*u8 + t1;
+  const T u3 = c1*t146;
+  const T u13 = s1*t146;
+  pose[0] = t138;
+  pose[1] = t139;
+  pose[2] = s1;
+  pose[3] = t140;
+  pose[4] = t141;
+  pose[5] = t142;
+  pose[6] = -c1;
+  pose[7] = t143;
+  pose[8] = t144;
+  pose[9] = t145;
+  pose[10] = T(0);
+  pose[11] = t146;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t143;
+  J[1] = -u3;
+  J[2] = c1*t1 - u3;
+  J[3] = t140;
+  J[4] = -u13;
+  J[5] = s1*t1 - u13;
+  J[6] = T(0);
+  J[7] = u12 + u2;
+  J[8] = -c1*t134 - s1*t137 + u12 + u2;
+  J[9] = T(0);
+  J[10] = s1;
+  J[11] = s1;
+  J[12] = T(0);
+  J[13] = -c1;
+  J[14] = -c1;
+  J[15] = T(1);
+  J[16] = T(0);
+  J[17] = T(0);
+  B[0] = t34;
+  B[1] = T(0);
+  B[2] = T(0);
+  B[3] = T(0);
+  B[4] = t38;
+  B[5] = t44;
+  B[6] = T(0);
+  B[7] = t44;
+  B[8] = T(0.32375);
+  h[0] = t129;
+  h[1] = t125;
+  h[2] = t113;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 346 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 297 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 291 (173 mul, 110 add, 2 div, 6 trig)
+  const T u1 = c1*c2;
+  const T u4 = c2*s1;
+  const T u5 = c2*s3;
+  const T u8 = c3*s2;
+  const T t0 = T(0.5)*c2;
+  const T u18 = t0*t0;
+  const T t1 = T(0.5)*s2;
+  const T t2 = T(0.4)*c3;
+  const T u22 = t2*t2;
+  const T t3 = T(0.4)*s3;
+  const T u24 = t3*t3;
+  const T t4 = -T(1.2)*c3;
+  const T u23 = t2*t4;
+  const T t5 = -T(1.2)*s3;
+  const T u0 = t3*t5;
+  const T t6 = T(6)*t2 + t4;
+  const T t7 = T(6)*t3 + t5;
+  const T u14 = s2*t7;
+  const T t8 = T(0.0075)*c3;
+  const T t9 = -T(0.32375)*s3;
+  const T t10 = T(0.0075)*s3;
+  const T t11 = T(0.32375)*c3;
+  const T t12 = T(2)*u0 + T(6)*u24 + c3*t8 - s3*t9;
+  const T t13 = -T(6)*t2*t3 + c3*t9 + s3*t8 - t2*t5 - 
+      t3*t4;
+  const T u7 = c2*t13;
+  const T u15 = s2*t13;
+  const T t14 = T(2)*u23 + T(6)*u22 + c3*t11 + s3*t10;
+  const T t15 = T(0.32375) + T(2)*u0 + T(2)*u23 + T(6)*u22 + 
+      T(6)*u24;
+  const T t16 = -T(2.5) + t6;
+  const T t17 = T(0.0125) + t12;
+  const T t18 = T(0.8395833333333333) + t14;
+  const T t19 = T(0.8395833333333333) + t15;
+  const T t20 = c2*t16 - u14;
+  const T u19 = t0*t20;
+  const T t26 = s2*t17 + u7;
+  const T t27 = c2*t18 + u15;
+  const T t30 = T(16)*u18 + T(2)*u19 + c2*t27 + s2*t26;
+  const T t34 = T(0.04) + t30;
+  const T t36 = T(0.5)*t16 + t19;
+  const T t37 = T(8) + t16;
+  const T t38 = T(0.5)*t37 + t36;
+  const T t42 = T(1.2)*c3;
+  const T t43 = -T(0.15625) + t2*t42 - u0;
+  const T t44 = T(0.5)*t42 + t43;
+  const T t50 = qd[0]*s2;
+  const T u11 = qd[1]*t50;
+  const T t51 = c2*qd[0];
+  const T t52 = T(9.81)*s2;
+  const T t53 = T(9.81)*c2;
+  const T t54 = qd[1]*t51;
+  const T t55 = -u11;
+  const T t56 = t50*t51;
+  const T t57 = u11;
+  const T t59 = t51*t51;
+  const T t60 = qd[1]*qd[1];
+  const T t61 = -t59 - t60;
+  const T t64 = -t55 + t57;
+  const T t67 = T(0.5)*t61 + t52;
+  const T t68 = T(0.5)*t56 + t53;
+  const T t69 = T(0.5)*t64;
+  const T t71 = T(10)*t68 - T(2.5)*t56;
+  const T t72 = T(10)*t69 - T(2.5)*t64;
+  const T t73 = T(0.0125)*t50;
+  const T t74 = T(0.8395833333333333)*t51;
+  const T t75 = T(0.8395833333333333)*qd[1];
+  const T t76 = T(0.0125)*t54 - qd[1]*t74 + t51*t75;
+  const T t77 = T(0.8395833333333333)*t55 + T(2.5)*t69 + qd[1]*t73 - t50*t75;
+  const T t78 = -T(2.5)*t68 + t50*t74 - t51*t73;
+  const T t79 = c3*t50 + s3*t51;
+  const T t80 = c3*t51 - s3*t50;
+  const T t81 = c3*t54 + s3*t55;
+  const T t82 = c3*t55 - s3*t54;
+  const T t83 = c3*t67 + s3*t68;
+  const T t84 = c3*t68 - s3*t67;
+  const T t85 = qd[1] + qd[2];
+  const T t86 = qd[2]*t80 + t81;
+  const T t87 = -qd[2]*t79 + t82;
+  const T t88 = t79*t80;
+  const T t89 = t79*t85;
+  const T t92 = t80*t80;
+  const T t93 = t85*t85;
+  const T t94 = -t92 - t93;
+  const T t98 = -t87 + t89;
+  const T t101 = T(0.4)*t94 + t83;
+  const T t102 = T(0.4)*t88 + t84;
+  const T t103 = T(0.4)*t98 + t69;
+  const T t104 = -T(1.2)*t94 + T(6)*t101;
+  const T t105 = -T(1.2)*t88 + T(6)*t102;
+  const T t106 = -T(1.2)*t98 + T(6)*t103;
+  const T t107 = T(0.0075)*t79;
+  const T t108 = T(0.32375)*t80;
+  const T t109 = T(0.32375)*t85;
+  const T t110 = T(0.0075)*t86 - t108*t85 + t109*t80;
+  const T t111 = T(0.32375)*t87 + T(1.2)*t103 + t107*t85 - t109*t79;
+  const T t112 = -T(1.2)*t102 - t107*t80 + t108*t79;
+  const T t113 = T(0.4)*t105 + t112;
+  const T t114 = c3*t104 - s3*t105;
+  const T t115 = c3*t105 + s3*t104;
+  const T t116 = c3*t110 - s3*t111 + t106*t3;
+  const T t117 = c3*t111 + s3*t110 - t106*t2;
+  const T t118 = t112 - t114*t3 + t115*t2;
+  const T t120 = t115 + t71;
+  const T t121 = t106 + t72;
+  const T t122 = t116 + t76;
+  const T t123 = t117 + t77;
+  const T t124 = t118 + t78;
+  const T t125 = T(0.5)*t120 + t124;
+  const T t129 = c2*t123 + s2*t122 - t0*t121;
+  const T t132 = T(3.088803088803089)*t44;
+  const T t133 = -t132*t44 + t38;
+  const T t134 = (T(1)/(t133));
+  const T t135 = (T(1)/(t34));
+  const T t136 = -t132*t134;
+  const T t137 = T(3.088803088803089) - t132*t136;
+  const T t138 = u1;
+  const T u9 = c3*t138;
+  const T t139 = -c1*s2;
+  const T u16 = s3*t139;
+  const T t140 = T(0.5)*u1;
+  const T t141 = u4;
+  const T u10 = c3*t141;
+  const T t142 = -s1*s2;
+  const T u17 = s3*t142;
+  const T t143 = T(0.5)*u4;
+  const T t144 = u16 + u9;
+  const T t145 = c3*t139 - s3*t138;
+  const T t146 = T(0.4)*u16 + T(0.4)*u9 + t140;
+  const T u2 = c1*t146;
+  const T t147 = u10 + u17;
+  const T t148 = c3*t142 - s3*t141;
+  const T t149 = T(0.4)*u10 + T(0.4)*u17 + t143;
+  const T u12 = s1*t149;
+  const T t150 = u5 + u8;
+  const T t151 = c2*c3 - s2*s3;
+  const T t152 = T(0.4)*u5 + T(0.4)*u8 + t1;
+  const T u3 = c1*t152;
+  const T u13 = s1*t152;
+  pose[0] = t144;
+  pose[1] = t145;
+  pose[2] = s1;
+  pose[3] = t146;
+  pose[4] = t147;
+  pose[5] = t148;
+  pose[6] = -c1;
+  pose[7] = t149;
+  pose[8] = t150;
+  pose[9] = t151;
+  pose[10] = T(0);
+  pose[11] = t152;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t149;
+  J[1] = -u3;
+  J[2] = c1*t1 - u3;
+  J[3] = t146;
+  J[4] = -u13;
+  J[5] = s1*t1 - u13;
+  J[6] = T(0);
+  J[7] = u12 + u2;
+  J[8] = -c1*t140 - s1*t143 + u12 + u2;
+  J[9] = T(0);
+  J[10] = s1;
+  J[11] = s1;
+  J[12] = T(0);
+  J[13] = -c1;
+  J[14] = -c1;
+  J[15] = T(1);
+  J[16] = T(0);
+  J[17] = T(0);
+  Binv[0] = t135;
+  Binv[1] = T(0);
+  Binv[2] = T(0);
+  Binv[3] = T(0);
+  Binv[4] = t134;
+  Binv[5] = t136;
+  Binv[6] = T(0);
+  Binv[7] = t136;
+  Binv[8] = t137;
+  h[0] = t129;
+  h[1] = t125;
+  h[2] = t113;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -2171,24 +2865,48 @@ struct Model {
     ::dyngen_models::anthropomorphic3::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::anthropomorphic3::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::anthropomorphic3::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::anthropomorphic3::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::anthropomorphic3::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::anthropomorphic3::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::anthropomorphic3::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::anthropomorphic3::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::anthropomorphic3::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::anthropomorphic3::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::anthropomorphic3::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::anthropomorphic3::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -2199,24 +2917,48 @@ struct Model {
     ::dyngen_models::anthropomorphic3::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::anthropomorphic3::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::anthropomorphic3::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::anthropomorphic3::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::anthropomorphic3::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::anthropomorphic3::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::anthropomorphic3::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::anthropomorphic3::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::anthropomorphic3::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::anthropomorphic3::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::anthropomorphic3::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::anthropomorphic3::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -2227,20 +2969,40 @@ struct Model {
     return ::dyngen_models::anthropomorphic3::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::anthropomorphic3::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::anthropomorphic3::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::anthropomorphic3::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::anthropomorphic3::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::anthropomorphic3::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::anthropomorphic3::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::anthropomorphic3::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::anthropomorphic3::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::anthropomorphic3::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -2251,8 +3013,32 @@ struct Model {
     ::dyngen_models::anthropomorphic3::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::anthropomorphic3::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::anthropomorphic3::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::anthropomorphic3::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::anthropomorphic3::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::anthropomorphic3::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::anthropomorphic3::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::anthropomorphic3::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

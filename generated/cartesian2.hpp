@@ -52,9 +52,37 @@ constexpr double kParams[kNumParams] = {22, 0, -5, 0, 1.75, 0, 0, 0.1, 0, 1.7502
 constexpr int kNumBaseParams = 8;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"m1R", "Im1R", "m2R", "Fv1", "Fcp1R", "Fv2", "Fcp2", "Fcn2"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 2;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 0 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
+  using std::cos;
+  using std::sin;
+  trig.q[0] = q[0];
+  trig.s[0] = T(0);
+  trig.c[0] = T(1);
+  trig.q[1] = q[1];
+  trig.s[1] = T(0);
+  trig.c[1] = T(1);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T* q = trig.q;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   pose[0] = T(0);
   pose[1] = T(0);
@@ -74,11 +102,21 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
+/// forward_kinematics computing the joint sines and cosines it reads.
+template <class T>
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
+  trig.q[0] = q[0];
+  trig.q[1] = q[1];
+  forward_kinematics(trig, pose);
+}
+
 /// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
 /// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void jacobian(const T* q, T* J) {
-  (void)q;
+void jacobian(const JointTrig<T>& trig, T* J) {
+  (void)trig;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   J[0] = T(0);
   J[1] = T(1);
@@ -94,11 +132,21 @@ void jacobian(const T* q, T* J) {
   J[11] = T(0);
 }
 
+/// jacobian computing the joint sines and cosines it reads.
+template <class T>
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  jacobian(trig, J);
+}
+
 /// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
 /// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
-  (void)q;
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  (void)trig;
   (void)qd;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   out[0] = T(0);
@@ -109,11 +157,21 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 0 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   (void)q;
+  trig = JointTrig<T>();
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 0 ops)
+  (void)trig;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   B[0] = T(82);
   B[1] = T(0);
@@ -121,12 +179,22 @@ void mass_matrix(const T* q, T* B) {
   B[3] = T(60);
 }
 
+/// mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  mass_matrix(trig, B);
+}
+
 /// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
 /// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
   // Formulation: 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 0 ops) (chosen over expanded Christoffel symbols: 0 ops)
-  (void)q;
+  (void)trig;
   (void)qd;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   C[0] = T(0);
@@ -135,14 +203,33 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[3] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 0 ops) (chosen over Newton-Euler with qd = qdd = 0: 0 ops) (chosen over expanded closed form: 0 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   (void)q;
+  trig = JointTrig<T>();
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 0 ops) (chosen over Newton-Euler with qd = qdd = 0: 0 ops) (chosen over expanded closed form: 0 ops)
+  (void)trig;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   g[0] = T(313.92);
   g[1] = T(0);
+}
+
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  gravity(trig, g);
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -155,10 +242,11 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114): 9 ops) (chosen over recursive Newton-Euler, spatial form: 9 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 9 ops)
-  (void)q;
+  (void)trig;
   // Total ops: 5 (2 mul, 3 add, 0 div, 0 trig)
   tau[0] = T(313.92) + T(82)*qdd[0];
   tau[1] = T(60)*qdd[1];
@@ -167,23 +255,43 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 0 ops) (chosen over expanded C qd: 0 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   (void)q;
+  trig = JointTrig<T>();
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 0 ops) (chosen over expanded C qd: 0 ops)
+  (void)trig;
   (void)qd;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   c[0] = T(0);
   c[1] = T(0);
 }
 
+/// coriolis_vector computing the joint sines and cosines it reads.
+template <class T>
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  coriolis_vector(trig, qd, c);
+}
+
 /// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
 /// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
   // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 0 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 0 ops) (chosen over expanded C qd: 0 ops)
-  (void)q;
+  (void)trig;
   (void)qd;
   // Total ops: 2 (0 mul, 2 add, 0 div, 0 trig)
   h[0] = T(313.92);
@@ -193,12 +301,22 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
+/// nonlinear_effects computing the joint sines and cosines it reads.
+template <class T>
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  nonlinear_effects(trig, qd, h);
+}
+
 /// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
 /// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 0 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 0 ops) (chosen over expanded B and expanded C qd: 0 ops)
-  (void)q;
+  (void)trig;
   (void)qd;
   // Total ops: 2 (0 mul, 2 add, 0 div, 0 trig)
   B[0] = T(82);
@@ -212,11 +330,21 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
 /// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
 /// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
-  (void)q;
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  (void)trig;
   // Total ops: 3 (2 mul, 1 add, 0 div, 0 trig)
   const T t1 = T(9.81) + qdd[0];
   const T t18 = T(250000)*qdd[0];
@@ -279,11 +407,21 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[55] = (qd[1] < T(0) ? T(1) : T(0));
 }
 
+/// regressor computing the joint sines and cosines it reads.
+template <class T>
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  regressor(trig, qd, qdd, Y);
+}
+
 /// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
 /// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
-  (void)q;
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  (void)trig;
   // Total ops: 2 (1 mul, 1 add, 0 div, 0 trig)
   const T t1 = T(9.81) + qdd[0];
   const T t18 = T(250000)*qdd[0];
@@ -305,6 +443,15 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[15] = (qd[1] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -322,32 +469,53 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  (void)q;
+  (void)trig;
   // Total ops: 5 (4 mul, 1 add, 0 div, 0 trig)
   energy[0] = T(30)*qd[1]*qd[1] + T(41)*qd[0]*qd[0];
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
   T energy[1];
+  const T* q = trig.q;
   // Total ops: 2 (1 mul, 1 add, 0 div, 0 trig)
   energy[0] = T(313.92)*q[0] - T(49.05);
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  trig.q[0] = q[0];
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 5 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 5 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  (void)q;
+  (void)trig;
   // Total ops: 5 (2 mul, 3 add, 0 div, 0 trig)
   const T t5 = -T(313.92) + tau[0] - tau_f[0];
   const T t6 = tau[1] - tau_f[1];
@@ -357,10 +525,20 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[1] = t8;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   (void)q;
+  trig = JointTrig<T>();
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  (void)trig;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   Binv[0] = T(0.012195121951219513);
   Binv[1] = T(0);
@@ -368,12 +546,22 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[3] = T(0.016666666666666666);
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  (void)q;
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  (void)trig;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   L[0] = T(1);
   L[1] = T(0);
@@ -381,6 +569,15 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   L[3] = T(1);
   D[0] = T(82);
   D[1] = T(60);
+}
+
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  mass_matrix_factor(trig, L, D);
 }
 
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
@@ -399,10 +596,11 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 0 ops)
-  (void)q;
+  (void)trig;
   (void)qd;
   (void)qdd;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
@@ -416,15 +614,25 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[3] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 0 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  (void)q;
+  (void)trig;
   (void)qd;
   (void)tau;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
@@ -440,6 +648,130 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[1] = T(0);
   dqdd_dtau[2] = T(0);
   dqdd_dtau[3] = T(0.016666666666666666);
+}
+
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 0 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 0 ops)
+  const T* q = trig.q;
+  (void)qd;
+  // Total ops: 2 (0 mul, 2 add, 0 div, 0 trig)
+  pose[0] = T(0);
+  pose[1] = T(0);
+  pose[2] = T(1);
+  pose[3] = q[1];
+  pose[4] = T(1);
+  pose[5] = T(0);
+  pose[6] = T(0);
+  pose[7] = T(0);
+  pose[8] = T(0);
+  pose[9] = T(1);
+  pose[10] = T(0);
+  pose[11] = q[0];
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = T(0);
+  J[1] = T(1);
+  J[2] = T(0);
+  J[3] = T(0);
+  J[4] = T(1);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  B[0] = T(82);
+  B[1] = T(0);
+  B[2] = T(0);
+  B[3] = T(60);
+  h[0] = T(313.92);
+  h[1] = T(0);
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  trig.q[0] = q[0];
+  trig.q[1] = q[1];
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 0 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 0 ops)
+  const T* q = trig.q;
+  (void)qd;
+  // Total ops: 2 (0 mul, 2 add, 0 div, 0 trig)
+  pose[0] = T(0);
+  pose[1] = T(0);
+  pose[2] = T(1);
+  pose[3] = q[1];
+  pose[4] = T(1);
+  pose[5] = T(0);
+  pose[6] = T(0);
+  pose[7] = T(0);
+  pose[8] = T(0);
+  pose[9] = T(1);
+  pose[10] = T(0);
+  pose[11] = q[0];
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = T(0);
+  J[1] = T(1);
+  J[2] = T(0);
+  J[3] = T(0);
+  J[4] = T(1);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  Binv[0] = T(0.012195121951219513);
+  Binv[1] = T(0);
+  Binv[2] = T(0);
+  Binv[3] = T(0.016666666666666666);
+  h[0] = T(313.92);
+  h[1] = T(0);
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  trig.q[0] = q[0];
+  trig.q[1] = q[1];
+  operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
@@ -459,24 +791,48 @@ struct Model {
     ::dyngen_models::cartesian2::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::cartesian2::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::cartesian2::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::cartesian2::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::cartesian2::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::cartesian2::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::cartesian2::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::cartesian2::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::cartesian2::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::cartesian2::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::cartesian2::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::cartesian2::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -487,24 +843,48 @@ struct Model {
     ::dyngen_models::cartesian2::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::cartesian2::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::cartesian2::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::cartesian2::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::cartesian2::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::cartesian2::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::cartesian2::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::cartesian2::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::cartesian2::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::cartesian2::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::cartesian2::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::cartesian2::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -515,20 +895,40 @@ struct Model {
     return ::dyngen_models::cartesian2::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::cartesian2::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::cartesian2::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::cartesian2::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::cartesian2::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::cartesian2::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::cartesian2::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::cartesian2::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::cartesian2::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::cartesian2::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -539,8 +939,32 @@ struct Model {
     ::dyngen_models::cartesian2::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::cartesian2::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::cartesian2::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::cartesian2::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::cartesian2::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::cartesian2::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::cartesian2::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::cartesian2::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

@@ -63,17 +63,44 @@ constexpr double kParams[kNumParams] = {0.03, 0.000675, 0, 0, 1e-08, 0, 0, 2.025
 constexpr int kNumBaseParams = 15;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"mx1R", "my1", "Izz1R", "mx2R", "my2", "Izz2R", "Im2R", "mx3", "my3", "Fv1", "Fcp1", "Fcn1", "Fv2R", "Fcp2R", "Fcn2R"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 3;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 6 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 34 (17 mul, 11 add, 0 div, 6 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -110,18 +137,32 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 38 (19 mul, 13 add, 0 div, 6 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -152,18 +193,32 @@ void jacobian(const T* q, T* J) {
   J[11] = T(1.6666666666666667);
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 80 (44 mul, 30 add, 0 div, 6 trig)
   const T u0 = c1*c2;
   const T u1 = s1*s2;
@@ -202,16 +257,30 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 37 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 37 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 25 (12 mul, 9 add, 0 div, 4 trig)
   const T u0 = c2*c3;
   const T u1 = s2*s3;
@@ -223,17 +292,29 @@ void mass_matrix(const T* q, T* B) {
   B[3] = T(0.00026108797222222223) + T(6.666666666666667e-06)*c3;
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 105 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 85 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 105 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 85 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 31 (20 mul, 7 add, 0 div, 4 trig)
   const T u0 = c2*s3;
   const T u1 = c3*s2;
@@ -247,18 +328,30 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[3] = T(0.5)*qd[1]*t2;
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 47 ops) (chosen over Newton-Euler with qd = qdd = 0: 47 ops) (chosen over expanded closed form: 39 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 47 ops) (chosen over Newton-Euler with qd = qdd = 0: 47 ops) (chosen over expanded closed form: 39 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 39 (21 mul, 12 add, 0 div, 6 trig)
   const T t0 = T(8e-05)*c3;
   const T t1 = T(8e-05)*s3;
@@ -280,6 +373,21 @@ void gravity(const T* q, T* g) {
   g[1] = -T(0.6666666666666666)*t38 - t35;
 }
 
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  gravity(trig, g);
+}
+
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
 template <class T>
 void friction(const T* qd, T* tau_f) {
@@ -289,17 +397,16 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 131 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 113 ops) (chosen over expanded closed form: 124 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 94 (51 mul, 37 add, 0 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T qdd3 = T(0.6666666666666666)*qdd[1];
@@ -348,16 +455,30 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 50 ops) (chosen over spatial Newton-Euler with qdd = 0: 84 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 50 ops) (chosen over spatial Newton-Euler with qdd = 0: 84 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 46 (31 mul, 11 add, 0 div, 4 trig)
   const T u0 = qd[1]*qd[1];
   const T u1 = qd[0]*qd[0];
@@ -371,19 +492,31 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
       T(6e-06)*u1*u4;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 98 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 85 ops) (chosen over expanded C qd: 81 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 98 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 85 ops) (chosen over expanded C qd: 81 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 69 (39 mul, 24 add, 0 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T t0 = T(9.81)*s1;
@@ -422,19 +555,33 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 130 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 110 ops) (chosen over expanded B and expanded C qd: 100 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 130 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 110 ops) (chosen over expanded B and expanded C qd: 100 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 101 (53 mul, 42 add, 0 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T t0 = T(8e-05)*c3;
@@ -494,18 +641,32 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 98 (59 mul, 33 add, 0 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T qdd3 = T(0.6666666666666666)*qdd[1];
@@ -637,18 +798,32 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[83] = T(0.6666666666666666)*(qd[1] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 77 (43 mul, 28 add, 0 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T qdd3 = T(0.6666666666666666)*qdd[1];
@@ -718,6 +893,21 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[29] = (qd[1] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -742,15 +932,14 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 50 (26 mul, 20 add, 0 div, 4 trig)
   const T u0 = qd[1]*qd[1];
   const T u3 = qd[0]*qd[1];
@@ -776,18 +965,30 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 28 (16 mul, 6 add, 0 div, 6 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -796,21 +997,35 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 145 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 125 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 114 (59 mul, 47 add, 2 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T t0 = T(8e-05)*c3;
@@ -874,15 +1089,29 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[1] = t89;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 45 (19 mul, 20 add, 2 div, 4 trig)
   const T t0 = T(8e-05)*c3;
   const T t1 = T(8e-05)*s3;
@@ -915,17 +1144,29 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[3] = t44 - t45*t48;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 41 (17 mul, 19 add, 1 div, 4 trig)
   const T t0 = T(8e-05)*c3;
   const T t1 = T(8e-05)*s3;
@@ -957,6 +1198,19 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[1] = t43;
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -973,17 +1227,16 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 423 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 241 (146 mul, 89 add, 0 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T qdd3 = T(0.6666666666666666)*qdd[1];
@@ -1121,22 +1374,36 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[3] = T(0.0003444444444444444) + T(0.6666666666666666)*t118 + T(0.6666666666666666)*t131 + t123;
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 547 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(T(0.6666666666666666)*q[1]);
-  const T c3 = cos(T(0.6666666666666666)*q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 361 (211 mul, 142 add, 2 div, 6 trig)
   const T qd3 = T(0.6666666666666666)*qd[1];
   const T t0 = T(8e-05)*c3;
@@ -1339,6 +1606,294 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[3] = t91;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 165 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 145 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 136 (73 mul, 57 add, 0 div, 6 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T qd3 = T(0.6666666666666666)*qd[1];
+  const T t0 = T(8e-05)*c3;
+  const T t1 = T(8e-05)*s3;
+  const T t2 = T(2e-04) + t0;
+  const T t10 = T(0.05)*t0 + T(6.06667e-06);
+  const T t11 = T(0.0001875) + t2;
+  const T t14 = T(3.125e-06) + t10;
+  const T t15 = c2*t11 - s2*t1;
+  const T t25 = T(0.09)*t15 + T(4.6575e-05) + t14;
+  const T t29 = T(2.035e-05) + t25;
+  const T t31 = T(0.045)*t15 + t14;
+  const T t32 = -T(8e-05)*s3;
+  const T t33 = T(0.025)*t0 + T(1.06667e-06);
+  const T t35 = c2*t0 + s2*t32;
+  const T t36 = T(0.045)*t35 + t33;
+  const T t37 = T(0.00025) + t29;
+  const T t38 = T(5e-06) + t31;
+  const T t39 = T(0.00025) + t14;
+  const T t40 = T(9.81)*s1;
+  const T t41 = T(9.81)*c1;
+  const T t42 = qd[0]*qd[0];
+  const T t46 = T(0.000675)*t41;
+  const T t47 = -T(0.045)*t42 + t40;
+  const T t48 = c2*t47 + s2*t41;
+  const T t49 = c2*t41 - s2*t47;
+  const T t50 = qd[0] + qd[1];
+  const T t51 = t50*t50;
+  const T t52 = -T(0.0001875)*t51 + T(0.015)*t48;
+  const T t53 = T(0.015)*t49;
+  const T t55 = T(0.0001875)*t49;
+  const T t56 = -T(0.025)*t51 + t48;
+  const T t57 = c3*t56 + s3*t49;
+  const T t58 = c3*t49 - s3*t56;
+  const T t59 = qd3 + t50;
+  const T t60 = t59*t59;
+  const T t61 = T(0.008)*t57 - T(8e-05)*t60;
+  const T t62 = T(0.008)*t58;
+  const T t64 = T(8e-05)*t58;
+  const T t65 = c3*t61 - s3*t62;
+  const T t66 = c3*t62 + s3*t61;
+  const T t67 = T(0.025)*t66 + t64;
+  const T t68 = t52 + t65;
+  const T t69 = t53 + t66;
+  const T t70 = t55 + t67;
+  const T t72 = c2*t69 + s2*t68;
+  const T t73 = T(0.045)*t72 + t70;
+  const T t76 = t46 + t73;
+  const T t79 = T(0.6666666666666666)*t36 + t38;
+  const T t80 = T(1.3333333333333333)*t33 + T(4.7407555555555556e-07) + t39;
+  const T t81 = T(0.045)*c1;
+  const T t82 = T(0.045)*s1;
+  const T t83 = c1*c2 - s1*s2;
+  const T u4 = c3*t83;
+  const T u7 = s3*t83;
+  const T t84 = -u0 - u1;
+  const T t85 = u0 + u1;
+  const T t86 = T(0.025)*t83 + t81;
+  const T t87 = T(0.025)*t85 + t82;
+  const T t88 = s3*t84 + u4;
+  const T t89 = c3*t84 - u7;
+  const T t90 = c3*t85 + u7;
+  const T t91 = -s3*t85 + u4;
+  const T t92 = T(0.02)*t88 + t86;
+  const T t93 = T(0.02)*t90 + t87;
+  pose[0] = t88;
+  pose[1] = t89;
+  pose[2] = T(0);
+  pose[3] = t92;
+  pose[4] = t90;
+  pose[5] = t91;
+  pose[6] = T(0);
+  pose[7] = t93;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t93;
+  J[1] = T(0.6666666666666666)*t87 - T(1.6666666666666667)*t93 + t82;
+  J[2] = t92;
+  J[3] = -T(0.6666666666666666)*t86 + T(1.6666666666666667)*t92 - t81;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(1);
+  J[11] = T(1.6666666666666667);
+  B[0] = t37;
+  B[1] = t79;
+  B[2] = t79;
+  B[3] = t80;
+  h[0] = t76;
+  h[1] = T(0.6666666666666666)*t64 + t70;
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 173 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 153 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 144 (77 mul, 59 add, 2 div, 6 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T qd3 = T(0.6666666666666666)*qd[1];
+  const T t0 = T(8e-05)*c3;
+  const T t1 = T(8e-05)*s3;
+  const T t2 = T(2e-04) + t0;
+  const T t10 = T(0.05)*t0 + T(6.06667e-06);
+  const T t11 = T(0.0001875) + t2;
+  const T t14 = T(3.125e-06) + t10;
+  const T t15 = c2*t11 - s2*t1;
+  const T t25 = T(0.09)*t15 + T(4.6575e-05) + t14;
+  const T t29 = T(2.035e-05) + t25;
+  const T t31 = T(0.045)*t15 + t14;
+  const T t32 = -T(8e-05)*s3;
+  const T t33 = T(0.025)*t0 + T(1.06667e-06);
+  const T t35 = c2*t0 + s2*t32;
+  const T t36 = T(0.045)*t35 + t33;
+  const T t37 = T(0.00025) + t29;
+  const T t38 = T(5e-06) + t31;
+  const T t39 = T(0.00025) + t14;
+  const T t40 = T(9.81)*s1;
+  const T t41 = T(9.81)*c1;
+  const T t42 = qd[0]*qd[0];
+  const T t46 = T(0.000675)*t41;
+  const T t47 = -T(0.045)*t42 + t40;
+  const T t48 = c2*t47 + s2*t41;
+  const T t49 = c2*t41 - s2*t47;
+  const T t50 = qd[0] + qd[1];
+  const T t51 = t50*t50;
+  const T t52 = -T(0.0001875)*t51 + T(0.015)*t48;
+  const T t53 = T(0.015)*t49;
+  const T t55 = T(0.0001875)*t49;
+  const T t56 = -T(0.025)*t51 + t48;
+  const T t57 = c3*t56 + s3*t49;
+  const T t58 = c3*t49 - s3*t56;
+  const T t59 = qd3 + t50;
+  const T t60 = t59*t59;
+  const T t61 = T(0.008)*t57 - T(8e-05)*t60;
+  const T t62 = T(0.008)*t58;
+  const T t64 = T(8e-05)*t58;
+  const T t65 = c3*t61 - s3*t62;
+  const T t66 = c3*t62 + s3*t61;
+  const T t67 = T(0.025)*t66 + t64;
+  const T t68 = t52 + t65;
+  const T t69 = t53 + t66;
+  const T t70 = t55 + t67;
+  const T t72 = c2*t69 + s2*t68;
+  const T t73 = T(0.045)*t72 + t70;
+  const T t76 = t46 + t73;
+  const T t79 = T(0.6666666666666666)*t36 + t38;
+  const T t80 = T(1.3333333333333333)*t33 + T(4.7407555555555556e-07) + t39;
+  const T t81 = (T(1)/(t80));
+  const T t82 = t79*t81;
+  const T t83 = t37 - t79*t82;
+  const T t84 = (T(1)/(t83));
+  const T t85 = -t82*t84;
+  const T t86 = t81 - t82*t85;
+  const T t87 = T(0.045)*c1;
+  const T t88 = T(0.045)*s1;
+  const T t89 = c1*c2 - s1*s2;
+  const T u4 = c3*t89;
+  const T u7 = s3*t89;
+  const T t90 = -u0 - u1;
+  const T t91 = u0 + u1;
+  const T t92 = T(0.025)*t89 + t87;
+  const T t93 = T(0.025)*t91 + t88;
+  const T t94 = s3*t90 + u4;
+  const T t95 = c3*t90 - u7;
+  const T t96 = c3*t91 + u7;
+  const T t97 = -s3*t91 + u4;
+  const T t98 = T(0.02)*t94 + t92;
+  const T t99 = T(0.02)*t96 + t93;
+  pose[0] = t94;
+  pose[1] = t95;
+  pose[2] = T(0);
+  pose[3] = t98;
+  pose[4] = t96;
+  pose[5] = t97;
+  pose[6] = T(0);
+  pose[7] = t99;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t99;
+  J[1] = T(0.6666666666666666)*t93 - T(1.6666666666666667)*t99 + t88;
+  J[2] = t98;
+  J[3] = -T(0.6666666666666666)*t92 + T(1.6666666666666667)*t98 - t87;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(1);
+  J[11] = T(1.6666666666666667);
+  Binv[0] = t84;
+  Binv[1] = t85;
+  Binv[2] = t85;
+  Binv[3] = t86;
+  h[0] = t76;
+  h[1] = T(0.6666666666666666)*t64 + t70;
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(T(0.6666666666666666)*q[1]);
+  trig.c[2] = cos(T(0.6666666666666666)*q[1]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1356,24 +1911,48 @@ struct Model {
     ::dyngen_models::coupled_finger::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::coupled_finger::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::coupled_finger::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::coupled_finger::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::coupled_finger::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::coupled_finger::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::coupled_finger::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::coupled_finger::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::coupled_finger::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::coupled_finger::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::coupled_finger::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::coupled_finger::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -1384,24 +1963,48 @@ struct Model {
     ::dyngen_models::coupled_finger::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::coupled_finger::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::coupled_finger::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::coupled_finger::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::coupled_finger::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::coupled_finger::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::coupled_finger::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::coupled_finger::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::coupled_finger::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::coupled_finger::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::coupled_finger::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::coupled_finger::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -1412,20 +2015,40 @@ struct Model {
     return ::dyngen_models::coupled_finger::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::coupled_finger::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::coupled_finger::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::coupled_finger::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::coupled_finger::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::coupled_finger::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::coupled_finger::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::coupled_finger::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::coupled_finger::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::coupled_finger::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1436,8 +2059,32 @@ struct Model {
     ::dyngen_models::coupled_finger::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::coupled_finger::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::coupled_finger::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::coupled_finger::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::coupled_finger::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::coupled_finger::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::coupled_finger::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::coupled_finger::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

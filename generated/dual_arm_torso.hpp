@@ -64,17 +64,51 @@ constexpr double kParams[kNumParams] = {10.8, 0, 0, 3.4, 1.532, 0, 0, 1.5001, 0,
 constexpr int kNumBaseParams = 46;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Izz1R", "mx2R", "my2", "Ixx2R", "Ixy2", "Ixz2R", "Iyz2", "Izz2R", "mx3", "my3", "Ixx3R", "Ixy3", "Ixz3", "Iyz3", "Izz3", "Im3", "mx4R", "my4", "Ixx4R", "Ixy4", "Ixz4R", "Iyz4", "Izz4R", "mx5", "my5", "Ixx5R", "Ixy5", "Ixz5", "Iyz5", "Izz5", "Im5", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5"};
 
-/// Tool frame in the world frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 5;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 10 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.q[3] = q[3];
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.q[4] = q[4];
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+}
+
+/// Tool frame in the world frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 37 (21 mul, 10 add, 0 div, 6 trig)
   const T t15 = T(0.2)*c1 + T(0.5);
   const T t16 = T(0.2)*s1;
@@ -109,16 +143,30 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, world-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, world-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 29 (15 mul, 10 add, 0 div, 4 trig)
   const T t15 = T(0.2)*c1 + T(0.5);
   const T t16 = T(0.2)*s1;
@@ -159,16 +207,28 @@ void jacobian(const T* q, T* J) {
   J[29] = T(0);
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, world frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, world frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 69 (42 mul, 23 add, 0 div, 4 trig)
   const T u0 = qd[0]*qd[3];
   const T u1 = c1*u0;
@@ -200,20 +260,32 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 111 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 111 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 76 (44 mul, 24 add, 0 div, 8 trig)
   const T u0 = c2*s3;
   const T u1 = c3*s2;
@@ -253,21 +325,37 @@ void mass_matrix(const T* q, T* B) {
   B[24] = T(0.070625);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 406 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 406 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 233 (144 mul, 81 add, 0 div, 8 trig)
   const T t0 = T(0.125)*c5;
   const T t1 = T(0.125)*s5;
@@ -406,20 +494,36 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[24] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over composite first moments: 34 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 63 ops) (chosen over Newton-Euler with qd = qdd = 0: 63 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: expanded closed form (chosen over composite first moments: 34 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 63 ops) (chosen over Newton-Euler with qd = qdd = 0: 63 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 28 (14 mul, 6 add, 0 div, 8 trig)
   const T u0 = c2*c3;
   const T u1 = c4*c5;
@@ -430,6 +534,23 @@ void gravity(const T* q, T* g) {
   g[2] = -T(1.22625)*u0 + T(1.22625)*u2;
   g[3] = -T(1.22625)*u1 + T(1.22625)*u3 - T(6.4746)*c4;
   g[4] = -T(1.22625)*u1 + T(1.22625)*u3;
+}
+
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  gravity(trig, g);
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -444,19 +565,18 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 444 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 351 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 336 (191 mul, 137 add, 0 div, 8 trig)
   const T t0 = qd[0]*qd[0];
   const T t2 = T(0.232)*qdd[0];
@@ -623,20 +743,36 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 5; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 371 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 371 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 258 (157 mul, 93 add, 0 div, 8 trig)
   const T t0 = qd[0]*qd[0];
   const T t3 = -T(0.2)*t0;
@@ -769,21 +905,37 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[4] = t125;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 379 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 288 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 379 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 288 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 285 (168 mul, 109 add, 0 div, 8 trig)
   const T t0 = qd[0]*qd[0];
   const T t3 = -T(0.2)*t0;
@@ -923,21 +1075,37 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 5; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 482 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 383 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 482 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 383 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 388 (226 mul, 154 add, 0 div, 8 trig)
   const T t0 = T(0.125)*c5;
   const T t1 = T(0.125)*s5;
@@ -1161,20 +1329,36 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 5; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 506 (286 mul, 212 add, 0 div, 8 trig)
   const T u12 = qd[1]*qd[1];
   const T u13 = qd[3]*qd[3];
@@ -1832,20 +2016,36 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[349] = (qd[4] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 383 (213 mul, 162 add, 0 div, 8 trig)
   const T u12 = qd[1]*qd[1];
   const T u13 = qd[3]*qd[3];
@@ -2310,6 +2510,23 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[229] = (qd[4] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -2365,19 +2582,18 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 146 (83 mul, 55 add, 0 div, 8 trig)
   const T t0 = T(0.125)*c5;
   const T t1 = T(0.125)*s5;
@@ -2444,42 +2660,74 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 24 (10 mul, 6 add, 0 div, 8 trig)
   energy[0] = -T(1.22625)*c2*s3 - T(1.22625)*c3*s2 - T(1.22625)*c4*s5 - T(1.22625)*c5*s4 + 
       T(199.7316) - T(6.4746)*s2 - T(6.4746)*s4;
   return energy[0];
 }
 
-/// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the order of
-/// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].
+/// potential_energy computing the joint sines and cosines it reads.
 template <class T>
-void frame_poses(const T* q, T* poses) {
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  return potential_energy(trig);
+}
+
+/// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the order of
+/// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_poses(const JointTrig<T>& trig, T* poses) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 93 (56 mul, 27 add, 0 div, 10 trig)
   const T t0 = -T(0.2)*c1 + T(0.5);
   const T t1 = -T(0.2)*s1;
@@ -2574,24 +2822,42 @@ void frame_poses(const T* q, T* poses) {
   poses[47] = T(1);
 }
 
+/// frame_poses computing the joint sines and cosines it reads.
+template <class T>
+void frame_poses(const T* q, T* poses) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  frame_poses(trig, poses);
+}
+
 /// The chosen frames' geometric Jacobians, world-aligned (Pinocchio's LOCAL_WORLD_ALIGNED):
 /// block f (rows 6 f .. 6 f + 5 of 6 kNumFrames x n, row-major) maps qd to the velocity of
 /// the frame's origin (rows 0-2) and its angular velocity (rows 3-5), world axes; columns of
 /// joints that do not move the frame are zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void frame_jacobians(const T* q, T* J) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+void frame_jacobians(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 116 (62 mul, 44 add, 0 div, 10 trig)
   const T t0 = -T(0.2)*c1 + T(0.5);
   const T t1 = -T(0.2)*s1;
@@ -2725,22 +2991,40 @@ void frame_jacobians(const T* q, T* J) {
   J[89] = T(0);
 }
 
-/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is
-/// diag(R_f^T, R_f^T) times frame_jacobians' block f, R_f the frame's world orientation.
+/// frame_jacobians computing the joint sines and cosines it reads.
 template <class T>
-void frame_jacobians_local(const T* q, T* J) {
+void frame_jacobians(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  frame_jacobians(trig, J);
+}
+
+/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is
+/// diag(R_f^T, R_f^T) times frame_jacobians' block f, R_f the frame's world orientation.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_jacobians_local(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 273 (157 mul, 106 add, 0 div, 10 trig)
   const T t0 = -T(0.2)*c1 + T(0.5);
   const T u16 = s1*t0;
@@ -2943,22 +3227,40 @@ void frame_jacobians_local(const T* q, T* J) {
   J[89] = T(0);
 }
 
-/// Jdot(q, qd) qd per chosen frame (6 kNumFrames, world-aligned): the acceleration of the
-/// frame's origin (rows 0-2) and its angular acceleration (rows 3-5) at qdd = 0.
+/// frame_jacobians_local computing the joint sines and cosines it reads.
 template <class T>
-void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
+void frame_jacobians_local(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  frame_jacobians_local(trig, J);
+}
+
+/// Jdot(q, qd) qd per chosen frame (6 kNumFrames, world-aligned): the acceleration of the
+/// frame's origin (rows 0-2) and its angular acceleration (rows 3-5) at qdd = 0.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_jacobians_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 316 (188 mul, 118 add, 0 div, 10 trig)
   const T u0 = c1*qd[0];
   const T u1 = qd[0]*s1;
@@ -3078,25 +3380,43 @@ void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
   out[17] = T(0);
 }
 
+/// frame_jacobians_dot_qd computing the joint sines and cosines it reads.
+template <class T>
+void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  frame_jacobians_dot_qd(trig, qd, out);
+}
+
 /// tau = inverse_dynamics(q, qd, qdd) + sum_f J_f^T h_f (n): h_f = wrenches[6 f .. 6 f + 5]
 /// is the wrench the robot exerts ON the environment at frame f (Siciliano et al.'s h_e:
 /// force, N, then moment about the frame's origin, N m, world axes; J_f from
 /// frame_jacobians). A wrench the environment applies to the robot (Pinocchio's fext,
 /// MuJoCo's xfrc_applied about the frame origin) is -h_f.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+void inverse_dynamics_with_wrenches(const JointTrig<T>& trig, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 494 (274 mul, 210 add, 0 div, 10 trig)
   const T u0 = c1*wrenches[1];
   const T u1 = c1*wrenches[2];
@@ -3331,23 +3651,41 @@ void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const
   for (int i = 0; i < 5; ++i) tau[i] += tau_f[i];
 }
 
+/// inverse_dynamics_with_wrenches computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  inverse_dynamics_with_wrenches(trig, qd, qdd, wrenches, tau);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 546 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 447 ops)
   T tau_f[5];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 447 (257 mul, 179 add, 3 div, 8 trig)
   const T t0 = T(0.125)*c5;
   const T t1 = T(0.125)*s5;
@@ -3574,19 +3912,35 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[4] = t294;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 166 (92 mul, 63 add, 3 div, 8 trig)
   const T t0 = T(0.125)*c5;
   const T t1 = T(0.125)*s5;
@@ -3711,21 +4065,37 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[24] = T(14.15929203539823) + t113*t118 - t119*t95;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 135 (72 mul, 53 add, 2 div, 8 trig)
   const T t0 = T(0.125)*c5;
   const T t1 = T(0.125)*s5;
@@ -3834,6 +4204,23 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[4] = T(0.070625);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -3850,19 +4237,18 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 1684 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 1094 (642 mul, 444 add, 0 div, 8 trig)
   const T u28 = qd[0]*s2;
   const T u29 = qd[0]*s4;
@@ -4459,24 +4845,40 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[24] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 2305 ops)
   T tau_f[5];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 1705 (981 mul, 713 add, 3 div, 8 trig)
   const T u40 = qd[0]*s2;
   const T u41 = qd[0]*s4;
@@ -5311,6 +5713,699 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[24] = t312;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 529 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 430 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  // Total ops: 435 (255 mul, 170 add, 0 div, 10 trig)
+  const T t0 = T(0.125)*c5;
+  const T t1 = T(0.125)*s5;
+  const T t2 = T(0.3) + t0;
+  const T t3 = T(0.001)*c5;
+  const T t4 = -T(0.020625)*s5;
+  const T t5 = T(0.001)*s5;
+  const T t6 = T(0.020625)*c5;
+  const T t7 = c5*t3 - s5*t4;
+  const T t8 = -T(0.3)*t1 + c5*t4 + s5*t3;
+  const T u2 = c4*t8;
+  const T u9 = s4*t8;
+  const T t9 = T(0.09) + T(0.6)*t0 + c5*t6 + s5*t5;
+  const T t10 = T(0.110625) + T(0.6)*t0;
+  const T t11 = T(0.36) + t2;
+  const T t12 = T(0.002) + t7;
+  const T t13 = T(0.078) + t9;
+  const T t14 = T(0.07802) + t10;
+  const T t15 = T(0.125)*c3;
+  const T t16 = T(0.125)*s3;
+  const T t17 = T(0.3) + t15;
+  const T t18 = T(0.001)*c3;
+  const T t19 = -T(0.020625)*s3;
+  const T t20 = T(0.001)*s3;
+  const T t21 = T(0.020625)*c3;
+  const T t22 = c3*t18 - s3*t19;
+  const T t23 = -T(0.3)*t16 + c3*t19 + s3*t18;
+  const T u0 = c2*t23;
+  const T u7 = s2*t23;
+  const T t24 = T(0.09) + T(0.6)*t15 + c3*t21 + s3*t20;
+  const T t25 = T(0.110625) + T(0.6)*t15;
+  const T t26 = T(0.36) + t17;
+  const T t27 = T(0.002) + t22;
+  const T t28 = T(0.078) + t24;
+  const T t29 = T(0.07802) + t25;
+  const T t31 = -c2*t16 - s2*t26;
+  const T t35 = -s2*t27 - u0;
+  const T t36 = -c2*t28 - u7;
+  const T t42 = T(0.128) - c2*t36 - s2*t35;
+  const T t46 = T(0.232) + t42;
+  const T t48 = -c4*t1 - s4*t11;
+  const T t52 = -s4*t12 - u2;
+  const T t53 = -c4*t13 - u9;
+  const T t59 = T(0.128) - c4*t53 - s4*t52;
+  const T t67 = t46 + t59;
+  const T t71 = -T(0.2)*t31;
+  const T t72 = -T(0.125)*s3;
+  const T t73 = T(0.020625) + T(0.3)*t15;
+  const T t74 = c2*t72 - s2*t15;
+  const T t78 = -T(0.2)*t74;
+  const T t82 = T(0.2)*t48;
+  const T t83 = -T(0.125)*s5;
+  const T t84 = T(0.020625) + T(0.3)*t0;
+  const T t85 = c4*t83 - s4*t0;
+  const T t89 = T(0.2)*t85;
+  const T t90 = T(1) + t67;
+  const T t91 = T(0.32) + t29;
+  const T t92 = T(0.001) + t73;
+  const T t93 = T(0.32) + t14;
+  const T t94 = T(0.001) + t84;
+  const T t95 = qd[0]*qd[0];
+  const T t98 = -T(0.2)*t95;
+  const T t99 = -qd[0]*s2;
+  const T u4 = qd[1]*t99;
+  const T t100 = -c2*qd[0];
+  const T t101 = -T(9.81)*s2;
+  const T t102 = -T(9.81)*c2;
+  const T t103 = qd[1]*t100;
+  const T t104 = -u4;
+  const T t105 = t100*t99;
+  const T t106 = u4;
+  const T t108 = t100*t100;
+  const T t109 = qd[1]*qd[1];
+  const T t110 = -t108 - t109;
+  const T t113 = -t104 + t106;
+  const T t116 = T(0.36)*t110 + T(2.2)*t101;
+  const T t117 = T(0.36)*t105 + T(2.2)*t102;
+  const T t119 = T(0.002)*t99;
+  const T t120 = T(0.078)*t100;
+  const T t121 = T(0.07802)*qd[1];
+  const T t122 = T(0.002)*t103 - qd[1]*t120 + t100*t121;
+  const T t123 = T(0.078)*t104 - T(0.36)*t98 + qd[1]*t119 - t121*t99;
+  const T t124 = T(0.36)*t102 - t100*t119 + t120*t99;
+  const T t125 = T(0.001)*qd[2]*t100;
+  const T t126 = -T(0.001)*qd[2]*t99;
+  const T t127 = T(0.3)*t110 + t101;
+  const T t128 = T(0.3)*t105 + t102;
+  const T t129 = T(0.3)*t113 + t98;
+  const T t130 = c3*t99 + s3*t100;
+  const T t131 = c3*t100 - s3*t99;
+  const T t132 = c3*t103 + s3*t104;
+  const T t133 = c3*t104 - s3*t103;
+  const T t134 = c3*t127 + s3*t128;
+  const T t135 = c3*t128 - s3*t127;
+  const T t136 = qd[1] + qd[2];
+  const T t137 = qd[2]*t131 + t132;
+  const T t138 = -qd[2]*t130 + t133;
+  const T t139 = t130*t131;
+  const T t140 = t130*t136;
+  const T t143 = t131*t131;
+  const T t144 = t136*t136;
+  const T t145 = -t143 - t144;
+  const T t149 = -t138 + t140;
+  const T t152 = T(0.125)*t145 + t134;
+  const T t153 = T(0.125)*t139 + t135;
+  const T t154 = T(0.125)*t149 + t129;
+  const T t155 = T(0.001)*t130;
+  const T t156 = T(0.020625)*t131;
+  const T t157 = T(0.020625)*t136;
+  const T t158 = T(0.001)*t137 + t131*t157 - t136*t156;
+  const T t159 = T(0.020625)*t138 - T(0.125)*t129 - t130*t157 + t136*t155;
+  const T t160 = T(0.125)*t135 + t130*t156 - t131*t155;
+  const T t162 = T(0.2)*t95;
+  const T t163 = -qd[0]*s4;
+  const T u5 = qd[3]*t163;
+  const T t164 = -c4*qd[0];
+  const T t165 = -T(9.81)*s4;
+  const T t166 = -T(9.81)*c4;
+  const T t167 = qd[3]*t164;
+  const T t168 = -u5;
+  const T t169 = t163*t164;
+  const T t170 = u5;
+  const T t172 = t164*t164;
+  const T t173 = qd[3]*qd[3];
+  const T t174 = -t172 - t173;
+  const T t177 = -t168 + t170;
+  const T t180 = T(0.36)*t174 + T(2.2)*t165;
+  const T t181 = T(0.36)*t169 + T(2.2)*t166;
+  const T t183 = T(0.002)*t163;
+  const T t184 = T(0.078)*t164;
+  const T t185 = T(0.07802)*qd[3];
+  const T t186 = T(0.002)*t167 - qd[3]*t184 + t164*t185;
+  const T t187 = T(0.078)*t168 - T(0.36)*t162 + qd[3]*t183 - t163*t185;
+  const T t188 = T(0.36)*t166 + t163*t184 - t164*t183;
+  const T t189 = T(0.001)*qd[4]*t164;
+  const T t190 = -T(0.001)*qd[4]*t163;
+  const T t191 = T(0.3)*t174 + t165;
+  const T t192 = T(0.3)*t169 + t166;
+  const T t193 = T(0.3)*t177 + t162;
+  const T t194 = c5*t163 + s5*t164;
+  const T t195 = c5*t164 - s5*t163;
+  const T t196 = c5*t167 + s5*t168;
+  const T t197 = c5*t168 - s5*t167;
+  const T t198 = c5*t191 + s5*t192;
+  const T t199 = c5*t192 - s5*t191;
+  const T t200 = qd[3] + qd[4];
+  const T t201 = qd[4]*t195 + t196;
+  const T t202 = -qd[4]*t194 + t197;
+  const T t203 = t194*t195;
+  const T t204 = t194*t200;
+  const T t207 = t195*t195;
+  const T t208 = t200*t200;
+  const T t209 = -t207 - t208;
+  const T t213 = -t202 + t204;
+  const T t216 = T(0.125)*t209 + t198;
+  const T t217 = T(0.125)*t203 + t199;
+  const T t218 = T(0.125)*t213 + t193;
+  const T t219 = T(0.001)*t194;
+  const T t220 = T(0.020625)*t195;
+  const T t221 = T(0.020625)*t200;
+  const T t222 = T(0.001)*t201 + t195*t221 - t200*t220;
+  const T t223 = T(0.020625)*t202 - T(0.125)*t193 - t194*t221 + t200*t219;
+  const T t224 = T(0.125)*t199 + t194*t220 - t195*t219;
+  const T t225 = c5*t216 - s5*t217;
+  const T t226 = c5*t217 + s5*t216;
+  const T t227 = c5*t222 - s5*t223;
+  const T t228 = -T(0.3)*t218 + c5*t223 + s5*t222;
+  const T t229 = T(0.3)*t226 + t224;
+  const T t230 = t180 + t225;
+  const T t231 = t181 + t226;
+  const T t233 = t186 + t189 + t227;
+  const T t234 = t187 + t190 + t228;
+  const T t235 = t188 + t229;
+  const T t236 = c3*t152 - s3*t153;
+  const T t237 = c3*t153 + s3*t152;
+  const T t238 = c3*t158 - s3*t159;
+  const T t239 = -T(0.3)*t154 + c3*t159 + s3*t158;
+  const T t240 = T(0.3)*t237 + t160;
+  const T t241 = t116 + t236;
+  const T t242 = t117 + t237;
+  const T t244 = t122 + t125 + t238;
+  const T t245 = t123 + t126 + t239;
+  const T t246 = t124 + t240;
+  const T t247 = c2*t241 - s2*t242;
+  const T t251 = -T(0.2)*t247 - c2*t245 - s2*t244;
+  const T t254 = c4*t230 - s4*t231;
+  const T t258 = T(0.2)*t254 - c4*t234 - s4*t233;
+  const T t264 = t251 + t258;
+  const T t280 = T(0.2)*c1 + T(0.5);
+  const T t281 = T(0.2)*s1;
+  const T t282 = -c4*s1;
+  const T t283 = s1*s4;
+  const T t284 = c1*c4;
+  const T t285 = -c1*s4;
+  const T t286 = T(0.3)*t282 + t280;
+  const T t287 = T(0.3)*t284 + t281;
+  const T t288 = -T(0.3)*s4 + T(1.3);
+  const T t289 = c5*t282 + s5*t283;
+  const T t290 = c5*t283 - s5*t282;
+  const T t291 = c5*t284 + s5*t285;
+  const T t292 = c5*t285 - s5*t284;
+  const T t293 = -c4*s5 - c5*s4;
+  const T t294 = -c4*c5 + s4*s5;
+  pose[0] = t289;
+  pose[1] = t290;
+  pose[2] = -c1;
+  pose[3] = t286;
+  pose[4] = t291;
+  pose[5] = t292;
+  pose[6] = -s1;
+  pose[7] = t287;
+  pose[8] = t293;
+  pose[9] = t294;
+  pose[10] = T(0);
+  pose[11] = t288;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t287;
+  J[1] = T(0);
+  J[2] = T(0);
+  J[3] = T(1.3)*s1 - s1*t288;
+  J[4] = T(0);
+  J[5] = -T(0.5) + t286;
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = -T(1.3)*c1 + c1*t288;
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = c1*t281 - c1*t287 - s1*t280 + s1*t286;
+  J[14] = T(0);
+  J[15] = T(0);
+  J[16] = T(0);
+  J[17] = T(0);
+  J[18] = -c1;
+  J[19] = -c1;
+  J[20] = T(0);
+  J[21] = T(0);
+  J[22] = T(0);
+  J[23] = -s1;
+  J[24] = -s1;
+  J[25] = T(1);
+  J[26] = T(0);
+  J[27] = T(0);
+  J[28] = T(0);
+  J[29] = T(0);
+  B[0] = t90;
+  B[1] = t71;
+  B[2] = t78;
+  B[3] = t82;
+  B[4] = t89;
+  B[5] = t71;
+  B[6] = t91;
+  B[7] = t92;
+  B[8] = T(0);
+  B[9] = T(0);
+  B[10] = t78;
+  B[11] = t92;
+  B[12] = T(0.070625);
+  B[13] = T(0);
+  B[14] = T(0);
+  B[15] = t82;
+  B[16] = T(0);
+  B[17] = T(0);
+  B[18] = t93;
+  B[19] = t94;
+  B[20] = t89;
+  B[21] = T(0);
+  B[22] = T(0);
+  B[23] = t94;
+  B[24] = T(0.070625);
+  h[0] = t264;
+  h[1] = t246;
+  h[2] = t160;
+  h[3] = t235;
+  h[4] = t224;
+  T tau_f[5];
+  friction(qd, tau_f);
+  for (int i = 0; i < 5; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 584 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 485 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  // Total ops: 490 (289 mul, 188 add, 3 div, 10 trig)
+  const T t0 = T(0.125)*c5;
+  const T t1 = T(0.125)*s5;
+  const T t2 = T(0.3) + t0;
+  const T t3 = T(0.001)*c5;
+  const T t4 = -T(0.020625)*s5;
+  const T t5 = T(0.001)*s5;
+  const T t6 = T(0.020625)*c5;
+  const T t7 = c5*t3 - s5*t4;
+  const T t8 = -T(0.3)*t1 + c5*t4 + s5*t3;
+  const T u2 = c4*t8;
+  const T u9 = s4*t8;
+  const T t9 = T(0.09) + T(0.6)*t0 + c5*t6 + s5*t5;
+  const T t10 = T(0.110625) + T(0.6)*t0;
+  const T t11 = T(0.36) + t2;
+  const T t12 = T(0.002) + t7;
+  const T t13 = T(0.078) + t9;
+  const T t14 = T(0.07802) + t10;
+  const T t15 = T(0.125)*c3;
+  const T t16 = T(0.125)*s3;
+  const T t17 = T(0.3) + t15;
+  const T t18 = T(0.001)*c3;
+  const T t19 = -T(0.020625)*s3;
+  const T t20 = T(0.001)*s3;
+  const T t21 = T(0.020625)*c3;
+  const T t22 = c3*t18 - s3*t19;
+  const T t23 = -T(0.3)*t16 + c3*t19 + s3*t18;
+  const T u0 = c2*t23;
+  const T u7 = s2*t23;
+  const T t24 = T(0.09) + T(0.6)*t15 + c3*t21 + s3*t20;
+  const T t25 = T(0.110625) + T(0.6)*t15;
+  const T t26 = T(0.36) + t17;
+  const T t27 = T(0.002) + t22;
+  const T t28 = T(0.078) + t24;
+  const T t29 = T(0.07802) + t25;
+  const T t31 = -c2*t16 - s2*t26;
+  const T t35 = -s2*t27 - u0;
+  const T t36 = -c2*t28 - u7;
+  const T t42 = T(0.128) - c2*t36 - s2*t35;
+  const T t46 = T(0.232) + t42;
+  const T t48 = -c4*t1 - s4*t11;
+  const T t52 = -s4*t12 - u2;
+  const T t53 = -c4*t13 - u9;
+  const T t59 = T(0.128) - c4*t53 - s4*t52;
+  const T t67 = t46 + t59;
+  const T t71 = -T(0.2)*t31;
+  const T t72 = -T(0.125)*s3;
+  const T t73 = T(0.020625) + T(0.3)*t15;
+  const T t74 = c2*t72 - s2*t15;
+  const T t78 = -T(0.2)*t74;
+  const T t82 = T(0.2)*t48;
+  const T t83 = -T(0.125)*s5;
+  const T t84 = T(0.020625) + T(0.3)*t0;
+  const T t85 = c4*t83 - s4*t0;
+  const T t89 = T(0.2)*t85;
+  const T t90 = T(1) + t67;
+  const T t91 = T(0.32) + t29;
+  const T t92 = T(0.001) + t73;
+  const T t93 = T(0.32) + t14;
+  const T t94 = T(0.001) + t84;
+  const T t95 = qd[0]*qd[0];
+  const T t98 = -T(0.2)*t95;
+  const T t99 = -qd[0]*s2;
+  const T u4 = qd[1]*t99;
+  const T t100 = -c2*qd[0];
+  const T t101 = -T(9.81)*s2;
+  const T t102 = -T(9.81)*c2;
+  const T t103 = qd[1]*t100;
+  const T t104 = -u4;
+  const T t105 = t100*t99;
+  const T t106 = u4;
+  const T t108 = t100*t100;
+  const T t109 = qd[1]*qd[1];
+  const T t110 = -t108 - t109;
+  const T t113 = -t104 + t106;
+  const T t116 = T(0.36)*t110 + T(2.2)*t101;
+  const T t117 = T(0.36)*t105 + T(2.2)*t102;
+  const T t119 = T(0.002)*t99;
+  const T t120 = T(0.078)*t100;
+  const T t121 = T(0.07802)*qd[1];
+  const T t122 = T(0.002)*t103 - qd[1]*t120 + t100*t121;
+  const T t123 = T(0.078)*t104 - T(0.36)*t98 + qd[1]*t119 - t121*t99;
+  const T t124 = T(0.36)*t102 - t100*t119 + t120*t99;
+  const T t125 = T(0.001)*qd[2]*t100;
+  const T t126 = -T(0.001)*qd[2]*t99;
+  const T t127 = T(0.3)*t110 + t101;
+  const T t128 = T(0.3)*t105 + t102;
+  const T t129 = T(0.3)*t113 + t98;
+  const T t130 = c3*t99 + s3*t100;
+  const T t131 = c3*t100 - s3*t99;
+  const T t132 = c3*t103 + s3*t104;
+  const T t133 = c3*t104 - s3*t103;
+  const T t134 = c3*t127 + s3*t128;
+  const T t135 = c3*t128 - s3*t127;
+  const T t136 = qd[1] + qd[2];
+  const T t137 = qd[2]*t131 + t132;
+  const T t138 = -qd[2]*t130 + t133;
+  const T t139 = t130*t131;
+  const T t140 = t130*t136;
+  const T t143 = t131*t131;
+  const T t144 = t136*t136;
+  const T t145 = -t143 - t144;
+  const T t149 = -t138 + t140;
+  const T t152 = T(0.125)*t145 + t134;
+  const T t153 = T(0.125)*t139 + t135;
+  const T t154 = T(0.125)*t149 + t129;
+  const T t155 = T(0.001)*t130;
+  const T t156 = T(0.020625)*t131;
+  const T t157 = T(0.020625)*t136;
+  const T t158 = T(0.001)*t137 + t131*t157 - t136*t156;
+  const T t159 = T(0.020625)*t138 - T(0.125)*t129 - t130*t157 + t136*t155;
+  const T t160 = T(0.125)*t135 + t130*t156 - t131*t155;
+  const T t162 = T(0.2)*t95;
+  const T t163 = -qd[0]*s4;
+  const T u5 = qd[3]*t163;
+  const T t164 = -c4*qd[0];
+  const T t165 = -T(9.81)*s4;
+  const T t166 = -T(9.81)*c4;
+  const T t167 = qd[3]*t164;
+  const T t168 = -u5;
+  const T t169 = t163*t164;
+  const T t170 = u5;
+  const T t172 = t164*t164;
+  const T t173 = qd[3]*qd[3];
+  const T t174 = -t172 - t173;
+  const T t177 = -t168 + t170;
+  const T t180 = T(0.36)*t174 + T(2.2)*t165;
+  const T t181 = T(0.36)*t169 + T(2.2)*t166;
+  const T t183 = T(0.002)*t163;
+  const T t184 = T(0.078)*t164;
+  const T t185 = T(0.07802)*qd[3];
+  const T t186 = T(0.002)*t167 - qd[3]*t184 + t164*t185;
+  const T t187 = T(0.078)*t168 - T(0.36)*t162 + qd[3]*t183 - t163*t185;
+  const T t188 = T(0.36)*t166 + t163*t184 - t164*t183;
+  const T t189 = T(0.001)*qd[4]*t164;
+  const T t190 = -T(0.001)*qd[4]*t163;
+  const T t191 = T(0.3)*t174 + t165;
+  const T t192 = T(0.3)*t169 + t166;
+  const T t193 = T(0.3)*t177 + t162;
+  const T t194 = c5*t163 + s5*t164;
+  const T t195 = c5*t164 - s5*t163;
+  const T t196 = c5*t167 + s5*t168;
+  const T t197 = c5*t168 - s5*t167;
+  const T t198 = c5*t191 + s5*t192;
+  const T t199 = c5*t192 - s5*t191;
+  const T t200 = qd[3] + qd[4];
+  const T t201 = qd[4]*t195 + t196;
+  const T t202 = -qd[4]*t194 + t197;
+  const T t203 = t194*t195;
+  const T t204 = t194*t200;
+  const T t207 = t195*t195;
+  const T t208 = t200*t200;
+  const T t209 = -t207 - t208;
+  const T t213 = -t202 + t204;
+  const T t216 = T(0.125)*t209 + t198;
+  const T t217 = T(0.125)*t203 + t199;
+  const T t218 = T(0.125)*t213 + t193;
+  const T t219 = T(0.001)*t194;
+  const T t220 = T(0.020625)*t195;
+  const T t221 = T(0.020625)*t200;
+  const T t222 = T(0.001)*t201 + t195*t221 - t200*t220;
+  const T t223 = T(0.020625)*t202 - T(0.125)*t193 - t194*t221 + t200*t219;
+  const T t224 = T(0.125)*t199 + t194*t220 - t195*t219;
+  const T t225 = c5*t216 - s5*t217;
+  const T t226 = c5*t217 + s5*t216;
+  const T t227 = c5*t222 - s5*t223;
+  const T t228 = -T(0.3)*t218 + c5*t223 + s5*t222;
+  const T t229 = T(0.3)*t226 + t224;
+  const T t230 = t180 + t225;
+  const T t231 = t181 + t226;
+  const T t233 = t186 + t189 + t227;
+  const T t234 = t187 + t190 + t228;
+  const T t235 = t188 + t229;
+  const T t236 = c3*t152 - s3*t153;
+  const T t237 = c3*t153 + s3*t152;
+  const T t238 = c3*t158 - s3*t159;
+  const T t239 = -T(0.3)*t154 + c3*t159 + s3*t158;
+  const T t240 = T(0.3)*t237 + t160;
+  const T t241 = t116 + t236;
+  const T t242 = t117 + t237;
+  const T t244 = t122 + t125 + t238;
+  const T t245 = t123 + t126 + t239;
+  const T t246 = t124 + t240;
+  const T t247 = c2*t241 - s2*t242;
+  const T t251 = -T(0.2)*t247 - c2*t245 - s2*t244;
+  const T t254 = c4*t230 - s4*t231;
+  const T t258 = T(0.2)*t254 - c4*t234 - s4*t233;
+  const T t264 = t251 + t258;
+  const T t265 = T(14.15929203539823)*t94;
+  const T t266 = -t265*t94 + t93;
+  const T t267 = -t265*t89 + t82;
+  const T t268 = T(14.15929203539823)*t89;
+  const T t269 = -t268*t89 + t90;
+  const T t270 = (T(1)/(t266));
+  const T u10 = t265*t270;
+  const T t271 = t267*t270;
+  const T t272 = -t267*t271 + t269;
+  const T t273 = T(14.15929203539823)*t92;
+  const T t274 = -t273*t92 + t91;
+  const T t275 = -t273*t78 + t71;
+  const T t276 = T(14.15929203539823)*t78;
+  const T t277 = t272 - t276*t78;
+  const T t278 = (T(1)/(t274));
+  const T u11 = t273*t278;
+  const T t279 = t275*t278;
+  const T t280 = -t275*t279 + t277;
+  const T t281 = (T(1)/(t280));
+  const T t282 = t273*t279 - t276;
+  const T t283 = t265*t271 - t268;
+  const T t284 = -t279*t281;
+  const T t285 = t281*t282;
+  const T t286 = -u11;
+  const T t287 = -t271*t281;
+  const T t288 = t281*t283;
+  const T t289 = -u10;
+  const T t290 = t278 - t279*t284;
+  const T t291 = t282*t284 - u11;
+  const T t292 = -t271*t284;
+  const T t293 = t283*t284;
+  const T t294 = T(14.15929203539823) - t273*t286 + t282*t285;
+  const T t295 = -t271*t285;
+  const T t296 = t283*t285;
+  const T t297 = t270 - t271*t287;
+  const T t298 = t283*t287 - u10;
+  const T t299 = T(14.15929203539823) - t265*t289 + t283*t288;
+  const T t315 = T(0.2)*c1 + T(0.5);
+  const T t316 = T(0.2)*s1;
+  const T t317 = -c4*s1;
+  const T t318 = s1*s4;
+  const T t319 = c1*c4;
+  const T t320 = -c1*s4;
+  const T t321 = T(0.3)*t317 + t315;
+  const T t322 = T(0.3)*t319 + t316;
+  const T t323 = -T(0.3)*s4 + T(1.3);
+  const T t324 = c5*t317 + s5*t318;
+  const T t325 = c5*t318 - s5*t317;
+  const T t326 = c5*t319 + s5*t320;
+  const T t327 = c5*t320 - s5*t319;
+  const T t328 = -c4*s5 - c5*s4;
+  const T t329 = -c4*c5 + s4*s5;
+  pose[0] = t324;
+  pose[1] = t325;
+  pose[2] = -c1;
+  pose[3] = t321;
+  pose[4] = t326;
+  pose[5] = t327;
+  pose[6] = -s1;
+  pose[7] = t322;
+  pose[8] = t328;
+  pose[9] = t329;
+  pose[10] = T(0);
+  pose[11] = t323;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t322;
+  J[1] = T(0);
+  J[2] = T(0);
+  J[3] = T(1.3)*s1 - s1*t323;
+  J[4] = T(0);
+  J[5] = -T(0.5) + t321;
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = -T(1.3)*c1 + c1*t323;
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = c1*t316 - c1*t322 - s1*t315 + s1*t321;
+  J[14] = T(0);
+  J[15] = T(0);
+  J[16] = T(0);
+  J[17] = T(0);
+  J[18] = -c1;
+  J[19] = -c1;
+  J[20] = T(0);
+  J[21] = T(0);
+  J[22] = T(0);
+  J[23] = -s1;
+  J[24] = -s1;
+  J[25] = T(1);
+  J[26] = T(0);
+  J[27] = T(0);
+  J[28] = T(0);
+  J[29] = T(0);
+  Binv[0] = t281;
+  Binv[1] = t284;
+  Binv[2] = t285;
+  Binv[3] = t287;
+  Binv[4] = t288;
+  Binv[5] = t284;
+  Binv[6] = t290;
+  Binv[7] = t291;
+  Binv[8] = t292;
+  Binv[9] = t293;
+  Binv[10] = t285;
+  Binv[11] = t291;
+  Binv[12] = t294;
+  Binv[13] = t295;
+  Binv[14] = t296;
+  Binv[15] = t287;
+  Binv[16] = t292;
+  Binv[17] = t295;
+  Binv[18] = t297;
+  Binv[19] = t298;
+  Binv[20] = t288;
+  Binv[21] = t293;
+  Binv[22] = t296;
+  Binv[23] = t298;
+  Binv[24] = t299;
+  h[0] = t264;
+  h[1] = t246;
+  h[2] = t160;
+  h[3] = t235;
+  h[4] = t224;
+  T tau_f[5];
+  friction(qd, tau_f);
+  for (int i = 0; i < 5; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -5328,24 +6423,48 @@ struct Model {
     ::dyngen_models::dual_arm_torso::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::dual_arm_torso::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::dual_arm_torso::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::dual_arm_torso::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::dual_arm_torso::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::dual_arm_torso::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::dual_arm_torso::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::dual_arm_torso::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::dual_arm_torso::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::dual_arm_torso::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::dual_arm_torso::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::dual_arm_torso::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -5356,24 +6475,48 @@ struct Model {
     ::dyngen_models::dual_arm_torso::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::dual_arm_torso::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::dual_arm_torso::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::dual_arm_torso::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::dual_arm_torso::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::dual_arm_torso::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::dual_arm_torso::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::dual_arm_torso::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::dual_arm_torso::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::dual_arm_torso::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::dual_arm_torso::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::dual_arm_torso::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -5384,40 +6527,80 @@ struct Model {
     return ::dyngen_models::dual_arm_torso::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::dual_arm_torso::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::dual_arm_torso::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::dual_arm_torso::potential_energy(trig);
   }
   template <class T>
   static void frame_poses(const T* q, T* poses) {
     ::dyngen_models::dual_arm_torso::frame_poses(q, poses);
   }
   template <class T>
+  static void frame_poses(const JointTrig<T>& trig, T* poses) {
+    ::dyngen_models::dual_arm_torso::frame_poses(trig, poses);
+  }
+  template <class T>
   static void frame_jacobians(const T* q, T* J) {
     ::dyngen_models::dual_arm_torso::frame_jacobians(q, J);
+  }
+  template <class T>
+  static void frame_jacobians(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::dual_arm_torso::frame_jacobians(trig, J);
   }
   template <class T>
   static void frame_jacobians_local(const T* q, T* J) {
     ::dyngen_models::dual_arm_torso::frame_jacobians_local(q, J);
   }
   template <class T>
+  static void frame_jacobians_local(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::dual_arm_torso::frame_jacobians_local(trig, J);
+  }
+  template <class T>
   static void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::dual_arm_torso::frame_jacobians_dot_qd(q, qd, out);
+  }
+  template <class T>
+  static void frame_jacobians_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::dual_arm_torso::frame_jacobians_dot_qd(trig, qd, out);
   }
   template <class T>
   static void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
     ::dyngen_models::dual_arm_torso::inverse_dynamics_with_wrenches(q, qd, qdd, wrenches, tau);
   }
   template <class T>
+  static void inverse_dynamics_with_wrenches(const JointTrig<T>& trig, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+    ::dyngen_models::dual_arm_torso::inverse_dynamics_with_wrenches(trig, qd, qdd, wrenches, tau);
+  }
+  template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::dual_arm_torso::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::dual_arm_torso::forward_dynamics(trig, qd, tau, qdd);
   }
   template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::dual_arm_torso::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::dual_arm_torso::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::dual_arm_torso::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::dual_arm_torso::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -5428,8 +6611,32 @@ struct Model {
     ::dyngen_models::dual_arm_torso::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::dual_arm_torso::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::dual_arm_torso::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::dual_arm_torso::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::dual_arm_torso::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::dual_arm_torso::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::dual_arm_torso::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::dual_arm_torso::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

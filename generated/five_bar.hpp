@@ -73,15 +73,46 @@ constexpr double kParams[kNumParams] = {0.6, 0.075, 0, 0, 2e-05, 0, 0, 0.0125, 0
 constexpr int kNumBaseParams = 20;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Izz1R", "mx2", "my2", "Izz2", "Izz3R", "mx4", "my4", "Izz4", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 4;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 8 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.q[3] = q[3];
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 18 (8 mul, 6 add, 0 div, 4 trig)
   const T u2 = c3*s4;
   const T u3 = c4*s3;
@@ -110,16 +141,28 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 20 (8 mul, 8 add, 0 div, 4 trig)
   const T u2 = c3*s4;
   const T u3 = c4*s3;
@@ -155,16 +198,28 @@ void jacobian(const T* q, T* J) {
   J[23] = T(1);
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 40 (24 mul, 12 add, 0 div, 4 trig)
   const T u0 = c3*s4;
   const T u1 = c4*s3;
@@ -184,14 +239,26 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 14 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T c2 = cos(q[1]);
-  const T c4 = cos(q[3]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 14 ops)
+  const T c2 = trig.c[1];
+  const T c4 = trig.c[3];
   // Total ops: 10 (4 mul, 4 add, 0 div, 2 trig)
   B[0] = T(0.03)*c2 + T(0.0495);
   B[1] = T(0.012) + T(0.015)*c2;
@@ -211,15 +278,25 @@ void mass_matrix(const T* q, T* B) {
   B[15] = T(0.012);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 36 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 22 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T s4 = sin(q[3]);
+  trig.c[1] = cos(q[1]);
+  trig.c[3] = cos(q[3]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 36 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 22 ops)
+  const T s2 = trig.s[1];
+  const T s4 = trig.s[3];
   // Total ops: 20 (16 mul, 2 add, 0 div, 2 trig)
   const T t0 = -T(0.03)*s2;
   const T u0 = qd[0]*t0;
@@ -245,16 +322,37 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[15] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.s[3] = sin(q[3]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
   // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 0 ops) (chosen over Newton-Euler with qd = qdd = 0: 0 ops) (chosen over expanded closed form: 0 ops)
-  (void)q;
+  (void)trig;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   g[0] = T(0);
   g[1] = T(0);
   g[2] = T(0);
   g[3] = T(0);
+}
+
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  gravity(trig, g);
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -269,15 +367,14 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114): 60 ops) (chosen over recursive Newton-Euler, spatial form: 84 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 60 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 58 (34 mul, 20 add, 0 div, 4 trig)
   const T u0 = c2*qdd[0];
   const T u1 = c4*qdd[2];
@@ -294,14 +391,26 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 4; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 36 ops) (chosen over spatial Newton-Euler with qdd = 0: 58 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T s4 = sin(q[3]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 36 ops) (chosen over spatial Newton-Euler with qdd = 0: 58 ops)
+  const T s2 = trig.s[1];
+  const T s4 = trig.s[3];
   // Total ops: 20 (16 mul, 2 add, 0 div, 2 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[2]*s4;
@@ -311,15 +420,25 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[3] = T(0.015)*qd[2]*u1;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 36 ops) (chosen over spatial Newton-Euler with qdd = 0: 58 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 36 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T s4 = sin(q[3]);
+  trig.s[1] = sin(q[1]);
+  trig.s[3] = sin(q[3]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 36 ops) (chosen over spatial Newton-Euler with qdd = 0: 58 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 36 ops)
+  const T s2 = trig.s[1];
+  const T s4 = trig.s[3];
   // Total ops: 24 (16 mul, 6 add, 0 div, 2 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[2]*s4;
@@ -332,17 +451,27 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 4; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 48 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 70 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 48 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[1] = sin(q[1]);
+  trig.s[3] = sin(q[3]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 48 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 70 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 48 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 34 (20 mul, 10 add, 0 div, 4 trig)
   const T u0 = qd[0]*s2;
   const T u1 = qd[2]*s4;
@@ -371,16 +500,28 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 4; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 56 (34 mul, 18 add, 0 div, 4 trig)
   const T t0 = qd[0]*qd[0];
   const T t10 = -T(0.25)*t0;
@@ -636,16 +777,28 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[223] = (qd[3] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 48 (28 mul, 16 add, 0 div, 4 trig)
   const T t0 = qd[0]*qd[0];
   const T t10 = -T(0.25)*t0;
@@ -753,6 +906,19 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[79] = (qd[3] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -782,13 +948,12 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T c2 = cos(q[1]);
-  const T c4 = cos(q[3]);
+  const T c2 = trig.c[1];
+  const T c4 = trig.c[3];
   // Total ops: 33 (20 mul, 11 add, 0 div, 2 trig)
   const T t0 = T(0.06)*c4;
   const T t10 = T(0.037) + T(0.5)*t0;
@@ -803,30 +968,50 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.c[1] = cos(q[1]);
+  trig.c[3] = cos(q[3]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
   T energy[1];
-  (void)q;
+  (void)trig;
   // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
   energy[0] = T(0);
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  return potential_energy(trig);
+}
+
 /// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the order of
 /// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void frame_poses(const T* q, T* poses) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+void frame_poses(const JointTrig<T>& trig, T* poses) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 36 (16 mul, 12 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -880,22 +1065,38 @@ void frame_poses(const T* q, T* poses) {
   poses[31] = T(1);
 }
 
+/// frame_poses computing the joint sines and cosines it reads.
+template <class T>
+void frame_poses(const T* q, T* poses) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  frame_poses(trig, poses);
+}
+
 /// The chosen frames' geometric Jacobians, world-aligned (Pinocchio's LOCAL_WORLD_ALIGNED):
 /// block f (rows 6 f .. 6 f + 5 of 6 kNumFrames x n, row-major) maps qd to the velocity of
 /// the frame's origin (rows 0-2) and its angular velocity (rows 3-5), world axes; columns of
 /// joints that do not move the frame are zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void frame_jacobians(const T* q, T* J) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+void frame_jacobians(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 40 (16 mul, 16 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -963,20 +1164,36 @@ void frame_jacobians(const T* q, T* J) {
   J[47] = T(1);
 }
 
-/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is
-/// diag(R_f^T, R_f^T) times frame_jacobians' block f, R_f the frame's world orientation.
+/// frame_jacobians computing the joint sines and cosines it reads.
 template <class T>
-void frame_jacobians_local(const T* q, T* J) {
+void frame_jacobians(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  frame_jacobians(trig, J);
+}
+
+/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is
+/// diag(R_f^T, R_f^T) times frame_jacobians' block f, R_f the frame's world orientation.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_jacobians_local(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 76 (36 mul, 32 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -1062,20 +1279,36 @@ void frame_jacobians_local(const T* q, T* J) {
   J[47] = T(1);
 }
 
-/// Jdot(q, qd) qd per chosen frame (6 kNumFrames, world-aligned): the acceleration of the
-/// frame's origin (rows 0-2) and its angular acceleration (rows 3-5) at qdd = 0.
+/// frame_jacobians_local computing the joint sines and cosines it reads.
 template <class T>
-void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
+void frame_jacobians_local(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  frame_jacobians_local(trig, J);
+}
+
+/// Jdot(q, qd) qd per chosen frame (6 kNumFrames, world-aligned): the acceleration of the
+/// frame's origin (rows 0-2) and its angular acceleration (rows 3-5) at qdd = 0.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_jacobians_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 80 (48 mul, 24 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -1111,23 +1344,39 @@ void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
   out[11] = T(0);
 }
 
+/// frame_jacobians_dot_qd computing the joint sines and cosines it reads.
+template <class T>
+void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  frame_jacobians_dot_qd(trig, qd, out);
+}
+
 /// tau = inverse_dynamics(q, qd, qdd) + sum_f J_f^T h_f (n): h_f = wrenches[6 f .. 6 f + 5]
 /// is the wrench the robot exerts ON the environment at frame f (Siciliano et al.'s h_e:
 /// force, N, then moment about the frame's origin, N m, world axes; J_f from
 /// frame_jacobians). A wrench the environment applies to the robot (Pinocchio's fext,
 /// MuJoCo's xfrc_applied about the frame origin) is -h_f.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+void inverse_dynamics_with_wrenches(const JointTrig<T>& trig, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 122 (62 mul, 52 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -1196,21 +1445,37 @@ void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const
   for (int i = 0; i < 4; ++i) tau[i] += tau_f[i];
 }
 
+/// inverse_dynamics_with_wrenches computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  inverse_dynamics_with_wrenches(trig, qd, qdd, wrenches, tau);
+}
+
 /// The loop closures' residual phi(q) (kNumLoopRows, kLoopNames in order): zero when every loop
 /// is closed. A point loop: p_a - p_b (world; planar: the two in-plane components);
 /// a frame loop: p_a - p_b, then 1/2 vee(R_a R_b^T - R_b R_a^T).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void loop_residual(const T* q, T* phi) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+void loop_residual(const JointTrig<T>& trig, T* phi) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 36 (16 mul, 12 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -1232,20 +1497,36 @@ void loop_residual(const T* q, T* phi) {
   phi[1] = -t11 + t13;
 }
 
-/// J_c(q) (kNumLoopRows x n row-major): the matching rows of J_a - J_b (world-aligned frame
-/// Jacobians), so that the loops stay closed when J_c qd = 0.
+/// loop_residual computing the joint sines and cosines it reads.
 template <class T>
-void loop_jacobian(const T* q, T* Jc) {
+void loop_residual(const T* q, T* phi) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  loop_residual(trig, phi);
+}
+
+/// J_c(q) (kNumLoopRows x n row-major): the matching rows of J_a - J_b (world-aligned frame
+/// Jacobians), so that the loops stay closed when J_c qd = 0.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void loop_jacobian(const JointTrig<T>& trig, T* Jc) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 40 (16 mul, 16 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -1273,19 +1554,35 @@ void loop_jacobian(const T* q, T* Jc) {
   Jc[7] = -t10 + t5;
 }
 
-/// Jdot_c(q, qd) qd (kNumLoopRows): the acceleration constraint is J_c qdd + Jdot_c qd = 0.
+/// loop_jacobian computing the joint sines and cosines it reads.
 template <class T>
-void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void loop_jacobian(const T* q, T* Jc) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  loop_jacobian(trig, Jc);
+}
+
+/// Jdot_c(q, qd) qd (kNumLoopRows): the acceleration constraint is J_c qdd + Jdot_c qd = 0.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void loop_jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 82 (48 mul, 26 add, 0 div, 8 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -1313,19 +1610,35 @@ void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
       qd[3]*t23 - qd[3]*t25;
 }
 
+/// loop_jacobian_dot_qd computing the joint sines and cosines it reads.
+template <class T>
+void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  loop_jacobian_dot_qd(trig, qd, out);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 98 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 76 ops)
   T tau_f[4];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 76 (42 mul, 28 add, 2 div, 4 trig)
   const T t0 = T(0.06)*c4;
   const T t10 = T(0.037) + T(0.5)*t0;
@@ -1379,13 +1692,25 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[3] = t87;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T c2 = cos(q[1]);
-  const T c4 = cos(q[3]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T c2 = trig.c[1];
+  const T c4 = trig.c[3];
   // Total ops: 28 (14 mul, 10 add, 2 div, 2 trig)
   const T t0 = T(0.06)*c4;
   const T t10 = T(0.037) + T(0.5)*t0;
@@ -1423,15 +1748,25 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[15] = T(83.33333333333333) - t34*t41;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.c[1] = cos(q[1]);
+  trig.c[3] = cos(q[3]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T c2 = cos(q[1]);
-  const T c4 = cos(q[3]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T c2 = trig.c[1];
+  const T c4 = trig.c[3];
   // Total ops: 20 (10 mul, 8 add, 0 div, 2 trig)
   const T t0 = T(0.06)*c4;
   const T t10 = T(0.037) + T(0.5)*t0;
@@ -1467,6 +1802,17 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[3] = T(0.012);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.c[1] = cos(q[1]);
+  trig.c[3] = cos(q[3]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1483,15 +1829,14 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 202 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 102 (70 mul, 28 add, 0 div, 4 trig)
   const T t0 = qd[0]*qd[0];
   const T t5 = -T(0.25)*t0;
@@ -1593,20 +1938,32 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[15] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 312 ops)
   T tau_f[4];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
   // Total ops: 196 (126 mul, 64 add, 2 div, 4 trig)
   const T t0 = T(0.06)*c4;
   const T t10 = T(0.037) + T(0.5)*t0;
@@ -1768,6 +2125,294 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[15] = t91;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 89 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 67 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  // Total ops: 71 (38 mul, 27 add, 0 div, 6 trig)
+  const T u2 = c3*s4;
+  const T u3 = c4*s3;
+  const T t0 = T(0.06)*c4;
+  const T t10 = T(0.037) + T(0.5)*t0;
+  const T t14 = T(0.0125) + t10;
+  const T t15 = T(0.06)*c2;
+  const T t25 = T(0.037) + T(0.5)*t15;
+  const T t29 = T(0.0125) + t25;
+  const T t31 = T(0.012) + T(0.25)*t15;
+  const T t33 = T(0.012) + T(0.25)*t0;
+  const T t34 = qd[0]*qd[0];
+  const T t37 = -T(0.25)*t34;
+  const T t38 = c2*t37;
+  const T t39 = -s2*t37;
+  const T t40 = qd[0] + qd[1];
+  const T t41 = t40*t40;
+  const T t42 = -T(0.06)*t41 + T(0.4)*t38;
+  const T t43 = T(0.4)*t39;
+  const T t45 = T(0.06)*t39;
+  const T t46 = qd[2]*qd[2];
+  const T t49 = -T(0.25)*t46;
+  const T t50 = c4*t49;
+  const T t51 = -s4*t49;
+  const T t52 = qd[2] + qd[3];
+  const T t53 = t52*t52;
+  const T t54 = -T(0.06)*t53 + T(0.4)*t50;
+  const T t55 = T(0.4)*t51;
+  const T t57 = T(0.06)*t51;
+  const T t59 = c4*t55 + s4*t54;
+  const T t62 = T(0.25)*t59 + t57;
+  const T t66 = c2*t43 + s2*t42;
+  const T t69 = T(0.25)*t66 + t45;
+  const T t77 = T(0.1) + T(0.25)*c3;
+  const T t78 = T(0.25)*s3;
+  const T t79 = c3*c4 - s3*s4;
+  const T t80 = -u2 - u3;
+  const T t81 = u2 + u3;
+  const T t82 = T(0.3)*t79 + t77;
+  const T t83 = T(0.3)*t81 + t78;
+  pose[0] = t79;
+  pose[1] = t80;
+  pose[2] = T(0);
+  pose[3] = t82;
+  pose[4] = t81;
+  pose[5] = t79;
+  pose[6] = T(0);
+  pose[7] = t83;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = T(0);
+  J[1] = T(0);
+  J[2] = -t83;
+  J[3] = t78 - t83;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = -T(0.1) + t82;
+  J[7] = -t77 + t82;
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = T(0);
+  J[14] = T(0);
+  J[15] = T(0);
+  J[16] = T(0);
+  J[17] = T(0);
+  J[18] = T(0);
+  J[19] = T(0);
+  J[20] = T(0);
+  J[21] = T(0);
+  J[22] = T(1);
+  J[23] = T(1);
+  B[0] = t29;
+  B[1] = t31;
+  B[2] = T(0);
+  B[3] = T(0);
+  B[4] = t31;
+  B[5] = T(0.012);
+  B[6] = T(0);
+  B[7] = T(0);
+  B[8] = T(0);
+  B[9] = T(0);
+  B[10] = t14;
+  B[11] = t33;
+  B[12] = T(0);
+  B[13] = T(0);
+  B[14] = t33;
+  B[15] = T(0.012);
+  h[0] = t69;
+  h[1] = t45;
+  h[2] = t62;
+  h[3] = t57;
+  T tau_f[4];
+  friction(qd, tau_f);
+  for (int i = 0; i < 4; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 103 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 81 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  // Total ops: 85 (46 mul, 31 add, 2 div, 6 trig)
+  const T u2 = c3*s4;
+  const T u3 = c4*s3;
+  const T t0 = T(0.06)*c4;
+  const T t10 = T(0.037) + T(0.5)*t0;
+  const T t14 = T(0.0125) + t10;
+  const T t15 = T(0.06)*c2;
+  const T t25 = T(0.037) + T(0.5)*t15;
+  const T t29 = T(0.0125) + t25;
+  const T t31 = T(0.012) + T(0.25)*t15;
+  const T t33 = T(0.012) + T(0.25)*t0;
+  const T t34 = qd[0]*qd[0];
+  const T t37 = -T(0.25)*t34;
+  const T t38 = c2*t37;
+  const T t39 = -s2*t37;
+  const T t40 = qd[0] + qd[1];
+  const T t41 = t40*t40;
+  const T t42 = -T(0.06)*t41 + T(0.4)*t38;
+  const T t43 = T(0.4)*t39;
+  const T t45 = T(0.06)*t39;
+  const T t46 = qd[2]*qd[2];
+  const T t49 = -T(0.25)*t46;
+  const T t50 = c4*t49;
+  const T t51 = -s4*t49;
+  const T t52 = qd[2] + qd[3];
+  const T t53 = t52*t52;
+  const T t54 = -T(0.06)*t53 + T(0.4)*t50;
+  const T t55 = T(0.4)*t51;
+  const T t57 = T(0.06)*t51;
+  const T t59 = c4*t55 + s4*t54;
+  const T t62 = T(0.25)*t59 + t57;
+  const T t66 = c2*t43 + s2*t42;
+  const T t69 = T(0.25)*t66 + t45;
+  const T t72 = T(83.33333333333333)*t33;
+  const T t73 = t14 - t33*t72;
+  const T t74 = (T(1)/(t73));
+  const T t75 = T(83.33333333333333)*t31;
+  const T t76 = t29 - t31*t75;
+  const T t77 = (T(1)/(t76));
+  const T t78 = -t75*t77;
+  const T t79 = -t72*t74;
+  const T t80 = T(83.33333333333333) - t75*t78;
+  const T t81 = T(83.33333333333333) - t72*t79;
+  const T t87 = T(0.1) + T(0.25)*c3;
+  const T t88 = T(0.25)*s3;
+  const T t89 = c3*c4 - s3*s4;
+  const T t90 = -u2 - u3;
+  const T t91 = u2 + u3;
+  const T t92 = T(0.3)*t89 + t87;
+  const T t93 = T(0.3)*t91 + t88;
+  pose[0] = t89;
+  pose[1] = t90;
+  pose[2] = T(0);
+  pose[3] = t92;
+  pose[4] = t91;
+  pose[5] = t89;
+  pose[6] = T(0);
+  pose[7] = t93;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = T(0);
+  J[1] = T(0);
+  J[2] = -t93;
+  J[3] = t88 - t93;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = -T(0.1) + t92;
+  J[7] = -t87 + t92;
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = T(0);
+  J[14] = T(0);
+  J[15] = T(0);
+  J[16] = T(0);
+  J[17] = T(0);
+  J[18] = T(0);
+  J[19] = T(0);
+  J[20] = T(0);
+  J[21] = T(0);
+  J[22] = T(1);
+  J[23] = T(1);
+  Binv[0] = t77;
+  Binv[1] = t78;
+  Binv[2] = T(0);
+  Binv[3] = T(0);
+  Binv[4] = t78;
+  Binv[5] = t80;
+  Binv[6] = T(0);
+  Binv[7] = T(0);
+  Binv[8] = T(0);
+  Binv[9] = T(0);
+  Binv[10] = t74;
+  Binv[11] = t79;
+  Binv[12] = T(0);
+  Binv[13] = T(0);
+  Binv[14] = t79;
+  Binv[15] = t81;
+  h[0] = t69;
+  h[1] = t45;
+  h[2] = t62;
+  h[3] = t57;
+  T tau_f[4];
+  friction(qd, tau_f);
+  for (int i = 0; i < 4; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1785,24 +2430,48 @@ struct Model {
     ::dyngen_models::five_bar::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::five_bar::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::five_bar::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::five_bar::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::five_bar::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::five_bar::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::five_bar::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::five_bar::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::five_bar::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::five_bar::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::five_bar::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::five_bar::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -1813,24 +2482,48 @@ struct Model {
     ::dyngen_models::five_bar::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::five_bar::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::five_bar::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::five_bar::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::five_bar::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::five_bar::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::five_bar::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::five_bar::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::five_bar::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::five_bar::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::five_bar::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::five_bar::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -1841,52 +2534,104 @@ struct Model {
     return ::dyngen_models::five_bar::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::five_bar::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::five_bar::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::five_bar::potential_energy(trig);
   }
   template <class T>
   static void frame_poses(const T* q, T* poses) {
     ::dyngen_models::five_bar::frame_poses(q, poses);
   }
   template <class T>
+  static void frame_poses(const JointTrig<T>& trig, T* poses) {
+    ::dyngen_models::five_bar::frame_poses(trig, poses);
+  }
+  template <class T>
   static void frame_jacobians(const T* q, T* J) {
     ::dyngen_models::five_bar::frame_jacobians(q, J);
+  }
+  template <class T>
+  static void frame_jacobians(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::five_bar::frame_jacobians(trig, J);
   }
   template <class T>
   static void frame_jacobians_local(const T* q, T* J) {
     ::dyngen_models::five_bar::frame_jacobians_local(q, J);
   }
   template <class T>
+  static void frame_jacobians_local(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::five_bar::frame_jacobians_local(trig, J);
+  }
+  template <class T>
   static void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::five_bar::frame_jacobians_dot_qd(q, qd, out);
+  }
+  template <class T>
+  static void frame_jacobians_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::five_bar::frame_jacobians_dot_qd(trig, qd, out);
   }
   template <class T>
   static void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
     ::dyngen_models::five_bar::inverse_dynamics_with_wrenches(q, qd, qdd, wrenches, tau);
   }
   template <class T>
+  static void inverse_dynamics_with_wrenches(const JointTrig<T>& trig, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+    ::dyngen_models::five_bar::inverse_dynamics_with_wrenches(trig, qd, qdd, wrenches, tau);
+  }
+  template <class T>
   static void loop_residual(const T* q, T* phi) {
     ::dyngen_models::five_bar::loop_residual(q, phi);
+  }
+  template <class T>
+  static void loop_residual(const JointTrig<T>& trig, T* phi) {
+    ::dyngen_models::five_bar::loop_residual(trig, phi);
   }
   template <class T>
   static void loop_jacobian(const T* q, T* Jc) {
     ::dyngen_models::five_bar::loop_jacobian(q, Jc);
   }
   template <class T>
+  static void loop_jacobian(const JointTrig<T>& trig, T* Jc) {
+    ::dyngen_models::five_bar::loop_jacobian(trig, Jc);
+  }
+  template <class T>
   static void loop_jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::five_bar::loop_jacobian_dot_qd(q, qd, out);
+  }
+  template <class T>
+  static void loop_jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::five_bar::loop_jacobian_dot_qd(trig, qd, out);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::five_bar::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::five_bar::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::five_bar::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::five_bar::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::five_bar::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::five_bar::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1897,8 +2642,32 @@ struct Model {
     ::dyngen_models::five_bar::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::five_bar::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::five_bar::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::five_bar::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::five_bar::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::five_bar::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::five_bar::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::five_bar::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

@@ -52,25 +52,65 @@ constexpr double kParams[kNumParams] = {4, 0, -0.12, 0.48, 0.1612, 0, 0, 0.1476,
 constexpr int kNumBaseParams = 64;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Izz1R", "mx2", "my2R", "Ixx2R", "Ixy2", "Ixz2", "Iyz2", "Izz2R", "mx3", "my3R", "Ixx3R", "Ixy3", "Ixz3", "Iyz3R", "Izz3R", "mx4", "my4R", "Ixx4R", "Ixy4", "Ixz4", "Iyz4", "Izz4R", "mx5", "my5R", "Ixx5R", "Ixy5", "Ixz5", "Iyz5R", "Izz5R", "mx6", "my6R", "Ixx6R", "Ixy6", "Ixz6", "Iyz6", "Izz6R", "mx7", "my7", "Ixx7R", "Ixy7", "Ixz7", "Iyz7", "Izz7", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5", "Fv6", "Fcp6", "Fcn6", "Fv7", "Fcp7", "Fcn7"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 7;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 14 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.q[3] = q[3];
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.q[4] = q[4];
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.q[5] = q[5];
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.q[6] = q[6];
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 138 (80 mul, 44 add, 0 div, 14 trig)
   const T t0 = -c1*c2;
   const T t1 = c1*s2;
@@ -142,24 +182,46 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 223 (128 mul, 83 add, 0 div, 12 trig)
   const T t0 = -c1*c2;
   const T t1 = c1*s2;
@@ -248,24 +310,44 @@ void jacobian(const T* q, T* J) {
   J[41] = t39;
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 614 (346 mul, 256 add, 0 div, 12 trig)
   const T u0 = qd[1]*s2;
   const T u1 = c1*qd[0];
@@ -440,24 +522,44 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
       u22;
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 1427 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 1427 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 349 (185 mul, 152 add, 0 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T t1 = T(0.00112)*s7;
@@ -674,25 +776,45 @@ void mass_matrix(const T* q, T* B) {
   B[48] = T(0.001);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 2202 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 2202 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1985 (1161 mul, 812 add, 0 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T u99 = c7*t0;
@@ -1521,22 +1643,42 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[48] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 190 ops) (chosen over Newton-Euler with qd = qdd = 0: 190 ops) (chosen over expanded closed form: 160 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 190 ops) (chosen over Newton-Euler with qd = qdd = 0: 190 ops) (chosen over expanded closed form: 160 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 71 (35 mul, 26 add, 0 div, 10 trig)
   const T t8 = -T(0.03138)*s6;
   const T t9 = T(0.03138)*c6;
@@ -1580,6 +1722,25 @@ void gravity(const T* q, T* g) {
   g[6] = T(0);
 }
 
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  gravity(trig, g);
+}
+
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
 template <class T>
 void friction(const T* qd, T* tau_f) {
@@ -1595,23 +1756,22 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 847 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 694 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 647 (349 mul, 286 add, 0 div, 12 trig)
   const T t7 = T(0.0236)*qdd[0];
   const T t8 = qd[0]*s2;
@@ -1879,24 +2039,44 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 7; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 802 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 802 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 606 (336 mul, 258 add, 0 div, 12 trig)
   const T t5 = qd[0]*s2;
   const T u0 = qd[1]*t5;
@@ -2144,25 +2324,45 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[6] = t208;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 822 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 672 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 822 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 672 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 625 (342 mul, 271 add, 0 div, 12 trig)
   const T t5 = qd[0]*s2;
   const T u0 = qd[1]*t5;
@@ -2418,25 +2618,45 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1159 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 983 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1159 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 983 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 962 (527 mul, 423 add, 0 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T t1 = T(0.00112)*s7;
@@ -2905,24 +3125,44 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1784 (1084 mul, 688 add, 0 div, 12 trig)
   const T u18 = qd[1]*qd[1];
   const T t10 = qd[0]*s2;
@@ -4376,24 +4616,44 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[685] = (qd[6] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1269 (759 mul, 498 add, 0 div, 12 trig)
   const T u18 = qd[1]*qd[1];
   const T t10 = qd[0]*s2;
@@ -5414,6 +5674,27 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[447] = (qd[6] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -5487,23 +5768,22 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 435 (245 mul, 178 add, 0 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T t1 = T(0.00112)*s7;
@@ -5679,22 +5959,42 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 60 (34 mul, 16 add, 0 div, 10 trig)
   const T u0 = c3*s2;
   const T u1 = s2*s3;
@@ -5712,27 +6012,45 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 1386 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 1210 ops)
   T tau_f[7];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1182 (644 mul, 520 add, 6 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T t1 = T(0.00112)*s7;
@@ -6250,23 +6568,43 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[6] = t544;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 664 (360 mul, 286 add, 6 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T t1 = T(0.00112)*s7;
@@ -6656,25 +6994,45 @@ void inverse_mass_matrix(const T* q, T* Binv) {
       t267*t286 + t268*t287;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 474 (255 mul, 202 add, 5 div, 12 trig)
   const T t0 = -T(0.00112)*c7;
   const T t1 = T(0.00112)*s7;
@@ -6973,6 +7331,27 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[6] = T(0.001);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -6989,23 +7368,22 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 8198 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 5757 (3249 mul, 2496 add, 0 div, 12 trig)
   const T u36 = qd[0]*s2;
   const T u37 = qd[1]*s3;
@@ -9256,28 +9634,48 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[48] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 10512 ops)
   T tau_f[7];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 8095 (4484 mul, 3593 add, 6 div, 12 trig)
   const T u66 = qd[0]*s2;
   const T u67 = qd[1]*s3;
@@ -12201,6 +12599,1423 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[48] = t599;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1399 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 1223 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
+  // Total ops: 1202 (673 mul, 515 add, 0 div, 14 trig)
+  const T t0 = -T(0.00112)*c7;
+  const T t1 = T(0.00112)*s7;
+  const T u29 = s7*t1;
+  const T t2 = T(0.00112)*c7;
+  const T t3 = T(0.0029403) - c7*t0 + u29;
+  const T t4 = c7*t1 + s7*t0;
+  const T u28 = s6*t4;
+  const T t5 = T(0.0029403) + c7*t2 + u29;
+  const T t6 = T(0.005000936) + t3;
+  const T t7 = T(0.004700648) + t5;
+  const T t8 = -T(0.03138)*s6;
+  const T t9 = T(0.03138)*c6;
+  const T t10 = T(0.45255) + t9;
+  const T t11 = c6*t6;
+  const T t12 = -T(0.004600288)*s6;
+  const T t13 = T(4.32e-07)*s6 + c6*t4;
+  const T t14 = s6*t6;
+  const T t15 = T(0.004600288)*c6;
+  const T t16 = -T(4.32e-07)*c6 + u28;
+  const T t17 = T(0.097524525) + T(0.431)*t9 + c6*t11 - s6*t12;
+  const T t18 = -T(0.2155)*t8 + c6*t12 + s6*t11;
+  const T t19 = T(0.097524525) + T(0.431)*t9 + t7;
+  const T t20 = T(0.00015516) + T(4.32e-07)*c6 - u28;
+  const T t21 = c6*t15 + s6*t14;
+  const T t22 = T(0.00017) + t8;
+  const T u11 = c5*t22;
+  const T t23 = T(0.1292) + t10;
+  const T t24 = T(0.0305689) + t17;
+  const T t25 = -T(3.57e-06) - t13;
+  const T u12 = c5*t25;
+  const T u25 = s5*t25;
+  const T t26 = -T(1.292e-05) + t18;
+  const T u13 = c5*t26;
+  const T u26 = s5*t26;
+  const T t27 = T(0.027819217) + t19;
+  const T t28 = -T(0.0027132) + t20;
+  const T u14 = c5*t28;
+  const T u27 = s5*t28;
+  const T t29 = T(0.005749717) + t21;
+  const T t30 = T(0.03498)*s5 - u11;
+  const T u22 = s4*t30;
+  const T t31 = T(0.03498)*c5 + s5*t22;
+  const T t32 = T(0.7011) + t23;
+  const T t33 = -c5*t24 + u25;
+  const T t34 = s5*t27 - u12;
+  const T t35 = -u13 + u27;
+  const T t36 = s5*t24 + u12;
+  const T t37 = c5*t27 + u25;
+  const T t39 = T(0.12935295) + T(0.369)*t23 - c5*t33 + s5*t34;
+  const T t40 = -T(0.1845)*t30 + t35;
+  const T u8 = c4*t40;
+  const T u23 = s4*t40;
+  const T t41 = c5*t34 + s5*t33;
+  const T u24 = s4*t41;
+  const T t42 = -T(0.1845)*t31 + u14 + u26;
+  const T t43 = T(0.12935295) + T(0.369)*t23 + c5*t37 + s5*t36;
+  const T t44 = T(0.1809) + t32;
+  const T u9 = c4*t44;
+  const T t45 = T(0.0918) + t31;
+  const T t46 = T(0.0452415) + t39;
+  const T t47 = T(0.0131212) + t29;
+  const T t48 = -T(0.0061506) + t42;
+  const T u10 = c4*t48;
+  const T t49 = T(0.0411203) + t43;
+  const T t50 = c4*t30 - s4*t44;
+  const T u5 = c3*t50;
+  const T t51 = u22 + u9;
+  const T t52 = T(1.40075) + t51;
+  const T t53 = c4*t46 - u23;
+  const T t54 = -s4*t47 + u8;
+  const T t55 = c4*t41 - s4*t48;
+  const T u0 = c3*t55;
+  const T u1 = s3*t55;
+  const T t56 = s4*t46 + u8;
+  const T t57 = c4*t47 + u23;
+  const T t58 = u10 + u24;
+  const T t59 = T(0.301861625) + T(0.431)*t51 + c4*t53 - s4*t54;
+  const T t60 = -T(0.2155)*t50 + c4*t54 + s4*t53;
+  const T u6 = c3*t60;
+  const T u19 = s3*t60;
+  const T t61 = T(0.301861625) + T(0.431)*t51 + t49;
+  const T t62 = T(0.2155)*t45 - u10 - u24;
+  const T t63 = c4*t57 + s4*t56;
+  const T t64 = T(0.09) - t45;
+  const T u20 = s3*t64;
+  const T t65 = T(0.39) + t52;
+  const T t66 = T(0.1334) + t59;
+  const T t67 = T(0.1257) + t61;
+  const T t68 = -T(0.0117) + t62;
+  const T u7 = c3*t68;
+  const T u21 = s3*t68;
+  const T t69 = T(0.0127) + t63;
+  const T t70 = u20 - u5;
+  const T t71 = c3*t64 + s3*t50;
+  const T t73 = -c3*t66 - u1;
+  const T t74 = s3*t67 + u0;
+  const T t75 = u21 - u6;
+  const T t76 = s3*t66 - u0;
+  const T t77 = c3*t67 - u1;
+  const T t79 = T(0.397292375) + T(0.409)*t65 - c3*t73 + s3*t74;
+  const T t80 = -T(0.2045)*t70 + t75;
+  const T t81 = c3*t74 + s3*t73;
+  const T t82 = -T(0.2045)*t71 + u19 + u7;
+  const T t83 = T(0.397292375) + T(0.409)*t65 + c3*t77 + s3*t76;
+  const T t87 = T(0.07098) + t79;
+  const T t88 = -T(7.08e-05) + t80;
+  const T u3 = c2*t88;
+  const T u17 = s2*t88;
+  const T t89 = -T(5.04e-05) + t81;
+  const T u18 = s2*t89;
+  const T t90 = T(0.02505636) + t69;
+  const T t91 = -T(0.009912) + t82;
+  const T u4 = c2*t91;
+  const T t92 = T(0.05792436) + t83;
+  const T t99 = s2*t87 + u3;
+  const T t100 = c2*t90 + u17;
+  const T t101 = u18 + u4;
+  const T t106 = c2*t100 + s2*t99;
+  const T t112 = T(0.0236) + t106;
+  const T t115 = -u20 + u5;
+  const T t116 = T(0.2045)*t115 + u21 - u6;
+  const T t121 = c2*t69 + s2*t116;
+  const T t122 = -u22 - u9;
+  const T t123 = T(0.2155)*t122 - t49;
+  const T t124 = -c3*t122;
+  const T t125 = s3*t122;
+  const T t126 = T(0.2045)*t125 + s3*t123 - u0;
+  const T t127 = -T(0.2045)*t124 + c3*t123 + u1;
+  const T t132 = c2*t58 + s2*t126;
+  const T t133 = -T(0.03498)*s5 + u11;
+  const T t134 = T(0.1845)*t133 - u13 + u27;
+  const T t135 = c4*t31;
+  const T t137 = T(0.2155)*t133 + c4*t134 - s4*t29;
+  const T t138 = T(0.2155)*t135 - t42;
+  const T t139 = c4*t29 + s4*t134;
+  const T t140 = -c3*t135 - s3*t133;
+  const T t141 = -c3*t133 + s3*t135;
+  const T t142 = T(0.2045)*t141 - c3*t137 + s3*t138;
+  const T t143 = -T(0.2045)*t140 + c3*t138 + s3*t137;
+  const T t148 = c2*t139 + s2*t142;
+  const T t149 = -T(0.03138)*c6;
+  const T t150 = T(0.2155)*t149 - t7;
+  const T t151 = -c5*t149;
+  const T t152 = s5*t149;
+  const T t153 = T(0.1845)*t152 - c5*t13 + s5*t150;
+  const T t154 = -T(0.1845)*t151 + c5*t150 + s5*t13;
+  const T t155 = c4*t151 - s4*t8;
+  const T t157 = T(0.2155)*t152 + c4*t153 - s4*t16;
+  const T t158 = T(0.2155)*t155 - t154;
+  const T t159 = c4*t16 + s4*t153;
+  const T t160 = -c3*t155 - s3*t152;
+  const T t161 = -c3*t152 + s3*t155;
+  const T t162 = T(0.2045)*t161 - c3*t157 + s3*t158;
+  const T t163 = -T(0.2045)*t160 + c3*t158 + s3*t157;
+  const T t168 = c2*t159 + s2*t162;
+  const T t169 = -T(0.001)*s6;
+  const T t170 = T(0.001)*c6;
+  const T t171 = -c5*t169;
+  const T t172 = s5*t169;
+  const T t173 = c4*t171 - s4*t170;
+  const T t174 = c4*t170 + s4*t171;
+  const T t175 = -c3*t173 - s3*t172;
+  const T t176 = -c3*t172 + s3*t173;
+  const T t178 = c2*t174 + s2*t175;
+  const T t184 = qd[0]*s2;
+  const T u15 = qd[1]*t184;
+  const T t185 = c2*qd[0];
+  const T t186 = T(9.81)*s2;
+  const T t187 = T(9.81)*c2;
+  const T t188 = qd[1]*t185;
+  const T t189 = -u15;
+  const T t190 = t184*t185;
+  const T t192 = t184*t184;
+  const T t194 = qd[1]*qd[1];
+  const T t197 = -t192 - t194;
+  const T t199 = T(2)*t188;
+  const T t204 = T(0.07098)*t184 - T(5.04e-05)*qd[1] - T(7.08e-05)*t185;
+  const T t205 = -T(0.009912)*qd[1] + T(0.02505636)*t185 - T(7.08e-05)*t184;
+  const T t206 = -T(0.009912)*t185 + T(0.05792436)*qd[1] - T(5.04e-05)*t184;
+  const T t207 = T(0.07098)*t188 - T(0.168)*t187 - T(7.08e-05)*t189 - qd[1]*t205 + 
+      t185*t206;
+  const T t208 = T(0.02505636)*t189 + T(0.168)*t186 - T(7.08e-05)*t188 + qd[1]*t204 - 
+      t184*t206;
+  const T t209 = T(0.0012)*t187 - T(0.009912)*t189 - T(0.236)*t186 - T(5.04e-05)*t188 + 
+      t184*t205 - t185*t204;
+  const T t210 = T(0.2045)*t190 + t186;
+  const T t211 = T(0.2045)*t197 + t187;
+  const T t212 = T(0.2045)*t199;
+  const T t213 = -c3*t184 + qd[1]*s3;
+  const T t214 = c3*qd[1] + s3*t184;
+  const T t215 = -c3*t188;
+  const T t216 = s3*t188;
+  const T t217 = -c3*t210 + s3*t212;
+  const T t218 = c3*t212 + s3*t210;
+  const T t219 = qd[2] + t185;
+  const T t220 = qd[2]*t214 + t215;
+  const T t221 = -qd[2]*t213 + t216;
+  const T t222 = t213*t214;
+  const T t223 = t213*t219;
+  const T t224 = t214*t219;
+  const T t225 = t213*t213;
+  const T t226 = t214*t214;
+  const T t227 = t219*t219;
+  const T t229 = -t189 + t222;
+  const T t230 = t221 + t223;
+  const T t232 = -t225 - t227;
+  const T t233 = -t220 + t224;
+  const T t236 = -t225 - t226;
+  const T t237 = T(0.09)*t229 + T(0.39)*t230 + T(3)*t217;
+  const T t238 = T(0.09)*t232 + T(0.39)*t233 + T(3)*t218;
+  const T t240 = T(0.1334)*t213;
+  const T t241 = -T(0.0117)*t219 + T(0.1257)*t214;
+  const T t242 = -T(0.0117)*t214 + T(0.0127)*t219;
+  const T t243 = T(0.09)*t211 + T(0.1334)*t220 - T(0.39)*t218 + t214*t242 - 
+      t219*t241;
+  const T t244 = -T(0.0117)*t189 + T(0.1257)*t221 + T(0.39)*t217 - t213*t242 + 
+      t219*t240;
+  const T t245 = -T(0.0117)*t221 + T(0.0127)*t189 - T(0.09)*t217 + t213*t241 - 
+      t214*t240;
+  const T t246 = T(0.2155)*t230 + t217;
+  const T t247 = T(0.2155)*t233 + t218;
+  const T t248 = T(0.2155)*t236 + t211;
+  const T t249 = c4*t213 + s4*t219;
+  const T t250 = c4*t219 - s4*t213;
+  const T t251 = c4*t220 + s4*t189;
+  const T t252 = c4*t189 - s4*t220;
+  const T t253 = c4*t246 + s4*t248;
+  const T t254 = c4*t248 - s4*t246;
+  const T t255 = qd[3] - t214;
+  const T t256 = qd[3]*t250 + t251;
+  const T t257 = -qd[3]*t249 + t252;
+  const T t258 = t249*t250;
+  const T t259 = t249*t255;
+  const T t260 = t250*t255;
+  const T t261 = t249*t249;
+  const T t262 = t250*t250;
+  const T t263 = t255*t255;
+  const T t265 = t221 + t258;
+  const T t266 = t257 + t259;
+  const T t268 = -t261 - t263;
+  const T t269 = -t256 + t260;
+  const T t271 = t256 + t260;
+  const T t272 = -t261 - t262;
+  const T t273 = T(0.0918)*t266 + T(0.1809)*t265 + T(2.7)*t253;
+  const T t274 = T(0.0918)*t269 + T(0.1809)*t268 + T(2.7)*t254;
+  const T t275 = T(0.0918)*t272 + T(0.1809)*t271 - T(2.7)*t247;
+  const T t276 = T(0.0452415)*t249;
+  const T t277 = -T(0.0061506)*t255 + T(0.0131212)*t250;
+  const T t278 = -T(0.0061506)*t250 + T(0.0411203)*t255;
+  const T t279 = T(0.0452415)*t256 - T(0.0918)*t254 - T(0.1809)*t247 + t250*t278 - 
+      t255*t277;
+  const T t280 = T(0.0061506)*t221 + T(0.0131212)*t257 + T(0.0918)*t253 - t249*t278 + 
+      t255*t276;
+  const T t281 = -T(0.0061506)*t257 - T(0.0411203)*t221 - T(0.1809)*t253 + t249*t277 - 
+      t250*t276;
+  const T t282 = T(0.1845)*t265 + t253;
+  const T t283 = T(0.1845)*t268 + t254;
+  const T t284 = T(0.1845)*t271 - t247;
+  const T t285 = -c5*t249 + s5*t255;
+  const T t286 = c5*t255 + s5*t249;
+  const T t287 = -c5*t256 - s5*t221;
+  const T t288 = -c5*t221 + s5*t256;
+  const T t289 = -c5*t282 + s5*t284;
+  const T t290 = c5*t284 + s5*t282;
+  const T t291 = qd[4] + t250;
+  const T t292 = qd[4]*t286 + t287;
+  const T t293 = -qd[4]*t285 + t288;
+  const T t294 = t285*t286;
+  const T t295 = t285*t291;
+  const T t296 = t286*t291;
+  const T t297 = t285*t285;
+  const T t298 = t286*t286;
+  const T t299 = t291*t291;
+  const T t300 = -t298 - t299;
+  const T t301 = -t257 + t294;
+  const T t302 = t293 + t295;
+  const T t303 = t257 + t294;
+  const T t304 = -t297 - t299;
+  const T t305 = -t292 + t296;
+  const T t306 = -t293 + t295;
+  const T t307 = t292 + t296;
+  const T t308 = -t297 - t298;
+  const T t309 = T(0.00017)*t300 + T(0.0357)*t301 + T(0.1292)*t302 + T(1.7)*t289;
+  const T t310 = T(0.00017)*t303 + T(0.0357)*t304 + T(0.1292)*t305 + T(1.7)*t290;
+  const T t311 = T(0.00017)*t306 + T(0.0357)*t307 + T(0.1292)*t308 + T(1.7)*t283;
+  const T t312 = T(0.0305689)*t285 - T(1.292e-05)*t291 - T(3.57e-06)*t286;
+  const T t313 = -T(0.0027132)*t291 + T(0.027819217)*t286 - T(3.57e-06)*t285;
+  const T t314 = -T(0.0027132)*t286 + T(0.005749717)*t291 - T(1.292e-05)*t285;
+  const T t315 = T(0.0305689)*t292 + T(0.0357)*t283 - T(0.1292)*t290 - T(1.292e-05)*t257 - 
+      T(3.57e-06)*t293 + t286*t314 - t291*t313;
+  const T t316 = -T(0.00017)*t283 - T(0.0027132)*t257 + T(0.027819217)*t293 + T(0.1292)*t289 - 
+      T(3.57e-06)*t292 - t285*t314 + t291*t312;
+  const T t317 = T(0.00017)*t290 - T(0.0027132)*t293 + T(0.005749717)*t257 - T(0.0357)*t289 - 
+      T(1.292e-05)*t292 + t285*t313 - t286*t312;
+  const T t318 = T(0.2155)*t302 + t289;
+  const T t319 = T(0.2155)*t305 + t290;
+  const T t320 = T(0.2155)*t308 + t283;
+  const T t321 = c6*t285 + s6*t291;
+  const T t322 = c6*t291 - s6*t285;
+  const T t323 = c6*t292 + s6*t257;
+  const T t324 = c6*t257 - s6*t292;
+  const T t325 = c6*t318 + s6*t320;
+  const T t326 = c6*t320 - s6*t318;
+  const T t327 = qd[5] - t286;
+  const T t328 = qd[5]*t322 + t323;
+  const T t329 = -qd[5]*t321 + t324;
+  const T t330 = t321*t322;
+  const T t331 = t321*t327;
+  const T t332 = t322*t327;
+  const T t333 = t321*t321;
+  const T t334 = t322*t322;
+  const T t335 = t327*t327;
+  const T t337 = t293 + t330;
+  const T t338 = t329 + t331;
+  const T t340 = -t333 - t335;
+  const T t341 = -t328 + t332;
+  const T t343 = t328 + t332;
+  const T t344 = -t333 - t334;
+  const T t345 = T(0.00072)*t338 + T(0.00108)*t337 + T(1.8)*t325;
+  const T t346 = T(0.00072)*t341 + T(0.00108)*t340 + T(1.8)*t326;
+  const T t347 = T(0.00072)*t344 + T(0.00108)*t343 - T(1.8)*t319;
+  const T t348 = T(0.005000936)*t321;
+  const T t349 = T(0.003600288)*t322 - T(4.32e-07)*t327;
+  const T t350 = T(0.004700648)*t327 - T(4.32e-07)*t322;
+  const T t351 = -T(0.00072)*t326 - T(0.00108)*t319 + T(0.005000936)*t328 + t322*t350 - 
+      t327*t349;
+  const T t352 = T(0.00072)*t325 + T(0.003600288)*t329 + T(4.32e-07)*t293 - t321*t350 + 
+      t327*t348;
+  const T t353 = -T(0.00108)*t325 - T(0.004700648)*t293 - T(4.32e-07)*t329 + t321*t349 - 
+      t322*t348;
+  const T t354 = T(0.081)*t337 + t325;
+  const T t355 = T(0.081)*t340 + t326;
+  const T t356 = T(0.081)*t343 - t319;
+  const T t357 = -c7*t321 + s7*t327;
+  const T t358 = c7*t327 + s7*t321;
+  const T t359 = -c7*t328 - s7*t293;
+  const T t360 = -c7*t293 + s7*t328;
+  const T t361 = -c7*t354 + s7*t356;
+  const T t362 = c7*t356 + s7*t354;
+  const T t363 = qd[6] + t322;
+  const T t364 = qd[6]*t358 + t359;
+  const T t365 = -qd[6]*t357 + t360;
+  const T t367 = t357*t363;
+  const T t368 = t358*t363;
+  const T t369 = t357*t357;
+  const T t370 = t358*t358;
+  const T t374 = t365 + t367;
+  const T t377 = -t364 + t368;
+  const T t380 = -t369 - t370;
+  const T t381 = T(0.006)*t374 + T(0.3)*t361;
+  const T t382 = T(0.006)*t377 + T(0.3)*t362;
+  const T t383 = T(0.006)*t380 + T(0.3)*t355;
+  const T t384 = T(0.00112)*t357;
+  const T t385 = T(0.00112)*t358;
+  const T t386 = T(0.001)*t363;
+  const T t387 = T(0.00112)*t364 - T(0.006)*t362 + t358*t386 - t363*t385;
+  const T t388 = T(0.00112)*t365 + T(0.006)*t361 - t357*t386 + t363*t384;
+  const T t389 = T(0.001)*t329 + t357*t385 - t358*t384;
+  const T t390 = -c7*t381 + s7*t382;
+  const T t391 = c7*t382 + s7*t381;
+  const T t392 = T(0.081)*t391 - c7*t387 + s7*t388;
+  const T t393 = -T(0.081)*t390 + c7*t388 + s7*t387;
+  const T t394 = t345 + t390;
+  const T t395 = t346 + t383;
+  const T t396 = t347 + t391;
+  const T t397 = t351 + t392;
+  const T t398 = t352 + t389;
+  const T t399 = t353 + t393;
+  const T t400 = c6*t394 - s6*t395;
+  const T t401 = c6*t395 + s6*t394;
+  const T t402 = T(0.2155)*t396 + c6*t397 - s6*t398;
+  const T t403 = T(0.2155)*t400 - t399;
+  const T t404 = c6*t398 + s6*t397;
+  const T t405 = t309 + t400;
+  const T t406 = t310 - t396;
+  const T t407 = t311 + t401;
+  const T t408 = t315 + t402;
+  const T t409 = t316 + t403;
+  const T t410 = t317 + t404;
+  const T t411 = -c5*t405 + s5*t406;
+  const T t412 = c5*t406 + s5*t405;
+  const T t413 = T(0.1845)*t412 - c5*t408 + s5*t409;
+  const T t414 = -T(0.1845)*t411 + c5*t409 + s5*t408;
+  const T t415 = t273 + t411;
+  const T t416 = t274 + t407;
+  const T t417 = t275 + t412;
+  const T t418 = t279 + t413;
+  const T t419 = t280 + t410;
+  const T t420 = t281 + t414;
+  const T t421 = c4*t415 - s4*t416;
+  const T t423 = T(0.2155)*t417 + c4*t418 - s4*t419;
+  const T t424 = T(0.2155)*t421 - t420;
+  const T t425 = c4*t419 + s4*t418;
+  const T t426 = t237 + t421;
+  const T t427 = t238 - t417;
+  const T t429 = t243 + t423;
+  const T t430 = t244 + t424;
+  const T t431 = t245 + t425;
+  const T t432 = -c3*t426 + s3*t427;
+  const T t433 = c3*t427 + s3*t426;
+  const T t434 = T(0.2045)*t433 - c3*t429 + s3*t430;
+  const T t435 = -T(0.2045)*t432 + c3*t430 + s3*t429;
+  const T t439 = t207 + t434;
+  const T t440 = t208 + t431;
+  const T t441 = t209 + t435;
+  const T t446 = c2*t440 + s2*t439;
+  const T t450 = -c1*c2;
+  const T t451 = c1*s2;
+  const T t452 = -c2*s1;
+  const T t453 = s1*s2;
+  const T t454 = T(0.2045)*t451;
+  const T t455 = T(0.2045)*t453;
+  const T t456 = T(0.2045)*c2 + T(0.36);
+  const T t457 = -c3*t450 - s1*s3;
+  const T t458 = -c3*s1 + s3*t450;
+  const T t459 = c1*s3 - c3*t452;
+  const T t460 = c1*c3 + s3*t452;
+  const T t461 = -c3*s2;
+  const T t462 = s2*s3;
+  const T t463 = T(0.2155)*t451 + t454;
+  const T t464 = T(0.2155)*t453 + t455;
+  const T t465 = T(0.2155)*c2 + t456;
+  const T t466 = c4*t457 + s4*t451;
+  const T t467 = c4*t451 - s4*t457;
+  const T t468 = c4*t459 + s4*t453;
+  const T t469 = c4*t453 - s4*t459;
+  const T t470 = c2*s4 + c4*t461;
+  const T t471 = c2*c4 - s4*t461;
+  const T t472 = T(0.1845)*t467 + t463;
+  const T t473 = T(0.1845)*t469 + t464;
+  const T t474 = T(0.1845)*t471 + t465;
+  const T t475 = -c5*t466 - s5*t458;
+  const T t476 = -c5*t458 + s5*t466;
+  const T t477 = -c5*t468 - s5*t460;
+  const T t478 = -c5*t460 + s5*t468;
+  const T t479 = -c5*t470 - s5*t462;
+  const T t480 = -c5*t462 + s5*t470;
+  const T t481 = T(0.2155)*t467 + t472;
+  const T t482 = T(0.2155)*t469 + t473;
+  const T t483 = T(0.2155)*t471 + t474;
+  const T t484 = c6*t475 + s6*t467;
+  const T t485 = c6*t467 - s6*t475;
+  const T t486 = c6*t477 + s6*t469;
+  const T t487 = c6*t469 - s6*t477;
+  const T t488 = c6*t479 + s6*t471;
+  const T t489 = c6*t471 - s6*t479;
+  const T t490 = T(0.081)*t485 + t481;
+  const T t491 = T(0.081)*t487 + t482;
+  const T t492 = T(0.081)*t489 + t483;
+  const T t493 = -c7*t484 - s7*t476;
+  const T t494 = -c7*t476 + s7*t484;
+  const T t495 = -c7*t486 - s7*t478;
+  const T t496 = -c7*t478 + s7*t486;
+  const T t497 = -c7*t488 - s7*t480;
+  const T t498 = -c7*t480 + s7*t488;
+  const T t499 = T(0.045)*t485 + t490;
+  const T t500 = T(0.045)*t487 + t491;
+  const T t501 = T(0.045)*t489 + t492;
+  pose[0] = t485;
+  pose[1] = t494;
+  pose[2] = -t493;
+  pose[3] = t499;
+  pose[4] = t487;
+  pose[5] = t496;
+  pose[6] = -t495;
+  pose[7] = t500;
+  pose[8] = t489;
+  pose[9] = t498;
+  pose[10] = -t497;
+  pose[11] = t501;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t500;
+  J[1] = -T(0.36)*c1 + c1*t501;
+  J[2] = c2*t455 - c2*t500 - t453*t456 + t453*t501;
+  J[3] = t460*t465 - t460*t501 - t462*t464 + t462*t500;
+  J[4] = -t469*t474 + t469*t501 + t471*t473 - t471*t500;
+  J[5] = t478*t483 - t478*t501 - t480*t482 + t480*t500;
+  J[6] = -t487*t492 + t487*t501 + t489*t491 - t489*t500;
+  J[7] = t499;
+  J[8] = -T(0.36)*s1 + s1*t501;
+  J[9] = -c2*t454 + c2*t499 + t451*t456 - t451*t501;
+  J[10] = -t458*t465 + t458*t501 + t462*t463 - t462*t499;
+  J[11] = t467*t474 - t467*t501 - t471*t472 + t471*t499;
+  J[12] = -t476*t483 + t476*t501 + t480*t481 - t480*t499;
+  J[13] = t485*t492 - t485*t501 - t489*t490 + t489*t499;
+  J[14] = T(0);
+  J[15] = -c1*t499 - s1*t500;
+  J[16] = -t451*t455 + t451*t500 + t453*t454 - t453*t499;
+  J[17] = t458*t464 - t458*t500 - t460*t463 + t460*t499;
+  J[18] = -t467*t473 + t467*t500 + t469*t472 - t469*t499;
+  J[19] = t476*t482 - t476*t500 - t478*t481 + t478*t499;
+  J[20] = -t485*t491 + t485*t500 + t487*t490 - t487*t499;
+  J[21] = T(0);
+  J[22] = -s1;
+  J[23] = t451;
+  J[24] = -t458;
+  J[25] = t467;
+  J[26] = -t476;
+  J[27] = t485;
+  J[28] = T(0);
+  J[29] = c1;
+  J[30] = t453;
+  J[31] = -t460;
+  J[32] = t469;
+  J[33] = -t478;
+  J[34] = t487;
+  J[35] = T(1);
+  J[36] = T(0);
+  J[37] = c2;
+  J[38] = -t462;
+  J[39] = t471;
+  J[40] = -t480;
+  J[41] = t489;
+  B[0] = t112;
+  B[1] = t101;
+  B[2] = t121;
+  B[3] = t132;
+  B[4] = t148;
+  B[5] = t168;
+  B[6] = t178;
+  B[7] = t101;
+  B[8] = t92;
+  B[9] = t82;
+  B[10] = t127;
+  B[11] = t143;
+  B[12] = t163;
+  B[13] = t176;
+  B[14] = t121;
+  B[15] = t82;
+  B[16] = t69;
+  B[17] = t58;
+  B[18] = t139;
+  B[19] = t159;
+  B[20] = t174;
+  B[21] = t132;
+  B[22] = t127;
+  B[23] = t58;
+  B[24] = t49;
+  B[25] = t42;
+  B[26] = t154;
+  B[27] = t172;
+  B[28] = t148;
+  B[29] = t143;
+  B[30] = t139;
+  B[31] = t42;
+  B[32] = t29;
+  B[33] = t16;
+  B[34] = t170;
+  B[35] = t168;
+  B[36] = t163;
+  B[37] = t159;
+  B[38] = t154;
+  B[39] = t16;
+  B[40] = t7;
+  B[41] = T(0);
+  B[42] = t178;
+  B[43] = t176;
+  B[44] = t174;
+  B[45] = t172;
+  B[46] = t170;
+  B[47] = T(0);
+  B[48] = T(0.001);
+  h[0] = t446;
+  h[1] = t441;
+  h[2] = t431;
+  h[3] = t420;
+  h[4] = t410;
+  h[5] = t399;
+  h[6] = t389;
+  T tau_f[7];
+  friction(qd, tau_f);
+  for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 1714 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 1538 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
+  // Total ops: 1517 (848 mul, 649 add, 6 div, 14 trig)
+  const T t0 = -T(0.00112)*c7;
+  const T t1 = T(0.00112)*s7;
+  const T u29 = s7*t1;
+  const T t2 = T(0.00112)*c7;
+  const T t3 = T(0.0029403) - c7*t0 + u29;
+  const T t4 = c7*t1 + s7*t0;
+  const T u28 = s6*t4;
+  const T t5 = T(0.0029403) + c7*t2 + u29;
+  const T t6 = T(0.005000936) + t3;
+  const T t7 = T(0.004700648) + t5;
+  const T t8 = -T(0.03138)*s6;
+  const T t9 = T(0.03138)*c6;
+  const T t10 = T(0.45255) + t9;
+  const T t11 = c6*t6;
+  const T t12 = -T(0.004600288)*s6;
+  const T t13 = T(4.32e-07)*s6 + c6*t4;
+  const T t14 = s6*t6;
+  const T t15 = T(0.004600288)*c6;
+  const T t16 = -T(4.32e-07)*c6 + u28;
+  const T t17 = T(0.097524525) + T(0.431)*t9 + c6*t11 - s6*t12;
+  const T t18 = -T(0.2155)*t8 + c6*t12 + s6*t11;
+  const T t19 = T(0.097524525) + T(0.431)*t9 + t7;
+  const T t20 = T(0.00015516) + T(4.32e-07)*c6 - u28;
+  const T t21 = c6*t15 + s6*t14;
+  const T t22 = T(0.00017) + t8;
+  const T u11 = c5*t22;
+  const T t23 = T(0.1292) + t10;
+  const T t24 = T(0.0305689) + t17;
+  const T t25 = -T(3.57e-06) - t13;
+  const T u12 = c5*t25;
+  const T u25 = s5*t25;
+  const T t26 = -T(1.292e-05) + t18;
+  const T u13 = c5*t26;
+  const T u26 = s5*t26;
+  const T t27 = T(0.027819217) + t19;
+  const T t28 = -T(0.0027132) + t20;
+  const T u14 = c5*t28;
+  const T u27 = s5*t28;
+  const T t29 = T(0.005749717) + t21;
+  const T t30 = T(0.03498)*s5 - u11;
+  const T u22 = s4*t30;
+  const T t31 = T(0.03498)*c5 + s5*t22;
+  const T t32 = T(0.7011) + t23;
+  const T t33 = -c5*t24 + u25;
+  const T t34 = s5*t27 - u12;
+  const T t35 = -u13 + u27;
+  const T t36 = s5*t24 + u12;
+  const T t37 = c5*t27 + u25;
+  const T t39 = T(0.12935295) + T(0.369)*t23 - c5*t33 + s5*t34;
+  const T t40 = -T(0.1845)*t30 + t35;
+  const T u8 = c4*t40;
+  const T u23 = s4*t40;
+  const T t41 = c5*t34 + s5*t33;
+  const T u24 = s4*t41;
+  const T t42 = -T(0.1845)*t31 + u14 + u26;
+  const T t43 = T(0.12935295) + T(0.369)*t23 + c5*t37 + s5*t36;
+  const T t44 = T(0.1809) + t32;
+  const T u9 = c4*t44;
+  const T t45 = T(0.0918) + t31;
+  const T t46 = T(0.0452415) + t39;
+  const T t47 = T(0.0131212) + t29;
+  const T t48 = -T(0.0061506) + t42;
+  const T u10 = c4*t48;
+  const T t49 = T(0.0411203) + t43;
+  const T t50 = c4*t30 - s4*t44;
+  const T u5 = c3*t50;
+  const T t51 = u22 + u9;
+  const T t52 = T(1.40075) + t51;
+  const T t53 = c4*t46 - u23;
+  const T t54 = -s4*t47 + u8;
+  const T t55 = c4*t41 - s4*t48;
+  const T u0 = c3*t55;
+  const T u1 = s3*t55;
+  const T t56 = s4*t46 + u8;
+  const T t57 = c4*t47 + u23;
+  const T t58 = u10 + u24;
+  const T t59 = T(0.301861625) + T(0.431)*t51 + c4*t53 - s4*t54;
+  const T t60 = -T(0.2155)*t50 + c4*t54 + s4*t53;
+  const T u6 = c3*t60;
+  const T u19 = s3*t60;
+  const T t61 = T(0.301861625) + T(0.431)*t51 + t49;
+  const T t62 = T(0.2155)*t45 - u10 - u24;
+  const T t63 = c4*t57 + s4*t56;
+  const T t64 = T(0.09) - t45;
+  const T u20 = s3*t64;
+  const T t65 = T(0.39) + t52;
+  const T t66 = T(0.1334) + t59;
+  const T t67 = T(0.1257) + t61;
+  const T t68 = -T(0.0117) + t62;
+  const T u7 = c3*t68;
+  const T u21 = s3*t68;
+  const T t69 = T(0.0127) + t63;
+  const T t70 = u20 - u5;
+  const T t71 = c3*t64 + s3*t50;
+  const T t73 = -c3*t66 - u1;
+  const T t74 = s3*t67 + u0;
+  const T t75 = u21 - u6;
+  const T t76 = s3*t66 - u0;
+  const T t77 = c3*t67 - u1;
+  const T t79 = T(0.397292375) + T(0.409)*t65 - c3*t73 + s3*t74;
+  const T t80 = -T(0.2045)*t70 + t75;
+  const T t81 = c3*t74 + s3*t73;
+  const T t82 = -T(0.2045)*t71 + u19 + u7;
+  const T t83 = T(0.397292375) + T(0.409)*t65 + c3*t77 + s3*t76;
+  const T t87 = T(0.07098) + t79;
+  const T t88 = -T(7.08e-05) + t80;
+  const T u3 = c2*t88;
+  const T u17 = s2*t88;
+  const T t89 = -T(5.04e-05) + t81;
+  const T u18 = s2*t89;
+  const T t90 = T(0.02505636) + t69;
+  const T t91 = -T(0.009912) + t82;
+  const T u4 = c2*t91;
+  const T t92 = T(0.05792436) + t83;
+  const T t99 = s2*t87 + u3;
+  const T t100 = c2*t90 + u17;
+  const T t101 = u18 + u4;
+  const T t106 = c2*t100 + s2*t99;
+  const T t112 = T(0.0236) + t106;
+  const T t115 = -u20 + u5;
+  const T t116 = T(0.2045)*t115 + u21 - u6;
+  const T t121 = c2*t69 + s2*t116;
+  const T t122 = -u22 - u9;
+  const T t123 = T(0.2155)*t122 - t49;
+  const T t124 = -c3*t122;
+  const T t125 = s3*t122;
+  const T t126 = T(0.2045)*t125 + s3*t123 - u0;
+  const T t127 = -T(0.2045)*t124 + c3*t123 + u1;
+  const T t132 = c2*t58 + s2*t126;
+  const T t133 = -T(0.03498)*s5 + u11;
+  const T t134 = T(0.1845)*t133 - u13 + u27;
+  const T t135 = c4*t31;
+  const T t137 = T(0.2155)*t133 + c4*t134 - s4*t29;
+  const T t138 = T(0.2155)*t135 - t42;
+  const T t139 = c4*t29 + s4*t134;
+  const T t140 = -c3*t135 - s3*t133;
+  const T t141 = -c3*t133 + s3*t135;
+  const T t142 = T(0.2045)*t141 - c3*t137 + s3*t138;
+  const T t143 = -T(0.2045)*t140 + c3*t138 + s3*t137;
+  const T t148 = c2*t139 + s2*t142;
+  const T t149 = -T(0.03138)*c6;
+  const T t150 = T(0.2155)*t149 - t7;
+  const T t151 = -c5*t149;
+  const T t152 = s5*t149;
+  const T t153 = T(0.1845)*t152 - c5*t13 + s5*t150;
+  const T t154 = -T(0.1845)*t151 + c5*t150 + s5*t13;
+  const T t155 = c4*t151 - s4*t8;
+  const T t157 = T(0.2155)*t152 + c4*t153 - s4*t16;
+  const T t158 = T(0.2155)*t155 - t154;
+  const T t159 = c4*t16 + s4*t153;
+  const T t160 = -c3*t155 - s3*t152;
+  const T t161 = -c3*t152 + s3*t155;
+  const T t162 = T(0.2045)*t161 - c3*t157 + s3*t158;
+  const T t163 = -T(0.2045)*t160 + c3*t158 + s3*t157;
+  const T t168 = c2*t159 + s2*t162;
+  const T t169 = -T(0.001)*s6;
+  const T t170 = T(0.001)*c6;
+  const T t171 = -c5*t169;
+  const T t172 = s5*t169;
+  const T t173 = c4*t171 - s4*t170;
+  const T t174 = c4*t170 + s4*t171;
+  const T t175 = -c3*t173 - s3*t172;
+  const T t176 = -c3*t172 + s3*t173;
+  const T t178 = c2*t174 + s2*t175;
+  const T t184 = qd[0]*s2;
+  const T u15 = qd[1]*t184;
+  const T t185 = c2*qd[0];
+  const T t186 = T(9.81)*s2;
+  const T t187 = T(9.81)*c2;
+  const T t188 = qd[1]*t185;
+  const T t189 = -u15;
+  const T t190 = t184*t185;
+  const T t192 = t184*t184;
+  const T t194 = qd[1]*qd[1];
+  const T t197 = -t192 - t194;
+  const T t199 = T(2)*t188;
+  const T t204 = T(0.07098)*t184 - T(5.04e-05)*qd[1] - T(7.08e-05)*t185;
+  const T t205 = -T(0.009912)*qd[1] + T(0.02505636)*t185 - T(7.08e-05)*t184;
+  const T t206 = -T(0.009912)*t185 + T(0.05792436)*qd[1] - T(5.04e-05)*t184;
+  const T t207 = T(0.07098)*t188 - T(0.168)*t187 - T(7.08e-05)*t189 - qd[1]*t205 + 
+      t185*t206;
+  const T t208 = T(0.02505636)*t189 + T(0.168)*t186 - T(7.08e-05)*t188 + qd[1]*t204 - 
+      t184*t206;
+  const T t209 = T(0.0012)*t187 - T(0.009912)*t189 - T(0.236)*t186 - T(5.04e-05)*t188 + 
+      t184*t205 - t185*t204;
+  const T t210 = T(0.2045)*t190 + t186;
+  const T t211 = T(0.2045)*t197 + t187;
+  const T t212 = T(0.2045)*t199;
+  const T t213 = -c3*t184 + qd[1]*s3;
+  const T t214 = c3*qd[1] + s3*t184;
+  const T t215 = -c3*t188;
+  const T t216 = s3*t188;
+  const T t217 = -c3*t210 + s3*t212;
+  const T t218 = c3*t212 + s3*t210;
+  const T t219 = qd[2] + t185;
+  const T t220 = qd[2]*t214 + t215;
+  const T t221 = -qd[2]*t213 + t216;
+  const T t222 = t213*t214;
+  const T t223 = t213*t219;
+  const T t224 = t214*t219;
+  const T t225 = t213*t213;
+  const T t226 = t214*t214;
+  const T t227 = t219*t219;
+  const T t229 = -t189 + t222;
+  const T t230 = t221 + t223;
+  const T t232 = -t225 - t227;
+  const T t233 = -t220 + t224;
+  const T t236 = -t225 - t226;
+  const T t237 = T(0.09)*t229 + T(0.39)*t230 + T(3)*t217;
+  const T t238 = T(0.09)*t232 + T(0.39)*t233 + T(3)*t218;
+  const T t240 = T(0.1334)*t213;
+  const T t241 = -T(0.0117)*t219 + T(0.1257)*t214;
+  const T t242 = -T(0.0117)*t214 + T(0.0127)*t219;
+  const T t243 = T(0.09)*t211 + T(0.1334)*t220 - T(0.39)*t218 + t214*t242 - 
+      t219*t241;
+  const T t244 = -T(0.0117)*t189 + T(0.1257)*t221 + T(0.39)*t217 - t213*t242 + 
+      t219*t240;
+  const T t245 = -T(0.0117)*t221 + T(0.0127)*t189 - T(0.09)*t217 + t213*t241 - 
+      t214*t240;
+  const T t246 = T(0.2155)*t230 + t217;
+  const T t247 = T(0.2155)*t233 + t218;
+  const T t248 = T(0.2155)*t236 + t211;
+  const T t249 = c4*t213 + s4*t219;
+  const T t250 = c4*t219 - s4*t213;
+  const T t251 = c4*t220 + s4*t189;
+  const T t252 = c4*t189 - s4*t220;
+  const T t253 = c4*t246 + s4*t248;
+  const T t254 = c4*t248 - s4*t246;
+  const T t255 = qd[3] - t214;
+  const T t256 = qd[3]*t250 + t251;
+  const T t257 = -qd[3]*t249 + t252;
+  const T t258 = t249*t250;
+  const T t259 = t249*t255;
+  const T t260 = t250*t255;
+  const T t261 = t249*t249;
+  const T t262 = t250*t250;
+  const T t263 = t255*t255;
+  const T t265 = t221 + t258;
+  const T t266 = t257 + t259;
+  const T t268 = -t261 - t263;
+  const T t269 = -t256 + t260;
+  const T t271 = t256 + t260;
+  const T t272 = -t261 - t262;
+  const T t273 = T(0.0918)*t266 + T(0.1809)*t265 + T(2.7)*t253;
+  const T t274 = T(0.0918)*t269 + T(0.1809)*t268 + T(2.7)*t254;
+  const T t275 = T(0.0918)*t272 + T(0.1809)*t271 - T(2.7)*t247;
+  const T t276 = T(0.0452415)*t249;
+  const T t277 = -T(0.0061506)*t255 + T(0.0131212)*t250;
+  const T t278 = -T(0.0061506)*t250 + T(0.0411203)*t255;
+  const T t279 = T(0.0452415)*t256 - T(0.0918)*t254 - T(0.1809)*t247 + t250*t278 - 
+      t255*t277;
+  const T t280 = T(0.0061506)*t221 + T(0.0131212)*t257 + T(0.0918)*t253 - t249*t278 + 
+      t255*t276;
+  const T t281 = -T(0.0061506)*t257 - T(0.0411203)*t221 - T(0.1809)*t253 + t249*t277 - 
+      t250*t276;
+  const T t282 = T(0.1845)*t265 + t253;
+  const T t283 = T(0.1845)*t268 + t254;
+  const T t284 = T(0.1845)*t271 - t247;
+  const T t285 = -c5*t249 + s5*t255;
+  const T t286 = c5*t255 + s5*t249;
+  const T t287 = -c5*t256 - s5*t221;
+  const T t288 = -c5*t221 + s5*t256;
+  const T t289 = -c5*t282 + s5*t284;
+  const T t290 = c5*t284 + s5*t282;
+  const T t291 = qd[4] + t250;
+  const T t292 = qd[4]*t286 + t287;
+  const T t293 = -qd[4]*t285 + t288;
+  const T t294 = t285*t286;
+  const T t295 = t285*t291;
+  const T t296 = t286*t291;
+  const T t297 = t285*t285;
+  const T t298 = t286*t286;
+  const T t299 = t291*t291;
+  const T t300 = -t298 - t299;
+  const T t301 = -t257 + t294;
+  const T t302 = t293 + t295;
+  const T t303 = t257 + t294;
+  const T t304 = -t297 - t299;
+  const T t305 = -t292 + t296;
+  const T t306 = -t293 + t295;
+  const T t307 = t292 + t296;
+  const T t308 = -t297 - t298;
+  const T t309 = T(0.00017)*t300 + T(0.0357)*t301 + T(0.1292)*t302 + T(1.7)*t289;
+  const T t310 = T(0.00017)*t303 + T(0.0357)*t304 + T(0.1292)*t305 + T(1.7)*t290;
+  const T t311 = T(0.00017)*t306 + T(0.0357)*t307 + T(0.1292)*t308 + T(1.7)*t283;
+  const T t312 = T(0.0305689)*t285 - T(1.292e-05)*t291 - T(3.57e-06)*t286;
+  const T t313 = -T(0.0027132)*t291 + T(0.027819217)*t286 - T(3.57e-06)*t285;
+  const T t314 = -T(0.0027132)*t286 + T(0.005749717)*t291 - T(1.292e-05)*t285;
+  const T t315 = T(0.0305689)*t292 + T(0.0357)*t283 - T(0.1292)*t290 - T(1.292e-05)*t257 - 
+      T(3.57e-06)*t293 + t286*t314 - t291*t313;
+  const T t316 = -T(0.00017)*t283 - T(0.0027132)*t257 + T(0.027819217)*t293 + T(0.1292)*t289 - 
+      T(3.57e-06)*t292 - t285*t314 + t291*t312;
+  const T t317 = T(0.00017)*t290 - T(0.0027132)*t293 + T(0.005749717)*t257 - T(0.0357)*t289 - 
+      T(1.292e-05)*t292 + t285*t313 - t286*t312;
+  const T t318 = T(0.2155)*t302 + t289;
+  const T t319 = T(0.2155)*t305 + t290;
+  const T t320 = T(0.2155)*t308 + t283;
+  const T t321 = c6*t285 + s6*t291;
+  const T t322 = c6*t291 - s6*t285;
+  const T t323 = c6*t292 + s6*t257;
+  const T t324 = c6*t257 - s6*t292;
+  const T t325 = c6*t318 + s6*t320;
+  const T t326 = c6*t320 - s6*t318;
+  const T t327 = qd[5] - t286;
+  const T t328 = qd[5]*t322 + t323;
+  const T t329 = -qd[5]*t321 + t324;
+  const T t330 = t321*t322;
+  const T t331 = t321*t327;
+  const T t332 = t322*t327;
+  const T t333 = t321*t321;
+  const T t334 = t322*t322;
+  const T t335 = t327*t327;
+  const T t337 = t293 + t330;
+  const T t338 = t329 + t331;
+  const T t340 = -t333 - t335;
+  const T t341 = -t328 + t332;
+  const T t343 = t328 + t332;
+  const T t344 = -t333 - t334;
+  const T t345 = T(0.00072)*t338 + T(0.00108)*t337 + T(1.8)*t325;
+  const T t346 = T(0.00072)*t341 + T(0.00108)*t340 + T(1.8)*t326;
+  const T t347 = T(0.00072)*t344 + T(0.00108)*t343 - T(1.8)*t319;
+  const T t348 = T(0.005000936)*t321;
+  const T t349 = T(0.003600288)*t322 - T(4.32e-07)*t327;
+  const T t350 = T(0.004700648)*t327 - T(4.32e-07)*t322;
+  const T t351 = -T(0.00072)*t326 - T(0.00108)*t319 + T(0.005000936)*t328 + t322*t350 - 
+      t327*t349;
+  const T t352 = T(0.00072)*t325 + T(0.003600288)*t329 + T(4.32e-07)*t293 - t321*t350 + 
+      t327*t348;
+  const T t353 = -T(0.00108)*t325 - T(0.004700648)*t293 - T(4.32e-07)*t329 + t321*t349 - 
+      t322*t348;
+  const T t354 = T(0.081)*t337 + t325;
+  const T t355 = T(0.081)*t340 + t326;
+  const T t356 = T(0.081)*t343 - t319;
+  const T t357 = -c7*t321 + s7*t327;
+  const T t358 = c7*t327 + s7*t321;
+  const T t359 = -c7*t328 - s7*t293;
+  const T t360 = -c7*t293 + s7*t328;
+  const T t361 = -c7*t354 + s7*t356;
+  const T t362 = c7*t356 + s7*t354;
+  const T t363 = qd[6] + t322;
+  const T t364 = qd[6]*t358 + t359;
+  const T t365 = -qd[6]*t357 + t360;
+  const T t367 = t357*t363;
+  const T t368 = t358*t363;
+  const T t369 = t357*t357;
+  const T t370 = t358*t358;
+  const T t374 = t365 + t367;
+  const T t377 = -t364 + t368;
+  const T t380 = -t369 - t370;
+  const T t381 = T(0.006)*t374 + T(0.3)*t361;
+  const T t382 = T(0.006)*t377 + T(0.3)*t362;
+  const T t383 = T(0.006)*t380 + T(0.3)*t355;
+  const T t384 = T(0.00112)*t357;
+  const T t385 = T(0.00112)*t358;
+  const T t386 = T(0.001)*t363;
+  const T t387 = T(0.00112)*t364 - T(0.006)*t362 + t358*t386 - t363*t385;
+  const T t388 = T(0.00112)*t365 + T(0.006)*t361 - t357*t386 + t363*t384;
+  const T t389 = T(0.001)*t329 + t357*t385 - t358*t384;
+  const T t390 = -c7*t381 + s7*t382;
+  const T t391 = c7*t382 + s7*t381;
+  const T t392 = T(0.081)*t391 - c7*t387 + s7*t388;
+  const T t393 = -T(0.081)*t390 + c7*t388 + s7*t387;
+  const T t394 = t345 + t390;
+  const T t395 = t346 + t383;
+  const T t396 = t347 + t391;
+  const T t397 = t351 + t392;
+  const T t398 = t352 + t389;
+  const T t399 = t353 + t393;
+  const T t400 = c6*t394 - s6*t395;
+  const T t401 = c6*t395 + s6*t394;
+  const T t402 = T(0.2155)*t396 + c6*t397 - s6*t398;
+  const T t403 = T(0.2155)*t400 - t399;
+  const T t404 = c6*t398 + s6*t397;
+  const T t405 = t309 + t400;
+  const T t406 = t310 - t396;
+  const T t407 = t311 + t401;
+  const T t408 = t315 + t402;
+  const T t409 = t316 + t403;
+  const T t410 = t317 + t404;
+  const T t411 = -c5*t405 + s5*t406;
+  const T t412 = c5*t406 + s5*t405;
+  const T t413 = T(0.1845)*t412 - c5*t408 + s5*t409;
+  const T t414 = -T(0.1845)*t411 + c5*t409 + s5*t408;
+  const T t415 = t273 + t411;
+  const T t416 = t274 + t407;
+  const T t417 = t275 + t412;
+  const T t418 = t279 + t413;
+  const T t419 = t280 + t410;
+  const T t420 = t281 + t414;
+  const T t421 = c4*t415 - s4*t416;
+  const T t423 = T(0.2155)*t417 + c4*t418 - s4*t419;
+  const T t424 = T(0.2155)*t421 - t420;
+  const T t425 = c4*t419 + s4*t418;
+  const T t426 = t237 + t421;
+  const T t427 = t238 - t417;
+  const T t429 = t243 + t423;
+  const T t430 = t244 + t424;
+  const T t431 = t245 + t425;
+  const T t432 = -c3*t426 + s3*t427;
+  const T t433 = c3*t427 + s3*t426;
+  const T t434 = T(0.2045)*t433 - c3*t429 + s3*t430;
+  const T t435 = -T(0.2045)*t432 + c3*t430 + s3*t429;
+  const T t439 = t207 + t434;
+  const T t440 = t208 + t431;
+  const T t441 = t209 + t435;
+  const T t446 = c2*t440 + s2*t439;
+  const T t450 = T(1000)*t170;
+  const T t451 = -t170*t450 + t29;
+  const T t452 = -t172*t450 + t42;
+  const T t453 = t139 - t174*t450;
+  const T t454 = t143 - t176*t450;
+  const T t455 = t148 - t178*t450;
+  const T t456 = T(1000)*t172;
+  const T t457 = -t172*t456 + t49;
+  const T t458 = -t174*t456 + t58;
+  const T t459 = t127 - t176*t456;
+  const T t460 = t132 - t178*t456;
+  const T t461 = T(1000)*t174;
+  const T t462 = -t174*t461 + t69;
+  const T t463 = -t176*t461 + t82;
+  const T t464 = t121 - t178*t461;
+  const T t465 = T(1000)*t176;
+  const T t466 = -t176*t465 + t92;
+  const T t467 = t101 - t178*t465;
+  const T t468 = T(1000)*t178;
+  const T t469 = t112 - t178*t468;
+  const T t470 = (T(1)/(t7));
+  const T t471 = t16*t470;
+  const T t472 = -t16*t471 + t451;
+  const T t473 = -t154*t471 + t452;
+  const T t474 = -t159*t471 + t453;
+  const T t475 = -t163*t471 + t454;
+  const T t476 = -t168*t471 + t455;
+  const T t477 = t154*t470;
+  const T t478 = -t154*t477 + t457;
+  const T t479 = -t159*t477 + t458;
+  const T t480 = -t163*t477 + t459;
+  const T t481 = -t168*t477 + t460;
+  const T t482 = t159*t470;
+  const T t483 = -t159*t482 + t462;
+  const T t484 = -t163*t482 + t463;
+  const T t485 = -t168*t482 + t464;
+  const T t486 = t163*t470;
+  const T t487 = -t163*t486 + t466;
+  const T t488 = -t168*t486 + t467;
+  const T t489 = t168*t470;
+  const T t490 = -t168*t489 + t469;
+  const T t491 = (T(1)/(t472));
+  const T u30 = t450*t491;
+  const T u31 = t471*t491;
+  const T t492 = t473*t491;
+  const T t493 = -t473*t492 + t478;
+  const T t494 = -t474*t492 + t479;
+  const T t495 = -t475*t492 + t480;
+  const T t496 = -t476*t492 + t481;
+  const T t497 = t474*t491;
+  const T t498 = -t474*t497 + t483;
+  const T t499 = -t475*t497 + t484;
+  const T t500 = -t476*t497 + t485;
+  const T t501 = t475*t491;
+  const T t502 = -t475*t501 + t487;
+  const T t503 = -t476*t501 + t488;
+  const T t504 = t476*t491;
+  const T t505 = -t476*t504 + t490;
+  const T t506 = (T(1)/(t493));
+  const T u32 = t492*t506;
+  const T t507 = t494*t506;
+  const T t508 = -t494*t507 + t498;
+  const T t509 = -t495*t507 + t499;
+  const T t510 = -t496*t507 + t500;
+  const T t511 = t495*t506;
+  const T t512 = -t495*t511 + t502;
+  const T t513 = -t496*t511 + t503;
+  const T t514 = t496*t506;
+  const T t515 = -t496*t514 + t505;
+  const T t516 = (T(1)/(t508));
+  const T u35 = t507*t516;
+  const T t517 = t509*t516;
+  const T t518 = -t509*t517 + t512;
+  const T t519 = -t510*t517 + t513;
+  const T t520 = t510*t516;
+  const T t521 = -t510*t520 + t515;
+  const T t522 = (T(1)/(t518));
+  const T u39 = t517*t522;
+  const T t523 = t519*t522;
+  const T t524 = -t519*t523 + t521;
+  const T t525 = (T(1)/(t524));
+  const T t526 = t517*t523 - t520;
+  const T t527 = -t507*t526 + t511*t523 - t514;
+  const T t528 = t507*t517 - t511;
+  const T u40 = t522*t528;
+  const T t529 = -t492*t527 - t497*t526 + t501*t523 - t504;
+  const T t530 = -t492*t528 + t497*t517 - t501;
+  const T u41 = t522*t530;
+  const T t531 = t492*t507 - t497;
+  const T u36 = t516*t531;
+  const T t532 = -t471*t529 - t477*t527 - t482*t526 + t486*t523 - 
+      t489;
+  const T t533 = -t471*t530 - t477*t528 + t482*t517 - t486;
+  const T u42 = t522*t533;
+  const T t534 = -t471*t531 + t477*t507 - t482;
+  const T u37 = t516*t534;
+  const T t535 = t471*t492 - t477;
+  const T u33 = t506*t535;
+  const T t536 = -t450*t529 - t456*t527 - t461*t526 + t465*t523 - 
+      t468;
+  const T t537 = -t450*t530 - t456*t528 + t461*t517 - t465;
+  const T u43 = t522*t537;
+  const T t538 = -t450*t531 + t456*t507 - t461;
+  const T u38 = t516*t538;
+  const T t539 = t450*t492 - t456;
+  const T u34 = t506*t539;
+  const T t540 = -t523*t525;
+  const T t541 = t525*t526;
+  const T t542 = -u39;
+  const T t543 = t525*t527;
+  const T t544 = u40;
+  const T t545 = -u35;
+  const T t546 = t525*t529;
+  const T t547 = u41;
+  const T t548 = u36;
+  const T t549 = -u32;
+  const T t550 = t525*t532;
+  const T t551 = u42;
+  const T t552 = u37;
+  const T t553 = u33;
+  const T t554 = -u31;
+  const T t555 = t525*t536;
+  const T t556 = u43;
+  const T t557 = u38;
+  const T t558 = u34;
+  const T t559 = -u30;
+  const T t560 = t522 - t523*t540;
+  const T t561 = t526*t540 - u39;
+  const T t562 = t527*t540 + u40;
+  const T t563 = t529*t540 + u41;
+  const T t564 = t532*t540 + u42;
+  const T t565 = t536*t540 + u43;
+  const T t566 = t516 - t517*t542 + t526*t541;
+  const T t567 = t527*t541 + t528*t542 - u35;
+  const T t568 = t529*t541 + t530*t542 + u36;
+  const T t569 = t532*t541 + t533*t542 + u37;
+  const T t570 = t536*t541 + t537*t542 + u38;
+  const T t571 = t506 - t507*t545 + t527*t543 + t528*t544;
+  const T t572 = t529*t543 + t530*t544 + t531*t545 - u32;
+  const T t573 = t532*t543 + t533*t544 + t534*t545 + u33;
+  const T t574 = t536*t543 + t537*t544 + t538*t545 + u34;
+  const T t575 = t491 - t492*t549 + t529*t546 + t530*t547 + 
+      t531*t548;
+  const T t576 = t532*t546 + t533*t547 + t534*t548 + t535*t549 - 
+      u31;
+  const T t577 = t536*t546 + t537*t547 + t538*t548 + t539*t549 - 
+      u30;
+  const T t578 = t470 - t471*t554 + t532*t550 + t533*t551 + 
+      t534*t552 + t535*t553;
+  const T t579 = -t450*t554 + t536*t550 + t537*t551 + t538*t552 + 
+      t539*t553;
+  const T t580 = T(1000) - t450*t559 + t536*t555 + t537*t556 + 
+      t538*t557 + t539*t558;
+  const T t581 = -c1*c2;
+  const T t582 = c1*s2;
+  const T t583 = -c2*s1;
+  const T t584 = s1*s2;
+  const T t585 = T(0.2045)*t582;
+  const T t586 = T(0.2045)*t584;
+  const T t587 = T(0.2045)*c2 + T(0.36);
+  const T t588 = -c3*t581 - s1*s3;
+  const T t589 = -c3*s1 + s3*t581;
+  const T t590 = c1*s3 - c3*t583;
+  const T t591 = c1*c3 + s3*t583;
+  const T t592 = -c3*s2;
+  const T t593 = s2*s3;
+  const T t594 = T(0.2155)*t582 + t585;
+  const T t595 = T(0.2155)*t584 + t586;
+  const T t596 = T(0.2155)*c2 + t587;
+  const T t597 = c4*t588 + s4*t582;
+  const T t598 = c4*t582 - s4*t588;
+  const T t599 = c4*t590 + s4*t584;
+  const T t600 = c4*t584 - s4*t590;
+  const T t601 = c2*s4 + c4*t592;
+  const T t602 = c2*c4 - s4*t592;
+  const T t603 = T(0.1845)*t598 + t594;
+  const T t604 = T(0.1845)*t600 + t595;
+  const T t605 = T(0.1845)*t602 + t596;
+  const T t606 = -c5*t597 - s5*t589;
+  const T t607 = -c5*t589 + s5*t597;
+  const T t608 = -c5*t599 - s5*t591;
+  const T t609 = -c5*t591 + s5*t599;
+  const T t610 = -c5*t601 - s5*t593;
+  const T t611 = -c5*t593 + s5*t601;
+  const T t612 = T(0.2155)*t598 + t603;
+  const T t613 = T(0.2155)*t600 + t604;
+  const T t614 = T(0.2155)*t602 + t605;
+  const T t615 = c6*t606 + s6*t598;
+  const T t616 = c6*t598 - s6*t606;
+  const T t617 = c6*t608 + s6*t600;
+  const T t618 = c6*t600 - s6*t608;
+  const T t619 = c6*t610 + s6*t602;
+  const T t620 = c6*t602 - s6*t610;
+  const T t621 = T(0.081)*t616 + t612;
+  const T t622 = T(0.081)*t618 + t613;
+  const T t623 = T(0.081)*t620 + t614;
+  const T t624 = -c7*t615 - s7*t607;
+  const T t625 = -c7*t607 + s7*t615;
+  const T t626 = -c7*t617 - s7*t609;
+  const T t627 = -c7*t609 + s7*t617;
+  const T t628 = -c7*t619 - s7*t611;
+  const T t629 = -c7*t611 + s7*t619;
+  const T t630 = T(0.045)*t616 + t621;
+  const T t631 = T(0.045)*t618 + t622;
+  const T t632 = T(0.045)*t620 + t623;
+  pose[0] = t616;
+  pose[1] = t625;
+  pose[2] = -t624;
+  pose[3] = t630;
+  pose[4] = t618;
+  pose[5] = t627;
+  pose[6] = -t626;
+  pose[7] = t631;
+  pose[8] = t620;
+  pose[9] = t629;
+  pose[10] = -t628;
+  pose[11] = t632;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t631;
+  J[1] = -T(0.36)*c1 + c1*t632;
+  J[2] = c2*t586 - c2*t631 - t584*t587 + t584*t632;
+  J[3] = t591*t596 - t591*t632 - t593*t595 + t593*t631;
+  J[4] = -t600*t605 + t600*t632 + t602*t604 - t602*t631;
+  J[5] = t609*t614 - t609*t632 - t611*t613 + t611*t631;
+  J[6] = -t618*t623 + t618*t632 + t620*t622 - t620*t631;
+  J[7] = t630;
+  J[8] = -T(0.36)*s1 + s1*t632;
+  J[9] = -c2*t585 + c2*t630 + t582*t587 - t582*t632;
+  J[10] = -t589*t596 + t589*t632 + t593*t594 - t593*t630;
+  J[11] = t598*t605 - t598*t632 - t602*t603 + t602*t630;
+  J[12] = -t607*t614 + t607*t632 + t611*t612 - t611*t630;
+  J[13] = t616*t623 - t616*t632 - t620*t621 + t620*t630;
+  J[14] = T(0);
+  J[15] = -c1*t630 - s1*t631;
+  J[16] = -t582*t586 + t582*t631 + t584*t585 - t584*t630;
+  J[17] = t589*t595 - t589*t631 - t591*t594 + t591*t630;
+  J[18] = -t598*t604 + t598*t631 + t600*t603 - t600*t630;
+  J[19] = t607*t613 - t607*t631 - t609*t612 + t609*t630;
+  J[20] = -t616*t622 + t616*t631 + t618*t621 - t618*t630;
+  J[21] = T(0);
+  J[22] = -s1;
+  J[23] = t582;
+  J[24] = -t589;
+  J[25] = t598;
+  J[26] = -t607;
+  J[27] = t616;
+  J[28] = T(0);
+  J[29] = c1;
+  J[30] = t584;
+  J[31] = -t591;
+  J[32] = t600;
+  J[33] = -t609;
+  J[34] = t618;
+  J[35] = T(1);
+  J[36] = T(0);
+  J[37] = c2;
+  J[38] = -t593;
+  J[39] = t602;
+  J[40] = -t611;
+  J[41] = t620;
+  Binv[0] = t525;
+  Binv[1] = t540;
+  Binv[2] = t541;
+  Binv[3] = t543;
+  Binv[4] = t546;
+  Binv[5] = t550;
+  Binv[6] = t555;
+  Binv[7] = t540;
+  Binv[8] = t560;
+  Binv[9] = t561;
+  Binv[10] = t562;
+  Binv[11] = t563;
+  Binv[12] = t564;
+  Binv[13] = t565;
+  Binv[14] = t541;
+  Binv[15] = t561;
+  Binv[16] = t566;
+  Binv[17] = t567;
+  Binv[18] = t568;
+  Binv[19] = t569;
+  Binv[20] = t570;
+  Binv[21] = t543;
+  Binv[22] = t562;
+  Binv[23] = t567;
+  Binv[24] = t571;
+  Binv[25] = t572;
+  Binv[26] = t573;
+  Binv[27] = t574;
+  Binv[28] = t546;
+  Binv[29] = t563;
+  Binv[30] = t568;
+  Binv[31] = t572;
+  Binv[32] = t575;
+  Binv[33] = t576;
+  Binv[34] = t577;
+  Binv[35] = t550;
+  Binv[36] = t564;
+  Binv[37] = t569;
+  Binv[38] = t573;
+  Binv[39] = t576;
+  Binv[40] = t578;
+  Binv[41] = t579;
+  Binv[42] = t555;
+  Binv[43] = t565;
+  Binv[44] = t570;
+  Binv[45] = t574;
+  Binv[46] = t577;
+  Binv[47] = t579;
+  Binv[48] = t580;
+  h[0] = t446;
+  h[1] = t441;
+  h[2] = t431;
+  h[3] = t420;
+  h[4] = t410;
+  h[5] = t399;
+  h[6] = t389;
+  T tau_f[7];
+  friction(qd, tau_f);
+  for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -12218,24 +14033,48 @@ struct Model {
     ::dyngen_models::iiwa14::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::iiwa14::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::iiwa14::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::iiwa14::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::iiwa14::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::iiwa14::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::iiwa14::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::iiwa14::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::iiwa14::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::iiwa14::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::iiwa14::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::iiwa14::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -12246,24 +14085,48 @@ struct Model {
     ::dyngen_models::iiwa14::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::iiwa14::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::iiwa14::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::iiwa14::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::iiwa14::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::iiwa14::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::iiwa14::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::iiwa14::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::iiwa14::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::iiwa14::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::iiwa14::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::iiwa14::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -12274,20 +14137,40 @@ struct Model {
     return ::dyngen_models::iiwa14::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::iiwa14::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::iiwa14::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::iiwa14::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::iiwa14::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::iiwa14::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::iiwa14::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::iiwa14::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::iiwa14::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::iiwa14::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -12298,8 +14181,32 @@ struct Model {
     ::dyngen_models::iiwa14::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::iiwa14::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::iiwa14::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::iiwa14::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::iiwa14::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::iiwa14::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::iiwa14::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::iiwa14::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

@@ -52,25 +52,65 @@ constexpr double kParams[kNumParams] = {4.970684, 0.0192614005, 0.010343993404, 
 constexpr int kNumBaseParams = 64;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Izz1R", "mx2", "my2R", "Ixx2R", "Ixy2", "Ixz2", "Iyz2", "Izz2R", "mx3R", "my3R", "Ixx3R", "Ixy3R", "Ixz3", "Iyz3", "Izz3R", "mx4R", "my4R", "Ixx4R", "Ixy4R", "Ixz4", "Iyz4", "Izz4R", "mx5", "my5R", "Ixx5R", "Ixy5", "Ixz5", "Iyz5", "Izz5R", "mx6R", "my6R", "Ixx6R", "Ixy6R", "Ixz6", "Iyz6", "Izz6R", "mx7", "my7", "Ixx7R", "Ixy7", "Ixz7", "Iyz7", "Izz7", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5", "Fv6", "Fcp6", "Fcn6", "Fv7", "Fcp7", "Fcn7"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 7;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 14 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.q[3] = q[3];
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.q[4] = q[4];
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.q[5] = q[5];
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.q[6] = q[6];
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 138 (80 mul, 44 add, 0 div, 14 trig)
   const T t0 = c1*c2;
   const T t1 = -c1*s2;
@@ -139,24 +179,46 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 230 (133 mul, 85 add, 0 div, 12 trig)
   const T t0 = c1*c2;
   const T t1 = -c1*s2;
@@ -248,24 +310,44 @@ void jacobian(const T* q, T* J) {
   J[41] = -t39;
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 636 (360 mul, 264 add, 0 div, 12 trig)
   const T u0 = c1*qd[0];
   const T u1 = qd[0]*s1;
@@ -445,24 +527,44 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
       u40;
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 9046 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 9046 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 466 (244 mul, 210 add, 0 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
@@ -721,25 +823,45 @@ void mass_matrix(const T* q, T* B) {
   B[48] = T(0.004909651967360946);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 2806 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 2806 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 2409 (1388 mul, 1009 add, 0 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T u166 = s5*t0;
@@ -1708,24 +1830,44 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[48] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 213 ops) (chosen over Newton-Euler with qd = qdd = 0: 213 ops) (chosen over expanded closed form: 475 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 213 ops) (chosen over Newton-Euler with qd = qdd = 0: 213 ops) (chosen over expanded closed form: 475 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 103 (50 mul, 41 add, 0 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
@@ -1781,6 +1923,27 @@ void gravity(const T* q, T* g) {
   g[6] = -t152;
 }
 
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  gravity(trig, g);
+}
+
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
 template <class T>
 void friction(const T* qd, T* tau_f) {
@@ -1796,23 +1959,22 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 998 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 853 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 778 (408 mul, 358 add, 0 div, 12 trig)
   const T t8 = T(0.009213163777211224)*qdd[0];
   const T t9 = -qd[0]*s2;
@@ -2095,24 +2257,44 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 7; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 951 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 951 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 735 (392 mul, 331 add, 0 div, 12 trig)
   const T t8 = -qd[0]*s2;
   const T u0 = qd[1]*t8;
@@ -2375,25 +2557,45 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[6] = t209;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 973 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 832 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 973 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 832 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 757 (400 mul, 345 add, 0 div, 12 trig)
   const T t8 = -qd[0]*s2;
   const T u0 = qd[1]*t8;
@@ -2666,25 +2868,45 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1427 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 1244 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1427 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 1244 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1211 (644 mul, 555 add, 0 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
@@ -3212,24 +3434,44 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1841 (1119 mul, 710 add, 0 div, 12 trig)
   const T u19 = qd[1]*qd[1];
   const T t10 = -qd[0]*s2;
@@ -4703,24 +4945,44 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[685] = (qd[6] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1296 (777 mul, 507 add, 0 div, 12 trig)
   const T u19 = qd[1]*qd[1];
   const T t10 = -qd[0]*s2;
@@ -5745,6 +6007,27 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[447] = (qd[6] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -5818,23 +6101,22 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 555 (306 mul, 237 add, 0 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
@@ -6052,24 +6334,44 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 132 (80 mul, 40 add, 0 div, 12 trig)
   const T u0 = c3*s2;
   const T u1 = c2*s4;
@@ -6102,27 +6404,47 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 1671 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 1488 ops)
   T tau_f[7];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 1448 (770 mul, 660 add, 6 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
@@ -6707,23 +7029,43 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[6] = t590;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 808 (433 mul, 357 add, 6 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
@@ -7166,25 +7508,45 @@ void inverse_mass_matrix(const T* q, T* Binv) {
       t307*t327 + t308*t328 + t309*t329;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 604 (321 mul, 266 add, 5 div, 12 trig)
   const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
   const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
@@ -7532,6 +7894,27 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[6] = T(0.004909651967360946);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -7548,23 +7931,22 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 9701 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 7214 (3940 mul, 3262 add, 0 div, 12 trig)
   const T u37 = qd[0]*s2;
   const T u38 = qd[1]*s3;
@@ -10097,28 +10479,48 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[48] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 12252 ops)
   T tau_f[7];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
-  const T s7 = sin(q[6]);
-  const T c7 = cos(q[6]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
   // Total ops: 9789 (5289 mul, 4482 add, 6 div, 12 trig)
   const T u65 = qd[0]*s2;
   const T u68 = qd[1]*s3;
@@ -13392,6 +13794,1552 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[48] = t647;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1665 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 1482 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
+  // Total ops: 1449 (789 mul, 646 add, 0 div, 14 trig)
+  const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
+  const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
+  const T t2 = T(0.064725936) + t0;
+  const T t3 = T(0.000395108718315752)*s7 + T(0.015320008390949586)*c7;
+  const T t4 = -T(0.000395108718315752)*c7 - T(0.012899064612428356)*s7;
+  const T t5 = T(0.000548359106408232)*s7 - T(0.001672482661783778)*c7;
+  const T t6 = -T(0.000395108718315752)*c7 + T(0.015320008390949586)*s7;
+  const T t7 = -T(0.000395108718315752)*s7 + T(0.012899064612428356)*c7;
+  const T t8 = -T(0.000548359106408232)*c7 - T(0.001672482661783778)*s7;
+  const T t9 = c7*t3 - s7*t4;
+  const T t10 = T(0.003986923479792) - t5;
+  const T t11 = -T(0.088)*t1 + c7*t4 + s7*t3;
+  const T t12 = T(0.010605534335360945) + T(0.176)*t0;
+  const T t13 = T(0.000548359106408232)*c7 + T(0.001672482661783778)*s7;
+  const T t14 = T(0.005695882368) + T(0.176)*t0 + c7*t7 + s7*t6;
+  const T t15 = T(0.100241616695) + t2;
+  const T u29 = s6*t15;
+  const T t16 = -T(0.017527158935) + t1;
+  const T t17 = T(0.00248046035817079) + t9;
+  const T t18 = T(0.001524110902883315) + t10;
+  const T u14 = c6*t18;
+  const T u30 = s6*t18;
+  const T t19 = -T(0.000103758917218685) + t11;
+  const T u31 = s6*t19;
+  const T t20 = T(0.01056776613310695) + t12;
+  const T t21 = T(9.3569097314605e-05) + t13;
+  const T u15 = c6*t21;
+  const T t22 = T(0.01179456023023895) + t14;
+  const T t23 = T(0.068832705569)*s6 + c6*t15;
+  const T t24 = -T(0.068832705569)*c6 + u29;
+  const T t25 = c6*t17 - u30;
+  const T t26 = -s6*t20 + u14;
+  const T t27 = c6*t19 - s6*t21;
+  const T t28 = s6*t17 + u14;
+  const T t29 = c6*t20 + u30;
+  const T t30 = u15 + u31;
+  const T t31 = c6*t25 - s6*t26;
+  const T t32 = c6*t26 + s6*t25;
+  const T t33 = -u15 - u31;
+  const T t34 = c6*t29 + s6*t28;
+  const T t35 = -T(0.014653732538) + t23;
+  const T u10 = c5*t35;
+  const T t36 = T(0.05034347249) - t16;
+  const T u25 = s5*t36;
+  const T t37 = -T(0.047121686402) + t24;
+  const T t38 = T(0.03942757095803552) + t31;
+  const T t39 = -T(0.00151524447332703) - t27;
+  const T u11 = c5*t39;
+  const T u26 = s5*t39;
+  const T t40 = -T(0.004600245517563106) + t32;
+  const T u12 = c5*t40;
+  const T u27 = s5*t40;
+  const T t41 = T(0.03146037232526039) + t22;
+  const T t42 = T(0.00216405205209813) + t33;
+  const T u13 = c5*t42;
+  const T u28 = s5*t42;
+  const T t43 = T(0.010869510762828565) + t34;
+  const T t44 = u10 - u25;
+  const T t45 = -c5*t36 - s5*t35;
+  const T t46 = -T(0.2993118975) + t44;
+  const T t47 = T(1.393160832) + t37;
+  const T t48 = c5*t38 - u26;
+  const T t49 = -s5*t41 + u11;
+  const T t50 = u12 - u28;
+  const T t51 = -s5*t38 - u11;
+  const T t52 = -c5*t41 - u26;
+  const T t54 = T(0.534973759488) + T(0.768)*t37 + c5*t48 - s5*t49;
+  const T t55 = T(0.0825)*t37 + T(0.11493576864) - T(0.384)*t44 + t50;
+  const T t56 = T(0.0825)*t45 - c5*t49 - s5*t48;
+  const T t57 = T(0.02469323154375) - T(0.165)*t44 + t43;
+  const T t58 = -T(0.384)*t45 - u13 - u27;
+  const T t59 = -T(0.165)*t44 + T(0.55966699103175) + T(0.768)*t37 - c5*t52 - 
+      s5*t51;
+  const T t60 = -T(0.19076837715) + t46;
+  const T u22 = s4*t60;
+  const T t61 = T(0.374644408005) + t47;
+  const T u7 = c4*t61;
+  const T t62 = T(0.09850206933) + t45;
+  const T t63 = T(0.06767727025085991) + t54;
+  const T t64 = T(0.02771584317362585) + t55;
+  const T u8 = c4*t64;
+  const T u23 = s4*t64;
+  const T t65 = T(0.0039053550262761) + t56;
+  const T u24 = s4*t65;
+  const T t66 = T(0.03239943042445132) + t57;
+  const T t67 = -T(0.00164448757736927) + t58;
+  const T u9 = c4*t67;
+  const T t68 = T(0.07758614905253959) + t59;
+  const T t69 = c4*t60 - s4*t61;
+  const T t70 = u22 + u7;
+  const T t71 = T(0.595313235) + t69;
+  const T t72 = c4*t63 - u23;
+  const T t73 = -s4*t66 + u8;
+  const T t74 = c4*t65 - s4*t67;
+  const T t75 = s4*t63 + u8;
+  const T t76 = c4*t66 + u23;
+  const T t77 = u24 + u9;
+  const T t78 = c4*t72 - s4*t73;
+  const T t79 = T(0.0825)*t62 - t74;
+  const T t80 = -T(0.0825)*t70 + c4*t73 + s4*t72;
+  const T t81 = T(0.0491133418875) + T(0.165)*t69 + t68;
+  const T t82 = -u24 - u9;
+  const T t83 = T(0.0491133418875) + T(0.165)*t69 + c4*t76 + s4*t75;
+  const T t84 = T(0.088844724872) + t71;
+  const T u19 = s3*t84;
+  const T t85 = T(0.126729164208) - t62;
+  const T u4 = c3*t85;
+  const T t86 = -T(0.214708623208) + t70;
+  const T t87 = T(0.05649492601407083) + t78;
+  const T t88 = -T(0.008248333140675744) + t79;
+  const T u5 = c3*t88;
+  const T u20 = s3*t88;
+  const T t89 = -T(0.005487648106562256) + t80;
+  const T u1 = s3*t89;
+  const T u6 = c3*t89;
+  const T t90 = T(0.052878381999606115) + t81;
+  const T t91 = -T(0.004377257121839584) + t82;
+  const T u0 = c3*t91;
+  const T u21 = s3*t91;
+  const T t92 = T(0.01824920229252011) + t83;
+  const T t93 = c3*t84 - s3*t85;
+  const T t94 = u19 + u4;
+  const T t96 = c3*t87 - u20;
+  const T t97 = -s3*t90 + u5;
+  const T t98 = -u21 + u6;
+  const T t99 = s3*t87 + u5;
+  const T t100 = c3*t90 + u20;
+  const T t102 = T(0.632)*t86 + T(1.042948188832) + c3*t96 - s3*t97;
+  const T t103 = T(0.316)*t93 - t98;
+  const T t104 = c3*t97 + s3*t96;
+  const T t105 = T(0.316)*t94 - u0 - u1;
+  const T t106 = T(0.632)*t86 + T(1.042948188832) + c3*t100 + s3*t99;
+  const T t110 = T(0.00850351162402155) + t102;
+  const T t111 = -T(0.00398335888393552) + t103;
+  const T u3 = c2*t111;
+  const T u18 = s2*t111;
+  const T t112 = T(0.01026110182100817) + t104;
+  const T t113 = T(0.028124284712194955) + t92;
+  const T t114 = T(0.0007689361029464) + t105;
+  const T t115 = T(0.026534991901690206) + t106;
+  const T t121 = -s2*t110 - u3;
+  const T t122 = -c2*t113 - u18;
+  const T t123 = -c2*t114 - s2*t112;
+  const T t126 = -c2*t122 - s2*t121;
+  const T t134 = T(0.009213163777211224) + t126;
+  const T t136 = -u19 - u4;
+  const T t137 = -T(0.316)*t93 - u21 + u6;
+  const T t138 = T(0.316)*t136 + u0 + u1;
+  const T t142 = c2*t92 - s2*t137;
+  const T t143 = -u22 - u7;
+  const T t144 = -T(0.0825)*t69 - t68;
+  const T t145 = c3*t143;
+  const T t146 = s3*t143;
+  const T t147 = -T(0.316)*t146 + c3*t74 - s3*t144;
+  const T t148 = T(0.316)*t145 + c3*t144 + s3*t74;
+  const T t152 = c2*t77 - s2*t147;
+  const T t153 = -u10 + u25;
+  const T t154 = T(0.384)*t153 + u12 - u28;
+  const T t155 = T(0.0825)*t153 + t43;
+  const T t156 = c4*t45;
+  const T t157 = s4*t45;
+  const T t158 = c4*t154 - s4*t155;
+  const T t159 = -T(0.0825)*t157 - t58;
+  const T t160 = -T(0.0825)*t153 + c4*t155 + s4*t154;
+  const T t161 = c3*t156 + s3*t153;
+  const T t162 = -c3*t153 + s3*t156;
+  const T t163 = -T(0.316)*t162 + c3*t158 - s3*t159;
+  const T t164 = T(0.316)*t161 + c3*t159 + s3*t158;
+  const T t168 = c2*t160 - s2*t163;
+  const T t169 = T(0.068832705569)*c6 - u29;
+  const T t170 = c5*t169;
+  const T t171 = -s5*t169;
+  const T t172 = T(0.384)*t171 + c5*t27 + s5*t22;
+  const T t173 = T(0.0825)*t171 + t30;
+  const T t174 = -T(0.0825)*t23 - T(0.384)*t170 + c5*t22 - s5*t27;
+  const T t175 = c4*t170 - s4*t23;
+  const T t176 = c4*t23 + s4*t170;
+  const T t177 = c4*t172 - s4*t173;
+  const T t178 = -T(0.0825)*t176 - t174;
+  const T t179 = -T(0.0825)*t171 + c4*t173 + s4*t172;
+  const T t180 = c3*t175 + s3*t171;
+  const T t181 = -c3*t171 + s3*t175;
+  const T t182 = -T(0.316)*t181 + c3*t177 - s3*t178;
+  const T t183 = T(0.316)*t180 + c3*t178 + s3*t177;
+  const T t187 = c2*t179 - s2*t182;
+  const T t188 = T(0.003127439544)*c7 - T(0.007735484874)*s7;
+  const T t189 = -T(0.004909651967360946) - T(0.088)*t0;
+  const T t190 = c6*t188;
+  const T t191 = s6*t188;
+  const T t192 = c6*t5 - s6*t189;
+  const T t193 = c6*t189 + s6*t5;
+  const T t194 = c5*t190 + s5*t0;
+  const T t195 = c5*t0 - s5*t190;
+  const T t196 = T(0.384)*t195 + c5*t192 + s5*t8;
+  const T t197 = T(0.0825)*t195 + t193;
+  const T t198 = -T(0.0825)*t191 - T(0.384)*t194 + c5*t8 - s5*t192;
+  const T t199 = c4*t194 - s4*t191;
+  const T t200 = c4*t191 + s4*t194;
+  const T t201 = c4*t196 - s4*t197;
+  const T t202 = -T(0.0825)*t200 - t198;
+  const T t203 = -T(0.0825)*t195 + c4*t197 + s4*t196;
+  const T t204 = c3*t199 + s3*t195;
+  const T t205 = -c3*t195 + s3*t199;
+  const T t206 = -T(0.316)*t205 + c3*t201 - s3*t202;
+  const T t207 = T(0.316)*t204 + c3*t202 + s3*t201;
+  const T t211 = c2*t203 - s2*t206;
+  const T t220 = -qd[0]*s2;
+  const T u16 = qd[1]*t220;
+  const T t221 = -c2*qd[0];
+  const T t222 = -T(9.80665)*s2;
+  const T t223 = -T(9.80665)*c2;
+  const T t224 = qd[1]*t221;
+  const T t225 = -u16;
+  const T t240 = -T(0.00398335888393552)*t221 + T(0.00850351162402155)*t220 + T(0.01026110182100817)*qd[1];
+  const T t241 = T(0.0007689361029464)*qd[1] - T(0.00398335888393552)*t220 + T(0.028124284712194955)*t221;
+  const T t242 = T(0.0007689361029464)*t221 + T(0.01026110182100817)*t220 + T(0.026534991901690206)*qd[1];
+  const T t243 = -T(0.00226100637)*t223 - T(0.00398335888393552)*t225 + T(0.00850351162402155)*t224 - qd[1]*t241 + 
+      t221*t242;
+  const T t244 = T(0.00226100637)*t222 - T(0.00398335888393552)*t224 + T(0.028124284712194955)*t225 + qd[1]*t240 - 
+      t220*t242;
+  const T t245 = T(0.0007689361029464)*t225 - T(0.002031994566)*t223 + T(0.01026110182100817)*t224 + T(0.01857971472)*t222 + 
+      t220*t241 - t221*t240;
+  const T t246 = c3*t220 + qd[1]*s3;
+  const T t247 = c3*qd[1] - s3*t220;
+  const T t248 = c3*t224;
+  const T t249 = -s3*t224;
+  const T t250 = c3*t222;
+  const T t251 = -s3*t222;
+  const T t252 = qd[2] - t221;
+  const T t253 = qd[2]*t247 + t248;
+  const T t254 = -qd[2]*t246 + t249;
+  const T t255 = t246*t247;
+  const T t256 = t246*t252;
+  const T t257 = t247*t252;
+  const T t258 = t246*t246;
+  const T t259 = t247*t247;
+  const T t260 = t252*t252;
+  const T t261 = -t259 - t260;
+  const T t262 = t225 + t255;
+  const T t263 = t254 + t256;
+  const T t264 = -t225 + t255;
+  const T t265 = -t258 - t260;
+  const T t266 = -t253 + t257;
+  const T t267 = -t254 + t256;
+  const T t269 = -t258 - t259;
+  const T t270 = T(0.316)*t263 + t250;
+  const T t271 = T(0.316)*t266 + t251;
+  const T t272 = T(0.316)*t269 - t223;
+  const T t273 = T(0.088844724872)*t261 + T(0.126729164208)*t262 - T(0.214708623208)*t263 + T(3.228604)*t270;
+  const T t274 = T(0.088844724872)*t264 + T(0.126729164208)*t265 - T(0.214708623208)*t266 + T(3.228604)*t271;
+  const T t276 = -T(0.005487648106562256)*t252 - T(0.008248333140675744)*t247 + T(0.05649492601407083)*t246;
+  const T t277 = -T(0.004377257121839584)*t252 - T(0.008248333140675744)*t246 + T(0.052878381999606115)*t247;
+  const T t278 = -T(0.004377257121839584)*t247 - T(0.005487648106562256)*t246 + T(0.01824920229252011)*t252;
+  const T t279 = T(0.005487648106562256)*t225 - T(0.008248333140675744)*t254 + T(0.05649492601407083)*t253 + T(0.126729164208)*t272 + 
+      T(0.214708623208)*t271 + t247*t278 - t252*t277;
+  const T t280 = T(0.004377257121839584)*t225 - T(0.008248333140675744)*t253 + T(0.052878381999606115)*t254 - T(0.088844724872)*t272 - 
+      T(0.214708623208)*t270 - t246*t278 + t252*t276;
+  const T t281 = -T(0.004377257121839584)*t254 - T(0.005487648106562256)*t253 - T(0.01824920229252011)*t225 + T(0.088844724872)*t271 - 
+      T(0.126729164208)*t270 + t246*t277 - t247*t276;
+  const T t282 = T(0.0825)*t261 + t270;
+  const T t283 = T(0.0825)*t264 + t271;
+  const T t284 = T(0.0825)*t267 + t272;
+  const T t285 = c4*t246 + s4*t252;
+  const T t286 = c4*t252 - s4*t246;
+  const T t287 = c4*t253 - s4*t225;
+  const T t288 = -c4*t225 - s4*t253;
+  const T t289 = c4*t282 + s4*t284;
+  const T t290 = c4*t284 - s4*t282;
+  const T t291 = qd[3] - t247;
+  const T t292 = qd[3]*t286 + t287;
+  const T t293 = -qd[3]*t285 + t288;
+  const T t294 = t285*t286;
+  const T t295 = t285*t291;
+  const T t296 = t286*t291;
+  const T t297 = t285*t285;
+  const T t298 = t286*t286;
+  const T t299 = t291*t291;
+  const T t300 = -t298 - t299;
+  const T t301 = t254 + t294;
+  const T t302 = t293 + t295;
+  const T t303 = -t254 + t294;
+  const T t304 = -t297 - t299;
+  const T t305 = -t292 + t296;
+  const T t306 = -t293 + t295;
+  const T t307 = t292 + t296;
+  const T t308 = -t297 - t298;
+  const T t309 = T(0.09850206933)*t302 - T(0.19076837715)*t300 + T(0.374644408005)*t301 + T(3.587895)*t289;
+  const T t310 = T(0.09850206933)*t305 - T(0.19076837715)*t303 + T(0.374644408005)*t304 + T(3.587895)*t290;
+  const T t311 = T(0.09850206933)*t308 - T(0.19076837715)*t306 + T(0.374644408005)*t307 - T(3.587895)*t283;
+  const T t312 = T(0.0039053550262761)*t291 + T(0.02771584317362585)*t286 + T(0.06767727025085991)*t285;
+  const T t313 = -T(0.00164448757736927)*t291 + T(0.02771584317362585)*t285 + T(0.03239943042445132)*t286;
+  const T t314 = -T(0.00164448757736927)*t286 + T(0.0039053550262761)*t285 + T(0.07758614905253959)*t291;
+  const T t315 = -T(0.0039053550262761)*t254 + T(0.02771584317362585)*t293 + T(0.06767727025085991)*t292 - T(0.09850206933)*t290 - 
+      T(0.374644408005)*t283 + t286*t314 - t291*t313;
+  const T t316 = T(0.00164448757736927)*t254 + T(0.02771584317362585)*t292 + T(0.03239943042445132)*t293 + T(0.09850206933)*t289 - 
+      T(0.19076837715)*t283 - t285*t314 + t291*t312;
+  const T t317 = -T(0.00164448757736927)*t293 + T(0.0039053550262761)*t292 - T(0.07758614905253959)*t254 - T(0.19076837715)*t290 - 
+      T(0.374644408005)*t289 + t285*t313 - t286*t312;
+  const T t318 = -T(0.0825)*t300 + t289;
+  const T t319 = -T(0.0825)*t303 + t290;
+  const T t320 = -T(0.0825)*t306 - t283;
+  const T t321 = c5*t285 - s5*t291;
+  const T t322 = -c5*t291 - s5*t285;
+  const T t323 = c5*t292 + s5*t254;
+  const T t324 = c5*t254 - s5*t292;
+  const T t325 = c5*t318 - s5*t320;
+  const T t326 = -c5*t320 - s5*t318;
+  const T t327 = qd[4] + t286;
+  const T t328 = qd[4]*t322 + t323;
+  const T t329 = -qd[4]*t321 + t324;
+  const T t330 = t321*t322;
+  const T t331 = t321*t327;
+  const T t332 = t322*t327;
+  const T t333 = t321*t321;
+  const T t334 = t322*t322;
+  const T t335 = t327*t327;
+  const T t336 = -t334 - t335;
+  const T t337 = -t293 + t330;
+  const T t338 = t329 + t331;
+  const T t339 = t293 + t330;
+  const T t340 = -t333 - t335;
+  const T t341 = -t328 + t332;
+  const T t342 = -t329 + t331;
+  const T t343 = t328 + t332;
+  const T t344 = -t333 - t334;
+  const T t345 = T(0.384)*t338 + t325;
+  const T t346 = T(0.384)*t341 + t326;
+  const T t347 = T(0.384)*t344 + t319;
+  const T t348 = -T(0.014653732538)*t336 - T(0.047121686402)*t338 + T(0.05034347249)*t337 + T(1.225946)*t345;
+  const T t349 = -T(0.014653732538)*t339 - T(0.047121686402)*t341 + T(0.05034347249)*t340 + T(1.225946)*t346;
+  const T t350 = -T(0.014653732538)*t342 - T(0.047121686402)*t344 + T(0.05034347249)*t343 + T(1.225946)*t347;
+  const T t351 = -T(0.00151524447332703)*t322 - T(0.004600245517563106)*t327 + T(0.03942757095803552)*t321;
+  const T t352 = -T(0.00151524447332703)*t321 + T(0.00216405205209813)*t327 + T(0.03146037232526039)*t322;
+  const T t353 = T(0.00216405205209813)*t322 - T(0.004600245517563106)*t321 + T(0.010869510762828565)*t327;
+  const T t354 = -T(0.00151524447332703)*t329 - T(0.004600245517563106)*t293 + T(0.03942757095803552)*t328 + T(0.047121686402)*t346 + 
+      T(0.05034347249)*t347 + t322*t353 - t327*t352;
+  const T t355 = -T(0.00151524447332703)*t328 + T(0.00216405205209813)*t293 + T(0.014653732538)*t347 + T(0.03146037232526039)*t329 - 
+      T(0.047121686402)*t345 - t321*t353 + t327*t351;
+  const T t356 = T(0.00216405205209813)*t329 - T(0.004600245517563106)*t328 + T(0.010869510762828565)*t293 - T(0.014653732538)*t346 - 
+      T(0.05034347249)*t345 + t321*t352 - t322*t351;
+  const T t357 = c6*t321 + s6*t327;
+  const T t358 = c6*t327 - s6*t321;
+  const T t359 = c6*t328 + s6*t293;
+  const T t360 = c6*t293 - s6*t328;
+  const T t361 = c6*t345 + s6*t347;
+  const T t362 = c6*t347 - s6*t345;
+  const T t363 = qd[5] - t322;
+  const T t364 = qd[5]*t358 + t359;
+  const T t365 = -qd[5]*t357 + t360;
+  const T t366 = t357*t358;
+  const T t367 = t357*t363;
+  const T t368 = t358*t363;
+  const T t369 = t357*t357;
+  const T t370 = t358*t358;
+  const T t371 = t363*t363;
+  const T t372 = -t370 - t371;
+  const T t373 = t329 + t366;
+  const T t374 = t365 + t367;
+  const T t375 = -t329 + t366;
+  const T t376 = -t369 - t371;
+  const T t377 = -t364 + t368;
+  const T t378 = -t365 + t367;
+  const T t379 = t364 + t368;
+  const T t380 = -t369 - t370;
+  const T t381 = -T(0.017527158935)*t374 - T(0.023526756935)*t373 + T(0.100241616695)*t372 + T(1.666555)*t361;
+  const T t382 = -T(0.017527158935)*t377 - T(0.023526756935)*t376 + T(0.100241616695)*t375 + T(1.666555)*t362;
+  const T t383 = -T(0.017527158935)*t380 - T(0.023526756935)*t379 + T(0.100241616695)*t378 - T(1.666555)*t346;
+  const T t384 = -T(0.000103758917218685)*t363 + T(0.001524110902883315)*t358 + T(0.00248046035817079)*t357;
+  const T t385 = T(0.001524110902883315)*t357 + T(0.01056776613310695)*t358 + T(9.3569097314605e-05)*t363;
+  const T t386 = -T(0.000103758917218685)*t357 + T(0.01179456023023895)*t363 + T(9.3569097314605e-05)*t358;
+  const T t387 = T(0.000103758917218685)*t329 + T(0.001524110902883315)*t365 + T(0.00248046035817079)*t364 + T(0.017527158935)*t362 + 
+      T(0.023526756935)*t346 + t358*t386 - t363*t385;
+  const T t388 = T(0.001524110902883315)*t364 + T(0.01056776613310695)*t365 - T(0.017527158935)*t361 + T(0.100241616695)*t346 - 
+      T(9.3569097314605e-05)*t329 - t357*t386 + t363*t384;
+  const T t389 = -T(0.000103758917218685)*t364 - T(0.01179456023023895)*t329 + T(0.023526756935)*t361 + T(0.100241616695)*t362 + 
+      T(9.3569097314605e-05)*t365 + t357*t385 - t358*t384;
+  const T t390 = T(0.088)*t372 + t361;
+  const T t391 = T(0.088)*t375 + t362;
+  const T t392 = T(0.088)*t378 - t346;
+  const T t393 = c7*t357 + s7*t363;
+  const T t394 = c7*t363 - s7*t357;
+  const T t395 = c7*t364 - s7*t329;
+  const T t396 = -c7*t329 - s7*t364;
+  const T t397 = c7*t390 + s7*t392;
+  const T t398 = c7*t392 - s7*t390;
+  const T t399 = qd[6] - t358;
+  const T t400 = qd[6]*t394 + t395;
+  const T t401 = -qd[6]*t393 + t396;
+  const T t402 = t393*t394;
+  const T t403 = t393*t399;
+  const T t404 = t394*t399;
+  const T t405 = t393*t393;
+  const T t406 = t394*t394;
+  const T t407 = t399*t399;
+  const T t408 = -t406 - t407;
+  const T t409 = t365 + t402;
+  const T t410 = t401 + t403;
+  const T t411 = -t365 + t402;
+  const T t412 = -t405 - t407;
+  const T t413 = -t400 + t404;
+  const T t414 = -t401 + t403;
+  const T t415 = t400 + t404;
+  const T t416 = -t405 - t406;
+  const T t417 = -T(0.003127439544)*t409 + T(0.007735484874)*t408 + T(0.045305948634)*t410 + T(0.735522)*t397;
+  const T t418 = -T(0.003127439544)*t412 + T(0.007735484874)*t411 + T(0.045305948634)*t413 + T(0.735522)*t398;
+  const T t419 = -T(0.003127439544)*t415 + T(0.007735484874)*t414 + T(0.045305948634)*t416 - T(0.735522)*t391;
+  const T t420 = -T(0.000395108718315752)*t394 - T(0.001672482661783778)*t399 + T(0.015320008390949586)*t393;
+  const T t421 = -T(0.000395108718315752)*t393 - T(0.000548359106408232)*t399 + T(0.012899064612428356)*t394;
+  const T t422 = -T(0.000548359106408232)*t394 - T(0.001672482661783778)*t393 + T(0.004909651967360946)*t399;
+  const T t423 = -T(0.000395108718315752)*t401 + T(0.001672482661783778)*t365 + T(0.003127439544)*t391 + T(0.015320008390949586)*t400 - 
+      T(0.045305948634)*t398 + t394*t422 - t399*t421;
+  const T t424 = -T(0.000395108718315752)*t400 + T(0.000548359106408232)*t365 + T(0.007735484874)*t391 + T(0.012899064612428356)*t401 + 
+      T(0.045305948634)*t397 - t393*t422 + t399*t420;
+  const T t425 = -T(0.000548359106408232)*t401 - T(0.001672482661783778)*t400 + T(0.003127439544)*t397 - T(0.004909651967360946)*t365 + 
+      T(0.007735484874)*t398 + t393*t421 - t394*t420;
+  const T t426 = c7*t417 - s7*t418;
+  const T t427 = c7*t418 + s7*t417;
+  const T t428 = c7*t423 - s7*t424;
+  const T t429 = -T(0.088)*t427 - t425;
+  const T t430 = -T(0.088)*t419 + c7*t424 + s7*t423;
+  const T t431 = t381 + t426;
+  const T t432 = t382 - t419;
+  const T t433 = t383 + t427;
+  const T t434 = t387 + t428;
+  const T t435 = t388 + t429;
+  const T t436 = t389 + t430;
+  const T t437 = c6*t431 - s6*t432;
+  const T t438 = c6*t432 + s6*t431;
+  const T t439 = c6*t434 - s6*t435;
+  const T t440 = c6*t435 + s6*t434;
+  const T t441 = t348 + t437;
+  const T t442 = t349 - t433;
+  const T t443 = t350 + t438;
+  const T t444 = t354 + t439;
+  const T t445 = t355 - t436;
+  const T t446 = t356 + t440;
+  const T t447 = c5*t441 - s5*t442;
+  const T t448 = -c5*t442 - s5*t441;
+  const T t449 = T(0.384)*t448 + c5*t444 - s5*t445;
+  const T t450 = T(0.0825)*t448 + t446;
+  const T t451 = -T(0.0825)*t443 - T(0.384)*t447 - c5*t445 - s5*t444;
+  const T t452 = t309 + t447;
+  const T t453 = t310 + t443;
+  const T t454 = t311 + t448;
+  const T t455 = t315 + t449;
+  const T t456 = t316 + t450;
+  const T t457 = t317 + t451;
+  const T t458 = c4*t452 - s4*t453;
+  const T t459 = c4*t453 + s4*t452;
+  const T t460 = c4*t455 - s4*t456;
+  const T t461 = -T(0.0825)*t459 - t457;
+  const T t462 = -T(0.0825)*t454 + c4*t456 + s4*t455;
+  const T t463 = t273 + t458;
+  const T t464 = t274 - t454;
+  const T t466 = t279 + t460;
+  const T t467 = t280 + t461;
+  const T t468 = t281 + t462;
+  const T t469 = c3*t463 - s3*t464;
+  const T t470 = c3*t464 + s3*t463;
+  const T t471 = -T(0.316)*t470 + c3*t466 - s3*t467;
+  const T t472 = T(0.316)*t469 + c3*t467 + s3*t466;
+  const T t476 = t243 + t471;
+  const T t477 = t244 - t468;
+  const T t478 = t245 + t472;
+  const T t482 = -c2*t477 - s2*t476;
+  const T t488 = c1*c2;
+  const T t489 = -c1*s2;
+  const T t490 = c2*s1;
+  const T t491 = -s1*s2;
+  const T t492 = c3*t488 - s1*s3;
+  const T t493 = -c3*s1 - s3*t488;
+  const T t494 = -T(0.316)*t489;
+  const T t495 = c1*s3 + c3*t490;
+  const T t496 = c1*c3 - s3*t490;
+  const T t497 = -T(0.316)*t491;
+  const T t498 = -c3*s2;
+  const T t499 = s2*s3;
+  const T t500 = T(0.316)*c2 + T(0.333);
+  const T t501 = T(0.0825)*t492 + t494;
+  const T t502 = T(0.0825)*t495 + t497;
+  const T t503 = T(0.0825)*t498 + t500;
+  const T t504 = c4*t492 - s4*t489;
+  const T t505 = -c4*t489 - s4*t492;
+  const T t506 = c4*t495 - s4*t491;
+  const T t507 = -c4*t491 - s4*t495;
+  const T t508 = c2*s4 + c4*t498;
+  const T t509 = c2*c4 - s4*t498;
+  const T t510 = -T(0.0825)*t504 + t501;
+  const T t511 = -T(0.0825)*t506 + t502;
+  const T t512 = -T(0.0825)*t508 + t503;
+  const T t513 = c5*t504 + s5*t493;
+  const T t514 = c5*t493 - s5*t504;
+  const T t515 = -T(0.0825)*t504 + T(0.384)*t505 + t501;
+  const T t516 = c5*t506 + s5*t496;
+  const T t517 = c5*t496 - s5*t506;
+  const T t518 = -T(0.0825)*t506 + T(0.384)*t507 + t502;
+  const T t519 = c5*t508 + s5*t499;
+  const T t520 = c5*t499 - s5*t508;
+  const T t521 = -T(0.0825)*t508 + T(0.384)*t509 + t503;
+  const T t522 = c6*t513 + s6*t505;
+  const T t523 = c6*t505 - s6*t513;
+  const T t524 = c6*t516 + s6*t507;
+  const T t525 = c6*t507 - s6*t516;
+  const T t526 = c6*t519 + s6*t509;
+  const T t527 = c6*t509 - s6*t519;
+  const T t528 = T(0.088)*t522 + t515;
+  const T t529 = T(0.088)*t524 + t518;
+  const T t530 = T(0.088)*t526 + t521;
+  const T t531 = c7*t522 - s7*t514;
+  const T t532 = -c7*t514 - s7*t522;
+  const T t533 = c7*t524 - s7*t517;
+  const T t534 = -c7*t517 - s7*t524;
+  const T t535 = c7*t526 - s7*t520;
+  const T t536 = -c7*t520 - s7*t526;
+  const T t537 = -T(0.107)*t523 + t528;
+  const T t538 = -T(0.107)*t525 + t529;
+  const T t539 = -T(0.107)*t527 + t530;
+  pose[0] = t531;
+  pose[1] = t532;
+  pose[2] = -t523;
+  pose[3] = t537;
+  pose[4] = t533;
+  pose[5] = t534;
+  pose[6] = -t525;
+  pose[7] = t538;
+  pose[8] = t535;
+  pose[9] = t536;
+  pose[10] = -t527;
+  pose[11] = t539;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t538;
+  J[1] = -T(0.333)*c1 + c1*t539;
+  J[2] = T(0.333)*t491 - c2*t538 - t491*t539;
+  J[3] = t496*t503 - t496*t539 - t499*t502 + t499*t538;
+  J[4] = -t507*t512 + t507*t539 + t509*t511 - t509*t538;
+  J[5] = t517*t521 - t517*t539 - t518*t520 + t520*t538;
+  J[6] = t525*t530 - t525*t539 - t527*t529 + t527*t538;
+  J[7] = t537;
+  J[8] = -T(0.333)*s1 + s1*t539;
+  J[9] = -T(0.333)*t489 + c2*t537 + t489*t539;
+  J[10] = -t493*t503 + t493*t539 + t499*t501 - t499*t537;
+  J[11] = t505*t512 - t505*t539 - t509*t510 + t509*t537;
+  J[12] = -t514*t521 + t514*t539 + t515*t520 - t520*t537;
+  J[13] = -t523*t530 + t523*t539 + t527*t528 - t527*t537;
+  J[14] = T(0);
+  J[15] = -c1*t537 - s1*t538;
+  J[16] = -t489*t538 + t491*t537;
+  J[17] = t493*t502 - t493*t538 - t496*t501 + t496*t537;
+  J[18] = -t505*t511 + t505*t538 + t507*t510 - t507*t537;
+  J[19] = t514*t518 - t514*t538 - t515*t517 + t517*t537;
+  J[20] = t523*t529 - t523*t538 - t525*t528 + t525*t537;
+  J[21] = T(0);
+  J[22] = -s1;
+  J[23] = -t489;
+  J[24] = -t493;
+  J[25] = t505;
+  J[26] = -t514;
+  J[27] = -t523;
+  J[28] = T(0);
+  J[29] = c1;
+  J[30] = -t491;
+  J[31] = -t496;
+  J[32] = t507;
+  J[33] = -t517;
+  J[34] = -t525;
+  J[35] = T(1);
+  J[36] = T(0);
+  J[37] = c2;
+  J[38] = -t499;
+  J[39] = t509;
+  J[40] = -t520;
+  J[41] = -t527;
+  B[0] = t134;
+  B[1] = t123;
+  B[2] = t142;
+  B[3] = t152;
+  B[4] = t168;
+  B[5] = t187;
+  B[6] = t211;
+  B[7] = t123;
+  B[8] = t115;
+  B[9] = t138;
+  B[10] = t148;
+  B[11] = t164;
+  B[12] = t183;
+  B[13] = t207;
+  B[14] = t142;
+  B[15] = t138;
+  B[16] = t92;
+  B[17] = t77;
+  B[18] = t160;
+  B[19] = t179;
+  B[20] = t203;
+  B[21] = t152;
+  B[22] = t148;
+  B[23] = t77;
+  B[24] = t68;
+  B[25] = t58;
+  B[26] = t174;
+  B[27] = t198;
+  B[28] = t168;
+  B[29] = t164;
+  B[30] = t160;
+  B[31] = t58;
+  B[32] = t43;
+  B[33] = t30;
+  B[34] = t193;
+  B[35] = t187;
+  B[36] = t183;
+  B[37] = t179;
+  B[38] = t174;
+  B[39] = t30;
+  B[40] = t22;
+  B[41] = t8;
+  B[42] = t211;
+  B[43] = t207;
+  B[44] = t203;
+  B[45] = t198;
+  B[46] = t193;
+  B[47] = t8;
+  B[48] = T(0.004909651967360946);
+  h[0] = t482;
+  h[1] = t478;
+  h[2] = t468;
+  h[3] = t457;
+  h[4] = t446;
+  h[5] = t436;
+  h[6] = t425;
+  T tau_f[7];
+  friction(qd, tau_f);
+  for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 2007 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 1824 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  const T s7 = trig.s[6];
+  const T c7 = trig.c[6];
+  // Total ops: 1791 (978 mul, 793 add, 6 div, 14 trig)
+  const T t0 = T(0.003127439544)*s7 + T(0.007735484874)*c7;
+  const T t1 = -T(0.003127439544)*c7 + T(0.007735484874)*s7;
+  const T t2 = T(0.064725936) + t0;
+  const T t3 = T(0.000395108718315752)*s7 + T(0.015320008390949586)*c7;
+  const T t4 = -T(0.000395108718315752)*c7 - T(0.012899064612428356)*s7;
+  const T t5 = T(0.000548359106408232)*s7 - T(0.001672482661783778)*c7;
+  const T t6 = -T(0.000395108718315752)*c7 + T(0.015320008390949586)*s7;
+  const T t7 = -T(0.000395108718315752)*s7 + T(0.012899064612428356)*c7;
+  const T t8 = -T(0.000548359106408232)*c7 - T(0.001672482661783778)*s7;
+  const T t9 = c7*t3 - s7*t4;
+  const T t10 = T(0.003986923479792) - t5;
+  const T t11 = -T(0.088)*t1 + c7*t4 + s7*t3;
+  const T t12 = T(0.010605534335360945) + T(0.176)*t0;
+  const T t13 = T(0.000548359106408232)*c7 + T(0.001672482661783778)*s7;
+  const T t14 = T(0.005695882368) + T(0.176)*t0 + c7*t7 + s7*t6;
+  const T t15 = T(0.100241616695) + t2;
+  const T u29 = s6*t15;
+  const T t16 = -T(0.017527158935) + t1;
+  const T t17 = T(0.00248046035817079) + t9;
+  const T t18 = T(0.001524110902883315) + t10;
+  const T u14 = c6*t18;
+  const T u30 = s6*t18;
+  const T t19 = -T(0.000103758917218685) + t11;
+  const T u31 = s6*t19;
+  const T t20 = T(0.01056776613310695) + t12;
+  const T t21 = T(9.3569097314605e-05) + t13;
+  const T u15 = c6*t21;
+  const T t22 = T(0.01179456023023895) + t14;
+  const T t23 = T(0.068832705569)*s6 + c6*t15;
+  const T t24 = -T(0.068832705569)*c6 + u29;
+  const T t25 = c6*t17 - u30;
+  const T t26 = -s6*t20 + u14;
+  const T t27 = c6*t19 - s6*t21;
+  const T t28 = s6*t17 + u14;
+  const T t29 = c6*t20 + u30;
+  const T t30 = u15 + u31;
+  const T t31 = c6*t25 - s6*t26;
+  const T t32 = c6*t26 + s6*t25;
+  const T t33 = -u15 - u31;
+  const T t34 = c6*t29 + s6*t28;
+  const T t35 = -T(0.014653732538) + t23;
+  const T u10 = c5*t35;
+  const T t36 = T(0.05034347249) - t16;
+  const T u25 = s5*t36;
+  const T t37 = -T(0.047121686402) + t24;
+  const T t38 = T(0.03942757095803552) + t31;
+  const T t39 = -T(0.00151524447332703) - t27;
+  const T u11 = c5*t39;
+  const T u26 = s5*t39;
+  const T t40 = -T(0.004600245517563106) + t32;
+  const T u12 = c5*t40;
+  const T u27 = s5*t40;
+  const T t41 = T(0.03146037232526039) + t22;
+  const T t42 = T(0.00216405205209813) + t33;
+  const T u13 = c5*t42;
+  const T u28 = s5*t42;
+  const T t43 = T(0.010869510762828565) + t34;
+  const T t44 = u10 - u25;
+  const T t45 = -c5*t36 - s5*t35;
+  const T t46 = -T(0.2993118975) + t44;
+  const T t47 = T(1.393160832) + t37;
+  const T t48 = c5*t38 - u26;
+  const T t49 = -s5*t41 + u11;
+  const T t50 = u12 - u28;
+  const T t51 = -s5*t38 - u11;
+  const T t52 = -c5*t41 - u26;
+  const T t54 = T(0.534973759488) + T(0.768)*t37 + c5*t48 - s5*t49;
+  const T t55 = T(0.0825)*t37 + T(0.11493576864) - T(0.384)*t44 + t50;
+  const T t56 = T(0.0825)*t45 - c5*t49 - s5*t48;
+  const T t57 = T(0.02469323154375) - T(0.165)*t44 + t43;
+  const T t58 = -T(0.384)*t45 - u13 - u27;
+  const T t59 = -T(0.165)*t44 + T(0.55966699103175) + T(0.768)*t37 - c5*t52 - 
+      s5*t51;
+  const T t60 = -T(0.19076837715) + t46;
+  const T u22 = s4*t60;
+  const T t61 = T(0.374644408005) + t47;
+  const T u7 = c4*t61;
+  const T t62 = T(0.09850206933) + t45;
+  const T t63 = T(0.06767727025085991) + t54;
+  const T t64 = T(0.02771584317362585) + t55;
+  const T u8 = c4*t64;
+  const T u23 = s4*t64;
+  const T t65 = T(0.0039053550262761) + t56;
+  const T u24 = s4*t65;
+  const T t66 = T(0.03239943042445132) + t57;
+  const T t67 = -T(0.00164448757736927) + t58;
+  const T u9 = c4*t67;
+  const T t68 = T(0.07758614905253959) + t59;
+  const T t69 = c4*t60 - s4*t61;
+  const T t70 = u22 + u7;
+  const T t71 = T(0.595313235) + t69;
+  const T t72 = c4*t63 - u23;
+  const T t73 = -s4*t66 + u8;
+  const T t74 = c4*t65 - s4*t67;
+  const T t75 = s4*t63 + u8;
+  const T t76 = c4*t66 + u23;
+  const T t77 = u24 + u9;
+  const T t78 = c4*t72 - s4*t73;
+  const T t79 = T(0.0825)*t62 - t74;
+  const T t80 = -T(0.0825)*t70 + c4*t73 + s4*t72;
+  const T t81 = T(0.0491133418875) + T(0.165)*t69 + t68;
+  const T t82 = -u24 - u9;
+  const T t83 = T(0.0491133418875) + T(0.165)*t69 + c4*t76 + s4*t75;
+  const T t84 = T(0.088844724872) + t71;
+  const T u19 = s3*t84;
+  const T t85 = T(0.126729164208) - t62;
+  const T u4 = c3*t85;
+  const T t86 = -T(0.214708623208) + t70;
+  const T t87 = T(0.05649492601407083) + t78;
+  const T t88 = -T(0.008248333140675744) + t79;
+  const T u5 = c3*t88;
+  const T u20 = s3*t88;
+  const T t89 = -T(0.005487648106562256) + t80;
+  const T u1 = s3*t89;
+  const T u6 = c3*t89;
+  const T t90 = T(0.052878381999606115) + t81;
+  const T t91 = -T(0.004377257121839584) + t82;
+  const T u0 = c3*t91;
+  const T u21 = s3*t91;
+  const T t92 = T(0.01824920229252011) + t83;
+  const T t93 = c3*t84 - s3*t85;
+  const T t94 = u19 + u4;
+  const T t96 = c3*t87 - u20;
+  const T t97 = -s3*t90 + u5;
+  const T t98 = -u21 + u6;
+  const T t99 = s3*t87 + u5;
+  const T t100 = c3*t90 + u20;
+  const T t102 = T(0.632)*t86 + T(1.042948188832) + c3*t96 - s3*t97;
+  const T t103 = T(0.316)*t93 - t98;
+  const T t104 = c3*t97 + s3*t96;
+  const T t105 = T(0.316)*t94 - u0 - u1;
+  const T t106 = T(0.632)*t86 + T(1.042948188832) + c3*t100 + s3*t99;
+  const T t110 = T(0.00850351162402155) + t102;
+  const T t111 = -T(0.00398335888393552) + t103;
+  const T u3 = c2*t111;
+  const T u18 = s2*t111;
+  const T t112 = T(0.01026110182100817) + t104;
+  const T t113 = T(0.028124284712194955) + t92;
+  const T t114 = T(0.0007689361029464) + t105;
+  const T t115 = T(0.026534991901690206) + t106;
+  const T t121 = -s2*t110 - u3;
+  const T t122 = -c2*t113 - u18;
+  const T t123 = -c2*t114 - s2*t112;
+  const T t126 = -c2*t122 - s2*t121;
+  const T t134 = T(0.009213163777211224) + t126;
+  const T t136 = -u19 - u4;
+  const T t137 = -T(0.316)*t93 - u21 + u6;
+  const T t138 = T(0.316)*t136 + u0 + u1;
+  const T t142 = c2*t92 - s2*t137;
+  const T t143 = -u22 - u7;
+  const T t144 = -T(0.0825)*t69 - t68;
+  const T t145 = c3*t143;
+  const T t146 = s3*t143;
+  const T t147 = -T(0.316)*t146 + c3*t74 - s3*t144;
+  const T t148 = T(0.316)*t145 + c3*t144 + s3*t74;
+  const T t152 = c2*t77 - s2*t147;
+  const T t153 = -u10 + u25;
+  const T t154 = T(0.384)*t153 + u12 - u28;
+  const T t155 = T(0.0825)*t153 + t43;
+  const T t156 = c4*t45;
+  const T t157 = s4*t45;
+  const T t158 = c4*t154 - s4*t155;
+  const T t159 = -T(0.0825)*t157 - t58;
+  const T t160 = -T(0.0825)*t153 + c4*t155 + s4*t154;
+  const T t161 = c3*t156 + s3*t153;
+  const T t162 = -c3*t153 + s3*t156;
+  const T t163 = -T(0.316)*t162 + c3*t158 - s3*t159;
+  const T t164 = T(0.316)*t161 + c3*t159 + s3*t158;
+  const T t168 = c2*t160 - s2*t163;
+  const T t169 = T(0.068832705569)*c6 - u29;
+  const T t170 = c5*t169;
+  const T t171 = -s5*t169;
+  const T t172 = T(0.384)*t171 + c5*t27 + s5*t22;
+  const T t173 = T(0.0825)*t171 + t30;
+  const T t174 = -T(0.0825)*t23 - T(0.384)*t170 + c5*t22 - s5*t27;
+  const T t175 = c4*t170 - s4*t23;
+  const T t176 = c4*t23 + s4*t170;
+  const T t177 = c4*t172 - s4*t173;
+  const T t178 = -T(0.0825)*t176 - t174;
+  const T t179 = -T(0.0825)*t171 + c4*t173 + s4*t172;
+  const T t180 = c3*t175 + s3*t171;
+  const T t181 = -c3*t171 + s3*t175;
+  const T t182 = -T(0.316)*t181 + c3*t177 - s3*t178;
+  const T t183 = T(0.316)*t180 + c3*t178 + s3*t177;
+  const T t187 = c2*t179 - s2*t182;
+  const T t188 = T(0.003127439544)*c7 - T(0.007735484874)*s7;
+  const T t189 = -T(0.004909651967360946) - T(0.088)*t0;
+  const T t190 = c6*t188;
+  const T t191 = s6*t188;
+  const T t192 = c6*t5 - s6*t189;
+  const T t193 = c6*t189 + s6*t5;
+  const T t194 = c5*t190 + s5*t0;
+  const T t195 = c5*t0 - s5*t190;
+  const T t196 = T(0.384)*t195 + c5*t192 + s5*t8;
+  const T t197 = T(0.0825)*t195 + t193;
+  const T t198 = -T(0.0825)*t191 - T(0.384)*t194 + c5*t8 - s5*t192;
+  const T t199 = c4*t194 - s4*t191;
+  const T t200 = c4*t191 + s4*t194;
+  const T t201 = c4*t196 - s4*t197;
+  const T t202 = -T(0.0825)*t200 - t198;
+  const T t203 = -T(0.0825)*t195 + c4*t197 + s4*t196;
+  const T t204 = c3*t199 + s3*t195;
+  const T t205 = -c3*t195 + s3*t199;
+  const T t206 = -T(0.316)*t205 + c3*t201 - s3*t202;
+  const T t207 = T(0.316)*t204 + c3*t202 + s3*t201;
+  const T t211 = c2*t203 - s2*t206;
+  const T t220 = -qd[0]*s2;
+  const T u16 = qd[1]*t220;
+  const T t221 = -c2*qd[0];
+  const T t222 = -T(9.80665)*s2;
+  const T t223 = -T(9.80665)*c2;
+  const T t224 = qd[1]*t221;
+  const T t225 = -u16;
+  const T t240 = -T(0.00398335888393552)*t221 + T(0.00850351162402155)*t220 + T(0.01026110182100817)*qd[1];
+  const T t241 = T(0.0007689361029464)*qd[1] - T(0.00398335888393552)*t220 + T(0.028124284712194955)*t221;
+  const T t242 = T(0.0007689361029464)*t221 + T(0.01026110182100817)*t220 + T(0.026534991901690206)*qd[1];
+  const T t243 = -T(0.00226100637)*t223 - T(0.00398335888393552)*t225 + T(0.00850351162402155)*t224 - qd[1]*t241 + 
+      t221*t242;
+  const T t244 = T(0.00226100637)*t222 - T(0.00398335888393552)*t224 + T(0.028124284712194955)*t225 + qd[1]*t240 - 
+      t220*t242;
+  const T t245 = T(0.0007689361029464)*t225 - T(0.002031994566)*t223 + T(0.01026110182100817)*t224 + T(0.01857971472)*t222 + 
+      t220*t241 - t221*t240;
+  const T t246 = c3*t220 + qd[1]*s3;
+  const T t247 = c3*qd[1] - s3*t220;
+  const T t248 = c3*t224;
+  const T t249 = -s3*t224;
+  const T t250 = c3*t222;
+  const T t251 = -s3*t222;
+  const T t252 = qd[2] - t221;
+  const T t253 = qd[2]*t247 + t248;
+  const T t254 = -qd[2]*t246 + t249;
+  const T t255 = t246*t247;
+  const T t256 = t246*t252;
+  const T t257 = t247*t252;
+  const T t258 = t246*t246;
+  const T t259 = t247*t247;
+  const T t260 = t252*t252;
+  const T t261 = -t259 - t260;
+  const T t262 = t225 + t255;
+  const T t263 = t254 + t256;
+  const T t264 = -t225 + t255;
+  const T t265 = -t258 - t260;
+  const T t266 = -t253 + t257;
+  const T t267 = -t254 + t256;
+  const T t269 = -t258 - t259;
+  const T t270 = T(0.316)*t263 + t250;
+  const T t271 = T(0.316)*t266 + t251;
+  const T t272 = T(0.316)*t269 - t223;
+  const T t273 = T(0.088844724872)*t261 + T(0.126729164208)*t262 - T(0.214708623208)*t263 + T(3.228604)*t270;
+  const T t274 = T(0.088844724872)*t264 + T(0.126729164208)*t265 - T(0.214708623208)*t266 + T(3.228604)*t271;
+  const T t276 = -T(0.005487648106562256)*t252 - T(0.008248333140675744)*t247 + T(0.05649492601407083)*t246;
+  const T t277 = -T(0.004377257121839584)*t252 - T(0.008248333140675744)*t246 + T(0.052878381999606115)*t247;
+  const T t278 = -T(0.004377257121839584)*t247 - T(0.005487648106562256)*t246 + T(0.01824920229252011)*t252;
+  const T t279 = T(0.005487648106562256)*t225 - T(0.008248333140675744)*t254 + T(0.05649492601407083)*t253 + T(0.126729164208)*t272 + 
+      T(0.214708623208)*t271 + t247*t278 - t252*t277;
+  const T t280 = T(0.004377257121839584)*t225 - T(0.008248333140675744)*t253 + T(0.052878381999606115)*t254 - T(0.088844724872)*t272 - 
+      T(0.214708623208)*t270 - t246*t278 + t252*t276;
+  const T t281 = -T(0.004377257121839584)*t254 - T(0.005487648106562256)*t253 - T(0.01824920229252011)*t225 + T(0.088844724872)*t271 - 
+      T(0.126729164208)*t270 + t246*t277 - t247*t276;
+  const T t282 = T(0.0825)*t261 + t270;
+  const T t283 = T(0.0825)*t264 + t271;
+  const T t284 = T(0.0825)*t267 + t272;
+  const T t285 = c4*t246 + s4*t252;
+  const T t286 = c4*t252 - s4*t246;
+  const T t287 = c4*t253 - s4*t225;
+  const T t288 = -c4*t225 - s4*t253;
+  const T t289 = c4*t282 + s4*t284;
+  const T t290 = c4*t284 - s4*t282;
+  const T t291 = qd[3] - t247;
+  const T t292 = qd[3]*t286 + t287;
+  const T t293 = -qd[3]*t285 + t288;
+  const T t294 = t285*t286;
+  const T t295 = t285*t291;
+  const T t296 = t286*t291;
+  const T t297 = t285*t285;
+  const T t298 = t286*t286;
+  const T t299 = t291*t291;
+  const T t300 = -t298 - t299;
+  const T t301 = t254 + t294;
+  const T t302 = t293 + t295;
+  const T t303 = -t254 + t294;
+  const T t304 = -t297 - t299;
+  const T t305 = -t292 + t296;
+  const T t306 = -t293 + t295;
+  const T t307 = t292 + t296;
+  const T t308 = -t297 - t298;
+  const T t309 = T(0.09850206933)*t302 - T(0.19076837715)*t300 + T(0.374644408005)*t301 + T(3.587895)*t289;
+  const T t310 = T(0.09850206933)*t305 - T(0.19076837715)*t303 + T(0.374644408005)*t304 + T(3.587895)*t290;
+  const T t311 = T(0.09850206933)*t308 - T(0.19076837715)*t306 + T(0.374644408005)*t307 - T(3.587895)*t283;
+  const T t312 = T(0.0039053550262761)*t291 + T(0.02771584317362585)*t286 + T(0.06767727025085991)*t285;
+  const T t313 = -T(0.00164448757736927)*t291 + T(0.02771584317362585)*t285 + T(0.03239943042445132)*t286;
+  const T t314 = -T(0.00164448757736927)*t286 + T(0.0039053550262761)*t285 + T(0.07758614905253959)*t291;
+  const T t315 = -T(0.0039053550262761)*t254 + T(0.02771584317362585)*t293 + T(0.06767727025085991)*t292 - T(0.09850206933)*t290 - 
+      T(0.374644408005)*t283 + t286*t314 - t291*t313;
+  const T t316 = T(0.00164448757736927)*t254 + T(0.02771584317362585)*t292 + T(0.03239943042445132)*t293 + T(0.09850206933)*t289 - 
+      T(0.19076837715)*t283 - t285*t314 + t291*t312;
+  const T t317 = -T(0.00164448757736927)*t293 + T(0.0039053550262761)*t292 - T(0.07758614905253959)*t254 - T(0.19076837715)*t290 - 
+      T(0.374644408005)*t289 + t285*t313 - t286*t312;
+  const T t318 = -T(0.0825)*t300 + t289;
+  const T t319 = -T(0.0825)*t303 + t290;
+  const T t320 = -T(0.0825)*t306 - t283;
+  const T t321 = c5*t285 - s5*t291;
+  const T t322 = -c5*t291 - s5*t285;
+  const T t323 = c5*t292 + s5*t254;
+  const T t324 = c5*t254 - s5*t292;
+  const T t325 = c5*t318 - s5*t320;
+  const T t326 = -c5*t320 - s5*t318;
+  const T t327 = qd[4] + t286;
+  const T t328 = qd[4]*t322 + t323;
+  const T t329 = -qd[4]*t321 + t324;
+  const T t330 = t321*t322;
+  const T t331 = t321*t327;
+  const T t332 = t322*t327;
+  const T t333 = t321*t321;
+  const T t334 = t322*t322;
+  const T t335 = t327*t327;
+  const T t336 = -t334 - t335;
+  const T t337 = -t293 + t330;
+  const T t338 = t329 + t331;
+  const T t339 = t293 + t330;
+  const T t340 = -t333 - t335;
+  const T t341 = -t328 + t332;
+  const T t342 = -t329 + t331;
+  const T t343 = t328 + t332;
+  const T t344 = -t333 - t334;
+  const T t345 = T(0.384)*t338 + t325;
+  const T t346 = T(0.384)*t341 + t326;
+  const T t347 = T(0.384)*t344 + t319;
+  const T t348 = -T(0.014653732538)*t336 - T(0.047121686402)*t338 + T(0.05034347249)*t337 + T(1.225946)*t345;
+  const T t349 = -T(0.014653732538)*t339 - T(0.047121686402)*t341 + T(0.05034347249)*t340 + T(1.225946)*t346;
+  const T t350 = -T(0.014653732538)*t342 - T(0.047121686402)*t344 + T(0.05034347249)*t343 + T(1.225946)*t347;
+  const T t351 = -T(0.00151524447332703)*t322 - T(0.004600245517563106)*t327 + T(0.03942757095803552)*t321;
+  const T t352 = -T(0.00151524447332703)*t321 + T(0.00216405205209813)*t327 + T(0.03146037232526039)*t322;
+  const T t353 = T(0.00216405205209813)*t322 - T(0.004600245517563106)*t321 + T(0.010869510762828565)*t327;
+  const T t354 = -T(0.00151524447332703)*t329 - T(0.004600245517563106)*t293 + T(0.03942757095803552)*t328 + T(0.047121686402)*t346 + 
+      T(0.05034347249)*t347 + t322*t353 - t327*t352;
+  const T t355 = -T(0.00151524447332703)*t328 + T(0.00216405205209813)*t293 + T(0.014653732538)*t347 + T(0.03146037232526039)*t329 - 
+      T(0.047121686402)*t345 - t321*t353 + t327*t351;
+  const T t356 = T(0.00216405205209813)*t329 - T(0.004600245517563106)*t328 + T(0.010869510762828565)*t293 - T(0.014653732538)*t346 - 
+      T(0.05034347249)*t345 + t321*t352 - t322*t351;
+  const T t357 = c6*t321 + s6*t327;
+  const T t358 = c6*t327 - s6*t321;
+  const T t359 = c6*t328 + s6*t293;
+  const T t360 = c6*t293 - s6*t328;
+  const T t361 = c6*t345 + s6*t347;
+  const T t362 = c6*t347 - s6*t345;
+  const T t363 = qd[5] - t322;
+  const T t364 = qd[5]*t358 + t359;
+  const T t365 = -qd[5]*t357 + t360;
+  const T t366 = t357*t358;
+  const T t367 = t357*t363;
+  const T t368 = t358*t363;
+  const T t369 = t357*t357;
+  const T t370 = t358*t358;
+  const T t371 = t363*t363;
+  const T t372 = -t370 - t371;
+  const T t373 = t329 + t366;
+  const T t374 = t365 + t367;
+  const T t375 = -t329 + t366;
+  const T t376 = -t369 - t371;
+  const T t377 = -t364 + t368;
+  const T t378 = -t365 + t367;
+  const T t379 = t364 + t368;
+  const T t380 = -t369 - t370;
+  const T t381 = -T(0.017527158935)*t374 - T(0.023526756935)*t373 + T(0.100241616695)*t372 + T(1.666555)*t361;
+  const T t382 = -T(0.017527158935)*t377 - T(0.023526756935)*t376 + T(0.100241616695)*t375 + T(1.666555)*t362;
+  const T t383 = -T(0.017527158935)*t380 - T(0.023526756935)*t379 + T(0.100241616695)*t378 - T(1.666555)*t346;
+  const T t384 = -T(0.000103758917218685)*t363 + T(0.001524110902883315)*t358 + T(0.00248046035817079)*t357;
+  const T t385 = T(0.001524110902883315)*t357 + T(0.01056776613310695)*t358 + T(9.3569097314605e-05)*t363;
+  const T t386 = -T(0.000103758917218685)*t357 + T(0.01179456023023895)*t363 + T(9.3569097314605e-05)*t358;
+  const T t387 = T(0.000103758917218685)*t329 + T(0.001524110902883315)*t365 + T(0.00248046035817079)*t364 + T(0.017527158935)*t362 + 
+      T(0.023526756935)*t346 + t358*t386 - t363*t385;
+  const T t388 = T(0.001524110902883315)*t364 + T(0.01056776613310695)*t365 - T(0.017527158935)*t361 + T(0.100241616695)*t346 - 
+      T(9.3569097314605e-05)*t329 - t357*t386 + t363*t384;
+  const T t389 = -T(0.000103758917218685)*t364 - T(0.01179456023023895)*t329 + T(0.023526756935)*t361 + T(0.100241616695)*t362 + 
+      T(9.3569097314605e-05)*t365 + t357*t385 - t358*t384;
+  const T t390 = T(0.088)*t372 + t361;
+  const T t391 = T(0.088)*t375 + t362;
+  const T t392 = T(0.088)*t378 - t346;
+  const T t393 = c7*t357 + s7*t363;
+  const T t394 = c7*t363 - s7*t357;
+  const T t395 = c7*t364 - s7*t329;
+  const T t396 = -c7*t329 - s7*t364;
+  const T t397 = c7*t390 + s7*t392;
+  const T t398 = c7*t392 - s7*t390;
+  const T t399 = qd[6] - t358;
+  const T t400 = qd[6]*t394 + t395;
+  const T t401 = -qd[6]*t393 + t396;
+  const T t402 = t393*t394;
+  const T t403 = t393*t399;
+  const T t404 = t394*t399;
+  const T t405 = t393*t393;
+  const T t406 = t394*t394;
+  const T t407 = t399*t399;
+  const T t408 = -t406 - t407;
+  const T t409 = t365 + t402;
+  const T t410 = t401 + t403;
+  const T t411 = -t365 + t402;
+  const T t412 = -t405 - t407;
+  const T t413 = -t400 + t404;
+  const T t414 = -t401 + t403;
+  const T t415 = t400 + t404;
+  const T t416 = -t405 - t406;
+  const T t417 = -T(0.003127439544)*t409 + T(0.007735484874)*t408 + T(0.045305948634)*t410 + T(0.735522)*t397;
+  const T t418 = -T(0.003127439544)*t412 + T(0.007735484874)*t411 + T(0.045305948634)*t413 + T(0.735522)*t398;
+  const T t419 = -T(0.003127439544)*t415 + T(0.007735484874)*t414 + T(0.045305948634)*t416 - T(0.735522)*t391;
+  const T t420 = -T(0.000395108718315752)*t394 - T(0.001672482661783778)*t399 + T(0.015320008390949586)*t393;
+  const T t421 = -T(0.000395108718315752)*t393 - T(0.000548359106408232)*t399 + T(0.012899064612428356)*t394;
+  const T t422 = -T(0.000548359106408232)*t394 - T(0.001672482661783778)*t393 + T(0.004909651967360946)*t399;
+  const T t423 = -T(0.000395108718315752)*t401 + T(0.001672482661783778)*t365 + T(0.003127439544)*t391 + T(0.015320008390949586)*t400 - 
+      T(0.045305948634)*t398 + t394*t422 - t399*t421;
+  const T t424 = -T(0.000395108718315752)*t400 + T(0.000548359106408232)*t365 + T(0.007735484874)*t391 + T(0.012899064612428356)*t401 + 
+      T(0.045305948634)*t397 - t393*t422 + t399*t420;
+  const T t425 = -T(0.000548359106408232)*t401 - T(0.001672482661783778)*t400 + T(0.003127439544)*t397 - T(0.004909651967360946)*t365 + 
+      T(0.007735484874)*t398 + t393*t421 - t394*t420;
+  const T t426 = c7*t417 - s7*t418;
+  const T t427 = c7*t418 + s7*t417;
+  const T t428 = c7*t423 - s7*t424;
+  const T t429 = -T(0.088)*t427 - t425;
+  const T t430 = -T(0.088)*t419 + c7*t424 + s7*t423;
+  const T t431 = t381 + t426;
+  const T t432 = t382 - t419;
+  const T t433 = t383 + t427;
+  const T t434 = t387 + t428;
+  const T t435 = t388 + t429;
+  const T t436 = t389 + t430;
+  const T t437 = c6*t431 - s6*t432;
+  const T t438 = c6*t432 + s6*t431;
+  const T t439 = c6*t434 - s6*t435;
+  const T t440 = c6*t435 + s6*t434;
+  const T t441 = t348 + t437;
+  const T t442 = t349 - t433;
+  const T t443 = t350 + t438;
+  const T t444 = t354 + t439;
+  const T t445 = t355 - t436;
+  const T t446 = t356 + t440;
+  const T t447 = c5*t441 - s5*t442;
+  const T t448 = -c5*t442 - s5*t441;
+  const T t449 = T(0.384)*t448 + c5*t444 - s5*t445;
+  const T t450 = T(0.0825)*t448 + t446;
+  const T t451 = -T(0.0825)*t443 - T(0.384)*t447 - c5*t445 - s5*t444;
+  const T t452 = t309 + t447;
+  const T t453 = t310 + t443;
+  const T t454 = t311 + t448;
+  const T t455 = t315 + t449;
+  const T t456 = t316 + t450;
+  const T t457 = t317 + t451;
+  const T t458 = c4*t452 - s4*t453;
+  const T t459 = c4*t453 + s4*t452;
+  const T t460 = c4*t455 - s4*t456;
+  const T t461 = -T(0.0825)*t459 - t457;
+  const T t462 = -T(0.0825)*t454 + c4*t456 + s4*t455;
+  const T t463 = t273 + t458;
+  const T t464 = t274 - t454;
+  const T t466 = t279 + t460;
+  const T t467 = t280 + t461;
+  const T t468 = t281 + t462;
+  const T t469 = c3*t463 - s3*t464;
+  const T t470 = c3*t464 + s3*t463;
+  const T t471 = -T(0.316)*t470 + c3*t466 - s3*t467;
+  const T t472 = T(0.316)*t469 + c3*t467 + s3*t466;
+  const T t476 = t243 + t471;
+  const T t477 = t244 - t468;
+  const T t478 = t245 + t472;
+  const T t482 = -c2*t477 - s2*t476;
+  const T t488 = T(203.68042513969144)*t8;
+  const T t489 = t22 - t488*t8;
+  const T t490 = -t193*t488 + t30;
+  const T t491 = t174 - t198*t488;
+  const T t492 = t179 - t203*t488;
+  const T t493 = t183 - t207*t488;
+  const T t494 = t187 - t211*t488;
+  const T t495 = T(203.68042513969144)*t193;
+  const T t496 = -t193*t495 + t43;
+  const T t497 = -t198*t495 + t58;
+  const T t498 = t160 - t203*t495;
+  const T t499 = t164 - t207*t495;
+  const T t500 = t168 - t211*t495;
+  const T t501 = T(203.68042513969144)*t198;
+  const T t502 = -t198*t501 + t68;
+  const T t503 = -t203*t501 + t77;
+  const T t504 = t148 - t207*t501;
+  const T t505 = t152 - t211*t501;
+  const T t506 = T(203.68042513969144)*t203;
+  const T t507 = -t203*t506 + t92;
+  const T t508 = t138 - t207*t506;
+  const T t509 = t142 - t211*t506;
+  const T t510 = T(203.68042513969144)*t207;
+  const T t511 = t115 - t207*t510;
+  const T t512 = t123 - t211*t510;
+  const T t513 = T(203.68042513969144)*t211;
+  const T t514 = t134 - t211*t513;
+  const T t515 = (T(1)/(t489));
+  const T u32 = t488*t515;
+  const T t516 = t490*t515;
+  const T t517 = -t490*t516 + t496;
+  const T t518 = -t491*t516 + t497;
+  const T t519 = -t492*t516 + t498;
+  const T t520 = -t493*t516 + t499;
+  const T t521 = -t494*t516 + t500;
+  const T t522 = t491*t515;
+  const T t523 = -t491*t522 + t502;
+  const T t524 = -t492*t522 + t503;
+  const T t525 = -t493*t522 + t504;
+  const T t526 = -t494*t522 + t505;
+  const T t527 = t492*t515;
+  const T t528 = -t492*t527 + t507;
+  const T t529 = -t493*t527 + t508;
+  const T t530 = -t494*t527 + t509;
+  const T t531 = t493*t515;
+  const T t532 = -t493*t531 + t511;
+  const T t533 = -t494*t531 + t512;
+  const T t534 = t494*t515;
+  const T t535 = -t494*t534 + t514;
+  const T t536 = (T(1)/(t517));
+  const T u33 = t516*t536;
+  const T t537 = t518*t536;
+  const T t538 = -t518*t537 + t523;
+  const T t539 = -t519*t537 + t524;
+  const T t540 = -t520*t537 + t525;
+  const T t541 = -t521*t537 + t526;
+  const T t542 = t519*t536;
+  const T t543 = -t519*t542 + t528;
+  const T t544 = -t520*t542 + t529;
+  const T t545 = -t521*t542 + t530;
+  const T t546 = t520*t536;
+  const T t547 = -t520*t546 + t532;
+  const T t548 = -t521*t546 + t533;
+  const T t549 = t521*t536;
+  const T t550 = -t521*t549 + t535;
+  const T t551 = (T(1)/(t538));
+  const T u35 = t537*t551;
+  const T t552 = t539*t551;
+  const T t553 = -t539*t552 + t543;
+  const T t554 = -t540*t552 + t544;
+  const T t555 = -t541*t552 + t545;
+  const T t556 = t540*t551;
+  const T t557 = -t540*t556 + t547;
+  const T t558 = -t541*t556 + t548;
+  const T t559 = t541*t551;
+  const T t560 = -t541*t559 + t550;
+  const T t561 = (T(1)/(t553));
+  const T u38 = t552*t561;
+  const T t562 = t554*t561;
+  const T t563 = -t554*t562 + t557;
+  const T t564 = -t555*t562 + t558;
+  const T t565 = t555*t561;
+  const T t566 = -t555*t565 + t560;
+  const T t567 = (T(1)/(t563));
+  const T u42 = t562*t567;
+  const T t568 = t564*t567;
+  const T t569 = -t564*t568 + t566;
+  const T t570 = (T(1)/(t569));
+  const T t571 = t562*t568 - t565;
+  const T t572 = -t552*t571 + t556*t568 - t559;
+  const T t573 = t552*t562 - t556;
+  const T u43 = t567*t573;
+  const T t574 = -t537*t572 - t542*t571 + t546*t568 - t549;
+  const T t575 = -t537*t573 + t542*t562 - t546;
+  const T u44 = t567*t575;
+  const T t576 = t537*t552 - t542;
+  const T u39 = t561*t576;
+  const T t577 = -t516*t574 - t522*t572 - t527*t571 + t531*t568 - 
+      t534;
+  const T t578 = -t516*t575 - t522*t573 + t527*t562 - t531;
+  const T u45 = t567*t578;
+  const T t579 = -t516*t576 + t522*t552 - t527;
+  const T u40 = t561*t579;
+  const T t580 = t516*t537 - t522;
+  const T u36 = t551*t580;
+  const T t581 = -t488*t577 - t495*t574 - t501*t572 - t506*t571 + 
+      t510*t568 - t513;
+  const T t582 = -t488*t578 - t495*t575 - t501*t573 + t506*t562 - 
+      t510;
+  const T u46 = t567*t582;
+  const T t583 = -t488*t579 - t495*t576 + t501*t552 - t506;
+  const T u41 = t561*t583;
+  const T t584 = -t488*t580 + t495*t537 - t501;
+  const T u37 = t551*t584;
+  const T t585 = t488*t516 - t495;
+  const T u34 = t536*t585;
+  const T t586 = -t568*t570;
+  const T t587 = t570*t571;
+  const T t588 = -u42;
+  const T t589 = t570*t572;
+  const T t590 = u43;
+  const T t591 = -u38;
+  const T t592 = t570*t574;
+  const T t593 = u44;
+  const T t594 = u39;
+  const T t595 = -u35;
+  const T t596 = t570*t577;
+  const T t597 = u45;
+  const T t598 = u40;
+  const T t599 = u36;
+  const T t600 = -u33;
+  const T t601 = t570*t581;
+  const T t602 = u46;
+  const T t603 = u41;
+  const T t604 = u37;
+  const T t605 = u34;
+  const T t606 = -u32;
+  const T t607 = t567 - t568*t586;
+  const T t608 = t571*t586 - u42;
+  const T t609 = t572*t586 + u43;
+  const T t610 = t574*t586 + u44;
+  const T t611 = t577*t586 + u45;
+  const T t612 = t581*t586 + u46;
+  const T t613 = t561 - t562*t588 + t571*t587;
+  const T t614 = t572*t587 + t573*t588 - u38;
+  const T t615 = t574*t587 + t575*t588 + u39;
+  const T t616 = t577*t587 + t578*t588 + u40;
+  const T t617 = t581*t587 + t582*t588 + u41;
+  const T t618 = t551 - t552*t591 + t572*t589 + t573*t590;
+  const T t619 = t574*t589 + t575*t590 + t576*t591 - u35;
+  const T t620 = t577*t589 + t578*t590 + t579*t591 + u36;
+  const T t621 = t581*t589 + t582*t590 + t583*t591 + u37;
+  const T t622 = t536 - t537*t595 + t574*t592 + t575*t593 + 
+      t576*t594;
+  const T t623 = t577*t592 + t578*t593 + t579*t594 + t580*t595 - 
+      u33;
+  const T t624 = t581*t592 + t582*t593 + t583*t594 + t584*t595 + 
+      u34;
+  const T t625 = t515 - t516*t600 + t577*t596 + t578*t597 + 
+      t579*t598 + t580*t599;
+  const T t626 = t581*t596 + t582*t597 + t583*t598 + t584*t599 + 
+      t585*t600 - u32;
+  const T t627 = T(203.68042513969144) - t488*t606 + t581*t601 + t582*t602 + 
+      t583*t603 + t584*t604 + t585*t605;
+  const T t628 = c1*c2;
+  const T t629 = -c1*s2;
+  const T t630 = c2*s1;
+  const T t631 = -s1*s2;
+  const T t632 = c3*t628 - s1*s3;
+  const T t633 = -c3*s1 - s3*t628;
+  const T t634 = -T(0.316)*t629;
+  const T t635 = c1*s3 + c3*t630;
+  const T t636 = c1*c3 - s3*t630;
+  const T t637 = -T(0.316)*t631;
+  const T t638 = -c3*s2;
+  const T t639 = s2*s3;
+  const T t640 = T(0.316)*c2 + T(0.333);
+  const T t641 = T(0.0825)*t632 + t634;
+  const T t642 = T(0.0825)*t635 + t637;
+  const T t643 = T(0.0825)*t638 + t640;
+  const T t644 = c4*t632 - s4*t629;
+  const T t645 = -c4*t629 - s4*t632;
+  const T t646 = c4*t635 - s4*t631;
+  const T t647 = -c4*t631 - s4*t635;
+  const T t648 = c2*s4 + c4*t638;
+  const T t649 = c2*c4 - s4*t638;
+  const T t650 = -T(0.0825)*t644 + t641;
+  const T t651 = -T(0.0825)*t646 + t642;
+  const T t652 = -T(0.0825)*t648 + t643;
+  const T t653 = c5*t644 + s5*t633;
+  const T t654 = c5*t633 - s5*t644;
+  const T t655 = -T(0.0825)*t644 + T(0.384)*t645 + t641;
+  const T t656 = c5*t646 + s5*t636;
+  const T t657 = c5*t636 - s5*t646;
+  const T t658 = -T(0.0825)*t646 + T(0.384)*t647 + t642;
+  const T t659 = c5*t648 + s5*t639;
+  const T t660 = c5*t639 - s5*t648;
+  const T t661 = -T(0.0825)*t648 + T(0.384)*t649 + t643;
+  const T t662 = c6*t653 + s6*t645;
+  const T t663 = c6*t645 - s6*t653;
+  const T t664 = c6*t656 + s6*t647;
+  const T t665 = c6*t647 - s6*t656;
+  const T t666 = c6*t659 + s6*t649;
+  const T t667 = c6*t649 - s6*t659;
+  const T t668 = T(0.088)*t662 + t655;
+  const T t669 = T(0.088)*t664 + t658;
+  const T t670 = T(0.088)*t666 + t661;
+  const T t671 = c7*t662 - s7*t654;
+  const T t672 = -c7*t654 - s7*t662;
+  const T t673 = c7*t664 - s7*t657;
+  const T t674 = -c7*t657 - s7*t664;
+  const T t675 = c7*t666 - s7*t660;
+  const T t676 = -c7*t660 - s7*t666;
+  const T t677 = -T(0.107)*t663 + t668;
+  const T t678 = -T(0.107)*t665 + t669;
+  const T t679 = -T(0.107)*t667 + t670;
+  pose[0] = t671;
+  pose[1] = t672;
+  pose[2] = -t663;
+  pose[3] = t677;
+  pose[4] = t673;
+  pose[5] = t674;
+  pose[6] = -t665;
+  pose[7] = t678;
+  pose[8] = t675;
+  pose[9] = t676;
+  pose[10] = -t667;
+  pose[11] = t679;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t678;
+  J[1] = -T(0.333)*c1 + c1*t679;
+  J[2] = T(0.333)*t631 - c2*t678 - t631*t679;
+  J[3] = t636*t643 - t636*t679 - t639*t642 + t639*t678;
+  J[4] = -t647*t652 + t647*t679 + t649*t651 - t649*t678;
+  J[5] = t657*t661 - t657*t679 - t658*t660 + t660*t678;
+  J[6] = t665*t670 - t665*t679 - t667*t669 + t667*t678;
+  J[7] = t677;
+  J[8] = -T(0.333)*s1 + s1*t679;
+  J[9] = -T(0.333)*t629 + c2*t677 + t629*t679;
+  J[10] = -t633*t643 + t633*t679 + t639*t641 - t639*t677;
+  J[11] = t645*t652 - t645*t679 - t649*t650 + t649*t677;
+  J[12] = -t654*t661 + t654*t679 + t655*t660 - t660*t677;
+  J[13] = -t663*t670 + t663*t679 + t667*t668 - t667*t677;
+  J[14] = T(0);
+  J[15] = -c1*t677 - s1*t678;
+  J[16] = -t629*t678 + t631*t677;
+  J[17] = t633*t642 - t633*t678 - t636*t641 + t636*t677;
+  J[18] = -t645*t651 + t645*t678 + t647*t650 - t647*t677;
+  J[19] = t654*t658 - t654*t678 - t655*t657 + t657*t677;
+  J[20] = t663*t669 - t663*t678 - t665*t668 + t665*t677;
+  J[21] = T(0);
+  J[22] = -s1;
+  J[23] = -t629;
+  J[24] = -t633;
+  J[25] = t645;
+  J[26] = -t654;
+  J[27] = -t663;
+  J[28] = T(0);
+  J[29] = c1;
+  J[30] = -t631;
+  J[31] = -t636;
+  J[32] = t647;
+  J[33] = -t657;
+  J[34] = -t665;
+  J[35] = T(1);
+  J[36] = T(0);
+  J[37] = c2;
+  J[38] = -t639;
+  J[39] = t649;
+  J[40] = -t660;
+  J[41] = -t667;
+  Binv[0] = t570;
+  Binv[1] = t586;
+  Binv[2] = t587;
+  Binv[3] = t589;
+  Binv[4] = t592;
+  Binv[5] = t596;
+  Binv[6] = t601;
+  Binv[7] = t586;
+  Binv[8] = t607;
+  Binv[9] = t608;
+  Binv[10] = t609;
+  Binv[11] = t610;
+  Binv[12] = t611;
+  Binv[13] = t612;
+  Binv[14] = t587;
+  Binv[15] = t608;
+  Binv[16] = t613;
+  Binv[17] = t614;
+  Binv[18] = t615;
+  Binv[19] = t616;
+  Binv[20] = t617;
+  Binv[21] = t589;
+  Binv[22] = t609;
+  Binv[23] = t614;
+  Binv[24] = t618;
+  Binv[25] = t619;
+  Binv[26] = t620;
+  Binv[27] = t621;
+  Binv[28] = t592;
+  Binv[29] = t610;
+  Binv[30] = t615;
+  Binv[31] = t619;
+  Binv[32] = t622;
+  Binv[33] = t623;
+  Binv[34] = t624;
+  Binv[35] = t596;
+  Binv[36] = t611;
+  Binv[37] = t616;
+  Binv[38] = t620;
+  Binv[39] = t623;
+  Binv[40] = t625;
+  Binv[41] = t626;
+  Binv[42] = t601;
+  Binv[43] = t612;
+  Binv[44] = t617;
+  Binv[45] = t621;
+  Binv[46] = t624;
+  Binv[47] = t626;
+  Binv[48] = t627;
+  h[0] = t482;
+  h[1] = t478;
+  h[2] = t468;
+  h[3] = t457;
+  h[4] = t446;
+  h[5] = t436;
+  h[6] = t425;
+  T tau_f[7];
+  friction(qd, tau_f);
+  for (int i = 0; i < 7; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  trig.s[6] = sin(q[6]);
+  trig.c[6] = cos(q[6]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -13409,24 +15357,48 @@ struct Model {
     ::dyngen_models::panda::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::panda::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::panda::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::panda::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::panda::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::panda::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::panda::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::panda::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::panda::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::panda::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::panda::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::panda::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -13437,24 +15409,48 @@ struct Model {
     ::dyngen_models::panda::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::panda::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::panda::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::panda::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::panda::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::panda::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::panda::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::panda::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::panda::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::panda::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::panda::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::panda::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -13465,20 +15461,40 @@ struct Model {
     return ::dyngen_models::panda::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::panda::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::panda::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::panda::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::panda::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::panda::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::panda::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::panda::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::panda::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::panda::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -13489,8 +15505,32 @@ struct Model {
     ::dyngen_models::panda::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::panda::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::panda::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::panda::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::panda::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::panda::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::panda::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::panda::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

@@ -74,15 +74,40 @@ constexpr double kParams[kNumParams] = {4, 0.8, 0, 0, 5e-04, 0, 0, 0.22, 0, 0.22
 constexpr int kNumBaseParams = 15;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"mx1R", "my1R", "Izz1R", "mx2R", "my2R", "Izz2R", "mx3R", "my3R", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3R"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 2;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 4 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 39 (20 mul, 15 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -127,16 +152,28 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 41 (18 mul, 19 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -175,16 +212,28 @@ void jacobian(const T* q, T* J) {
   J[11] = T(0);
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 86 (46 mul, 36 add, 0 div, 4 trig)
   const T u6 = c1*c2;
   const T u7 = c1*s2;
@@ -232,16 +281,28 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 52 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 52 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 9 (4 mul, 1 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = s1*s2;
@@ -251,17 +312,29 @@ void mass_matrix(const T* q, T* B) {
   B[3] = T(0.250375);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 122 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 146 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 122 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 146 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 14 (8 mul, 2 add, 0 div, 4 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -273,17 +346,40 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[3] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over composite first moments: 48 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 56 ops) (chosen over Newton-Euler with qd = qdd = 0: 56 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T c1 = cos(q[0]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: expanded closed form (chosen over composite first moments: 48 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 56 ops) (chosen over Newton-Euler with qd = qdd = 0: 56 ops)
+  const T c1 = trig.c[0];
+  const T c2 = trig.c[1];
   // Total ops: 4 (2 mul, 0 add, 0 div, 2 trig)
   g[0] = T(12.2625)*c1;
   g[1] = T(11.03625)*c2;
+}
+
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.c[0] = cos(q[0]);
+  trig.c[1] = cos(q[1]);
+  gravity(trig, g);
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -296,15 +392,14 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114): 91 ops) (chosen over recursive Newton-Euler, spatial form: 136 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 118 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 42 (26 mul, 12 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -321,16 +416,28 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 59 ops) (chosen over spatial Newton-Euler with qdd = 0: 93 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 59 ops) (chosen over spatial Newton-Euler with qdd = 0: 93 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 18 (12 mul, 2 add, 0 div, 4 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -340,17 +447,29 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[1] = T(0.0375)*u0*u2 - T(0.0375)*u1*u2;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 71 ops) (chosen over spatial Newton-Euler with qdd = 0: 108 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 95 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 71 ops) (chosen over spatial Newton-Euler with qdd = 0: 108 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 95 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 24 (14 mul, 6 add, 0 div, 4 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -363,17 +482,29 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 111 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 148 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 128 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 111 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 148 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 128 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 29 (18 mul, 7 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -392,16 +523,28 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 103 (52 mul, 47 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -570,16 +713,28 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[111] = T(0);
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 42 (22 mul, 16 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -637,6 +792,19 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[29] = qd3;
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -661,15 +829,14 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 70 (37 mul, 29 add, 0 div, 4 trig)
   const T u0 = qd[0]*qd[0];
   const T u1 = qd[0]*qd[1];
@@ -703,29 +870,51 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T s2 = sin(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s1 = trig.s[0];
+  const T s2 = trig.s[1];
   // Total ops: 5 (2 mul, 1 add, 0 div, 2 trig)
   energy[0] = T(11.03625)*s2 + T(12.2625)*s1;
   return energy[0];
 }
 
-/// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the order of
-/// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].
+/// potential_energy computing the joint sines and cosines it reads.
 template <class T>
-void frame_poses(const T* q, T* poses) {
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.s[1] = sin(q[1]);
+  return potential_energy(trig);
+}
+
+/// The chosen frames' poses in the world (kNumFrames 4x4 row-major blocks, in the order of
+/// kFrameNames; frames::<name> is a frame's index): poses[16 f + 4 r + c].
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_poses(const JointTrig<T>& trig, T* poses) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 41 (22 mul, 15 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -788,18 +977,30 @@ void frame_poses(const T* q, T* poses) {
   poses[31] = T(1);
 }
 
+/// frame_poses computing the joint sines and cosines it reads.
+template <class T>
+void frame_poses(const T* q, T* poses) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  frame_poses(trig, poses);
+}
+
 /// The chosen frames' geometric Jacobians, world-aligned (Pinocchio's LOCAL_WORLD_ALIGNED):
 /// block f (rows 6 f .. 6 f + 5 of 6 kNumFrames x n, row-major) maps qd to the velocity of
 /// the frame's origin (rows 0-2) and its angular velocity (rows 3-5), world axes; columns of
 /// joints that do not move the frame are zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void frame_jacobians(const T* q, T* J) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+void frame_jacobians(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 43 (20 mul, 19 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -852,16 +1053,28 @@ void frame_jacobians(const T* q, T* J) {
   J[23] = T(1);
 }
 
-/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is
-/// diag(R_f^T, R_f^T) times frame_jacobians' block f, R_f the frame's world orientation.
+/// frame_jacobians computing the joint sines and cosines it reads.
 template <class T>
-void frame_jacobians_local(const T* q, T* J) {
+void frame_jacobians(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  frame_jacobians(trig, J);
+}
+
+/// The same Jacobians in each frame's own axes (Pinocchio's LOCAL): block f is
+/// diag(R_f^T, R_f^T) times frame_jacobians' block f, R_f the frame's world orientation.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_jacobians_local(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 79 (38 mul, 37 add, 0 div, 4 trig)
   const T u4 = c1*c2;
   const T u5 = c1*s2;
@@ -928,16 +1141,28 @@ void frame_jacobians_local(const T* q, T* J) {
   J[23] = T(1);
 }
 
-/// Jdot(q, qd) qd per chosen frame (6 kNumFrames, world-aligned): the acceleration of the
-/// frame's origin (rows 0-2) and its angular acceleration (rows 3-5) at qdd = 0.
+/// frame_jacobians_local computing the joint sines and cosines it reads.
 template <class T>
-void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
+void frame_jacobians_local(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  frame_jacobians_local(trig, J);
+}
+
+/// Jdot(q, qd) qd per chosen frame (6 kNumFrames, world-aligned): the acceleration of the
+/// frame's origin (rows 0-2) and its angular acceleration (rows 3-5) at qdd = 0.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void frame_jacobians_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 92 (52 mul, 36 add, 0 div, 4 trig)
   const T u6 = c1*c2;
   const T u7 = c1*s2;
@@ -993,19 +1218,31 @@ void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
   out[11] = T(0);
 }
 
+/// frame_jacobians_dot_qd computing the joint sines and cosines it reads.
+template <class T>
+void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  frame_jacobians_dot_qd(trig, qd, out);
+}
+
 /// tau = inverse_dynamics(q, qd, qdd) + sum_f J_f^T h_f (n): h_f = wrenches[6 f .. 6 f + 5]
 /// is the wrench the robot exerts ON the environment at frame f (Siciliano et al.'s h_e:
 /// force, N, then moment about the frame's origin, N m, world axes; J_f from
 /// frame_jacobians). A wrench the environment applies to the robot (Pinocchio's fext,
 /// MuJoCo's xfrc_applied about the frame origin) is -h_f.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+void inverse_dynamics_with_wrenches(const JointTrig<T>& trig, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 142 (70 mul, 68 add, 0 div, 4 trig)
   const T u2 = c1*c2;
   const T u3 = c1*s2;
@@ -1086,19 +1323,31 @@ void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
 }
 
+/// inverse_dynamics_with_wrenches computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  inverse_dynamics_with_wrenches(trig, qd, qdd, wrenches, tau);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 163 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 143 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 126 (61 mul, 59 add, 2 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -1175,15 +1424,27 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[1] = t100;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 60 (25 mul, 29 add, 2 div, 4 trig)
   const T u1 = c1*c2;
   const T u2 = c1*s2;
@@ -1224,17 +1485,29 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[3] = t48 - t49*t52;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 56 (23 mul, 28 add, 1 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -1274,6 +1547,19 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[1] = t47;
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1290,15 +1576,14 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 453 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 269 (140 mul, 125 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c1*s2;
@@ -1456,20 +1741,32 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[3] = -t122 + t127 - t135;
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 606 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 395 (205 mul, 184 add, 2 div, 4 trig)
   const T u1 = c1*c2;
   const T u2 = c1*s2;
@@ -1697,6 +1994,306 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[3] = t102;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 181 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 161 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  // Total ops: 146 (71 mul, 71 add, 0 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = c1*s2;
+  const T u3 = c2*s1;
+  const T u4 = s1*s2;
+  const T qd3 = -qd[0] + qd[1];
+  const T c3 = u0 + u4;
+  const T u5 = c3*s1;
+  const T s3 = u1 - u3;
+  const T u2 = c1*s3;
+  const T qd4 = qd[0] - qd[1];
+  const T c4 = -u0 - u4;
+  const T s4 = u1 - u3;
+  const T t0 = T(1.35)*c4;
+  const T t1 = T(1.35)*s4;
+  const T t2 = T(0.75) + t0;
+  const T t10 = T(0.5)*t0 + T(0.945);
+  const T t11 = T(0.1875) + t2;
+  const T t14 = T(0.0314375) + t10;
+  const T t15 = c3*t11 - s3*t1;
+  const T t25 = T(0.72) + T(0.8)*t15 + t14;
+  const T t29 = T(0.22) + t25;
+  const T t31 = T(0.4)*t15 + t14;
+  const T t32 = -T(1.35)*s4;
+  const T t33 = T(0.25)*t0 + T(0.7575);
+  const T t35 = c3*t0 + s3*t32;
+  const T t36 = T(0.4)*t35 + t33;
+  const T t37 = T(9.81)*s1;
+  const T t38 = T(9.81)*c1;
+  const T t39 = qd[0]*qd[0];
+  const T t43 = T(0.8)*t38;
+  const T t45 = T(9.81)*c2;
+  const T t50 = T(0.1875)*t45;
+  const T t51 = -T(0.4)*t39 + t37;
+  const T t52 = c3*t51 + s3*t38;
+  const T t53 = c3*t38 - s3*t51;
+  const T t54 = qd3 + qd[0];
+  const T t55 = t54*t54;
+  const T t56 = -T(0.1875)*t55 + T(1.5)*t52;
+  const T t57 = T(1.5)*t53;
+  const T t59 = T(0.1875)*t53;
+  const T t60 = -T(0.25)*t55 + t52;
+  const T t61 = c4*t60 + s4*t53;
+  const T t62 = c4*t53 - s4*t60;
+  const T t63 = qd4 + t54;
+  const T t64 = t63*t63;
+  const T t65 = -T(1.35)*t64 + T(3)*t61;
+  const T t66 = T(3)*t62;
+  const T t68 = T(1.35)*t62;
+  const T t69 = c4*t65 - s4*t66;
+  const T t70 = c4*t66 + s4*t65;
+  const T t71 = T(0.25)*t70 + t68;
+  const T t72 = t56 + t69;
+  const T t73 = t57 + t70;
+  const T t74 = t59 + t71;
+  const T t76 = c3*t73 + s3*t72;
+  const T t77 = T(0.4)*t76 + t74;
+  const T t80 = t43 + t77;
+  const T t89 = T(0.7575) - T(2)*t31 - T(2)*t33 + T(2)*t36 + 
+      t14 + t29;
+  const T t90 = -T(0.7575) + T(2)*t33 - t14 + t31 - 
+      t36;
+  const T t91 = T(0.7889375) - T(2)*t33 + t14;
+  const T t92 = T(0.4)*c1;
+  const T t93 = T(0.4)*s1;
+  const T t94 = c1*c3 - s1*s3;
+  const T u10 = s3*t94;
+  const T u11 = c4*t94;
+  const T t95 = -u2 - u5;
+  const T t96 = u2 + u5;
+  const T t97 = T(0.25)*t94 + t92;
+  const T t98 = T(0.25)*t96 + t93;
+  const T t99 = s3*t95 + u11;
+  const T t100 = c4*t95 - u10;
+  const T t101 = c4*t96 + u10;
+  const T t102 = -s3*t96 + u11;
+  const T t103 = T(0.7)*t99 + t97;
+  const T t104 = T(0.7)*t101 + t98;
+  pose[0] = t99;
+  pose[1] = t100;
+  pose[2] = T(0);
+  pose[3] = t103;
+  pose[4] = t101;
+  pose[5] = t102;
+  pose[6] = T(0);
+  pose[7] = t104;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t104 - t93 + t98;
+  J[1] = t93 - t98;
+  J[2] = t103 + t92 - t97;
+  J[3] = -t92 + t97;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(1);
+  J[11] = T(0);
+  B[0] = t89;
+  B[1] = t90;
+  B[2] = t90;
+  B[3] = t91;
+  h[0] = t68 - t74 + t80;
+  h[1] = t50 - t68 + t74;
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 189 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 169 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  // Total ops: 154 (75 mul, 73 add, 2 div, 4 trig)
+  const T u0 = c1*c2;
+  const T u1 = c1*s2;
+  const T u3 = c2*s1;
+  const T u4 = s1*s2;
+  const T qd3 = -qd[0] + qd[1];
+  const T c3 = u0 + u4;
+  const T u5 = c3*s1;
+  const T s3 = u1 - u3;
+  const T u2 = c1*s3;
+  const T qd4 = qd[0] - qd[1];
+  const T c4 = -u0 - u4;
+  const T s4 = u1 - u3;
+  const T t0 = T(1.35)*c4;
+  const T t1 = T(1.35)*s4;
+  const T t2 = T(0.75) + t0;
+  const T t10 = T(0.5)*t0 + T(0.945);
+  const T t11 = T(0.1875) + t2;
+  const T t14 = T(0.0314375) + t10;
+  const T t15 = c3*t11 - s3*t1;
+  const T t25 = T(0.72) + T(0.8)*t15 + t14;
+  const T t29 = T(0.22) + t25;
+  const T t31 = T(0.4)*t15 + t14;
+  const T t32 = -T(1.35)*s4;
+  const T t33 = T(0.25)*t0 + T(0.7575);
+  const T t35 = c3*t0 + s3*t32;
+  const T t36 = T(0.4)*t35 + t33;
+  const T t37 = T(9.81)*s1;
+  const T t38 = T(9.81)*c1;
+  const T t39 = qd[0]*qd[0];
+  const T t43 = T(0.8)*t38;
+  const T t45 = T(9.81)*c2;
+  const T t50 = T(0.1875)*t45;
+  const T t51 = -T(0.4)*t39 + t37;
+  const T t52 = c3*t51 + s3*t38;
+  const T t53 = c3*t38 - s3*t51;
+  const T t54 = qd3 + qd[0];
+  const T t55 = t54*t54;
+  const T t56 = -T(0.1875)*t55 + T(1.5)*t52;
+  const T t57 = T(1.5)*t53;
+  const T t59 = T(0.1875)*t53;
+  const T t60 = -T(0.25)*t55 + t52;
+  const T t61 = c4*t60 + s4*t53;
+  const T t62 = c4*t53 - s4*t60;
+  const T t63 = qd4 + t54;
+  const T t64 = t63*t63;
+  const T t65 = -T(1.35)*t64 + T(3)*t61;
+  const T t66 = T(3)*t62;
+  const T t68 = T(1.35)*t62;
+  const T t69 = c4*t65 - s4*t66;
+  const T t70 = c4*t66 + s4*t65;
+  const T t71 = T(0.25)*t70 + t68;
+  const T t72 = t56 + t69;
+  const T t73 = t57 + t70;
+  const T t74 = t59 + t71;
+  const T t76 = c3*t73 + s3*t72;
+  const T t77 = T(0.4)*t76 + t74;
+  const T t80 = t43 + t77;
+  const T t89 = T(0.7575) - T(2)*t31 - T(2)*t33 + T(2)*t36 + 
+      t14 + t29;
+  const T t90 = -T(0.7575) + T(2)*t33 - t14 + t31 - 
+      t36;
+  const T t91 = T(0.7889375) - T(2)*t33 + t14;
+  const T t92 = (T(1)/(t91));
+  const T t93 = t90*t92;
+  const T t94 = t89 - t90*t93;
+  const T t95 = (T(1)/(t94));
+  const T t96 = -t93*t95;
+  const T t97 = t92 - t93*t96;
+  const T t98 = T(0.4)*c1;
+  const T t99 = T(0.4)*s1;
+  const T t100 = c1*c3 - s1*s3;
+  const T u10 = s3*t100;
+  const T u11 = c4*t100;
+  const T t101 = -u2 - u5;
+  const T t102 = u2 + u5;
+  const T t103 = T(0.25)*t100 + t98;
+  const T t104 = T(0.25)*t102 + t99;
+  const T t105 = s3*t101 + u11;
+  const T t106 = c4*t101 - u10;
+  const T t107 = c4*t102 + u10;
+  const T t108 = -s3*t102 + u11;
+  const T t109 = T(0.7)*t105 + t103;
+  const T t110 = T(0.7)*t107 + t104;
+  pose[0] = t105;
+  pose[1] = t106;
+  pose[2] = T(0);
+  pose[3] = t109;
+  pose[4] = t107;
+  pose[5] = t108;
+  pose[6] = T(0);
+  pose[7] = t110;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = t104 - t110 - t99;
+  J[1] = -t104 + t99;
+  J[2] = -t103 + t109 + t98;
+  J[3] = t103 - t98;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(1);
+  J[11] = T(0);
+  Binv[0] = t95;
+  Binv[1] = t96;
+  Binv[2] = t96;
+  Binv[3] = t97;
+  h[0] = t68 - t74 + t80;
+  h[1] = t50 - t68 + t74;
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1714,24 +2311,48 @@ struct Model {
     ::dyngen_models::parallelogram::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::parallelogram::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::parallelogram::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::parallelogram::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::parallelogram::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::parallelogram::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::parallelogram::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::parallelogram::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::parallelogram::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::parallelogram::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::parallelogram::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::parallelogram::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -1742,24 +2363,48 @@ struct Model {
     ::dyngen_models::parallelogram::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::parallelogram::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::parallelogram::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::parallelogram::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::parallelogram::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::parallelogram::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::parallelogram::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::parallelogram::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::parallelogram::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::parallelogram::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::parallelogram::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::parallelogram::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -1770,40 +2415,80 @@ struct Model {
     return ::dyngen_models::parallelogram::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::parallelogram::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::parallelogram::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::parallelogram::potential_energy(trig);
   }
   template <class T>
   static void frame_poses(const T* q, T* poses) {
     ::dyngen_models::parallelogram::frame_poses(q, poses);
   }
   template <class T>
+  static void frame_poses(const JointTrig<T>& trig, T* poses) {
+    ::dyngen_models::parallelogram::frame_poses(trig, poses);
+  }
+  template <class T>
   static void frame_jacobians(const T* q, T* J) {
     ::dyngen_models::parallelogram::frame_jacobians(q, J);
+  }
+  template <class T>
+  static void frame_jacobians(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::parallelogram::frame_jacobians(trig, J);
   }
   template <class T>
   static void frame_jacobians_local(const T* q, T* J) {
     ::dyngen_models::parallelogram::frame_jacobians_local(q, J);
   }
   template <class T>
+  static void frame_jacobians_local(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::parallelogram::frame_jacobians_local(trig, J);
+  }
+  template <class T>
   static void frame_jacobians_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::parallelogram::frame_jacobians_dot_qd(q, qd, out);
+  }
+  template <class T>
+  static void frame_jacobians_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::parallelogram::frame_jacobians_dot_qd(trig, qd, out);
   }
   template <class T>
   static void inverse_dynamics_with_wrenches(const T* q, const T* qd, const T* qdd, const T* wrenches, T* tau) {
     ::dyngen_models::parallelogram::inverse_dynamics_with_wrenches(q, qd, qdd, wrenches, tau);
   }
   template <class T>
+  static void inverse_dynamics_with_wrenches(const JointTrig<T>& trig, const T* qd, const T* qdd, const T* wrenches, T* tau) {
+    ::dyngen_models::parallelogram::inverse_dynamics_with_wrenches(trig, qd, qdd, wrenches, tau);
+  }
+  template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::parallelogram::forward_dynamics(q, qd, tau, qdd);
+  }
+  template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::parallelogram::forward_dynamics(trig, qd, tau, qdd);
   }
   template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::parallelogram::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::parallelogram::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::parallelogram::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::parallelogram::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1814,8 +2499,32 @@ struct Model {
     ::dyngen_models::parallelogram::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::parallelogram::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::parallelogram::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::parallelogram::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::parallelogram::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::parallelogram::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::parallelogram::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::parallelogram::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

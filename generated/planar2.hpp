@@ -52,15 +52,40 @@ constexpr double kParams[kNumParams] = {55, -25, 0, 0, 1, 0, 0, 22.5, 0, 22.51, 
 constexpr int kNumBaseParams = 13;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"mx1R", "my1", "Izz1R", "mx2R", "my2", "Izz2R", "Im2", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 2;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 4 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 15 (4 mul, 7 add, 0 div, 4 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -89,16 +114,28 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 14 (4 mul, 6 add, 0 div, 4 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -120,16 +157,28 @@ void jacobian(const T* q, T* J) {
   J[11] = T(1);
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 36 (20 mul, 12 add, 0 div, 4 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -149,13 +198,25 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 30 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 30 ops)
+  const T c2 = trig.c[1];
   // Total ops: 5 (2 mul, 2 add, 0 div, 1 trig)
   B[0] = T(200.01) + T(50)*c2;
   B[1] = T(23.5) + T(25)*c2;
@@ -163,14 +224,23 @@ void mass_matrix(const T* q, T* B) {
   B[3] = T(122.5);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 55 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 26 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 55 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 26 ops)
+  const T s2 = trig.s[1];
   // Total ops: 10 (8 mul, 1 add, 0 div, 1 trig)
   const T t0 = -T(50)*s2;
   const T u0 = qd[0]*t0;
@@ -181,21 +251,43 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[3] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over composite first moments: 22 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 31 ops) (chosen over Newton-Euler with qd = qdd = 0: 31 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[1] = sin(q[1]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: expanded closed form (chosen over composite first moments: 22 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 31 ops) (chosen over Newton-Euler with qd = qdd = 0: 31 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 14 (7 mul, 3 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = s1*s2;
   g[0] = T(245.25)*u0 - T(245.25)*u1 + T(784.8)*c1;
   g[1] = T(245.25)*u0 - T(245.25)*u1;
+}
+
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  gravity(trig, g);
 }
 
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
@@ -208,15 +300,14 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: expanded closed form (chosen over recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114): 55 ops) (chosen over recursive Newton-Euler, spatial form: 80 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 67 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 43 (24 mul, 15 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = c2*qdd[0];
@@ -232,30 +323,51 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 2; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 25 ops) (chosen over spatial Newton-Euler with qdd = 0: 41 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 25 ops) (chosen over spatial Newton-Euler with qdd = 0: 41 ops)
+  const T s2 = trig.s[1];
   // Total ops: 10 (8 mul, 1 add, 0 div, 1 trig)
   const T u0 = qd[0]*s2;
   c[0] = -T(25)*qd[1]*qd[1]*s2 - T(50)*qd[1]*u0;
   c[1] = T(25)*qd[0]*u0;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 38 ops) (chosen over spatial Newton-Euler with qdd = 0: 57 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 47 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[1] = sin(q[1]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: expanded C qd (chosen over link-frame Newton-Euler with qdd = 0: 38 ops) (chosen over spatial Newton-Euler with qdd = 0: 57 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 47 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 27 (15 mul, 8 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = qd[0]*s2;
@@ -268,17 +380,29 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 66 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 85 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 70 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 66 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 85 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 70 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 31 (17 mul, 10 add, 0 div, 4 trig)
   const T u0 = c1*c2;
   const T u1 = qd[0]*s2;
@@ -295,16 +419,28 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 56 (26 mul, 26 add, 0 div, 4 trig)
   const T t1 = T(9.81)*s1;
   const T t2 = T(9.81)*c1;
@@ -396,16 +532,28 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[55] = (qd[1] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 45 (19 mul, 22 add, 0 div, 4 trig)
   const T t1 = T(9.81)*s1;
   const T t2 = T(9.81)*c1;
@@ -462,6 +610,19 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[25] = (qd[1] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -484,13 +645,12 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 39 (20 mul, 17 add, 0 div, 2 trig)
   const T u0 = c2*c2;
   const T u1 = s2*s2;
@@ -515,34 +675,56 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 11 (5 mul, 2 add, 0 div, 4 trig)
   energy[0] = T(245.25)*c1*s2 + T(245.25)*c2*s1 + T(784.8)*s1;
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 99 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 84 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 80 (39 mul, 36 add, 1 div, 4 trig)
   const T u0 = c2*c2;
   const T u1 = s2*s2;
@@ -596,13 +778,25 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[1] = t54;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 37 (17 mul, 17 add, 1 div, 2 trig)
   const T u0 = c2*c2;
   const T u1 = s2*s2;
@@ -634,15 +828,25 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[3] = T(0.00816326530612245) - t22*t25;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 33 (15 mul, 16 add, 0 div, 2 trig)
   const T u0 = c2*c2;
   const T u1 = s2*s2;
@@ -673,6 +877,17 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[1] = T(122.5);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -689,15 +904,14 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 182 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 111 (62 mul, 45 add, 0 div, 4 trig)
   const T t1 = T(9.81)*s1;
   const T t2 = T(9.81)*c1;
@@ -774,20 +988,32 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[3] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 278 ops)
   T tau_f[2];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
   // Total ops: 200 (109 mul, 86 add, 1 div, 4 trig)
   const T u0 = c2*c2;
   const T u2 = s2*s2;
@@ -915,6 +1141,249 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[3] = t56;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 98 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 83 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  // Total ops: 81 (37 mul, 40 add, 0 div, 4 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*c2;
+  const T u2 = c2*s1;
+  const T u3 = s2*s2;
+  const T u5 = c1*c2;
+  const T u7 = s1*s2;
+  const T t0 = -T(25)*c2;
+  const T u6 = c2*t0;
+  const T t1 = -T(25)*s2;
+  const T u4 = s2*t1;
+  const T t2 = T(50)*c2 + t0;
+  const T t9 = T(2)*u4 + T(2)*u6 + T(22.5) + T(50)*u1 + 
+      T(50)*u3;
+  const T t10 = -T(25) + t2;
+  const T t13 = T(22.51) + t9;
+  const T t14 = t10 + t13;
+  const T t15 = T(105) + t10;
+  const T t16 = t14 + t15;
+  const T t17 = T(25)*c2;
+  const T t18 = -T(2.5) + c2*t17 - u4;
+  const T t19 = t17 + t18;
+  const T t20 = T(100) + t16;
+  const T t21 = T(1) + t19;
+  const T t22 = T(9.81)*s1;
+  const T t23 = T(9.81)*c1;
+  const T t24 = qd[0]*qd[0];
+  const T t25 = t22 - t24;
+  const T t27 = T(55)*t23;
+  const T t29 = -T(25)*t23;
+  const T t30 = c2*t25 + s2*t23;
+  const T t31 = c2*t23 - s2*t25;
+  const T t32 = qd[0] + qd[1];
+  const T t33 = t32*t32;
+  const T t34 = t30 - t33;
+  const T t35 = T(25)*t33 + T(50)*t34;
+  const T t36 = T(50)*t31;
+  const T t38 = -T(25)*t31;
+  const T t39 = t36 + t38;
+  const T t40 = c2*t35 - s2*t36;
+  const T t41 = c2*t36 + s2*t35;
+  const T t42 = c2*t41 - s2*t40 + t38;
+  const T t44 = t27 + t41;
+  const T t45 = t29 + t42;
+  const T t46 = t44 + t45;
+  const T t47 = u5 - u7;
+  const T t48 = -u0 - u2;
+  const T t49 = c1 + u5 - u7;
+  const T t50 = u0 + u2;
+  const T t51 = s1 + u0 + u2;
+  pose[0] = t47;
+  pose[1] = t48;
+  pose[2] = T(0);
+  pose[3] = t49;
+  pose[4] = t50;
+  pose[5] = t47;
+  pose[6] = T(0);
+  pose[7] = t51;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t51;
+  J[1] = s1 - t51;
+  J[2] = t49;
+  J[3] = -c1 + t49;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(1);
+  J[11] = T(1);
+  B[0] = t20;
+  B[1] = t21;
+  B[2] = t21;
+  B[3] = T(122.5);
+  h[0] = t46;
+  h[1] = t39;
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 105 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 90 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  // Total ops: 88 (41 mul, 42 add, 1 div, 4 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*c2;
+  const T u2 = c2*s1;
+  const T u3 = s2*s2;
+  const T u5 = c1*c2;
+  const T u7 = s1*s2;
+  const T t0 = -T(25)*c2;
+  const T u6 = c2*t0;
+  const T t1 = -T(25)*s2;
+  const T u4 = s2*t1;
+  const T t2 = T(50)*c2 + t0;
+  const T t9 = T(2)*u4 + T(2)*u6 + T(22.5) + T(50)*u1 + 
+      T(50)*u3;
+  const T t10 = -T(25) + t2;
+  const T t13 = T(22.51) + t9;
+  const T t14 = t10 + t13;
+  const T t15 = T(105) + t10;
+  const T t16 = t14 + t15;
+  const T t17 = T(25)*c2;
+  const T t18 = -T(2.5) + c2*t17 - u4;
+  const T t19 = t17 + t18;
+  const T t20 = T(100) + t16;
+  const T t21 = T(1) + t19;
+  const T t22 = T(9.81)*s1;
+  const T t23 = T(9.81)*c1;
+  const T t24 = qd[0]*qd[0];
+  const T t25 = t22 - t24;
+  const T t27 = T(55)*t23;
+  const T t29 = -T(25)*t23;
+  const T t30 = c2*t25 + s2*t23;
+  const T t31 = c2*t23 - s2*t25;
+  const T t32 = qd[0] + qd[1];
+  const T t33 = t32*t32;
+  const T t34 = t30 - t33;
+  const T t35 = T(25)*t33 + T(50)*t34;
+  const T t36 = T(50)*t31;
+  const T t38 = -T(25)*t31;
+  const T t39 = t36 + t38;
+  const T t40 = c2*t35 - s2*t36;
+  const T t41 = c2*t36 + s2*t35;
+  const T t42 = c2*t41 - s2*t40 + t38;
+  const T t44 = t27 + t41;
+  const T t45 = t29 + t42;
+  const T t46 = t44 + t45;
+  const T t47 = T(0.00816326530612245)*t21;
+  const T t48 = t20 - t21*t47;
+  const T t49 = (T(1)/(t48));
+  const T t50 = -t47*t49;
+  const T t51 = T(0.00816326530612245) - t47*t50;
+  const T t52 = u5 - u7;
+  const T t53 = -u0 - u2;
+  const T t54 = c1 + u5 - u7;
+  const T t55 = u0 + u2;
+  const T t56 = s1 + u0 + u2;
+  pose[0] = t52;
+  pose[1] = t53;
+  pose[2] = T(0);
+  pose[3] = t54;
+  pose[4] = t55;
+  pose[5] = t52;
+  pose[6] = T(0);
+  pose[7] = t56;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t56;
+  J[1] = s1 - t56;
+  J[2] = t54;
+  J[3] = -c1 + t54;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(1);
+  J[11] = T(1);
+  Binv[0] = t49;
+  Binv[1] = t50;
+  Binv[2] = t50;
+  Binv[3] = t51;
+  h[0] = t46;
+  h[1] = t39;
+  T tau_f[2];
+  friction(qd, tau_f);
+  for (int i = 0; i < 2; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -932,24 +1401,48 @@ struct Model {
     ::dyngen_models::planar2::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::planar2::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::planar2::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::planar2::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::planar2::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::planar2::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::planar2::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::planar2::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::planar2::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::planar2::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::planar2::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::planar2::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -960,24 +1453,48 @@ struct Model {
     ::dyngen_models::planar2::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::planar2::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::planar2::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::planar2::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::planar2::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::planar2::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::planar2::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::planar2::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::planar2::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::planar2::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::planar2::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::planar2::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -988,20 +1505,40 @@ struct Model {
     return ::dyngen_models::planar2::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::planar2::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::planar2::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::planar2::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::planar2::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::planar2::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::planar2::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::planar2::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::planar2::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::planar2::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1012,8 +1549,32 @@ struct Model {
     ::dyngen_models::planar2::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::planar2::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::planar2::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::planar2::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::planar2::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::planar2::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::planar2::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::planar2::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

@@ -52,17 +52,45 @@ constexpr double kParams[kNumParams] = {10, -5, 0, 0, 0.0125, 0, 0, 3.3395833333
 constexpr int kNumBaseParams = 18;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"mx1R", "my1", "Izz1R", "mx2R", "my2", "Izz2R", "mx3R", "my3", "Izz3R", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 3;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 6 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 39 (18 mul, 15 add, 0 div, 6 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -101,18 +129,32 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 37 (16 mul, 15 add, 0 div, 6 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -149,18 +191,32 @@ void jacobian(const T* q, T* J) {
   J[17] = T(1);
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 94 (52 mul, 36 add, 0 div, 6 trig)
   const T u0 = c1*c2;
   const T u1 = s1*s2;
@@ -204,16 +260,30 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = T(0);
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 80 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: expanded closed form (chosen over composite-rigid-body recursion: 80 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 28 (11 mul, 13 add, 0 div, 4 trig)
   const T u0 = c2*c3;
   const T u1 = s2*s3;
@@ -230,17 +300,29 @@ void mass_matrix(const T* q, T* B) {
   B[8] = T(0.3358333333333333);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 261 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 150 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: expanded Christoffel symbols (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 261 ops) (chosen over sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program: 150 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 80 (49 mul, 27 add, 0 div, 4 trig)
   const T u0 = c2*s3;
   const T u1 = c3*s2;
@@ -272,18 +354,30 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[8] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: expanded closed form (chosen over composite first moments: 47 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 61 ops) (chosen over Newton-Euler with qd = qdd = 0: 61 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: expanded closed form (chosen over composite first moments: 47 ops) (chosen over link-frame Newton-Euler with qd = qdd = 0: 61 ops) (chosen over Newton-Euler with qd = qdd = 0: 61 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 45 (25 mul, 14 add, 0 div, 6 trig)
   const T u0 = c1*c2;
   const T u1 = s1*s2;
@@ -300,6 +394,21 @@ void gravity(const T* q, T* g) {
   g[2] = T(9.81)*u4 - T(9.81)*u5 - T(9.81)*u6 - T(9.81)*u7;
 }
 
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  gravity(trig, g);
+}
+
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
 template <class T>
 void friction(const T* qd, T* tau_f) {
@@ -310,17 +419,16 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 166 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 124 ops) (chosen over expanded closed form: 181 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 101 (51 mul, 44 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
@@ -375,16 +483,30 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 3; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 112 ops) (chosen over expanded C qd: 74 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 112 ops) (chosen over expanded C qd: 74 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 61 (35 mul, 22 add, 0 div, 4 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
@@ -423,19 +545,31 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[2] = t24;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 128 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 103 ops) (chosen over expanded C qd: 117 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 128 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 103 ops) (chosen over expanded C qd: 117 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 83 (44 mul, 33 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
@@ -484,19 +618,33 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 146 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 200 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 161 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: expanded B and expanded C qd (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0: 146 ops) (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 200 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 161 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 149 (84 mul, 59 add, 0 div, 6 trig)
   const T u0 = c2*s3;
   const T u1 = c3*s2;
@@ -547,18 +695,32 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 141 (74 mul, 61 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
@@ -759,18 +921,32 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[125] = (qd[2] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 107 (53 mul, 48 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
@@ -885,6 +1061,21 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[53] = (qd[2] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -912,15 +1103,14 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 99 (54 mul, 41 add, 0 div, 4 trig)
   const T t0 = T(0.8)*c2;
   const T u6 = t0*t0;
@@ -970,18 +1160,30 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 27 (15 mul, 6 add, 0 div, 6 trig)
   const T u0 = c1*s2;
   const T u1 = c2*s1;
@@ -990,21 +1192,35 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 234 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 195 ops)
   T tau_f[3];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 186 (96 mul, 82 add, 2 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T u6 = t0*t0;
@@ -1106,15 +1322,29 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[2] = t106;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 106 (55 mul, 45 add, 2 div, 4 trig)
   const T t0 = T(0.8)*c2;
   const T u9 = t0*t0;
@@ -1187,17 +1417,29 @@ void inverse_mass_matrix(const T* q, T* Binv) {
   Binv[8] = T(2.977667493796526) - t50*t62 + t59*t61;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 92 (47 mul, 40 add, 1 div, 4 trig)
   const T t0 = T(0.8)*c2;
   const T u6 = t0*t0;
@@ -1264,6 +1506,19 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[2] = T(0.3358333333333333);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1280,17 +1535,16 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 575 ops)
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 312 (176 mul, 130 add, 0 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T t1 = T(0.8)*s2;
@@ -1472,22 +1726,36 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[8] = T(0.5);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 843 ops)
   T tau_f[3];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
   // Total ops: 579 (321 mul, 250 add, 2 div, 6 trig)
   const T t0 = T(0.8)*c2;
   const T u21 = t0*t0;
@@ -1774,6 +2042,391 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[8] = t113;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 237 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 198 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 192 (98 mul, 88 add, 0 div, 6 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u6 = c1*c2;
+  const T u10 = s1*s2;
+  const T t0 = T(0.8)*c2;
+  const T u14 = t0*t0;
+  const T t1 = T(0.8)*s2;
+  const T u16 = t1*t1;
+  const T t2 = T(0.5)*c3;
+  const T u2 = c3*t2;
+  const T u18 = t2*t2;
+  const T t3 = T(0.5)*s3;
+  const T u4 = s3*t3;
+  const T u19 = t3*t3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T u7 = c2*t5;
+  const T u11 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u2 - T(2)*u4 + T(4)*u18 + 
+      T(4)*u19;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - u11;
+  const T u15 = t0*t18;
+  const T t19 = s2*t14 + u7;
+  const T u17 = t1*t19;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*u14 + T(12)*u16 + T(2)*u15 + T(2)*u17 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -s2*t38 - u7;
+  const T t41 = c2*t38 - u11;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + u2 + u4;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  const T t50 = T(9.81)*s1;
+  const T t51 = T(9.81)*c1;
+  const T t52 = qd[0]*qd[0];
+  const T t53 = t50 - t52;
+  const T t55 = T(10)*t51;
+  const T t57 = -T(5)*t51;
+  const T t58 = c2*t53 + s2*t51;
+  const T t59 = c2*t51 - s2*t53;
+  const T t60 = qd[0] + qd[1];
+  const T t61 = t60*t60;
+  const T t62 = -T(0.8)*t61 + t58;
+  const T t63 = T(3.2)*t61 + T(8)*t62;
+  const T t64 = T(8)*t59;
+  const T t66 = -T(3.2)*t59;
+  const T t67 = c3*t62 + s3*t59;
+  const T t68 = c3*t59 - s3*t62;
+  const T t69 = qd[2] + t60;
+  const T t70 = t69*t69;
+  const T t71 = -T(0.5)*t70 + t67;
+  const T t72 = T(4)*t71 + t70;
+  const T t73 = T(4)*t68;
+  const T t75 = T(0.5)*t73 - t68;
+  const T t76 = c3*t72 - s3*t73;
+  const T t77 = c3*t73 + s3*t72;
+  const T t78 = t2*t77 - t3*t76 - t68;
+  const T t79 = t63 + t76;
+  const T t80 = t64 + t77;
+  const T t81 = t66 + t78;
+  const T t82 = T(0.8)*t80 + t81;
+  const T t83 = c2*t79 - s2*t80;
+  const T t84 = c2*t80 + s2*t79;
+  const T t85 = t0*t84 - t1*t83 + t81;
+  const T t87 = t55 + t84;
+  const T t88 = t57 + t85;
+  const T t89 = t87 + t88;
+  const T t90 = -u10 + u6;
+  const T u3 = c3*t90;
+  const T u5 = s3*t90;
+  const T t91 = -u0 - u1;
+  const T u13 = s3*t91;
+  const T t92 = -T(0.8)*u10 + T(0.8)*u6 + c1;
+  const T t93 = u0 + u1;
+  const T u9 = c3*t93;
+  const T t94 = T(0.8)*u0 + T(0.8)*u1 + s1;
+  const T t95 = u13 + u3;
+  const T t96 = c3*t91 - u5;
+  const T t97 = T(0.5)*u13 + T(0.5)*u3 + t92;
+  const T t98 = u5 + u9;
+  const T t99 = -s3*t93 + u3;
+  const T t100 = T(0.5)*u5 + T(0.5)*u9 + t94;
+  pose[0] = t95;
+  pose[1] = t96;
+  pose[2] = T(0);
+  pose[3] = t97;
+  pose[4] = t98;
+  pose[5] = t99;
+  pose[6] = T(0);
+  pose[7] = t100;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t100;
+  J[1] = s1 - t100;
+  J[2] = -t100 + t94;
+  J[3] = t97;
+  J[4] = -c1 + t97;
+  J[5] = -t92 + t97;
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = T(0);
+  J[14] = T(0);
+  J[15] = T(1);
+  J[16] = T(1);
+  J[17] = T(1);
+  B[0] = t36;
+  B[1] = t43;
+  B[2] = t49;
+  B[3] = t43;
+  B[4] = t39;
+  B[5] = t45;
+  B[6] = t49;
+  B[7] = t45;
+  B[8] = T(0.3358333333333333);
+  h[0] = t89;
+  h[1] = t82;
+  h[2] = t75;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 263 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 224 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 218 (113 mul, 97 add, 2 div, 6 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u6 = c1*c2;
+  const T u10 = s1*s2;
+  const T t0 = T(0.8)*c2;
+  const T u14 = t0*t0;
+  const T t1 = T(0.8)*s2;
+  const T u16 = t1*t1;
+  const T t2 = T(0.5)*c3;
+  const T u2 = c3*t2;
+  const T u18 = t2*t2;
+  const T t3 = T(0.5)*s3;
+  const T u4 = s3*t3;
+  const T u19 = t3*t3;
+  const T t4 = T(4)*t2 - c3;
+  const T t5 = T(4)*t3 - s3;
+  const T u7 = c2*t5;
+  const T u11 = s2*t5;
+  const T t13 = T(0.3358333333333333) - T(2)*u2 - T(2)*u4 + T(4)*u18 + 
+      T(4)*u19;
+  const T t14 = -T(3.2) + t4;
+  const T t17 = T(1.7116666666666667) + t13;
+  const T t18 = c2*t14 - u11;
+  const T u15 = t0*t18;
+  const T t19 = s2*t14 + u7;
+  const T u17 = t1*t19;
+  const T t20 = T(12)*t0 + t18;
+  const T t29 = T(12)*u14 + T(12)*u16 + T(2)*u15 + T(2)*u17 + 
+      t17;
+  const T t30 = -T(5) + t20;
+  const T t33 = T(3.339583333333333) + t29;
+  const T t34 = t30 + t33;
+  const T t35 = T(22) + t30;
+  const T t36 = t34 + t35;
+  const T t37 = T(0.8)*t14 + t17;
+  const T t38 = T(9.6) + t14;
+  const T t39 = T(0.8)*t38 + t37;
+  const T t40 = -s2*t38 - u7;
+  const T t41 = c2*t38 - u11;
+  const T t42 = t0*t41 - t1*t40 + t37;
+  const T t43 = t41 + t42;
+  const T t44 = -T(0.16416666666666666) + u2 + u4;
+  const T t45 = T(0.8)*c3 + t44;
+  const T t46 = -c2*s3 - c3*s2;
+  const T t47 = c2*c3 - s2*s3;
+  const T t48 = t0*t47 - t1*t46 + t44;
+  const T t49 = t47 + t48;
+  const T t50 = T(9.81)*s1;
+  const T t51 = T(9.81)*c1;
+  const T t52 = qd[0]*qd[0];
+  const T t53 = t50 - t52;
+  const T t55 = T(10)*t51;
+  const T t57 = -T(5)*t51;
+  const T t58 = c2*t53 + s2*t51;
+  const T t59 = c2*t51 - s2*t53;
+  const T t60 = qd[0] + qd[1];
+  const T t61 = t60*t60;
+  const T t62 = -T(0.8)*t61 + t58;
+  const T t63 = T(3.2)*t61 + T(8)*t62;
+  const T t64 = T(8)*t59;
+  const T t66 = -T(3.2)*t59;
+  const T t67 = c3*t62 + s3*t59;
+  const T t68 = c3*t59 - s3*t62;
+  const T t69 = qd[2] + t60;
+  const T t70 = t69*t69;
+  const T t71 = -T(0.5)*t70 + t67;
+  const T t72 = T(4)*t71 + t70;
+  const T t73 = T(4)*t68;
+  const T t75 = T(0.5)*t73 - t68;
+  const T t76 = c3*t72 - s3*t73;
+  const T t77 = c3*t73 + s3*t72;
+  const T t78 = t2*t77 - t3*t76 - t68;
+  const T t79 = t63 + t76;
+  const T t80 = t64 + t77;
+  const T t81 = t66 + t78;
+  const T t82 = T(0.8)*t80 + t81;
+  const T t83 = c2*t79 - s2*t80;
+  const T t84 = c2*t80 + s2*t79;
+  const T t85 = t0*t84 - t1*t83 + t81;
+  const T t87 = t55 + t84;
+  const T t88 = t57 + t85;
+  const T t89 = t87 + t88;
+  const T t90 = T(2.977667493796526)*t45;
+  const T t91 = t39 - t45*t90;
+  const T t92 = t43 - t49*t90;
+  const T t93 = T(2.977667493796526)*t49;
+  const T t94 = t36 - t49*t93;
+  const T t95 = (T(1)/(t91));
+  const T u20 = t90*t95;
+  const T t96 = t92*t95;
+  const T t97 = -t92*t96 + t94;
+  const T t98 = (T(1)/(t97));
+  const T t99 = t90*t96 - t93;
+  const T t100 = -t96*t98;
+  const T t101 = t98*t99;
+  const T t102 = -u20;
+  const T t103 = -t100*t96 + t95;
+  const T t104 = t100*t99 - u20;
+  const T t105 = T(2.977667493796526) + t101*t99 - t102*t90;
+  const T t106 = -u10 + u6;
+  const T u3 = c3*t106;
+  const T u5 = s3*t106;
+  const T t107 = -u0 - u1;
+  const T u13 = s3*t107;
+  const T t108 = -T(0.8)*u10 + T(0.8)*u6 + c1;
+  const T t109 = u0 + u1;
+  const T u9 = c3*t109;
+  const T t110 = T(0.8)*u0 + T(0.8)*u1 + s1;
+  const T t111 = u13 + u3;
+  const T t112 = c3*t107 - u5;
+  const T t113 = T(0.5)*u13 + T(0.5)*u3 + t108;
+  const T t114 = u5 + u9;
+  const T t115 = -s3*t109 + u3;
+  const T t116 = T(0.5)*u5 + T(0.5)*u9 + t110;
+  pose[0] = t111;
+  pose[1] = t112;
+  pose[2] = T(0);
+  pose[3] = t113;
+  pose[4] = t114;
+  pose[5] = t115;
+  pose[6] = T(0);
+  pose[7] = t116;
+  pose[8] = T(0);
+  pose[9] = T(0);
+  pose[10] = T(1);
+  pose[11] = T(0);
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t116;
+  J[1] = s1 - t116;
+  J[2] = t110 - t116;
+  J[3] = t113;
+  J[4] = -c1 + t113;
+  J[5] = -t108 + t113;
+  J[6] = T(0);
+  J[7] = T(0);
+  J[8] = T(0);
+  J[9] = T(0);
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = T(0);
+  J[14] = T(0);
+  J[15] = T(1);
+  J[16] = T(1);
+  J[17] = T(1);
+  Binv[0] = t98;
+  Binv[1] = t100;
+  Binv[2] = t101;
+  Binv[3] = t100;
+  Binv[4] = t103;
+  Binv[5] = t104;
+  Binv[6] = t101;
+  Binv[7] = t104;
+  Binv[8] = t105;
+  h[0] = t89;
+  h[1] = t82;
+  h[2] = t75;
+  T tau_f[3];
+  friction(qd, tau_f);
+  for (int i = 0; i < 3; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1791,24 +2444,48 @@ struct Model {
     ::dyngen_models::planar3::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::planar3::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::planar3::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::planar3::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::planar3::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::planar3::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::planar3::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::planar3::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::planar3::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::planar3::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::planar3::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::planar3::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -1819,24 +2496,48 @@ struct Model {
     ::dyngen_models::planar3::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::planar3::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::planar3::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::planar3::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::planar3::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::planar3::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::planar3::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::planar3::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::planar3::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::planar3::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::planar3::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::planar3::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -1847,20 +2548,40 @@ struct Model {
     return ::dyngen_models::planar3::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::planar3::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::planar3::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::planar3::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::planar3::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::planar3::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::planar3::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::planar3::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::planar3::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::planar3::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -1871,8 +2592,32 @@ struct Model {
     ::dyngen_models::planar3::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::planar3::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::planar3::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::planar3::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::planar3::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::planar3::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::planar3::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::planar3::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

@@ -52,23 +52,60 @@ constexpr double kParams[kNumParams] = {1, 0, 0, 0, 0.35, 0, 0, 0.35, 0, 0.3502,
 constexpr int kNumBaseParams = 58;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Iyy1R", "mx2R", "my2", "Ixx2R", "Ixy2", "Ixz2R", "Iyz2", "Izz2R", "mx3R", "mz3R", "Ixx3R", "Ixy3R", "Ixz3", "Iyy3R", "Iyz3", "Im3", "mx4", "mz4R", "Ixx4R", "Ixy4", "Ixz4", "Iyy4R", "Iyz4", "Im4", "mx5", "mz5R", "Ixx5R", "Ixy5", "Ixz5", "Iyy5R", "Iyz5", "Im5", "mx6", "my6", "Ixx6R", "Ixy6", "Ixz6", "Iyz6", "Izz6", "Im6", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5", "Fv6", "Fcp6", "Fcn6"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 6;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 12 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.q[3] = q[3];
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.q[4] = q[4];
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.q[5] = q[5];
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 110 (64 mul, 34 add, 0 div, 12 trig)
   const T u0 = c1*c2;
   const T u1 = c2*s1;
@@ -133,22 +170,42 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 120 (68 mul, 42 add, 0 div, 10 trig)
   const T u0 = c1*c2;
   const T u3 = c2*s1;
@@ -228,22 +285,40 @@ void jacobian(const T* q, T* J) {
   J[35] = t30;
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 356 (203 mul, 143 add, 0 div, 10 trig)
   const T u0 = c1*qd[0];
   const T u1 = qd[0]*s1;
@@ -366,22 +441,40 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = qd[4]*t62 + qd[5]*t64 + u11;
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 417 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 417 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 371 (200 mul, 161 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T u22 = t0*t0;
@@ -607,23 +700,41 @@ void mass_matrix(const T* q, T* B) {
   B[35] = T(0.194104505668);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 1914 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 1914 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 1469 (842 mul, 617 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T t2 = T(0.0203)*c3;
@@ -1300,20 +1411,38 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[35] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 147 ops) (chosen over Newton-Euler with qd = qdd = 0: 147 ops) (chosen over expanded closed form: 68 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 147 ops) (chosen over Newton-Euler with qd = qdd = 0: 147 ops) (chosen over expanded closed form: 68 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 54 (29 mul, 17 add, 0 div, 8 trig)
   const T t2 = T(0.0203)*c3;
   const T t3 = T(0.0203)*s3;
@@ -1349,6 +1478,23 @@ void gravity(const T* q, T* g) {
   g[5] = T(0);
 }
 
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  gravity(trig, g);
+}
+
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
 template <class T>
 void friction(const T* qd, T* tau_f) {
@@ -1362,21 +1508,20 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 777 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 602 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 576 (314 mul, 252 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T t2 = T(0.0203)*c3;
@@ -1612,22 +1757,40 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 6; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 683 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 683 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 500 (284 mul, 206 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T t2 = T(0.0203)*c3;
@@ -1834,23 +1997,41 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[5] = t181;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 703 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 548 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 703 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 548 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 522 (292 mul, 220 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T t2 = T(0.0203)*c3;
@@ -2062,23 +2243,41 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1061 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 887 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1061 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 887 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 880 (489 mul, 381 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T u23 = t0*t0;
@@ -2509,22 +2708,40 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 1513 (903 mul, 600 add, 0 div, 10 trig)
   const T u16 = qd[1]*qd[1];
   const T t0 = T(0.4318)*c2;
@@ -3671,22 +3888,40 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[503] = (qd[5] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 1088 (645 mul, 433 add, 0 div, 10 trig)
   const T u16 = qd[1]*qd[1];
   const T t0 = T(0.4318)*c2;
@@ -4516,6 +4751,25 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[347] = (qd[5] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -4583,21 +4837,20 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 434 (244 mul, 180 add, 0 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T u23 = t0*t0;
@@ -4794,19 +5047,37 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 36 (19 mul, 10 add, 0 div, 7 trig)
   const T u0 = c2*c3;
   const T u1 = c2*s3;
@@ -4819,25 +5090,40 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 1208 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 1034 ops)
   T tau_f[6];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 1021 (561 mul, 445 add, 5 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T u24 = t0*t0;
@@ -5301,21 +5587,39 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[5] = t486;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 558 (303 mul, 240 add, 5 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T u37 = t0*t0;
@@ -5651,23 +5955,41 @@ void inverse_mass_matrix(const T* q, T* Binv) {
       t247*t260;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 444 (239 mul, 191 add, 4 div, 10 trig)
   const T t0 = T(0.4318)*c2;
   const T u23 = t0*t0;
@@ -5949,6 +6271,25 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[5] = T(0.194104505668);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -5965,21 +6306,20 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 5299 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 3513 (1983 mul, 1520 add, 0 div, 10 trig)
   const T u40 = qd[0]*s2;
   const T u41 = qd[1]*s2;
@@ -7510,26 +7850,44 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[35] = T(0.2158232532732);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 6965 ops)
   T tau_f[6];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 5207 (2880 mul, 2312 add, 5 div, 10 trig)
   const T u63 = qd[0]*s2;
   const T u64 = qd[1]*s2;
@@ -9628,6 +9986,1266 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[35] = t524;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1200 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 1026 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  // Total ops: 1019 (575 mul, 432 add, 0 div, 12 trig)
+  const T u0 = c1*c2;
+  const T u3 = c2*s1;
+  const T u4 = c2*s3;
+  const T u8 = c3*s2;
+  const T t0 = T(0.4318)*c2;
+  const T u35 = t0*t0;
+  const T t2 = T(0.0203)*c3;
+  const T u39 = t2*t2;
+  const T t3 = T(0.0203)*s3;
+  const T u41 = t3*t3;
+  const T t4 = T(0.00024216)*c6;
+  const T u18 = c6*t4;
+  const T t5 = -T(0.00024216)*s6;
+  const T t6 = T(0.00024216)*s6;
+  const T t7 = -s6*t5 + u18;
+  const T t8 = c6*t5 + s6*t4;
+  const T u17 = c5*t8;
+  const T u34 = s5*t8;
+  const T t9 = s6*t6 + u18;
+  const T t10 = T(3e-04) + t7;
+  const T t11 = T(4e-04) + t9;
+  const T t12 = -T(0.00288)*s5;
+  const T u30 = s4*t12;
+  const T t13 = T(0.00288)*c5;
+  const T t14 = c5*t10;
+  const T t15 = u17;
+  const T u14 = c4*t15;
+  const T u31 = s4*t15;
+  const T t16 = -T(0.000373)*s5;
+  const T t17 = s5*t10;
+  const T t18 = u34;
+  const T u15 = c4*t18;
+  const T u32 = s4*t18;
+  const T t19 = T(0.000373)*c5;
+  const T t20 = c5*t14 - s5*t16;
+  const T t21 = c5*t16 + s5*t14;
+  const T u16 = c4*t21;
+  const T u33 = s4*t21;
+  const T t22 = c5*t19 + s5*t17;
+  const T t23 = T(0.01558) + t13;
+  const T t24 = T(0.00209602) + t20;
+  const T t25 = T(0.0013) + t22;
+  const T t26 = T(0.00212902) + t11;
+  const T t27 = c4*t12;
+  const T t28 = u30;
+  const T t29 = T(0.53975) + t23;
+  const T t30 = c4*t24 - u31;
+  const T t31 = u16 - u32;
+  const T t32 = s4*t26 - u14;
+  const T t33 = s4*t24 + u14;
+  const T t34 = u15 + u33;
+  const T t35 = -c4*t26 - u31;
+  const T t36 = T(0.23306405) + T(0.8636)*t23 + c4*t30 + s4*t32;
+  const T t37 = -c4*t32 + s4*t30;
+  const T t38 = -T(0.4318)*t27 + t31;
+  const T t39 = T(0.23306405) + T(0.8636)*t23 - c4*t35 + s4*t33;
+  const T t40 = -T(0.4318)*t28 + t34;
+  const T t41 = -T(0.09744) + t27;
+  const T t42 = -T(0.06768) + t28;
+  const T t43 = T(0.336) + t29;
+  const T u9 = c3*t43;
+  const T u25 = s3*t43;
+  const T t44 = T(0.100474288) + t36;
+  const T t45 = -T(0.001373904) + t37;
+  const T t46 = T(0.0068208) + t38;
+  const T u10 = c3*t46;
+  const T u26 = s3*t46;
+  const T t47 = T(0.111498032) + t39;
+  const T t48 = T(0.0047376) + t40;
+  const T u11 = c3*t48;
+  const T u27 = s3*t48;
+  const T t49 = T(0.02546532) + t25;
+  const T t50 = c3*t41 - u25;
+  const T u40 = t2*t50;
+  const T t51 = s3*t41 + u9;
+  const T u42 = t3*t51;
+  const T t52 = T(6.05)*t2 + t50;
+  const T t53 = T(6.05)*t3 + t51;
+  const T t54 = T(0.9078025) - t42;
+  const T t55 = c3*t44 - u26;
+  const T t56 = c3*t45 - u27;
+  const T t57 = -s3*t49 + u10;
+  const T t58 = s3*t44 + u10;
+  const T t59 = s3*t45 + u11;
+  const T t60 = c3*t49 + u26;
+  const T t61 = T(0.136215765125) - T(0.3001)*t42 + T(2)*u42 + T(6.05)*u41 + 
+      c3*t55 - s3*t57;
+  const T t62 = -T(6.05)*t2*t3 + c3*t57 + s3*t55 - t2*t51 - 
+      t3*t50;
+  const T t63 = -T(0.15005)*t50 - T(0.9078025)*t2 + t2*t42 - t56;
+  const T t64 = T(0.136215765125) - T(0.3001)*t42 + T(2)*u40 + T(6.05)*u39 + 
+      c3*t60 + s3*t58;
+  const T t65 = -T(0.15005)*t51 - T(0.9078025)*t3 + t3*t42 - t59;
+  const T t66 = T(2)*u40 + T(2)*u42 + T(6.05)*u39 + T(6.05)*u41 + 
+      t47;
+  const T t67 = -T(6.33012) + t52;
+  const T t68 = T(0.1044) + t53;
+  const T u22 = s2*t68;
+  const T t69 = T(3.9585) + t54;
+  const T t70 = T(1.02118515) + t61;
+  const T t71 = T(0.03798072) + t62;
+  const T u6 = c2*t71;
+  const T u23 = s2*t71;
+  const T t72 = T(1.4401023) + t63;
+  const T t73 = T(3.717456406) + t64;
+  const T t74 = -T(0.023751) + t65;
+  const T u7 = c2*t74;
+  const T t75 = T(2.842724056) + t66;
+  const T t76 = c2*t67 - u22;
+  const T u36 = t0*t76;
+  const T t83 = s2*t70 + u6;
+  const T t84 = c2*t73 + u23;
+  const T t89 = T(2)*u36 + T(23.45)*u35 + c2*t84 + s2*t83;
+  const T t93 = T(0.35) + t89;
+  const T t95 = -T(0.4318)*t69 + t72;
+  const T t96 = T(0.4318)*t67 + t75;
+  const T t97 = T(10.12571) + t67;
+  const T t98 = T(0.4318)*t97 + t96;
+  const T t102 = s2*t95 + u7;
+  const T t104 = T(0.0203)*t42 - t45;
+  const T t105 = -T(0.0203)*t41 - t47;
+  const T t106 = T(0.122815) + t41;
+  const T t107 = T(0.0203)*t106 - t105;
+  const T t108 = -s3*t106 - u9;
+  const T t109 = c3*t106 - u25;
+  const T t110 = -T(0.15005)*t109 + c3*t104 + u27;
+  const T t111 = T(0.15005)*t108 + s3*t104 - u11;
+  const T t112 = -t105 - t108*t3 + t109*t2;
+  const T t113 = T(0.4318)*t109 + t112;
+  const T t117 = c2*t111 + s2*t110;
+  const T t119 = -u30;
+  const T t120 = -T(0.4318)*t27 + u16 - u32;
+  const T t121 = T(0.4318)*t119 + u15 + u33;
+  const T t122 = c3*t119;
+  const T t123 = s3*t119;
+  const T t124 = -T(0.15005)*t123 + c3*t120 - s3*t25 - t27*t3;
+  const T t125 = T(0.15005)*t122 + c3*t25 + s3*t120 + t2*t27;
+  const T t126 = -t121 - t122*t3 + t123*t2;
+  const T t127 = T(0.4318)*t123 + t126;
+  const T t131 = c2*t125 + s2*t124 + t0*t27;
+  const T t133 = -T(0.00288)*c5;
+  const T t134 = -u17;
+  const T t135 = -u34;
+  const T t136 = c4*t133;
+  const T t137 = s4*t133;
+  const T t138 = -T(0.4318)*t137 + c4*t134 + s4*t11;
+  const T t139 = T(0.4318)*t136 - c4*t11 + s4*t134;
+  const T t140 = T(0.0203)*t12 - t139;
+  const T t141 = c3*t136 - s3*t12;
+  const T t142 = c3*t12 + s3*t136;
+  const T t143 = -T(0.15005)*t142 + c3*t138 - s3*t135 - t137*t3;
+  const T t144 = T(0.15005)*t141 + c3*t135 + s3*t138 + t137*t2;
+  const T t145 = -t139 - t141*t3 + t142*t2;
+  const T t146 = T(0.4318)*t142 + t145;
+  const T t150 = c2*t144 + s2*t143 + t0*t137;
+  const T t152 = -T(4e-05)*s5;
+  const T t153 = T(4e-05)*c5;
+  const T t154 = c4*t152;
+  const T t155 = s4*t152;
+  const T t156 = c3*t154 - s3*t153;
+  const T t157 = c3*t153 + s3*t154;
+  const T t159 = c2*t157 + s2*t156;
+  const T t160 = -T(0.0025092012)*s3;
+  const T t161 = T(0.0025092012)*c3;
+  const T t163 = c2*t161 + s2*t160;
+  const T t164 = T(0.002373459)*s4;
+  const T t165 = -T(0.002373459)*c4;
+  const T t166 = c3*t164;
+  const T t167 = s3*t164;
+  const T t169 = c2*t167 + s2*t166;
+  const T t170 = -T(0.002530638)*s5;
+  const T t171 = T(0.002530638)*c5;
+  const T t172 = c4*t170;
+  const T t173 = s4*t170;
+  const T t174 = c3*t172 - s3*t171;
+  const T t175 = c3*t171 + s3*t172;
+  const T t177 = c2*t175 + s2*t174;
+  const T t178 = T(0.784029968642) + t93;
+  const T t179 = t131 + t163;
+  const T t180 = t150 + t169;
+  const T t181 = t159 + t177;
+  const T t182 = T(2.324814845) + t98;
+  const T t183 = -T(0.01074126) + t113;
+  const T t184 = t146 - t165;
+  const T t185 = -t155 - t173;
+  const T t186 = T(0.576873331938) + t107;
+  const T t187 = t140 - t165;
+  const T t188 = T(0.19079062612368) + t25;
+  const T t189 = t153 + t171;
+  const T t190 = T(0.170706291657) + t11;
+  const T t194 = qd[0]*s2;
+  const T u19 = qd[1]*t194;
+  const T t195 = c2*qd[0];
+  const T t196 = T(9.81)*s2;
+  const T t197 = T(9.81)*c2;
+  const T t198 = qd[1]*t195;
+  const T t199 = -u19;
+  const T t200 = t194*t195;
+  const T t201 = u19;
+  const T t202 = t194*t194;
+  const T t203 = t195*t195;
+  const T t204 = qd[1]*qd[1];
+  const T t205 = -t203 - t204;
+  const T t207 = -t202 - t204;
+  const T t208 = -t199 + t201;
+  const T t209 = T(2)*t198;
+  const T t210 = -t202 - t203;
+  const T t211 = T(0.4318)*t205 + t196;
+  const T t212 = T(0.4318)*t200 + t197;
+  const T t213 = T(0.4318)*t208;
+  const T t215 = T(0.1044)*t207 + T(17.4)*t212 - T(6.33012)*t200;
+  const T t216 = T(0.1044)*t209 + T(17.4)*t213 + T(3.9585)*t210 - T(6.33012)*t208;
+  const T t217 = T(0.03798072)*t195 + T(1.02118515)*t194 + T(1.4401023)*qd[1];
+  const T t218 = -T(0.023751)*qd[1] + T(0.03798072)*t194 + T(3.717456406)*t195;
+  const T t219 = -T(0.023751)*t195 + T(1.4401023)*t194 + T(2.842724056)*qd[1];
+  const T t220 = T(0.03798072)*t199 + T(0.1044)*t213 + T(1.02118515)*t198 - T(3.9585)*t212 - 
+      qd[1]*t218 + t195*t219;
+  const T t221 = T(0.03798072)*t198 + T(3.717456406)*t199 + T(3.9585)*t211 + T(6.33012)*t213 + 
+      qd[1]*t217 - t194*t219;
+  const T t222 = -T(0.023751)*t199 - T(0.1044)*t211 + T(1.4401023)*t198 - T(6.33012)*t212 + 
+      t194*t218 - t195*t217;
+  const T t223 = -T(0.01074126)*qd[2]*t195;
+  const T t224 = T(0.01074126)*qd[2]*t194;
+  const T t225 = c3*t194 + s3*t195;
+  const T t226 = c3*t195 - s3*t194;
+  const T t227 = c3*t198 + s3*t199;
+  const T t228 = c3*t199 - s3*t198;
+  const T t229 = c3*t211 + s3*t212;
+  const T t230 = c3*t212 - s3*t211;
+  const T t231 = -qd[1] - qd[2];
+  const T t232 = qd[2]*t226 + t227;
+  const T t233 = -qd[2]*t225 + t228;
+  const T t234 = t225*t231;
+  const T t235 = t225*t226;
+  const T t236 = t226*t231;
+  const T t237 = t225*t225;
+  const T t238 = t231*t231;
+  const T t239 = t226*t226;
+  const T t240 = -t238 - t239;
+  const T t241 = -t233 + t234;
+  const T t242 = t233 + t234;
+  const T t243 = -t237 - t239;
+  const T t244 = -t232 + t236;
+  const T t245 = t232 + t236;
+  const T t246 = -t237 - t238;
+  const T t247 = T(0.0203)*t240 - T(0.15005)*t241 + t229;
+  const T t248 = T(0.0203)*t242 - T(0.15005)*t243 - t213;
+  const T t249 = T(0.0203)*t235 - T(0.15005)*t245 + t230;
+  const T t250 = -T(0.06768)*t241 - T(0.09744)*t240 + T(0.336)*t235 + T(4.8)*t247;
+  const T t251 = -T(0.06768)*t243 - T(0.09744)*t242 + T(0.336)*t244 + T(4.8)*t248;
+  const T t252 = -T(0.06768)*t245 - T(0.09744)*t235 + T(0.336)*t246 + T(4.8)*t249;
+  const T t253 = -T(0.001373904)*t231 + T(0.0068208)*t226 + T(0.100474288)*t225;
+  const T t254 = -T(0.001373904)*t225 + T(0.0047376)*t226 + T(0.111498032)*t231;
+  const T t255 = T(0.0047376)*t231 + T(0.0068208)*t225 + T(0.02546532)*t226;
+  const T t256 = T(0.0068208)*t233 - T(0.06768)*t249 + T(0.100474288)*t232 - T(0.336)*t248 - 
+      t226*t254 + t231*t255;
+  const T t257 = -T(0.001373904)*t232 + T(0.0047376)*t233 + T(0.09744)*t249 + T(0.336)*t247 - 
+      t225*t255 + t226*t253;
+  const T t258 = T(0.0068208)*t232 + T(0.02546532)*t233 + T(0.06768)*t247 - T(0.09744)*t248 + 
+      t225*t254 - t231*t253;
+  const T t259 = T(0.0025092012)*t233;
+  const T t260 = T(0.0025092012)*qd[3]*t231;
+  const T t261 = -T(0.0025092012)*qd[3]*t225;
+  const T t262 = c4*t225 + s4*t231;
+  const T t263 = -c4*t231 + s4*t225;
+  const T t264 = c4*t232;
+  const T t265 = s4*t232;
+  const T t266 = c4*t247 + s4*t248;
+  const T t267 = -c4*t248 + s4*t247;
+  const T t268 = qd[3] + t226;
+  const T t269 = -qd[3]*t263 + t264;
+  const T t270 = qd[3]*t262 + t265;
+  const T t271 = t262*t268;
+  const T t273 = t263*t268;
+  const T t274 = t262*t262;
+  const T t276 = t263*t263;
+  const T t278 = -t270 + t271;
+  const T t281 = -t274 - t276;
+  const T t284 = t269 + t273;
+  const T t286 = T(0.4318)*t278 + t266;
+  const T t287 = T(0.4318)*t281 + t249;
+  const T t288 = T(0.4318)*t284 + t267;
+  const T t289 = T(0.01558)*t278 + T(0.82)*t286;
+  const T t290 = T(0.01558)*t281 + T(0.82)*t287;
+  const T t291 = T(0.01558)*t284 + T(0.82)*t288;
+  const T t292 = T(0.00209602)*t262;
+  const T t293 = T(0.0013)*t268;
+  const T t294 = T(0.00212902)*t263;
+  const T t295 = T(0.00209602)*t269 + T(0.01558)*t288 - t263*t293 + t268*t294;
+  const T t296 = T(0.0013)*t233 - t262*t294 + t263*t292;
+  const T t297 = T(0.00212902)*t270 - T(0.01558)*t286 + t262*t293 - t268*t292;
+  const T t298 = T(0.002373459)*t270;
+  const T t299 = T(0.002373459)*qd[4]*t268;
+  const T t300 = -T(0.002373459)*qd[4]*t262;
+  const T t301 = c5*t262 + s5*t268;
+  const T t302 = c5*t268 - s5*t262;
+  const T t303 = c5*t269 + s5*t233;
+  const T t304 = c5*t233 - s5*t269;
+  const T t305 = c5*t286 + s5*t287;
+  const T t306 = c5*t287 - s5*t286;
+  const T t307 = -qd[4] - t263;
+  const T t308 = qd[4]*t302 + t303;
+  const T t309 = -qd[4]*t301 + t304;
+  const T t325 = T(0.34)*t305;
+  const T t326 = -T(0.34)*t288;
+  const T t327 = T(0.34)*t306;
+  const T t328 = T(3e-04)*t301;
+  const T t329 = T(4e-04)*t307;
+  const T t330 = T(0.000333)*t302;
+  const T t331 = T(3e-04)*t308 - t302*t329 + t307*t330;
+  const T t332 = -T(4e-04)*t270 - t301*t330 + t302*t328;
+  const T t333 = T(0.000333)*t309 + t301*t329 - t307*t328;
+  const T t334 = T(0.002530638)*t309;
+  const T t335 = T(0.002530638)*qd[5]*t307;
+  const T t336 = -T(0.002530638)*qd[5]*t301;
+  const T t337 = c6*t301 + s6*t307;
+  const T t338 = c6*t307 - s6*t301;
+  const T t339 = c6*t308 - s6*t270;
+  const T t340 = -c6*t270 - s6*t308;
+  const T t341 = c6*t305 - s6*t288;
+  const T t342 = -c6*t288 - s6*t305;
+  const T t343 = qd[5] + t302;
+  const T t344 = qd[5]*t338 + t339;
+  const T t345 = -qd[5]*t337 + t340;
+  const T t347 = t337*t343;
+  const T t348 = t338*t343;
+  const T t349 = t337*t337;
+  const T t350 = t338*t338;
+  const T t354 = t345 + t347;
+  const T t357 = -t344 + t348;
+  const T t360 = -t349 - t350;
+  const T t361 = T(0.00288)*t354 + T(0.09)*t341;
+  const T t362 = T(0.00288)*t357 + T(0.09)*t342;
+  const T t363 = T(0.00288)*t360 + T(0.09)*t306;
+  const T t364 = T(0.00024216)*t337;
+  const T t365 = T(0.00024216)*t338;
+  const T t366 = T(4e-05)*t343;
+  const T t367 = T(0.00024216)*t344 - T(0.00288)*t342 + t338*t366 - t343*t365;
+  const T t368 = T(0.00024216)*t345 + T(0.00288)*t341 - t337*t366 + t343*t364;
+  const T t369 = T(4e-05)*t309 + t337*t365 - t338*t364;
+  const T t370 = t334 + t369;
+  const T t371 = c6*t361 - s6*t362;
+  const T t372 = c6*t362 + s6*t361;
+  const T t373 = c6*t367 - s6*t368;
+  const T t374 = c6*t368 + s6*t367;
+  const T t375 = t325 + t371;
+  const T t376 = t326 + t372;
+  const T t377 = t327 + t363;
+  const T t378 = t331 + t335 + t373;
+  const T t379 = t332 + t336 + t374;
+  const T t380 = t333 + t369;
+  const T t381 = t298 - t379;
+  const T t382 = c5*t375 - s5*t377;
+  const T t383 = c5*t377 + s5*t375;
+  const T t384 = c5*t378 - s5*t380;
+  const T t385 = c5*t380 + s5*t378;
+  const T t386 = t289 + t382;
+  const T t387 = t290 + t383;
+  const T t388 = t291 - t376;
+  const T t389 = t295 + t299 + t384;
+  const T t390 = t296 + t300 + t385;
+  const T t391 = t297 - t379;
+  const T t392 = t259 + t390;
+  const T t393 = c4*t386 + s4*t388;
+  const T t394 = -c4*t388 + s4*t386;
+  const T t395 = -T(0.4318)*t394 + c4*t389 + s4*t391;
+  const T t396 = T(0.4318)*t393 - c4*t391 + s4*t389;
+  const T t397 = t250 + t393;
+  const T t398 = t251 + t394;
+  const T t399 = t252 + t387;
+  const T t400 = t256 + t260 + t395;
+  const T t401 = t257 + t261 + t396;
+  const T t402 = t258 + t390;
+  const T t403 = T(0.0203)*t399 - t401;
+  const T t404 = c3*t397 - s3*t399;
+  const T t405 = c3*t399 + s3*t397;
+  const T t406 = -T(0.15005)*t405 + c3*t400 - s3*t402 - t3*t398;
+  const T t407 = T(0.15005)*t404 + c3*t402 + s3*t400 + t2*t398;
+  const T t408 = t2*t405 - t3*t404 - t401;
+  const T t410 = t215 + t405;
+  const T t411 = t216 - t398;
+  const T t412 = t220 + t223 + t406;
+  const T t413 = t221 + t224 + t407;
+  const T t414 = t222 + t408;
+  const T t415 = T(0.4318)*t410 + t414;
+  const T t419 = c2*t413 + s2*t412 - t0*t411;
+  const T t423 = u0;
+  const T u12 = c3*t423;
+  const T t424 = -c1*s2;
+  const T u28 = s3*t424;
+  const T t425 = T(0.4318)*u0;
+  const T t426 = u3;
+  const T u13 = c3*t426;
+  const T t427 = -s1*s2;
+  const T u29 = s3*t427;
+  const T t428 = T(0.4318)*u3;
+  const T t429 = T(0.4318)*s2 + T(0.67183);
+  const T t430 = u12 + u28;
+  const T t431 = c3*t424 - s3*t423;
+  const T t432 = T(0.0203)*u12 + T(0.0203)*u28 + T(0.15005)*s1 + t425;
+  const T t433 = u13 + u29;
+  const T t434 = c3*t427 - s3*t426;
+  const T t435 = T(0.0203)*u13 + T(0.0203)*u29 - T(0.15005)*c1 + t428;
+  const T t436 = u4 + u8;
+  const T t437 = c2*c3 - s2*s3;
+  const T t438 = T(0.0203)*u4 + T(0.0203)*u8 + t429;
+  const T t439 = c4*t430 - s1*s4;
+  const T t440 = c4*s1 + s4*t430;
+  const T t441 = T(0.4318)*t431 + t432;
+  const T u1 = c1*t441;
+  const T t442 = c1*s4 + c4*t433;
+  const T t443 = -c1*c4 + s4*t433;
+  const T t444 = T(0.4318)*t434 + t435;
+  const T u20 = s1*t444;
+  const T t445 = c4*t436;
+  const T t446 = s4*t436;
+  const T t447 = T(0.4318)*t437 + t438;
+  const T u2 = c1*t447;
+  const T u21 = s1*t447;
+  const T t448 = c5*t439 + s5*t431;
+  const T t449 = c5*t431 - s5*t439;
+  const T t450 = c5*t442 + s5*t434;
+  const T t451 = c5*t434 - s5*t442;
+  const T t452 = c5*t445 + s5*t437;
+  const T t453 = c5*t437 - s5*t445;
+  const T t454 = c6*t448 - s6*t440;
+  const T t455 = -c6*t440 - s6*t448;
+  const T t456 = c6*t450 - s6*t443;
+  const T t457 = -c6*t443 - s6*t450;
+  const T t458 = c6*t452 - s6*t446;
+  const T t459 = -c6*t446 - s6*t452;
+  pose[0] = t454;
+  pose[1] = t455;
+  pose[2] = t449;
+  pose[3] = t441;
+  pose[4] = t456;
+  pose[5] = t457;
+  pose[6] = t451;
+  pose[7] = t444;
+  pose[8] = t458;
+  pose[9] = t459;
+  pose[10] = t453;
+  pose[11] = t447;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t444;
+  J[1] = T(0.67183)*c1 - u2;
+  J[2] = c1*t429 - u2;
+  J[3] = -t434*t438 + t434*t447 + t435*t437 - t437*t444;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = t441;
+  J[7] = T(0.67183)*s1 - u21;
+  J[8] = s1*t429 - u21;
+  J[9] = t431*t438 - t431*t447 - t432*t437 + t437*t441;
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = u1 + u20;
+  J[14] = -c1*t425 - s1*t428 + u1 + u20;
+  J[15] = -t431*t435 + t431*t444 + t432*t434 - t434*t441;
+  J[16] = T(0);
+  J[17] = T(0);
+  J[18] = T(0);
+  J[19] = s1;
+  J[20] = s1;
+  J[21] = t431;
+  J[22] = t440;
+  J[23] = t449;
+  J[24] = T(0);
+  J[25] = -c1;
+  J[26] = -c1;
+  J[27] = t434;
+  J[28] = t443;
+  J[29] = t451;
+  J[30] = T(1);
+  J[31] = T(0);
+  J[32] = T(0);
+  J[33] = t437;
+  J[34] = t446;
+  J[35] = t453;
+  B[0] = t178;
+  B[1] = t102;
+  B[2] = t117;
+  B[3] = t179;
+  B[4] = t180;
+  B[5] = t181;
+  B[6] = t102;
+  B[7] = t182;
+  B[8] = t183;
+  B[9] = t127;
+  B[10] = t184;
+  B[11] = t185;
+  B[12] = t117;
+  B[13] = t183;
+  B[14] = t186;
+  B[15] = -t121;
+  B[16] = t187;
+  B[17] = t185;
+  B[18] = t179;
+  B[19] = t127;
+  B[20] = -t121;
+  B[21] = t188;
+  B[22] = t135;
+  B[23] = t189;
+  B[24] = t180;
+  B[25] = t184;
+  B[26] = t187;
+  B[27] = t135;
+  B[28] = t190;
+  B[29] = T(0);
+  B[30] = t181;
+  B[31] = t185;
+  B[32] = t185;
+  B[33] = t189;
+  B[34] = T(0);
+  B[35] = T(0.194104505668);
+  h[0] = t419;
+  h[1] = t415;
+  h[2] = t403;
+  h[3] = t392;
+  h[4] = t381;
+  h[5] = t370;
+  T tau_f[6];
+  friction(qd, tau_f);
+  for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 1387 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 1213 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  // Total ops: 1206 (678 mul, 511 add, 5 div, 12 trig)
+  const T u1 = c1*c2;
+  const T u4 = c2*s1;
+  const T u5 = c2*s3;
+  const T u9 = c3*s2;
+  const T t0 = T(0.4318)*c2;
+  const T u36 = t0*t0;
+  const T t2 = T(0.0203)*c3;
+  const T u40 = t2*t2;
+  const T t3 = T(0.0203)*s3;
+  const T u42 = t3*t3;
+  const T t4 = T(0.00024216)*c6;
+  const T u19 = c6*t4;
+  const T t5 = -T(0.00024216)*s6;
+  const T t6 = T(0.00024216)*s6;
+  const T t7 = -s6*t5 + u19;
+  const T t8 = c6*t5 + s6*t4;
+  const T u18 = c5*t8;
+  const T u35 = s5*t8;
+  const T t9 = s6*t6 + u19;
+  const T t10 = T(3e-04) + t7;
+  const T t11 = T(4e-04) + t9;
+  const T t12 = -T(0.00288)*s5;
+  const T u31 = s4*t12;
+  const T t13 = T(0.00288)*c5;
+  const T t14 = c5*t10;
+  const T t15 = u18;
+  const T u15 = c4*t15;
+  const T u32 = s4*t15;
+  const T t16 = -T(0.000373)*s5;
+  const T t17 = s5*t10;
+  const T t18 = u35;
+  const T u16 = c4*t18;
+  const T u33 = s4*t18;
+  const T t19 = T(0.000373)*c5;
+  const T t20 = c5*t14 - s5*t16;
+  const T t21 = c5*t16 + s5*t14;
+  const T u17 = c4*t21;
+  const T u34 = s4*t21;
+  const T t22 = c5*t19 + s5*t17;
+  const T t23 = T(0.01558) + t13;
+  const T t24 = T(0.00209602) + t20;
+  const T t25 = T(0.0013) + t22;
+  const T t26 = T(0.00212902) + t11;
+  const T t27 = c4*t12;
+  const T t28 = u31;
+  const T t29 = T(0.53975) + t23;
+  const T t30 = c4*t24 - u32;
+  const T t31 = u17 - u33;
+  const T t32 = s4*t26 - u15;
+  const T t33 = s4*t24 + u15;
+  const T t34 = u16 + u34;
+  const T t35 = -c4*t26 - u32;
+  const T t36 = T(0.23306405) + T(0.8636)*t23 + c4*t30 + s4*t32;
+  const T t37 = -c4*t32 + s4*t30;
+  const T t38 = -T(0.4318)*t27 + t31;
+  const T t39 = T(0.23306405) + T(0.8636)*t23 - c4*t35 + s4*t33;
+  const T t40 = -T(0.4318)*t28 + t34;
+  const T t41 = -T(0.09744) + t27;
+  const T t42 = -T(0.06768) + t28;
+  const T t43 = T(0.336) + t29;
+  const T u10 = c3*t43;
+  const T u26 = s3*t43;
+  const T t44 = T(0.100474288) + t36;
+  const T t45 = -T(0.001373904) + t37;
+  const T t46 = T(0.0068208) + t38;
+  const T u11 = c3*t46;
+  const T u27 = s3*t46;
+  const T t47 = T(0.111498032) + t39;
+  const T t48 = T(0.0047376) + t40;
+  const T u12 = c3*t48;
+  const T u28 = s3*t48;
+  const T t49 = T(0.02546532) + t25;
+  const T t50 = c3*t41 - u26;
+  const T u41 = t2*t50;
+  const T t51 = s3*t41 + u10;
+  const T u43 = t3*t51;
+  const T t52 = T(6.05)*t2 + t50;
+  const T t53 = T(6.05)*t3 + t51;
+  const T t54 = T(0.9078025) - t42;
+  const T t55 = c3*t44 - u27;
+  const T t56 = c3*t45 - u28;
+  const T t57 = -s3*t49 + u11;
+  const T t58 = s3*t44 + u11;
+  const T t59 = s3*t45 + u12;
+  const T t60 = c3*t49 + u27;
+  const T t61 = T(0.136215765125) - T(0.3001)*t42 + T(2)*u43 + T(6.05)*u42 + 
+      c3*t55 - s3*t57;
+  const T t62 = -T(6.05)*t2*t3 + c3*t57 + s3*t55 - t2*t51 - 
+      t3*t50;
+  const T t63 = -T(0.15005)*t50 - T(0.9078025)*t2 + t2*t42 - t56;
+  const T t64 = T(0.136215765125) - T(0.3001)*t42 + T(2)*u41 + T(6.05)*u40 + 
+      c3*t60 + s3*t58;
+  const T t65 = -T(0.15005)*t51 - T(0.9078025)*t3 + t3*t42 - t59;
+  const T t66 = T(2)*u41 + T(2)*u43 + T(6.05)*u40 + T(6.05)*u42 + 
+      t47;
+  const T t67 = -T(6.33012) + t52;
+  const T t68 = T(0.1044) + t53;
+  const T u23 = s2*t68;
+  const T t69 = T(3.9585) + t54;
+  const T t70 = T(1.02118515) + t61;
+  const T t71 = T(0.03798072) + t62;
+  const T u7 = c2*t71;
+  const T u24 = s2*t71;
+  const T t72 = T(1.4401023) + t63;
+  const T t73 = T(3.717456406) + t64;
+  const T t74 = -T(0.023751) + t65;
+  const T u8 = c2*t74;
+  const T t75 = T(2.842724056) + t66;
+  const T t76 = c2*t67 - u23;
+  const T u37 = t0*t76;
+  const T t83 = s2*t70 + u7;
+  const T t84 = c2*t73 + u24;
+  const T t89 = T(2)*u37 + T(23.45)*u36 + c2*t84 + s2*t83;
+  const T t93 = T(0.35) + t89;
+  const T t95 = -T(0.4318)*t69 + t72;
+  const T t96 = T(0.4318)*t67 + t75;
+  const T t97 = T(10.12571) + t67;
+  const T t98 = T(0.4318)*t97 + t96;
+  const T t102 = s2*t95 + u8;
+  const T t104 = T(0.0203)*t42 - t45;
+  const T t105 = -T(0.0203)*t41 - t47;
+  const T t106 = T(0.122815) + t41;
+  const T t107 = T(0.0203)*t106 - t105;
+  const T t108 = -s3*t106 - u10;
+  const T t109 = c3*t106 - u26;
+  const T t110 = -T(0.15005)*t109 + c3*t104 + u28;
+  const T t111 = T(0.15005)*t108 + s3*t104 - u12;
+  const T t112 = -t105 - t108*t3 + t109*t2;
+  const T t113 = T(0.4318)*t109 + t112;
+  const T t117 = c2*t111 + s2*t110;
+  const T t119 = -u31;
+  const T t120 = -T(0.4318)*t27 + u17 - u33;
+  const T t121 = T(0.4318)*t119 + u16 + u34;
+  const T t122 = c3*t119;
+  const T t123 = s3*t119;
+  const T t124 = -T(0.15005)*t123 + c3*t120 - s3*t25 - t27*t3;
+  const T t125 = T(0.15005)*t122 + c3*t25 + s3*t120 + t2*t27;
+  const T t126 = -t121 - t122*t3 + t123*t2;
+  const T t127 = T(0.4318)*t123 + t126;
+  const T t131 = c2*t125 + s2*t124 + t0*t27;
+  const T t133 = -T(0.00288)*c5;
+  const T t134 = -u18;
+  const T t135 = -u35;
+  const T t136 = c4*t133;
+  const T t137 = s4*t133;
+  const T t138 = -T(0.4318)*t137 + c4*t134 + s4*t11;
+  const T t139 = T(0.4318)*t136 - c4*t11 + s4*t134;
+  const T t140 = T(0.0203)*t12 - t139;
+  const T t141 = c3*t136 - s3*t12;
+  const T t142 = c3*t12 + s3*t136;
+  const T t143 = -T(0.15005)*t142 + c3*t138 - s3*t135 - t137*t3;
+  const T t144 = T(0.15005)*t141 + c3*t135 + s3*t138 + t137*t2;
+  const T t145 = -t139 - t141*t3 + t142*t2;
+  const T t146 = T(0.4318)*t142 + t145;
+  const T t150 = c2*t144 + s2*t143 + t0*t137;
+  const T t152 = -T(4e-05)*s5;
+  const T t153 = T(4e-05)*c5;
+  const T t154 = c4*t152;
+  const T t155 = s4*t152;
+  const T t156 = c3*t154 - s3*t153;
+  const T t157 = c3*t153 + s3*t154;
+  const T t159 = c2*t157 + s2*t156;
+  const T t160 = -T(0.0025092012)*s3;
+  const T t161 = T(0.0025092012)*c3;
+  const T t163 = c2*t161 + s2*t160;
+  const T t164 = T(0.002373459)*s4;
+  const T t165 = -T(0.002373459)*c4;
+  const T t166 = c3*t164;
+  const T t167 = s3*t164;
+  const T t169 = c2*t167 + s2*t166;
+  const T t170 = -T(0.002530638)*s5;
+  const T t171 = T(0.002530638)*c5;
+  const T t172 = c4*t170;
+  const T t173 = s4*t170;
+  const T t174 = c3*t172 - s3*t171;
+  const T t175 = c3*t171 + s3*t172;
+  const T t177 = c2*t175 + s2*t174;
+  const T t178 = T(0.784029968642) + t93;
+  const T t179 = t131 + t163;
+  const T t180 = t150 + t169;
+  const T t181 = t159 + t177;
+  const T t182 = T(2.324814845) + t98;
+  const T t183 = -T(0.01074126) + t113;
+  const T t184 = t146 - t165;
+  const T t185 = -t155 - t173;
+  const T t186 = T(0.576873331938) + t107;
+  const T t187 = t140 - t165;
+  const T t188 = T(0.19079062612368) + t25;
+  const T t189 = t153 + t171;
+  const T t190 = T(0.170706291657) + t11;
+  const T t194 = qd[0]*s2;
+  const T u20 = qd[1]*t194;
+  const T t195 = c2*qd[0];
+  const T t196 = T(9.81)*s2;
+  const T t197 = T(9.81)*c2;
+  const T t198 = qd[1]*t195;
+  const T t199 = -u20;
+  const T t200 = t194*t195;
+  const T t201 = u20;
+  const T t202 = t194*t194;
+  const T t203 = t195*t195;
+  const T t204 = qd[1]*qd[1];
+  const T t205 = -t203 - t204;
+  const T t207 = -t202 - t204;
+  const T t208 = -t199 + t201;
+  const T t209 = T(2)*t198;
+  const T t210 = -t202 - t203;
+  const T t211 = T(0.4318)*t205 + t196;
+  const T t212 = T(0.4318)*t200 + t197;
+  const T t213 = T(0.4318)*t208;
+  const T t215 = T(0.1044)*t207 + T(17.4)*t212 - T(6.33012)*t200;
+  const T t216 = T(0.1044)*t209 + T(17.4)*t213 + T(3.9585)*t210 - T(6.33012)*t208;
+  const T t217 = T(0.03798072)*t195 + T(1.02118515)*t194 + T(1.4401023)*qd[1];
+  const T t218 = -T(0.023751)*qd[1] + T(0.03798072)*t194 + T(3.717456406)*t195;
+  const T t219 = -T(0.023751)*t195 + T(1.4401023)*t194 + T(2.842724056)*qd[1];
+  const T t220 = T(0.03798072)*t199 + T(0.1044)*t213 + T(1.02118515)*t198 - T(3.9585)*t212 - 
+      qd[1]*t218 + t195*t219;
+  const T t221 = T(0.03798072)*t198 + T(3.717456406)*t199 + T(3.9585)*t211 + T(6.33012)*t213 + 
+      qd[1]*t217 - t194*t219;
+  const T t222 = -T(0.023751)*t199 - T(0.1044)*t211 + T(1.4401023)*t198 - T(6.33012)*t212 + 
+      t194*t218 - t195*t217;
+  const T t223 = -T(0.01074126)*qd[2]*t195;
+  const T t224 = T(0.01074126)*qd[2]*t194;
+  const T t225 = c3*t194 + s3*t195;
+  const T t226 = c3*t195 - s3*t194;
+  const T t227 = c3*t198 + s3*t199;
+  const T t228 = c3*t199 - s3*t198;
+  const T t229 = c3*t211 + s3*t212;
+  const T t230 = c3*t212 - s3*t211;
+  const T t231 = -qd[1] - qd[2];
+  const T t232 = qd[2]*t226 + t227;
+  const T t233 = -qd[2]*t225 + t228;
+  const T t234 = t225*t231;
+  const T t235 = t225*t226;
+  const T t236 = t226*t231;
+  const T t237 = t225*t225;
+  const T t238 = t231*t231;
+  const T t239 = t226*t226;
+  const T t240 = -t238 - t239;
+  const T t241 = -t233 + t234;
+  const T t242 = t233 + t234;
+  const T t243 = -t237 - t239;
+  const T t244 = -t232 + t236;
+  const T t245 = t232 + t236;
+  const T t246 = -t237 - t238;
+  const T t247 = T(0.0203)*t240 - T(0.15005)*t241 + t229;
+  const T t248 = T(0.0203)*t242 - T(0.15005)*t243 - t213;
+  const T t249 = T(0.0203)*t235 - T(0.15005)*t245 + t230;
+  const T t250 = -T(0.06768)*t241 - T(0.09744)*t240 + T(0.336)*t235 + T(4.8)*t247;
+  const T t251 = -T(0.06768)*t243 - T(0.09744)*t242 + T(0.336)*t244 + T(4.8)*t248;
+  const T t252 = -T(0.06768)*t245 - T(0.09744)*t235 + T(0.336)*t246 + T(4.8)*t249;
+  const T t253 = -T(0.001373904)*t231 + T(0.0068208)*t226 + T(0.100474288)*t225;
+  const T t254 = -T(0.001373904)*t225 + T(0.0047376)*t226 + T(0.111498032)*t231;
+  const T t255 = T(0.0047376)*t231 + T(0.0068208)*t225 + T(0.02546532)*t226;
+  const T t256 = T(0.0068208)*t233 - T(0.06768)*t249 + T(0.100474288)*t232 - T(0.336)*t248 - 
+      t226*t254 + t231*t255;
+  const T t257 = -T(0.001373904)*t232 + T(0.0047376)*t233 + T(0.09744)*t249 + T(0.336)*t247 - 
+      t225*t255 + t226*t253;
+  const T t258 = T(0.0068208)*t232 + T(0.02546532)*t233 + T(0.06768)*t247 - T(0.09744)*t248 + 
+      t225*t254 - t231*t253;
+  const T t259 = T(0.0025092012)*t233;
+  const T t260 = T(0.0025092012)*qd[3]*t231;
+  const T t261 = -T(0.0025092012)*qd[3]*t225;
+  const T t262 = c4*t225 + s4*t231;
+  const T t263 = -c4*t231 + s4*t225;
+  const T t264 = c4*t232;
+  const T t265 = s4*t232;
+  const T t266 = c4*t247 + s4*t248;
+  const T t267 = -c4*t248 + s4*t247;
+  const T t268 = qd[3] + t226;
+  const T t269 = -qd[3]*t263 + t264;
+  const T t270 = qd[3]*t262 + t265;
+  const T t271 = t262*t268;
+  const T t273 = t263*t268;
+  const T t274 = t262*t262;
+  const T t276 = t263*t263;
+  const T t278 = -t270 + t271;
+  const T t281 = -t274 - t276;
+  const T t284 = t269 + t273;
+  const T t286 = T(0.4318)*t278 + t266;
+  const T t287 = T(0.4318)*t281 + t249;
+  const T t288 = T(0.4318)*t284 + t267;
+  const T t289 = T(0.01558)*t278 + T(0.82)*t286;
+  const T t290 = T(0.01558)*t281 + T(0.82)*t287;
+  const T t291 = T(0.01558)*t284 + T(0.82)*t288;
+  const T t292 = T(0.00209602)*t262;
+  const T t293 = T(0.0013)*t268;
+  const T t294 = T(0.00212902)*t263;
+  const T t295 = T(0.00209602)*t269 + T(0.01558)*t288 - t263*t293 + t268*t294;
+  const T t296 = T(0.0013)*t233 - t262*t294 + t263*t292;
+  const T t297 = T(0.00212902)*t270 - T(0.01558)*t286 + t262*t293 - t268*t292;
+  const T t298 = T(0.002373459)*t270;
+  const T t299 = T(0.002373459)*qd[4]*t268;
+  const T t300 = -T(0.002373459)*qd[4]*t262;
+  const T t301 = c5*t262 + s5*t268;
+  const T t302 = c5*t268 - s5*t262;
+  const T t303 = c5*t269 + s5*t233;
+  const T t304 = c5*t233 - s5*t269;
+  const T t305 = c5*t286 + s5*t287;
+  const T t306 = c5*t287 - s5*t286;
+  const T t307 = -qd[4] - t263;
+  const T t308 = qd[4]*t302 + t303;
+  const T t309 = -qd[4]*t301 + t304;
+  const T t325 = T(0.34)*t305;
+  const T t326 = -T(0.34)*t288;
+  const T t327 = T(0.34)*t306;
+  const T t328 = T(3e-04)*t301;
+  const T t329 = T(4e-04)*t307;
+  const T t330 = T(0.000333)*t302;
+  const T t331 = T(3e-04)*t308 - t302*t329 + t307*t330;
+  const T t332 = -T(4e-04)*t270 - t301*t330 + t302*t328;
+  const T t333 = T(0.000333)*t309 + t301*t329 - t307*t328;
+  const T t334 = T(0.002530638)*t309;
+  const T t335 = T(0.002530638)*qd[5]*t307;
+  const T t336 = -T(0.002530638)*qd[5]*t301;
+  const T t337 = c6*t301 + s6*t307;
+  const T t338 = c6*t307 - s6*t301;
+  const T t339 = c6*t308 - s6*t270;
+  const T t340 = -c6*t270 - s6*t308;
+  const T t341 = c6*t305 - s6*t288;
+  const T t342 = -c6*t288 - s6*t305;
+  const T t343 = qd[5] + t302;
+  const T t344 = qd[5]*t338 + t339;
+  const T t345 = -qd[5]*t337 + t340;
+  const T t347 = t337*t343;
+  const T t348 = t338*t343;
+  const T t349 = t337*t337;
+  const T t350 = t338*t338;
+  const T t354 = t345 + t347;
+  const T t357 = -t344 + t348;
+  const T t360 = -t349 - t350;
+  const T t361 = T(0.00288)*t354 + T(0.09)*t341;
+  const T t362 = T(0.00288)*t357 + T(0.09)*t342;
+  const T t363 = T(0.00288)*t360 + T(0.09)*t306;
+  const T t364 = T(0.00024216)*t337;
+  const T t365 = T(0.00024216)*t338;
+  const T t366 = T(4e-05)*t343;
+  const T t367 = T(0.00024216)*t344 - T(0.00288)*t342 + t338*t366 - t343*t365;
+  const T t368 = T(0.00024216)*t345 + T(0.00288)*t341 - t337*t366 + t343*t364;
+  const T t369 = T(4e-05)*t309 + t337*t365 - t338*t364;
+  const T t370 = t334 + t369;
+  const T t371 = c6*t361 - s6*t362;
+  const T t372 = c6*t362 + s6*t361;
+  const T t373 = c6*t367 - s6*t368;
+  const T t374 = c6*t368 + s6*t367;
+  const T t375 = t325 + t371;
+  const T t376 = t326 + t372;
+  const T t377 = t327 + t363;
+  const T t378 = t331 + t335 + t373;
+  const T t379 = t332 + t336 + t374;
+  const T t380 = t333 + t369;
+  const T t381 = t298 - t379;
+  const T t382 = c5*t375 - s5*t377;
+  const T t383 = c5*t377 + s5*t375;
+  const T t384 = c5*t378 - s5*t380;
+  const T t385 = c5*t380 + s5*t378;
+  const T t386 = t289 + t382;
+  const T t387 = t290 + t383;
+  const T t388 = t291 - t376;
+  const T t389 = t295 + t299 + t384;
+  const T t390 = t296 + t300 + t385;
+  const T t391 = t297 - t379;
+  const T t392 = t259 + t390;
+  const T t393 = c4*t386 + s4*t388;
+  const T t394 = -c4*t388 + s4*t386;
+  const T t395 = -T(0.4318)*t394 + c4*t389 + s4*t391;
+  const T t396 = T(0.4318)*t393 - c4*t391 + s4*t389;
+  const T t397 = t250 + t393;
+  const T t398 = t251 + t394;
+  const T t399 = t252 + t387;
+  const T t400 = t256 + t260 + t395;
+  const T t401 = t257 + t261 + t396;
+  const T t402 = t258 + t390;
+  const T t403 = T(0.0203)*t399 - t401;
+  const T t404 = c3*t397 - s3*t399;
+  const T t405 = c3*t399 + s3*t397;
+  const T t406 = -T(0.15005)*t405 + c3*t400 - s3*t402 - t3*t398;
+  const T t407 = T(0.15005)*t404 + c3*t402 + s3*t400 + t2*t398;
+  const T t408 = t2*t405 - t3*t404 - t401;
+  const T t410 = t215 + t405;
+  const T t411 = t216 - t398;
+  const T t412 = t220 + t223 + t406;
+  const T t413 = t221 + t224 + t407;
+  const T t414 = t222 + t408;
+  const T t415 = T(0.4318)*t410 + t414;
+  const T t419 = c2*t413 + s2*t412 - t0*t411;
+  const T t423 = T(5.1518639227799214)*t189;
+  const T u45 = t185*t423;
+  const T t424 = t188 - t189*t423;
+  const T t425 = -t121 - u45;
+  const T t426 = t127 - u45;
+  const T t427 = t179 - t181*t423;
+  const T t428 = T(5.1518639227799214)*t185;
+  const T u0 = t185*t428;
+  const T u44 = t181*t428;
+  const T t429 = t186 - u0;
+  const T t430 = t183 - u0;
+  const T t431 = t117 - u44;
+  const T t432 = t182 - u0;
+  const T t433 = t102 - u44;
+  const T t434 = T(5.1518639227799214)*t181;
+  const T t435 = t178 - t181*t434;
+  const T t436 = (T(1)/(t190));
+  const T t437 = t135*t436;
+  const T t438 = -t135*t437 + t424;
+  const T t439 = -t187*t437 + t425;
+  const T t440 = -t184*t437 + t426;
+  const T t441 = -t180*t437 + t427;
+  const T t442 = t187*t436;
+  const T t443 = -t187*t442 + t429;
+  const T t444 = -t184*t442 + t430;
+  const T t445 = -t180*t442 + t431;
+  const T t446 = t184*t436;
+  const T t447 = -t184*t446 + t432;
+  const T t448 = -t180*t446 + t433;
+  const T t449 = t180*t436;
+  const T t450 = -t180*t449 + t435;
+  const T t451 = (T(1)/(t438));
+  const T u46 = t423*t451;
+  const T u47 = t437*t451;
+  const T t452 = t439*t451;
+  const T t453 = -t439*t452 + t443;
+  const T t454 = -t440*t452 + t444;
+  const T t455 = -t441*t452 + t445;
+  const T t456 = t440*t451;
+  const T t457 = -t440*t456 + t447;
+  const T t458 = -t441*t456 + t448;
+  const T t459 = t441*t451;
+  const T t460 = -t441*t459 + t450;
+  const T t461 = (T(1)/(t453));
+  const T u48 = t452*t461;
+  const T t462 = t454*t461;
+  const T t463 = -t454*t462 + t457;
+  const T t464 = -t455*t462 + t458;
+  const T t465 = t455*t461;
+  const T t466 = -t455*t465 + t460;
+  const T t467 = (T(1)/(t463));
+  const T u51 = t462*t467;
+  const T t468 = t464*t467;
+  const T t469 = -t464*t468 + t466;
+  const T t470 = (T(1)/(t469));
+  const T t471 = t462*t468 - t465;
+  const T t472 = -t452*t471 + t456*t468 - t459;
+  const T t473 = t452*t462 - t456;
+  const T u52 = t467*t473;
+  const T t474 = -t437*t472 - t442*t471 + t446*t468 - t449;
+  const T t475 = -t437*t473 + t442*t462 - t446;
+  const T u53 = t467*t475;
+  const T t476 = t437*t452 - t442;
+  const T u49 = t461*t476;
+  const T t477 = -t423*t472 + t428*t468 - t428*t471 - t434;
+  const T t478 = -t423*t473 - t428 + t428*t462;
+  const T u54 = t467*t478;
+  const T t479 = t423*t452 - t428;
+  const T u50 = t461*t479;
+  const T t480 = -t468*t470;
+  const T t481 = t470*t471;
+  const T t482 = -u51;
+  const T t483 = t470*t472;
+  const T t484 = u52;
+  const T t485 = -u48;
+  const T t486 = t470*t474;
+  const T t487 = u53;
+  const T t488 = u49;
+  const T t489 = -u47;
+  const T t490 = t470*t477;
+  const T t491 = u54;
+  const T t492 = u50;
+  const T t493 = -u46;
+  const T t494 = t467 - t468*t480;
+  const T t495 = t471*t480 - u51;
+  const T t496 = t472*t480 + u52;
+  const T t497 = t474*t480 + u53;
+  const T t498 = t477*t480 + u54;
+  const T t499 = t461 - t462*t482 + t471*t481;
+  const T t500 = t472*t481 + t473*t482 - u48;
+  const T t501 = t474*t481 + t475*t482 + u49;
+  const T t502 = t477*t481 + t478*t482 + u50;
+  const T t503 = t451 - t452*t485 + t472*t483 + t473*t484;
+  const T t504 = t474*t483 + t475*t484 + t476*t485 - u47;
+  const T t505 = t477*t483 + t478*t484 + t479*t485 - u46;
+  const T t506 = t436 - t437*t489 + t474*t486 + t475*t487 + 
+      t476*t488;
+  const T t507 = -t423*t489 + t477*t486 + t478*t487 + t479*t488;
+  const T t508 = T(5.1518639227799214) - t423*t493 + t477*t490 + t478*t491 + 
+      t479*t492;
+  const T t509 = u1;
+  const T u13 = c3*t509;
+  const T t510 = -c1*s2;
+  const T u29 = s3*t510;
+  const T t511 = T(0.4318)*u1;
+  const T t512 = u4;
+  const T u14 = c3*t512;
+  const T t513 = -s1*s2;
+  const T u30 = s3*t513;
+  const T t514 = T(0.4318)*u4;
+  const T t515 = T(0.4318)*s2 + T(0.67183);
+  const T t516 = u13 + u29;
+  const T t517 = c3*t510 - s3*t509;
+  const T t518 = T(0.0203)*u13 + T(0.0203)*u29 + T(0.15005)*s1 + t511;
+  const T t519 = u14 + u30;
+  const T t520 = c3*t513 - s3*t512;
+  const T t521 = T(0.0203)*u14 + T(0.0203)*u30 - T(0.15005)*c1 + t514;
+  const T t522 = u5 + u9;
+  const T t523 = c2*c3 - s2*s3;
+  const T t524 = T(0.0203)*u5 + T(0.0203)*u9 + t515;
+  const T t525 = c4*t516 - s1*s4;
+  const T t526 = c4*s1 + s4*t516;
+  const T t527 = T(0.4318)*t517 + t518;
+  const T u2 = c1*t527;
+  const T t528 = c1*s4 + c4*t519;
+  const T t529 = -c1*c4 + s4*t519;
+  const T t530 = T(0.4318)*t520 + t521;
+  const T u21 = s1*t530;
+  const T t531 = c4*t522;
+  const T t532 = s4*t522;
+  const T t533 = T(0.4318)*t523 + t524;
+  const T u3 = c1*t533;
+  const T u22 = s1*t533;
+  const T t534 = c5*t525 + s5*t517;
+  const T t535 = c5*t517 - s5*t525;
+  const T t536 = c5*t528 + s5*t520;
+  const T t537 = c5*t520 - s5*t528;
+  const T t538 = c5*t531 + s5*t523;
+  const T t539 = c5*t523 - s5*t531;
+  const T t540 = c6*t534 - s6*t526;
+  const T t541 = -c6*t526 - s6*t534;
+  const T t542 = c6*t536 - s6*t529;
+  const T t543 = -c6*t529 - s6*t536;
+  const T t544 = c6*t538 - s6*t532;
+  const T t545 = -c6*t532 - s6*t538;
+  pose[0] = t540;
+  pose[1] = t541;
+  pose[2] = t535;
+  pose[3] = t527;
+  pose[4] = t542;
+  pose[5] = t543;
+  pose[6] = t537;
+  pose[7] = t530;
+  pose[8] = t544;
+  pose[9] = t545;
+  pose[10] = t539;
+  pose[11] = t533;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t530;
+  J[1] = T(0.67183)*c1 - u3;
+  J[2] = c1*t515 - u3;
+  J[3] = -t520*t524 + t520*t533 + t521*t523 - t523*t530;
+  J[4] = T(0);
+  J[5] = T(0);
+  J[6] = t527;
+  J[7] = T(0.67183)*s1 - u22;
+  J[8] = s1*t515 - u22;
+  J[9] = t517*t524 - t517*t533 - t518*t523 + t523*t527;
+  J[10] = T(0);
+  J[11] = T(0);
+  J[12] = T(0);
+  J[13] = u2 + u21;
+  J[14] = -c1*t511 - s1*t514 + u2 + u21;
+  J[15] = -t517*t521 + t517*t530 + t518*t520 - t520*t527;
+  J[16] = T(0);
+  J[17] = T(0);
+  J[18] = T(0);
+  J[19] = s1;
+  J[20] = s1;
+  J[21] = t517;
+  J[22] = t526;
+  J[23] = t535;
+  J[24] = T(0);
+  J[25] = -c1;
+  J[26] = -c1;
+  J[27] = t520;
+  J[28] = t529;
+  J[29] = t537;
+  J[30] = T(1);
+  J[31] = T(0);
+  J[32] = T(0);
+  J[33] = t523;
+  J[34] = t532;
+  J[35] = t539;
+  Binv[0] = t470;
+  Binv[1] = t480;
+  Binv[2] = t481;
+  Binv[3] = t483;
+  Binv[4] = t486;
+  Binv[5] = t490;
+  Binv[6] = t480;
+  Binv[7] = t494;
+  Binv[8] = t495;
+  Binv[9] = t496;
+  Binv[10] = t497;
+  Binv[11] = t498;
+  Binv[12] = t481;
+  Binv[13] = t495;
+  Binv[14] = t499;
+  Binv[15] = t500;
+  Binv[16] = t501;
+  Binv[17] = t502;
+  Binv[18] = t483;
+  Binv[19] = t496;
+  Binv[20] = t500;
+  Binv[21] = t503;
+  Binv[22] = t504;
+  Binv[23] = t505;
+  Binv[24] = t486;
+  Binv[25] = t497;
+  Binv[26] = t501;
+  Binv[27] = t504;
+  Binv[28] = t506;
+  Binv[29] = t507;
+  Binv[30] = t490;
+  Binv[31] = t498;
+  Binv[32] = t502;
+  Binv[33] = t505;
+  Binv[34] = t507;
+  Binv[35] = t508;
+  h[0] = t419;
+  h[1] = t415;
+  h[2] = t403;
+  h[3] = t392;
+  h[4] = t381;
+  h[5] = t370;
+  T tau_f[6];
+  friction(qd, tau_f);
+  for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -9645,24 +11263,48 @@ struct Model {
     ::dyngen_models::puma560::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::puma560::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::puma560::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::puma560::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::puma560::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::puma560::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::puma560::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::puma560::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::puma560::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::puma560::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::puma560::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::puma560::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -9673,24 +11315,48 @@ struct Model {
     ::dyngen_models::puma560::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::puma560::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::puma560::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::puma560::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::puma560::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::puma560::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::puma560::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::puma560::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::puma560::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::puma560::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::puma560::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::puma560::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -9701,20 +11367,40 @@ struct Model {
     return ::dyngen_models::puma560::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::puma560::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::puma560::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::puma560::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::puma560::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::puma560::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::puma560::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::puma560::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::puma560::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::puma560::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -9725,8 +11411,32 @@ struct Model {
     ::dyngen_models::puma560::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::puma560::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::puma560::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::puma560::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::puma560::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::puma560::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::puma560::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::puma560::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

@@ -52,23 +52,60 @@ constexpr double kParams[kNumParams] = {3.7, 0, -0.094757, 0.007141, 0.017412867
 constexpr int kNumBaseParams = 54;
 constexpr const char* kBaseParamNames[kNumBaseParams] = {"Iyy1R", "mx2R", "my2", "Ixx2R", "Ixy2", "Ixz2R", "Iyz2", "Izz2R", "mx3R", "my3", "Ixx3R", "Ixy3", "Ixz3R", "Iyz3", "Izz3R", "mx4", "mz4R", "Ixx4R", "Ixy4", "Ixz4", "Iyy4R", "Iyz4", "mx5", "mz5R", "Ixx5R", "Ixy5", "Ixz5", "Iyy5R", "Iyz5", "mx6", "my6", "Ixx6R", "Ixy6", "Ixz6", "Iyz6", "Izz6", "Fv1", "Fcp1", "Fcn1", "Fv2", "Fcp2", "Fcn2", "Fv3", "Fcp3", "Fcn3", "Fv4", "Fcp4", "Fcn4", "Fv5", "Fcp5", "Fcn5", "Fv6", "Fcp6", "Fcn6"};
 
-/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed
+/// in place of q to the JointTrig overload of every function of q, so that a control cycle
+/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =
+/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from
+/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.
+constexpr int kNumTrigAngles = 6;
 template <class T>
-void forward_kinematics(const T* q, T* pose) {
+struct JointTrig {
+  T q[kDof];
+  T s[kNumTrigAngles];
+  T c[kNumTrigAngles];
+};
+
+/// Fills `trig` at the joint positions q (n): 12 sin and cos calls.
+template <class T>
+void joint_trig(const T* q, JointTrig<T>& trig) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.q[0] = q[0];
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.q[1] = q[1];
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.q[2] = q[2];
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.q[3] = q[3];
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.q[4] = q[4];
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.q[5] = q[5];
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+}
+
+/// Tool frame in the base frame: pose (4x4 row-major) from q (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 116 (67 mul, 37 add, 0 div, 12 trig)
   const T u0 = c1*c2;
   const T u1 = c2*s1;
@@ -138,22 +175,42 @@ void forward_kinematics(const T* q, T* pose) {
   pose[15] = T(1);
 }
 
-/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
-/// angular velocity, base-frame components.
+/// forward_kinematics computing the joint sines and cosines it reads.
 template <class T>
-void jacobian(const T* q, T* J) {
+void forward_kinematics(const T* q, T* pose) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  forward_kinematics(trig, pose);
+}
+
+/// Geometric Jacobian of the tool frame, J (6 x n row-major): rows 0-2 linear, 3-5
+/// angular velocity, base-frame components.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian(const JointTrig<T>& trig, T* J) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 158 (88 mul, 60 add, 0 div, 10 trig)
   const T u4 = c1*c2;
   const T u5 = c2*s1;
@@ -238,22 +295,40 @@ void jacobian(const T* q, T* J) {
   J[35] = t31;
 }
 
-/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
-/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// jacobian computing the joint sines and cosines it reads.
 template <class T>
-void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+void jacobian(const T* q, T* J) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s1 = sin(q[0]);
-  const T c1 = cos(q[0]);
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  jacobian(trig, J);
+}
+
+/// Jdot(q, qd) qd (6): the velocity-product term of the tool frame's acceleration,
+/// xdd = J qdd + Jdot qd (rows 0-2 linear, 3-5 angular, base frame).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 474 (268 mul, 196 add, 0 div, 10 trig)
   const T u0 = c1*qd[0];
   const T u1 = qd[0]*s1;
@@ -413,22 +488,40 @@ void jacobian_dot_qd(const T* q, const T* qd, T* out) {
   out[5] = u13 + u16;
 }
 
-/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// jacobian_dot_qd computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix(const T* q, T* B) {
-  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 492 ops)
+void jacobian_dot_qd(const T* q, const T* qd, T* out) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  jacobian_dot_qd(trig, qd, out);
+}
+
+/// Inertia matrix B(q) (n x n row-major), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix(const JointTrig<T>& trig, T* B) {
+  // Formulation: composite-rigid-body recursion (chosen over expanded closed form: 492 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 327 (179 mul, 138 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T u22 = t0*t0;
@@ -621,23 +714,41 @@ void mass_matrix(const T* q, T* B) {
   B[35] = T(0.0001321171875);
 }
 
-/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
-/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// mass_matrix computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_matrix(const T* q, const T* qd, T* C) {
-  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 1685 ops)
+void mass_matrix(const T* q, T* B) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  mass_matrix(trig, B);
+}
+
+/// C(q, qd) (n x n row-major): c_ij = sum_k c_ijk qd_k with the Christoffel symbols
+/// c_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i), so that Bdot - 2C is skew.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+  // Formulation: sum_k c_ijk qd_k, c_ijk from dB/dq of the CRBA program (chosen over 1/2 (Bdot + M - M^T), M = d(B qd)/dq, on the CRBA program: 1685 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 1296 (743 mul, 543 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
@@ -1224,20 +1335,38 @@ void coriolis_matrix(const T* q, const T* qd, T* C) {
   C[35] = T(0);
 }
 
-/// Gravity torques g(q) = dU/dq (n).
+/// coriolis_matrix computing the joint sines and cosines it reads.
 template <class T>
-void gravity(const T* q, T* g) {
-  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 158 ops) (chosen over Newton-Euler with qd = qdd = 0: 158 ops) (chosen over expanded closed form: 88 ops)
+void coriolis_matrix(const T* q, const T* qd, T* C) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  coriolis_matrix(trig, qd, C);
+}
+
+/// Gravity torques g(q) = dU/dq (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void gravity(const JointTrig<T>& trig, T* g) {
+  // Formulation: composite first moments (chosen over link-frame Newton-Euler with qd = qdd = 0: 158 ops) (chosen over Newton-Euler with qd = qdd = 0: 158 ops) (chosen over expanded closed form: 88 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
   // Total ops: 58 (33 mul, 17 add, 0 div, 8 trig)
   const T t2 = -T(0.39225)*c3;
   const T t3 = -T(0.39225)*s3;
@@ -1269,6 +1398,23 @@ void gravity(const T* q, T* g) {
   g[5] = T(0);
 }
 
+/// gravity computing the joint sines and cosines it reads.
+template <class T>
+void gravity(const T* q, T* g) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  gravity(trig, g);
+}
+
 /// Joint friction tau_f(qd) = F_v qd + Coulomb term (n); zero Coulomb torque at qd = 0.
 template <class T>
 void friction(const T* qd, T* tau_f) {
@@ -1283,21 +1429,20 @@ void friction(const T* qd, T* tau_f) {
 }
 
 /// tau = B(q) qdd + C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
   // Formulation: recursive Newton-Euler, link-frame form (Siciliano et al., eqs. 7.107-7.114) (chosen over recursive Newton-Euler, spatial form: 749 ops) (chosen over link-frame Newton-Euler without gravity + composite first moments: 572 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 530 (289 mul, 231 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
@@ -1533,22 +1678,40 @@ void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
   for (int i = 0; i < 6; ++i) tau[i] += tau_f[i];
 }
 
-/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// inverse_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void coriolis_vector(const T* q, const T* qd, T* c) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 679 ops)
+void inverse_dynamics(const T* q, const T* qd, const T* qdd, T* tau) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  inverse_dynamics(trig, qd, qdd, tau);
+}
+
+/// C(q, qd) qd (n): the Coriolis and centrifugal torques, without forming C.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 679 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 488 (275 mul, 203 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
@@ -1759,23 +1922,41 @@ void coriolis_vector(const T* q, const T* qd, T* c) {
   c[5] = t175;
 }
 
-/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
-/// that tau = B(q) qdd + h(q, qd).
+/// coriolis_vector computing the joint sines and cosines it reads.
 template <class T>
-void nonlinear_effects(const T* q, const T* qd, T* h) {
-  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 697 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 540 ops)
+void coriolis_vector(const T* q, const T* qd, T* c) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  coriolis_vector(trig, qd, c);
+}
+
+/// h(q, qd) = C(q, qd) qd + F_v qd + f_s(qd) + g(q) (n): inverse_dynamics at qdd = 0, so
+/// that tau = B(q) qdd + h(q, qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+  // Formulation: link-frame Newton-Euler with qdd = 0 (chosen over spatial Newton-Euler with qdd = 0: 697 ops) (chosen over link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 540 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 498 (277 mul, 211 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T t2 = -T(0.39225)*c3;
@@ -1991,23 +2172,41 @@ void nonlinear_effects(const T* q, const T* qd, T* h) {
   for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
 }
 
-/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
-/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
-  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1011 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 835 ops)
+void nonlinear_effects(const T* q, const T* qd, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  nonlinear_effects(trig, qd, h);
+}
+
+/// mass_matrix and nonlinear_effects together, sharing their intermediates: B (n x n
+/// row-major) and h = C qd + F_v qd + f_s(qd) + g (n), so that tau = B qdd + h.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+  // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1011 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 835 ops)
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 812 (453 mul, 349 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T u23 = t0*t0;
@@ -2409,22 +2608,40 @@ void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
   for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
 }
 
-/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
-/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// mass_matrix_and_nonlinear_effects computing the joint sines and cosines it reads.
 template <class T>
-void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  mass_matrix_and_nonlinear_effects(trig, qd, B, h);
+}
+
+/// Y(q, qd, qdd) (n x kNumStandardParams row-major): tau = Y pi exactly, pi the standard
+/// parameters (kParamNames; Y * kParams = inverse_dynamics), friction columns included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 1441 (852 mul, 579 add, 0 div, 10 trig)
   const T u15 = qd[1]*qd[1];
   const T t0 = -T(0.425)*c2;
@@ -3555,22 +3772,40 @@ void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
   Y[503] = (qd[5] < T(0) ? T(1) : T(0));
 }
 
-/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
-/// tau = Yb base with base = base_parameters(params).
+/// regressor computing the joint sines and cosines it reads.
 template <class T>
-void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  regressor(trig, qd, qdd, Y);
+}
+
+/// Yb(q, qd, qdd) (n x kNumBaseParams row-major): the regressor's independent columns,
+/// tau = Yb base with base = base_parameters(params).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 1001 (580 mul, 411 add, 0 div, 10 trig)
   const T u15 = qd[1]*qd[1];
   const T t0 = -T(0.425)*c2;
@@ -4354,6 +4589,25 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   Yb[323] = (qd[5] < T(0) ? T(1) : T(0));
 }
 
+/// base_regressor computing the joint sines and cosines it reads.
+template <class T>
+void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  base_regressor(trig, qd, qdd, Yb);
+}
+
 /// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
 /// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
 /// the exact multiples of those it cannot be told apart from.
@@ -4417,21 +4671,20 @@ void base_parameters(const T* params, T* base) {
 }
 
 /// T(q, qd) = 1/2 qd^T B(q) qd, links and rotors (J).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-T kinetic_energy(const T* q, const T* qd) {
+T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
   T energy[1];
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 389 (222 mul, 157 add, 0 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T u23 = t0*t0;
@@ -4595,19 +4848,37 @@ T kinetic_energy(const T* q, const T* qd) {
   return energy[0];
 }
 
-/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// kinetic_energy computing the joint sines and cosines it reads.
 template <class T>
-T potential_energy(const T* q) {
-  T energy[1];
+T kinetic_energy(const T* q, const T* qd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  return kinetic_energy(trig, qd);
+}
+
+/// U(q) = -sum m g0^T p_C over links and rotors (J), zero with every mass at the base origin.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+T potential_energy(const JointTrig<T>& trig) {
+  T energy[1];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
   // Total ops: 43 (25 mul, 11 add, 0 div, 7 trig)
   const T u0 = c2*s3;
   const T u1 = c3*s2;
@@ -4621,25 +4892,40 @@ T potential_energy(const T* q) {
   return energy[0];
 }
 
+/// potential_energy computing the joint sines and cosines it reads.
+template <class T>
+T potential_energy(const T* q) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  return potential_energy(trig);
+}
+
 /// qdd = B(q)^-1 (tau - h(q, qd)) (n): the joint accelerations the torques tau (n) produce,
 /// friction and rotors included (h as nonlinear_effects); exact, B factored as L^T D L.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
   // Formulation: composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves (chosen over composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, then B = L^T D L and two triangular solves: 1153 ops) (chosen over composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, then B = L^T D L and two triangular solves: 977 ops)
   T tau_f[6];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 948 (520 mul, 413 add, 5 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T u26 = t0*t0;
@@ -5072,21 +5358,39 @@ void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
   qdd[5] = t447;
 }
 
-/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// forward_dynamics computing the joint sines and cosines it reads.
 template <class T>
-void inverse_mass_matrix(const T* q, T* Binv) {
+void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
+  JointTrig<T> trig;
   using std::cos;
   using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  forward_dynamics(trig, qd, tau, qdd);
+}
+
+/// B(q)^-1 (n x n row-major, symmetric), motor rotors included.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 510 (278 mul, 217 add, 5 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T u38 = t0*t0;
@@ -5387,23 +5691,41 @@ void inverse_mass_matrix(const T* q, T* Binv) {
       t215*t228;
 }
 
+/// inverse_mass_matrix computing the joint sines and cosines it reads.
+template <class T>
+void inverse_mass_matrix(const T* q, T* Binv) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  inverse_mass_matrix(trig, Binv);
+}
+
 /// B(q) = L^T D L (Featherstone's LTDL): L (n x n row-major, unit lower triangular; L_ij
 /// is zero unless joint j moves joint i's link) and D (n). For several right-hand sides:
 /// mass_matrix_solve(L, D, b, x) gives x = B^-1 b in 2 n^2 operations.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void mass_matrix_factor(const T* q, T* L, T* D) {
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 396 (214 mul, 168 add, 4 div, 10 trig)
   const T t0 = -T(0.425)*c2;
   const T u24 = t0*t0;
@@ -5650,6 +5972,25 @@ void mass_matrix_factor(const T* q, T* L, T* D) {
   D[5] = T(0.0001321171875);
 }
 
+/// mass_matrix_factor computing the joint sines and cosines it reads.
+template <class T>
+void mass_matrix_factor(const T* q, T* L, T* D) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  mass_matrix_factor(trig, L, D);
+}
+
 /// x = B^-1 b (n) from mass_matrix_factor's L and D; x may be b.
 template <class T>
 void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -5666,21 +6007,20 @@ void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
 /// The partial derivatives of inverse_dynamics (n x n row-major each, [i n + j] =
 /// dtau_i/dx_j): dtau_dq and dtau_dqd, viscous friction included (the Coulomb torque's
 /// derivative is zero away from qd = 0); dtau/dqdd is B (mass_matrix).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
   // Formulation: forward-mode derivatives of the link-frame Newton-Euler (chosen over forward-mode derivatives of the spatial Newton-Euler: 5498 ops)
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 3658 (2032 mul, 1616 add, 0 div, 10 trig)
   const T u1 = c5*qd[4];
   const T u8 = qd[4]*s5;
@@ -7260,26 +7600,44 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
   dtau_dqd[35] = T(0);
 }
 
+/// inverse_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+}
+
 /// The partial derivatives of forward_dynamics (n x n row-major each, [i n + j] =
 /// dqdd_i/dx_j): dqdd_dq, dqdd_dqd = -B^-1 dtau/dx at qdd = forward_dynamics(q, qd, tau),
 /// and dqdd_dtau = B^-1; viscous friction included, Coulomb's derivative zero.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
-void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
   // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 7109 ops)
   T tau_f[6];
   friction(qd, tau_f);
-  using std::cos;
-  using std::sin;
-  const T s2 = sin(q[1]);
-  const T c2 = cos(q[1]);
-  const T s3 = sin(q[2]);
-  const T c3 = cos(q[2]);
-  const T s4 = sin(q[3]);
-  const T c4 = cos(q[3]);
-  const T s5 = sin(q[4]);
-  const T c5 = cos(q[4]);
-  const T s6 = sin(q[5]);
-  const T c6 = cos(q[5]);
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
   // Total ops: 5279 (2892 mul, 2372 add, 5 div, 10 trig)
   const T u3 = c5*qd[4];
   const T u13 = qd[4]*s5;
@@ -9390,6 +9748,1216 @@ void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd
   dqdd_dtau[35] = t485;
 }
 
+/// forward_dynamics_derivatives computing the joint sines and cosines it reads.
+template <class T>
+void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+
+/// What a controller reads at one state, in one body that computes what they share once:
+/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and
+/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0 (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0: 1186 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments: 1010 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  // Total ops: 987 (558 mul, 417 add, 0 div, 12 trig)
+  const T u4 = c1*c2;
+  const T u5 = c2*s1;
+  const T u6 = c2*s3;
+  const T u10 = c3*s2;
+  const T t0 = -T(0.425)*c2;
+  const T u35 = t0*t0;
+  const T t2 = -T(0.39225)*c3;
+  const T u39 = t2*t2;
+  const T t3 = -T(0.39225)*s3;
+  const T u41 = t3*t3;
+  const T t4 = T(8.087716083323332e-05)*c6;
+  const T u20 = c6*t4;
+  const T t5 = -T(8.087716083323332e-05)*s6;
+  const T t6 = T(8.087716083323332e-05)*s6;
+  const T t7 = T(0.00123685524494) - s6*t5 + u20;
+  const T t8 = c6*t5 + s6*t4;
+  const T u19 = c5*t8;
+  const T u34 = s5*t8;
+  const T t9 = T(0.00123685524494) + s6*t6 + u20;
+  const T t10 = T(0.0021604567797333333) + t7;
+  const T t11 = T(0.0025196676364) + t9;
+  const T t12 = -T(0.0351648539)*s5;
+  const T u30 = s4*t12;
+  const T t13 = T(0.0351648539)*c5;
+  const T t14 = c5*t10;
+  const T t15 = T(3.5853228e-05)*s5 + u19;
+  const T t16 = -T(0.001967106330833333)*s5;
+  const T t17 = s5*t10;
+  const T t18 = -T(3.5853228e-05)*c5 + u34;
+  const T t19 = T(0.001967106330833333)*c5;
+  const T t20 = T(0.01218852393525) + c5*t14 - s5*t16;
+  const T t21 = c5*t16 + s5*t14;
+  const T u16 = c4*t21;
+  const T u31 = s4*t21;
+  const T t22 = -T(0.09465)*t12 - t15;
+  const T u17 = c4*t22;
+  const T u32 = s4*t22;
+  const T t23 = T(0.01218852393525) + c5*t19 + s5*t17;
+  const T t24 = -T(0.09465)*t13 - t18;
+  const T t25 = -T(0.0021942) + t13;
+  const T t26 = T(0.002343306779733333) + t20;
+  const T t27 = T(0.0025196676364) + t23;
+  const T t28 = T(3.5853228e-05) + t24;
+  const T u18 = c4*t28;
+  const T u33 = s4*t28;
+  const T t29 = T(0.002017839143333333) + t11;
+  const T t30 = T(0.150887345)*s4 + c4*t12;
+  const T t31 = -T(0.150887345)*c4 + u30;
+  const T u11 = c3*t31;
+  const T u25 = s3*t31;
+  const T t32 = T(0.286616985) + t25;
+  const T t33 = c4*t26 + u32;
+  const T t34 = u16 + u33;
+  const T t35 = s4*t29 + u17;
+  const T t36 = s4*t26 - u17;
+  const T t37 = -u18 + u31;
+  const T t38 = -c4*t29 + u32;
+  const T t39 = T(0.03128424391275) + T(0.2183)*t25 + c4*t33 + s4*t35;
+  const T t40 = -c4*t35 + s4*t33;
+  const T u12 = c3*t40;
+  const T u26 = s3*t40;
+  const T t41 = -T(0.10915)*t30 + t34;
+  const T t42 = T(0.03128424391275) + T(0.2183)*t25 - c4*t38 + s4*t36;
+  const T t43 = -T(0.10915)*t31 + t37;
+  const T u13 = c3*t43;
+  const T u27 = s3*t43;
+  const T t44 = T(0.3495) + t30;
+  const T t45 = T(0.061745) + t32;
+  const T t46 = T(0.0057312425) + t39;
+  const T t47 = -T(0.00926175) + t41;
+  const T t48 = T(0.085278046015625) + t42;
+  const T t49 = T(0.083641803515625) + t27;
+  const T t50 = c3*t44 - u25;
+  const T u40 = t2*t50;
+  const T t51 = s3*t44 + u11;
+  const T u42 = t3*t51;
+  const T t52 = T(4.9559)*t2 + t50;
+  const T t53 = T(4.9559)*t3 + t51;
+  const T u22 = s2*t53;
+  const T t54 = c3*t46 - u26;
+  const T t55 = -s3*t48 + u12;
+  const T t56 = c3*t47 - u27;
+  const T t57 = s3*t46 + u12;
+  const T t58 = c3*t48 + u26;
+  const T t59 = s3*t47 + u13;
+  const T t60 = T(2)*u42 + T(4.9559)*u41 + c3*t54 - s3*t55;
+  const T t61 = -T(4.9559)*t2*t3 + c3*t55 + s3*t54 - t2*t51 - 
+      t3*t50;
+  const T u8 = c2*t61;
+  const T u23 = s2*t61;
+  const T t62 = -t2*t45 + t56;
+  const T t63 = T(2)*u40 + T(4.9559)*u39 + c3*t58 + s3*t57;
+  const T t64 = -t3*t45 + t59;
+  const T u9 = c2*t64;
+  const T t65 = T(2)*u40 + T(2)*u42 + T(4.9559)*u39 + T(4.9559)*u41 + 
+      t49;
+  const T t66 = T(1.7835125) + t52;
+  const T t67 = T(0.95143048) + t45;
+  const T t68 = T(0.1229615592128) + t60;
+  const T t69 = -T(0.202178977) + t62;
+  const T t70 = T(0.6207364008794667) + t63;
+  const T t71 = T(0.5128822416666666) + t65;
+  const T t72 = c2*t66 - u22;
+  const T u36 = t0*t72;
+  const T t79 = s2*t68 + u8;
+  const T t80 = c2*t70 + u23;
+  const T t85 = T(13.3489)*u35 + T(2)*u36 + c2*t80 + s2*t79;
+  const T t91 = T(0.01042003213) + t85;
+  const T t94 = T(0.425)*t67 + t69;
+  const T t95 = -T(0.425)*t66 + t71;
+  const T t96 = -T(5.6732825) + t66;
+  const T t97 = -T(0.425)*t96 + t95;
+  const T t101 = s2*t94 + u9;
+  const T t103 = T(0.39225)*t45 + t47;
+  const T t104 = -T(0.39225)*t44 + t49;
+  const T t105 = -T(1.943951775) + t44;
+  const T t106 = -T(0.39225)*t105 + t104;
+  const T t107 = -s3*t105 - u11;
+  const T t108 = c3*t105 - u25;
+  const T t109 = c3*t103 - u27;
+  const T t110 = s3*t103 + u13;
+  const T t111 = t104 - t107*t3 + t108*t2;
+  const T t112 = -T(0.425)*t108 + t111;
+  const T t116 = c2*t110 + s2*t109;
+  const T t118 = T(0.150887345)*c4 - u30;
+  const T t119 = -T(0.10915)*t30 + u16 + u33;
+  const T t120 = T(0.10915)*t118 - u18 + u31;
+  const T t121 = -T(0.39225)*t30 + t27;
+  const T t122 = c3*t118 - s3*t30;
+  const T t123 = c3*t30 + s3*t118;
+  const T t124 = c3*t119 - s3*t120;
+  const T t125 = c3*t120 + s3*t119;
+  const T t126 = -t122*t3 + t123*t2 + t27;
+  const T t127 = -T(0.425)*t123 + t126;
+  const T t131 = c2*t125 + s2*t124;
+  const T t133 = -T(0.0351648539)*c5;
+  const T t134 = -T(0.09465)*t12 - T(3.5853228e-05)*s5 - u19;
+  const T t135 = T(0.09465)*t133 + T(3.5853228e-05)*c5 - u34;
+  const T t136 = c4*t133;
+  const T t137 = s4*t133;
+  const T t138 = -T(0.10915)*t137 + c4*t134 + s4*t11;
+  const T t139 = T(0.10915)*t136 - c4*t11 + s4*t134;
+  const T t140 = -T(0.39225)*t137 + t135;
+  const T t141 = c3*t136 - s3*t137;
+  const T t142 = c3*t137 + s3*t136;
+  const T t143 = c3*t138 - s3*t139 + t12*t3;
+  const T t144 = c3*t139 + s3*t138 - t12*t2;
+  const T t145 = t135 - t141*t3 + t142*t2;
+  const T t146 = -T(0.425)*t142 + t145;
+  const T t150 = c2*t144 + s2*t143 - t0*t12;
+  const T t152 = -T(0.0001321171875)*s5;
+  const T t153 = T(0.0001321171875)*c5;
+  const T t154 = c4*t152;
+  const T t155 = s4*t152;
+  const T t156 = c3*t154 - s3*t155;
+  const T t157 = c3*t155 + s3*t154;
+  const T t159 = c2*t157 + s2*t156;
+  const T t165 = qd[0]*s2;
+  const T u21 = qd[1]*t165;
+  const T t166 = c2*qd[0];
+  const T t167 = T(9.81)*s2;
+  const T t168 = T(9.81)*c2;
+  const T t169 = qd[1]*t166;
+  const T t170 = -u21;
+  const T t171 = t165*t166;
+  const T t172 = u21;
+  const T t173 = t165*t165;
+  const T t174 = t166*t166;
+  const T t175 = qd[1]*qd[1];
+  const T t176 = -t174 - t175;
+  const T t179 = -t170 + t172;
+  const T t181 = -t173 - t174;
+  const T t182 = -T(0.425)*t176 + t167;
+  const T t183 = -T(0.425)*t171 + t168;
+  const T t184 = -T(0.425)*t179;
+  const T t186 = T(1.7835125)*t171 + T(8.393)*t183;
+  const T t187 = T(0.95143048)*t181 + T(1.7835125)*t179 + T(8.393)*t184;
+  const T t188 = T(0.1229615592128)*t165 - T(0.202178977)*qd[1];
+  const T t189 = T(0.6207364008794667)*t166;
+  const T t190 = -T(0.202178977)*t165 + T(0.5128822416666666)*qd[1];
+  const T t191 = T(0.1229615592128)*t169 - T(0.95143048)*t183 - qd[1]*t189 + t166*t190;
+  const T t192 = T(0.6207364008794667)*t170 + T(0.95143048)*t182 - T(1.7835125)*t184 + qd[1]*t188 - 
+      t165*t190;
+  const T t193 = -T(0.202178977)*t169 + T(1.7835125)*t183 + t165*t189 - t166*t188;
+  const T t194 = c3*t165 + s3*t166;
+  const T t195 = c3*t166 - s3*t165;
+  const T t196 = c3*t169 + s3*t170;
+  const T t197 = c3*t170 - s3*t169;
+  const T t198 = c3*t182 + s3*t183;
+  const T t199 = c3*t183 - s3*t182;
+  const T t200 = qd[1] + qd[2];
+  const T t201 = qd[2]*t195 + t196;
+  const T t202 = -qd[2]*t194 + t197;
+  const T t203 = t194*t195;
+  const T t204 = t194*t200;
+  const T t205 = t195*t200;
+  const T t206 = t194*t194;
+  const T t207 = t195*t195;
+  const T t208 = t200*t200;
+  const T t209 = -t207 - t208;
+  const T t210 = t202 + t204;
+  const T t212 = -t201 + t205;
+  const T t213 = -t202 + t204;
+  const T t215 = -t206 - t207;
+  const T t216 = -T(0.39225)*t209 + t198;
+  const T t217 = -T(0.39225)*t203 + t199;
+  const T t218 = -T(0.39225)*t213 + t184;
+  const T t219 = T(0.061745)*t210 + T(0.3495)*t209 + T(2.33)*t216;
+  const T t220 = T(0.061745)*t212 + T(0.3495)*t203 + T(2.33)*t217;
+  const T t221 = T(0.061745)*t215 + T(0.3495)*t213 + T(2.33)*t218;
+  const T t222 = T(0.0057312425)*t194 - T(0.00926175)*t200;
+  const T t223 = T(0.085278046015625)*t195;
+  const T t224 = -T(0.00926175)*t194 + T(0.083641803515625)*t200;
+  const T t225 = T(0.0057312425)*t201 - T(0.061745)*t217 + t195*t224 - t200*t223;
+  const T t226 = T(0.061745)*t216 + T(0.085278046015625)*t202 - T(0.3495)*t218 - t194*t224 + 
+      t200*t222;
+  const T t227 = -T(0.00926175)*t201 + T(0.3495)*t217 + t194*t223 - t195*t222;
+  const T t228 = c4*t194 + s4*t195;
+  const T t229 = -c4*t195 + s4*t194;
+  const T t230 = c4*t201 + s4*t202;
+  const T t231 = -c4*t202 + s4*t201;
+  const T t232 = c4*t216 + s4*t217;
+  const T t233 = -c4*t217 + s4*t216;
+  const T t234 = qd[3] + t200;
+  const T t235 = -qd[3]*t229 + t230;
+  const T t236 = qd[3]*t228 + t231;
+  const T t237 = t228*t234;
+  const T t238 = t228*t229;
+  const T t239 = t229*t234;
+  const T t240 = t228*t228;
+  const T t241 = t234*t234;
+  const T t242 = t229*t229;
+  const T t244 = -t236 + t237;
+  const T t246 = -t240 - t242;
+  const T t247 = -t235 + t239;
+  const T t248 = t235 + t239;
+  const T t249 = -t240 - t241;
+  const T t250 = T(0.10915)*t244 + t232;
+  const T t251 = T(0.10915)*t246 + t218;
+  const T t252 = T(0.10915)*t248 + t233;
+  const T t253 = -T(0.0021942)*t244 + T(0.01991846)*t238 + T(1.219)*t250;
+  const T t254 = -T(0.0021942)*t246 + T(0.01991846)*t247 + T(1.219)*t251;
+  const T t255 = -T(0.0021942)*t248 + T(0.01991846)*t249 + T(1.219)*t252;
+  const T t256 = T(0.002343306779733333)*t228;
+  const T t257 = T(0.0025196676364)*t234 + T(3.5853228e-05)*t229;
+  const T t258 = T(0.002017839143333333)*t229 + T(3.5853228e-05)*t234;
+  const T t259 = -T(0.0021942)*t252 + T(0.002343306779733333)*t235 - T(0.01991846)*t251 - t229*t257 + 
+      t234*t258;
+  const T t260 = T(0.01991846)*t250 + T(3.5853228e-05)*t236 - t228*t258 + t229*t256;
+  const T t261 = T(0.002017839143333333)*t236 + T(0.0021942)*t250 + t228*t257 - t234*t256;
+  const T t262 = c5*t228 + s5*t234;
+  const T t263 = c5*t234 - s5*t228;
+  const T t264 = c5*t235;
+  const T t265 = -s5*t235;
+  const T t266 = c5*t250 + s5*t251;
+  const T t267 = c5*t251 - s5*t250;
+  const T t268 = -qd[4] - t229;
+  const T t269 = qd[4]*t263 + t264;
+  const T t270 = -qd[4]*t262 + t265;
+  const T t271 = t262*t268;
+  const T t272 = t262*t263;
+  const T t273 = t263*t268;
+  const T t274 = t262*t262;
+  const T t275 = t268*t268;
+  const T t276 = t263*t263;
+  const T t278 = -t270 + t271;
+  const T t279 = -t236 + t272;
+  const T t281 = -t274 - t276;
+  const T t282 = -t269 + t273;
+  const T t284 = t269 + t273;
+  const T t285 = -t274 - t275;
+  const T t286 = -T(0.09465)*t278 + t266;
+  const T t287 = -T(0.09465)*t281 - t252;
+  const T t288 = -T(0.09465)*t284 + t267;
+  const T t289 = T(0.0021942)*t278 + T(0.01991846)*t279 + T(1.219)*t286;
+  const T t290 = T(0.0021942)*t281 + T(0.01991846)*t282 + T(1.219)*t287;
+  const T t291 = T(0.0021942)*t284 + T(0.01991846)*t285 + T(1.219)*t288;
+  const T t292 = T(0.0021604567797333333)*t262;
+  const T t293 = T(0.0025196676364)*t268 - T(3.5853228e-05)*t263;
+  const T t294 = T(0.0018349891433333332)*t263 - T(3.5853228e-05)*t268;
+  const T t295 = T(0.0021604567797333333)*t269 + T(0.0021942)*t288 - T(0.01991846)*t287 - t263*t293 + 
+      t268*t294;
+  const T t296 = -T(0.0025196676364)*t236 + T(0.01991846)*t286 - T(3.5853228e-05)*t270 - t262*t294 + 
+      t263*t292;
+  const T t297 = T(0.0018349891433333332)*t270 - T(0.0021942)*t286 + T(3.5853228e-05)*t236 + t262*t293 - 
+      t268*t292;
+  const T t298 = c6*t262 + s6*t268;
+  const T t299 = c6*t268 - s6*t262;
+  const T t300 = c6*t269 - s6*t236;
+  const T t301 = -c6*t236 - s6*t269;
+  const T t302 = c6*t286 + s6*t287;
+  const T t303 = c6*t287 - s6*t286;
+  const T t304 = qd[5] + t263;
+  const T t305 = qd[5]*t299 + t300;
+  const T t306 = -qd[5]*t298 + t301;
+  const T t308 = t298*t304;
+  const T t309 = t299*t304;
+  const T t310 = t298*t298;
+  const T t311 = t299*t299;
+  const T t315 = t306 + t308;
+  const T t318 = -t305 + t309;
+  const T t321 = -t310 - t311;
+  const T t322 = T(0.0823)*t315 + t302;
+  const T t323 = T(0.0823)*t318 + t303;
+  const T t324 = T(0.0823)*t321 + t288;
+  const T t325 = -T(0.0002177761)*t315 + T(0.1879)*t322;
+  const T t326 = -T(0.0002177761)*t318 + T(0.1879)*t323;
+  const T t327 = -T(0.0002177761)*t321 + T(0.1879)*t324;
+  const T t328 = T(8.087716083323332e-05)*t298;
+  const T t329 = T(8.087716083323332e-05)*t299;
+  const T t330 = T(0.0001321171875)*t304;
+  const T t331 = T(0.0002177761)*t323 + T(8.087716083323332e-05)*t305 + t299*t330 - t304*t329;
+  const T t332 = -T(0.0002177761)*t322 + T(8.087716083323332e-05)*t306 - t298*t330 + t304*t328;
+  const T t333 = T(0.0001321171875)*t270 + t298*t329 - t299*t328;
+  const T t334 = c6*t325 - s6*t326;
+  const T t335 = c6*t326 + s6*t325;
+  const T t336 = -T(0.0823)*t335 + c6*t331 - s6*t332;
+  const T t337 = T(0.0823)*t334 + c6*t332 + s6*t331;
+  const T t338 = t289 + t334;
+  const T t339 = t290 + t335;
+  const T t340 = t291 + t327;
+  const T t341 = t295 + t336;
+  const T t342 = t296 + t337;
+  const T t343 = t297 + t333;
+  const T t344 = c5*t338 - s5*t340;
+  const T t345 = c5*t340 + s5*t338;
+  const T t346 = -T(0.09465)*t345 + c5*t341 - s5*t343;
+  const T t347 = T(0.09465)*t344 + c5*t343 + s5*t341;
+  const T t348 = t253 + t344;
+  const T t349 = t254 + t345;
+  const T t350 = t255 - t339;
+  const T t351 = t259 + t346;
+  const T t352 = t260 + t347;
+  const T t353 = t261 - t342;
+  const T t354 = c4*t348 + s4*t350;
+  const T t355 = -c4*t350 + s4*t348;
+  const T t356 = -T(0.10915)*t355 + c4*t351 + s4*t353;
+  const T t357 = T(0.10915)*t354 - c4*t353 + s4*t351;
+  const T t358 = t219 + t354;
+  const T t359 = t220 + t355;
+  const T t360 = t221 + t349;
+  const T t361 = t225 + t356;
+  const T t362 = t226 + t357;
+  const T t363 = t227 + t352;
+  const T t364 = -T(0.39225)*t359 + t363;
+  const T t365 = c3*t358 - s3*t359;
+  const T t366 = c3*t359 + s3*t358;
+  const T t367 = c3*t361 - s3*t362 + t3*t360;
+  const T t368 = c3*t362 + s3*t361 - t2*t360;
+  const T t369 = t2*t366 - t3*t365 + t363;
+  const T t371 = t186 + t366;
+  const T t372 = t187 + t360;
+  const T t373 = t191 + t367;
+  const T t374 = t192 + t368;
+  const T t375 = t193 + t369;
+  const T t376 = -T(0.425)*t371 + t375;
+  const T t380 = c2*t374 + s2*t373 - t0*t372;
+  const T t385 = u4;
+  const T u14 = c3*t385;
+  const T t386 = -c1*s2;
+  const T u28 = s3*t386;
+  const T t387 = -T(0.425)*u4;
+  const T t388 = u5;
+  const T u15 = c3*t388;
+  const T t389 = -s1*s2;
+  const T u29 = s3*t389;
+  const T t390 = -T(0.425)*u5;
+  const T t391 = T(0.089159) - T(0.425)*s2;
+  const T t392 = u14 + u28;
+  const T t393 = c3*t386 - s3*t385;
+  const T t394 = -T(0.39225)*u14 - T(0.39225)*u28 + t387;
+  const T t395 = u15 + u29;
+  const T t396 = c3*t389 - s3*t388;
+  const T t397 = -T(0.39225)*u15 - T(0.39225)*u29 + t390;
+  const T t398 = u10 + u6;
+  const T t399 = c2*c3 - s2*s3;
+  const T t400 = -T(0.39225)*u10 - T(0.39225)*u6 + t391;
+  const T t401 = c4*t392 + s4*t393;
+  const T t402 = -c4*t393 + s4*t392;
+  const T t403 = T(0.10915)*s1 + t394;
+  const T t404 = c4*t395 + s4*t396;
+  const T t405 = -c4*t396 + s4*t395;
+  const T t406 = -T(0.10915)*c1 + t397;
+  const T t407 = c4*t398 + s4*t399;
+  const T t408 = -c4*t399 + s4*t398;
+  const T t409 = c5*t401 + s1*s5;
+  const T t410 = c5*s1 - s5*t401;
+  const T t411 = T(0.09465)*t402 + t403;
+  const T t412 = -c1*s5 + c5*t404;
+  const T t413 = -c1*c5 - s5*t404;
+  const T t414 = T(0.09465)*t405 + t406;
+  const T t415 = c5*t407;
+  const T t416 = -s5*t407;
+  const T t417 = T(0.09465)*t408 + t400;
+  const T t418 = c6*t409 - s6*t402;
+  const T t419 = -c6*t402 - s6*t409;
+  const T t420 = T(0.0823)*t410 + t411;
+  const T u0 = c1*t420;
+  const T t421 = c6*t412 - s6*t405;
+  const T t422 = -c6*t405 - s6*t412;
+  const T t423 = T(0.0823)*t413 + t414;
+  const T u2 = s1*t423;
+  const T t424 = c6*t415 - s6*t408;
+  const T t425 = -c6*t408 - s6*t415;
+  const T t426 = T(0.0823)*t416 + t417;
+  const T u1 = c1*t426;
+  const T u3 = s1*t426;
+  pose[0] = t418;
+  pose[1] = t419;
+  pose[2] = t410;
+  pose[3] = t420;
+  pose[4] = t421;
+  pose[5] = t422;
+  pose[6] = t413;
+  pose[7] = t423;
+  pose[8] = t424;
+  pose[9] = t425;
+  pose[10] = t416;
+  pose[11] = t426;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t423;
+  J[1] = T(0.089159)*c1 - u1;
+  J[2] = c1*t391 - u1;
+  J[3] = c1*t400 - u1;
+  J[4] = -t400*t405 + t405*t426 + t406*t408 - t408*t423;
+  J[5] = -t413*t417 + t413*t426 + t414*t416 - t416*t423;
+  J[6] = t420;
+  J[7] = T(0.089159)*s1 - u3;
+  J[8] = s1*t391 - u3;
+  J[9] = s1*t400 - u3;
+  J[10] = t400*t402 - t402*t426 - t403*t408 + t408*t420;
+  J[11] = t410*t417 - t410*t426 - t411*t416 + t416*t420;
+  J[12] = T(0);
+  J[13] = u0 + u2;
+  J[14] = -c1*t387 - s1*t390 + u0 + u2;
+  J[15] = -c1*t394 - s1*t397 + u0 + u2;
+  J[16] = -t402*t406 + t402*t423 + t403*t405 - t405*t420;
+  J[17] = -t410*t414 + t410*t423 + t411*t413 - t413*t420;
+  J[18] = T(0);
+  J[19] = s1;
+  J[20] = s1;
+  J[21] = s1;
+  J[22] = t402;
+  J[23] = t410;
+  J[24] = T(0);
+  J[25] = -c1;
+  J[26] = -c1;
+  J[27] = -c1;
+  J[28] = t405;
+  J[29] = t413;
+  J[30] = T(1);
+  J[31] = T(0);
+  J[32] = T(0);
+  J[33] = T(0);
+  J[34] = t408;
+  J[35] = t416;
+  B[0] = t91;
+  B[1] = t101;
+  B[2] = t116;
+  B[3] = t131;
+  B[4] = t150;
+  B[5] = t159;
+  B[6] = t101;
+  B[7] = t97;
+  B[8] = t112;
+  B[9] = t127;
+  B[10] = t146;
+  B[11] = t153;
+  B[12] = t116;
+  B[13] = t112;
+  B[14] = t106;
+  B[15] = t121;
+  B[16] = t140;
+  B[17] = t153;
+  B[18] = t131;
+  B[19] = t127;
+  B[20] = t121;
+  B[21] = t27;
+  B[22] = t135;
+  B[23] = t153;
+  B[24] = t150;
+  B[25] = t146;
+  B[26] = t140;
+  B[27] = t135;
+  B[28] = t11;
+  B[29] = T(0);
+  B[30] = t159;
+  B[31] = t153;
+  B[32] = t153;
+  B[33] = t153;
+  B[34] = T(0);
+  B[35] = T(0.0001321171875);
+  h[0] = t380;
+  h[1] = t376;
+  h[2] = t364;
+  h[3] = t352;
+  h[4] = -t342;
+  h[5] = t333;
+  T tau_f[6];
+  friction(qd, tau_f);
+  for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
+}
+
+/// controller_terms computing the joint sines and cosines it reads.
+template <class T>
+void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  controller_terms(trig, qd, pose, J, B, h);
+}
+
+/// controller_terms with B^-1 in place of B (the operational-space inertia is
+/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  // Formulation: kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, B = L^T D L and its inverse (chosen over kinematics, composite-rigid-body recursion and spatial Newton-Euler with qdd = 0, B = L^T D L and its inverse: 1369 ops) (chosen over kinematics, composite-rigid-body recursion and link-frame Newton-Euler with qdd = 0, no gravity, + composite first moments, B = L^T D L and its inverse: 1193 ops)
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  // Total ops: 1170 (657 mul, 496 add, 5 div, 12 trig)
+  const T u6 = c1*c2;
+  const T u7 = c2*s1;
+  const T u8 = c2*s3;
+  const T u12 = c3*s2;
+  const T t0 = -T(0.425)*c2;
+  const T u37 = t0*t0;
+  const T t2 = -T(0.39225)*c3;
+  const T u41 = t2*t2;
+  const T t3 = -T(0.39225)*s3;
+  const T u43 = t3*t3;
+  const T t4 = T(8.087716083323332e-05)*c6;
+  const T u22 = c6*t4;
+  const T t5 = -T(8.087716083323332e-05)*s6;
+  const T t6 = T(8.087716083323332e-05)*s6;
+  const T t7 = T(0.00123685524494) - s6*t5 + u22;
+  const T t8 = c6*t5 + s6*t4;
+  const T u21 = c5*t8;
+  const T u36 = s5*t8;
+  const T t9 = T(0.00123685524494) + s6*t6 + u22;
+  const T t10 = T(0.0021604567797333333) + t7;
+  const T t11 = T(0.0025196676364) + t9;
+  const T t12 = -T(0.0351648539)*s5;
+  const T u32 = s4*t12;
+  const T t13 = T(0.0351648539)*c5;
+  const T t14 = c5*t10;
+  const T t15 = T(3.5853228e-05)*s5 + u21;
+  const T t16 = -T(0.001967106330833333)*s5;
+  const T t17 = s5*t10;
+  const T t18 = -T(3.5853228e-05)*c5 + u36;
+  const T t19 = T(0.001967106330833333)*c5;
+  const T t20 = T(0.01218852393525) + c5*t14 - s5*t16;
+  const T t21 = c5*t16 + s5*t14;
+  const T u18 = c4*t21;
+  const T u33 = s4*t21;
+  const T t22 = -T(0.09465)*t12 - t15;
+  const T u19 = c4*t22;
+  const T u34 = s4*t22;
+  const T t23 = T(0.01218852393525) + c5*t19 + s5*t17;
+  const T t24 = -T(0.09465)*t13 - t18;
+  const T t25 = -T(0.0021942) + t13;
+  const T t26 = T(0.002343306779733333) + t20;
+  const T t27 = T(0.0025196676364) + t23;
+  const T t28 = T(3.5853228e-05) + t24;
+  const T u20 = c4*t28;
+  const T u35 = s4*t28;
+  const T t29 = T(0.002017839143333333) + t11;
+  const T t30 = T(0.150887345)*s4 + c4*t12;
+  const T t31 = -T(0.150887345)*c4 + u32;
+  const T u13 = c3*t31;
+  const T u27 = s3*t31;
+  const T t32 = T(0.286616985) + t25;
+  const T t33 = c4*t26 + u34;
+  const T t34 = u18 + u35;
+  const T t35 = s4*t29 + u19;
+  const T t36 = s4*t26 - u19;
+  const T t37 = -u20 + u33;
+  const T t38 = -c4*t29 + u34;
+  const T t39 = T(0.03128424391275) + T(0.2183)*t25 + c4*t33 + s4*t35;
+  const T t40 = -c4*t35 + s4*t33;
+  const T u14 = c3*t40;
+  const T u28 = s3*t40;
+  const T t41 = -T(0.10915)*t30 + t34;
+  const T t42 = T(0.03128424391275) + T(0.2183)*t25 - c4*t38 + s4*t36;
+  const T t43 = -T(0.10915)*t31 + t37;
+  const T u15 = c3*t43;
+  const T u29 = s3*t43;
+  const T t44 = T(0.3495) + t30;
+  const T t45 = T(0.061745) + t32;
+  const T t46 = T(0.0057312425) + t39;
+  const T t47 = -T(0.00926175) + t41;
+  const T t48 = T(0.085278046015625) + t42;
+  const T t49 = T(0.083641803515625) + t27;
+  const T t50 = c3*t44 - u27;
+  const T u42 = t2*t50;
+  const T t51 = s3*t44 + u13;
+  const T u44 = t3*t51;
+  const T t52 = T(4.9559)*t2 + t50;
+  const T t53 = T(4.9559)*t3 + t51;
+  const T u24 = s2*t53;
+  const T t54 = c3*t46 - u28;
+  const T t55 = -s3*t48 + u14;
+  const T t56 = c3*t47 - u29;
+  const T t57 = s3*t46 + u14;
+  const T t58 = c3*t48 + u28;
+  const T t59 = s3*t47 + u15;
+  const T t60 = T(2)*u44 + T(4.9559)*u43 + c3*t54 - s3*t55;
+  const T t61 = -T(4.9559)*t2*t3 + c3*t55 + s3*t54 - t2*t51 - 
+      t3*t50;
+  const T u10 = c2*t61;
+  const T u25 = s2*t61;
+  const T t62 = -t2*t45 + t56;
+  const T t63 = T(2)*u42 + T(4.9559)*u41 + c3*t58 + s3*t57;
+  const T t64 = -t3*t45 + t59;
+  const T u11 = c2*t64;
+  const T t65 = T(2)*u42 + T(2)*u44 + T(4.9559)*u41 + T(4.9559)*u43 + 
+      t49;
+  const T t66 = T(1.7835125) + t52;
+  const T t67 = T(0.95143048) + t45;
+  const T t68 = T(0.1229615592128) + t60;
+  const T t69 = -T(0.202178977) + t62;
+  const T t70 = T(0.6207364008794667) + t63;
+  const T t71 = T(0.5128822416666666) + t65;
+  const T t72 = c2*t66 - u24;
+  const T u38 = t0*t72;
+  const T t79 = s2*t68 + u10;
+  const T t80 = c2*t70 + u25;
+  const T t85 = T(13.3489)*u37 + T(2)*u38 + c2*t80 + s2*t79;
+  const T t91 = T(0.01042003213) + t85;
+  const T t94 = T(0.425)*t67 + t69;
+  const T t95 = -T(0.425)*t66 + t71;
+  const T t96 = -T(5.6732825) + t66;
+  const T t97 = -T(0.425)*t96 + t95;
+  const T t101 = s2*t94 + u11;
+  const T t103 = T(0.39225)*t45 + t47;
+  const T t104 = -T(0.39225)*t44 + t49;
+  const T t105 = -T(1.943951775) + t44;
+  const T t106 = -T(0.39225)*t105 + t104;
+  const T t107 = -s3*t105 - u13;
+  const T t108 = c3*t105 - u27;
+  const T t109 = c3*t103 - u29;
+  const T t110 = s3*t103 + u15;
+  const T t111 = t104 - t107*t3 + t108*t2;
+  const T t112 = -T(0.425)*t108 + t111;
+  const T t116 = c2*t110 + s2*t109;
+  const T t118 = T(0.150887345)*c4 - u32;
+  const T t119 = -T(0.10915)*t30 + u18 + u35;
+  const T t120 = T(0.10915)*t118 - u20 + u33;
+  const T t121 = -T(0.39225)*t30 + t27;
+  const T t122 = c3*t118 - s3*t30;
+  const T t123 = c3*t30 + s3*t118;
+  const T t124 = c3*t119 - s3*t120;
+  const T t125 = c3*t120 + s3*t119;
+  const T t126 = -t122*t3 + t123*t2 + t27;
+  const T t127 = -T(0.425)*t123 + t126;
+  const T t131 = c2*t125 + s2*t124;
+  const T t133 = -T(0.0351648539)*c5;
+  const T t134 = -T(0.09465)*t12 - T(3.5853228e-05)*s5 - u21;
+  const T t135 = T(0.09465)*t133 + T(3.5853228e-05)*c5 - u36;
+  const T t136 = c4*t133;
+  const T t137 = s4*t133;
+  const T t138 = -T(0.10915)*t137 + c4*t134 + s4*t11;
+  const T t139 = T(0.10915)*t136 - c4*t11 + s4*t134;
+  const T t140 = -T(0.39225)*t137 + t135;
+  const T t141 = c3*t136 - s3*t137;
+  const T t142 = c3*t137 + s3*t136;
+  const T t143 = c3*t138 - s3*t139 + t12*t3;
+  const T t144 = c3*t139 + s3*t138 - t12*t2;
+  const T t145 = t135 - t141*t3 + t142*t2;
+  const T t146 = -T(0.425)*t142 + t145;
+  const T t150 = c2*t144 + s2*t143 - t0*t12;
+  const T t152 = -T(0.0001321171875)*s5;
+  const T t153 = T(0.0001321171875)*c5;
+  const T t154 = c4*t152;
+  const T t155 = s4*t152;
+  const T t156 = c3*t154 - s3*t155;
+  const T t157 = c3*t155 + s3*t154;
+  const T t159 = c2*t157 + s2*t156;
+  const T t165 = qd[0]*s2;
+  const T u23 = qd[1]*t165;
+  const T t166 = c2*qd[0];
+  const T t167 = T(9.81)*s2;
+  const T t168 = T(9.81)*c2;
+  const T t169 = qd[1]*t166;
+  const T t170 = -u23;
+  const T t171 = t165*t166;
+  const T t172 = u23;
+  const T t173 = t165*t165;
+  const T t174 = t166*t166;
+  const T t175 = qd[1]*qd[1];
+  const T t176 = -t174 - t175;
+  const T t179 = -t170 + t172;
+  const T t181 = -t173 - t174;
+  const T t182 = -T(0.425)*t176 + t167;
+  const T t183 = -T(0.425)*t171 + t168;
+  const T t184 = -T(0.425)*t179;
+  const T t186 = T(1.7835125)*t171 + T(8.393)*t183;
+  const T t187 = T(0.95143048)*t181 + T(1.7835125)*t179 + T(8.393)*t184;
+  const T t188 = T(0.1229615592128)*t165 - T(0.202178977)*qd[1];
+  const T t189 = T(0.6207364008794667)*t166;
+  const T t190 = -T(0.202178977)*t165 + T(0.5128822416666666)*qd[1];
+  const T t191 = T(0.1229615592128)*t169 - T(0.95143048)*t183 - qd[1]*t189 + t166*t190;
+  const T t192 = T(0.6207364008794667)*t170 + T(0.95143048)*t182 - T(1.7835125)*t184 + qd[1]*t188 - 
+      t165*t190;
+  const T t193 = -T(0.202178977)*t169 + T(1.7835125)*t183 + t165*t189 - t166*t188;
+  const T t194 = c3*t165 + s3*t166;
+  const T t195 = c3*t166 - s3*t165;
+  const T t196 = c3*t169 + s3*t170;
+  const T t197 = c3*t170 - s3*t169;
+  const T t198 = c3*t182 + s3*t183;
+  const T t199 = c3*t183 - s3*t182;
+  const T t200 = qd[1] + qd[2];
+  const T t201 = qd[2]*t195 + t196;
+  const T t202 = -qd[2]*t194 + t197;
+  const T t203 = t194*t195;
+  const T t204 = t194*t200;
+  const T t205 = t195*t200;
+  const T t206 = t194*t194;
+  const T t207 = t195*t195;
+  const T t208 = t200*t200;
+  const T t209 = -t207 - t208;
+  const T t210 = t202 + t204;
+  const T t212 = -t201 + t205;
+  const T t213 = -t202 + t204;
+  const T t215 = -t206 - t207;
+  const T t216 = -T(0.39225)*t209 + t198;
+  const T t217 = -T(0.39225)*t203 + t199;
+  const T t218 = -T(0.39225)*t213 + t184;
+  const T t219 = T(0.061745)*t210 + T(0.3495)*t209 + T(2.33)*t216;
+  const T t220 = T(0.061745)*t212 + T(0.3495)*t203 + T(2.33)*t217;
+  const T t221 = T(0.061745)*t215 + T(0.3495)*t213 + T(2.33)*t218;
+  const T t222 = T(0.0057312425)*t194 - T(0.00926175)*t200;
+  const T t223 = T(0.085278046015625)*t195;
+  const T t224 = -T(0.00926175)*t194 + T(0.083641803515625)*t200;
+  const T t225 = T(0.0057312425)*t201 - T(0.061745)*t217 + t195*t224 - t200*t223;
+  const T t226 = T(0.061745)*t216 + T(0.085278046015625)*t202 - T(0.3495)*t218 - t194*t224 + 
+      t200*t222;
+  const T t227 = -T(0.00926175)*t201 + T(0.3495)*t217 + t194*t223 - t195*t222;
+  const T t228 = c4*t194 + s4*t195;
+  const T t229 = -c4*t195 + s4*t194;
+  const T t230 = c4*t201 + s4*t202;
+  const T t231 = -c4*t202 + s4*t201;
+  const T t232 = c4*t216 + s4*t217;
+  const T t233 = -c4*t217 + s4*t216;
+  const T t234 = qd[3] + t200;
+  const T t235 = -qd[3]*t229 + t230;
+  const T t236 = qd[3]*t228 + t231;
+  const T t237 = t228*t234;
+  const T t238 = t228*t229;
+  const T t239 = t229*t234;
+  const T t240 = t228*t228;
+  const T t241 = t234*t234;
+  const T t242 = t229*t229;
+  const T t244 = -t236 + t237;
+  const T t246 = -t240 - t242;
+  const T t247 = -t235 + t239;
+  const T t248 = t235 + t239;
+  const T t249 = -t240 - t241;
+  const T t250 = T(0.10915)*t244 + t232;
+  const T t251 = T(0.10915)*t246 + t218;
+  const T t252 = T(0.10915)*t248 + t233;
+  const T t253 = -T(0.0021942)*t244 + T(0.01991846)*t238 + T(1.219)*t250;
+  const T t254 = -T(0.0021942)*t246 + T(0.01991846)*t247 + T(1.219)*t251;
+  const T t255 = -T(0.0021942)*t248 + T(0.01991846)*t249 + T(1.219)*t252;
+  const T t256 = T(0.002343306779733333)*t228;
+  const T t257 = T(0.0025196676364)*t234 + T(3.5853228e-05)*t229;
+  const T t258 = T(0.002017839143333333)*t229 + T(3.5853228e-05)*t234;
+  const T t259 = -T(0.0021942)*t252 + T(0.002343306779733333)*t235 - T(0.01991846)*t251 - t229*t257 + 
+      t234*t258;
+  const T t260 = T(0.01991846)*t250 + T(3.5853228e-05)*t236 - t228*t258 + t229*t256;
+  const T t261 = T(0.002017839143333333)*t236 + T(0.0021942)*t250 + t228*t257 - t234*t256;
+  const T t262 = c5*t228 + s5*t234;
+  const T t263 = c5*t234 - s5*t228;
+  const T t264 = c5*t235;
+  const T t265 = -s5*t235;
+  const T t266 = c5*t250 + s5*t251;
+  const T t267 = c5*t251 - s5*t250;
+  const T t268 = -qd[4] - t229;
+  const T t269 = qd[4]*t263 + t264;
+  const T t270 = -qd[4]*t262 + t265;
+  const T t271 = t262*t268;
+  const T t272 = t262*t263;
+  const T t273 = t263*t268;
+  const T t274 = t262*t262;
+  const T t275 = t268*t268;
+  const T t276 = t263*t263;
+  const T t278 = -t270 + t271;
+  const T t279 = -t236 + t272;
+  const T t281 = -t274 - t276;
+  const T t282 = -t269 + t273;
+  const T t284 = t269 + t273;
+  const T t285 = -t274 - t275;
+  const T t286 = -T(0.09465)*t278 + t266;
+  const T t287 = -T(0.09465)*t281 - t252;
+  const T t288 = -T(0.09465)*t284 + t267;
+  const T t289 = T(0.0021942)*t278 + T(0.01991846)*t279 + T(1.219)*t286;
+  const T t290 = T(0.0021942)*t281 + T(0.01991846)*t282 + T(1.219)*t287;
+  const T t291 = T(0.0021942)*t284 + T(0.01991846)*t285 + T(1.219)*t288;
+  const T t292 = T(0.0021604567797333333)*t262;
+  const T t293 = T(0.0025196676364)*t268 - T(3.5853228e-05)*t263;
+  const T t294 = T(0.0018349891433333332)*t263 - T(3.5853228e-05)*t268;
+  const T t295 = T(0.0021604567797333333)*t269 + T(0.0021942)*t288 - T(0.01991846)*t287 - t263*t293 + 
+      t268*t294;
+  const T t296 = -T(0.0025196676364)*t236 + T(0.01991846)*t286 - T(3.5853228e-05)*t270 - t262*t294 + 
+      t263*t292;
+  const T t297 = T(0.0018349891433333332)*t270 - T(0.0021942)*t286 + T(3.5853228e-05)*t236 + t262*t293 - 
+      t268*t292;
+  const T t298 = c6*t262 + s6*t268;
+  const T t299 = c6*t268 - s6*t262;
+  const T t300 = c6*t269 - s6*t236;
+  const T t301 = -c6*t236 - s6*t269;
+  const T t302 = c6*t286 + s6*t287;
+  const T t303 = c6*t287 - s6*t286;
+  const T t304 = qd[5] + t263;
+  const T t305 = qd[5]*t299 + t300;
+  const T t306 = -qd[5]*t298 + t301;
+  const T t308 = t298*t304;
+  const T t309 = t299*t304;
+  const T t310 = t298*t298;
+  const T t311 = t299*t299;
+  const T t315 = t306 + t308;
+  const T t318 = -t305 + t309;
+  const T t321 = -t310 - t311;
+  const T t322 = T(0.0823)*t315 + t302;
+  const T t323 = T(0.0823)*t318 + t303;
+  const T t324 = T(0.0823)*t321 + t288;
+  const T t325 = -T(0.0002177761)*t315 + T(0.1879)*t322;
+  const T t326 = -T(0.0002177761)*t318 + T(0.1879)*t323;
+  const T t327 = -T(0.0002177761)*t321 + T(0.1879)*t324;
+  const T t328 = T(8.087716083323332e-05)*t298;
+  const T t329 = T(8.087716083323332e-05)*t299;
+  const T t330 = T(0.0001321171875)*t304;
+  const T t331 = T(0.0002177761)*t323 + T(8.087716083323332e-05)*t305 + t299*t330 - t304*t329;
+  const T t332 = -T(0.0002177761)*t322 + T(8.087716083323332e-05)*t306 - t298*t330 + t304*t328;
+  const T t333 = T(0.0001321171875)*t270 + t298*t329 - t299*t328;
+  const T t334 = c6*t325 - s6*t326;
+  const T t335 = c6*t326 + s6*t325;
+  const T t336 = -T(0.0823)*t335 + c6*t331 - s6*t332;
+  const T t337 = T(0.0823)*t334 + c6*t332 + s6*t331;
+  const T t338 = t289 + t334;
+  const T t339 = t290 + t335;
+  const T t340 = t291 + t327;
+  const T t341 = t295 + t336;
+  const T t342 = t296 + t337;
+  const T t343 = t297 + t333;
+  const T t344 = c5*t338 - s5*t340;
+  const T t345 = c5*t340 + s5*t338;
+  const T t346 = -T(0.09465)*t345 + c5*t341 - s5*t343;
+  const T t347 = T(0.09465)*t344 + c5*t343 + s5*t341;
+  const T t348 = t253 + t344;
+  const T t349 = t254 + t345;
+  const T t350 = t255 - t339;
+  const T t351 = t259 + t346;
+  const T t352 = t260 + t347;
+  const T t353 = t261 - t342;
+  const T t354 = c4*t348 + s4*t350;
+  const T t355 = -c4*t350 + s4*t348;
+  const T t356 = -T(0.10915)*t355 + c4*t351 + s4*t353;
+  const T t357 = T(0.10915)*t354 - c4*t353 + s4*t351;
+  const T t358 = t219 + t354;
+  const T t359 = t220 + t355;
+  const T t360 = t221 + t349;
+  const T t361 = t225 + t356;
+  const T t362 = t226 + t357;
+  const T t363 = t227 + t352;
+  const T t364 = -T(0.39225)*t359 + t363;
+  const T t365 = c3*t358 - s3*t359;
+  const T t366 = c3*t359 + s3*t358;
+  const T t367 = c3*t361 - s3*t362 + t3*t360;
+  const T t368 = c3*t362 + s3*t361 - t2*t360;
+  const T t369 = t2*t366 - t3*t365 + t363;
+  const T t371 = t186 + t366;
+  const T t372 = t187 + t360;
+  const T t373 = t191 + t367;
+  const T t374 = t192 + t368;
+  const T t375 = t193 + t369;
+  const T t376 = -T(0.425)*t371 + t375;
+  const T t380 = c2*t374 + s2*t373 - t0*t372;
+  const T t385 = T(7569.03790432263)*t153;
+  const T u0 = t153*t385;
+  const T u5 = t159*t385;
+  const T t386 = t27 - u0;
+  const T t387 = t121 - u0;
+  const T t388 = t127 - u0;
+  const T t389 = t131 - u5;
+  const T t390 = t106 - u0;
+  const T t391 = t112 - u0;
+  const T t392 = t116 - u5;
+  const T t393 = t97 - u0;
+  const T t394 = t101 - u5;
+  const T t395 = T(7569.03790432263)*t159;
+  const T t396 = -t159*t395 + t91;
+  const T t397 = (T(1)/(t11));
+  const T t398 = t135*t397;
+  const T t399 = -t135*t398 + t386;
+  const T t400 = -t140*t398 + t387;
+  const T t401 = -t146*t398 + t388;
+  const T t402 = -t150*t398 + t389;
+  const T t403 = t140*t397;
+  const T t404 = -t140*t403 + t390;
+  const T t405 = -t146*t403 + t391;
+  const T t406 = -t150*t403 + t392;
+  const T t407 = t146*t397;
+  const T t408 = -t146*t407 + t393;
+  const T t409 = -t150*t407 + t394;
+  const T t410 = t150*t397;
+  const T t411 = -t150*t410 + t396;
+  const T t412 = (T(1)/(t399));
+  const T u45 = t385*t412;
+  const T u46 = t398*t412;
+  const T t413 = t400*t412;
+  const T t414 = -t400*t413 + t404;
+  const T t415 = -t401*t413 + t405;
+  const T t416 = -t402*t413 + t406;
+  const T t417 = t401*t412;
+  const T t418 = -t401*t417 + t408;
+  const T t419 = -t402*t417 + t409;
+  const T t420 = t402*t412;
+  const T t421 = -t402*t420 + t411;
+  const T t422 = (T(1)/(t414));
+  const T u47 = t413*t422;
+  const T t423 = t415*t422;
+  const T t424 = -t415*t423 + t418;
+  const T t425 = -t416*t423 + t419;
+  const T t426 = t416*t422;
+  const T t427 = -t416*t426 + t421;
+  const T t428 = (T(1)/(t424));
+  const T u50 = t423*t428;
+  const T t429 = t425*t428;
+  const T t430 = -t425*t429 + t427;
+  const T t431 = (T(1)/(t430));
+  const T t432 = t423*t429 - t426;
+  const T t433 = -t413*t432 + t417*t429 - t420;
+  const T t434 = t413*t423 - t417;
+  const T u51 = t428*t434;
+  const T t435 = -t398*t433 - t403*t432 + t407*t429 - t410;
+  const T t436 = -t398*t434 + t403*t423 - t407;
+  const T u52 = t428*t436;
+  const T t437 = t398*t413 - t403;
+  const T u48 = t422*t437;
+  const T t438 = t385*t429 - t385*t432 - t385*t433 - t395;
+  const T t439 = -t385 + t385*t423 - t385*t434;
+  const T u53 = t428*t439;
+  const T t440 = -t385 + t385*t413;
+  const T u49 = t422*t440;
+  const T t441 = -t429*t431;
+  const T t442 = t431*t432;
+  const T t443 = -u50;
+  const T t444 = t431*t433;
+  const T t445 = u51;
+  const T t446 = -u47;
+  const T t447 = t431*t435;
+  const T t448 = u52;
+  const T t449 = u48;
+  const T t450 = -u46;
+  const T t451 = t431*t438;
+  const T t452 = u53;
+  const T t453 = u49;
+  const T t454 = -u45;
+  const T t455 = t428 - t429*t441;
+  const T t456 = t432*t441 - u50;
+  const T t457 = t433*t441 + u51;
+  const T t458 = t435*t441 + u52;
+  const T t459 = t438*t441 + u53;
+  const T t460 = t422 - t423*t443 + t432*t442;
+  const T t461 = t433*t442 + t434*t443 - u47;
+  const T t462 = t435*t442 + t436*t443 + u48;
+  const T t463 = t438*t442 + t439*t443 + u49;
+  const T t464 = t412 - t413*t446 + t433*t444 + t434*t445;
+  const T t465 = t435*t444 + t436*t445 + t437*t446 - u46;
+  const T t466 = t438*t444 + t439*t445 + t440*t446 - u45;
+  const T t467 = t397 - t398*t450 + t435*t447 + t436*t448 + 
+      t437*t449;
+  const T t468 = -t385*t450 + t438*t447 + t439*t448 + t440*t449;
+  const T t469 = T(7569.03790432263) - t385*t454 + t438*t451 + t439*t452 + 
+      t440*t453;
+  const T t470 = u6;
+  const T u16 = c3*t470;
+  const T t471 = -c1*s2;
+  const T u30 = s3*t471;
+  const T t472 = -T(0.425)*u6;
+  const T t473 = u7;
+  const T u17 = c3*t473;
+  const T t474 = -s1*s2;
+  const T u31 = s3*t474;
+  const T t475 = -T(0.425)*u7;
+  const T t476 = T(0.089159) - T(0.425)*s2;
+  const T t477 = u16 + u30;
+  const T t478 = c3*t471 - s3*t470;
+  const T t479 = -T(0.39225)*u16 - T(0.39225)*u30 + t472;
+  const T t480 = u17 + u31;
+  const T t481 = c3*t474 - s3*t473;
+  const T t482 = -T(0.39225)*u17 - T(0.39225)*u31 + t475;
+  const T t483 = u12 + u8;
+  const T t484 = c2*c3 - s2*s3;
+  const T t485 = -T(0.39225)*u12 - T(0.39225)*u8 + t476;
+  const T t486 = c4*t477 + s4*t478;
+  const T t487 = -c4*t478 + s4*t477;
+  const T t488 = T(0.10915)*s1 + t479;
+  const T t489 = c4*t480 + s4*t481;
+  const T t490 = -c4*t481 + s4*t480;
+  const T t491 = -T(0.10915)*c1 + t482;
+  const T t492 = c4*t483 + s4*t484;
+  const T t493 = -c4*t484 + s4*t483;
+  const T t494 = c5*t486 + s1*s5;
+  const T t495 = c5*s1 - s5*t486;
+  const T t496 = T(0.09465)*t487 + t488;
+  const T t497 = -c1*s5 + c5*t489;
+  const T t498 = -c1*c5 - s5*t489;
+  const T t499 = T(0.09465)*t490 + t491;
+  const T t500 = c5*t492;
+  const T t501 = -s5*t492;
+  const T t502 = T(0.09465)*t493 + t485;
+  const T t503 = c6*t494 - s6*t487;
+  const T t504 = -c6*t487 - s6*t494;
+  const T t505 = T(0.0823)*t495 + t496;
+  const T u1 = c1*t505;
+  const T t506 = c6*t497 - s6*t490;
+  const T t507 = -c6*t490 - s6*t497;
+  const T t508 = T(0.0823)*t498 + t499;
+  const T u3 = s1*t508;
+  const T t509 = c6*t500 - s6*t493;
+  const T t510 = -c6*t493 - s6*t500;
+  const T t511 = T(0.0823)*t501 + t502;
+  const T u2 = c1*t511;
+  const T u4 = s1*t511;
+  pose[0] = t503;
+  pose[1] = t504;
+  pose[2] = t495;
+  pose[3] = t505;
+  pose[4] = t506;
+  pose[5] = t507;
+  pose[6] = t498;
+  pose[7] = t508;
+  pose[8] = t509;
+  pose[9] = t510;
+  pose[10] = t501;
+  pose[11] = t511;
+  pose[12] = T(0);
+  pose[13] = T(0);
+  pose[14] = T(0);
+  pose[15] = T(1);
+  J[0] = -t508;
+  J[1] = T(0.089159)*c1 - u2;
+  J[2] = c1*t476 - u2;
+  J[3] = c1*t485 - u2;
+  J[4] = -t485*t490 + t490*t511 + t491*t493 - t493*t508;
+  J[5] = -t498*t502 + t498*t511 + t499*t501 - t501*t508;
+  J[6] = t505;
+  J[7] = T(0.089159)*s1 - u4;
+  J[8] = s1*t476 - u4;
+  J[9] = s1*t485 - u4;
+  J[10] = t485*t487 - t487*t511 - t488*t493 + t493*t505;
+  J[11] = t495*t502 - t495*t511 - t496*t501 + t501*t505;
+  J[12] = T(0);
+  J[13] = u1 + u3;
+  J[14] = -c1*t472 - s1*t475 + u1 + u3;
+  J[15] = -c1*t479 - s1*t482 + u1 + u3;
+  J[16] = -t487*t491 + t487*t508 + t488*t490 - t490*t505;
+  J[17] = -t495*t499 + t495*t508 + t496*t498 - t498*t505;
+  J[18] = T(0);
+  J[19] = s1;
+  J[20] = s1;
+  J[21] = s1;
+  J[22] = t487;
+  J[23] = t495;
+  J[24] = T(0);
+  J[25] = -c1;
+  J[26] = -c1;
+  J[27] = -c1;
+  J[28] = t490;
+  J[29] = t498;
+  J[30] = T(1);
+  J[31] = T(0);
+  J[32] = T(0);
+  J[33] = T(0);
+  J[34] = t493;
+  J[35] = t501;
+  Binv[0] = t431;
+  Binv[1] = t441;
+  Binv[2] = t442;
+  Binv[3] = t444;
+  Binv[4] = t447;
+  Binv[5] = t451;
+  Binv[6] = t441;
+  Binv[7] = t455;
+  Binv[8] = t456;
+  Binv[9] = t457;
+  Binv[10] = t458;
+  Binv[11] = t459;
+  Binv[12] = t442;
+  Binv[13] = t456;
+  Binv[14] = t460;
+  Binv[15] = t461;
+  Binv[16] = t462;
+  Binv[17] = t463;
+  Binv[18] = t444;
+  Binv[19] = t457;
+  Binv[20] = t461;
+  Binv[21] = t464;
+  Binv[22] = t465;
+  Binv[23] = t466;
+  Binv[24] = t447;
+  Binv[25] = t458;
+  Binv[26] = t462;
+  Binv[27] = t465;
+  Binv[28] = t467;
+  Binv[29] = t468;
+  Binv[30] = t451;
+  Binv[31] = t459;
+  Binv[32] = t463;
+  Binv[33] = t466;
+  Binv[34] = t468;
+  Binv[35] = t469;
+  h[0] = t380;
+  h[1] = t376;
+  h[2] = t364;
+  h[3] = t352;
+  h[4] = -t342;
+  h[5] = t333;
+  T tau_f[6];
+  friction(qd, tau_f);
+  for (int i = 0; i < 6; ++i) h[i] += tau_f[i];
+}
+
+/// operational_space_terms computing the joint sines and cosines it reads.
+template <class T>
+void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  operational_space_terms(trig, qd, pose, J, Binv, h);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -9407,24 +10975,48 @@ struct Model {
     ::dyngen_models::ur5::forward_kinematics(q, pose);
   }
   template <class T>
+  static void forward_kinematics(const JointTrig<T>& trig, T* pose) {
+    ::dyngen_models::ur5::forward_kinematics(trig, pose);
+  }
+  template <class T>
   static void jacobian(const T* q, T* J) {
     ::dyngen_models::ur5::jacobian(q, J);
+  }
+  template <class T>
+  static void jacobian(const JointTrig<T>& trig, T* J) {
+    ::dyngen_models::ur5::jacobian(trig, J);
   }
   template <class T>
   static void jacobian_dot_qd(const T* q, const T* qd, T* out) {
     ::dyngen_models::ur5::jacobian_dot_qd(q, qd, out);
   }
   template <class T>
+  static void jacobian_dot_qd(const JointTrig<T>& trig, const T* qd, T* out) {
+    ::dyngen_models::ur5::jacobian_dot_qd(trig, qd, out);
+  }
+  template <class T>
   static void mass_matrix(const T* q, T* B) {
     ::dyngen_models::ur5::mass_matrix(q, B);
+  }
+  template <class T>
+  static void mass_matrix(const JointTrig<T>& trig, T* B) {
+    ::dyngen_models::ur5::mass_matrix(trig, B);
   }
   template <class T>
   static void coriolis_matrix(const T* q, const T* qd, T* C) {
     ::dyngen_models::ur5::coriolis_matrix(q, qd, C);
   }
   template <class T>
+  static void coriolis_matrix(const JointTrig<T>& trig, const T* qd, T* C) {
+    ::dyngen_models::ur5::coriolis_matrix(trig, qd, C);
+  }
+  template <class T>
   static void gravity(const T* q, T* g) {
     ::dyngen_models::ur5::gravity(q, g);
+  }
+  template <class T>
+  static void gravity(const JointTrig<T>& trig, T* g) {
+    ::dyngen_models::ur5::gravity(trig, g);
   }
   template <class T>
   static void friction(const T* qd, T* tau_f) {
@@ -9435,24 +11027,48 @@ struct Model {
     ::dyngen_models::ur5::inverse_dynamics(q, qd, qdd, tau);
   }
   template <class T>
+  static void inverse_dynamics(const JointTrig<T>& trig, const T* qd, const T* qdd, T* tau) {
+    ::dyngen_models::ur5::inverse_dynamics(trig, qd, qdd, tau);
+  }
+  template <class T>
   static void coriolis_vector(const T* q, const T* qd, T* c) {
     ::dyngen_models::ur5::coriolis_vector(q, qd, c);
+  }
+  template <class T>
+  static void coriolis_vector(const JointTrig<T>& trig, const T* qd, T* c) {
+    ::dyngen_models::ur5::coriolis_vector(trig, qd, c);
   }
   template <class T>
   static void nonlinear_effects(const T* q, const T* qd, T* h) {
     ::dyngen_models::ur5::nonlinear_effects(q, qd, h);
   }
   template <class T>
+  static void nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* h) {
+    ::dyngen_models::ur5::nonlinear_effects(trig, qd, h);
+  }
+  template <class T>
   static void mass_matrix_and_nonlinear_effects(const T* q, const T* qd, T* B, T* h) {
     ::dyngen_models::ur5::mass_matrix_and_nonlinear_effects(q, qd, B, h);
+  }
+  template <class T>
+  static void mass_matrix_and_nonlinear_effects(const JointTrig<T>& trig, const T* qd, T* B, T* h) {
+    ::dyngen_models::ur5::mass_matrix_and_nonlinear_effects(trig, qd, B, h);
   }
   template <class T>
   static void regressor(const T* q, const T* qd, const T* qdd, T* Y) {
     ::dyngen_models::ur5::regressor(q, qd, qdd, Y);
   }
   template <class T>
+  static void regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Y) {
+    ::dyngen_models::ur5::regressor(trig, qd, qdd, Y);
+  }
+  template <class T>
   static void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
     ::dyngen_models::ur5::base_regressor(q, qd, qdd, Yb);
+  }
+  template <class T>
+  static void base_regressor(const JointTrig<T>& trig, const T* qd, const T* qdd, T* Yb) {
+    ::dyngen_models::ur5::base_regressor(trig, qd, qdd, Yb);
   }
   template <class T>
   static void base_parameters(const T* params, T* base) {
@@ -9463,20 +11079,40 @@ struct Model {
     return ::dyngen_models::ur5::kinetic_energy(q, qd);
   }
   template <class T>
+  static T kinetic_energy(const JointTrig<T>& trig, const T* qd) {
+    return ::dyngen_models::ur5::kinetic_energy(trig, qd);
+  }
+  template <class T>
   static T potential_energy(const T* q) {
     return ::dyngen_models::ur5::potential_energy(q);
+  }
+  template <class T>
+  static T potential_energy(const JointTrig<T>& trig) {
+    return ::dyngen_models::ur5::potential_energy(trig);
   }
   template <class T>
   static void forward_dynamics(const T* q, const T* qd, const T* tau, T* qdd) {
     ::dyngen_models::ur5::forward_dynamics(q, qd, tau, qdd);
   }
   template <class T>
+  static void forward_dynamics(const JointTrig<T>& trig, const T* qd, const T* tau, T* qdd) {
+    ::dyngen_models::ur5::forward_dynamics(trig, qd, tau, qdd);
+  }
+  template <class T>
   static void inverse_mass_matrix(const T* q, T* Binv) {
     ::dyngen_models::ur5::inverse_mass_matrix(q, Binv);
   }
   template <class T>
+  static void inverse_mass_matrix(const JointTrig<T>& trig, T* Binv) {
+    ::dyngen_models::ur5::inverse_mass_matrix(trig, Binv);
+  }
+  template <class T>
   static void mass_matrix_factor(const T* q, T* L, T* D) {
     ::dyngen_models::ur5::mass_matrix_factor(q, L, D);
+  }
+  template <class T>
+  static void mass_matrix_factor(const JointTrig<T>& trig, T* L, T* D) {
+    ::dyngen_models::ur5::mass_matrix_factor(trig, L, D);
   }
   template <class T>
   static void mass_matrix_solve(const T* L, const T* D, const T* b, T* x) {
@@ -9487,8 +11123,32 @@ struct Model {
     ::dyngen_models::ur5::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
   }
   template <class T>
+  static void inverse_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* qdd, T* dtau_dq, T* dtau_dqd) {
+    ::dyngen_models::ur5::inverse_dynamics_derivatives(trig, qd, qdd, dtau_dq, dtau_dqd);
+  }
+  template <class T>
   static void forward_dynamics_derivatives(const T* q, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
     ::dyngen_models::ur5::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
+    ::dyngen_models::ur5::forward_dynamics_derivatives(trig, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+  }
+  template <class T>
+  static void controller_terms(const T* q, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::ur5::controller_terms(q, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void controller_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* B, T* h) {
+    ::dyngen_models::ur5::controller_terms(trig, qd, pose, J, B, h);
+  }
+  template <class T>
+  static void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::ur5::operational_space_terms(q, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
+    ::dyngen_models::ur5::operational_space_terms(trig, qd, pose, J, Binv, h);
   }
 };
 

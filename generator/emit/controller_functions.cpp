@@ -193,6 +193,49 @@ Formulations forward_dynamics_derivatives(EmitContext& c) {
           ""};
 }
 
+/// The tool's pose and Jacobian, then B or B^-1, then h, in one program on `velocity`'s B and h:
+/// the link rotations and positions the four share are computed once (append_program).
+Formulation controller_terms_on(Derivation& d, VelocityTerms velocity, bool inverse,
+                                const std::string& name) {
+  const int n = d.dof();
+  const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
+  StraightLineProgram program = d.mass_matrix_and_velocity_terms(velocity);
+  const std::vector<ex> h(program.outputs().begin() + static_cast<std::ptrdiff_t>(nn),
+                          program.outputs().end());
+  std::vector<ex> matrix(program.outputs().begin(),
+                         program.outputs().begin() + static_cast<std::ptrdiff_t>(nn));
+  if (inverse) matrix = symbolic::inverse_from_factor(program, factored(program, n));
+  // Symmetric: each entry computed once, the other triangle a copy.
+  for (size_t i = 0; i < static_cast<size_t>(n); ++i)
+    for (size_t j = i; j < static_cast<size_t>(n); ++j)
+      matrix[j * n + i] = matrix[i * n + j] = program.define(matrix[i * n + j]);
+  std::vector<ex> outputs = symbolic::append_program(program, d.forward_kinematics());
+  const std::vector<ex> jacobian = symbolic::append_program(program, d.jacobian());
+  outputs.insert(outputs.end(), jacobian.begin(), jacobian.end());
+  outputs.insert(outputs.end(), matrix.begin(), matrix.end());
+  outputs.insert(outputs.end(), h.begin(), h.end());
+  program.set_outputs(std::move(outputs));
+  return {name, std::move(program)};
+}
+
+template <bool Inverse>
+Formulations controller_terms(EmitContext& c) {
+  Derivation& d = c.derivation;
+  const std::string crba = "kinematics, composite-rigid-body recursion and ";
+  const std::string tail = Inverse ? ", B = L^T D L and its inverse" : "";
+  return {{controller_terms_on(d, VelocityTerms::kLinkFrame, Inverse,
+                               crba + "link-frame Newton-Euler with qdd = 0" + tail),
+           controller_terms_on(d, VelocityTerms::kSpatial, Inverse,
+                               crba + "spatial Newton-Euler with qdd = 0" + tail),
+           controller_terms_on(d, VelocityTerms::kLinkFrameAndCompositeFirstMoments, Inverse,
+                               crba +
+                                   "link-frame Newton-Euler with qdd = 0, no gravity, + "
+                                   "composite first moments" +
+                                   tail)},
+          true,
+          ""};
+}
+
 }  // namespace
 
 void add_controller_functions(std::vector<FunctionSpec>& t) {
@@ -242,6 +285,25 @@ void add_controller_functions(std::vector<FunctionSpec>& t) {
       {"q", "qd", "tau"}, forward_dynamics_derivatives);
   fd_derivatives.reads_friction = true;
   t.push_back(fd_derivatives);
+  const Argument pose = out("pose", {Extent::kFour, Extent::kFour}),
+                 jacobian = out("J", {Extent::kSix, Extent::kDof});
+  FunctionSpec terms = function(
+      "controller_terms",
+      "/// What a controller reads at one state, in one body that computes what they share once:\n"
+      "/// the tool's pose (forward_kinematics), its Jacobian J (jacobian), B (mass_matrix) and\n"
+      "/// h = C qd + F_v qd + f_s(qd) + g (nonlinear_effects).\n",
+      {{q, qd, pose, jacobian, out("B", kJointMatrix), out("h", kJointVector)}}, {"q", "qd"},
+      controller_terms<false>);
+  terms.adds_friction = true;
+  t.push_back(terms);
+  FunctionSpec operational = function(
+      "operational_space_terms",
+      "/// controller_terms with B^-1 in place of B (the operational-space inertia is\n"
+      "/// (J B^-1 J^T)^-1, Siciliano et al., Sec. 7.8): pose, J, Binv and h in one body.\n",
+      {{q, qd, pose, jacobian, out("Binv", kJointMatrix), out("h", kJointVector)}}, {"q", "qd"},
+      controller_terms<true>);
+  operational.adds_friction = true;
+  t.push_back(operational);
 }
 
 }  // namespace dyngen::emit::entries

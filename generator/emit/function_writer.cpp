@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "model/exact_number.hpp"
 #include "symbolic/common_products.hpp"
@@ -46,35 +47,60 @@ std::string FunctionWriter::body(const StraightLineProgram& original,
                                  const std::vector<std::string>& inputs, OpCount& ops,
                                  int symmetric_n) const {
   const StraightLineProgram program = symbolic::share_common_products(original);
-  const std::vector<ex>& outputs = program.outputs();
   std::set<std::string> used;
   const std::vector<bool> live = live_assignments(program, symmetric_n, used);
-  const auto& assignments = program.assignments();
-
   std::string code;
   code += trig_preamble(used, ops);
   for (const std::string& input : inputs)
     if (!input_used(input, used)) code += fmt::format("  (void){};\n", input);
-  std::string statements;
+  const std::string computed = statements(program, outs, live, ops, symmetric_n);
+  return code + ops_comment(ops) + computed;
+}
+
+SuppliedTrigBody FunctionWriter::body_with_supplied_trig(const StraightLineProgram& original,
+                                                         const std::vector<OutputArray>& outs,
+                                                         const std::vector<std::string>& inputs,
+                                                         OpCount& ops, int symmetric_n) const {
+  const StraightLineProgram program = symbolic::share_common_products(original);
+  std::set<std::string> used;
+  const std::vector<bool> live = live_assignments(program, symmetric_n, used);
+  SuppliedTrigBody result;
+  std::string reads;
+  std::tie(result.fill, reads) = supplied_trig(used, ops);
+  for (const std::string& input : inputs)
+    if (!input_used(input, used))
+      reads += fmt::format("  (void){};\n", input == "q" ? "trig" : input);
+  const std::string computed = statements(program, outs, live, ops, symmetric_n);
+  result.body = reads + ops_comment(ops) + computed;
+  return result;
+}
+
+std::string FunctionWriter::statements(const StraightLineProgram& program,
+                                       const std::vector<OutputArray>& outs,
+                                       const std::vector<bool>& live, OpCount& ops,
+                                       int symmetric_n) const {
+  const std::vector<ex>& outputs = program.outputs();
+  const auto& assignments = program.assignments();
+  std::string text;
   for (size_t a = 0; a < assignments.size(); ++a) {
     if (!live[a]) continue;
     ops += CppPrinter::count(assignments[a].value);
-    statements += fmt::format("  const T {} = {};\n", assignments[a].name.get_name(),
-                              printer_.print(assignments[a].value));
+    text += fmt::format("  const T {} = {};\n", assignments[a].name.get_name(),
+                        printer_.print(assignments[a].value));
   }
   size_t k = 0;
   for (const OutputArray& out : outs)
     for (size_t local = 0; local < out.size; ++local, ++k) {
       if (is_lower(k, symmetric_n)) {
         const size_t n = static_cast<size_t>(symmetric_n);
-        statements += fmt::format("  {}[{}] = {}[{}];\n", out.name, local, out.name,
-                                  (local % n) * n + local / n);
+        text += fmt::format("  {}[{}] = {}[{}];\n", out.name, local, out.name,
+                            (local % n) * n + local / n);
         continue;
       }
       ops += CppPrinter::count(outputs[k]);
-      statements += fmt::format("  {}[{}] = {};\n", out.name, local, printer_.print(outputs[k]));
+      text += fmt::format("  {}[{}] = {};\n", out.name, local, printer_.print(outputs[k]));
     }
-  return code + ops_comment(ops) + statements;
+  return text;
 }
 
 std::string FunctionWriter::ops_comment(const OpCount& ops) {
@@ -171,6 +197,75 @@ std::string FunctionWriter::trig_preamble(const std::set<std::string>& used, OpC
   }
   if (decl.empty()) return decl;
   return "  using std::cos;\n  using std::sin;\n" + decl;
+}
+
+std::pair<std::string, std::string> FunctionWriter::supplied_trig(const std::set<std::string>& used,
+                                                                  OpCount& ops) const {
+  std::string fill, reads;
+  const auto entry = [&](const GiNaC::symbol& symbol, const char* array, int index,
+                         const std::string& value) {
+    if (!used.count(symbol.get_name())) return;
+    fill += fmt::format("  trig.{}[{}] = {};\n", array, index, value);
+    reads += fmt::format("  const T {} = trig.{}[{}];\n", symbol.get_name(), array, index);
+    ++ops.trig;
+  };
+  bool reads_q = false;
+  for (int i = 0; i < symbols_.dof(); ++i) {
+    const symbolic::JointSymbols& js = symbols_.joint(i);
+    reads_q = reads_q || used.count(js.q.get_name()) > 0;
+    if (!js.revolute) continue;
+    entry(js.s, "s", i, fmt::format("sin(q[{}])", i));
+    entry(js.c, "c", i, fmt::format("cos(q[{}])", i));
+  }
+  const std::vector<symbolic::AngleFollower>& followers = symbols_.followers();
+  for (size_t k = 0; k < followers.size(); ++k) {
+    const symbolic::AngleFollower& f = followers[k];
+    if (!used.count(f.s.get_name()) && !used.count(f.c.get_name())) continue;
+    const std::string angle = follower_angle(f, ops);
+    const int index = symbols_.dof() + static_cast<int>(k);
+    entry(f.s, "s", index, fmt::format("sin({})", angle));
+    entry(f.c, "c", index, fmt::format("cos({})", angle));
+  }
+  if (!fill.empty()) fill = "  using std::cos;\n  using std::sin;\n" + fill;
+  if (reads_q) {  // a prismatic joint's position, as q[i] in the body
+    for (int i = 0; i < symbols_.dof(); ++i)
+      if (used.count(symbols_.joint(i).q.get_name()))
+        fill += fmt::format("  trig.q[{0}] = q[{0}];\n", i);
+    reads += "  const T* q = trig.q;\n";
+  }
+  // A body that reads no joint position (a Cartesian robot's Jacobian) is still passed a
+  // JointTrig: value-initialised, since GCC warns about an uninitialised one passed by reference.
+  if (fill.empty()) fill = "  (void)q;\n  trig = JointTrig<T>();\n";
+  return {fill, reads};
+}
+
+int FunctionWriter::revolute_angles() const {
+  int count = 2 * static_cast<int>(symbols_.followers().size());
+  for (int i = 0; i < symbols_.dof(); ++i) count += symbols_.joint(i).revolute ? 2 : 0;
+  return count;
+}
+
+int FunctionWriter::trig_angles() const {
+  return symbols_.dof() + static_cast<int>(symbols_.followers().size());
+}
+
+std::string FunctionWriter::joint_trig_body() const {
+  std::string text = "  using std::cos;\n  using std::sin;\n";
+  for (int i = 0; i < symbols_.dof(); ++i) {
+    text += fmt::format("  trig.q[{0}] = q[{0}];\n", i);
+    if (symbols_.joint(i).revolute)
+      text += fmt::format("  trig.s[{0}] = sin(q[{0}]);\n  trig.c[{0}] = cos(q[{0}]);\n", i);
+    else
+      text += fmt::format("  trig.s[{0}] = T(0);\n  trig.c[{0}] = T(1);\n", i);
+  }
+  OpCount unused;
+  const std::vector<symbolic::AngleFollower>& followers = symbols_.followers();
+  for (size_t k = 0; k < followers.size(); ++k) {
+    const std::string angle = follower_angle(followers[k], unused);
+    text += fmt::format("  trig.s[{0}] = sin({1});\n  trig.c[{0}] = cos({1});\n",
+                        symbols_.dof() + static_cast<int>(k), angle);
+  }
+  return text;
 }
 
 // sum_k a_k q[k] + offset, as C++ (counted once per function even if both sin and cos use it).

@@ -22,6 +22,14 @@ struct OutputArray {
   std::size_t size;
 };
 
+/// A body that reads the joint sines and cosines from `trig` (the header's JointTrig, filled
+/// once per state by the caller), and the statements that fill the entries it reads from `q`
+/// (the array overload's, which then calls the body's overload).
+struct SuppliedTrigBody {
+  std::string fill;
+  std::string body;
+};
+
 class FunctionWriter {
  public:
   FunctionWriter(const symbolic::SymbolTable& symbols,
@@ -42,6 +50,22 @@ class FunctionWriter {
                    const std::vector<OutputArray>& outs, const std::vector<std::string>& inputs,
                    OpCount& ops, int symmetric_n = 0) const;
 
+  /// body() with the sines and cosines read from `trig` (JointTrig) instead of computed, and
+  /// the statements that compute the ones it reads into `trig` from `q`. The ops counted (and
+  /// the body's "Total ops" comment) include those sin and cos calls, as body()'s do.
+  SuppliedTrigBody body_with_supplied_trig(const symbolic::StraightLineProgram& program,
+                                           const std::vector<OutputArray>& outs,
+                                           const std::vector<std::string>& inputs, OpCount& ops,
+                                           int symmetric_n = 0) const;
+
+  /// The statements of the header's joint_trig(q, trig): every revolute joint's and every angle
+  /// follower's sine and cosine, and q.
+  std::string joint_trig_body() const;
+  /// kNumTrigAngles: the joints, then the angle followers.
+  int trig_angles() const;
+  /// The sin and cos calls of joint_trig: two per revolute joint and per angle follower.
+  int revolute_angles() const;
+
   /// "  // Total ops: ..." for a body.
   static std::string ops_comment(const OpCount& ops);
 
@@ -53,6 +77,12 @@ class FunctionWriter {
       const symbolic::SymbolTable& symbols, const symbolic::DynamicParameters& parameters);
   bool input_used(const std::string& input, const std::set<std::string>& used) const;
   std::string trig_preamble(const std::set<std::string>& used, OpCount& ops) const;
+  /// The fill of `trig` (computing what `used` reads) and the body's reads of it.
+  std::pair<std::string, std::string> supplied_trig(const std::set<std::string>& used,
+                                                    OpCount& ops) const;
+  std::string statements(const symbolic::StraightLineProgram& program,
+                         const std::vector<OutputArray>& outs, const std::vector<bool>& live,
+                         OpCount& ops, int symmetric_n) const;
   static std::string follower_angle(const symbolic::AngleFollower& f, OpCount& ops);
 
   const symbolic::SymbolTable& symbols_;

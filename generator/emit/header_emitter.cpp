@@ -235,7 +235,7 @@ std::string model_struct(const std::vector<FunctionSummary>& functions,
                          const std::string& qualified_namespace, int dof) {
   std::string members;
   for (const FunctionSummary& f : functions) {
-    for (const Signature& signature : overload_signatures(f))
+    for (const Signature& signature : all_overload_signatures(f))
       members += fmt::format(
           "  template <class T>\n  static {0} {1}({2}) {{\n    {3}::{4}::{1}({5});\n  }}\n",
           result_type(signature), f.name, parameter_list(signature),
@@ -318,17 +318,24 @@ bool takes_parameters(const FunctionSpec& spec, const symbolic::DynamicParameter
   return false;
 }
 
+/// A function's body, and where it reads q, the statements its array overload runs to fill the
+/// JointTrig the body then reads (FunctionWriter::body_with_supplied_trig).
+struct FunctionBodies {
+  std::string body;
+  std::optional<std::string> trig_fill;
+};
+
 /// The body of `spec`: the chosen formulation printed into the output arrays (or the scalar
 /// result), then the friction call. `ops` starts at `friction_call` for a function that adds it.
-std::string function_body(const FunctionSpec& spec, EmitContext& context, bool with_parameters,
-                          const OpCount& friction_call, FunctionSummary& summary) {
+FunctionBodies function_body(const FunctionSpec& spec, EmitContext& context, bool with_parameters,
+                             const OpCount& friction_call, FunctionSummary& summary) {
   OpCount& ops = summary.ops;
   ops = spec.adds_friction ? friction_call : OpCount{};
   if (spec.reads_friction) {
     ops = friction_call;
     ops.additions -= context.derivation.dof();  // its program subtracts tau_f itself
   }
-  if (spec.custom_body) return spec.custom_body(context, ops);
+  if (spec.custom_body) return {spec.custom_body(context, ops), std::nullopt};
   Formulations formulations = spec.formulations(context);
   const Signature& signature = spec.signature;
   const ExtentSizes sizes = extent_sizes(context.derivation, signature);
@@ -349,12 +356,21 @@ std::string function_body(const FunctionSpec& spec, EmitContext& context, bool w
   }
   std::vector<std::string> inputs = spec.program_inputs;
   if (with_parameters) inputs.push_back("params");
-  std::string body = choice.comment;
+  FunctionBodies bodies;
+  std::string& body = bodies.body;
+  body = choice.comment;
   if (spec.reads_friction)
     body += fmt::format("  T tau_f[{}];\n  friction({}qd, tau_f);\n", context.derivation.dof(),
                         with_parameters ? "params, " : "");
-  body += context.writer.body(formulations.candidates[choice.index].program, outputs, inputs, ops,
-                              symmetric_n);
+  const symbolic::StraightLineProgram& program = formulations.candidates[choice.index].program;
+  if (takes_joint_positions(signature)) {
+    SuppliedTrigBody supplied =
+        context.writer.body_with_supplied_trig(program, outputs, inputs, ops, symmetric_n);
+    body += supplied.body;
+    bodies.trig_fill = std::move(supplied.fill);
+  } else {
+    body += context.writer.body(program, outputs, inputs, ops, symmetric_n);
+  }
   if (spec.adds_friction)
     body += fmt::format(
         "  T tau_f[{0}];\n"
@@ -363,7 +379,7 @@ std::string function_body(const FunctionSpec& spec, EmitContext& context, bool w
         context.derivation.dof(), with_parameters ? "params, " : "", outputs.back().name);
   if (!signature.scalar_result.empty())
     body = fmt::format("  T {0}[1];\n{1}  return {0}[0];\n", signature.scalar_result, body);
-  return body;
+  return bodies;
 }
 
 /// `spec`'s documentation for `robot`: where the robot file places the base in the world, the
@@ -379,6 +395,38 @@ std::string documentation(const FunctionSpec& spec, const model::RobotModel& rob
   return doc;
 }
 
+/// The overloads of a function of q: the body on a JointTrig, the array overload that fills one
+/// with what the body reads, and under --symbolic-params the two that pass kParams.
+std::string overloads_with_joint_trig(const FunctionSpec& spec, const std::string& doc,
+                                      bool with_parameters, const FunctionBodies& bodies) {
+  const Signature& signature = spec.signature;
+  const Signature trig = with_joint_trig(signature);
+  const Signature own = with_parameters ? with_parameter_argument(signature) : signature;
+  const Signature own_trig = with_parameters ? with_parameter_argument(trig) : trig;
+  const std::string result = result_type(signature);
+  const std::string ret = signature.scalar_result.empty() ? "" : "return ";
+  std::string text = fmt::format(
+      "{0}{1}/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several "
+      "calls.\n"
+      "template <class T>\n{2} {3}({4}) {{\n{5}}}\n\n"
+      "/// {3} computing the joint sines and cosines it reads.\n"
+      "template <class T>\n{2} {3}({6}) {{\n  JointTrig<T> trig;\n{7}  {8}{3}({9});\n}}\n\n",
+      doc,
+      with_parameters
+          ? "/// `params`: the standard parameter vector (kNumParams, see kParamNames).\n"
+          : "",
+      result, spec.name, parameter_list(own_trig), bodies.body, parameter_list(own),
+      *bodies.trig_fill, ret, call_list(own_trig));
+  if (!with_parameters) return text;
+  for (const Signature* plain : {&signature, &trig})
+    text += fmt::format(
+        "/// {0} with the robot file's parameters kParams.\n"
+        "template <class T>\n{1} {0}({2}) {{\n"
+        "  T params[kNumParams];\n  default_parameters(params);\n  {3}{0}(params, {4});\n}}\n\n",
+        spec.name, result, parameter_list(*plain), ret, call_list(*plain));
+  return text;
+}
+
 /// `spec` emitted: the function, and where it takes `params` first, the overload with the
 /// original signature that passes the robot file's values.
 EmittedFunction emit_function(const FunctionSpec& spec, EmitContext& context,
@@ -387,11 +435,17 @@ EmittedFunction emit_function(const FunctionSpec& spec, EmitContext& context,
   f.summary.name = spec.name;
   f.summary.signature = spec.signature;
   f.summary.takes_parameters = takes_parameters(spec, context.derivation.parameters());
-  const std::string body =
+  const FunctionBodies bodies =
       function_body(spec, context, f.summary.takes_parameters, friction_call, f.summary);
+  const std::string& body = bodies.body;
   const Signature& signature = spec.signature;
   const std::string result = result_type(signature);
   const std::string doc = documentation(spec, context.derivation.robot());
+  if (bodies.trig_fill) {
+    f.summary.takes_joint_trig = true;
+    f.text = overloads_with_joint_trig(spec, doc, f.summary.takes_parameters, bodies);
+    return f;
+  }
   if (!f.summary.takes_parameters) {
     f.text = fmt::format("{}template <class T>\n{} {}({}) {{\n{}}}\n\n", doc, result, spec.name,
                          parameter_list(signature), body);
@@ -409,6 +463,24 @@ EmittedFunction emit_function(const FunctionSpec& spec, EmitContext& context,
   return f;
 }
 
+/// JointTrig and joint_trig(q, trig): the sines and cosines every function of q reads, computed
+/// once per state.
+std::string joint_trig_text(const FunctionWriter& writer) {
+  return fmt::format(
+      "/// The joint sines and cosines, computed once per state by joint_trig(q, trig) and passed\n"
+      "/// in place of q to the JointTrig overload of every function of q, so that a control "
+      "cycle\n"
+      "/// calling several of them evaluates each sin and cos once. s[i] = sin(q[i]) and c[i] =\n"
+      "/// cos(q[i]) for a revolute joint i (0 and 1 for a prismatic one, whose q[i] is read from\n"
+      "/// q); past kDof, the coupled joints' angles whose sines are not polynomials in them.\n"
+      "constexpr int kNumTrigAngles = {0};\n"
+      "template <class T>\nstruct JointTrig {{\n  T q[kDof];\n  T s[kNumTrigAngles];\n"
+      "  T c[kNumTrigAngles];\n}};\n\n"
+      "/// Fills `trig` at the joint positions q (n): {1} sin and cos calls.\n"
+      "template <class T>\nvoid joint_trig(const T* q, JointTrig<T>& trig) {{\n{2}}}\n\n",
+      writer.trig_angles(), writer.revolute_angles(), writer.joint_trig_body());
+}
+
 /// The functions' texts in table order, with the parameter defaults first under
 /// --symbolic-params.
 std::string emit_functions(const std::vector<const FunctionSpec*>& wanted, EmitContext& context,
@@ -423,6 +495,10 @@ std::string emit_functions(const std::vector<const FunctionSpec*>& wanted, EmitC
   // report: every operation it executes, the friction() it calls and the n additions of its
   // result included. A function that adds friction starts its count with friction_call.
   OpCount friction_call;
+  if (std::any_of(wanted.begin(), wanted.end(), [](const FunctionSpec* spec) {
+        return !spec->custom_body && takes_joint_positions(spec->signature);
+      }))
+    functions += joint_trig_text(context.writer);
   for (const FunctionSpec* spec : wanted) {
     const double derived_before = context.derivation.seconds_derived();
     const auto start = std::chrono::steady_clock::now();
@@ -446,6 +522,14 @@ std::string emit_functions(const std::vector<const FunctionSpec*>& wanted, EmitC
 std::vector<Signature> overload_signatures(const FunctionSummary& f) {
   std::vector<Signature> overloads{f.signature};
   if (f.takes_parameters) overloads.push_back(with_parameter_argument(f.signature));
+  return overloads;
+}
+
+std::vector<Signature> all_overload_signatures(const FunctionSummary& f) {
+  std::vector<Signature> overloads = overload_signatures(f);
+  if (!f.takes_joint_trig) return overloads;
+  for (size_t k = 0, n = overloads.size(); k < n; ++k)
+    overloads.push_back(with_joint_trig(overloads[k]));
   return overloads;
 }
 

@@ -52,11 +52,15 @@ struct FunctionSummary {
   /// (--symbolic-params).
   Signature signature;
   bool takes_parameters = false;
+  /// Whether it also has the overloads taking `const JointTrig<T>& trig` in place of q.
+  bool takes_joint_trig = false;
 };
 
-/// The signatures of `f` as emitted: its own, then the one with `params` first where the
+/// The array signatures of `f` as emitted: its own, then the one with `params` first where the
 /// --symbolic-params overload exists.
 std::vector<Signature> overload_signatures(const FunctionSummary& f);
+/// Those, then their JointTrig versions where `f` has them.
+std::vector<Signature> all_overload_signatures(const FunctionSummary& f);
 
 struct GeneratedHeader {
   std::string file_name;  ///< <robot name>.hpp

@@ -15,9 +15,10 @@ std::string instantiation_lines(const std::string& prefix, const std::string& qu
   std::string lines;
   for (const std::string& scalar : scalars)
     for (const FunctionSummary& f : header.functions) {
-      for (const Signature& signature : overload_signatures(f))
+      for (const Signature& signature : all_overload_signatures(f))
         lines += fmt::format("{} {} {}::{}<{}>({});\n", prefix, result_type(signature, scalar),
-                             qualified, f.name, scalar, parameter_list(signature, scalar));
+                             qualified, f.name, scalar,
+                             parameter_list(signature, scalar, qualified + "::"));
     }
   return lines;
 }

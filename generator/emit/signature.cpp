@@ -60,11 +60,15 @@ std::size_t extent_value(Extent extent, const ExtentSizes& sizes) {
   return 0;  // unreachable
 }
 
-std::string parameter_list(const Signature& signature, const std::string& scalar) {
+std::string parameter_list(const Signature& signature, const std::string& scalar,
+                           const std::string& qualifier) {
   std::string list;
   for (const Argument& a : signature.arguments)
-    list += fmt::format("{}{}{}* {}", list.empty() ? "" : ", ",
-                        a.direction == Direction::kIn ? "const " : "", scalar, a.name);
+    list += a.joint_trig
+                ? fmt::format("{}const {}JointTrig<{}>& {}", list.empty() ? "" : ", ", qualifier,
+                              scalar, a.name)
+                : fmt::format("{}{}{}* {}", list.empty() ? "" : ", ",
+                              a.direction == Direction::kIn ? "const " : "", scalar, a.name);
   return list;
 }
 
@@ -81,6 +85,22 @@ std::string result_type(const Signature& signature, const std::string& scalar) {
 Signature with_parameter_argument(const Signature& signature) {
   Signature out = signature;
   out.arguments.insert(out.arguments.begin(), {"params", Direction::kIn, {Extent::kParams}});
+  return out;
+}
+
+bool takes_joint_positions(const Signature& signature) {
+  for (const Argument& a : signature.arguments)
+    if (a.name == "q" && a.direction == Direction::kIn && !a.joint_trig) return true;
+  return false;
+}
+
+Signature with_joint_trig(const Signature& signature) {
+  Signature out = signature;
+  for (Argument& a : out.arguments)
+    if (a.name == "q" && a.direction == Direction::kIn) {
+      a.name = "trig";
+      a.joint_trig = true;
+    }
   return out;
 }
 

@@ -49,6 +49,9 @@ struct Argument {
   Shape shape;
   /// A symmetric square output: only its upper triangle is computed, the lower one copied.
   bool symmetric = false;
+  /// The header's JointTrig<T> (the joint sines and cosines, filled once per state), passed by
+  /// reference in place of q.
+  bool joint_trig = false;
 };
 
 struct Signature {
@@ -62,13 +65,19 @@ struct Signature {
   std::string scalar_result;
 };
 
-/// "const T* q, T* B" with `scalar` for T.
-std::string parameter_list(const Signature& signature, const std::string& scalar = "T");
+/// "const T* q, T* B" with `scalar` for T; a JointTrig argument as "const <qualifier>JointTrig<T>&
+/// trig" (the qualifier for a declaration outside the model's namespace: "ns::").
+std::string parameter_list(const Signature& signature, const std::string& scalar = "T",
+                           const std::string& qualifier = "");
 /// "q, B": the arguments forwarded by name.
 std::string call_list(const Signature& signature);
 /// "void" or `scalar`.
 std::string result_type(const Signature& signature, const std::string& scalar = "T");
 /// The signature with the parameter vector `params` (kNumParams) as its first argument.
 Signature with_parameter_argument(const Signature& signature);
+/// Whether the signature takes the joint positions q (and so has a JointTrig overload).
+bool takes_joint_positions(const Signature& signature);
+/// The signature with `const JointTrig<T>& trig` in place of q.
+Signature with_joint_trig(const Signature& signature);
 
 }  // namespace dyngen::emit

@@ -14,10 +14,11 @@ add_library(dyngen_identification_checks OBJECT identification_test.cpp)
 # A coupled robot's reduced model has fewer coordinates than its tree of joints: its own checks,
 # against the tree's runtime model with the coupling imposed.
 add_library(dyngen_coupled_checks OBJECT coupled_model_test.cpp)
-# The derivatives against dual numbers and finite differences of the generated functions: both.
-add_library(dyngen_derivative_checks OBJECT derivatives_test.cpp)
+# The checks of generated functions against each other alone (derivatives against dual numbers
+# and finite differences, the JointTrig overloads, the fused calls): linked into both kinds.
+add_library(dyngen_self_checks OBJECT derivatives_test.cpp fused_and_trig_test.cpp)
 foreach(checks IN ITEMS dyngen_numeric_checks dyngen_identification_checks dyngen_coupled_checks
-                       dyngen_derivative_checks)
+                       dyngen_self_checks)
   target_link_libraries(${checks} PUBLIC dyngen_test_support GTest::gtest_main
                         PRIVATE dyngen_warnings)
 endforeach()
@@ -43,6 +44,13 @@ function(dyngen_numeric_tests robot robot_file variant)
     set(flags --symbolic-params --christoffel)
     set(defines DYNGEN_SYMBOLIC_PARAMS=1 DYNGEN_CHRISTOFFEL=1)
   endif()
+  # T = float (its -Wconversion and -Wdouble-promotion checks, and inverse_dynamics in float) is
+  # instantiated for the default variant of each robot only: the others print the same arithmetic
+  # from other inputs, and each instantiation is a third of a variant's compile time.
+  if(NOT variant STREQUAL "")
+    set(instantiate double)
+    list(APPEND defines DYNGEN_DOUBLE_ONLY=1)
+  endif()
   # The YAML robots also get the Eigen adaptor (<robot>_eigen.hpp), checked against the header.
   set(eigen_header)
   if(variant STREQUAL "" OR variant STREQUAL "_params")
@@ -56,7 +64,7 @@ function(dyngen_numeric_tests robot robot_file variant)
     get_filename_component(robot_dir ${robot_file} DIRECTORY)
     set(overlay ${robot_dir}/${robot}_overlay.yaml)
     set(flags --overlay ${overlay})
-    set(defines DYNGEN_OVERLAY_FILE="${overlay}")
+    list(APPEND defines DYNGEN_OVERLAY_FILE="${overlay}")
   endif()
   # _urdf: the same suite on the URDFs in robots/urdf/ (read by dyngen's URDF importer). Their
   # links' frame functions (every link is a named frame) are left out: a third of each header's
@@ -130,6 +138,9 @@ function(dyngen_numeric_tests robot robot_file variant)
     DYNGEN_MODEL_NAMESPACE=${robot}
     DYNGEN_ROBOT_FILE="${robot_file}" ${defines})
   target_link_libraries(${model} PUBLIC Eigen3::Eigen PRIVATE dyngen_runtime dyngen_warnings)
+  # The header's functions it instantiates itself (T = dyngen_test::Dual, the JointTrig calls)
+  # need no more optimisation than the instances do.
+  target_compile_options(${model} PRIVATE -O1)
 
   string(REPLACE "_" "" prefix_variant "${variant}")
   if(prefix_variant)
@@ -141,7 +152,7 @@ function(dyngen_numeric_tests robot robot_file variant)
   if(variant STREQUAL "_mimic" OR robot IN_LIST DYNGEN_COUPLED_ROBOTS)
     set(checks dyngen_coupled_checks)
   endif()
-  target_link_libraries(${test} PRIVATE ${checks} dyngen_derivative_checks ${model})
+  target_link_libraries(${test} PRIVATE ${checks} dyngen_self_checks ${model})
   gtest_discover_tests(${test} TEST_PREFIX "${robot}${prefix_variant}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS fast)
 

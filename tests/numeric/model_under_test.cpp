@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 #include <type_traits>
+#include <utility>
 
 #include "dyngen/model.hpp"
 #include "support/dual.hpp"
@@ -103,11 +104,45 @@ DYNGEN_OPTIONAL_FUNCTION(mass_matrix_factor)
 DYNGEN_OPTIONAL_FUNCTION(mass_matrix_solve)
 DYNGEN_OPTIONAL_FUNCTION(inverse_dynamics_derivatives)
 DYNGEN_OPTIONAL_FUNCTION(forward_dynamics_derivatives)
+DYNGEN_OPTIONAL_FUNCTION(controller_terms)
+DYNGEN_OPTIONAL_FUNCTION(operational_space_terms)
 #undef DYNGEN_OPTIONAL_FUNCTION
 
 template <class Type, template <class, class, class> class Optional>
 constexpr Type optional_function() {
   return Optional<Type, Model, void>::get();
+}
+
+// ---- the JointTrig overloads -------------------------------------------------------------------
+
+/// f(joint_trig(q), out...) where the header has the function (its Model member's JointTrig
+/// overload); null otherwise. Optional like the functions above: --functions may leave it out.
+#define DYNGEN_TRIG_OVERLOAD(name, Pointer)                                                     \
+  template <class M, class = void>                                                              \
+  struct Trig_##name {                                                                          \
+    static constexpr Pointer get() { return nullptr; }                                          \
+  };                                                                                            \
+  template <class M>                                                                            \
+  struct Trig_##name<M, std::void_t<decltype(M::name(std::declval<model::JointTrig<double>&>(), \
+                                                     std::declval<double*>()))>> {              \
+    static void call(const double* q, double* out) {                                            \
+      model::JointTrig<double> trig;                                                            \
+      model::joint_trig(q, trig);                                                               \
+      M::name(trig, out);                                                                       \
+    }                                                                                           \
+    static constexpr Pointer get() { return &call; }                                            \
+  };
+DYNGEN_TRIG_OVERLOAD(forward_kinematics, dyngen_test::ConfigurationFunction)
+DYNGEN_TRIG_OVERLOAD(jacobian, dyngen_test::ConfigurationFunction)
+DYNGEN_TRIG_OVERLOAD(mass_matrix, dyngen_test::ConfigurationFunction)
+DYNGEN_TRIG_OVERLOAD(gravity, dyngen_test::ConfigurationFunction)
+#undef DYNGEN_TRIG_OVERLOAD
+
+/// inverse_dynamics(joint_trig(q), qd, qdd, tau): every header has it.
+void inverse_dynamics_trig(const double* q, const double* qd, const double* qdd, double* tau) {
+  model::JointTrig<double> trig;
+  model::joint_trig(q, trig);
+  model::inverse_dynamics(trig, qd, qdd, tau);
 }
 
 // ---- dual numbers through the templates --------------------------------------------------------
@@ -360,6 +395,14 @@ dyngen_test::ModelUnderTest describe() {
   m.forward_dynamics_derivatives = optional_function<decltype(m.forward_dynamics_derivatives),
                                                      Optional_forward_dynamics_derivatives>();
   m.inverse_dynamics_dual = &inverse_dynamics_dual;
+  m.forward_kinematics_trig = Trig_forward_kinematics<Model>::get();
+  m.jacobian_trig = Trig_jacobian<Model>::get();
+  m.mass_matrix_trig = Trig_mass_matrix<Model>::get();
+  m.gravity_trig = Trig_gravity<Model>::get();
+  m.inverse_dynamics_trig = &inverse_dynamics_trig;
+  m.controller_terms = optional_function<decltype(m.controller_terms), Optional_controller_terms>();
+  m.operational_space_terms =
+      optional_function<decltype(m.operational_space_terms), Optional_operational_space_terms>();
   m.forward_dynamics_dual = ForwardDynamicsDual<Model>::get();
 
   m.model_struct = model_struct();

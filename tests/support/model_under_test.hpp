@@ -134,6 +134,15 @@ struct ModelUnderTest {
   void (*forward_dynamics_derivatives)(const double* q, const double* qd, const double* tau,
                                        double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau);
 
+  // The JointTrig overloads, each called on joint_trig(q) (null where the header lacks the
+  // function); and the fused controller calls: pose (16), J (6 x n), B or B^-1 (n x n), h (n).
+  ConfigurationFunction forward_kinematics_trig, jacobian_trig, mass_matrix_trig, gravity_trig;
+  MotionFunction inverse_dynamics_trig;
+  void (*controller_terms)(const double* q, const double* qd, double* pose, double* J, double* B,
+                           double* h);
+  void (*operational_space_terms)(const double* q, const double* qd, double* pose, double* J,
+                                  double* Binv, double* h);
+
   // The generated inverse and forward dynamics evaluated for T = dyngen_test::Dual (support/
   // dual.hpp) at x + eps dx: the value and its exact directional derivative along (dq, dqd, and
   // dtau for the forward dynamics; qdd is held). forward_dynamics_dual is null without
