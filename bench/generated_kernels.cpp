@@ -1,6 +1,7 @@
 // dyngen's generated functions for one robot, T = double. Compiled once per generated header
 // (DYNGEN_MODEL_HEADER, DYNGEN_MODEL_NAMESPACE, DYNGEN_URDF_FILE, as in tests/peers), each
 // translation unit registering its robot before main.
+#include <Eigen/Cholesky>
 #include <array>
 #include <memory>
 #include <type_traits>
@@ -53,6 +54,205 @@ using RowMajor = Eigen::Matrix<double, Rows, Cols, Cols == 1 ? Eigen::ColMajor :
 template <int Rows, int Cols>
 Eigen::MatrixXd read(const std::array<double, Rows * Cols>& a) {
   return Eigen::Map<const RowMajor<Rows, Cols>>(a.data());
+}
+
+/// Five-point central differences of f along each of n unit directions, the columns of an
+/// n x n block: what differentiating dyngen's own functions numerically costs (4n calls).
+template <class F>
+void differences(const F& f, const double* x, double* block) {
+  constexpr double h = 1e-4;
+  std::array<double, kDof> shifted, plus2, plus1, minus1, minus2;
+  for (int j = 0; j < kDof; ++j) {
+    const double offsets[4] = {2 * h, h, -h, -2 * h};
+    std::array<double, kDof>* outs[4] = {&plus2, &plus1, &minus1, &minus2};
+    for (int k = 0; k < 4; ++k) {
+      std::copy(x, x + kDof, shifted.begin());
+      shifted[j] += offsets[k];
+      f(shifted.data(), outs[k]->data());
+    }
+    for (int i = 0; i < kDof; ++i)
+      block[i * kDof + j] = (8 * (plus1[i] - minus1[i]) - (plus2[i] - minus2[i])) / (12 * h);
+  }
+}
+
+/// An n x (blocks n) row-major array as one matrix (the derivative blocks side by side).
+template <int Blocks>
+Eigen::MatrixXd blocks(const std::array<double, Blocks * kDof * kDof>& a) {
+  Eigen::MatrixXd m(kDof, Blocks * kDof);
+  for (int b = 0; b < Blocks; ++b)
+    m.middleCols(b * kDof, kDof) =
+        Eigen::Map<const RowMajor<kDof, kDof>>(a.data() + b * kDof * kDof);
+  return m;
+}
+
+/// The controller functions (issue 18): forward dynamics (the states' qdd stand for the torques),
+/// B^-1, the derivatives, the JointTrig overloads and the fused call, next to dyngen's own
+/// alternatives: the runtime's path (Eigen's Cholesky on the generated B and h) and finite
+/// differences of the generated functions. Those two are other implementations ("dyngen_LLT",
+/// "dyngen_FD"); the differences are timing-only (their value is approximate by construction).
+void add_controller_kernels(std::shared_ptr<const States> st, std::vector<Kernel>& out) {
+  const auto add = [&](const char* quantity, const char* impl, auto call, auto read) {
+    out.push_back(bench::make_kernel(model::kRobotName, quantity, impl, st, call, read));
+  };
+  using Matrix = Eigen::Matrix<double, kDof, kDof, Eigen::RowMajor>;
+  using Vector = Eigen::Matrix<double, kDof, 1>;
+  {
+    auto qdd = std::make_shared<std::array<double, kDof>>();
+    add(
+        "forward_dynamics", "dyngen",
+        [st, qdd](int s) {
+          model::forward_dynamics(st->q_at(s), st->qd_at(s), st->qdd_at(s), qdd->data());
+          escape(qdd->data());
+        },
+        [qdd] { return read<kDof, 1>(*qdd); });
+  }
+  {
+    auto qdd = std::make_shared<Vector>();
+    auto bh = std::make_shared<std::array<double, kDof*(kDof + 1)>>();
+    add(
+        "forward_dynamics", "dyngen_LLT",
+        [st, qdd, bh](int s) {
+          model::mass_matrix_and_nonlinear_effects(st->q_at(s), st->qd_at(s), bh->data(),
+                                                   bh->data() + kDof * kDof);
+          const Eigen::Map<const Matrix> b(bh->data());
+          const Eigen::Map<const Vector> h(bh->data() + kDof * kDof), tau(st->qdd_at(s));
+          *qdd = b.llt().solve(tau - h);
+          escape(qdd->data());
+        },
+        [qdd] { return Eigen::MatrixXd(*qdd); });
+  }
+  {
+    auto binv = std::make_shared<std::array<double, kDof * kDof>>();
+    add(
+        "inverse_mass_matrix", "dyngen",
+        [st, binv](int s) {
+          model::inverse_mass_matrix(st->q_at(s), binv->data());
+          escape(binv->data());
+        },
+        [binv] { return read<kDof, kDof>(*binv); });
+  }
+  {
+    auto binv = std::make_shared<Matrix>();
+    auto b = std::make_shared<std::array<double, kDof * kDof>>();
+    add(
+        "inverse_mass_matrix", "dyngen_LLT",
+        [st, binv, b](int s) {
+          model::mass_matrix(st->q_at(s), b->data());
+          *binv = Eigen::Map<const Matrix>(b->data()).llt().solve(Matrix::Identity());
+          escape(binv->data());
+        },
+        [binv] { return Eigen::MatrixXd(*binv); });
+  }
+  {
+    auto d = std::make_shared<std::array<double, 2 * kDof * kDof>>();
+    add(
+        "inverse_dynamics_derivatives", "dyngen",
+        [st, d](int s) {
+          model::inverse_dynamics_derivatives(st->q_at(s), st->qd_at(s), st->qdd_at(s), d->data(),
+                                              d->data() + kDof * kDof);
+          escape(d->data());
+        },
+        [d] { return blocks<2>(*d); });
+    add(
+        "inverse_dynamics_derivatives", "dyngen_FD",
+        [st, d](int s) {
+          const double *q = st->q_at(s), *qd = st->qd_at(s), *qdd = st->qdd_at(s);
+          differences(
+              [&](const double* x, double* tau) { model::inverse_dynamics(x, qd, qdd, tau); }, q,
+              d->data());
+          differences(
+              [&](const double* x, double* tau) { model::inverse_dynamics(q, x, qdd, tau); }, qd,
+              d->data() + kDof * kDof);
+          escape(d->data());
+        },
+        [] { return Eigen::MatrixXd(); });
+  }
+  {
+    auto d = std::make_shared<std::array<double, 3 * kDof * kDof>>();
+    add(
+        "forward_dynamics_derivatives", "dyngen",
+        [st, d](int s) {
+          model::forward_dynamics_derivatives(st->q_at(s), st->qd_at(s), st->qdd_at(s), d->data(),
+                                              d->data() + kDof * kDof, d->data() + 2 * kDof * kDof);
+          escape(d->data());
+        },
+        [d] { return blocks<3>(*d); });
+    add(
+        "forward_dynamics_derivatives", "dyngen_FD",
+        [st, d](int s) {
+          const double *q = st->q_at(s), *qd = st->qd_at(s), *tau = st->qdd_at(s);
+          differences([&](const double* x, double* a) { model::forward_dynamics(x, qd, tau, a); },
+                      q, d->data());
+          differences([&](const double* x, double* a) { model::forward_dynamics(q, x, tau, a); },
+                      qd, d->data() + kDof * kDof);
+          differences([&](const double* x, double* a) { model::forward_dynamics(q, qd, x, a); },
+                      tau, d->data() + 2 * kDof * kDof);
+          escape(d->data());
+        },
+        [] { return Eigen::MatrixXd(); });
+  }
+  // The JointTrig overloads on sines and cosines computed beforehand (what a control cycle that
+  // shares them pays per call), and joint_trig itself.
+  auto trig = std::make_shared<std::vector<model::JointTrig<double>>>(st->count);
+  for (int s = 0; s < st->count; ++s) model::joint_trig(st->q_at(s), (*trig)[s]);
+  {
+    auto t = std::make_shared<model::JointTrig<double>>();
+    add(
+        "joint_trig", "dyngen",
+        [st, t](int s) {
+          model::joint_trig(st->q_at(s), *t);
+          escape(t.get());
+        },
+        [t] { return Eigen::MatrixXd(Eigen::Map<const Vector>(t->s)); });
+  }
+  {
+    auto pose = std::make_shared<std::array<double, 16>>();
+    add(
+        "forward_kinematics (trig supplied)", "dyngen",
+        [trig, pose](int s) {
+          model::forward_kinematics((*trig)[s], pose->data());
+          escape(pose->data());
+        },
+        [pose] { return read<4, 4>(*pose); });
+  }
+  {
+    auto j = std::make_shared<std::array<double, 6 * kDof>>();
+    add(
+        "jacobian (trig supplied)", "dyngen",
+        [trig, j](int s) {
+          model::jacobian((*trig)[s], j->data());
+          escape(j->data());
+        },
+        [j] { return read<6, kDof>(*j); });
+  }
+  // The fused call against the four separate ones it replaces (one quantity, two
+  // implementations, so that the agreement check compares them).
+  {
+    auto all = std::make_shared<std::array<double, 16 + 6 * kDof + kDof * kDof + kDof>>();
+    const auto value = [all] {
+      return Eigen::MatrixXd(Eigen::Map<const Eigen::VectorXd>(all->data(), all->size()));
+    };
+    add(
+        "controller_terms", "dyngen",
+        [st, all](int s) {
+          double* p = all->data();
+          model::controller_terms(st->q_at(s), st->qd_at(s), p, p + 16, p + 16 + 6 * kDof,
+                                  p + 16 + 6 * kDof + kDof * kDof);
+          escape(p);
+        },
+        value);
+    add(
+        "controller_terms", "dyngen_separate",
+        [st, all](int s) {
+          double* p = all->data();
+          model::forward_kinematics(st->q_at(s), p);
+          model::jacobian(st->q_at(s), p + 16);
+          model::mass_matrix_and_nonlinear_effects(st->q_at(s), st->qd_at(s), p + 16 + 6 * kDof,
+                                                   p + 16 + 6 * kDof + kDof * kDof);
+          escape(p);
+        },
+        value);
+  }
 }
 
 std::vector<Kernel> generated_kernels(std::shared_ptr<const States> st) {
@@ -168,6 +368,7 @@ std::vector<Kernel> generated_kernels(std::shared_ptr<const States> st) {
           return m;
         });
   }
+  add_controller_kernels(st, out);
   return out;
 }
 

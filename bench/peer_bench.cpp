@@ -123,6 +123,11 @@ bool check_agreement(const std::vector<Robot>& robots) {
       if (k.quantity == "regressor") against = &kInverse;
       const Kernel* ref = robot.reference(*against);
       if (!ref || (ref == &k)) continue;
+      if (k.value(0).size() == 0) {  // timing only: a peer's nearest equivalent, or differences
+        std::fprintf(stderr, "  %-50s timing only (not the same quantity, or approximate)\n",
+                     name_of(k).c_str());
+        continue;
+      }
       const std::vector<double>& p = robot.entry->standard_params;
       double worst = 0.0;
       for (int s = 0; s < kCheckStates; ++s) {

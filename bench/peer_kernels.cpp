@@ -10,6 +10,7 @@
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
@@ -290,6 +291,25 @@ std::vector<Kernel> kdl_kernels(const RobotEntry& robot, std::shared_ptr<const S
           return Eigen::MatrixXd(vector_back(b->tau.data.data(), index) +
                                  peer_friction(*objects->owner, *st, s));
         });
+  }
+  {
+    // ChainFdSolver_RNE: B by n RNE calls, then a Cholesky solve (the states' qdd are the torques).
+    struct Buffers {
+      KDL::ChainFdSolver_RNE solver;
+      KDL::Wrenches no_external;
+      KDL::JntArray qdd;
+    };
+    auto b = std::make_shared<Buffers>(
+        Buffers{KDL::ChainFdSolver_RNE(chain, gravity),
+                KDL::Wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()), KDL::JntArray(n)});
+    add(
+        "forward_dynamics",
+        [objects, ks, b](int s) {
+          kdl_check(b->solver.CartToJnt(ks->q[s], ks->qd[s], ks->qdd[s], b->no_external, b->qdd),
+                    "ChainFdSolver_RNE::CartToJnt");
+          escape(b->qdd.data.data());
+        },
+        [b, index] { return vector_back(b->qdd.data.data(), index); });
   }
   auto dyn = std::make_shared<KDL::ChainDynParam>(chain, gravity);
   {
@@ -664,6 +684,32 @@ std::vector<Kernel> dart_kernels(const RobotEntry& robot, std::shared_ptr<const 
         });
   }
   {
+    // The articulated-body forward dynamics (the states' qdd are the torques).
+    auto qdd = std::make_shared<Eigen::VectorXd>();
+    add(
+        "forward_dynamics",
+        [objects, ds, sk, qdd](int s) {
+          sk->setPositions(ds->q[s]);
+          sk->setVelocities(ds->qd[s]);
+          sk->setForces(ds->qdd[s]);
+          sk->computeForwardDynamics();
+          *qdd = sk->getAccelerations();
+          escape(qdd->data());
+        },
+        [qdd, index] { return vector_back(qdd->data(), index); });
+  }
+  {
+    auto m = std::make_shared<const Eigen::MatrixXd*>();
+    add(
+        "inverse_mass_matrix",
+        [objects, ds, sk, m](int s) {
+          sk->setPositions(ds->q[s]);
+          *m = &sk->getInvMassMatrix();
+          escape((*m)->data());
+        },
+        [m, index] { return matrix_back(**m, index); });
+  }
+  {
     // Returned by value (a heap-allocated 6 x n), DART's API for a world-frame Jacobian.
     auto j = std::make_shared<dart::math::Jacobian>();
     add(
@@ -866,6 +912,55 @@ std::vector<Kernel> mujoco_kernels(const RobotEntry& robot, std::shared_ptr<cons
         [k, dense_back, dof_index] {
           return side_by_side(dense_back(k->out), vector_back(k->out2.data(), dof_index));
         });
+  }
+  {
+    // mj_forward with the torques as qfrc_applied (the states' qdd): qacc, the whole pipeline a
+    // MuJoCo user calls for forward dynamics.
+    auto k = kernel(0, 0, false);
+    add(
+        "forward_dynamics",
+        [k, set_state, ms, nv](int s) {
+          mjData* d = k->d.get();
+          set_state(d, s, true, false);
+          mju_copy(d->qfrc_applied, ms->qdd.data() + s * nv, nv);
+          mj_forward(k->m, d);
+          escape(d->qacc);
+        },
+        [k, dof_index] { return vector_back(k->d->qacc, dof_index); });
+  }
+  {
+    // M^-1: M factored (mj_crb, mj_factorM), then mj_solveM on the identity's nv columns.
+    auto k = kernel(nv * nv, nv * nv, false);
+    for (int i = 0; i < nv; ++i) k->out2[i * nv + i] = 1.0;
+    add(
+        "inverse_mass_matrix",
+        [k, set_state, nv](int s) {
+          mjData* d = k->d.get();
+          set_state(d, s, false, false);
+          mj_kinematics(k->m, d);
+          mj_comPos(k->m, d);
+          mj_crb(k->m, d);
+          mj_factorM(k->m, d);
+          mj_solveM(k->m, d, k->out.data(), k->out2.data(), nv);
+          escape(k->out.data());
+        },
+        [k, dense_back] { return dense_back(k->out); });
+  }
+  {
+    // mjd_transitionFD (centred differences of one Euler step in qpos, qvel and the applied
+    // forces): MuJoCo 2.2's derivatives of its dynamics, the nearest to dqdd/d(q, qd, tau).
+    // Timing only: the derivative of a step, not of qacc.
+    auto k = kernel(4 * nv * nv, 0, false);
+    add(
+        "forward_dynamics_derivatives",
+        [k, set_state, ms, nv](int s) {
+          mjData* d = k->d.get();
+          set_state(d, s, true, false);
+          mju_copy(d->qfrc_applied, ms->qdd.data() + s * nv, nv);
+          mjd_transitionFD(k->m, d, 1e-6, 1, k->out.data(), nullptr, nullptr, nullptr);
+          escape(k->out.data());
+        },
+        [] { return Eigen::MatrixXd(); });
   }
   {
     // mj_jacBody: the tool body's origin, linear and angular parts as 3 x nv row-major blocks.

@@ -136,6 +136,65 @@ def serial_tables(times, counts):
     print()
 
 
+CONTROLLER_IMPLS = ["dyngen", "dyngen_LLT", "dyngen_FD", "dyngen_separate", "KDL", "DART",
+                    "MuJoCo"]
+CONTROLLER_QUANTITIES = [
+    "forward_dynamics", "inverse_mass_matrix", "inverse_dynamics_derivatives",
+    "forward_dynamics_derivatives", "joint_trig", "forward_kinematics (trig supplied)",
+    "jacobian (trig supplied)", "controller_terms",
+]
+# Issue 18's targets on the Panda: ns per call of the generated function.
+CONTROLLER_TARGETS = [
+    ("forward_dynamics", 450), ("inverse_mass_matrix", 300), ("inverse_dynamics_derivatives", 900),
+    ("forward_dynamics_derivatives", 1400), ("forward_kinematics (trig supplied)", 80),
+    ("jacobian (trig supplied)", 100),
+]
+
+
+def controller_tables(times, counts):
+    """Issue 18: the controller functions against dyngen's own alternatives and the peers."""
+    print("Controller functions (issue 18): median CPU ns per call (instructions per call). "
+          "dyngen_LLT: Eigen's Cholesky on the generated B and h (the runtime's path); dyngen_FD: "
+          "five-point differences of the generated functions; dyngen_separate: the calls "
+          "controller_terms replaces. The forward dynamics' torques are the states' qdd. MuJoCo's "
+          "derivatives are mjd_transitionFD's (one Euler step, centred differences).")
+    print()
+    print("| robot | quantity | " + " | ".join(CONTROLLER_IMPLS) + " |")
+    print("|---|---|" + "---|" * len(CONTROLLER_IMPLS))
+    for robot in ROBOTS:
+        for quantity in CONTROLLER_QUANTITIES:
+            cells = []
+            for i in CONTROLLER_IMPLS:
+                t, n = times.get((robot, quantity, i)), counts.get((robot, quantity, i))
+                cells.append("" if t is None else fmt_ns(t) + ("" if n is None else f" ({n:,.0f})"))
+            if any(cells):
+                print(f"| {robot} | {quantity} | " + " | ".join(cells) + " |")
+    print()
+    print("Targets (Panda):")
+    print()
+    print("| target | measured | |")
+    print("|---|---|---|")
+    for quantity, limit in CONTROLLER_TARGETS:
+        t = times.get(("panda", quantity, "dyngen"))
+        if t:
+            print(f"| {quantity} <= {limit} ns | {fmt_ns(t)} ns | {'met' if t <= limit else 'missed'} |")
+    for quantity in CONTROLLER_QUANTITIES[:4]:
+        gen = times.get(("panda", quantity, "dyngen"))
+        mujoco = times.get(("panda", quantity, "MuJoCo"))
+        differences = times.get(("panda", quantity, "dyngen_FD"))
+        if gen and mujoco:
+            print(f"| {quantity} >= 3x faster than MuJoCo | {mujoco / gen:.1f}x | "
+                  f"{'met' if mujoco / gen >= 3 else 'missed'} |")
+        if gen and differences:
+            print(f"| {quantity} >= 10x faster than differences of dyngen's own | "
+                  f"{differences / gen:.1f}x | {'met' if differences / gen >= 10 else 'missed'} |")
+    fused = times.get(("panda", "controller_terms", "dyngen"))
+    separate = times.get(("panda", "controller_terms", "dyngen_separate"))
+    if fused and separate:
+        print(f"| controller_terms vs the separate calls | {separate / fused:.2f}x faster | |")
+    print()
+
+
 def tree_tables(times, counts, context):
     trees = [t for t in TREES if any(k[0] == t for k in times)]
     frames = {t: context.get(f"frame_{t}", "?") for t in trees}
@@ -194,6 +253,7 @@ def main():
     counts = instructions(sys.argv[2])
     if any(k[0] in ROBOTS for k in times):
         serial_tables(times, counts)
+        controller_tables(times, counts)
     if any(k[0] in TREES for k in times):
         tree_tables(times, counts, context)
     print(f"Google Benchmark context: {context.get('num_cpus')} CPUs at "

@@ -1760,7 +1760,6 @@ void inverse_dynamics_derivatives(const T* q, const T* qd, const T* qdd, T* dtau
 /// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
 template <class T>
 void forward_dynamics_derivatives(const JointTrig<T>& trig, const T* qd, const T* tau, T* dqdd_dq, T* dqdd_dqd, T* dqdd_dtau) {
-  // Formulation: forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the link-frame Newton-Euler at its qdd (chosen over forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the forward-mode derivatives of the spatial Newton-Euler at its qdd: 606 ops)
   T tau_f[2];
   friction(qd, tau_f);
   const T s1 = trig.s[0];

@@ -180,17 +180,14 @@ Formulation forward_dynamics_derivatives_on(Derivation& d, VelocityTerms velocit
 }
 
 Formulations forward_dynamics_derivatives(EmitContext& c) {
-  Derivation& d = c.derivation;
-  return {{forward_dynamics_derivatives_on(
-               d, VelocityTerms::kLinkFrame, NewtonEulerForm::kLinkFrame,
-               "forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the "
-               "forward-mode derivatives of the link-frame Newton-Euler at its qdd"),
-           forward_dynamics_derivatives_on(
-               d, VelocityTerms::kSpatial, NewtonEulerForm::kSpatial,
-               "forward dynamics (CRBA, spatial Newton-Euler, L^T D L), B^-1 and the "
-               "forward-mode derivatives of the spatial Newton-Euler at its qdd")},
-          true,
-          ""};
+  // One formulation: the spatial Newton-Euler's derivatives cost a third more than the
+  // link-frame ones on every sample arm (inverse_dynamics_derivatives' candidates), and the
+  // products with B^-1 make each candidate the slowest function to emit.
+  return single(forward_dynamics_derivatives_on(
+                    c.derivation, VelocityTerms::kLinkFrame, NewtonEulerForm::kLinkFrame,
+                    "forward dynamics (CRBA, link-frame Newton-Euler, L^T D L), B^-1 and the "
+                    "forward-mode derivatives of the link-frame Newton-Euler at its qdd")
+                    .program);
 }
 
 /// The tool's pose and Jacobian, then B or B^-1, then h, in one program on `velocity`'s B and h:

@@ -29,7 +29,7 @@ endforeach()
 #
 # Per variant, the header is compiled once: header_compile_check<variant>_<robot> builds it
 # warning-free as C++11 under the contract's strictest host flags and holds the explicit
-# instantiations (dyngen --instantiate double,float) that everything else links;
+# instantiations (dyngen --instantiate double) that everything else links;
 # dyngen_model<variant>_<robot> adds the description (model_under_test.cpp, which sees the header
 # through the extern templates of <robot>_instances.hpp). The _urdf and _tree variants' libraries
 # are also the models of the peer cross-checks (tests/peers).
@@ -39,16 +39,17 @@ function(dyngen_numeric_tests robot robot_file variant)
   set(instances ${dir}/${robot}_instances.hpp ${dir}/${robot}_instances.cpp)
   set(flags)
   set(defines)
-  set(instantiate double,float)
+  # The instances are for double: T = float's strict warnings (-Wconversion, -Wdouble-promotion)
+  # are the firmware tests' (tests/firmware: every sample robot's header, float, -Werror), and
+  # inverse_dynamics<float> is instantiated by model_under_test.cpp itself, where it is checked.
+  set(instantiate double)
   if(variant STREQUAL "_params")
     set(flags --symbolic-params --christoffel)
     set(defines DYNGEN_SYMBOLIC_PARAMS=1 DYNGEN_CHRISTOFFEL=1)
   endif()
-  # T = float (its -Wconversion and -Wdouble-promotion checks, and inverse_dynamics in float) is
-  # instantiated for the default variant of each robot only: the others print the same arithmetic
-  # from other inputs, and each instantiation is a third of a variant's compile time.
+  # inverse_dynamics in float is checked on each robot's default variant; the others print the
+  # same arithmetic from other inputs.
   if(NOT variant STREQUAL "")
-    set(instantiate double)
     list(APPEND defines DYNGEN_DOUBLE_ONLY=1)
   endif()
   # The YAML robots also get the Eigen adaptor (<robot>_eigen.hpp), checked against the header.
@@ -138,9 +139,9 @@ function(dyngen_numeric_tests robot robot_file variant)
     DYNGEN_MODEL_NAMESPACE=${robot}
     DYNGEN_ROBOT_FILE="${robot_file}" ${defines})
   target_link_libraries(${model} PUBLIC Eigen3::Eigen PRIVATE dyngen_runtime dyngen_warnings)
-  # The header's functions it instantiates itself (T = dyngen_test::Dual, the JointTrig calls)
-  # need no more optimisation than the instances do.
-  target_compile_options(${model} PRIVATE -O1)
+  # What it instantiates itself (T = dyngen_test::Dual, float, the JointTrig calls) is checked,
+  # not timed: unoptimised, it compiles in half the time.
+  target_compile_options(${model} PRIVATE -O0)
 
   string(REPLACE "_" "" prefix_variant "${variant}")
   if(prefix_variant)
