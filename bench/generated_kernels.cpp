@@ -208,7 +208,7 @@ void add_controller_kernels(std::shared_ptr<const States> st, std::vector<Kernel
   {
     auto pose = std::make_shared<std::array<double, 16>>();
     add(
-        "forward_kinematics (trig supplied)", "dyngen",
+        "forward_kinematics_trig", "dyngen",
         [trig, pose](int s) {
           model::forward_kinematics((*trig)[s], pose->data());
           escape(pose->data());
@@ -218,7 +218,7 @@ void add_controller_kernels(std::shared_ptr<const States> st, std::vector<Kernel
   {
     auto j = std::make_shared<std::array<double, 6 * kDof>>();
     add(
-        "jacobian (trig supplied)", "dyngen",
+        "jacobian_trig", "dyngen",
         [trig, j](int s) {
           model::jacobian((*trig)[s], j->data());
           escape(j->data());

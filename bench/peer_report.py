@@ -140,14 +140,14 @@ CONTROLLER_IMPLS = ["dyngen", "dyngen_LLT", "dyngen_FD", "dyngen_separate", "KDL
                     "MuJoCo"]
 CONTROLLER_QUANTITIES = [
     "forward_dynamics", "inverse_mass_matrix", "inverse_dynamics_derivatives",
-    "forward_dynamics_derivatives", "joint_trig", "forward_kinematics (trig supplied)",
-    "jacobian (trig supplied)", "controller_terms",
+    "forward_dynamics_derivatives", "joint_trig", "forward_kinematics_trig",
+    "jacobian_trig", "controller_terms",
 ]
 # Issue 18's targets on the Panda: ns per call of the generated function.
 CONTROLLER_TARGETS = [
     ("forward_dynamics", 450), ("inverse_mass_matrix", 300), ("inverse_dynamics_derivatives", 900),
-    ("forward_dynamics_derivatives", 1400), ("forward_kinematics (trig supplied)", 80),
-    ("jacobian (trig supplied)", 100),
+    ("forward_dynamics_derivatives", 1400), ("forward_kinematics_trig", 80),
+    ("jacobian_trig", 100),
 ]
 
 
@@ -156,7 +156,8 @@ def controller_tables(times, counts):
     print("Controller functions (issue 18): median CPU ns per call (instructions per call). "
           "dyngen_LLT: Eigen's Cholesky on the generated B and h (the runtime's path); dyngen_FD: "
           "five-point differences of the generated functions; dyngen_separate: the calls "
-          "controller_terms replaces. The forward dynamics' torques are the states' qdd. MuJoCo's "
+          "controller_terms replaces; *_trig: the JointTrig overloads on sines and cosines "
+          "computed beforehand (joint_trig). The forward dynamics' torques are the states' qdd. MuJoCo's "
           "derivatives are mjd_transitionFD's (one Euler step, centred differences).")
     print()
     print("| robot | quantity | " + " | ".join(CONTROLLER_IMPLS) + " |")

@@ -1,9 +1,10 @@
 // Compiled for every sample robot with the contract's strictest host flags: C++11, -Wall -Wextra
-// -Wpedantic -Wconversion -Werror. Instantiates every generated function for float and double, so
-// a warning or a C++14 construct in the emitted code fails the build.
+// -Wpedantic -Wconversion -Werror. Instantiates every generated function for double (and, in each
+// robot's default variant, the model functions for float too), so a warning or a C++14 construct
+// in the emitted code fails the build.
 //
 // It is also the one translation unit that compiles the model for the tests: the explicit
-// instantiations of <robot>_instances.cpp (dyngen --instantiate double,float) are defined here,
+// instantiations of <robot>_instances.cpp (dyngen --instantiate double) are defined here,
 // and the tests (model_under_test.cpp, through the extern templates of <robot>_instances.hpp)
 // link them instead of compiling the header again.
 //
@@ -57,6 +58,8 @@ void instantiate_all() {
 #endif
 }
 
+#ifndef DYNGEN_DOUBLE_ONLY  // float's strict warnings: each robot's default variant
 template void instantiate_all<float>();
+#endif
 template void instantiate_all<double>();
 #endif
