@@ -33,6 +33,14 @@ endforeach()
 # dyngen_model<variant>_<robot> adds the description (model_under_test.cpp, which sees the header
 # through the extern templates of <robot>_instances.hpp). The _urdf and _tree variants' libraries
 # are also the models of the peer cross-checks (tests/peers).
+# The URDF variants' functions: every one but the frame functions and the derivatives.
+set(DYNGEN_URDF_VARIANT_FUNCTIONS
+  forward_kinematics jacobian jacobian_dot_qd mass_matrix coriolis_matrix gravity friction
+  inverse_dynamics coriolis_vector nonlinear_effects mass_matrix_and_nonlinear_effects regressor
+  base_regressor base_parameters kinetic_energy potential_energy forward_dynamics
+  inverse_mass_matrix mass_matrix_factor mass_matrix_solve controller_terms
+  operational_space_terms)
+
 function(dyngen_numeric_tests robot robot_file variant)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated${variant})
   set(header ${dir}/${robot}.hpp)
@@ -70,8 +78,11 @@ function(dyngen_numeric_tests robot robot_file variant)
   # _urdf: the same suite on the URDFs in robots/urdf/ (read by dyngen's URDF importer). Their
   # links' frame functions (every link is a named frame) are left out: a third of each header's
   # compile time, and the frame checks run on the trees and on dual_arm_torso.yaml.
+  # Nor do they get the derivatives of the dynamics (half of a 7-joint arm's header: CI time);
+  # those are checked on every YAML robot, in both variants, and on the coupled ones.
   if(variant STREQUAL "_urdf" OR variant STREQUAL "_overlay")
-    list(APPEND flags --frames none)
+    list(JOIN DYNGEN_URDF_VARIANT_FUNCTIONS "," functions)
+    list(APPEND flags --frames none --functions ${functions})
   endif()
   string(REPLACE ";" " " variant_text "${flags}")
   if(variant_text)
