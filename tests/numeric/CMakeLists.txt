@@ -41,6 +41,8 @@ set(DYNGEN_URDF_VARIANT_FUNCTIONS
   inverse_mass_matrix mass_matrix_factor mass_matrix_solve controller_terms
   operational_space_terms)
 
+set(DYNGEN_BIG_ARMS iiwa14 panda puma560 ur5)
+
 function(dyngen_numeric_tests robot robot_file variant)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated${variant})
   set(header ${dir}/${robot}.hpp)
@@ -83,6 +85,13 @@ function(dyngen_numeric_tests robot robot_file variant)
   if(variant STREQUAL "_urdf" OR variant STREQUAL "_overlay")
     list(JOIN DYNGEN_URDF_VARIANT_FUNCTIONS "," functions)
     list(APPEND flags --frames none --functions ${functions})
+  endif()
+  # The --symbolic-params variant of the four big arms (no frames, no loops) too: its derivatives
+  # are the default variant's program with parameter symbols, and the other nine robots check
+  # them in both variants.
+  if(variant STREQUAL "_params" AND robot IN_LIST DYNGEN_BIG_ARMS)
+    list(JOIN DYNGEN_URDF_VARIANT_FUNCTIONS "," functions)
+    list(APPEND flags --functions ${functions})
   endif()
   string(REPLACE ";" " " variant_text "${flags}")
   if(variant_text)
