@@ -29,12 +29,20 @@ std::vector<ex> array_symbols(const std::string& name, int n) {
   return entries;
 }
 
+/// The outputs of a program that computes B (n x n) and then h (n, or none): the two split.
+struct MassAndVelocityTerms {
+  std::vector<ex> b, h;
+};
+
+MassAndVelocityTerms split_outputs(const StraightLineProgram& program, int n) {
+  const std::vector<ex>& outputs = program.outputs();
+  const auto end_of_b = outputs.begin() + static_cast<std::ptrdiff_t>(n) * n;
+  return {std::vector<ex>(outputs.begin(), end_of_b), std::vector<ex>(end_of_b, outputs.end())};
+}
+
 /// B (the first n x n outputs of `program`) factored, in `program`.
 symbolic::MassMatrixFactor factored(StraightLineProgram& program, int n) {
-  const std::vector<ex>& outputs = program.outputs();
-  return symbolic::factor_mass_matrix(
-      program,
-      std::vector<ex>(outputs.begin(), outputs.begin() + static_cast<std::ptrdiff_t>(n) * n), n);
+  return symbolic::factor_mass_matrix(program, split_outputs(program, n).b, n);
 }
 
 /// qdd = B^-1 (tau - tau_f - h) on one of the programs that compute B and h together: the
@@ -48,8 +56,7 @@ struct ForwardDynamicsProgram {
 ForwardDynamicsProgram forward_dynamics_program(Derivation& d, VelocityTerms velocity) {
   const int n = d.dof();
   ForwardDynamicsProgram fd{d.mass_matrix_and_velocity_terms(velocity), {}, {}};
-  const std::vector<ex> h(fd.program.outputs().begin() + static_cast<std::ptrdiff_t>(n) * n,
-                          fd.program.outputs().end());
+  const std::vector<ex> h = split_outputs(fd.program, n).h;
   const std::vector<ex> tau = array_symbols("tau", n), friction = array_symbols("tau_f", n);
   std::vector<ex> rhs;
   for (size_t i = 0; i < static_cast<size_t>(n); ++i)
@@ -195,12 +202,10 @@ Formulations forward_dynamics_derivatives(EmitContext& c) {
 Formulation controller_terms_on(Derivation& d, VelocityTerms velocity, bool inverse,
                                 const std::string& name) {
   const int n = d.dof();
-  const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
   StraightLineProgram program = d.mass_matrix_and_velocity_terms(velocity);
-  const std::vector<ex> h(program.outputs().begin() + static_cast<std::ptrdiff_t>(nn),
-                          program.outputs().end());
-  std::vector<ex> matrix(program.outputs().begin(),
-                         program.outputs().begin() + static_cast<std::ptrdiff_t>(nn));
+  const MassAndVelocityTerms terms = split_outputs(program, n);
+  const std::vector<ex>& h = terms.h;
+  std::vector<ex> matrix = terms.b;
   if (inverse) matrix = symbolic::inverse_from_factor(program, factored(program, n));
   // Symmetric: each entry computed once, the other triangle a copy.
   for (size_t i = 0; i < static_cast<size_t>(n); ++i)

@@ -11,14 +11,6 @@ namespace {
 
 using namespace dyngen_test_checks;  // NOLINT(build/namespaces)
 
-/// Random joint torques of the order of the model's own (|tau_i| <= 10 N m or N).
-Vector random_torques(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Vector tau(n);
-  for (int i = 0; i < n; ++i) tau[i] = 10.0 * unit(rng);
-  return tau;
-}
-
 Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) {
   Vector qdd(q.size());
   model().forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data());
@@ -42,7 +34,7 @@ TEST_F_IF(model().forward_dynamics != nullptr, GeneratedModelAlone,
   for (int s = 0; s < kStates; ++s) {
     Vector q, qd, qdd;
     random_state(q, qd, qdd);
-    const Vector tau = random_torques(rng_, n_);
+    const Vector tau = random_torques();
     Vector h = vector();
     model().nonlinear_effects(q.data(), qd.data(), h.data());
     const Vector expected = Eigen::MatrixXd(mass_matrix(q)).llt().solve(tau - h);
@@ -87,7 +79,7 @@ TEST_F_IF(model().mass_matrix_factor != nullptr, GeneratedModelAlone,
         if (j > i || !moves(j, i)) EXPECT_EQ(l(i, j), 0.0) << "L(" << i << ", " << j << ")";
       }
     if (model().mass_matrix_solve == nullptr) continue;
-    const Vector rhs = random_torques(rng_, n_);
+    const Vector rhs = random_torques();
     Vector x = vector();
     model().mass_matrix_solve(l.data(), d.data(), rhs.data(), x.data());
     EXPECT_TRUE(close(Vector(b * x), rhs)) << "state " << s;

@@ -39,12 +39,6 @@ class Derivatives : public GeneratedModelAlone {
   }
   Vector unit(int j) const { return Vector::Unit(n_, j); }
   Vector zero() const { return Vector::Zero(n_); }
-  Vector random_torques() {
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Vector tau(n_);
-    for (int i = 0; i < n_; ++i) tau[i] = 10.0 * u(rng_);
-    return tau;
-  }
   /// Column j of d tau/dq (angle) or d tau/dqd (rate) through dual numbers.
   Vector dual_torque_column(const Vector& q, const Vector& qd, const Vector& qdd, bool angle,
                             int j) const {

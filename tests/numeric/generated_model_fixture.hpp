@@ -70,6 +70,14 @@ class GeneratedModelAlone : public ::testing::Test {
     }
   }
 
+  /// Random joint torques of the order of the model's own (|tau_i| <= 10 N m or N).
+  Vector random_torques() {
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Vector tau(n_);
+    for (int i = 0; i < n_; ++i) tau[i] = 10.0 * unit(rng_);
+    return tau;
+  }
+
   // The generated functions with Eigen results of the model's size.
   Vector vector() const { return Vector(n_); }
   Matrix matrix() const { return Matrix(n_, n_); }
