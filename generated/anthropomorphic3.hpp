@@ -2847,6 +2847,104 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 126 (78 mul, 42 add, 0 div, 6 trig)
+  const T u0 = c1*qd[0];
+  const T u1 = qd[0]*s1;
+  const T u2 = qd[1]*s2;
+  const T u3 = c2*qd[1];
+  const T u4 = c3*qd[2];
+  const T u5 = qd[2]*s3;
+  const T u6 = c1*c2;
+  const T u9 = c1*u2;
+  const T u10 = c2*s1;
+  const T u11 = c2*s3;
+  const T u12 = c2*u0;
+  const T u13 = c2*u1;
+  const T u14 = c3*s2;
+  const T u19 = s1*u2;
+  const T t0 = u6;
+  const T u15 = c3*t0;
+  const T t1 = -c1*s2;
+  const T u20 = s3*t1;
+  const T t2 = T(0.5)*u6;
+  const T t3 = u10;
+  const T u16 = c3*t3;
+  const T t4 = -s1*s2;
+  const T u21 = s3*t4;
+  const T t5 = T(0.5)*u10;
+  const T t6 = T(0.5)*s2;
+  const T t9 = T(0.4)*u15 + T(0.4)*u20 + t2;
+  const T u22 = t9*u1;
+  const T t12 = T(0.4)*u16 + T(0.4)*u21 + t5;
+  const T u23 = t12*u0;
+  const T t15 = T(0.4)*u11 + T(0.4)*u14 + t6;
+  const T u24 = t15*u0;
+  const T u25 = t15*u1;
+  const T t16 = u12 - u19;
+  const T t17 = -s1*u3 - s2*u0;
+  const T t18 = T(0.5)*u12 - T(0.5)*u19;
+  const T t19 = T(0.4)*c3*t16 + T(0.4)*s3*t17 - T(0.4)*t3*u5 + T(0.4)*t4*u4 + 
+      t18;
+  const T u17 = s1*t19;
+  const T t20 = T(0.5)*u3;
+  const T t21 = T(0.4)*c2*u4 + T(0.4)*c3*u3 - T(0.4)*s2*u5 - T(0.4)*s3*u2 + 
+      t20;
+  const T u7 = c1*t21;
+  const T u18 = s1*t21;
+  const T t22 = -u13 - u9;
+  const T t23 = -c1*u3 + s2*u1;
+  const T t24 = -T(0.5)*u13 - T(0.5)*u9;
+  const T t25 = T(0.4)*c3*t22 + T(0.4)*s3*t23 - T(0.4)*t0*u5 + T(0.4)*t1*u4 + 
+      t24;
+  const T u8 = c1*t25;
+  Jdot[0] = -t19;
+  Jdot[1] = u25 - u7;
+  Jdot[2] = c1*t20 - t6*u1 + u25 - u7;
+  Jdot[3] = t25;
+  Jdot[4] = -u18 - u24;
+  Jdot[5] = s1*t20 + t6*u0 - u18 - u24;
+  Jdot[6] = T(0);
+  Jdot[7] = u17 - u22 + u23 + u8;
+  Jdot[8] = -c1*t24 - s1*t18 + t2*u1 - t5*u0 + 
+      u17 - u22 + u23 + u8;
+  Jdot[9] = T(0);
+  Jdot[10] = u0;
+  Jdot[11] = u0;
+  Jdot[12] = T(0);
+  Jdot[13] = u1;
+  Jdot[14] = u1;
+  Jdot[15] = T(0);
+  Jdot[16] = T(0);
+  Jdot[17] = T(0);
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -3038,6 +3136,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::anthropomorphic3::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::anthropomorphic3::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::anthropomorphic3::jacobian_dot(trig, qd, Jdot);
   }
 };
 

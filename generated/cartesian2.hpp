@@ -773,6 +773,38 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  (void)trig;
+  (void)qd;
+  // Total ops: 0 (0 mul, 0 add, 0 div, 0 trig)
+  Jdot[0] = T(0);
+  Jdot[1] = T(0);
+  Jdot[2] = T(0);
+  Jdot[3] = T(0);
+  Jdot[4] = T(0);
+  Jdot[5] = T(0);
+  Jdot[6] = T(0);
+  Jdot[7] = T(0);
+  Jdot[8] = T(0);
+  Jdot[9] = T(0);
+  Jdot[10] = T(0);
+  Jdot[11] = T(0);
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  (void)q;
+  trig = JointTrig<T>();
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -964,6 +996,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::cartesian2::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::cartesian2::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::cartesian2::jacobian_dot(trig, qd, Jdot);
   }
 };
 

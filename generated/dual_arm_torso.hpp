@@ -6405,6 +6405,81 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, world frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  // Total ops: 58 (35 mul, 19 add, 0 div, 4 trig)
+  const T u0 = c1*qd[0];
+  const T u1 = qd[0]*s1;
+  const T u2 = c1*s4;
+  const T u3 = s1*s4;
+  const T t15 = T(0.2)*c1 + T(0.5);
+  const T t16 = T(0.2)*s1;
+  const T t17 = -c4*s1;
+  const T t19 = c1*c4;
+  const T t21 = T(0.3)*t17 + t15;
+  const T t22 = T(0.3)*t19 + t16;
+  const T t23 = -T(0.3)*s4 + T(1.3);
+  const T t30 = T(0.2)*u0;
+  const T t31 = -c4*u1 - qd[3]*u2;
+  const T t32 = T(0.3)*t31 + t30;
+  const T t33 = -T(0.3)*c4*qd[3];
+  const T t34 = -T(0.2)*u1;
+  const T t35 = -c4*u0 + qd[3]*u3;
+  const T t36 = T(0.3)*t35 + t34;
+  Jdot[0] = -t32;
+  Jdot[1] = T(0);
+  Jdot[2] = T(0);
+  Jdot[3] = T(1.3)*u0 - s1*t33 - t23*u0;
+  Jdot[4] = T(0);
+  Jdot[5] = t36;
+  Jdot[6] = T(0);
+  Jdot[7] = T(0);
+  Jdot[8] = T(1.3)*u1 + c1*t33 - t23*u1;
+  Jdot[9] = T(0);
+  Jdot[10] = T(0);
+  Jdot[11] = T(0);
+  Jdot[12] = T(0);
+  Jdot[13] = c1*t30 - c1*t32 - s1*t34 + s1*t36 - 
+      t15*u0 - t16*u1 + t21*u0 + t22*u1;
+  Jdot[14] = T(0);
+  Jdot[15] = T(0);
+  Jdot[16] = T(0);
+  Jdot[17] = T(0);
+  Jdot[18] = u1;
+  Jdot[19] = u1;
+  Jdot[20] = T(0);
+  Jdot[21] = T(0);
+  Jdot[22] = T(0);
+  Jdot[23] = -u0;
+  Jdot[24] = -u0;
+  Jdot[25] = T(0);
+  Jdot[26] = T(0);
+  Jdot[27] = T(0);
+  Jdot[28] = T(0);
+  Jdot[29] = T(0);
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -6636,6 +6711,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::dual_arm_torso::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::dual_arm_torso::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::dual_arm_torso::jacobian_dot(trig, qd, Jdot);
   }
 };
 

@@ -2412,6 +2412,66 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  // Total ops: 32 (18 mul, 10 add, 0 div, 4 trig)
+  const T u0 = c3*s4;
+  const T u1 = c4*s3;
+  const T u2 = c3*c4;
+  const T u3 = s3*s4;
+  const T t12 = T(0.25)*c3*qd[2];
+  const T t13 = qd[2]*u2 - qd[2]*u3 + qd[3]*u2 - qd[3]*u3;
+  const T t14 = T(0.3)*t13 + t12;
+  const T t15 = -T(0.25)*qd[2]*s3;
+  const T t16 = -qd[2]*u0 - qd[2]*u1 - qd[3]*u0 - qd[3]*u1;
+  const T t17 = T(0.3)*t16 + t15;
+  Jdot[0] = T(0);
+  Jdot[1] = T(0);
+  Jdot[2] = -t14;
+  Jdot[3] = t12 - t14;
+  Jdot[4] = T(0);
+  Jdot[5] = T(0);
+  Jdot[6] = t17;
+  Jdot[7] = -t15 + t17;
+  Jdot[8] = T(0);
+  Jdot[9] = T(0);
+  Jdot[10] = T(0);
+  Jdot[11] = T(0);
+  Jdot[12] = T(0);
+  Jdot[13] = T(0);
+  Jdot[14] = T(0);
+  Jdot[15] = T(0);
+  Jdot[16] = T(0);
+  Jdot[17] = T(0);
+  Jdot[18] = T(0);
+  Jdot[19] = T(0);
+  Jdot[20] = T(0);
+  Jdot[21] = T(0);
+  Jdot[22] = T(0);
+  Jdot[23] = T(0);
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -2667,6 +2727,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::five_bar::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::five_bar::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::five_bar::jacobian_dot(trig, qd, Jdot);
   }
 };
 

@@ -14015,6 +14015,203 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  // Total ops: 547 (310 mul, 225 add, 0 div, 12 trig)
+  const T u0 = qd[1]*s2;
+  const T u1 = c1*qd[0];
+  const T u2 = qd[0]*s1;
+  const T u3 = c4*qd[3];
+  const T u4 = c5*qd[4];
+  const T u5 = qd[3]*s4;
+  const T u6 = qd[4]*s5;
+  const T u7 = c3*qd[2];
+  const T u8 = qd[2]*s3;
+  const T u9 = c2*qd[1];
+  const T u10 = c6*qd[5];
+  const T u11 = qd[5]*s6;
+  const T t0 = -c1*c2;
+  const T t1 = c1*s2;
+  const T t2 = -c2*s1;
+  const T t3 = s1*s2;
+  const T t4 = T(0.2045)*t1;
+  const T t5 = T(0.2045)*t3;
+  const T t6 = T(0.2045)*c2 + T(0.36);
+  const T t7 = -c3*t0 - s1*s3;
+  const T t8 = -c3*s1 + s3*t0;
+  const T t9 = c1*s3 - c3*t2;
+  const T t10 = c1*c3 + s3*t2;
+  const T t11 = -c3*s2;
+  const T t12 = s2*s3;
+  const T t13 = T(0.2155)*t1 + t4;
+  const T t14 = T(0.2155)*t3 + t5;
+  const T t15 = T(0.2155)*c2 + t6;
+  const T t16 = c4*t7 + s4*t1;
+  const T t17 = c4*t1 - s4*t7;
+  const T t18 = c4*t9 + s4*t3;
+  const T t19 = c4*t3 - s4*t9;
+  const T t20 = c2*s4 + c4*t11;
+  const T t21 = c2*c4 - s4*t11;
+  const T t22 = T(0.1845)*t17 + t13;
+  const T t23 = T(0.1845)*t19 + t14;
+  const T t24 = T(0.1845)*t21 + t15;
+  const T t25 = -c5*t16 - s5*t8;
+  const T t26 = -c5*t8 + s5*t16;
+  const T t27 = -c5*t18 - s5*t10;
+  const T t28 = -c5*t10 + s5*t18;
+  const T t29 = -c5*t20 - s5*t12;
+  const T t30 = -c5*t12 + s5*t20;
+  const T t31 = T(0.2155)*t17 + t22;
+  const T t32 = T(0.2155)*t19 + t23;
+  const T t33 = T(0.2155)*t21 + t24;
+  const T t35 = c6*t17 - s6*t25;
+  const T t37 = c6*t19 - s6*t27;
+  const T t39 = c6*t21 - s6*t29;
+  const T t40 = T(0.081)*t35 + t31;
+  const T t41 = T(0.081)*t37 + t32;
+  const T t42 = T(0.081)*t39 + t33;
+  const T t49 = T(0.045)*t35 + t40;
+  const T t50 = T(0.045)*t37 + t41;
+  const T t51 = T(0.045)*t39 + t42;
+  const T t52 = s1*u9 + s2*u1;
+  const T t53 = -c2*u1 + s1*u0;
+  const T t54 = c1*u7 - c3*t53 - s3*u2 + t2*u8;
+  const T t55 = c4*t52 - s4*t54 - t3*u5 - t9*u3;
+  const T t56 = -c1*u8 - c3*u2 + s3*t53 + t2*u7;
+  const T t57 = c4*t54 + s4*t52 + t3*u3 - t9*u5;
+  const T t58 = -c5*t57 - s5*t56 - t10*u4 + t18*u6;
+  const T t59 = c6*t55 - s6*t58 - t19*u11 - t27*u10;
+  const T t60 = T(0.2045)*t52;
+  const T t61 = T(0.2155)*t52 + t60;
+  const T t62 = T(0.1845)*t55 + t61;
+  const T t63 = T(0.2155)*t55 + t62;
+  const T t64 = T(0.081)*t59 + t63;
+  const T t65 = T(0.045)*t59 + t64;
+  const T t66 = -c3*u9 + s2*u8;
+  const T t67 = -c2*u5 - c4*u0 - s4*t66 - t11*u3;
+  const T t68 = s2*u7 + s3*u9;
+  const T t69 = c2*u3 + c4*t66 - s4*u0 - t11*u5;
+  const T t70 = -c5*t69 - s5*t68 - t12*u4 + t20*u6;
+  const T t71 = c6*t67 - s6*t70 - t21*u11 - t29*u10;
+  const T t72 = -T(0.2045)*u0;
+  const T t73 = -T(0.2155)*u0 + t72;
+  const T t74 = T(0.1845)*t67 + t73;
+  const T t75 = T(0.2155)*t67 + t74;
+  const T t76 = T(0.081)*t71 + t75;
+  const T t77 = T(0.045)*t71 + t76;
+  const T t78 = -c5*t56 + s5*t57 + t10*u6 + t18*u4;
+  const T t79 = -c5*t68 + s5*t69 + t12*u6 + t20*u4;
+  const T t80 = c1*u9 - s2*u2;
+  const T t81 = c1*u0 + c2*u2;
+  const T t82 = -c3*t81 - s1*u7 - s3*u1 + t0*u8;
+  const T t83 = c4*t80 - s4*t82 - t1*u5 - t7*u3;
+  const T t84 = c4*t82 + s4*t80 + t1*u3 - t7*u5;
+  const T t85 = -c3*u1 + s1*u8 + s3*t81 + t0*u7;
+  const T t86 = -c5*t84 - s5*t85 + t16*u6 - t8*u4;
+  const T t87 = c6*t83 - s6*t86 - t17*u11 - t25*u10;
+  const T t88 = T(0.2045)*t80;
+  const T t89 = T(0.2155)*t80 + t88;
+  const T t90 = T(0.1845)*t83 + t89;
+  const T t91 = T(0.2155)*t83 + t90;
+  const T t92 = T(0.081)*t87 + t91;
+  const T t93 = T(0.045)*t87 + t92;
+  const T t94 = -c5*t85 + s5*t84 + t16*u4 + t8*u6;
+  Jdot[0] = -t65;
+  Jdot[1] = T(0.36)*u2 + c1*t77 - t51*u2;
+  Jdot[2] = c2*t60 - c2*t65 - t3*t72 + t3*t77 - 
+      t5*u0 + t50*u0 + t51*t52 - t52*t6;
+  Jdot[3] = t10*t73 - t10*t77 - t12*t61 + t12*t65 - 
+      t14*t68 + t15*t56 + t50*t68 - t51*t56;
+  Jdot[4] = -t19*t74 + t19*t77 + t21*t62 - t21*t65 + 
+      t23*t67 - t24*t55 - t50*t67 + t51*t55;
+  Jdot[5] = t28*t75 - t28*t77 - t30*t63 + t30*t65 - 
+      t32*t79 + t33*t78 + t50*t79 - t51*t78;
+  Jdot[6] = -t37*t76 + t37*t77 + t39*t64 - t39*t65 + 
+      t41*t71 - t42*t59 - t50*t71 + t51*t59;
+  Jdot[7] = t93;
+  Jdot[8] = -T(0.36)*u1 + s1*t77 + t51*u1;
+  Jdot[9] = -c2*t88 + c2*t93 + t1*t72 - t1*t77 + 
+      t4*u0 - t49*u0 - t51*t80 + t6*t80;
+  Jdot[10] = t12*t89 - t12*t93 + t13*t68 - t15*t85 - 
+      t49*t68 + t51*t85 - t73*t8 + t77*t8;
+  Jdot[11] = t17*t74 - t17*t77 - t21*t90 + t21*t93 - 
+      t22*t67 + t24*t83 + t49*t67 - t51*t83;
+  Jdot[12] = -t26*t75 + t26*t77 + t30*t91 - t30*t93 + 
+      t31*t79 - t33*t94 - t49*t79 + t51*t94;
+  Jdot[13] = t35*t76 - t35*t77 - t39*t92 + t39*t93 - 
+      t40*t71 + t42*t87 + t49*t71 - t51*t87;
+  Jdot[14] = T(0);
+  Jdot[15] = -c1*t93 - s1*t65 + t49*u2 - t50*u1;
+  Jdot[16] = -t1*t60 + t1*t65 + t3*t88 - t3*t93 + 
+      t4*t52 - t49*t52 - t5*t80 + t50*t80;
+  Jdot[17] = -t10*t89 + t10*t93 - t13*t56 + t14*t85 + 
+      t49*t56 - t50*t85 + t61*t8 - t65*t8;
+  Jdot[18] = -t17*t62 + t17*t65 + t19*t90 - t19*t93 + 
+      t22*t55 - t23*t83 - t49*t55 + t50*t83;
+  Jdot[19] = t26*t63 - t26*t65 - t28*t91 + t28*t93 - 
+      t31*t78 + t32*t94 + t49*t78 - t50*t94;
+  Jdot[20] = -t35*t64 + t35*t65 + t37*t92 - t37*t93 + 
+      t40*t59 - t41*t87 - t49*t59 + t50*t87;
+  Jdot[21] = T(0);
+  Jdot[22] = -u1;
+  Jdot[23] = t80;
+  Jdot[24] = -t85;
+  Jdot[25] = t83;
+  Jdot[26] = -t94;
+  Jdot[27] = t87;
+  Jdot[28] = T(0);
+  Jdot[29] = -u2;
+  Jdot[30] = t52;
+  Jdot[31] = -t56;
+  Jdot[32] = t55;
+  Jdot[33] = -t78;
+  Jdot[34] = t59;
+  Jdot[35] = T(0);
+  Jdot[36] = T(0);
+  Jdot[37] = -u0;
+  Jdot[38] = -t68;
+  Jdot[39] = t67;
+  Jdot[40] = -t79;
+  Jdot[41] = t71;
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -14206,6 +14403,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::iiwa14::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::iiwa14::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::iiwa14::jacobian_dot(trig, qd, Jdot);
   }
 };
 

@@ -15339,6 +15339,208 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  const T s6 = trig.s[5];
+  const T c6 = trig.c[5];
+  // Total ops: 569 (324 mul, 233 add, 0 div, 12 trig)
+  const T u0 = c1*qd[0];
+  const T u1 = qd[0]*s1;
+  const T u2 = qd[1]*s2;
+  const T u3 = c4*qd[3];
+  const T u4 = c5*qd[4];
+  const T u5 = c6*qd[5];
+  const T u6 = qd[3]*s4;
+  const T u7 = qd[4]*s5;
+  const T u8 = qd[5]*s6;
+  const T u9 = c3*qd[2];
+  const T u10 = qd[2]*s3;
+  const T u11 = c2*qd[1];
+  const T t0 = c1*c2;
+  const T t1 = -c1*s2;
+  const T t2 = c2*s1;
+  const T t3 = -s1*s2;
+  const T t4 = c3*t0 - s1*s3;
+  const T t5 = -c3*s1 - s3*t0;
+  const T t6 = -T(0.316)*t1;
+  const T t7 = c1*s3 + c3*t2;
+  const T t8 = c1*c3 - s3*t2;
+  const T t9 = -T(0.316)*t3;
+  const T t10 = -c3*s2;
+  const T t11 = s2*s3;
+  const T t12 = T(0.316)*c2 + T(0.333);
+  const T t13 = T(0.0825)*t4 + t6;
+  const T t14 = T(0.0825)*t7 + t9;
+  const T t15 = T(0.0825)*t10 + t12;
+  const T t16 = c4*t4 - s4*t1;
+  const T t17 = -c4*t1 - s4*t4;
+  const T t18 = c4*t7 - s4*t3;
+  const T t19 = -c4*t3 - s4*t7;
+  const T t20 = c2*s4 + c4*t10;
+  const T t21 = c2*c4 - s4*t10;
+  const T t22 = -T(0.0825)*t16 + t13;
+  const T t23 = -T(0.0825)*t18 + t14;
+  const T t24 = -T(0.0825)*t20 + t15;
+  const T t25 = c5*t16 + s5*t5;
+  const T t26 = c5*t5 - s5*t16;
+  const T t27 = -T(0.0825)*t16 + T(0.384)*t17 + t13;
+  const T t28 = c5*t18 + s5*t8;
+  const T t29 = c5*t8 - s5*t18;
+  const T t30 = -T(0.0825)*t18 + T(0.384)*t19 + t14;
+  const T t31 = c5*t20 + s5*t11;
+  const T t32 = c5*t11 - s5*t20;
+  const T t33 = -T(0.0825)*t20 + T(0.384)*t21 + t15;
+  const T t34 = c6*t25 + s6*t17;
+  const T t35 = c6*t17 - s6*t25;
+  const T t36 = c6*t28 + s6*t19;
+  const T t37 = c6*t19 - s6*t28;
+  const T t38 = c6*t31 + s6*t21;
+  const T t39 = c6*t21 - s6*t31;
+  const T t40 = T(0.088)*t34 + t27;
+  const T t41 = T(0.088)*t36 + t30;
+  const T t42 = T(0.088)*t38 + t33;
+  const T t49 = -T(0.107)*t35 + t40;
+  const T t50 = -T(0.107)*t37 + t41;
+  const T t51 = -T(0.107)*t39 + t42;
+  const T t52 = -s1*u11 - s2*u0;
+  const T t53 = c2*u0 - s1*u2;
+  const T t54 = c1*u9 + c3*t53 - s3*u1 - t2*u10;
+  const T t55 = -c4*t52 - s4*t54 + t3*u6 - t7*u3;
+  const T t56 = c4*t54 - s4*t52 - t3*u3 - t7*u6;
+  const T t57 = -c1*u10 - c3*u1 - s3*t53 - t2*u9;
+  const T t58 = c5*t56 + s5*t57 - t18*u7 + t8*u4;
+  const T t59 = c6*t55 - s6*t58 - t19*u8 - t28*u5;
+  const T t60 = -T(0.316)*t52;
+  const T t61 = T(0.0825)*t54 + t60;
+  const T t62 = -T(0.0825)*t56 + T(0.384)*t55 + t61;
+  const T t63 = c6*t58 + s6*t55 + t19*u5 - t28*u8;
+  const T t64 = T(0.088)*t63 + t62;
+  const T t65 = -T(0.107)*t59 + t64;
+  const T t66 = -c3*u11 + s2*u10;
+  const T t67 = -c2*u6 - c4*u2 - s4*t66 - t10*u3;
+  const T t68 = s2*u9 + s3*u11;
+  const T t69 = c2*u3 + c4*t66 - s4*u2 - t10*u6;
+  const T t70 = c5*t69 + s5*t68 + t11*u4 - t20*u7;
+  const T t71 = c6*t67 - s6*t70 - t21*u8 - t31*u5;
+  const T t72 = -T(0.316)*u2;
+  const T t73 = T(0.0825)*t66 + t72;
+  const T t74 = -T(0.0825)*t69 + T(0.384)*t67 + t73;
+  const T t75 = c6*t70 + s6*t67 + t21*u5 - t31*u8;
+  const T t76 = T(0.088)*t75 + t74;
+  const T t77 = -T(0.107)*t71 + t76;
+  const T t78 = -T(0.0825)*t56 + t61;
+  const T t79 = -T(0.0825)*t69 + t73;
+  const T t80 = c5*t57 - s5*t56 - t18*u4 - t8*u7;
+  const T t81 = c5*t68 - s5*t69 - t11*u7 - t20*u4;
+  const T t82 = -c1*u11 + s2*u1;
+  const T t83 = -c1*u2 - c2*u1;
+  const T t84 = c3*t83 - s1*u9 - s3*u0 - t0*u10;
+  const T t85 = -c4*t82 - s4*t84 + t1*u6 - t4*u3;
+  const T t86 = c4*t84 - s4*t82 - t1*u3 - t4*u6;
+  const T t87 = -c3*u0 + s1*u10 - s3*t83 - t0*u9;
+  const T t88 = c5*t86 + s5*t87 - t16*u7 + t5*u4;
+  const T t89 = c6*t85 - s6*t88 - t17*u8 - t25*u5;
+  const T t90 = -T(0.316)*t82;
+  const T t91 = T(0.0825)*t84 + t90;
+  const T t92 = -T(0.0825)*t86 + T(0.384)*t85 + t91;
+  const T t93 = c6*t88 + s6*t85 + t17*u5 - t25*u8;
+  const T t94 = T(0.088)*t93 + t92;
+  const T t95 = -T(0.107)*t89 + t94;
+  const T t96 = -T(0.0825)*t86 + t91;
+  const T t97 = c5*t87 - s5*t86 - t16*u4 - t5*u7;
+  Jdot[0] = -t65;
+  Jdot[1] = T(0.333)*u1 + c1*t77 - t51*u1;
+  Jdot[2] = T(0.333)*t52 - c2*t65 - t3*t77 + t50*u2 - 
+      t51*t52;
+  Jdot[3] = -t11*t61 + t11*t65 - t14*t68 + t15*t57 + 
+      t50*t68 - t51*t57 + t73*t8 - t77*t8;
+  Jdot[4] = t19*t77 - t19*t79 - t21*t65 + t21*t78 + 
+      t23*t67 - t24*t55 - t50*t67 + t51*t55;
+  Jdot[5] = t29*t74 - t29*t77 - t30*t81 - t32*t62 + 
+      t32*t65 + t33*t80 + t50*t81 - t51*t80;
+  Jdot[6] = t37*t76 - t37*t77 - t39*t64 + t39*t65 - 
+      t41*t71 + t42*t59 + t50*t71 - t51*t59;
+  Jdot[7] = t95;
+  Jdot[8] = -T(0.333)*u0 + s1*t77 + t51*u0;
+  Jdot[9] = -T(0.333)*t82 + c2*t95 + t1*t77 - t49*u2 + 
+      t51*t82;
+  Jdot[10] = t11*t91 - t11*t95 + t13*t68 - t15*t87 - 
+      t49*t68 - t5*t73 + t5*t77 + t51*t87;
+  Jdot[11] = -t17*t77 + t17*t79 + t21*t95 - t21*t96 - 
+      t22*t67 + t24*t85 + t49*t67 - t51*t85;
+  Jdot[12] = -t26*t74 + t26*t77 + t27*t81 + t32*t92 - 
+      t32*t95 - t33*t97 - t49*t81 + t51*t97;
+  Jdot[13] = -t35*t76 + t35*t77 + t39*t94 - t39*t95 + 
+      t40*t71 - t42*t89 - t49*t71 + t51*t89;
+  Jdot[14] = T(0);
+  Jdot[15] = -c1*t95 - s1*t65 + t49*u1 - t50*u0;
+  Jdot[16] = -t1*t65 + t3*t95 + t49*t52 - t50*t82;
+  Jdot[17] = -t13*t57 + t14*t87 + t49*t57 + t5*t61 - 
+      t5*t65 - t50*t87 - t8*t91 + t8*t95;
+  Jdot[18] = t17*t65 - t17*t78 - t19*t95 + t19*t96 + 
+      t22*t55 - t23*t85 - t49*t55 + t50*t85;
+  Jdot[19] = t26*t62 - t26*t65 - t27*t80 - t29*t92 + 
+      t29*t95 + t30*t97 + t49*t80 - t50*t97;
+  Jdot[20] = t35*t64 - t35*t65 - t37*t94 + t37*t95 - 
+      t40*t59 + t41*t89 + t49*t59 - t50*t89;
+  Jdot[21] = T(0);
+  Jdot[22] = -u0;
+  Jdot[23] = -t82;
+  Jdot[24] = -t87;
+  Jdot[25] = t85;
+  Jdot[26] = -t97;
+  Jdot[27] = -t89;
+  Jdot[28] = T(0);
+  Jdot[29] = -u1;
+  Jdot[30] = -t52;
+  Jdot[31] = -t57;
+  Jdot[32] = t55;
+  Jdot[33] = -t80;
+  Jdot[34] = -t59;
+  Jdot[35] = T(0);
+  Jdot[36] = T(0);
+  Jdot[37] = -u2;
+  Jdot[38] = -t68;
+  Jdot[39] = t67;
+  Jdot[40] = -t81;
+  Jdot[41] = -t71;
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  trig.s[5] = sin(q[5]);
+  trig.c[5] = cos(q[5]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -15530,6 +15732,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::panda::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::panda::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::panda::jacobian_dot(trig, qd, Jdot);
   }
 };
 

@@ -2293,6 +2293,80 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  // Total ops: 74 (36 mul, 34 add, 0 div, 4 trig)
+  const T u6 = c1*c2;
+  const T u7 = c1*s2;
+  const T u8 = c2*s1;
+  const T u11 = s1*s2;
+  const T qd3 = -qd[0] + qd[1];
+  const T c3 = u11 + u6;
+  const T u0 = c1*c3;
+  const T u3 = c3*s1;
+  const T u9 = qd[0]*u0;
+  const T u12 = qd3*u0;
+  const T s3 = u7 - u8;
+  const T u1 = s1*s3;
+  const T u2 = c1*s3;
+  const T u10 = qd[0]*u1;
+  const T u13 = qd3*u1;
+  const T qd4 = qd[0] - qd[1];
+  const T c4 = -u11 - u6;
+  const T s4 = u7 - u8;
+  const T t2 = u0 - u1;
+  const T u4 = c4*t2;
+  const T u5 = s4*t2;
+  const T t3 = -u2 - u3;
+  const T u14 = c4*t3;
+  const T t4 = u2 + u3;
+  const T u15 = s4*t4;
+  const T t13 = T(0.4)*c1*qd[0];
+  const T t14 = -u10 + u12 - u13 + u9;
+  const T t15 = T(0.25)*t14 + t13;
+  const T t16 = -qd3*u2 - qd3*u3 - qd[0]*u2 - qd[0]*u3;
+  const T t17 = c4*t14 - qd4*u15 + qd4*u4 + s4*t16;
+  const T t18 = T(0.7)*t17 + t15;
+  const T t19 = -T(0.4)*qd[0]*s1;
+  const T t20 = T(0.25)*t16 + t19;
+  const T t21 = u10 - u12 + u13 - u9;
+  const T t22 = c4*t16 + qd4*u14 - qd4*u5 + s4*t21;
+  const T t23 = T(0.7)*t22 + t20;
+  Jdot[0] = -t13 + t15 - t18;
+  Jdot[1] = t13 - t15;
+  Jdot[2] = t19 - t20 + t23;
+  Jdot[3] = -t19 + t20;
+  Jdot[4] = T(0);
+  Jdot[5] = T(0);
+  Jdot[6] = T(0);
+  Jdot[7] = T(0);
+  Jdot[8] = T(0);
+  Jdot[9] = T(0);
+  Jdot[10] = T(0);
+  Jdot[11] = T(0);
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -2524,6 +2598,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::parallelogram::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::parallelogram::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::parallelogram::jacobian_dot(trig, qd, Jdot);
   }
 };
 

@@ -1383,6 +1383,54 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  // Total ops: 28 (14 mul, 10 add, 0 div, 4 trig)
+  const T u0 = c1*s2;
+  const T u1 = c2*s1;
+  const T u2 = c1*c2;
+  const T u3 = s1*s2;
+  const T u4 = c1*qd[0];
+  const T u5 = qd[0]*s1;
+  const T t5 = qd[0]*u2 - qd[0]*u3 + qd[1]*u2 - qd[1]*u3 + 
+      u4;
+  const T t6 = -qd[0]*u0 - qd[0]*u1 - qd[1]*u0 - qd[1]*u1 - 
+      u5;
+  Jdot[0] = -t5;
+  Jdot[1] = -t5 + u4;
+  Jdot[2] = t6;
+  Jdot[3] = t6 + u5;
+  Jdot[4] = T(0);
+  Jdot[5] = T(0);
+  Jdot[6] = T(0);
+  Jdot[7] = T(0);
+  Jdot[8] = T(0);
+  Jdot[9] = T(0);
+  Jdot[10] = T(0);
+  Jdot[11] = T(0);
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -1574,6 +1622,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::planar2::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::planar2::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::planar2::jacobian_dot(trig, qd, Jdot);
   }
 };
 

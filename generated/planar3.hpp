@@ -2426,6 +2426,86 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  // Total ops: 80 (42 mul, 32 add, 0 div, 6 trig)
+  const T u0 = c1*c2;
+  const T u1 = s1*s2;
+  const T u2 = c1*s2;
+  const T u3 = c2*s1;
+  const T u6 = qd[0]*u0;
+  const T u7 = qd[0]*u1;
+  const T u8 = qd[1]*u0;
+  const T u9 = qd[1]*u1;
+  const T u10 = c1*qd[0];
+  const T u13 = qd[0]*s1;
+  const T u14 = qd[0]*u2;
+  const T u15 = qd[0]*u3;
+  const T u16 = qd[1]*u2;
+  const T u17 = qd[1]*u3;
+  const T t0 = u0 - u1;
+  const T u4 = c3*t0;
+  const T u5 = s3*t0;
+  const T t1 = -u2 - u3;
+  const T u11 = c3*t1;
+  const T t3 = u2 + u3;
+  const T u19 = s3*t3;
+  const T t11 = -u14 - u15 - u16 - u17;
+  const T t12 = u6 - u7 + u8 - u9;
+  const T t13 = T(0.8)*u6 - T(0.8)*u7 + T(0.8)*u8 - T(0.8)*u9 + 
+      u10;
+  const T t14 = T(0.5)*c3*t12 - T(0.5)*qd[2]*u19 + T(0.5)*qd[2]*u4 + T(0.5)*s3*t11 + 
+      t13;
+  const T t15 = -u6 + u7 - u8 + u9;
+  const T t16 = -T(0.8)*u14 - T(0.8)*u15 - T(0.8)*u16 - T(0.8)*u17 - 
+      u13;
+  const T t17 = T(0.5)*c3*t11 + T(0.5)*qd[2]*u11 - T(0.5)*qd[2]*u5 + T(0.5)*s3*t15 + 
+      t16;
+  Jdot[0] = -t14;
+  Jdot[1] = -t14 + u10;
+  Jdot[2] = t13 - t14;
+  Jdot[3] = t17;
+  Jdot[4] = t17 + u13;
+  Jdot[5] = -t16 + t17;
+  Jdot[6] = T(0);
+  Jdot[7] = T(0);
+  Jdot[8] = T(0);
+  Jdot[9] = T(0);
+  Jdot[10] = T(0);
+  Jdot[11] = T(0);
+  Jdot[12] = T(0);
+  Jdot[13] = T(0);
+  Jdot[14] = T(0);
+  Jdot[15] = T(0);
+  Jdot[16] = T(0);
+  Jdot[17] = T(0);
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -2617,6 +2697,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::planar3::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::planar3::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::planar3::jacobian_dot(trig, qd, Jdot);
   }
 };
 

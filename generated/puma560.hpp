@@ -11245,6 +11245,179 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  // Total ops: 308 (173 mul, 125 add, 0 div, 10 trig)
+  const T u0 = c1*qd[0];
+  const T u1 = qd[0]*s1;
+  const T u2 = c3*qd[2];
+  const T u3 = qd[2]*s3;
+  const T u4 = qd[1]*s2;
+  const T u5 = c2*qd[1];
+  const T u6 = c4*qd[3];
+  const T u7 = qd[3]*s4;
+  const T u8 = c5*qd[4];
+  const T u9 = qd[4]*s5;
+  const T u10 = c1*c2;
+  const T u13 = c1*u4;
+  const T u14 = c2*s1;
+  const T u15 = c2*s3;
+  const T u16 = c2*u0;
+  const T u17 = c2*u1;
+  const T u18 = c2*u2;
+  const T u19 = c3*s2;
+  const T u24 = c3*u5;
+  const T u27 = s1*u4;
+  const T u28 = s2*u3;
+  const T u33 = s3*u4;
+  const T t0 = u10;
+  const T u20 = c3*t0;
+  const T u34 = t0*u3;
+  const T t1 = -c1*s2;
+  const T u29 = s3*t1;
+  const T u35 = t1*u2;
+  const T t2 = T(0.4318)*u10;
+  const T t3 = u14;
+  const T u21 = c3*t3;
+  const T u36 = t3*u3;
+  const T t4 = -s1*s2;
+  const T u30 = s3*t4;
+  const T u37 = t4*u2;
+  const T t5 = T(0.4318)*u14;
+  const T t6 = T(0.4318)*s2 + T(0.67183);
+  const T t7 = u20 + u29;
+  const T t8 = c3*t1 - s3*t0;
+  const T t9 = T(0.0203)*u20 + T(0.0203)*u29 + T(0.15005)*s1 + t2;
+  const T t10 = u21 + u30;
+  const T t11 = c3*t4 - s3*t3;
+  const T t12 = T(0.0203)*u21 + T(0.0203)*u30 - T(0.15005)*c1 + t5;
+  const T t13 = u15 + u19;
+  const T t14 = c2*c3 - s2*s3;
+  const T t15 = T(0.0203)*u15 + T(0.0203)*u19 + t6;
+  const T t16 = c4*t7 - s1*s4;
+  const T t18 = T(0.4318)*t8 + t9;
+  const T u38 = t18*u1;
+  const T t19 = c1*s4 + c4*t10;
+  const T t21 = T(0.4318)*t11 + t12;
+  const T u39 = t21*u0;
+  const T t22 = c4*t13;
+  const T t24 = T(0.4318)*t14 + t15;
+  const T u40 = t24*u0;
+  const T u41 = t24*u1;
+  const T t37 = u16 - u27;
+  const T u22 = c3*t37;
+  const T t38 = -s1*u5 - s2*u0;
+  const T u31 = s3*t38;
+  const T t39 = c3*t38 - s3*t37 - t3*u2 - t4*u3;
+  const T t40 = T(0.4318)*u16 - T(0.4318)*u27;
+  const T t41 = T(0.0203)*u22 + T(0.0203)*u31 - T(0.0203)*u36 + T(0.0203)*u37 + 
+      T(0.15005)*u1 + t40;
+  const T t42 = T(0.4318)*t39 + t41;
+  const T u25 = s1*t42;
+  const T t43 = -c2*u3 - c3*u4 - s2*u2 - s3*u5;
+  const T t44 = T(0.4318)*u5;
+  const T t45 = T(0.0203)*u18 + T(0.0203)*u24 - T(0.0203)*u28 - T(0.0203)*u33 + 
+      t44;
+  const T t46 = T(0.4318)*t43 + t45;
+  const T u11 = c1*t46;
+  const T u26 = s1*t46;
+  const T t47 = -u13 - u17;
+  const T u23 = c3*t47;
+  const T t48 = -c1*u5 + s2*u1;
+  const T u32 = s3*t48;
+  const T t49 = c3*t48 - s3*t47 - t0*u2 - t1*u3;
+  const T t50 = -T(0.4318)*u13 - T(0.4318)*u17;
+  const T t51 = T(0.0203)*u23 + T(0.0203)*u32 - T(0.0203)*u34 + T(0.0203)*u35 + 
+      T(0.15005)*u0 + t50;
+  const T t52 = T(0.4318)*t49 + t51;
+  const T u12 = c1*t52;
+  const T t53 = u23 + u32 - u34 + u35;
+  const T t54 = c4*u0 - s1*u7 + s4*t53 + t7*u6;
+  const T t55 = c4*t53 - s1*u6 - s4*u0 - t7*u7;
+  const T t56 = c5*t49 - s5*t55 - t16*u8 - t8*u9;
+  const T t57 = u22 + u31 - u36 + u37;
+  const T t58 = c1*u7 + c4*u1 + s4*t57 + t10*u6;
+  const T t59 = c1*u6 + c4*t57 - s4*u1 - t10*u7;
+  const T t60 = c5*t39 - s5*t59 - t11*u9 - t19*u8;
+  const T t61 = u18 + u24 - u28 - u33;
+  const T t62 = s4*t61 + t13*u6;
+  const T t63 = c4*t61 - t13*u7;
+  const T t64 = c5*t43 - s5*t63 - t14*u9 - t22*u8;
+  Jdot[0] = -t42;
+  Jdot[1] = -T(0.67183)*u1 - u11 + u41;
+  Jdot[2] = c1*t44 - t6*u1 - u11 + u41;
+  Jdot[3] = -t11*t45 + t11*t46 + t12*t43 + t14*t41 - 
+      t14*t42 - t15*t39 - t21*t43 + t24*t39;
+  Jdot[4] = T(0);
+  Jdot[5] = T(0);
+  Jdot[6] = t52;
+  Jdot[7] = T(0.67183)*u0 - u26 - u40;
+  Jdot[8] = s1*t44 + t6*u0 - u26 - u40;
+  Jdot[9] = -t14*t51 + t14*t52 + t15*t49 + t18*t43 - 
+      t24*t49 - t43*t9 + t45*t8 - t46*t8;
+  Jdot[10] = T(0);
+  Jdot[11] = T(0);
+  Jdot[12] = T(0);
+  Jdot[13] = u12 + u25 - u38 + u39;
+  Jdot[14] = -c1*t50 - s1*t40 + t2*u1 - t5*u0 + 
+      u12 + u25 - u38 + u39;
+  Jdot[15] = t11*t51 - t11*t52 - t12*t49 - t18*t39 + 
+      t21*t49 + t39*t9 - t41*t8 + t42*t8;
+  Jdot[16] = T(0);
+  Jdot[17] = T(0);
+  Jdot[18] = T(0);
+  Jdot[19] = u0;
+  Jdot[20] = u0;
+  Jdot[21] = t49;
+  Jdot[22] = t54;
+  Jdot[23] = t56;
+  Jdot[24] = T(0);
+  Jdot[25] = u1;
+  Jdot[26] = u1;
+  Jdot[27] = t39;
+  Jdot[28] = t58;
+  Jdot[29] = t60;
+  Jdot[30] = T(0);
+  Jdot[31] = T(0);
+  Jdot[32] = T(0);
+  Jdot[33] = t43;
+  Jdot[34] = t62;
+  Jdot[35] = t64;
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -11436,6 +11609,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::puma560::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::puma560::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::puma560::jacobian_dot(trig, qd, Jdot);
   }
 };
 

@@ -10957,6 +10957,200 @@ void operational_space_terms(const T* q, const T* qd, T* pose, T* J, T* Binv, T*
   operational_space_terms(trig, qd, pose, J, Binv, h);
 }
 
+/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows
+/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it
+/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).
+/// `trig`: joint_trig(q) (JointTrig), filled once per state and shared by several calls.
+template <class T>
+void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+  const T s1 = trig.s[0];
+  const T c1 = trig.c[0];
+  const T s2 = trig.s[1];
+  const T c2 = trig.c[1];
+  const T s3 = trig.s[2];
+  const T c3 = trig.c[2];
+  const T s4 = trig.s[3];
+  const T c4 = trig.c[3];
+  const T s5 = trig.s[4];
+  const T c5 = trig.c[4];
+  // Total ops: 409 (226 mul, 173 add, 0 div, 10 trig)
+  const T u0 = c1*qd[0];
+  const T u1 = qd[0]*s1;
+  const T u2 = c3*qd[2];
+  const T u3 = qd[2]*s3;
+  const T u4 = qd[1]*s2;
+  const T u5 = c2*qd[1];
+  const T u6 = c4*qd[3];
+  const T u7 = qd[3]*s4;
+  const T u10 = c5*qd[4];
+  const T u17 = c1*c2;
+  const T u18 = c1*s5;
+  const T u19 = c1*u4;
+  const T u20 = c2*s1;
+  const T u21 = c2*s3;
+  const T u22 = c2*u0;
+  const T u23 = c2*u1;
+  const T u24 = c2*u2;
+  const T u25 = c3*s2;
+  const T u30 = c3*u5;
+  const T u31 = s1*s5;
+  const T u32 = s1*u4;
+  const T u33 = s2*u3;
+  const T u38 = s3*u4;
+  const T t0 = u17;
+  const T u26 = c3*t0;
+  const T u39 = t0*u3;
+  const T t1 = -c1*s2;
+  const T u34 = s3*t1;
+  const T u40 = t1*u2;
+  const T t2 = -T(0.425)*u17;
+  const T t3 = u20;
+  const T u27 = c3*t3;
+  const T u41 = t3*u3;
+  const T t4 = -s1*s2;
+  const T u35 = s3*t4;
+  const T u42 = t4*u2;
+  const T t5 = -T(0.425)*u20;
+  const T t6 = T(0.089159) - T(0.425)*s2;
+  const T t7 = u26 + u34;
+  const T t8 = c3*t1 - s3*t0;
+  const T t9 = -T(0.39225)*u26 - T(0.39225)*u34 + t2;
+  const T t10 = u27 + u35;
+  const T t11 = c3*t4 - s3*t3;
+  const T t12 = -T(0.39225)*u27 - T(0.39225)*u35 + t5;
+  const T t13 = u21 + u25;
+  const T t14 = c2*c3 - s2*s3;
+  const T t15 = -T(0.39225)*u21 - T(0.39225)*u25 + t6;
+  const T t16 = c4*t7 + s4*t8;
+  const T t17 = -c4*t8 + s4*t7;
+  const T t18 = T(0.10915)*s1 + t9;
+  const T t19 = c4*t10 + s4*t11;
+  const T t20 = -c4*t11 + s4*t10;
+  const T t21 = -T(0.10915)*c1 + t12;
+  const T t22 = c4*t13 + s4*t14;
+  const T t23 = -c4*t14 + s4*t13;
+  const T t25 = c5*s1 - s5*t16;
+  const T t26 = T(0.09465)*t17 + t18;
+  const T t28 = -c1*c5 - s5*t19;
+  const T t29 = T(0.09465)*t20 + t21;
+  const T t31 = -s5*t22;
+  const T t32 = T(0.09465)*t23 + t15;
+  const T t35 = T(0.0823)*t25 + t26;
+  const T u13 = t35*u1;
+  const T t38 = T(0.0823)*t28 + t29;
+  const T u14 = t38*u0;
+  const T t41 = T(0.0823)*t31 + t32;
+  const T u15 = t41*u0;
+  const T u16 = t41*u1;
+  const T t42 = u22 - u32;
+  const T u28 = c3*t42;
+  const T t43 = -s1*u5 - s2*u0;
+  const T u36 = s3*t43;
+  const T t44 = u28 + u36 - u41 + u42;
+  const T t45 = c3*t43 - s3*t42 - t3*u2 - t4*u3;
+  const T t46 = c4*t44 + s4*t45 - t10*u7 + t11*u6;
+  const T t47 = c5*u1 + qd[4]*u18 - s5*t46 - t19*u10;
+  const T t48 = -c4*t45 + s4*t44 + t10*u6 + t11*u7;
+  const T t49 = -T(0.425)*u22 + T(0.425)*u32;
+  const T t50 = -T(0.39225)*u28 - T(0.39225)*u36 + T(0.39225)*u41 - T(0.39225)*u42 + 
+      t49;
+  const T t51 = T(0.10915)*u1 + t50;
+  const T t52 = T(0.09465)*t48 + t51;
+  const T t53 = T(0.0823)*t47 + t52;
+  const T u11 = s1*t53;
+  const T t54 = u24 + u30 - u33 - u38;
+  const T t55 = -c2*u3 - c3*u4 - s2*u2 - s3*u5;
+  const T t56 = c4*t54 + s4*t55 - t13*u7 + t14*u6;
+  const T t57 = -s5*t56 - t22*u10;
+  const T t58 = -T(0.425)*u5;
+  const T t59 = -T(0.39225)*u24 - T(0.39225)*u30 + T(0.39225)*u33 + T(0.39225)*u38 + 
+      t58;
+  const T t60 = -c4*t55 + s4*t54 + t13*u6 + t14*u7;
+  const T t61 = T(0.09465)*t60 + t59;
+  const T t62 = T(0.0823)*t57 + t61;
+  const T u8 = c1*t62;
+  const T u12 = s1*t62;
+  const T t63 = -u19 - u23;
+  const T u29 = c3*t63;
+  const T t64 = -c1*u5 + s2*u1;
+  const T u37 = s3*t64;
+  const T t65 = u29 + u37 - u39 + u40;
+  const T t66 = c3*t64 - s3*t63 - t0*u2 - t1*u3;
+  const T t67 = c4*t65 + s4*t66 - t7*u7 + t8*u6;
+  const T t68 = c5*u0 - qd[4]*u31 - s5*t67 - t16*u10;
+  const T t69 = -c4*t66 + s4*t65 + t7*u6 + t8*u7;
+  const T t70 = T(0.425)*u19 + T(0.425)*u23;
+  const T t71 = -T(0.39225)*u29 - T(0.39225)*u37 + T(0.39225)*u39 - T(0.39225)*u40 + 
+      t70;
+  const T t72 = T(0.10915)*u0 + t71;
+  const T t73 = T(0.09465)*t69 + t72;
+  const T t74 = T(0.0823)*t68 + t73;
+  const T u9 = c1*t74;
+  Jdot[0] = -t53;
+  Jdot[1] = -T(0.089159)*u1 + u16 - u8;
+  Jdot[2] = c1*t58 - t6*u1 + u16 - u8;
+  Jdot[3] = c1*t59 - t15*u1 + u16 - u8;
+  Jdot[4] = -t15*t48 - t20*t59 + t20*t62 + t21*t60 + 
+      t23*t51 - t23*t53 - t38*t60 + t41*t48;
+  Jdot[5] = -t28*t61 + t28*t62 + t29*t57 + t31*t52 - 
+      t31*t53 - t32*t47 - t38*t57 + t41*t47;
+  Jdot[6] = t74;
+  Jdot[7] = T(0.089159)*u0 - u12 - u15;
+  Jdot[8] = s1*t58 + t6*u0 - u12 - u15;
+  Jdot[9] = s1*t59 + t15*u0 - u12 - u15;
+  Jdot[10] = t15*t69 + t17*t59 - t17*t62 - t18*t60 - 
+      t23*t72 + t23*t74 + t35*t60 - t41*t69;
+  Jdot[11] = t25*t61 - t25*t62 - t26*t57 - t31*t73 + 
+      t31*t74 + t32*t68 + t35*t57 - t41*t68;
+  Jdot[12] = T(0);
+  Jdot[13] = u11 - u13 + u14 + u9;
+  Jdot[14] = -c1*t70 - s1*t49 + t2*u1 - t5*u0 + 
+      u11 - u13 + u14 + u9;
+  Jdot[15] = -c1*t71 - s1*t50 - t12*u0 + t9*u1 + 
+      u11 - u13 + u14 + u9;
+  Jdot[16] = -t17*t51 + t17*t53 + t18*t48 + t20*t72 - 
+      t20*t74 - t21*t69 - t35*t48 + t38*t69;
+  Jdot[17] = -t25*t52 + t25*t53 + t26*t47 + t28*t73 - 
+      t28*t74 - t29*t68 - t35*t47 + t38*t68;
+  Jdot[18] = T(0);
+  Jdot[19] = u0;
+  Jdot[20] = u0;
+  Jdot[21] = u0;
+  Jdot[22] = t69;
+  Jdot[23] = t68;
+  Jdot[24] = T(0);
+  Jdot[25] = u1;
+  Jdot[26] = u1;
+  Jdot[27] = u1;
+  Jdot[28] = t48;
+  Jdot[29] = t47;
+  Jdot[30] = T(0);
+  Jdot[31] = T(0);
+  Jdot[32] = T(0);
+  Jdot[33] = T(0);
+  Jdot[34] = t60;
+  Jdot[35] = t57;
+}
+
+/// jacobian_dot computing the joint sines and cosines it reads.
+template <class T>
+void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+  JointTrig<T> trig;
+  using std::cos;
+  using std::sin;
+  trig.s[0] = sin(q[0]);
+  trig.c[0] = cos(q[0]);
+  trig.s[1] = sin(q[1]);
+  trig.c[1] = cos(q[1]);
+  trig.s[2] = sin(q[2]);
+  trig.c[2] = cos(q[2]);
+  trig.s[3] = sin(q[3]);
+  trig.c[3] = cos(q[3]);
+  trig.s[4] = sin(q[4]);
+  trig.c[4] = cos(q[4]);
+  jacobian_dot(trig, qd, Jdot);
+}
+
 /// The model as a type, for generic code (dyngen's runtime algorithms take it as a
 /// template argument): the functions above as static members, Model::mass_matrix(q, B).
 struct Model {
@@ -11148,6 +11342,14 @@ struct Model {
   template <class T>
   static void operational_space_terms(const JointTrig<T>& trig, const T* qd, T* pose, T* J, T* Binv, T* h) {
     ::dyngen_models::ur5::operational_space_terms(trig, qd, pose, J, Binv, h);
+  }
+  template <class T>
+  static void jacobian_dot(const T* q, const T* qd, T* Jdot) {
+    ::dyngen_models::ur5::jacobian_dot(q, qd, Jdot);
+  }
+  template <class T>
+  static void jacobian_dot(const JointTrig<T>& trig, const T* qd, T* Jdot) {
+    ::dyngen_models::ur5::jacobian_dot(trig, qd, Jdot);
   }
 };
 

@@ -306,6 +306,13 @@ void add_controller_functions(std::vector<FunctionSpec>& t) {
       controller_terms<true>);
   operational.adds_friction = true;
   t.push_back(operational);
+  t.push_back(kinematic(function(
+      "jacobian_dot",
+      "/// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the time derivative of jacobian (rows\n"
+      "/// 0-2 linear, 3-5 angular, base frame). Linear in qd: with any vector v in qd's place it\n"
+      "/// is dJ/dq times v, the derivative of J along v (Jdot qd is jacobian_dot_qd).\n",
+      {{q, qd, out("Jdot", {Extent::kSix, Extent::kDof})}}, {"q", "qd"},
+      derived<&Derivation::jacobian_dot>)));
 }
 
 }  // namespace dyngen::emit::entries

@@ -208,6 +208,12 @@ const StraightLineProgram& Derivation::jacobian_dot_qd() {
                       [&] { return jacobian_dot_qd_program(robot_, symbols_); });
 }
 
+const StraightLineProgram& Derivation::jacobian_dot() {
+  // d/dt (J_tree A) = Jdot_tree A: the coupling is linear in the coordinates.
+  return once_reduced(jacobian_dot_, "Jdot", Outputs::kColumns,
+                      [&] { return jacobian_dot_program(robot_, symbols_); });
+}
+
 const JointSpaceDynamics& Derivation::closed_forms() {
   return once(closed_forms_, "closed forms (g, U)",
               [&] { return JointSpaceDynamics(robot_, coupling_, parameters_); });

@@ -67,6 +67,8 @@ class Derivation {
   const StraightLineProgram& forward_kinematics();
   const StraightLineProgram& jacobian();
   const StraightLineProgram& jacobian_dot_qd();
+  /// Outputs Jdot (6 x n) = sum_k dJ/dq_k qd_k.
+  const StraightLineProgram& jacobian_dot();
 
   /// The named frames (indices in robot().frames) the frame programs cover, in their order.
   /// Chosen before any frame program is derived; none by default.
@@ -161,7 +163,8 @@ class Derivation {
   Observer observer_;
   double seconds_derived_ = 0;
 
-  std::optional<StraightLineProgram> forward_kinematics_, jacobian_, jacobian_dot_qd_;
+  std::optional<StraightLineProgram> forward_kinematics_, jacobian_, jacobian_dot_qd_,
+      jacobian_dot_;
   std::vector<int> chosen_frames_;
   std::optional<StraightLineProgram> frame_poses_, frame_jacobians_, frame_jacobians_local_,
       frame_jacobians_dot_qd_, inverse_dynamics_with_wrenches_;

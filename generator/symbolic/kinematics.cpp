@@ -133,18 +133,28 @@ ExactTransform named_frame_pose(const ChainFrames& frames, const model::NamedFra
       model::compose(frames.link[static_cast<size_t>(frame.link + 1)], frame.placement), program);
 }
 
-/// d/dt of every entry of `jac` (rows x n, row-major, functions of q named in `program`) along
-/// qd, contracted with qd: row r of Jdot qd is sum_c d(jac_{r c})/dt qd_c.
+/// d/dt along qd of every entry of `entries` (functions of q named in `program`), the
+/// derivatives of the temporaries named in `program`.
+std::vector<ex> time_derivatives(StraightLineProgram& program, const std::vector<ex>& entries,
+                                 const SymbolTable& symbols) {
+  ProgramDifferentiator time(program, time_seeds(symbols));
+  std::vector<ex> out;
+  out.reserve(entries.size());
+  for (const ex& entry : entries) out.push_back(time.derivative(entry));
+  return out;
+}
+
+/// `jac` (rows x n, row-major, functions of q named in `program`) differentiated along qd and
+/// contracted with qd: row r of Jdot qd is sum_c d(jac_{r c})/dt qd_c.
 std::vector<ex> time_derivative_times_qd(StraightLineProgram& program, const std::vector<ex>& jac,
                                          const SymbolTable& symbols, int n) {
-  ProgramDifferentiator time(program, time_seeds(symbols));
+  const std::vector<ex> jdot = time_derivatives(program, jac, symbols);
   const size_t rows = jac.size() / static_cast<size_t>(n);
   std::vector<ex> out(rows, 0);
   for (size_t r = 0; r < rows; ++r) {
     ex sum = 0;
     for (int c = 0; c < n; ++c)
-      sum += time.derivative(jac[r * static_cast<size_t>(n) + static_cast<size_t>(c)]) *
-             symbols.joint(c).qd;
+      sum += jdot[r * static_cast<size_t>(n) + static_cast<size_t>(c)] * symbols.joint(c).qd;
     out[r] = sum.expand();
   }
   return out;
@@ -236,6 +246,14 @@ StraightLineProgram jacobian_dot_qd_program(const model::RobotModel& robot,
   StraightLineProgram program = jacobian_program(robot, symbols);
   const std::vector<ex> jac = program.outputs();
   program.set_outputs(time_derivative_times_qd(program, jac, symbols, robot.dof()));
+  return program;
+}
+
+StraightLineProgram jacobian_dot_program(const model::RobotModel& robot,
+                                         const SymbolTable& symbols) {
+  StraightLineProgram program = jacobian_program(robot, symbols);
+  const std::vector<ex> jac = program.outputs();
+  program.set_outputs(time_derivatives(program, jac, symbols));
   return program;
 }
 

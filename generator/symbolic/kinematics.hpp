@@ -92,4 +92,9 @@ StraightLineProgram frame_jacobians_dot_qd_program(const model::RobotModel& robo
 StraightLineProgram jacobian_dot_qd_program(const model::RobotModel& robot,
                                             const SymbolTable& symbols);
 
+/// Outputs: Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k, the Jacobian program differentiated
+/// along qd; linear in qd, so it is also dJ/dq times any vector put in qd's place.
+StraightLineProgram jacobian_dot_program(const model::RobotModel& robot,
+                                         const SymbolTable& symbols);
+
 }  // namespace dyngen::symbolic

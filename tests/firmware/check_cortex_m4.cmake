@@ -41,7 +41,8 @@ set(stack_usage "${WORK_DIR}/kernels.su")
 set(functions forward_kinematics jacobian jacobian_dot_qd mass_matrix coriolis_matrix gravity
     friction inverse_dynamics coriolis_vector nonlinear_effects mass_matrix_and_nonlinear_effects
     regressor base_regressor base_parameters kinetic_energy potential_energy forward_dynamics
-    inverse_mass_matrix mass_matrix_factor)
+    inverse_mass_matrix mass_matrix_factor mass_matrix_solve inverse_dynamics_derivatives
+    forward_dynamics_derivatives controller_terms operational_space_terms jacobian_dot trig_cycle)
 
 # A Cortex-M4F with its single-precision FPU and the hard-float ABI.
 set(cpu -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16)

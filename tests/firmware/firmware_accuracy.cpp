@@ -70,6 +70,13 @@ const Function kFunctions[] = {
     {"forward_dynamics", kDof},
     {"inverse_mass_matrix", kMatrix},
     {"mass_matrix_factor", kMatrix + kDof},
+    {"mass_matrix_solve", kDof},
+    {"inverse_dynamics_derivatives", 2 * kMatrix},
+    {"forward_dynamics_derivatives", 3 * kMatrix},
+    {"controller_terms", 16 + 6 * kDof + kMatrix + kDof},
+    {"operational_space_terms", 16 + 6 * kDof + kMatrix + kDof},
+    {"jacobian_dot", 6 * kDof},
+    {"trig_cycle", 6 * kDof + kDof},
 };
 constexpr int kNumFunctions = sizeof(kFunctions) / sizeof(kFunctions[0]);
 
@@ -119,6 +126,30 @@ void evaluate(const S* q, const S* qd, const S* qdd, const S* params, S* out) {
   dyngen_fw_inverse_mass_matrix(q, out);
   out += kFunctions[f++].outputs;
   dyngen_fw_mass_matrix_factor(q, out, out + kMatrix);
+  const S* L = out;
+  const S* D = out + kMatrix;
+  out += kFunctions[f++].outputs;
+  dyngen_fw_mass_matrix_solve(L, D, qdd, out);  // B^-1 qdd from the factor just written
+  out += kFunctions[f++].outputs;
+  dyngen_fw_inverse_dynamics_derivatives(q, qd, qdd, out, out + kMatrix);
+  out += kFunctions[f++].outputs;
+  dyngen_fw_forward_dynamics_derivatives(q, qd, qdd, out, out + kMatrix, out + 2 * kMatrix);
+  out += kFunctions[f++].outputs;
+  for (int fused = 0; fused < 2; ++fused) {
+    S* pose = out;
+    S* J = pose + 16;
+    S* B = J + 6 * kDof;
+    S* h = B + kMatrix;
+    if (fused == 0) {
+      dyngen_fw_controller_terms(q, qd, pose, J, B, h);
+    } else {
+      dyngen_fw_operational_space_terms(q, qd, pose, J, B, h);
+    }
+    out += kFunctions[f++].outputs;
+  }
+  dyngen_fw_jacobian_dot(q, qd, out);
+  out += kFunctions[f++].outputs;
+  dyngen_fw_trig_cycle(q, qd, qdd, out, out + 6 * kDof);
 }
 
 /// splitmix64: integer arithmetic only, so host and target draw the same bits; the mapping to

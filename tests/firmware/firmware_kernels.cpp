@@ -62,4 +62,33 @@ DYNGEN_FW_KERNEL void dyngen_fw_inverse_mass_matrix(const S* q, S* Binv) {
 DYNGEN_FW_KERNEL void dyngen_fw_mass_matrix_factor(const S* q, S* L, S* D) {
   model::mass_matrix_factor(q, L, D);
 }
+DYNGEN_FW_KERNEL void dyngen_fw_mass_matrix_solve(const S* L, const S* D, const S* b, S* x) {
+  model::mass_matrix_solve(L, D, b, x);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_inverse_dynamics_derivatives(const S* q, const S* qd, const S* qdd,
+                                                             S* dtau_dq, S* dtau_dqd) {
+  model::inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_forward_dynamics_derivatives(const S* q, const S* qd, const S* tau,
+                                                             S* dqdd_dq, S* dqdd_dqd,
+                                                             S* dqdd_dtau) {
+  model::forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_controller_terms(const S* q, const S* qd, S* pose, S* J, S* B,
+                                                 S* h) {
+  model::controller_terms(q, qd, pose, J, B, h);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_operational_space_terms(const S* q, const S* qd, S* pose, S* J,
+                                                        S* Binv, S* h) {
+  model::operational_space_terms(q, qd, pose, J, Binv, h);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_jacobian_dot(const S* q, const S* qd, S* Jdot) {
+  model::jacobian_dot(q, qd, Jdot);
+}
+DYNGEN_FW_KERNEL void dyngen_fw_trig_cycle(const S* q, const S* qd, const S* qdd, S* J, S* tau) {
+  model::JointTrig<S> trig;
+  model::joint_trig(q, trig);
+  model::jacobian(trig, J);
+  model::inverse_dynamics(trig, qd, qdd, tau);
+}
 }

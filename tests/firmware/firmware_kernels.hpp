@@ -42,4 +42,25 @@ void dyngen_fw_forward_dynamics(const dyngen_fw_scalar* q, const dyngen_fw_scala
 void dyngen_fw_inverse_mass_matrix(const dyngen_fw_scalar* q, dyngen_fw_scalar* Binv);
 void dyngen_fw_mass_matrix_factor(const dyngen_fw_scalar* q, dyngen_fw_scalar* L,
                                   dyngen_fw_scalar* D);
+void dyngen_fw_mass_matrix_solve(const dyngen_fw_scalar* L, const dyngen_fw_scalar* D,
+                                 const dyngen_fw_scalar* b, dyngen_fw_scalar* x);
+void dyngen_fw_inverse_dynamics_derivatives(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd,
+                                            const dyngen_fw_scalar* qdd, dyngen_fw_scalar* dtau_dq,
+                                            dyngen_fw_scalar* dtau_dqd);
+void dyngen_fw_forward_dynamics_derivatives(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd,
+                                            const dyngen_fw_scalar* tau, dyngen_fw_scalar* dqdd_dq,
+                                            dyngen_fw_scalar* dqdd_dqd,
+                                            dyngen_fw_scalar* dqdd_dtau);
+void dyngen_fw_controller_terms(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd,
+                                dyngen_fw_scalar* pose, dyngen_fw_scalar* J, dyngen_fw_scalar* B,
+                                dyngen_fw_scalar* h);
+void dyngen_fw_operational_space_terms(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd,
+                                       dyngen_fw_scalar* pose, dyngen_fw_scalar* J,
+                                       dyngen_fw_scalar* Binv, dyngen_fw_scalar* h);
+void dyngen_fw_jacobian_dot(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd,
+                            dyngen_fw_scalar* Jdot);
+/// joint_trig(q) once, then the JointTrig overloads of jacobian and inverse_dynamics on it (a
+/// control cycle's shape).
+void dyngen_fw_trig_cycle(const dyngen_fw_scalar* q, const dyngen_fw_scalar* qd,
+                          const dyngen_fw_scalar* qdd, dyngen_fw_scalar* J, dyngen_fw_scalar* tau);
 }

@@ -39,7 +39,7 @@ set(DYNGEN_URDF_VARIANT_FUNCTIONS
   inverse_dynamics coriolis_vector nonlinear_effects mass_matrix_and_nonlinear_effects regressor
   base_regressor base_parameters kinetic_energy potential_energy forward_dynamics
   inverse_mass_matrix mass_matrix_factor mass_matrix_solve controller_terms
-  operational_space_terms)
+  operational_space_terms jacobian_dot)
 
 set(DYNGEN_BIG_ARMS iiwa14 panda puma560 ur5)
 
@@ -225,7 +225,7 @@ set(DYNGEN_TREE_FUNCTIONS
   forward_kinematics jacobian jacobian_dot_qd mass_matrix gravity inverse_dynamics coriolis_vector
   nonlinear_effects kinetic_energy potential_energy frame_poses frame_jacobians
   frame_jacobians_local frame_jacobians_dot_qd inverse_dynamics_with_wrenches forward_dynamics
-  inverse_mass_matrix mass_matrix_factor mass_matrix_solve)
+  inverse_mass_matrix mass_matrix_factor mass_matrix_solve jacobian_dot)
 set(DYNGEN_TREE_FRAMES_yumi
   world yumi_body yumi_link_1_r yumi_link_4_r yumi_link_7_r gripper_r_base gripper_r_finger_r
   gripper_r_finger_l yumi_link_1_l yumi_link_4_l gripper_l_base gripper_l_finger_r
@@ -233,7 +233,8 @@ set(DYNGEN_TREE_FRAMES_yumi
 file(GLOB DYNGEN_SAMPLE_TREES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/urdf/trees/*.urdf)
 set(DYNGEN_MIMIC_FUNCTIONS
   forward_kinematics jacobian jacobian_dot_qd mass_matrix gravity inverse_dynamics coriolis_vector
-  nonlinear_effects kinetic_energy potential_energy forward_dynamics inverse_mass_matrix)
+  nonlinear_effects kinetic_energy potential_energy forward_dynamics inverse_mass_matrix
+  jacobian_dot)
 foreach(robot_file IN LISTS DYNGEN_SAMPLE_TREES)
   get_filename_component(robot ${robot_file} NAME_WE)
   dyngen_numeric_tests(${robot} ${robot_file} "_tree")

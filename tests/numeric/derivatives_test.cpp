@@ -1,5 +1,5 @@
-// The generated derivatives of the dynamics (inverse_dynamics_derivatives,
-// forward_dynamics_derivatives) against the generated functions themselves: forward-mode dual
+// The generated derivatives (inverse_dynamics_derivatives, forward_dynamics_derivatives,
+// jacobian_dot) against the generated functions themselves: forward-mode dual
 // numbers through the scalar-templated header (exact to rounding: relative 1e-10) and central
 // finite differences (relative 1e-7). Only generated functions are involved, so the same checks
 // run on the coupled robots' reduced models (linked into both kinds of executables).
@@ -132,6 +132,31 @@ TEST_F_IF(model().forward_dynamics_derivatives != nullptr && model().forward_dyn
       model().inverse_mass_matrix(q.data(), binv.data());
       EXPECT_TRUE(close(by_torque, binv)) << "state " << s;
     }
+  }
+}
+
+TEST_F_IF(model().jacobian_dot != nullptr, Derivatives,
+          JacobianDotIsTheDerivativeOfTheJacobianAlongAnyVector) {
+  for (int s = 0; s < kDerivativeStates; ++s) {
+    Vector q, v, unused;
+    random_state(q, v, unused);  // v: any direction, not only a joint velocity
+    Jacobian generated(6, n_), jacobian(6, n_), dual(6, n_);
+    model().jacobian_dot(q.data(), v.data(), generated.data());
+    model().jacobian_dual(q.data(), v.data(), jacobian.data(), dual.data());
+    const auto flat = [&](const Vector& h) {
+      Jacobian j(6, n_);
+      const Vector at = q + h;
+      model().jacobian(at.data(), j.data());
+      return Vector(Eigen::Map<const Vector>(j.data(), 6 * n_));
+    };
+    const Vector fd = difference(flat, v);
+    EXPECT_TRUE(close(generated, dual, kDualTolerance)) << "state " << s;
+    EXPECT_TRUE(close(Eigen::Map<const Vector>(generated.data(), 6 * n_), fd, kDifferenceTolerance))
+        << "state " << s;
+    // Jdot qd with qd = v: jacobian_dot_qd.
+    Vector jdot_qd(6);
+    model().jacobian_dot_qd(q.data(), v.data(), jdot_qd.data());
+    EXPECT_TRUE(close(Vector(generated * v), jdot_qd)) << "state " << s;
   }
 }
 

@@ -98,6 +98,7 @@ DYNGEN_OPTIONAL_FUNCTION(inverse_dynamics_with_wrenches)
 DYNGEN_OPTIONAL_FUNCTION(loop_residual)
 DYNGEN_OPTIONAL_FUNCTION(loop_jacobian)
 DYNGEN_OPTIONAL_FUNCTION(loop_jacobian_dot_qd)
+DYNGEN_OPTIONAL_FUNCTION(jacobian_dot)
 DYNGEN_OPTIONAL_FUNCTION(forward_dynamics)
 DYNGEN_OPTIONAL_FUNCTION(inverse_mass_matrix)
 DYNGEN_OPTIONAL_FUNCTION(mass_matrix_factor)
@@ -194,6 +195,16 @@ struct ForwardDynamicsDual<M, std::void_t<decltype(static_cast<DualForwardDynami
     return &call;
   }
 };
+
+/// jacobian for T = Dual (the static_cast picks the array overload among the JointTrig one and,
+/// with symbolic lengths, the parameter one).
+void jacobian_dual(const double* q, const double* dq, double* J, double* dJ) {
+  using DualJacobian = void (*)(const Dual*, Dual*);
+  Dual q_[kN], J_[6 * kN];
+  dual_state(q, dq, q_);
+  static_cast<DualJacobian> (&model::jacobian<Dual>)(q_, J_);
+  for (int i = 0; i < 6 * kN; ++i) J[i] = J_[i].value, dJ[i] = J_[i].derivative;
+}
 
 /// An input array as the fixed-size vector the templates take.
 JointVector joint_vector(const double* x) { return Eigen::Map<const JointVector>(x); }
@@ -394,7 +405,9 @@ dyngen_test::ModelUnderTest describe() {
                                                      Optional_inverse_dynamics_derivatives>();
   m.forward_dynamics_derivatives = optional_function<decltype(m.forward_dynamics_derivatives),
                                                      Optional_forward_dynamics_derivatives>();
+  m.jacobian_dot = optional_function<StateFunction, Optional_jacobian_dot>();
   m.inverse_dynamics_dual = &inverse_dynamics_dual;
+  m.jacobian_dual = &jacobian_dual;
   m.forward_kinematics_trig = Trig_forward_kinematics<Model>::get();
   m.jacobian_trig = Trig_jacobian<Model>::get();
   m.mass_matrix_trig = Trig_mass_matrix<Model>::get();

@@ -133,6 +133,8 @@ struct ModelUnderTest {
   /// dqdd_dq, dqdd_dqd, dqdd_dtau (n x n row-major each) at (q, qd, tau).
   void (*forward_dynamics_derivatives)(const double* q, const double* qd, const double* tau,
                                        double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau);
+  /// Jdot (6 x n row-major) = sum_k dJ/dq_k qd_k: dJ/dq times whatever vector is passed as qd.
+  StateFunction jacobian_dot;
 
   // The JointTrig overloads, each called on joint_trig(q) (null where the header lacks the
   // function); and the fused controller calls: pose (16), J (6 x n), B or B^-1 (n x n), h (n).
@@ -143,15 +145,17 @@ struct ModelUnderTest {
   void (*operational_space_terms)(const double* q, const double* qd, double* pose, double* J,
                                   double* Binv, double* h);
 
-  // The generated inverse and forward dynamics evaluated for T = dyngen_test::Dual (support/
-  // dual.hpp) at x + eps dx: the value and its exact directional derivative along (dq, dqd, and
-  // dtau for the forward dynamics; qdd is held). forward_dynamics_dual is null without
-  // forward_dynamics.
+  // The generated inverse and forward dynamics (and the Jacobian) evaluated for
+  // T = dyngen_test::Dual (support/dual.hpp) at x + eps dx: the value and its exact directional
+  // derivative along (dq, dqd, and dtau for the forward dynamics; qdd is held).
+  // forward_dynamics_dual is null without forward_dynamics.
   void (*inverse_dynamics_dual)(const double* q, const double* qd, const double* qdd,
                                 const double* dq, const double* dqd, double* tau, double* dtau);
   void (*forward_dynamics_dual)(const double* q, const double* qd, const double* tau,
                                 const double* dq, const double* dqd, const double* dtau,
                                 double* qdd, double* dqdd);
+  /// jacobian for T = Dual at q + eps dq: J and dJ/dq dq (6 x n row-major each).
+  void (*jacobian_dual)(const double* q, const double* dq, double* J, double* dJ);
 
   ModelStruct model_struct;
   const WithParameters* with_parameters;  ///< null without --symbolic-params
