@@ -39,17 +39,15 @@
 #   - Limits: Python qlim in degrees as exact fractions of pi: 160 deg = 8*pi/9, 110 deg = 11*pi/18,
 #     135 deg = 3*pi/4, 266 deg = 133*pi/90, 100 deg = 5*pi/9. RTB publishes no velocity or
 #     effort limits.
-#   - PITFALL, link 1: RTB has m1 = 0 and I1 = [0, 0.35, 0, 0, 0, 0]; dyngen rejects a zero mass
-#     and a tensor violating the triangle inequality (0 + 0 < 0.35). Link 1 only ever rotates
-#     about z0, which is y1 (alpha1 = pi/2), so omega_1 = qd1 y1 and only I1yy enters its kinetic
-#     energy; its COM (r1 = [0, 0, 0], the frame-1 origin [0, 0, d1]) lies on the z0 axis, so it
-#     never moves, and gravity is along z0, so its potential energy is the constant m1 g d1.
-#     Hence neither m1 nor I1xx, I1zz enter any joint torque: here m1 = 1 kg, COM [0, 0, 0],
-#     I1 = diag(0.35, 0.35, 0.35) (valid), with exactly RTB's joint torques. (They would enter a
-#     base reaction wrench or an absolute energy value, which RTB's model cannot give either.)
+#   - Link 1 as RTB publishes it: m1 = 0 and I1 = [0, 0.35, 0, 0, 0, 0]. A massless link may carry
+#     a lumped inertia that no rigid body has (0 + 0 < 0.35 breaks the triangle inequality), and
+#     dyngen accepts it (docs/robot-format.md, "link"). Link 1 only ever rotates about z0, which
+#     is y1 (alpha1 = pi/2), so omega_1 = qd1 y1 and only I1yy enters its kinetic energy; its COM
+#     (r1 = [0, 0, 0], the frame-1 origin [0, 0, d1]) lies on the z0 axis, so it never moves.
 #   - PITFALL, link 3 (not flagged in the reference file): RTB's I3 = diag(0.066, 0.086, 0.0125)
-#     violates the triangle inequality (0.066 + 0.0125 = 0.0785 < 0.086), so it is no rigid body
-#     and dyngen rejects it. Fixed here WITHOUT changing the joint torques, by moving a
+#     violates the triangle inequality (0.066 + 0.0125 = 0.0785 < 0.086), so it is no rigid body,
+#     which dyngen rejects unless the link says physical_consistency: false (keeping the set as
+#     published, with a warning). Fixed here instead WITHOUT changing the joint torques, by moving a
 #     non-identifiable amount delta = 0.01 kg m^2 between links 2 and 3 (Khalil's regrouping):
 #     add delta (E - u u^T) to I3, u = z2 in frame 3 = [0, -1, 0] (alpha3 = -pi/2), i.e.
 #     +delta on I3xx and I3zz; subtract delta (E - z z^T) from I2, z = z2 in frame 2 = [0, 0, 1],
@@ -66,9 +64,9 @@ joints:
     type: revolute
     dh: {a: 0, alpha: pi/2, d: 0.67183, theta: 0}
     link:
-      mass: 1                    # RTB: 0 (see PITFALL, link 1)
+      mass: 0                    # as RTB (see "Link 1" above)
       com: [0, 0, 0]
-      inertia: {xx: 0.35, yy: 0.35, zz: 0.35}   # RTB: [0, 0.35, 0]
+      inertia: {xx: 0, yy: 0.35, zz: 0}
     motor: {gear_ratio: -62.6111, inertia: 0.0002}
     friction: {viscous: 5.8018217679508, coulomb: [24.7313845, -27.2358285]}
     limits: {lower: -8*pi/9, upper: 8*pi/9}

@@ -317,6 +317,10 @@ void add_generate_options(CLI::App& app, GenerateRequest& r) {
                "array argument (kNumParams entries, order in kParamNames); overloads without it\n"
                "use the robot file's kParams");
   add_snap_tolerance_option(app, r.urdf.snap_tolerance);
+  app.add_flag("--no-physical-consistency{false}", r.urdf.physical_consistency,
+               "Keep every body's mass properties as written, warning where one is not physical\n"
+               "(a published set whose tensor breaks the triangle inequality); a robot.yaml can\n"
+               "say it per link or per file (physical_consistency: false). The header says which");
   app.add_flag("-q,--quiet", r.quiet, "No progress on stderr (warnings about the input stay)");
   app.set_version_flag("--version", DYNGEN_VERSION);
 }
@@ -419,6 +423,7 @@ int generate(const GenerateRequest& r) {
   dyngen::model::LoadOptions load_options;
   load_options.length_symbols = r.symbolic_parameters;
   load_options.snap_tolerance = r.urdf.snap_tolerance;
+  load_options.physical_consistency = r.urdf.physical_consistency;
   dyngen::model::UrdfOptions urdf = r.urdf;
   urdf.mimic = !r.ignore_mimic;
   dyngen::model::RobotModel robot = dyngen::model::assemble_robot(

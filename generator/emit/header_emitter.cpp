@@ -138,6 +138,37 @@ std::string frames_text(const model::RobotModel& robot, const std::vector<int>& 
       indices);
 }
 
+/// The banner's line on the rotor model where some rotor is reflected-only (or nothing).
+std::string rotor_model_note(const model::RobotModel& robot) {
+  const bool reflected = std::any_of(robot.joints.begin(), robot.joints.end(), [](const auto& j) {
+    return j.motor && j.motor->model == model::RotorModel::kReflected;
+  });
+  if (!reflected) return "";
+  return "//   Rotors (rotor_model: reflected): k_r^2 I_m on the diagonal of B alone, no "
+         "rotor-link\n"
+         "//      coupling and no rotor body on the previous link.\n";
+}
+
+/// The banner's notes on choices the robot file made that change what the model means (comment
+/// lines, or nothing): the rotor model, the bodies kept as written although they are not physical.
+std::string model_notes_text(const model::RobotModel& robot) {
+  if (robot.unchecked_bodies.empty()) return rotor_model_note(robot);
+  constexpr std::size_t kWidth = 100;
+  std::string text, line =
+                        "//   Mass properties kept as written although not physical (the "
+                        "physical checks off):";
+  for (size_t k = 0; k < robot.unchecked_bodies.size(); ++k) {
+    const std::string item =
+        " " + robot.unchecked_bodies[k] + (k + 1 < robot.unchecked_bodies.size() ? "," : ".");
+    if (line.size() + item.size() > kWidth) {
+      text += line + "\n";
+      line = "//  ";
+    }
+    line += item;
+  }
+  return rotor_model_note(robot) + text + line + "\n";
+}
+
 /// The loop closures and the actuated joints (nothing for a robot without loops).
 std::string loops_text(const model::RobotModel& robot) {
   if (robot.loops.empty()) return "";
@@ -601,6 +632,7 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
       {"namespace_open", namespace_lines(qualified_namespace(robot, options)).first},
       {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},
       {"functions", functions},
+      {"model_notes", model_notes_text(robot)},
   };
   const auto start = std::chrono::steady_clock::now();
   out.text = render_template(options.template_directory, "model.hpp.in", values);

@@ -1,5 +1,6 @@
 #include "model/chain_assembly.hpp"
 
+#include "model/inertia_check.hpp"
 #include "model/input_error.hpp"
 #include "model/joint_couplings.hpp"
 #include "model/joint_geometry.hpp"
@@ -83,6 +84,18 @@ bool moves_something(const RobotModel& robot, int i) {
   return false;
 }
 
+/// Fails at `merged` when the link it has just been merged into (`link`, both checked) belongs to
+/// no rigid body: a massless body may break the triangle inequality alone (a lumped inertia), not
+/// once it is part of a body with mass.
+void check_merged(const LinkInertial& link, const InertialDescription& merged,
+                  const std::string& opt_out) {
+  if (const std::optional<std::string> problem =
+          inertia_problem(link.inertia, !link.mass.is_zero()))
+    throw InputError(merged.location, merged.path,
+                     "merged with the link it is fixed to, the body is not physical: " + *problem +
+                         " (" + opt_out + " accepts a published set as written)");
+}
+
 /// Where the frame after an element of the description sits: in the link of a moving joint (its
 /// index in RobotModel::joints) or the base, at `offset` from that link's frame.
 struct Attachment {
@@ -131,15 +144,25 @@ RobotModel assemble_robot(const RobotDescription& description) {
   };
   std::vector<const ChainJoint*> moving;
   std::vector<int> moving_index(description.joints.size(), -1);  // element -> moving joint
+  std::vector<bool> link_checked;  // per moving joint: every body merged into its link is checked
+  const auto note_unchecked = [&](const std::optional<InertialDescription>& body) {
+    if (body && body->accepted_unphysical) robot.unchecked_bodies.push_back(body->path);
+  };
   for (size_t k = 0; k < description.joints.size(); ++k) {
     const ChainJoint& element = description.joints[k];
     const Attachment start = start_of(element.parent, static_cast<int>(k), element.path);
     const LinkInertial body = element.body ? in_parent_frame(*element.body) : LinkInertial{};
+    const bool body_checked = !element.body || element.body->consistency_checked;
+    note_unchecked(element.body);
     if (element.fixed) {
       after[k] = {start.link, compose(start.offset, from_origin(element.joint.origin))};
       if (start.link != kBaseLink) {
-        LinkInertial& link = robot.joints[static_cast<size_t>(start.link)].link;
+        const size_t target = static_cast<size_t>(start.link);
+        LinkInertial& link = robot.joints[target].link;
         link = combined(link, moved(body, after[k].offset));
+        link_checked[target] = link_checked[target] && body_checked;
+        if (link_checked[target] && element.body)
+          check_merged(link, *element.body, description.unphysical_opt_out);
       }
       continue;
     }
@@ -152,6 +175,7 @@ RobotModel assemble_robot(const RobotDescription& description) {
     moving_index[k] = robot.dof();
     robot.joints.push_back(joint);
     moving.push_back(&element);
+    link_checked.push_back(body_checked);
   }
   if (robot.joints.empty())
     throw InputError({description.source_file, 1, 1}, "", "the chain has no moving joint");
@@ -168,9 +192,13 @@ RobotModel assemble_robot(const RobotDescription& description) {
   const ExactTransform trailing = end.link == last ? end.offset : ExactTransform{};
   const ExactTransform tool =
       description.tool ? compose(trailing, from_origin(*description.tool)) : trailing;
-  if (description.payload)
-    robot.joints.back().link =
-        combined(robot.joints.back().link, moved(in_parent_frame(*description.payload), tool));
+  if (description.payload) {
+    LinkInertial& link = robot.joints.back().link;
+    link = combined(link, moved(in_parent_frame(*description.payload), tool));
+    note_unchecked(description.payload);
+    if (link_checked.back() && description.payload->consistency_checked)
+      check_merged(link, *description.payload, description.unphysical_opt_out);
+  }
   if (!is_identity(tool)) robot.tool = tool;
 
   for (const FrameDescription& frame : description.frames) {

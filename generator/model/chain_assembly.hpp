@@ -20,6 +20,13 @@ struct InertialDescription {
   GiNaC::ex mass = 0;
   OriginXyzRpy frame;
   ExMat3 inertia{};
+  /// False where the file says physical_consistency: false (a published set kept as written):
+  /// neither this body nor a link it is merged into is checked.
+  bool consistency_checked = true;
+  /// Set when the body is not physical and kept as written all the same (the banner says so).
+  bool accepted_unphysical = false;
+  SourceLocation location;  ///< of the body's description, for messages
+  std::string path;         ///< joints[2].link, link[panda_link3]
 };
 
 /// A coupling as written (robot.yaml `coupling:`, URDF <mimic>): q = sum coefficient * q_element
@@ -83,6 +90,8 @@ struct RobotDescription {
   std::optional<InertialDescription> payload;  ///< a rigid body in the tool frame
   std::vector<LengthParameter> lengths;
   std::vector<InputWarning> warnings;  ///< in file order, for the command line to print
+  /// How the file keeps a body that is not physical, for messages.
+  std::string unphysical_opt_out = "physical_consistency: false";
 };
 
 /// The model: each fixed joint's transform is composed into the placements of the moving joints

@@ -60,6 +60,16 @@ struct LinkInertial {
   ExMat3 inertia{};  ///< kg m^2, tensor about the COM with link-frame axes (symmetric, realizable)
 };
 
+/// How a rotor enters the dynamics (robot.yaml `rotor_model`).
+enum class RotorModel {
+  /// Siciliano et al., Sec. 7.1.1: a rigid body on link i-1 spinning at k_r qd_i about z_m:
+  /// k_r^2 I_m on b_ii, the coupling k_r I_m z_m with the joints below, its mass and inertia
+  /// carried by link i-1.
+  kFull,
+  /// The reflected inertia k_r^2 I_m on b_ii alone (the "armature" of toolboxes and simulators).
+  kReflected,
+};
+
 /// The motor driving a joint, mounted on the previous link (Siciliano et al., *Robotics*,
 /// Sec. 7.1.1, the rotor of motor i): omega_m = omega_{i-1} + k_r qd_i z_m.
 struct Motor {
@@ -70,6 +80,9 @@ struct Motor {
   std::optional<ExVec3>
       position;                ///< rotor centre in the parent link frame; default: the joint origin
   std::optional<ExVec3> axis;  ///< unit spin axis in the parent link frame; default: the joint axis
+  /// kReflected: only gear_ratio and inertia enter (mass, transverse_inertia, position and axis
+  /// are zero or unset).
+  RotorModel model = RotorModel::kFull;
 };
 
 /// tau_f = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0).
@@ -213,6 +226,9 @@ struct RobotModel {
   std::vector<LengthParameter> lengths;
   /// Moving links without mass properties, in chain order; empty for a complete model.
   std::vector<MissingInertial> missing_inertials;
+  /// The bodies that are not physical and that the file keeps as written all the same
+  /// (physical_consistency: false), by path (joints[2].link), in file order.
+  std::vector<std::string> unchecked_bodies;
 
   bool kinematics_only() const { return !missing_inertials.empty(); }
   int dof() const { return static_cast<int>(joints.size()); }

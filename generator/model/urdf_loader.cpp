@@ -41,12 +41,19 @@ struct Element {
 
 class UrdfReader {
  public:
-  UrdfReader(std::string file, double snap_tolerance)
-      : file_(std::move(file)), snap_tolerance_(snap_tolerance) {}
+  UrdfReader(std::string file, double snap_tolerance, bool physical_consistency)
+      : file_(std::move(file)),
+        snap_tolerance_(snap_tolerance),
+        physical_consistency_(physical_consistency) {}
+
+  bool physical_consistency() const { return physical_consistency_; }
 
   [[noreturn]] void fail(const Element& e, const std::string& message) const {
-    throw InputError({file_, e.xml ? e.xml->Row() : 1, e.xml ? e.xml->Column() : 1}, e.path,
-                     message);
+    throw InputError(location(e), e.path, message);
+  }
+
+  SourceLocation location(const Element& e) const {
+    return {file_, e.xml ? e.xml->Row() : 1, e.xml ? e.xml->Column() : 1};
   }
 
   Element child(const Element& parent, const char* name) const {
@@ -134,6 +141,7 @@ class UrdfReader {
 
   std::string file_;
   double snap_tolerance_;
+  bool physical_consistency_;
   /// Collected while reading (origin() is called from const helpers), moved into the result.
   mutable std::vector<InputWarning> warnings_;
 };
@@ -385,6 +393,9 @@ std::string model_name(UrdfReader& in, const Element& robot_element) {
   return name;
 }
 
+/// How a URDF's bodies that are not physical are kept (the command line's flag).
+constexpr const char* kUnphysicalOptOut = "--no-physical-consistency";
+
 /// A link's <inertial>, checked; nullopt when it has none.
 std::optional<InertialDescription> read_inertial(const UrdfReader& in, const Element& link) {
   const Element inertial = in.child(link, "inertial");
@@ -399,9 +410,19 @@ std::optional<InertialDescription> read_inertial(const UrdfReader& in, const Ele
            izz = in.number(inertia, "izz"), ixy = in.number(inertia, "ixy"),
            ixz = in.number(inertia, "ixz"), iyz = in.number(inertia, "iyz");
   b.inertia = {ExVec3{ixx, ixy, ixz}, ExVec3{ixy, iyy, iyz}, ExVec3{ixz, iyz, izz}};
-  if (const std::optional<std::string> problem = inertia_problem(b.inertia, !b.mass.is_zero()))
-    in.fail(inertia, *problem);
+  b.consistency_checked = in.physical_consistency();
+  if (const std::optional<std::string> problem = inertia_problem(b.inertia, !b.mass.is_zero())) {
+    if (b.consistency_checked)
+      in.fail(inertia,
+              *problem + " (" + kUnphysicalOptOut + " accepts a published set as written)");
+    b.accepted_unphysical = true;
+    in.warnings_.push_back(
+        {in.location(inertia), inertia.path,
+         std::string(kUnphysicalOptOut) + ": kept as written although not physical: " + *problem});
+  }
   b.frame = in.origin(inertial);
+  b.location = in.location(inertial);
+  b.path = inertial.path;
   return b;
 }
 
@@ -544,7 +565,7 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
                                         const UrdfOptions& options) {
   check_is_text(text, display_name, "URDF XML");
   check_xml_structure(text, display_name);  // before TinyXML, which recurses per element
-  UrdfReader in(display_name, options.snap_tolerance);
+  UrdfReader in(display_name, options.snap_tolerance, options.physical_consistency);
   TiXmlDocument document;
   document.Parse(text.c_str());
   // TinyXML gives row 0 where it does not know the place; the structure check has already
@@ -593,6 +614,7 @@ RobotDescription parse_urdf_description(const std::string& text, const std::stri
   read_transmissions(in, robot_element, robot);
   if (options.mimic) read_mimics(in, tree, path, robot);
   check_with_urdfdom(in, text, robot_element);
+  robot.unphysical_opt_out = kUnphysicalOptOut;
   robot.warnings = std::move(in.warnings_);
   return robot;
 }

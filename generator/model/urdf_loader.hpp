@@ -30,6 +30,9 @@ struct UrdfOptions {
   /// Each <mimic> makes its joint follow the one it names (a coupling: q = multiplier q_joint +
   /// offset, model/joint_couplings.hpp); false reads mimic joints as independent ones.
   bool mimic = true;
+  /// false keeps every <inertial> as written, warning where one is not physical (a vendor's
+  /// file with a published tensor that breaks the triangle inequality).
+  bool physical_consistency = true;
   /// Gravity in the root frame (URDF has none).
   ExVec3 gravity{0, 0, GiNaC::numeric(-981, 100)};
 };

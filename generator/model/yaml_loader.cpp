@@ -26,8 +26,10 @@
 #include "model/cpp_identifier.hpp"
 #include "model/exact_number.hpp"
 #include "model/inertia_check.hpp"
+#include "model/inertial_forms.hpp"
 #include "model/joint_geometry.hpp"
 #include "model/source_file.hpp"
+#include "model/vector_algebra.hpp"
 
 namespace dyngen::model {
 
@@ -247,6 +249,13 @@ class Reader {
     return values(v);
   }
 
+  bool boolean(const Field& field) const {
+    const std::string word = scalar(field, "true or false");
+    if (word == "true") return true;
+    if (word == "false") return false;
+    fail(field, "expected true or false, got " + in_quotes(word));
+  }
+
   std::string identifier(const Field& field) const {
     const std::string kWhat = "a C++ identifier ([A-Za-z_][A-Za-z0-9_]*)";
     const std::string word = scalar(field, kWhat);
@@ -290,17 +299,24 @@ std::optional<Field> Mapping::optional(const std::string& key) const {
 
 class RobotParser {
  public:
-  RobotParser(const std::string& file, const LoadOptions& options) : in_(file), options_(options) {}
+  RobotParser(const std::string& file, const LoadOptions& options)
+      : in_(file), options_(options), checks_consistency_(options.physical_consistency) {}
 
   RobotDescription parse(const YAML::Node& document) {
     RobotDescription robot;
     const Field root{document, "", document.Mark()};
-    const Mapping top = in_.mapping(
-        root,
-        {"name", "gravity", "base", "joints", "tool", "payload", "frames", "loops", "actuated"},
-        "a mapping with keys name, gravity, joints (and optional base, tool, payload, "
-        "frames, loops, actuated)");
+    const Mapping top =
+        in_.mapping(root,
+                    {"name", "gravity", "base", "joints", "tool", "payload", "frames", "loops",
+                     "actuated", "physical_consistency", "rotor_model"},
+                    "a mapping with keys name, gravity, joints (and optional base, tool, payload, "
+                    "frames, loops, actuated, physical_consistency, rotor_model)");
     robot.name = in_.identifier(top.required("name"));
+    // Before the links, whose default it is.
+    if (const std::optional<Field> consistency = top.optional("physical_consistency"))
+      checks_consistency_ = in_.boolean(*consistency);
+    if (const std::optional<Field> rotors = top.optional("rotor_model"))
+      rotor_model_ = rotor_model(*rotors);
     robot.gravity = gravity(top.required("gravity"));
     if (const std::optional<Field> base = top.optional("base"))
       robot.base =
@@ -345,11 +361,16 @@ class RobotParser {
   /// named in `robot`, a payload, gravity.
   void overlay(const YAML::Node& document, RobotDescription& robot) {
     const Field root{document, "", document.Mark()};
-    const Mapping top = in_.mapping(root, {"joints", "payload", "gravity"},
-                                    "a mapping with keys joints, payload, gravity (all optional)");
+    const Mapping top =
+        in_.mapping(root, {"joints", "payload", "gravity", "rotor_model"},
+                    "a mapping with keys joints, payload, gravity, rotor_model (all optional)");
+    // Before the motors it applies to.
+    if (const std::optional<Field> rotors = top.optional("rotor_model"))
+      rotor_model_ = rotor_model(*rotors);
     // In file order, so that the first error reported is the first in the file.
     for (const std::string& key : top.keys()) {
       const Field field = top.required(key);
+      if (key == "rotor_model") continue;
       if (key == "gravity")
         robot.gravity = gravity(field);
       else if (key == "payload")
@@ -659,29 +680,126 @@ class RobotParser {
     return snapped.value;
   }
 
-  /// A link's (or payload's) mass properties: {mass, com, inertia} with the tensor about the
-  /// centre of mass in the link frame's axes, or {mass, origin, inertia} with the tensor in the
-  /// axes of `origin` (URDF's <inertial>).
+  /// A link's (or payload's) mass properties in one of three forms (docs/robot-format.md,
+  /// "link"): {mass, com, inertia} with the tensor about the centre of mass in the link frame's
+  /// axes (or, with inertia_about: link_frame, about the link-frame origin), {mass, origin,
+  /// inertia} with the tensor in the axes of `origin` (URDF's <inertial>), or {parameters} (the
+  /// standard vector of identification). Checked for physical consistency unless the link or the
+  /// file says physical_consistency: false.
   InertialDescription inertial(const Field& field) {
-    const Mapping keys = in_.mapping(field, {"mass", "com", "origin", "inertia"},
-                                     "a mapping {mass, com, inertia} or {mass, origin, inertia}");
+    const Mapping keys = in_.mapping(
+        field,
+        {"mass", "com", "origin", "inertia", "inertia_about", "parameters", "physical_consistency"},
+        "a mapping {mass, com, inertia}, {mass, origin, inertia} or {parameters: [m, mx, my, "
+        "mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]}");
     InertialDescription result;
+    result.consistency_checked = checks_consistency_;
+    if (const std::optional<Field> consistency = keys.optional("physical_consistency"))
+      result.consistency_checked = in_.boolean(*consistency);
+    result.location = in_.location(field.mark);
+    result.path = field.path;
+    if (keys.has("parameters")) {
+      standard_parameter_form(keys, result);
+    } else {
+      mass_and_tensor_form(keys, result);
+    }
+    return result;
+  }
+
+  /// {mass, com | origin, inertia[, inertia_about]} into `result`.
+  void mass_and_tensor_form(const Mapping& keys, InertialDescription& result) {
+    const Field& field = keys.field();
     result.mass = in_.non_negative(keys.required("mass"), "kg").value;
     if (keys.has("com") && keys.has("origin"))
       in_.fail(keys.key_mark("origin"), field.path + ".origin",
                "expected one of com (the centre of mass) or origin (the inertial frame), found "
                "both");
+    bool about_frame_origin = false;
+    if (const std::optional<Field> about = keys.optional("inertia_about")) {
+      const std::string value = in_.scalar(*about, "com or link_frame");
+      if (value != "com" && value != "link_frame")
+        in_.fail(*about,
+                 "expected com (the tensor about the centre of mass) or link_frame (about "
+                 "the link-frame origin, link-frame axes), got " +
+                     in_quotes(value));
+      about_frame_origin = value == "link_frame";
+      if (about_frame_origin && keys.has("origin"))
+        in_.fail(keys.key_mark("origin"), field.path + ".origin",
+                 "expected com with inertia_about: link_frame (a tensor about the link-frame "
+                 "origin has the link frame's axes), found origin (an inertial frame of its own): "
+                 "one convention per link");
+    }
     if (const std::optional<Field> origin_field = keys.optional("origin"))
       result.frame = origin(*origin_field, "a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
     else
       result.frame.xyz = Reader::values(
           in_.vector3(keys.required("com", "the centre of mass [x, y, z], or origin: {xyz, rpy}"),
                       "[x, y, z] (m)"));
-    result.inertia = inertia(keys.required("inertia"), !result.mass.is_zero());
-    return result;
+    const Field tensor_field = keys.required("inertia");
+    const ExMat3 tensor = inertia_tensor(tensor_field);
+    if (!about_frame_origin) {
+      result.inertia = tensor;
+      accept_body(tensor_field, result, "");
+      return;
+    }
+    InertialAboutFrameOrigin body;
+    body.mass = result.mass;
+    body.first_moment = scale(result.mass, result.frame.xyz);
+    body.inertia = tensor;
+    result.inertia = about_centre_of_mass(body).inertia;
+    accept_body(tensor_field, result, kImpliedTensor);
   }
 
-  ExMat3 inertia(const Field& field, bool check_triangle_inequality) {
+  /// {parameters: [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]} into `result`.
+  void standard_parameter_form(const Mapping& keys, InertialDescription& result) {
+    const Field& field = keys.field();
+    for (const char* other : {"mass", "com", "origin", "inertia", "inertia_about"})
+      if (keys.has(other))
+        in_.fail(keys.key_mark(other), field.path + "." + other,
+                 "expected either parameters (the standard vector [m, mx, my, mz, Ixx, Ixy, Ixz, "
+                 "Iyy, Iyz, Izz]) or mass, com and inertia, found both parameters and " +
+                     in_quotes(other) + ": one convention per link");
+    const Field vector_field = keys.required("parameters");
+    const std::vector<Field> entries = in_.sequence(
+        vector_field, "a list of 10 numbers [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]", 10);
+    std::array<ex, 10> values;
+    // The mass must be physical even where the tensor need not be.
+    values[0] = in_.non_negative(entries[0], "kg").value;
+    for (size_t k = 1; k < 10; ++k) values[k] = in_.number(entries[k]).value;
+    const InertialAboutFrameOrigin body = from_standard_parameters(values);
+    if (const std::optional<std::string> problem = frame_origin_problem(body))
+      in_.fail(vector_field, *problem + " (mx, my, mz are m times the centre of mass)");
+    const LinkInertial about_com = about_centre_of_mass(body);
+    result.mass = about_com.mass;
+    result.frame.xyz = about_com.com;
+    result.inertia = about_com.inertia;
+    accept_body(vector_field, result, kImpliedTensor);
+  }
+
+  /// The message prefix for a tensor that the file gives about the link-frame origin.
+  static constexpr const char* kImpliedTensor =
+      "the tensor about the centre of mass it implies, I_C = I_O - m (c^T c E - c c^T), is not "
+      "physical: ";
+
+  /// Fails at `tensor_field` when `body`'s tensor about its centre of mass belongs to no rigid
+  /// body (positive semi-definite, and the triangle inequality when it has mass), unless the
+  /// body is not to be checked: then a warning says what is accepted.
+  void accept_body(const Field& tensor_field, InertialDescription& body,
+                   const std::string& prefix) {
+    const std::optional<std::string> problem = inertia_problem(body.inertia, !body.mass.is_zero());
+    if (!problem) return;
+    if (body.consistency_checked)
+      in_.fail(tensor_field, prefix + *problem +
+                                 " (physical_consistency: false accepts a published set as "
+                                 "written)");
+    body.accepted_unphysical = true;
+    warnings_.push_back({in_.location(tensor_field.mark), tensor_field.path,
+                         "physical_consistency: false: kept as written although not physical: " +
+                             prefix + *problem});
+  }
+
+  /// A symmetric 3x3 tensor: {xx, yy, zz, xy, xz, yz} or a 3x3 nested list.
+  ExMat3 inertia_tensor(const Field& field) {
     const std::string kWhat =
         "an inertia tensor: a mapping {xx, yy, zz, xy, xz, yz} or a 3x3 nested list";
     ExMat3 m;
@@ -721,10 +839,18 @@ class RobotParser {
     } else {
       in_.fail(field, "expected " + kWhat + ", got " + describe(field.node));
     }
-
-    if (const std::optional<std::string> problem = inertia_problem(m, check_triangle_inequality))
-      in_.fail(field, *problem);
     return m;
+  }
+
+  /// rotor_model: full (Siciliano et al., Sec. 7.1.1) or reflected (k_r^2 I_m on b_ii alone).
+  RotorModel rotor_model(const Field& field) const {
+    const std::string value = in_.scalar(field, "full or reflected");
+    if (value == "full") return RotorModel::kFull;
+    if (value == "reflected") return RotorModel::kReflected;
+    in_.fail(field,
+             "expected full (the rotor as a body on the previous link, Siciliano et al., "
+             "Sec. 7.1.1) or reflected (k_r^2 I_m on the diagonal of B alone), got " +
+                 in_quotes(value));
   }
 
   Motor motor(const Field& field) {
@@ -746,6 +872,14 @@ class RobotParser {
       result.position = Reader::values(in_.vector3(*position, "[x, y, z] (m)"));
     if (const std::optional<Field> axis = keys.optional("axis"))
       result.axis = in_.unit_vector(*axis);
+    result.model = rotor_model_;
+    if (rotor_model_ == RotorModel::kReflected)
+      for (const char* body_key : {"mass", "transverse_inertia", "position", "axis"})
+        if (keys.has(body_key))
+          in_.fail(keys.key_mark(body_key), field.path + "." + body_key,
+                   std::string("has no effect with rotor_model: reflected (the rotor enters as "
+                               "k_r^2 I_m on the diagonal of B alone); remove it, or write "
+                               "rotor_model: full for the rotor as a body on the previous link"));
     return result;
   }
 
@@ -826,6 +960,10 @@ class RobotParser {
   std::vector<Field> frame_names_;
   std::vector<LengthParameter> lengths_;
   std::vector<InputWarning> warnings_;
+  /// The file's physical_consistency (true unless it says false): each body's default.
+  bool checks_consistency_ = true;
+  /// The file's rotor_model, for every motor it describes.
+  RotorModel rotor_model_ = RotorModel::kFull;
 };
 
 }  // namespace

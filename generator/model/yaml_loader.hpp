@@ -16,6 +16,9 @@ struct LoadOptions {
   /// Rounded angles within this many rad of a multiple of pi/12 are snapped to it, with a
   /// warning (model/angle_snap.hpp; 0: only printing noise below 1e-9 rad).
   double snap_tolerance = kDefaultSnapTolerance;
+  /// The default of the file's physical_consistency key (docs/robot-format.md, "link"): false
+  /// keeps every body as written, warning where one is not physical.
+  bool physical_consistency = true;
 };
 
 /// Parses and validates a robot file. Throws InputError (file, line, column, field, expectation)

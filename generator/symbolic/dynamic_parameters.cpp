@@ -29,6 +29,8 @@ RigidBodyInertia link_with_carried_rotors(const model::RobotModel& robot, int li
   for (int k = link + 1; k < robot.dof(); ++k) {
     const model::Joint& carried = robot.joints[static_cast<size_t>(k)];
     if (robot.parent(k) != link || !carried.motor) continue;
+    // A reflected rotor is only k_r^2 I_m on b_kk: no body on the carrier.
+    if (carried.motor->model == model::RotorModel::kReflected) continue;
     // The rotor is axisymmetric: I_t (1 - z z^T) + I_m z z^T about its centre.
     const ExVec3 z = model::motor_axis_in_parent(carried);
     ExMat3 tensor;

@@ -8,6 +8,8 @@
 //   in Newton-Euler  k_r I_m z_m^T (omegadot_{i-1} + k_r qdd_i z_m) added to tau_i (eqs. 7.111,
 //                    7.114), and k_r I_m (qdd_i z_m + qd_i omega_{i-1} x z_m) to the moment on
 //                    link i-1 (eq. 7.113).
+// With rotor_model: reflected only the first term stays: k_r^2 I_m on b_ii, k_r^2 I_m qdd_i in
+// tau_i, no coupling, nothing on link i-1 (the toolboxes' and simulators' "armature").
 #pragma once
 
 #include <ginac/ginac.h>
@@ -21,9 +23,10 @@
 namespace dyngen::symbolic {
 
 struct Rotor {
-  GiNaC::ex gear_ratio;    ///< k_r
-  GiNaC::ex spin_inertia;  ///< I_m (a symbol with --symbolic-params)
-  model::ExVec3 axis;      ///< z_m, unit, in frame i-1
+  GiNaC::ex gear_ratio;         ///< k_r
+  GiNaC::ex spin_inertia;       ///< I_m (a symbol with --symbolic-params)
+  model::ExVec3 axis;           ///< z_m, unit, in frame i-1
+  bool reflected_only = false;  ///< model::RotorModel::kReflected
 
   /// k_r^2 I_m, on b_ii.
   GiNaC::ex reflected_inertia() const;

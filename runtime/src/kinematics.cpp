@@ -50,6 +50,7 @@ std::vector<int> parent_path(const Chain& chain, int link) {
 }
 
 Eigen::Matrix3d rotor_inertia(const RotorParameters& rotor) {
+  if (rotor.reflected_only) return Eigen::Matrix3d::Zero();  // no body on the parent link
   const Eigen::Matrix3d zzt = rotor.axis * rotor.axis.transpose();
   return rotor.transverse_inertia * (Eigen::Matrix3d::Identity() - zzt) + rotor.inertia * zzt;
 }
@@ -276,6 +277,9 @@ double kinetic_energy(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd
       const Eigen::Vector3d w_rotor = w_parent + rotor.gear_ratio * qd[i] * rotor.axis;
       energy += 0.5 * rotor.mass * v.squaredNorm() +
                 0.5 * w_rotor.dot(detail::rotor_inertia(rotor) * w_rotor);
+      // The reflected model's rotor: 1/2 k_r^2 I_m qd_i^2 alone.
+      if (rotor.reflected_only)
+        energy += 0.5 * rotor.gear_ratio * rotor.gear_ratio * rotor.inertia * qd[i] * qd[i];
     }
   }
   return energy;

@@ -64,7 +64,9 @@ void newton_euler_forward(const Chain& chain, const Eigen::Ref<const Eigen::Vect
     //         omegadot_mi^T z_mi of tau_i. (The last term of (7.111) is orthogonal to z_mi and so
     //         never reaches tau_i; it is kept to mirror the book.)
     const RotorParameters& rotor = joint.rotor;
-    if (rotor.gear_ratio != 0.0 && rotor.inertia != 0.0) {
+    if (rotor.reflected_only) {  // k_r^2 I_m qdd_i alone
+      link.rotor_torque = rotor.gear_ratio * rotor.gear_ratio * rotor.inertia * qdd[i];
+    } else if (rotor.gear_ratio != 0.0 && rotor.inertia != 0.0) {
       const Eigen::Vector3d rotor_omega_dot =
           omega_dot_parent + rotor.gear_ratio * qdd[i] * rotor.axis +
           rotor.gear_ratio * qd[i] * omega_parent.cross(rotor.axis);
@@ -149,7 +151,7 @@ void newton_euler_backward(const Chain& chain, const Eigen::Ref<const Eigen::Vec
     // to link i-1, k_ri qdd_i I_mi z_mi + k_ri qd_i I_mi omega_{i-1} x z_mi (frame i-1). A rotor
     // on the base only spins: its torque is all in (7.114).
     const RotorParameters& rotor = joint.rotor;
-    if (parent >= 0 && rotor.gear_ratio != 0.0 && rotor.inertia != 0.0) {
+    if (parent >= 0 && !rotor.reflected_only && rotor.gear_ratio != 0.0 && rotor.inertia != 0.0) {
       const double spin = rotor.gear_ratio * rotor.inertia;
       spin_moment[parent] +=
           spin * (qdd[i] * rotor.axis + qd[i] * links[parent].omega.cross(rotor.axis));

@@ -201,6 +201,10 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_ROBOTS)
   dyngen_numeric_tests(${robot} ${robot_file} "")
   dyngen_numeric_tests(${robot} ${robot_file} "_params")
 endforeach()
+# The rotor model of the toolboxes (rotor_model: reflected: k_r^2 I_m on b_ii alone) on the
+# PUMA 560 whose motors RTB publishes.
+dyngen_numeric_tests(puma560_reflected
+                     ${PROJECT_SOURCE_DIR}/tests/data/rotors/puma560_reflected.yaml "")
 # Couplings no sample robot has (offsets without rational sines, a large total degree): the
 # coupled checks, with numeric parameters.
 list(APPEND DYNGEN_COUPLED_ROBOTS offsets_and_degrees)
@@ -243,3 +247,29 @@ foreach(robot_file IN LISTS DYNGEN_SAMPLE_TREES)
     dyngen_numeric_tests(${robot} ${robot_file} "_mimic")
   endif()
 endforeach()
+
+# A parameter set that exists only in the link-frame form (tests/data/forms/panda_visp_ros.yaml,
+# kept as written with physical_consistency: false): its header against the --symbolic-params
+# header at the published vector, which the test reads from the file itself (yaml-cpp). Three
+# functions of each: what the comparison needs, at a fraction of the whole header's build time.
+set(published_file ${PROJECT_SOURCE_DIR}/tests/data/forms/panda_visp_ros.yaml)
+set(published_dir ${CMAKE_CURRENT_BINARY_DIR}/generated_published)
+set(published_headers ${published_dir}/panda_visp_ros.hpp ${published_dir}/panda_visp_ros_params.hpp)
+add_custom_command(
+  OUTPUT ${published_headers}
+  COMMAND $<TARGET_FILE:dyngen> ${published_file} -o ${published_dir} --quiet
+          --functions inverse_dynamics,mass_matrix,gravity
+  COMMAND $<TARGET_FILE:dyngen> ${published_file} -o ${published_dir} --quiet
+          --functions inverse_dynamics,mass_matrix,gravity --symbolic-params
+          --name panda_visp_ros_params
+  DEPENDS dyngen ${published_file} ${DYNGEN_TEMPLATE_FILES}
+  COMMENT "dyngen: generating the link-frame Panda (numeric and --symbolic-params)"
+  VERBATIM)
+add_executable(test_published_parameters published_parameters_test.cpp ${published_headers})
+target_include_directories(test_published_parameters PRIVATE ${published_dir})
+target_compile_definitions(test_published_parameters PRIVATE
+  DYNGEN_PUBLISHED_FILE="${published_file}"
+  DYNGEN_PUBLISHED_HEADER="${published_dir}/panda_visp_ros.hpp")
+target_link_libraries(test_published_parameters PRIVATE GTest::gtest_main yaml-cpp dyngen_warnings)
+gtest_discover_tests(test_published_parameters TEST_PREFIX "published." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS fast)

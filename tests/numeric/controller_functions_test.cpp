@@ -75,8 +75,12 @@ TEST_F_IF(model().mass_matrix_factor != nullptr, GeneratedModelAlone,
     EXPECT_GT(d.minCoeff(), 0.0) << "state " << s;
     for (int i = 0; i < n_; ++i)
       for (int j = 0; j < n_; ++j) {
-        if (i == j) EXPECT_EQ(l(i, j), 1.0);
-        if (j > i || !moves(j, i)) EXPECT_EQ(l(i, j), 0.0) << "L(" << i << ", " << j << ")";
+        if (i == j) {
+          EXPECT_EQ(l(i, j), 1.0);
+        }
+        if (j > i || !moves(j, i)) {
+          EXPECT_EQ(l(i, j), 0.0) << "L(" << i << ", " << j << ")";
+        }
       }
     if (model().mass_matrix_solve == nullptr) continue;
     const Vector rhs = random_torques();

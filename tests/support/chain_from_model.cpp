@@ -62,6 +62,7 @@ Chain chain_from_model(const model::RobotModel& model) {
       out.rotor.transverse_inertia = model::to_double(motor.transverse_inertia);
       out.rotor.position = to_vector(model::motor_position_in_parent(joint));
       out.rotor.axis = to_vector(model::motor_axis_in_parent(joint));
+      out.rotor.reflected_only = motor.model == model::RotorModel::kReflected;
     }
 
     out.viscous = model::to_double(joint.friction.viscous);

@@ -202,7 +202,8 @@ TEST(YamlWriter, ConvertedDescriptionAssemblesToTheSameModel) {
   general.gravity = original.gravity;
   for (const auto& j : original.joints)
     if (j.joint.convention == dyngen::model::FrameConvention::kGeneral) general.joints.push_back(j);
-  general.payload = dyngen::model::InertialDescription{GiNaC::numeric(2), {}, {}};
+  general.payload = dyngen::model::InertialDescription{};
+  general.payload->mass = GiNaC::numeric(2);
   const std::string text = dyngen::model::write_robot_yaml(general);
   const dyngen::Chain a = dyngen::chain_from_model(dyngen::model::assemble_robot(general));
   const dyngen::Chain b = dyngen::chain_from_model(parse_robot_yaml(text, "written.yaml"));

@@ -245,6 +245,108 @@ TEST(YamlLoader, SourceShaIsSha256OfTheBytes) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// The mass-property forms (docs/robot-format.md, "link") and physical_consistency.
+
+// One revolute joint whose link is `link` (a flow mapping), and `top` before the joints.
+std::string OneLink(const std::string& link, const std::string& top = "") {
+  return "name: arm\n"
+         "gravity: [0, 0, -9.81]\n" +
+         top +
+         "joints:\n"
+         "  - name: j0\n"
+         "    type: revolute\n"
+         "    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}\n"
+         "    link: " +
+         link + "\n";
+}
+
+::testing::AssertionResult SameBody(const LinkInertial& a, const LinkInertial& b) {
+  if (!Equal(a.mass, b.mass)) return ::testing::AssertionFailure() << "mass differs";
+  if (::testing::AssertionResult r = Equal3(a.com, b.com); !r) return r << " (com)";
+  for (int i = 0; i < 3; ++i)
+    if (::testing::AssertionResult r = Equal3(a.inertia[i], b.inertia[i]); !r)
+      return r << " (inertia row " << i << ")";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(YamlLoaderForms, LinkFrameAndParameterFormsAreTheCentreOfMassFormExactly) {
+  // m = 2, c = (0.1, -0.2, 0.3), I_C with products; I_O = I_C + m (c^T c E - c c^T).
+  const RobotModel com = parse_robot_yaml(
+      OneLink("{mass: 2, com: [0.1, -0.2, 0.3], inertia: {xx: 0.05, yy: 0.06, zz: 0.07, xy: "
+              "0.001, xz: -0.002, yz: 0.003}}"),
+      kFileName);
+  const RobotModel about_origin = parse_robot_yaml(
+      OneLink("{mass: 2, com: [0.1, -0.2, 0.3], inertia_about: link_frame, inertia: {xx: 0.31, "
+              "yy: 0.26, zz: 0.17, xy: 0.041, xz: -0.062, yz: 0.123}}"),
+      kFileName);
+  const RobotModel vector = parse_robot_yaml(
+      OneLink("{parameters: [2, 0.2, -0.4, 0.6, 0.31, 0.041, -0.062, 0.26, 0.123, 0.17]}"),
+      kFileName);
+  EXPECT_TRUE(SameBody(about_origin.joints[0].link, com.joints[0].link));
+  EXPECT_TRUE(SameBody(vector.joints[0].link, com.joints[0].link));
+  EXPECT_TRUE(Equal(vector.joints[0].link.com[1], numeric(-1, 5)));  // my / m exactly
+  EXPECT_TRUE(com.unchecked_bodies.empty());
+}
+
+TEST(YamlLoaderForms, AMasslessBodyIsTheSameAboutAnyPoint) {
+  const RobotModel model =
+      parse_robot_yaml(OneLink("{parameters: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0.35]}"), kFileName);
+  EXPECT_TRUE(model.joints[0].link.mass.is_zero());
+  EXPECT_TRUE(Equal(model.joints[0].link.inertia[2][2], numeric(7, 20)));
+}
+
+TEST(YamlLoaderForms, PhysicalConsistencyFalseKeepsABodyAsWrittenWithAWarning) {
+  // About its centre of mass this tensor is diag(0.01, 0.05, 0.01): I1 + I2 < I3.
+  const std::string link =
+      "{parameters: [1, 0.2, 0, 0, 0.01, 0, 0, 0.09, 0, 0.05], physical_consistency: false}";
+  const RobotDescription description = parse_robot_description_yaml(OneLink(link), kFileName);
+  ASSERT_EQ(description.warnings.size(), 1u);
+  EXPECT_EQ(description.warnings[0].field, "joints[0].link.parameters");
+  EXPECT_NE(description.warnings[0].message.find("kept as written although not physical"),
+            std::string::npos)
+      << description.warnings[0].message;
+  const RobotModel model = assemble_robot(description);
+  EXPECT_EQ(model.unchecked_bodies, std::vector<std::string>{"joints[0].link"});
+  EXPECT_TRUE(Equal(model.joints[0].link.inertia[2][2], numeric(1, 100)));
+  // The same with the file's key; without either it is an error naming both ways out.
+  const std::string checked_link = "{parameters: [1, 0.2, 0, 0, 0.01, 0, 0, 0.09, 0, 0.05]}";
+  EXPECT_NO_THROW(
+      parse_robot_yaml(OneLink(checked_link, "physical_consistency: false\n"), kFileName));
+  EXPECT_TRUE(FailsWith(OneLink(checked_link), "joints[0].link.parameters", 7, 24,
+                        "(physical_consistency: false accepts a published set as written)"));
+  // A link's own key wins over the file's.
+  EXPECT_TRUE(FailsWith(
+      OneLink("{parameters: [1, 0.2, 0, 0, 0.01, 0, 0, 0.09, 0, 0.05], physical_consistency: "
+              "true}",
+              "physical_consistency: false\n"),
+      "joints[0].link.parameters", 8, 24, "triangle inequality"));
+}
+
+TEST(YamlLoaderForms, APhysicalBodyUnderTheOptOutIsNotListed) {
+  const RobotModel model =
+      parse_robot_yaml(OneLink("{mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}",
+                               "physical_consistency: false\n"),
+                       kFileName);
+  EXPECT_TRUE(model.unchecked_bodies.empty());
+}
+
+TEST(YamlLoaderForms, MergedBodiesAreCheckedUnlessOneOfThemIsKeptAsWritten) {
+  const std::string chain =
+      "  - name: j0\n"
+      "    type: revolute\n"
+      "    dh: {a: 0.3, alpha: 0, d: 0, theta: 0}\n"
+      "    link: {mass: 1, com: [0, 0, 0], inertia: {xx: 0, yy: 0, zz: 0}}\n"
+      "  - name: bracket\n"
+      "    type: fixed\n"
+      "    link: {mass: 0, com: [0, 0, 0], inertia: {xx: 0, yy: 0.35, zz: 0}";
+  EXPECT_TRUE(FailsWith(Robot(chain + "}\n"), "joints[1].link", 10, 11,
+                        "merged with the link it is fixed to, the body is not physical"));
+  const RobotModel kept =
+      parse_robot_yaml(Robot(chain + ", physical_consistency: false}\n"), kFileName);
+  EXPECT_TRUE(Equal(kept.joints[0].link.inertia[1][1], numeric(7, 20)));
+}
+
 TEST(YamlLoader, LoadsTheMinimalFileFromDisk) {
   const std::string path = std::string(DYNGEN_SOURCE_DIR) + "/tests/data/good/minimal.yaml";
   const RobotModel robot = load_robot_yaml(path);
@@ -374,7 +476,8 @@ TEST(YamlLoaderErrors, TopLevelNotAMapping) {
   EXPECT_TRUE(
       FailsWith("- name: arm\n", "", 1, 1,
                 "expected a mapping with keys name, gravity, joints (and optional base, tool, "
-                "payload, frames, loops, actuated), got a list of 1 item"));
+                "payload, frames, loops, actuated, physical_consistency, rotor_model), got a list "
+                "of 1 item"));
   EXPECT_TRUE(FailsWith("just a sentence\n", "", 1, 1, "got \"just a sentence\""));
 }
 
@@ -382,7 +485,7 @@ TEST(YamlLoaderErrors, UnknownKeys) {
   EXPECT_TRUE(
       FailsWith(JointWith("") + "colour: red\n", "colour", 8, 1,
                 "unknown key \"colour\" (allowed keys: name, gravity, base, joints, tool, payload, "
-                "frames, loops, actuated)"));
+                "frames, loops, actuated, physical_consistency, rotor_model)"));
   EXPECT_TRUE(FailsWith(JointWith("    mass: 3\n"), "joints[0].mass", 8, 5,
                         "unknown key \"mass\" (allowed keys: name, type, parent, dh, mdh, "
                         "origin, axis, link, motor, friction, limits, coupling)"));
@@ -393,7 +496,8 @@ TEST(YamlLoaderErrors, UnknownKeys) {
   EXPECT_TRUE(FailsWith(JointWithLink("    link: {mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: "
                                       "1, zz: 1}, volume: 2}\n"),
                         "joints[0].link.volume", 7, 69,
-                        "unknown key \"volume\" (allowed keys: mass, com, origin, inertia)"));
+                        "unknown key \"volume\" (allowed keys: mass, com, origin, inertia, "
+                        "inertia_about, parameters, physical_consistency)"));
   EXPECT_TRUE(FailsWith(JointWithLink("    link: {mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: "
                                       "1, zz: 1, ixy: 0}}\n"),
                         "joints[0].link.inertia.ixy", 7, 68,
@@ -483,12 +587,13 @@ TEST(YamlLoaderErrors, WrongNodeTypes) {
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: revolute\n    dh: [0, 0, 0, 0]\n"),
                         "joints[0].dh", 6, 9,
                         "expected a mapping {a, alpha, d, theta}, got a list of 4 items"));
+  EXPECT_TRUE(FailsWith(JointWithLink("    link: 1\n"), "joints[0].link", 7, 11,
+                        "expected a mapping {mass, com, inertia}, {mass, origin, inertia} or "
+                        "{parameters: [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]}, got \"1\""));
   EXPECT_TRUE(
-      FailsWith(JointWithLink("    link: 1\n"), "joints[0].link", 7, 11,
-                "expected a mapping {mass, com, inertia} or {mass, origin, inertia}, got \"1\""));
-  EXPECT_TRUE(FailsWith(
-      JointWithLink("    link:\n"), "joints[0].link", 7, 5,
-      "expected a mapping {mass, com, inertia} or {mass, origin, inertia}, got an empty value"));
+      FailsWith(JointWithLink("    link:\n"), "joints[0].link", 7, 5,
+                "expected a mapping {mass, com, inertia}, {mass, origin, inertia} or {parameters: "
+                "[m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]}, got an empty value"));
   EXPECT_TRUE(FailsWith(JointWithLink("    link: {mass: [1], com: [0, 0, 0], inertia: {xx: 1, "
                                       "yy: 1, zz: 1}}\n"),
                         "joints[0].link.mass", 7, 18, "expected a number"));

@@ -78,6 +78,36 @@ TEST(SymbolicSeedModels, PlanarTwoLinkArmWithMotors) {
   EXPECT_TRUE(zero(dyn.gravity(1) - ml2 * l2 * g * c12)) << dyn.gravity(1);
 }
 
+void ExpectRecursionsEqualClosedForms(const model::RobotModel& robot);
+
+// rotor_model: reflected (the toolboxes' armature): each rotor is k_r^2 I_m on b_ii alone, in
+// the closed forms and in both Newton-Euler recursions; none of the full model's I_m2 on b_11 or
+// k_r2 I_m2 on b_12.
+TEST(SymbolicSeedModels, PlanarTwoLinkArmWithReflectedRotors) {
+  const symbol a1("a1"), a2("a2"), l1("l1"), l2("l2"), ml1("ml1"), ml2("ml2"), il1("Il1"),
+      il2("Il2"), kr1("kr1"), kr2("kr2"), im1("Im1"), im2("Im2"), g("g");
+  model::RobotModel robot;
+  robot.name = "planar2";
+  robot.gravity = {0, -g, 0};
+  robot.joints = {planar_joint("j1", a1, l1, ml1, il1, kr1, im1, 0),
+                  planar_joint("j2", a2, l2, ml2, il2, kr2, im2, 0)};
+  for (model::Joint& joint : robot.joints) joint.motor->model = model::RotorModel::kReflected;
+  const SymbolTable symbols(robot);
+  const DynamicParameters parameters = DynamicParameters::from_model(robot);
+  const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols), parameters);
+  const ex c2 = symbols.joint(1).c;
+  auto zero = [&](const ex& e) { return trig_reduce(e, symbols).is_zero(); };
+  const ex b11 =
+      il1 + ml1 * l1 * l1 + kr1 * kr1 * im1 + il2 + ml2 * (a1 * a1 + l2 * l2 + 2 * a1 * l2 * c2);
+  const ex b12 = il2 + ml2 * (l2 * l2 + a1 * l2 * c2);
+  const ex b22 = il2 + ml2 * l2 * l2 + kr2 * kr2 * im2;
+  EXPECT_TRUE(zero(dyn.inertia(0, 0) - b11)) << dyn.inertia(0, 0);
+  EXPECT_TRUE(zero(dyn.inertia(0, 1) - b12)) << dyn.inertia(0, 1);
+  EXPECT_TRUE(zero(dyn.inertia(1, 1) - b22)) << dyn.inertia(1, 1);
+
+  ExpectRecursionsEqualClosedForms(robot);
+}
+
 TEST(SymbolicSeedModels, PlanarTwoLinkBdotMinusTwoCIsSkewSymmetric) {
   const symbol a1("a1"), a2("a2"), l1("l1"), l2("l2"), m1("m1"), m2("m2"), i1("I1"), i2("I2"),
       k1("k1"), k2("k2"), im1("Im1"), im2("Im2"), mm1("mm1"), mm2("mm2");
@@ -250,8 +280,10 @@ TEST(SymbolicSeedModels, AnthropomorphicArmBdotMinusTwoCIsSkewSymmetric) {
 // The recursive formulations emitted for large robots (CRBA, Christoffel C by program
 // differentiation, Newton-Euler) equal the expanded closed forms exactly, here on the 3D
 // anthropomorphic arm with every parameter a symbol.
-TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
-  const model::RobotModel robot = anthropomorphic_arm(symbol("a2"), symbol("a3"));
+/// The composite-rigid-body B, the Christoffel C and both Newton-Euler recursions of `robot`
+/// equal its closed forms exactly (after trig reduction).
+void ExpectRecursionsEqualClosedForms(const model::RobotModel& robot) {
+  const int n = robot.dof();
   const SymbolTable symbols(robot);
   const DynamicParameters parameters = DynamicParameters::from_model(robot);
   const JointSpaceDynamics dyn(robot, CoupledCoordinates(robot, symbols), parameters);
@@ -262,17 +294,17 @@ TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
   const std::vector<ex> b = composite_rigid_body(crba, robot, symbols, parameters);
   const std::vector<ex> c = christoffel_coriolis(coriolis, robot, symbols, parameters);
   std::vector<ex> qd, qdd;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < n; ++i) {
     qd.push_back(symbols.joint(i).qd);
     qdd.push_back(symbols.joint(i).qdd);
   }
   const std::vector<ex> tau = newton_euler(rnea, robot, symbols, parameters, qd, qdd, true);
   const std::vector<ex> tau_classical =
       newton_euler_classical(classical, robot, symbols, parameters, qd, qdd, true);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < n; ++i) {
     ex expected_tau = dyn.gravity(i);
-    for (int j = 0; j < 3; ++j) {
-      const size_t k = static_cast<size_t>(i * 3 + j);
+    for (int j = 0; j < n; ++j) {
+      const size_t k = static_cast<size_t>(i * n + j);
       EXPECT_TRUE(trig_reduce(closed(crba, b[k]) - dyn.inertia(i, j), symbols).is_zero()) << i << j;
       EXPECT_TRUE(trig_reduce(closed(coriolis, c[k]) - dyn.coriolis(i, j), symbols).is_zero())
           << i << j;
@@ -287,6 +319,10 @@ TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
                     .is_zero())
         << i;
   }
+}
+
+TEST(SymbolicSeedModels, RecursiveFormulationsEqualClosedFormsExactly) {
+  ExpectRecursionsEqualClosedForms(anthropomorphic_arm(symbol("a2"), symbol("a3")));
 }
 
 // With the standard parameters as symbols (--symbolic-params) the dynamics are linear in them and,

@@ -39,6 +39,9 @@ struct RotorParameters {
   double transverse_inertia = 0.0;  ///< about any axis orthogonal to the spin axis, kg m^2
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< rotor centre, parent link frame, m
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();     ///< unit spin axis, parent link frame
+  /// The reflected-inertia model (robot.yaml rotor_model: reflected): the rotor is k_r^2 I_m on
+  /// b_ii alone, with no mass, no coupling and nothing on the parent link.
+  bool reflected_only = false;
 };
 
 struct ChainJoint {

@@ -1,4 +1,4 @@
-# expect: joints[1].link: expected a mapping {mass, com, inertia} or {mass, origin, inertia}, got an empty value
+# expect: joints[1].link: expected a mapping {mass, com, inertia}, {mass, origin, inertia} or {parameters: [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]}, got an empty value
 name: arm
 gravity: [0, 0, -9.81]
 joints:

@@ -1,4 +1,4 @@
-# expect: joints[1].link.color: unknown key "color" (allowed keys: mass, com, origin, inertia)
+# expect: joints[1].link.color: unknown key "color" (allowed keys: mass, com, origin, inertia, inertia_about, parameters, physical_consistency)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

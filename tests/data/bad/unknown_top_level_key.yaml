@@ -1,4 +1,4 @@
-# expect: unknown key "world" (allowed keys: name, gravity, base, joints, tool, payload, frames, loops, actuated)
+# expect: unknown key "world" (allowed keys: name, gravity, base, joints, tool, payload, frames, loops, actuated, physical_consistency, rotor_model)
 name: arm
 gravity: [0, 0, -9.81]
 joints:

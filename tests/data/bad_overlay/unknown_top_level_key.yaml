@@ -1,2 +1,2 @@
-# expect: tool: unknown key "tool" (allowed keys: joints, payload, gravity)
+# expect: tool: unknown key "tool" (allowed keys: joints, payload, gravity, rotor_model)
 tool: {xyz: [0, 0, 0.1]}
