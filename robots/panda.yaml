@@ -30,10 +30,13 @@
 #     rigid-body model of these p_hat numbers (its coefficients are the least-squares pi_R-E of
 #     Table III); the model generated from this file differs from it by up to ~0.13 N m in g.
 #   - Gravity g0 = 9.80665 m/s^2 along -z0 (get_GravityVector.m): [0, 0, -9.80665].
-#   - Friction OMITTED: Gaz et al. identify the nonlinear (sigmoid) model
+#   - Friction OMITTED here, so that this sample stays the rigid-body model the benchmarks and the
+#     peer cross-checks compare: Gaz et al. identify the sigmoid model
 #     tau_f = phi1 / (1 + exp(-phi2 (qd + phi3))) - phi1 / (1 + exp(-phi2 phi3)) (Table I), which
-#     dyngen's F_v qd + Coulomb model cannot express. The linear classical-identification values
-#     of Table III (pi_CLS: fv, fc, fo) are not used either (they come with an offset fo and a
+#     a joint's friction: {smooth: {form: sigmoid, amplitude: phi1, slope: phi2, shift: phi3}}
+#     expresses as written (docs/robot-format.md, "friction"; tests/data/friction/ checks it on
+#     joints 1 and 3). The linear classical-identification values of Table III (pi_CLS: fv, fc,
+#     fo) are not used (they come with an offset fo, which dyngen cannot express yet, and a
 #     negative fv on joint 6, and are not the paper's final model).
 #   - No motors: Gaz et al. identify link-side parameters only (rotor inertias are absorbed).
 #   - Limits: Franka Emika's published Panda joint limits (position, velocity, torque), datasheet

@@ -119,14 +119,18 @@ std::string mass_matrix_solve_body(EmitContext& c, OpCount& ops) {
          "  }\n";
 }
 
-/// d tau_f / d qd = A^T diag(F_v) A: the viscous friction of every tree joint on the coordinates
-/// moving it (the Coulomb torque is constant away from qd = 0, and its derivative zero).
+/// d tau_f / d qd = A^T diag(F_v + F_s sigma') A: the viscous friction (and the smooth Coulomb
+/// friction's rate) of every tree joint on the coordinates moving it (the discontinuous Coulomb
+/// torque is constant away from qd = 0, and its derivative zero).
 std::vector<ex> viscous_friction_derivative(Derivation& d) {
   const symbolic::CoupledCoordinates& coupling = d.coupling();
   const int n = d.dof();
   std::vector<ex> derivative(static_cast<size_t>(n) * static_cast<size_t>(n), ex(0));
   for (int k = 0; k < coupling.tree().dof(); ++k) {
-    const ex& viscous = d.parameters().friction(k).viscous;
+    const symbolic::JointFriction& friction = d.parameters().friction(k);
+    ex viscous = friction.viscous;
+    if (friction.smooth)
+      viscous += friction.coulomb_positive * *coupling.tree().joint(k).smooth_coulomb_rate;
     if (viscous.is_zero()) continue;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "emit/function_spec_builders.hpp"
+#include "emit/smooth_friction.hpp"
 #include "model/exact_number.hpp"
 #include "symbolic/common_products.hpp"
 
@@ -163,7 +164,16 @@ std::string joint_friction_text(EmitContext& c, int j, const std::string& v, OpC
     term = fmt::format("{}*{}", c.writer.print(f.viscous), v);
     ++ops.multiplications;
   }
-  if (coulomb && (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero())) {
+  if (f.smooth && !f.coulomb_positive.is_zero()) {  // amplitude sigma(v)
+    if (!term.empty()) {
+      term += " + ";
+      ++ops.additions;
+    }
+    term += fmt::format("{}*{}", c.writer.print(f.coulomb_positive),
+                        smooth_coulomb_shape(*f.smooth, v));
+    ++ops.multiplications;
+    ++ops.trig;  // the exp or tanh
+  } else if (coulomb && (!f.coulomb_positive.is_zero() || !f.coulomb_negative.is_zero())) {
     if (!term.empty()) {
       term += " + ";
       ++ops.additions;
@@ -207,6 +217,11 @@ std::string friction_body(EmitContext& c, OpCount& ops) {
     body += fmt::format("  tau_f[{}] = {};\n", i, term);
   }
   std::string unused = any ? "" : "  (void)qd;\n";
+  // exp and tanh found unqualified (autodiff types), as sin and cos elsewhere.
+  for (int j = 0; j < coupling.tree().dof(); ++j)
+    if (const auto& smooth = parameters.friction(j).smooth;
+        smooth && unused.find(smooth_coulomb_usings(*smooth)) == std::string::npos)
+      unused = smooth_coulomb_usings(*smooth) + unused;
   if (parameters.is_symbolic() && !any) unused += "  (void)params;\n";
   return unused + FunctionWriter::ops_comment(ops) + body;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <tuple>
 
+#include "emit/smooth_friction.hpp"
 #include "model/exact_number.hpp"
 #include "symbolic/common_products.hpp"
 
@@ -51,6 +52,7 @@ std::string FunctionWriter::body(const StraightLineProgram& original,
   const std::vector<bool> live = live_assignments(program, symmetric_n, used);
   std::string code;
   code += trig_preamble(used, ops);
+  code += smooth_friction_preamble(used);
   for (const std::string& input : inputs)
     if (!input_used(input, used)) code += fmt::format("  (void){};\n", input);
   const std::string computed = statements(program, outs, live, ops, symmetric_n);
@@ -67,6 +69,7 @@ SuppliedTrigBody FunctionWriter::body_with_supplied_trig(const StraightLineProgr
   SuppliedTrigBody result;
   std::string reads;
   std::tie(result.fill, reads) = supplied_trig(used, ops);
+  reads += smooth_friction_preamble(used);
   for (const std::string& input : inputs)
     if (!input_used(input, used))
       reads += fmt::format("  (void){};\n", input == "q" ? "trig" : input);
@@ -165,11 +168,32 @@ bool FunctionWriter::input_used(const std::string& input, const std::set<std::st
       return true;
     if (input == "qd" &&
         (used.count(js.qd.get_name()) || used.count(js.moving_positive.get_name()) ||
-         used.count(js.moving_negative.get_name())))
+         used.count(js.moving_negative.get_name()) ||
+         (js.smooth_coulomb && (used.count(js.smooth_coulomb->get_name()) ||
+                                used.count(js.smooth_coulomb_rate->get_name())))))
       return true;
     if (input == "qdd" && used.count(js.qdd.get_name())) return true;
   }
   return false;
+}
+
+// The smooth Coulomb shapes and rates a body reads, each computed once from qd.
+std::string FunctionWriter::smooth_friction_preamble(const std::set<std::string>& used) const {
+  std::string decl, usings;
+  for (int i = 0; i < symbols_.dof(); ++i) {
+    const symbolic::JointSymbols& js = symbols_.joint(i);
+    if (!js.smooth_coulomb) continue;
+    const bool shape = used.count(js.smooth_coulomb->get_name()) > 0;
+    const bool rate = used.count(js.smooth_coulomb_rate->get_name()) > 0;
+    if (!shape && !rate) continue;
+    const model::SmoothCoulomb& model = *parameters_.friction(i).smooth;
+    const std::string these = smooth_coulomb_usings(model);
+    if (usings.find(these) == std::string::npos) usings += these;
+    decl += smooth_coulomb_locals(model, fmt::format("qd[{}]", i),
+                                  shape ? js.smooth_coulomb->get_name() : "",
+                                  rate ? js.smooth_coulomb_rate->get_name() : "");
+  }
+  return usings + decl;
 }
 
 // sin and cos of each joint angle are computed once, and only where used.

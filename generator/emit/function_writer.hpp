@@ -76,6 +76,8 @@ class FunctionWriter {
   static std::map<std::string, std::string> symbol_names(
       const symbolic::SymbolTable& symbols, const symbolic::DynamicParameters& parameters);
   bool input_used(const std::string& input, const std::set<std::string>& used) const;
+  /// The smooth Coulomb shapes and rates (symbolic::JointSymbols) that `used` names, declared.
+  std::string smooth_friction_preamble(const std::set<std::string>& used) const;
   std::string trig_preamble(const std::set<std::string>& used, OpCount& ops) const;
   /// The fill of `trig` (computing what `used` reads) and the body's reads of it.
   std::pair<std::string, std::string> supplied_trig(const std::set<std::string>& used,

@@ -169,6 +169,14 @@ void resolve_couplings(const RobotDescription& description, const std::vector<in
     couplings[static_cast<size_t>(i)] = coupling;
   }
   for (size_t i = 0; i < couplings.size(); ++i) robot.joints[i].coupling = couplings[i];
+  // The generated smooth shapes read qd[i] of tree joint i: not yet mapped to the coordinates of
+  // a reduced model.
+  if (robot.is_coupled())
+    for (const Joint& joint : robot.joints)
+      if (joint.friction.smooth)
+        throw InputError(joint.location, "joint[" + joint.name + "].friction.smooth",
+                         "a smooth Coulomb friction in a robot with coupled joints is not "
+                         "supported yet; use viscous and Coulomb friction there");
   if (robot.is_coupled() && robot.independent_joints().empty()) {
     const auto first = std::find_if(description.joints.begin(), description.joints.end(),
                                     [](const ChainJoint& j) { return j.coupling.has_value(); });

@@ -85,12 +85,27 @@ struct Motor {
   RotorModel model = RotorModel::kFull;
 };
 
-/// tau_f = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0).
+/// A smooth Coulomb friction torque, in place of the discontinuous one:
+///   sigmoid  amplitude / (1 + exp(-slope (qd + shift))) - amplitude / (1 + exp(-slope shift))
+///            (Gaz et al., RA-L 2019, identified for the Panda: phi1, phi2, phi3; zero at qd = 0)
+///   tanh     amplitude tanh(slope qd)
+/// The amplitude enters the torque linearly (a regressor column); slope and shift do not.
+struct SmoothCoulomb {
+  enum class Form { kSigmoid, kTanh };
+  Form form = Form::kTanh;
+  GiNaC::ex amplitude = 0;  ///< N m (N), >= 0
+  GiNaC::ex slope = 0;      ///< s/rad (s/m), > 0
+  GiNaC::ex shift = 0;      ///< rad/s (m/s); sigmoid only
+};
+
+/// tau_f = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0), or
+/// F_v qd + smooth(qd) when `smooth` is set (the Coulomb fields are then zero).
 /// A symmetric Coulomb friction F_s sgn(qd) has coulomb_negative = -coulomb_positive.
 struct Friction {
   GiNaC::ex viscous = 0;
   GiNaC::ex coulomb_positive = 0;
   GiNaC::ex coulomb_negative = 0;
+  std::optional<SmoothCoulomb> smooth;
 };
 
 struct Limits {

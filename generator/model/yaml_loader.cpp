@@ -249,6 +249,15 @@ class Reader {
     return values(v);
   }
 
+  /// One of two words, `first` or `second`; `meanings` says what each means, for the message.
+  std::string either(const Field& field, const std::string& first, const std::string& second,
+                     const std::string& meanings) const {
+    const std::string word = scalar(field, first + " or " + second);
+    if (word != first && word != second)
+      fail(field, "expected " + meanings + ", got " + in_quotes(word));
+    return word;
+  }
+
   bool boolean(const Field& field) const {
     const std::string word = scalar(field, "true or false");
     if (word == "true") return true;
@@ -403,15 +412,19 @@ class RobotParser {
                      " (its moving joints: " + joined(names, ", ") + ")");
       const Mapping keys = in_.mapping(entry, {"motor", "friction", "limits"},
                                        "a mapping {motor, friction, limits}");
+      std::optional<FrictionAsWritten> friction_written;
       for (const std::string& key : keys.keys()) {
         const Field field = keys.required(key);
         if (key == "motor")
           target->joint.motor = motor(field);
         else if (key == "friction")
-          target->joint.friction = friction(field);
+          friction_written = friction(field);
         else
           target->joint.limits = limits(field);
       }
+      // After the entry's motor, in whichever order the two are written.
+      if (friction_written)
+        target->joint.friction = on_joint_side(*friction_written, target->joint.motor);
     }
   }
 
@@ -475,7 +488,7 @@ class RobotParser {
     if (const std::optional<Field> motor_field = keys.optional("motor"))
       joint.motor = motor(*motor_field);
     if (const std::optional<Field> friction_field = keys.optional("friction"))
-      joint.friction = friction(*friction_field);
+      joint.friction = on_joint_side(friction(*friction_field), joint.motor);
     if (const std::optional<Field> limits_field = keys.optional("limits"))
       joint.limits = limits(*limits_field);
     return element;
@@ -716,13 +729,10 @@ class RobotParser {
                "both");
     bool about_frame_origin = false;
     if (const std::optional<Field> about = keys.optional("inertia_about")) {
-      const std::string value = in_.scalar(*about, "com or link_frame");
-      if (value != "com" && value != "link_frame")
-        in_.fail(*about,
-                 "expected com (the tensor about the centre of mass) or link_frame (about "
-                 "the link-frame origin, link-frame axes), got " +
-                     in_quotes(value));
-      about_frame_origin = value == "link_frame";
+      about_frame_origin =
+          in_.either(*about, "com", "link_frame",
+                     "com (the tensor about the centre of mass) or link_frame "
+                     "(about the link-frame origin, link-frame axes)") == "link_frame";
       if (about_frame_origin && keys.has("origin"))
         in_.fail(keys.key_mark("origin"), field.path + ".origin",
                  "expected com with inertia_about: link_frame (a tensor about the link-frame "
@@ -883,9 +893,24 @@ class RobotParser {
     return result;
   }
 
-  Friction friction(const Field& field) {
-    const Mapping keys = in_.mapping(field, {"viscous", "coulomb"}, "a mapping {viscous, coulomb}");
-    Friction result;
+  /// A joint's friction as written: on the joint side, or (side: motor) on the motor side, to be
+  /// carried through the gear once the joint's motor is known (on_joint_side).
+  struct FrictionAsWritten {
+    Friction coefficients;
+    std::optional<Field> motor_side;  ///< the `side: motor` field, if so
+  };
+
+  FrictionAsWritten friction(const Field& field) {
+    const Mapping keys = in_.mapping(field, {"viscous", "coulomb", "smooth", "side"},
+                                     "a mapping {viscous, coulomb or smooth, side}");
+    FrictionAsWritten written;
+    if (const std::optional<Field> side = keys.optional("side")) {
+      if (in_.either(*side, "joint", "motor",
+                     "joint (coefficients of the joint torque) or motor (of the motor torque, "
+                     "carried through the gear ratio)") == "motor")
+        written.motor_side = *side;
+    }
+    Friction& result = written.coefficients;
     if (const std::optional<Field> viscous = keys.optional("viscous"))
       result.viscous = in_.non_negative(*viscous, "N m s/rad").value;
     if (const std::optional<Field> coulomb = keys.optional("coulomb")) {
@@ -907,7 +932,67 @@ class RobotParser {
                  "expected a number or a list [F_pos, F_neg], got " + describe(coulomb->node));
       }
     }
+    if (const std::optional<Field> smooth_field = keys.optional("smooth")) {
+      if (keys.has("coulomb"))
+        in_.fail(keys.key_mark("smooth"), field.path + ".smooth",
+                 "expected one Coulomb model, coulomb (discontinuous) or smooth, found both");
+      result.smooth = smooth_coulomb(*smooth_field);
+    }
+    return written;
+  }
+
+  /// {form: sigmoid, amplitude, slope, shift} or {form: tanh, amplitude, slope}
+  /// (model::SmoothCoulomb).
+  SmoothCoulomb smooth_coulomb(const Field& field) {
+    const Mapping keys = in_.mapping(field, {"form", "amplitude", "slope", "shift"},
+                                     "a mapping {form, amplitude, slope, shift}");
+    SmoothCoulomb result;
+    const Field form = keys.required("form", "sigmoid or tanh");
+    const std::string name = in_.scalar(form, "sigmoid or tanh");
+    if (name == "sigmoid") {
+      result.form = SmoothCoulomb::Form::kSigmoid;
+    } else if (name == "tanh") {
+      result.form = SmoothCoulomb::Form::kTanh;
+    } else {
+      in_.fail(form,
+               "expected sigmoid (a / (1 + exp(-b (qd + c))) - a / (1 + exp(-b c)), Gaz et "
+               "al.) or tanh (a tanh(b qd)), got " +
+                   in_quotes(name));
+    }
+    result.amplitude = in_.non_negative(keys.required("amplitude"), "N m or N").value;
+    result.slope = in_.positive(keys.required("slope"), "s/rad or s/m").value;
+    if (const std::optional<Field> shift = keys.optional("shift")) {
+      if (result.form == SmoothCoulomb::Form::kTanh)
+        in_.fail(*shift, "a tanh model has no shift (it is odd in qd); use form: sigmoid");
+      result.shift = in_.number(*shift).value;
+    }
     return result;
+  }
+
+  /// `written` as the joint-side friction (model::Friction) of a joint driven by `motor`. Motor
+  /// side: the motor turns at k_r qd and its friction torque tau_m(k_r qd) reaches the joint as
+  /// k_r tau_m, so F_v = k_r^2 B_m, and the Coulomb torque for qd > 0 is k_r times the motor's
+  /// for the motor direction k_r qd has (its T_c- when k_r < 0).
+  Friction on_joint_side(const FrictionAsWritten& written,
+                         const std::optional<Motor>& motor) const {
+    if (!written.motor_side) return written.coefficients;
+    if (written.coefficients.smooth)
+      in_.fail(*written.motor_side,
+               "a smooth Coulomb model is given joint side (its slope would scale with the gear "
+               "ratio); give it without side: motor");
+    if (!motor)
+      in_.fail(*written.motor_side,
+               "side: motor needs the joint's motor (its gear ratio k_r carries the motor-side "
+               "coefficients to the joint); add motor: {gear_ratio, inertia}, or give joint-side "
+               "coefficients");
+    const Friction& m = written.coefficients;
+    const ex k = motor->gear_ratio;
+    const bool reversed = sign_of(k) < 0;
+    Friction joint;
+    joint.viscous = (k * k * m.viscous).expand();
+    joint.coulomb_positive = (k * (reversed ? m.coulomb_negative : m.coulomb_positive)).expand();
+    joint.coulomb_negative = (k * (reversed ? m.coulomb_positive : m.coulomb_negative)).expand();
+    return joint;
   }
 
   Limits limits(const Field& field) {

@@ -99,6 +99,9 @@ class ExactStates {
       in[js.qdd.get_name()] = small(3);
       in[js.moving_positive.get_name()] = rate > 0 ? 1 : 0;
       in[js.moving_negative.get_name()] = rate < 0 ? 1 : 0;
+      // A smooth Coulomb shape: a value of its own, as generic as the others (it is a
+      // transcendental function of the rate, independent of every other column).
+      if (js.smooth_coulomb) in[js.smooth_coulomb->get_name()] = GiNaC::numeric(small(9), 10);
     }
     // An angle follower's sine and cosine: a point of the unit circle of their own (the same
     // rational parametrisation), as generic as the joints'.

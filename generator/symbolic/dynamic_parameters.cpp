@@ -69,8 +69,11 @@ DynamicParameters DynamicParameters::from_model(const model::RobotModel& robot) 
     const model::Joint& joint = robot.joints[i];
     p.bodies_.push_back(link_with_carried_rotors(robot, static_cast<int>(i)));
     p.rotors_.push_back(joint.motor ? joint.motor->inertia : ex(0));
-    p.friction_.push_back(
-        {joint.friction.viscous, joint.friction.coulomb_positive, joint.friction.coulomb_negative});
+    const model::Friction& f = joint.friction;
+    if (f.smooth)
+      p.friction_.push_back({f.viscous, f.smooth->amplitude, 0, f.smooth});
+    else
+      p.friction_.push_back({f.viscous, f.coulomb_positive, f.coulomb_negative, std::nullopt});
   }
   for (size_t i = 0; i < n; ++i) {
     const std::vector<ex> entries = link_entries(p.bodies_[i], p.rotors_[i]);
@@ -83,7 +86,8 @@ DynamicParameters DynamicParameters::from_model(const model::RobotModel& robot) 
     const JointFriction& f = p.friction_[i];
     const ex entries[kPerJoint] = {f.viscous, f.coulomb_positive, f.coulomb_negative};
     for (int k = 0; k < kPerJoint; ++k) {
-      p.names_.push_back(kJointNames[k] + std::to_string(i + 1));
+      const char* name = f.smooth && k == 1 ? symbol_names::kSmoothAmplitude : kJointNames[k];
+      p.names_.push_back(name + std::to_string(i + 1));
       p.values_.push_back(entries[k]);
     }
   }
@@ -106,7 +110,8 @@ DynamicParameters DynamicParameters::symbolic(const model::RobotModel& robot, bo
     // A joint without a motor has no rotor term at all; its Im entry is an unused parameter.
     p.rotors_[i] = robot.joints[i].motor ? sym(base + 10) : ex(0);
     const size_t f = n * kPerLink + i * kPerJoint;
-    p.friction_[i] = {sym(f), sym(f + 1), sym(f + 2)};
+    const bool smooth = p.friction_[i].smooth.has_value();
+    p.friction_[i] = {sym(f), sym(f + 1), smooth ? ex(0) : sym(f + 2), p.friction_[i].smooth};
   }
   // The marked lengths follow the standard vector; the values of the standard parameters may
   // depend on them (a rotor placed at a joint origin), so they are evaluated with their values.

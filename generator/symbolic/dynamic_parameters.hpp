@@ -10,13 +10,16 @@
 //   Ixy = I[0][1] = -sum m x y, the sign convention of the tensor, not of the product of inertia),
 //   and Im_i is the spin inertia of the rotor that drives joint i (before the gear ratio);
 //   then per joint i, 3 entries: Fv_i (viscous), Fcp_i and Fcn_i (Coulomb torque for qd > 0 and
-//   for qd < 0; Fcn = -Fcp for symmetric friction).
+//   for qd < 0; Fcn = -Fcp for symmetric friction), or for a joint with a smooth Coulomb
+//   friction Fv_i, Fs_i (its amplitude) and an unused Fcn_i (zero: the torque Fs_i sigma(qd_i)
+//   has one linear coefficient; sigma's slope and shift are constants, not parameters).
 // With --symbolic-params, the lengths the robot file marks as symbols follow (the dynamics are
 // linear in the 14 n standard entries, not in these).
 #pragma once
 
 #include <ginac/ginac.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,9 +32,12 @@ namespace dyngen::symbolic {
 /// about the frame's origin.
 using RigidBodyInertia = SpatialInertia;
 
-/// tau_f,i = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0).
+/// tau_f,i = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0), or with
+/// `smooth` F_v qd + coulomb_positive sigma(qd): coulomb_positive is then the smooth model's
+/// amplitude (a parameter), `smooth` gives sigma's constants, and coulomb_negative is zero.
 struct JointFriction {
   GiNaC::ex viscous, coulomb_positive, coulomb_negative;
+  std::optional<model::SmoothCoulomb> smooth;
 };
 
 class DynamicParameters {

@@ -18,6 +18,10 @@ SymbolTable::SymbolTable(const model::RobotModel& robot) {
     js.c = GiNaC::symbol(symbol_names::kCosine + n);
     js.moving_positive = GiNaC::symbol(symbol_names::kMovingPositive + n);
     js.moving_negative = GiNaC::symbol(symbol_names::kMovingNegative + n);
+    if (robot.joints[static_cast<size_t>(i)].friction.smooth) {
+      js.smooth_coulomb = GiNaC::symbol(symbol_names::kSmoothCoulomb + n);
+      js.smooth_coulomb_rate = GiNaC::symbol(symbol_names::kSmoothCoulombRate + n);
+    }
     joints_.push_back(js);
   }
 }

@@ -8,6 +8,7 @@
 
 #include <ginac/ginac.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,12 @@ struct JointSymbols {
   GiNaC::symbol s, c;        ///< used only for revolute joints
   /// 1 when qd > 0 (resp. qd < 0), else 0: the Coulomb columns of the regressor.
   GiNaC::symbol moving_positive, moving_negative;
+  /// The smooth Coulomb shape sigma(qd) of a joint with one (model::SmoothCoulomb; the torque is
+  /// amplitude sigma(qd)): its regressor column. Made only for such joints, so that the other
+  /// symbols of every model are created as before.
+  std::optional<GiNaC::symbol> smooth_coulomb;
+  /// Its rate dsigma/dqd (the derivatives of the dynamics).
+  std::optional<GiNaC::symbol> smooth_coulomb_rate;
 };
 
 /// A revolute joint coupled to independent ones with a coefficient that is not a small integer

@@ -29,11 +29,16 @@ StraightLineProgram regressor_program(const model::RobotModel& robot, const Symb
     ProgramDifferentiator column(program, {{parameters.symbols()[p], 1}});
     for (size_t i = 0; i < n; ++i) y[i * columns + p] = column.derivative(tau[i]);
   }
-  // Friction: tau_f,i = Fv_i qd_i + Fcp_i [qd_i > 0] + Fcn_i [qd_i < 0].
+  // Friction: tau_f,i = Fv_i qd_i + Fcp_i [qd_i > 0] + Fcn_i [qd_i < 0], or with a smooth
+  // Coulomb friction Fv_i qd_i + Fs_i sigma_i(qd_i) (Fcn_i unused).
   for (size_t i = 0; i < n; ++i) {
     const JointSymbols& js = symbols.joint(static_cast<int>(i));
     const size_t f = link_columns + i * DynamicParameters::kPerJoint;
     y[i * columns + f] = js.qd;
+    if (js.smooth_coulomb) {
+      y[i * columns + f + 1] = *js.smooth_coulomb;
+      continue;
+    }
     y[i * columns + f + 1] = js.moving_positive;
     y[i * columns + f + 2] = js.moving_negative;
   }

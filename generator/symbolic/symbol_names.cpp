@@ -11,9 +11,18 @@ namespace dyngen::symbolic::symbol_names {
 namespace {
 
 std::vector<std::string> indexed_prefixes() {
-  std::vector<std::string> prefixes = {kPosition,       kVelocity,  kAcceleration,
-                                       kSine,           kCosine,    kMovingPositive,
-                                       kMovingNegative, kTemporary, kSharedProduct};
+  std::vector<std::string> prefixes = {kPosition,
+                                       kVelocity,
+                                       kAcceleration,
+                                       kSine,
+                                       kCosine,
+                                       kMovingPositive,
+                                       kMovingNegative,
+                                       kSmoothCoulomb,
+                                       kSmoothCoulombRate,
+                                       kSmoothAmplitude,
+                                       kTemporary,
+                                       kSharedProduct};
   prefixes.insert(prefixes.end(), kLinkParameters.begin(), kLinkParameters.end());
   prefixes.insert(prefixes.end(), kJointParameters.begin(), kJointParameters.end());
   return prefixes;

@@ -20,6 +20,10 @@ inline constexpr const char* kSine = "s";
 inline constexpr const char* kCosine = "c";
 inline constexpr const char* kMovingPositive = "up";
 inline constexpr const char* kMovingNegative = "down";
+inline constexpr const char* kSmoothCoulomb = "sf";
+inline constexpr const char* kSmoothCoulombRate = "sfd";
+/// Per joint with a smooth Coulomb friction, the name of its amplitude in place of Fcp.
+inline constexpr const char* kSmoothAmplitude = "Fs";
 inline constexpr const char* kTemporary = "t";
 inline constexpr const char* kSharedProduct = "u";
 /// Per link i: [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz, Im] (dynamic_parameters.hpp).

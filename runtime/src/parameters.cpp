@@ -37,8 +37,13 @@ Eigen::VectorXd standard_parameters(const Chain& chain) {
   }
   for (int i = 0; i < n; ++i) {
     const ChainJoint& j = chain.joints[static_cast<size_t>(i)];
-    p.segment<kParametersPerJoint>(n * kParametersPerLink + i * kParametersPerJoint) << j.viscous,
-        j.coulomb_positive, j.coulomb_negative;
+    // A smooth Coulomb friction's amplitude takes the place of Fcp, and Fcn is unused (zero).
+    if (j.smooth_coulomb)
+      p.segment<kParametersPerJoint>(n * kParametersPerLink + i * kParametersPerJoint) << j.viscous,
+          j.smooth_coulomb->amplitude, 0.0;
+    else
+      p.segment<kParametersPerJoint>(n * kParametersPerLink + i * kParametersPerJoint) << j.viscous,
+          j.coulomb_positive, j.coulomb_negative;
   }
   return p;
 }

@@ -189,7 +189,10 @@ void add_friction(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q
     // tau_f = F_v qd + f_s(qd) (Sec. 7.1.3), f_s with its own value for
     // each sign of qd and none at rest.
     const double coulomb =
-        qd[i] > 0.0 ? joint.coulomb_positive : (qd[i] < 0.0 ? joint.coulomb_negative : 0.0);
+        joint.smooth_coulomb ? joint.smooth_coulomb->amplitude * joint.smooth_coulomb->shape(qd[i])
+        : qd[i] > 0.0        ? joint.coulomb_positive
+        : qd[i] < 0.0        ? joint.coulomb_negative
+                             : 0.0;
     tau[i] += joint.viscous * qd[i] + coulomb;
   }
 }

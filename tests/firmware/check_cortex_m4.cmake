@@ -95,9 +95,10 @@ endfunction()
 if(CHECK STREQUAL "symbols")
   # What the object may take from the C library. The generated code calls sin and cos unqualified
   # with float arguments, which must resolve to the float overloads (GCC may merge a pair into
-  # sincosf); GCC may also turn a run of stores or copies into a mem* call. All of these are in
-  # newlib without any heap or exception support.
-  set(allowed sinf cosf sincosf memcpy memset memmove __aeabi_memcpy __aeabi_memcpy4
+  # sincosf), and exp or tanh likewise where a joint has a smooth Coulomb friction; GCC may also
+  # turn a run of stores or copies into a mem* call. All of these are in newlib without any heap
+  # or exception support.
+  set(allowed sinf cosf sincosf expf tanhf memcpy memset memmove __aeabi_memcpy __aeabi_memcpy4
       __aeabi_memcpy8 __aeabi_memset __aeabi_memset4 __aeabi_memset8 __aeabi_memclr
       __aeabi_memclr4 __aeabi_memclr8 __aeabi_memmove __aeabi_memmove4 __aeabi_memmove8)
   # For the messages: why a symbol that is not allowed matters on a firmware target.

@@ -42,6 +42,8 @@ set(DYNGEN_URDF_VARIANT_FUNCTIONS
   operational_space_terms jacobian_dot)
 
 set(DYNGEN_BIG_ARMS iiwa14 panda puma560 ur5)
+# Variants of a sample arm for one feature, whose derivatives the arm's own variants check.
+set(DYNGEN_NO_DERIVATIVES_ROBOTS puma560_reflected)
 
 function(dyngen_numeric_tests robot robot_file variant)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/generated${variant})
@@ -89,7 +91,8 @@ function(dyngen_numeric_tests robot robot_file variant)
   # The --symbolic-params variant of the four big arms (no frames, no loops) too: its derivatives
   # are the default variant's program with parameter symbols, and the other nine robots check
   # them in both variants.
-  if(variant STREQUAL "_params" AND robot IN_LIST DYNGEN_BIG_ARMS)
+  if((variant STREQUAL "_params" AND robot IN_LIST DYNGEN_BIG_ARMS) OR
+     robot IN_LIST DYNGEN_NO_DERIVATIVES_ROBOTS)
     list(JOIN DYNGEN_URDF_VARIANT_FUNCTIONS "," functions)
     list(APPEND flags --functions ${functions})
   endif()
@@ -205,6 +208,11 @@ endforeach()
 # PUMA 560 whose motors RTB publishes.
 dyngen_numeric_tests(puma560_reflected
                      ${PROJECT_SOURCE_DIR}/tests/data/rotors/puma560_reflected.yaml "")
+# Smooth Coulomb friction (sigmoid and tanh) on a 3-joint arm, both variants.
+dyngen_numeric_tests(smooth_friction_arm
+                     ${PROJECT_SOURCE_DIR}/tests/data/friction/smooth_friction_arm.yaml "")
+dyngen_numeric_tests(smooth_friction_arm
+                     ${PROJECT_SOURCE_DIR}/tests/data/friction/smooth_friction_arm.yaml "_params")
 # Couplings no sample robot has (offsets without rational sines, a large total degree): the
 # coupled checks, with numeric parameters.
 list(APPEND DYNGEN_COUPLED_ROBOTS offsets_and_degrees)

@@ -67,6 +67,16 @@ Chain chain_from_model(const model::RobotModel& model) {
 
     out.viscous = model::to_double(joint.friction.viscous);
     out.coulomb_positive = model::to_double(joint.friction.coulomb_positive);
+    if (const auto& smooth = joint.friction.smooth) {
+      dyngen::SmoothCoulombFriction f;
+      f.form = smooth->form == model::SmoothCoulomb::Form::kSigmoid
+                   ? dyngen::SmoothCoulombFriction::Form::kSigmoid
+                   : dyngen::SmoothCoulombFriction::Form::kTanh;
+      f.amplitude = model::to_double(smooth->amplitude);
+      f.slope = model::to_double(smooth->slope);
+      f.shift = model::to_double(smooth->shift);
+      out.smooth_coulomb = f;
+    }
     out.coulomb_negative = model::to_double(joint.friction.coulomb_negative);
     chain.joints.push_back(std::move(out));
   }

@@ -1,7 +1,7 @@
 // Forward-mode dual numbers, value + eps * derivative with eps^2 = 0: a scalar the generated
-// headers' templates accept (T(0.5), +, -, *, /, comparisons, sin, cos), so that evaluating a
-// generated function at a dual state gives its exact directional derivative alongside its value,
-// to rounding. The reference the generated derivative functions are checked against.
+// headers' templates accept (T(0.5), +, -, *, /, comparisons, sin, cos, exp, tanh), so that
+// evaluating a generated function at a dual state gives its exact directional derivative alongside
+// its value, to rounding. The reference the generated derivative functions are checked against.
 #pragma once
 
 #include <cmath>
@@ -50,6 +50,15 @@ inline Dual cos(const Dual& a) {
 inline Dual sqrt(const Dual& a) {
   const double root = std::sqrt(a.value);
   return Dual(root, a.derivative / (2 * root));
+}
+// The smooth Coulomb friction models (a header whose robot has one calls them).
+inline Dual exp(const Dual& a) {
+  const double e = std::exp(a.value);
+  return Dual(e, e * a.derivative);
+}
+inline Dual tanh(const Dual& a) {
+  const double t = std::tanh(a.value);
+  return Dual(t, (1 - t * t) * a.derivative);
 }
 
 }  // namespace dyngen_test

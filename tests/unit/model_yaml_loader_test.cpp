@@ -347,6 +347,31 @@ TEST(YamlLoaderForms, MergedBodiesAreCheckedUnlessOneOfThemIsKeptAsWritten) {
   EXPECT_TRUE(Equal(kept.joints[0].link.inertia[1][1], numeric(7, 20)));
 }
 
+TEST(YamlLoaderForms, MotorSideFrictionIsCarriedThroughTheGear) {
+  // k_r = -50: the motor turns backwards, so qd > 0 meets the motor's T_c- (-0.03).
+  const RobotModel reversed = parse_robot_yaml(
+      OneLink("{mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"
+              "    motor: {gear_ratio: -50, inertia: 1e-4}\n"
+              "    friction: {side: motor, viscous: 0.001, coulomb: [0.02, -0.03]}"),
+      kFileName);
+  const Friction& f = reversed.joints[0].friction;
+  EXPECT_TRUE(Equal(f.viscous, numeric(5, 2)));            // k_r^2 B_m
+  EXPECT_TRUE(Equal(f.coulomb_positive, numeric(3, 2)));   // k_r T_c-
+  EXPECT_TRUE(Equal(f.coulomb_negative, numeric(-1, 1)));  // k_r T_c+
+  const RobotModel symmetric =
+      parse_robot_yaml(OneLink("{mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"
+                               "    friction: {coulomb: 0.01, side: motor}\n"
+                               "    motor: {gear_ratio: 100, inertia: 1e-4}"),
+                       kFileName);
+  EXPECT_TRUE(Equal(symmetric.joints[0].friction.coulomb_positive, 1));
+  EXPECT_TRUE(Equal(symmetric.joints[0].friction.coulomb_negative, -1));
+  const RobotModel joint_side =
+      parse_robot_yaml(OneLink("{mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"
+                               "    friction: {coulomb: 0.01, side: joint}"),
+                       kFileName);
+  EXPECT_TRUE(Equal(joint_side.joints[0].friction.coulomb_positive, numeric(1, 100)));
+}
+
 TEST(YamlLoader, LoadsTheMinimalFileFromDisk) {
   const std::string path = std::string(DYNGEN_SOURCE_DIR) + "/tests/data/good/minimal.yaml";
   const RobotModel robot = load_robot_yaml(path);
@@ -508,7 +533,7 @@ TEST(YamlLoaderErrors, UnknownKeys) {
                         "transverse_inertia, position, axis)"));
   EXPECT_TRUE(FailsWith(JointWith("    friction: {viscous: 1, static: 2}\n"),
                         "joints[0].friction.static", 8, 28,
-                        "unknown key \"static\" (allowed keys: viscous, coulomb)"));
+                        "unknown key \"static\" (allowed keys: viscous, coulomb, smooth, side)"));
   EXPECT_TRUE(FailsWith(JointWith("    limits: {min: 0}\n"), "joints[0].limits.min", 8, 14,
                         "unknown key \"min\" (allowed keys: lower, upper, velocity, effort)"));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: revolute\n"
@@ -604,8 +629,9 @@ TEST(YamlLoaderErrors, WrongNodeTypes) {
   EXPECT_TRUE(FailsWith(JointWith("    motor: 5\n"), "joints[0].motor", 8, 12,
                         "expected a mapping {gear_ratio, inertia, mass, transverse_inertia, "
                         "position, axis}, got \"5\""));
-  EXPECT_TRUE(FailsWith(JointWith("    friction: [1, 2]\n"), "joints[0].friction", 8, 15,
-                        "expected a mapping {viscous, coulomb}, got a list of 2 items"));
+  EXPECT_TRUE(
+      FailsWith(JointWith("    friction: [1, 2]\n"), "joints[0].friction", 8, 15,
+                "expected a mapping {viscous, coulomb or smooth, side}, got a list of 2 items"));
   EXPECT_TRUE(FailsWith(JointWith("    friction: {coulomb: {pos: 1}}\n"),
                         "joints[0].friction.coulomb", 8, 25,
                         "expected a number or a list [F_pos, F_neg], got a mapping"));

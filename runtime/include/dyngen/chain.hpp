@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,23 @@ struct RotorParameters {
   bool reflected_only = false;
 };
 
+/// A smooth Coulomb friction torque in place of the discontinuous one (robot.yaml
+/// friction.smooth): sigmoid (Gaz et al., RA-L 2019, for the Panda)
+///   amplitude / (1 + exp(-slope (qd + shift))) - amplitude / (1 + exp(-slope shift)),
+/// or tanh: amplitude tanh(slope qd).
+struct SmoothCoulombFriction {
+  enum class Form { kSigmoid, kTanh };
+  Form form = Form::kTanh;
+  double amplitude = 0.0;  ///< N m (N)
+  double slope = 0.0;      ///< s/rad (s/m)
+  double shift = 0.0;      ///< rad/s (m/s), sigmoid only
+  /// The shape the amplitude multiplies at joint rate `qd`.
+  double shape(double qd) const {
+    if (form == Form::kTanh) return std::tanh(slope * qd);
+    return 1.0 / (1.0 + std::exp(-slope * (qd + shift))) - 1.0 / (1.0 + std::exp(-slope * shift));
+  }
+};
+
 struct ChainJoint {
   std::string name;
   /// The joint whose link carries this one (an index smaller than this joint's), kBaseLink, or
@@ -63,6 +82,8 @@ struct ChainJoint {
   double viscous = 0.0;           ///< F_v
   double coulomb_positive = 0.0;  ///< friction torque when qd > 0
   double coulomb_negative = 0.0;  ///< friction torque when qd < 0 (= -F_s if symmetric)
+  /// Replaces the two Coulomb torques above (then zero) where set.
+  std::optional<SmoothCoulombFriction> smooth_coulomb;
 };
 
 /// A frame fixed in a link (a sensor, a contact point, a second tool): frame_pose() and
