@@ -6028,9 +6028,10 @@ void base_regressor(const T* q, const T* qd, const T* qdd, T* Yb) {
   base_regressor(trig, qd, qdd, Yb);
 }
 
-/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard vector
-/// (kNumStandardParams entries, kParamNames): each base parameter is a standard one plus
-/// the exact multiples of those it cannot be told apart from.
+/// The base parameters (kNumBaseParams, kBaseParamNames) from the parameter vector
+/// (kNumParams entries, kParamNames: the standard vector, then any marked lengths):
+/// each base parameter is a standard one plus the exact multiples of those it cannot
+/// be told apart from (with marked lengths, formulas in them where the report says so).
 template <class T>
 void base_parameters(const T* params, T* base) {
   // Total ops: 124 (51 mul, 73 add, 0 div, 0 trig)

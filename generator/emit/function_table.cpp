@@ -304,18 +304,38 @@ Formulations mass_matrix_and_nonlinear_effects(EmitContext& c) {
   return f;
 }
 
+/// Whether `e` holds a symbol (a marked length), not only numbers and constants such as sqrt(2).
+bool depends_on_symbols(const ex& e) {
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) return true;
+  return false;
+}
+
 std::string base_parameters_body(EmitContext& c, OpCount& ops) {
   const symbolic::BaseParameters& base = c.derivation.base_parameters();
   std::string combine;
+  if (c.derivation.parameters().has_lengths())
+    combine = base.formulas_in_lengths
+                  ? "  // The coefficients are exact formulas in the marked lengths.\n"
+                  : "  // The coefficients are at the robot file's lengths (the formulas in the "
+                    "marked lengths\n  // outgrew the elimination's budget): pass those lengths "
+                    "in params.\n";
   for (size_t b = 0; b < base.combination.size(); ++b) {
     std::string sum;
     for (const auto& [index, coefficient] : base.combination[b]) {
-      const double k = model::to_double(coefficient);
       const std::string term = fmt::format("params[{}]", index);
       if (sum.empty()) {
         sum = term;
         continue;
       }
+      if (depends_on_symbols(coefficient)) {  // a formula in the marked lengths (params[...])
+        sum += fmt::format(" + ({})*{}", c.writer.print(coefficient), term);
+        ops += CppPrinter::count(coefficient);
+        ++ops.additions;
+        ++ops.multiplications;
+        continue;
+      }
+      const double k = model::to_double(coefficient);
       const bool unit = std::fabs(k) == 1.0;
       sum += fmt::format(" {} {}{}", k < 0 ? "-" : "+",
                          unit ? "" : CppPrinter::literal(std::fabs(k)) + "*", term);
@@ -425,12 +445,12 @@ void add_identification(std::vector<FunctionSpec>& t) {
   // The standard vector is the input in every mode: not an overload pair.
   FunctionSpec base_parameters = custom(
       function("base_parameters",
-               "/// The base parameters (kNumBaseParams, kBaseParamNames) from the standard "
-               "vector\n/// (kNumStandardParams entries, kParamNames): each base parameter is a "
-               "standard one plus\n/// the exact multiples of those it cannot be told apart "
-               "from.\n",
-               {{in("params", {Extent::kStandardParams}), out("base", {Extent::kBaseParams})}}, {},
-               {}),
+               "/// The base parameters (kNumBaseParams, kBaseParamNames) from the parameter "
+               "vector\n/// (kNumParams entries, kParamNames: the standard vector, then any "
+               "marked lengths):\n/// each base parameter is a standard one plus the exact "
+               "multiples of those it cannot\n/// be told apart from (with marked lengths, "
+               "formulas in them where the report says so).\n",
+               {{in("params", {Extent::kParams}), out("base", {Extent::kBaseParams})}}, {}, {}),
       base_parameters_body);
   base_parameters.parameters = ParameterUse::kArgument;
   t.push_back(base_parameters);

@@ -218,16 +218,25 @@ std::string parameters_text(const symbolic::DynamicParameters& parameters, bool 
       parameters.standard_size(), parameters.size(), names, double_array(values));
 }
 
-std::string base_parameters_text(const symbolic::BaseParameters& base) {
+std::string base_parameters_text(const symbolic::BaseParameters& base, bool marked_lengths) {
   std::string names;
   for (size_t b = 0; b < base.names.size(); ++b)
     names += fmt::format("{}\"{}\"", b ? ", " : "", base.names[b]);
+  // With marked lengths among the parameters: whether base_parameters() holds at any lengths.
+  const std::string follows =
+      !marked_lengths ? ""
+                      : fmt::format(
+                            "/// true: base_parameters() computes the regrouping from the lengths "
+                            "in params (exact\n/// formulas); false: at the robot file's lengths "
+                            "only (the formulas were too large).\n"
+                            "constexpr bool kBaseParametersFollowLengths = {};\n",
+                            base.formulas_in_lengths ? "true" : "false");
   return fmt::format(
       "/// The base (identifiable) parameters: \"R\" marks one that absorbs others (see\n"
       "/// base_parameters()).\n"
       "constexpr int kNumBaseParams = {};\n"
-      "constexpr const char* kBaseParamNames[kNumBaseParams] = {{{}}};\n",
-      base.names.size(), names);
+      "constexpr const char* kBaseParamNames[kNumBaseParams] = {{{}}};\n{}",
+      base.names.size(), names, follows);
 }
 
 /// The formulation `choose` picked, with the comment that records it in the body.
@@ -628,7 +637,9 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
        traits_text(robot, derivation.coupling()) + "\n" +
            frames_text(robot, derivation.chosen_frames()) + loops_text(robot) +
            parameters_text(derivation.parameters(), robot.is_tree()) +
-           (base_parameters ? "\n" + base_parameters_text(derivation.base_parameters()) : "")},
+           (base_parameters ? "\n" + base_parameters_text(derivation.base_parameters(),
+                                                          derivation.parameters().has_lengths())
+                            : "")},
       {"namespace_open", namespace_lines(qualified_namespace(robot, options)).first},
       {"namespace_close", namespace_lines(qualified_namespace(robot, options)).second},
       {"functions", functions},

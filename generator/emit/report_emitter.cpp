@@ -186,9 +186,17 @@ std::string base_parameter_table(const model::RobotModel& robot,
       "columns, tau = Yb base). The standard parameters are those of link i with the rotor it\n"
       "carries, about the origin of frame i (docs/identification.md); a name ending in R absorbs\n"
       "the parameters that cannot be told apart from it, with the exact coefficients below. Every\n"
-      "standard parameter that appears in no formula has no effect on the torques.\n\n"
+      "standard parameter that appears in no formula has no effect on the torques.{}\n\n"
       "| base parameter | formula | value |\n|---|---|---:|\n",
-      base.names.size(), standard.standard_size());
+      base.names.size(), standard.standard_size(),
+      base.formulas_in_lengths ? " The coefficients are exact formulas in the marked lengths "
+                                 "(--symbolic-params); the values are at the robot file's."
+                               : "");
+  // The coefficients are formulas in the marked lengths under --symbolic-params: the value
+  // column is at the robot file's lengths.
+  GiNaC::exmap length_values;
+  for (const model::LengthParameter& length : robot.lengths)
+    length_values[length.symbol] = length.value;
   for (size_t b = 0; b < base.names.size(); ++b) {
     ex formula = 0, value = 0;
     for (const auto& [index, coefficient] : base.combination[b]) {
@@ -196,7 +204,7 @@ std::string base_parameter_table(const model::RobotModel& robot,
       value += coefficient * standard.values()[static_cast<size_t>(index)];
     }
     out += fmt::format("| `{}` | ${}$ | {:.6g} |\n", base.names[b], latex.print(formula),
-                       model::to_double(value));
+                       model::to_double(value.subs(length_values)));
   }
   return out + "\n";
 }

@@ -73,7 +73,18 @@ class ProgramEvaluator {
   std::unordered_map<std::string, ex> values_;
 };
 
-ex simplified(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) ? e : e.normal(); }
+/// Thrown by the elimination over the marked lengths when an entry outgrows kMaxFormulaTerms.
+struct FormulasTooLarge {};
+
+/// e in normal form; over the marked lengths, within the budget (FormulasTooLarge otherwise).
+ex simplified(const ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return e;
+  const ex normal = e.normal();
+  const ex numerator = normal.numer();
+  if (GiNaC::is_a<GiNaC::add>(numerator) && numerator.nops() > kMaxFormulaTerms)
+    throw FormulasTooLarge{};
+  return normal;
+}
 
 /// Random states with rational sines and cosines, reproducible across runs and platforms (the
 /// raw mt19937 sequence is standardized; its distributions are not).
@@ -318,16 +329,15 @@ std::optional<size_t> failed_regrouping(const SplitEchelonForm& echelon, size_t 
 
 }  // namespace
 
-BaseParameters base_parameters(const StraightLineProgram& regressor, const SymbolTable& symbols,
-                               const DynamicParameters& parameters) {
+namespace {
+
+/// base_parameters() with the marked lengths as `lengths` gives them (their symbols, or values).
+BaseParameters base_parameters_at(const StraightLineProgram& regressor, const SymbolTable& symbols,
+                                  const DynamicParameters& parameters,
+                                  const std::unordered_map<std::string, ex>& lengths) {
   const size_t n = static_cast<size_t>(symbols.dof());
   const size_t columns = static_cast<size_t>(parameters.standard_size());
   ProgramEvaluator evaluate(regressor);
-  // Marked lengths, if the model holds them as symbols, take the robot file's values.
-  std::unordered_map<std::string, ex> lengths;
-  for (int k = parameters.standard_size(); k < parameters.size(); ++k)
-    lengths[parameters.names()[static_cast<size_t>(k)]] =
-        parameters.values()[static_cast<size_t>(k)];
   ExactStates states(symbols, lengths);
   // The order in which columns are offered: per link the inertia entries with Iyy after Ixx and
   // Izz, then the first moments, then mz and m, then the rotor; friction last. Greedy in this
@@ -384,6 +394,32 @@ BaseParameters base_parameters(const StraightLineProgram& regressor, const Symbo
                                " does not hold at a fresh sample (please report)");
   }
   throw std::logic_error("base parameters: unreachable");
+}
+
+}  // namespace
+
+BaseParameters base_parameters(const StraightLineProgram& regressor, const SymbolTable& symbols,
+                               const DynamicParameters& parameters) {
+  // Marked lengths that are parameters (--symbolic-params) stay symbols where the budget allows:
+  // the elimination then runs over the rational functions of them, and the regrouping
+  // coefficients are exact formulas in the lengths (Izz1R = Izz1 + a1^2 m2 + ...), right for
+  // every value the generated code is given. Otherwise, and beyond the budget, the robot file's
+  // lengths.
+  std::unordered_map<std::string, ex> symbolic_lengths, file_lengths;
+  for (int k = parameters.standard_size(); k < parameters.size(); ++k) {
+    const std::string& name = parameters.names()[static_cast<size_t>(k)];
+    symbolic_lengths[name] = parameters.symbols()[static_cast<size_t>(k)];
+    file_lengths[name] = parameters.values()[static_cast<size_t>(k)];
+  }
+  if (!symbolic_lengths.empty()) {
+    try {
+      BaseParameters base = base_parameters_at(regressor, symbols, parameters, symbolic_lengths);
+      base.formulas_in_lengths = true;
+      return base;
+    } catch (const FormulasTooLarge&) {
+    }
+  }
+  return base_parameters_at(regressor, symbols, parameters, file_lengths);
 }
 
 }  // namespace dyngen::symbolic

@@ -33,7 +33,17 @@ struct BaseParameters {
   /// Per entry of Y (n x P row-major): zero at every exact sample, i.e. identically zero although
   /// its expression does not simplify to 0 (numerically it would be round-off noise).
   std::vector<bool> zero_entries;
+  /// With marked lengths among the parameters (--symbolic-params): true when the coefficients are
+  /// exact formulas in them; false when they are at the robot file's lengths, because the
+  /// formulas outgrew kMaxFormulaTerms during the elimination.
+  bool formulas_in_lengths = false;
 };
+
+/// The largest number of terms an entry of the elimination over the marked lengths may reach
+/// before the base parameters are taken at the robot file's lengths instead (a deterministic
+/// budget: the planar and anthropomorphic arms stay far below it, the PUMA 560 with four marked
+/// lengths does not, and would take many minutes).
+constexpr size_t kMaxFormulaTerms = 40;
 
 /// The base parameters of the regressor program (outputs n x P row-major, P = standard
 /// parameters). Throws std::runtime_error if the verification of a combination fails.

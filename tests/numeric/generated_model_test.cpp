@@ -319,6 +319,32 @@ TEST_F_IF(model().regressor&& model().base_regressor&& model().base_parameters, 
   EXPECT_EQ(rank(stacked_y), b) << "the base set must be as large as the rank of Y";
 }
 
+// With the marked lengths among the parameters and the regrouping as formulas in them
+// (kBaseParametersFollowLengths): Yb(params) base_parameters(params) = tau(params) at other
+// lengths too, every length scaled by its own factor in [0.7, 1.3].
+TEST_F_IF(model()
+              .base_parameters_follow_lengths&& model()
+              .with_parameters&& model()
+              .with_parameters->base_regressor&& model()
+              .base_parameters,
+          GeneratedModel, BaseParametersHoldAtOtherLengths) {
+  const dyngen_test::WithParameters& with = *model().with_parameters;
+  std::uniform_real_distribution<double> factor(0.7, 1.3);
+  Eigen::VectorXd params = Eigen::Map<const Eigen::VectorXd>(model().params, model().num_params);
+  for (int k = model().num_standard_params; k < model().num_params; ++k) params[k] *= factor(rng_);
+  const int b = model().num_base_params;
+  Eigen::VectorXd base(b);
+  model().base_parameters(params.data(), base.data());
+  for (int s = 0; s < kStates; ++s) {
+    Vector q, qd, qdd, tau = vector();
+    random_state(q, qd, qdd);
+    Matrix yb(n_, b);
+    with.base_regressor(params.data(), q.data(), qd.data(), qdd.data(), yb.data());
+    with.inverse_dynamics(params.data(), q.data(), qd.data(), qdd.data(), tau.data());
+    EXPECT_TRUE(close(Vector(yb * base), tau)) << "state " << s;
+  }
+}
+
 // kParams is the robot file's standard parameter vector, as the runtime computes it from the chain.
 TEST_F(GeneratedModel, ParameterVectorMatchesChain) {
   const Eigen::VectorXd expected = dyngen::standard_parameters(chain_);

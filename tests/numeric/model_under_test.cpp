@@ -46,6 +46,7 @@ constexpr const int* kFrameLink = nullptr;
 constexpr int kNumBaseParams = 0;
 constexpr const char* const* kBaseParamNames = nullptr;
 constexpr int kNumLoopRows = 0;
+constexpr bool kBaseParametersFollowLengths = false;
 }  // namespace
 
 namespace dyngen_models {
@@ -57,6 +58,7 @@ constexpr const int* frame_link = kFrameLink;
 constexpr int num_base_params = kNumBaseParams;
 constexpr const char* const* base_param_names = kBaseParamNames;
 constexpr int num_loop_rows = kNumLoopRows;
+constexpr bool base_parameters_follow_lengths = kBaseParametersFollowLengths;
 }  // namespace dyngen_test_probe
 }  // namespace dyngen_models
 
@@ -320,6 +322,8 @@ dyngen_test::EigenAdaptor eigen_adaptor() {
 // ---- the overloads of --symbolic-params --------------------------------------------------------
 
 #ifdef DYNGEN_SYMBOLIC_PARAMS
+using BaseRegressorWithParameters = void (*)(const double*, const double*, const double*,
+                                             const double*, double*);
 const dyngen_test::WithParameters kWithParameters = {
     &model::mass_matrix<double>,
     &model::coriolis_matrix<double>,
@@ -329,6 +333,7 @@ const dyngen_test::WithParameters kWithParameters = {
     &model::coriolis_vector<double>,
     &model::mass_matrix_and_nonlinear_effects<double>,
     &model::kinetic_energy<double>,
+    optional_function<BaseRegressorWithParameters, Optional_base_regressor>(),
 };
 #endif
 
@@ -352,6 +357,7 @@ dyngen_test::ModelUnderTest describe() {
   m.frame_names = probe::frame_names;
   m.frame_link = probe::frame_link;
   m.num_loop_rows = probe::num_loop_rows;
+  m.base_parameters_follow_lengths = probe::base_parameters_follow_lengths;
   m.robot_file = DYNGEN_ROBOT_FILE;
   m.overlay_file = DYNGEN_OVERLAY_FILE;
 

@@ -33,6 +33,10 @@ struct WithParameters {
   void (*mass_matrix_and_nonlinear_effects)(const double* params, const double* q, const double* qd,
                                             double* B, double* h);
   double (*kinetic_energy)(const double* params, const double* q, const double* qd);
+  /// The base regressor at the lengths in params (null where it reads no lengths, or is left
+  /// out).
+  void (*base_regressor)(const double* params, const double* q, const double* qd, const double* qdd,
+                         double* Yb);
 };
 
 /// The header's `struct Model` through the runtime's generic helpers of dyngen/model.hpp
@@ -118,6 +122,8 @@ struct ModelUnderTest {
   // The loop closures (null and 0 without loops): phi (num_loop_rows), J_c (num_loop_rows x n
   // row-major), Jdot_c qd.
   int num_loop_rows;
+  /// kBaseParametersFollowLengths: base_parameters() holds at any marked lengths.
+  bool base_parameters_follow_lengths;
   ConfigurationFunction loop_residual, loop_jacobian;
   StateFunction loop_jacobian_dot_qd;
 

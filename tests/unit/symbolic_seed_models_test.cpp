@@ -494,5 +494,44 @@ TEST(SymbolicSeedModels, PlanarTwoLinkBaseParametersRegroupTheSeedsParameters) {
   EXPECT_TRUE((formula(6) - p("Im2")).is_zero()) << formula(6);
 }
 
+// The same base set with a1, a2 marked as symbols (--symbolic-params): the regrouping
+// coefficients are the seed's formulas in the lengths (the planar arm's a1 = a2 = 1 above hid
+// them), right at any length.
+TEST(SymbolicSeedModels, PlanarTwoLinkBaseParametersAreFormulasInTheMarkedLengths) {
+  model::LoadOptions options;
+  options.length_symbols = true;
+  const model::RobotModel robot =
+      model::load_robot_yaml(std::string(DYNGEN_SOURCE_DIR) + "/robots/planar2.yaml", options);
+  const SymbolTable symbols(robot);
+  const DynamicParameters parameters = DynamicParameters::symbolic(robot);
+  ASSERT_TRUE(parameters.has_lengths());
+  const BaseParameters base =
+      base_parameters(regressor_program(robot, symbols, parameters), symbols, parameters);
+  EXPECT_TRUE(base.formulas_in_lengths);
+  auto p = [&](const std::string& name) -> ex {
+    for (int k = 0; k < parameters.size(); ++k)
+      if (parameters.names()[static_cast<size_t>(k)] == name)
+        return parameters.symbols()[static_cast<size_t>(k)];
+    ADD_FAILURE() << "no parameter " << name;
+    return 0;
+  };
+  auto formula = [&](size_t b) {
+    ex f = 0;
+    for (const auto& [index, coefficient] : base.combination[b])
+      f += coefficient * parameters.symbols()[static_cast<size_t>(index)];
+    return f.expand();
+  };
+  const ex a1 = p("a1"), a2 = p("a2");
+  EXPECT_EQ(base.names[0], "mx1R");
+  EXPECT_TRUE((formula(0) - (p("mx1") + a1 * p("m1") + a1 * p("m2"))).expand().is_zero())
+      << formula(0);
+  EXPECT_TRUE((formula(2) - (p("Izz1") - a1 * a1 * p("m1") + 10000 * p("Im1") - a1 * a1 * p("m2")))
+                  .expand()
+                  .is_zero())
+      << formula(2);
+  EXPECT_TRUE((formula(3) - (p("mx2") + a2 * p("m2"))).expand().is_zero()) << formula(3);
+  EXPECT_TRUE((formula(5) - (p("Izz2") - a2 * a2 * p("m2"))).expand().is_zero()) << formula(5);
+}
+
 }  // namespace
 }  // namespace dyngen::symbolic
