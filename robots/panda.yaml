@@ -36,8 +36,8 @@
 #     a joint's friction: {smooth: {form: sigmoid, amplitude: phi1, slope: phi2, shift: phi3}}
 #     expresses as written (docs/robot-format.md, "friction"; tests/data/friction/ checks it on
 #     joints 1 and 3). The linear classical-identification values of Table III (pi_CLS: fv, fc,
-#     fo) are not used (they come with an offset fo, which dyngen cannot express yet, and a
-#     negative fv on joint 6, and are not the paper's final model).
+#     fo; expressible as viscous, coulomb and offset) are not used: they have a negative fv on
+#     joint 6, and are not the paper's final model.
 #   - No motors: Gaz et al. identify link-side parameters only (rotor inertias are absorbed).
 #   - Limits: Franka Emika's published Panda joint limits (position, velocity, torque), datasheet
 #     https://frankaemika.github.io/docs/control_parameters.html ("Limits for Panda"), identical to

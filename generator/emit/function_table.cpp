@@ -181,6 +181,17 @@ std::string joint_friction_text(EmitContext& c, int j, const std::string& v, OpC
     term += fmt::format("({0} > T(0) ? {1} : ({0} < T(0) ? {2} : T(0)))", v,
                         c.writer.print(f.coulomb_positive), c.writer.print(f.coulomb_negative));
   }
+  if (!f.offset.is_zero()) {  // the constant friction torque F_o
+    const bool negative =
+        GiNaC::is_a<GiNaC::numeric>(f.offset) && GiNaC::ex_to<GiNaC::numeric>(f.offset) < 0;
+    if (!term.empty()) {
+      term += negative ? " - " : " + ";
+      ++ops.additions;
+    } else if (negative) {
+      term = "-";
+    }
+    term += c.writer.print(negative ? ex(-f.offset) : f.offset);
+  }
   return term;
 }
 
@@ -216,7 +227,8 @@ std::string friction_body(EmitContext& c, OpCount& ops) {
       any = true;
     body += fmt::format("  tau_f[{}] = {};\n", i, term);
   }
-  std::string unused = any ? "" : "  (void)qd;\n";
+  // Offsets alone read no rate.
+  std::string unused = body.find("qd[") != std::string::npos ? "" : "  (void)qd;\n";
   // exp and tanh found unqualified (autodiff types), as sin and cos elsewhere.
   for (int j = 0; j < coupling.tree().dof(); ++j)
     if (const auto& smooth = parameters.friction(j).smooth;

@@ -196,6 +196,16 @@ std::string loops_text(const model::RobotModel& robot) {
 }
 
 /// The standard parameter vector's names and the robot file's values (dynamic_parameters.hpp).
+/// For the parameter comment: where a joint has a smooth Coulomb friction, its Fs (nothing else).
+std::string smooth_friction_note(const symbolic::DynamicParameters& parameters) {
+  for (int i = 0; i < parameters.links(); ++i)
+    if (parameters.friction(i).smooth)
+      return ";\n/// a joint with a smooth Coulomb friction has [Fv, Fs, Fcn]: Fs its amplitude "
+             "(the shape's\n"
+             "/// slope and shift are constants of the code, not parameters), Fcn unused";
+  return "";
+}
+
 std::string parameters_text(const symbolic::DynamicParameters& parameters, bool tree) {
   std::string names;
   std::vector<double> values;
@@ -208,13 +218,18 @@ std::string parameters_text(const symbolic::DynamicParameters& parameters, bool 
       "/// Izz, Im] (link i with the {}; first moments m*l_C and the\n"
       "/// inertia matrix about the origin of link frame i, so Ixy = -sum m x y; Im the spin\n"
       "/// inertia of the rotor driving joint i), then per joint [Fv, Fcp, Fcn] (viscous, Coulomb\n"
-      "/// torque for qd > 0 and for qd < 0){}. kParams: the robot file's values.\n"
+      "/// torque for qd > 0 and for qd < 0){}{}. kParams: the robot file's values.\n"
       "constexpr int kNumStandardParams = {};  // the regressor's columns\n"
       "constexpr int kNumParams = {};\n"
       "constexpr const char* kParamNames[kNumParams] = {{{}}};\n"
       "constexpr double kParams[kNumParams] = {{{}}};\n",
       tree ? "rotors of the joints it carries" : "rotor of joint i+1 it carries",
-      parameters.has_lengths() ? ",\n/// then the lengths the robot file marks as symbols" : "",
+      smooth_friction_note(parameters),
+      std::string(parameters.has_friction_offsets()
+                      ? ",\n/// then per joint Fo (the constant friction torque)"
+                      : "") +
+          (parameters.has_lengths() ? ",\n/// then the lengths the robot file marks as symbols"
+                                    : ""),
       parameters.standard_size(), parameters.size(), names, double_array(values));
 }
 

@@ -98,14 +98,17 @@ struct SmoothCoulomb {
   GiNaC::ex shift = 0;      ///< rad/s (m/s); sigmoid only
 };
 
-/// tau_f = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0), or
-/// F_v qd + smooth(qd) when `smooth` is set (the Coulomb fields are then zero).
+/// tau_f = F_v qd + (qd > 0 ? coulomb_positive : qd < 0 ? coulomb_negative : 0) + F_o, or
+/// F_v qd + smooth(qd) + F_o when `smooth` is set (the Coulomb fields are then zero).
 /// A symmetric Coulomb friction F_s sgn(qd) has coulomb_negative = -coulomb_positive.
 struct Friction {
   GiNaC::ex viscous = 0;
   GiNaC::ex coulomb_positive = 0;
   GiNaC::ex coulomb_negative = 0;
   std::optional<SmoothCoulomb> smooth;
+  /// F_o, a constant torque (N m or N, any sign: an identified bias); written or not, since a
+  /// file that gives one for some joint gets an offset parameter for every joint.
+  std::optional<GiNaC::ex> offset;
 };
 
 struct Limits {

@@ -901,8 +901,8 @@ class RobotParser {
   };
 
   FrictionAsWritten friction(const Field& field) {
-    const Mapping keys = in_.mapping(field, {"viscous", "coulomb", "smooth", "side"},
-                                     "a mapping {viscous, coulomb or smooth, side}");
+    const Mapping keys = in_.mapping(field, {"viscous", "coulomb", "smooth", "offset", "side"},
+                                     "a mapping {viscous, coulomb or smooth, offset, side}");
     FrictionAsWritten written;
     if (const std::optional<Field> side = keys.optional("side")) {
       if (in_.either(*side, "joint", "motor",
@@ -938,6 +938,8 @@ class RobotParser {
                  "expected one Coulomb model, coulomb (discontinuous) or smooth, found both");
       result.smooth = smooth_coulomb(*smooth_field);
     }
+    if (const std::optional<Field> offset = keys.optional("offset"))
+      result.offset = in_.number(*offset).value;
     return written;
   }
 
@@ -992,6 +994,7 @@ class RobotParser {
     joint.viscous = (k * k * m.viscous).expand();
     joint.coulomb_positive = (k * (reversed ? m.coulomb_negative : m.coulomb_positive)).expand();
     joint.coulomb_negative = (k * (reversed ? m.coulomb_positive : m.coulomb_negative)).expand();
+    if (m.offset) joint.offset = (k * *m.offset).expand();
     return joint;
   }
 

@@ -346,7 +346,7 @@ BaseParameters base_parameters_at(const StraightLineProgram& regressor, const Sy
   std::vector<size_t> order;
   const size_t per_link[DynamicParameters::kPerLink] = {4, 5, 6, 8, 9, 7, 1, 2, 3, 0, 10};
   // Every link of the tree (a coupled robot has more links than coordinates, n).
-  const size_t links = columns / (DynamicParameters::kPerLink + DynamicParameters::kPerJoint);
+  const size_t links = static_cast<size_t>(parameters.links());
   for (size_t link = 0; link < links; ++link)
     for (const size_t k : per_link) order.push_back(link * DynamicParameters::kPerLink + k);
   for (size_t c = links * DynamicParameters::kPerLink; c < columns; ++c) order.push_back(c);

@@ -70,10 +70,13 @@ DynamicParameters DynamicParameters::from_model(const model::RobotModel& robot) 
     p.bodies_.push_back(link_with_carried_rotors(robot, static_cast<int>(i)));
     p.rotors_.push_back(joint.motor ? joint.motor->inertia : ex(0));
     const model::Friction& f = joint.friction;
+    const ex offset = f.offset ? *f.offset : ex(0);
+    p.has_offsets_ = p.has_offsets_ || f.offset.has_value();
     if (f.smooth)
-      p.friction_.push_back({f.viscous, f.smooth->amplitude, 0, f.smooth});
+      p.friction_.push_back({f.viscous, f.smooth->amplitude, 0, f.smooth, offset});
     else
-      p.friction_.push_back({f.viscous, f.coulomb_positive, f.coulomb_negative, std::nullopt});
+      p.friction_.push_back(
+          {f.viscous, f.coulomb_positive, f.coulomb_negative, std::nullopt, offset});
   }
   for (size_t i = 0; i < n; ++i) {
     const std::vector<ex> entries = link_entries(p.bodies_[i], p.rotors_[i]);
@@ -91,6 +94,11 @@ DynamicParameters DynamicParameters::from_model(const model::RobotModel& robot) 
       p.values_.push_back(entries[k]);
     }
   }
+  if (p.has_offsets_)
+    for (size_t i = 0; i < n; ++i) {
+      p.names_.push_back(symbol_names::kFrictionOffset + std::to_string(i + 1));
+      p.values_.push_back(p.friction_[i].offset);
+    }
   return p;
 }
 
@@ -111,7 +119,11 @@ DynamicParameters DynamicParameters::symbolic(const model::RobotModel& robot, bo
     p.rotors_[i] = robot.joints[i].motor ? sym(base + 10) : ex(0);
     const size_t f = n * kPerLink + i * kPerJoint;
     const bool smooth = p.friction_[i].smooth.has_value();
-    p.friction_[i] = {sym(f), sym(f + 1), smooth ? ex(0) : sym(f + 2), p.friction_[i].smooth};
+    const ex offset = p.has_offsets_
+                          ? sym(static_cast<size_t>(p.friction_offset_index(static_cast<int>(i))))
+                          : ex(0);
+    p.friction_[i] = {sym(f), sym(f + 1), smooth ? ex(0) : sym(f + 2), p.friction_[i].smooth,
+                      offset};
   }
   // The marked lengths follow the standard vector; the values of the standard parameters may
   // depend on them (a rotor placed at a joint origin), so they are evaluated with their values.

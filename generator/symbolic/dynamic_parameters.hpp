@@ -12,7 +12,9 @@
 //   then per joint i, 3 entries: Fv_i (viscous), Fcp_i and Fcn_i (Coulomb torque for qd > 0 and
 //   for qd < 0; Fcn = -Fcp for symmetric friction), or for a joint with a smooth Coulomb
 //   friction Fv_i, Fs_i (its amplitude) and an unused Fcn_i (zero: the torque Fs_i sigma(qd_i)
-//   has one linear coefficient; sigma's slope and shift are constants, not parameters).
+//   has one linear coefficient; sigma's slope and shift are constants, not parameters);
+//   then, when the robot file gives some joint a friction offset, per joint i Fo_i (the
+//   constant friction torque; zero where the file gives none).
 // With --symbolic-params, the lengths the robot file marks as symbols follow (the dynamics are
 // linear in the 14 n standard entries, not in these).
 #pragma once
@@ -38,6 +40,7 @@ using RigidBodyInertia = SpatialInertia;
 struct JointFriction {
   GiNaC::ex viscous, coulomb_positive, coulomb_negative;
   std::optional<model::SmoothCoulomb> smooth;
+  GiNaC::ex offset = 0;  ///< F_o, added to the torque
 };
 
 class DynamicParameters {
@@ -65,8 +68,16 @@ class DynamicParameters {
   const std::vector<std::string>& names() const { return names_; }
   const std::vector<GiNaC::ex>& values() const { return values_; }
   int size() const { return static_cast<int>(values_.size()); }
-  /// The standard entries only (14 n), without marked lengths.
-  int standard_size() const { return static_cast<int>(bodies_.size()) * (kPerLink + kPerJoint); }
+  /// The links (of the tree: a coupled robot's are more than its coordinates).
+  int links() const { return static_cast<int>(bodies_.size()); }
+  /// Whether the vector has the friction offsets Fo_i (some joint of the file has an offset).
+  bool has_friction_offsets() const { return has_offsets_; }
+  /// The index of Fo_i in the vector (has_friction_offsets() only).
+  int friction_offset_index(int i) const { return links() * (kPerLink + kPerJoint) + i; }
+  /// The standard entries only (14 n, and n offsets where there are), without marked lengths.
+  int standard_size() const {
+    return links() * (kPerLink + kPerJoint) + (has_offsets_ ? links() : 0);
+  }
   /// True when a marked length is a parameter: then the kinematics read `params` too.
   bool has_lengths() const { return size() > standard_size(); }
 
@@ -74,6 +85,7 @@ class DynamicParameters {
   std::vector<RigidBodyInertia> bodies_;
   std::vector<GiNaC::ex> rotors_;
   std::vector<JointFriction> friction_;
+  bool has_offsets_ = false;
   std::vector<GiNaC::symbol> symbols_;
   std::vector<std::string> names_;
   std::vector<GiNaC::ex> values_;

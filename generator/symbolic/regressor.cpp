@@ -35,6 +35,10 @@ StraightLineProgram regressor_program(const model::RobotModel& robot, const Symb
     const JointSymbols& js = symbols.joint(static_cast<int>(i));
     const size_t f = link_columns + i * DynamicParameters::kPerJoint;
     y[i * columns + f] = js.qd;
+    // + Fo_i, the constant friction torque, where the vector has the offsets.
+    if (parameters.has_friction_offsets())
+      y[i * columns + static_cast<size_t>(parameters.friction_offset_index(static_cast<int>(i)))] =
+          1;
     if (js.smooth_coulomb) {
       y[i * columns + f + 1] = *js.smooth_coulomb;
       continue;

@@ -21,6 +21,7 @@ std::vector<std::string> indexed_prefixes() {
                                        kSmoothCoulomb,
                                        kSmoothCoulombRate,
                                        kSmoothAmplitude,
+                                       kFrictionOffset,
                                        kTemporary,
                                        kSharedProduct};
   prefixes.insert(prefixes.end(), kLinkParameters.begin(), kLinkParameters.end());

@@ -24,6 +24,8 @@ inline constexpr const char* kSmoothCoulomb = "sf";
 inline constexpr const char* kSmoothCoulombRate = "sfd";
 /// Per joint with a smooth Coulomb friction, the name of its amplitude in place of Fcp.
 inline constexpr const char* kSmoothAmplitude = "Fs";
+/// Per joint, the friction offset (when the file gives one to some joint).
+inline constexpr const char* kFrictionOffset = "Fo";
 inline constexpr const char* kTemporary = "t";
 inline constexpr const char* kSharedProduct = "u";
 /// Per link i: [m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz, Im] (dynamic_parameters.hpp).

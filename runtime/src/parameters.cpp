@@ -27,7 +27,8 @@ BodyInertia carried_body(const Chain& chain, int i) {
 
 Eigen::VectorXd standard_parameters(const Chain& chain) {
   const int n = chain.dof();
-  Eigen::VectorXd p(n * (kParametersPerLink + kParametersPerJoint));
+  Eigen::VectorXd p(n * (kParametersPerLink + kParametersPerJoint) +
+                    (chain.has_friction_offsets ? n : 0));
   for (int i = 0; i < n; ++i) {
     const BodyInertia b = carried_body(chain, i);
     const Eigen::Matrix3d& I = b.inertia_origin;
@@ -45,6 +46,10 @@ Eigen::VectorXd standard_parameters(const Chain& chain) {
       p.segment<kParametersPerJoint>(n * kParametersPerLink + i * kParametersPerJoint) << j.viscous,
           j.coulomb_positive, j.coulomb_negative;
   }
+  if (chain.has_friction_offsets)
+    for (int i = 0; i < n; ++i)
+      p[n * (kParametersPerLink + kParametersPerJoint) + i] =
+          chain.joints[static_cast<size_t>(i)].friction_offset;
   return p;
 }
 

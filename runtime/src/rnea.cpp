@@ -193,7 +193,7 @@ void add_friction(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q
         : qd[i] > 0.0        ? joint.coulomb_positive
         : qd[i] < 0.0        ? joint.coulomb_negative
                              : 0.0;
-    tau[i] += joint.viscous * qd[i] + coulomb;
+    tau[i] += joint.viscous * qd[i] + coulomb + joint.friction_offset;
   }
 }
 

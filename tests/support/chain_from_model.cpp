@@ -67,6 +67,10 @@ Chain chain_from_model(const model::RobotModel& model) {
 
     out.viscous = model::to_double(joint.friction.viscous);
     out.coulomb_positive = model::to_double(joint.friction.coulomb_positive);
+    if (joint.friction.offset) {
+      out.friction_offset = model::to_double(*joint.friction.offset);
+      chain.has_friction_offsets = true;
+    }
     if (const auto& smooth = joint.friction.smooth) {
       dyngen::SmoothCoulombFriction f;
       f.form = smooth->form == model::SmoothCoulomb::Form::kSigmoid

@@ -352,12 +352,14 @@ TEST(YamlLoaderForms, MotorSideFrictionIsCarriedThroughTheGear) {
   const RobotModel reversed = parse_robot_yaml(
       OneLink("{mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"
               "    motor: {gear_ratio: -50, inertia: 1e-4}\n"
-              "    friction: {side: motor, viscous: 0.001, coulomb: [0.02, -0.03]}"),
+              "    friction: {side: motor, viscous: 0.001, coulomb: [0.02, -0.03], offset: 0.01}"),
       kFileName);
   const Friction& f = reversed.joints[0].friction;
   EXPECT_TRUE(Equal(f.viscous, numeric(5, 2)));            // k_r^2 B_m
   EXPECT_TRUE(Equal(f.coulomb_positive, numeric(3, 2)));   // k_r T_c-
   EXPECT_TRUE(Equal(f.coulomb_negative, numeric(-1, 1)));  // k_r T_c+
+  ASSERT_TRUE(f.offset.has_value());
+  EXPECT_TRUE(Equal(*f.offset, numeric(-1, 2)));  // k_r F_o
   const RobotModel symmetric =
       parse_robot_yaml(OneLink("{mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"
                                "    friction: {coulomb: 0.01, side: motor}\n"
@@ -531,9 +533,9 @@ TEST(YamlLoaderErrors, UnknownKeys) {
                         "joints[0].motor.ratio", 8, 40,
                         "unknown key \"ratio\" (allowed keys: gear_ratio, inertia, mass, "
                         "transverse_inertia, position, axis)"));
-  EXPECT_TRUE(FailsWith(JointWith("    friction: {viscous: 1, static: 2}\n"),
-                        "joints[0].friction.static", 8, 28,
-                        "unknown key \"static\" (allowed keys: viscous, coulomb, smooth, side)"));
+  EXPECT_TRUE(FailsWith(
+      JointWith("    friction: {viscous: 1, static: 2}\n"), "joints[0].friction.static", 8, 28,
+      "unknown key \"static\" (allowed keys: viscous, coulomb, smooth, offset, side)"));
   EXPECT_TRUE(FailsWith(JointWith("    limits: {min: 0}\n"), "joints[0].limits.min", 8, 14,
                         "unknown key \"min\" (allowed keys: lower, upper, velocity, effort)"));
   EXPECT_TRUE(FailsWith(Robot("  - name: j0\n    type: revolute\n"
@@ -629,9 +631,9 @@ TEST(YamlLoaderErrors, WrongNodeTypes) {
   EXPECT_TRUE(FailsWith(JointWith("    motor: 5\n"), "joints[0].motor", 8, 12,
                         "expected a mapping {gear_ratio, inertia, mass, transverse_inertia, "
                         "position, axis}, got \"5\""));
-  EXPECT_TRUE(
-      FailsWith(JointWith("    friction: [1, 2]\n"), "joints[0].friction", 8, 15,
-                "expected a mapping {viscous, coulomb or smooth, side}, got a list of 2 items"));
+  EXPECT_TRUE(FailsWith(
+      JointWith("    friction: [1, 2]\n"), "joints[0].friction", 8, 15,
+      "expected a mapping {viscous, coulomb or smooth, offset, side}, got a list of 2 items"));
   EXPECT_TRUE(FailsWith(JointWith("    friction: {coulomb: {pos: 1}}\n"),
                         "joints[0].friction.coulomb", 8, 25,
                         "expected a number or a list [F_pos, F_neg], got a mapping"));

@@ -84,6 +84,7 @@ struct ChainJoint {
   double coulomb_negative = 0.0;  ///< friction torque when qd < 0 (= -F_s if symmetric)
   /// Replaces the two Coulomb torques above (then zero) where set.
   std::optional<SmoothCoulombFriction> smooth_coulomb;
+  double friction_offset = 0.0;  ///< F_o, a constant friction torque
 };
 
 /// A frame fixed in a link (a sensor, a contact point, a second tool): frame_pose() and
@@ -104,6 +105,9 @@ struct Chain {
   /// Fixed in the link of the last joint (the base for a chain without joints): link frame <-
   /// tool frame.
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  /// Whether the standard parameter vector has the friction offsets Fo_i (parameters.hpp): the
+  /// robot file gives some joint an offset.
+  bool has_friction_offsets = false;
 
   int dof() const { return static_cast<int>(joints.size()); }
   /// The joint whose link carries joint i (kPreviousJoint resolved to i - 1), or kBaseLink.

@@ -6,7 +6,8 @@
 //     about the origin of link frame i (Ixy = I(0,1) = -sum m x y), Im the spin inertia of the
 //     rotor that drives joint i;
 //   then per joint i: [Fv, Fcp, Fcn] (viscous; Coulomb torque for qd > 0 and for qd < 0), or
-//   [Fv, Fs, 0] for a joint with a smooth Coulomb friction (Fs its amplitude).
+//   [Fv, Fs, 0] for a joint with a smooth Coulomb friction (Fs its amplitude); then, where
+//   Chain::has_friction_offsets, per joint i Fo_i (the constant friction torque).
 // A generated model built with --symbolic-params takes this vector as its `params` argument.
 #pragma once
 

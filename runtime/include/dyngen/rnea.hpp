@@ -111,7 +111,7 @@ Eigen::VectorXd external_wrench_torques(const Chain& chain,
 
 /// Joint friction (n): tau_f,i = F_v,i qd_i + (qd_i > 0 ? coulomb_positive_i
 ///                                            : qd_i < 0 ? coulomb_negative_i : 0),
-/// or F_v,i qd_i + the smooth Coulomb torque where the joint has one (chain.hpp).
+/// or F_v,i qd_i + the smooth Coulomb torque where the joint has one (chain.hpp); plus F_o,i.
 /// Joint side; N m (N) per joint. qd = 0 exactly gives no Coulomb term.
 Eigen::VectorXd friction_torque(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& qd);
 

@@ -1,4 +1,4 @@
-# expect: joints[1].friction.stiction: unknown key "stiction" (allowed keys: viscous, coulomb, smooth, side)
+# expect: joints[1].friction.stiction: unknown key "stiction" (allowed keys: viscous, coulomb, smooth, offset, side)
 name: arm
 gravity: [0, 0, -9.81]
 joints:
