@@ -428,6 +428,7 @@ int generate(const GenerateRequest& r) {
   urdf.mimic = !r.ignore_mimic;
   dyngen::model::RobotModel robot = dyngen::model::assemble_robot(
       load_description(r.robot_file, load_options, urdf, r.overlay_file));
+  for (const std::string& warning : robot.warnings) std::cerr << warning << '\n';
   if (!r.model_name.empty()) robot.name = r.model_name;
   log(fmt::format("dyngen: {:<24} {:8.3f} s  ({}, {} joints)", "parse + validate", seconds(),
                   robot.name, robot.dof()));

@@ -140,13 +140,24 @@ std::string frames_text(const model::RobotModel& robot, const std::vector<int>& 
 
 /// The banner's line on the rotor model where some rotor is reflected-only (or nothing).
 std::string rotor_model_note(const model::RobotModel& robot) {
-  const bool reflected = std::any_of(robot.joints.begin(), robot.joints.end(), [](const auto& j) {
-    return j.motor && j.motor->model == model::RotorModel::kReflected;
-  });
-  if (!reflected) return "";
-  return "//   Rotors (rotor_model: reflected): k_r^2 I_m on the diagonal of B alone, no "
-         "rotor-link\n"
-         "//      coupling and no rotor body on the previous link.\n";
+  std::vector<std::string> reflected;
+  bool all = true;
+  for (const model::Joint& joint : robot.joints) {
+    if (!joint.motor) continue;
+    if (joint.motor->model == model::RotorModel::kReflected)
+      reflected.push_back(joint.name);
+    else
+      all = false;
+  }
+  if (reflected.empty()) return "";
+  std::string which;
+  if (!all) {  // an overlay's reflected motors next to full ones
+    which = " of";
+    for (size_t k = 0; k < reflected.size(); ++k) which += (k ? ", " : " ") + reflected[k];
+  }
+  return "//   Rotors" + which +
+         " (rotor_model: reflected): k_r^2 I_m on the diagonal of B alone,\n"
+         "//      no rotor-link coupling and no rotor body on the previous link.\n";
 }
 
 /// The banner's notes on choices the robot file made that change what the model means (comment

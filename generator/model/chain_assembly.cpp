@@ -1,5 +1,7 @@
 #include "model/chain_assembly.hpp"
 
+#include <algorithm>
+
 #include "model/inertia_check.hpp"
 #include "model/input_error.hpp"
 #include "model/joint_couplings.hpp"
@@ -96,6 +98,23 @@ void check_merged(const LinkInertial& link, const InertialDescription& merged,
                          " (" + opt_out + " accepts a published set as written)");
 }
 
+/// A merged link that a body kept as written is part of: when it is not physical, the warning
+/// and the banner say so (as for a body that is not physical alone).
+void note_merged(const LinkInertial& link, const InertialDescription& merged,
+                 const std::string& opt_out, RobotModel& robot) {
+  const std::optional<std::string> problem = inertia_problem(link.inertia, !link.mass.is_zero());
+  if (!problem) return;
+  const InputWarning warning{merged.location, merged.path,
+                             opt_out +
+                                 ": merged with the link it is fixed to, kept as written although "
+                                 "not physical: " +
+                                 *problem};
+  robot.warnings.push_back(warning.text());
+  if (std::find(robot.unchecked_bodies.begin(), robot.unchecked_bodies.end(), merged.path) ==
+      robot.unchecked_bodies.end())
+    robot.unchecked_bodies.push_back(merged.path);
+}
+
 /// Where the frame after an element of the description sits: in the link of a moving joint (its
 /// index in RobotModel::joints) or the base, at `offset` from that link's frame.
 struct Attachment {
@@ -161,8 +180,10 @@ RobotModel assemble_robot(const RobotDescription& description) {
         LinkInertial& link = robot.joints[target].link;
         link = combined(link, moved(body, after[k].offset));
         link_checked[target] = link_checked[target] && body_checked;
-        if (link_checked[target] && element.body)
+        if (element.body && link_checked[target])
           check_merged(link, *element.body, description.unphysical_opt_out);
+        else if (element.body)
+          note_merged(link, *element.body, description.unphysical_opt_out, robot);
       }
       continue;
     }
@@ -198,6 +219,8 @@ RobotModel assemble_robot(const RobotDescription& description) {
     note_unchecked(description.payload);
     if (link_checked.back() && description.payload->consistency_checked)
       check_merged(link, *description.payload, description.unphysical_opt_out);
+    else
+      note_merged(link, *description.payload, description.unphysical_opt_out, robot);
   }
   if (!is_identity(tool)) robot.tool = tool;
 

@@ -90,6 +90,9 @@ struct RobotDescription {
   std::optional<InertialDescription> payload;  ///< a rigid body in the tool frame
   std::vector<LengthParameter> lengths;
   std::vector<InputWarning> warnings;  ///< in file order, for the command line to print
+  /// The file's rotor_model (robot.yaml; a URDF's transmissions are full rotors): the default of
+  /// an overlay's motors.
+  RotorModel rotor_model = RotorModel::kFull;
   /// How the file keeps a body that is not physical, for messages.
   std::string unphysical_opt_out = "physical_consistency: false";
 };

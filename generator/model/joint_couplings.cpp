@@ -170,11 +170,13 @@ void resolve_couplings(const RobotDescription& description, const std::vector<in
   }
   for (size_t i = 0; i < couplings.size(); ++i) robot.joints[i].coupling = couplings[i];
   // The generated smooth shapes read qd[i] of tree joint i: not yet mapped to the coordinates of
-  // a reduced model.
+  // a reduced model (a robot.yaml is refused at its smooth: key; this catches an overlay's).
   if (robot.is_coupled())
-    for (const Joint& joint : robot.joints)
-      if (joint.friction.smooth)
-        throw InputError(joint.location, "joint[" + joint.name + "].friction.smooth",
+    for (size_t k = 0; k < description.joints.size(); ++k)
+      if (moving_index[k] >= 0 &&
+          robot.joints[static_cast<size_t>(moving_index[k])].friction.smooth)
+        throw InputError(robot.joints[static_cast<size_t>(moving_index[k])].location,
+                         description.joints[k].path + ".friction.smooth",
                          "a smooth Coulomb friction in a robot with coupled joints is not "
                          "supported yet; use viscous and Coulomb friction there");
   if (robot.is_coupled() && robot.independent_joints().empty()) {

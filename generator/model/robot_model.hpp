@@ -247,6 +247,10 @@ struct RobotModel {
   /// The bodies that are not physical and that the file keeps as written all the same
   /// (physical_consistency: false), by path (joints[2].link), in file order.
   std::vector<std::string> unchecked_bodies;
+  /// What assembly found that the user should know about (a merged body that is not physical,
+  /// kept because a part of it is kept as written), located ("file:line:column: warning: ..."),
+  /// for the command line to print.
+  std::vector<std::string> warnings;
 
   bool kinematics_only() const { return !missing_inertials.empty(); }
   int dof() const { return static_cast<int>(joints.size()); }

@@ -326,6 +326,7 @@ class RobotParser {
       checks_consistency_ = in_.boolean(*consistency);
     if (const std::optional<Field> rotors = top.optional("rotor_model"))
       rotor_model_ = rotor_model(*rotors);
+    robot.rotor_model = rotor_model_;
     robot.gravity = gravity(top.required("gravity"));
     if (const std::optional<Field> base = top.optional("base"))
       robot.base =
@@ -341,6 +342,15 @@ class RobotParser {
       if (parent_fields_[k]) robot.joints[k].parent = joint_parent(*parent_fields_[k], k);
     for (size_t k = 0; k < robot.joints.size(); ++k)
       if (coupling_fields_[k]) robot.joints[k].coupling = coupling(*coupling_fields_[k]);
+    // The generated smooth shapes read qd[i] of tree joint i, not yet mapped to the coordinates
+    // of a reduced model.
+    if (std::any_of(coupling_fields_.begin(), coupling_fields_.end(),
+                    [](const std::optional<Field>& f) { return f.has_value(); }))
+      for (const std::optional<Field>& smooth : smooth_fields_)
+        if (smooth)
+          in_.fail(*smooth,
+                   "a smooth Coulomb friction in a robot with coupled joints is not supported "
+                   "yet; use viscous and Coulomb friction there");
     if (std::none_of(robot.joints.begin(), robot.joints.end(),
                      [](const ChainJoint& j) { return !j.fixed; }))
       in_.fail(joints_field,
@@ -373,7 +383,8 @@ class RobotParser {
     const Mapping top =
         in_.mapping(root, {"joints", "payload", "gravity", "rotor_model"},
                     "a mapping with keys joints, payload, gravity, rotor_model (all optional)");
-    // Before the motors it applies to.
+    // Before the motors it applies to; otherwise the robot file's.
+    rotor_model_ = robot.rotor_model;
     if (const std::optional<Field> rotors = top.optional("rotor_model"))
       rotor_model_ = rotor_model(*rotors);
     // In file order, so that the first error reported is the first in the file.
@@ -448,6 +459,7 @@ class RobotParser {
     if (joint.name == kBaseName)
       in_.fail(name, "\"base\" names the robot's base (parent: base); choose another joint name");
     parent_fields_.push_back(keys.optional("parent"));
+    smooth_fields_.emplace_back();
     coupling_fields_.push_back(keys.optional("coupling"));
     // Joint names become C++ names in the generated code, so they must be unique.
     for (std::size_t earlier = 0; earlier < joint_names_.size(); ++earlier)
@@ -937,6 +949,7 @@ class RobotParser {
         in_.fail(keys.key_mark("smooth"), field.path + ".smooth",
                  "expected one Coulomb model, coulomb (discontinuous) or smooth, found both");
       result.smooth = smooth_coulomb(*smooth_field);
+      if (!smooth_fields_.empty()) smooth_fields_.back() = *smooth_field;
     }
     if (const std::optional<Field> offset = keys.optional("offset"))
       result.offset = in_.number(*offset).value;
@@ -972,9 +985,10 @@ class RobotParser {
   }
 
   /// `written` as the joint-side friction (model::Friction) of a joint driven by `motor`. Motor
-  /// side: the motor turns at k_r qd and its friction torque tau_m(k_r qd) reaches the joint as
-  /// k_r tau_m, so F_v = k_r^2 B_m, and the Coulomb torque for qd > 0 is k_r times the motor's
-  /// for the motor direction k_r qd has (its T_c- when k_r < 0).
+  /// side, as the Robotics Toolbox defines B and Tc (Link.friction): the motor turns at k_r qd and
+  /// its friction torque reaches the joint times |k_r|, so F_v = k_r^2 B_m, and the Coulomb torques
+  /// are |k_r| T_c+ for qd > 0 and |k_r| T_c- for qd < 0 (T_c by the joint's direction of motion);
+  /// an offset, a torque of the motor, reaches the joint as k_r F_o.
   Friction on_joint_side(const FrictionAsWritten& written,
                          const std::optional<Motor>& motor) const {
     if (!written.motor_side) return written.coefficients;
@@ -989,11 +1003,11 @@ class RobotParser {
                "coefficients");
     const Friction& m = written.coefficients;
     const ex k = motor->gear_ratio;
-    const bool reversed = sign_of(k) < 0;
+    const ex magnitude = sign_of(k) < 0 ? ex(-k) : k;
     Friction joint;
     joint.viscous = (k * k * m.viscous).expand();
-    joint.coulomb_positive = (k * (reversed ? m.coulomb_negative : m.coulomb_positive)).expand();
-    joint.coulomb_negative = (k * (reversed ? m.coulomb_positive : m.coulomb_negative)).expand();
+    joint.coulomb_positive = (magnitude * m.coulomb_positive).expand();
+    joint.coulomb_negative = (magnitude * m.coulomb_negative).expand();
     if (m.offset) joint.offset = (k * *m.offset).expand();
     return joint;
   }
@@ -1045,6 +1059,8 @@ class RobotParser {
   std::vector<Field> joint_names_;                     ///< of the joints read so far, in order
   std::vector<std::optional<Field>> coupling_fields_;  ///< `coupling:` of each joint read so far
   std::vector<std::optional<Field>> parent_fields_;    ///< `parent:` of each joint read so far
+  /// `friction.smooth` of each joint read so far (a robot with couplings refuses them).
+  std::vector<std::optional<Field>> smooth_fields_;
   std::vector<Field> frame_names_;
   std::vector<LengthParameter> lengths_;
   std::vector<InputWarning> warnings_;

@@ -100,6 +100,17 @@ std::string write_robot_yaml(const RobotDescription& robot) {
       << ").\n# Same model as the original: every number is exact. Format: docs/robot-format.md.\n";
   out << "name: " << to_identifier(robot.name) << "\n";
   out << "gravity: " << list(robot.gravity) << "\n";
+  // robot.yaml's rotor_model is per file: a mix (an overlay's reflected motors on a URDF's full
+  // transmissions) has no robot.yaml.
+  bool reflected = false, full = false;
+  for (const ChainJoint& element : robot.joints)
+    if (element.joint.motor)
+      (element.joint.motor->model == RotorModel::kReflected ? reflected : full) = true;
+  if (reflected && full)
+    throw InputError({robot.source_file, 1, 1}, "rotor_model",
+                     "the motors mix the reflected and the full rotor model, which one robot.yaml "
+                     "cannot say (rotor_model is per file)");
+  if (reflected) out << "rotor_model: reflected\n";
   if (robot.base) out << "base: " << origin_text(*robot.base) << "\n";
   // `parent:` names the element; the default (the element before) is left out.
   const auto parent_text = [&](int parent) {
@@ -162,13 +173,24 @@ std::string write_robot_yaml(const RobotDescription& robot) {
       out << "}\n";
     }
     const Friction& f = j.friction;
-    if (!(f.viscous.is_zero() && f.coulomb_positive.is_zero() && f.coulomb_negative.is_zero())) {
-      out << "    friction: {viscous: " << exact_number_text(f.viscous) << ", coulomb: ";
-      if ((f.coulomb_positive + f.coulomb_negative).is_zero())
-        out << exact_number_text(f.coulomb_positive);
-      else
-        out << "[" << exact_number_text(f.coulomb_positive) << ", "
+    if (!(f.viscous.is_zero() && f.coulomb_positive.is_zero() && f.coulomb_negative.is_zero()) ||
+        f.smooth || f.offset) {
+      out << "    friction: {viscous: " << exact_number_text(f.viscous);
+      if (f.smooth) {
+        const SmoothCoulomb& s = *f.smooth;
+        out << ", smooth: {form: " << (s.form == SmoothCoulomb::Form::kSigmoid ? "sigmoid" : "tanh")
+            << ", amplitude: " << exact_number_text(s.amplitude)
+            << ", slope: " << exact_number_text(s.slope);
+        if (s.form == SmoothCoulomb::Form::kSigmoid)
+          out << ", shift: " << exact_number_text(s.shift);
+        out << "}";
+      } else if ((f.coulomb_positive + f.coulomb_negative).is_zero()) {
+        out << ", coulomb: " << exact_number_text(f.coulomb_positive);
+      } else {
+        out << ", coulomb: [" << exact_number_text(f.coulomb_positive) << ", "
             << exact_number_text(f.coulomb_negative) << "]";
+      }
+      if (f.offset) out << ", offset: " << exact_number_text(*f.offset);
       out << "}\n";
     }
     const Limits& l = j.limits;

@@ -90,11 +90,15 @@ ex simplified(const ex& e) {
 /// raw mt19937 sequence is standardized; its distributions are not).
 class ExactStates {
  public:
-  ExactStates(const SymbolTable& symbols, std::unordered_map<std::string, ex> constants)
-      : symbols_(symbols), constants_(std::move(constants)) {}
+  /// `rests`: every third state has every joint at rest (qd = 0), where the Coulomb torques
+  /// vanish and a friction offset does not: without such states the two Coulomb columns add up to
+  /// the offset's column and the offset would be regrouped into them (wrong at rest).
+  ExactStates(const SymbolTable& symbols, std::unordered_map<std::string, ex> constants, bool rests)
+      : symbols_(symbols), constants_(std::move(constants)), rests_(rests) {}
 
   std::unordered_map<std::string, ex> next() {
     std::unordered_map<std::string, ex> in = constants_;
+    const bool at_rest = rests_ && count_++ % 3 == 2;
     for (int i = 0; i < symbols_.dof(); ++i) {
       const JointSymbols& js = symbols_.joint(i);
       const GiNaC::numeric t(small(9), 1 + static_cast<long>(rng_() % 9));
@@ -106,13 +110,15 @@ class ExactStates {
       }
       long rate = small(3);
       if (rate == 0) rate = 1;  // the Coulomb columns need a direction
+      if (at_rest) rate = 0;
       in[js.qd.get_name()] = rate;
       in[js.qdd.get_name()] = small(3);
       in[js.moving_positive.get_name()] = rate > 0 ? 1 : 0;
       in[js.moving_negative.get_name()] = rate < 0 ? 1 : 0;
       // A smooth Coulomb shape: a value of its own, as generic as the others (it is a
       // transcendental function of the rate, independent of every other column).
-      if (js.smooth_coulomb) in[js.smooth_coulomb->get_name()] = GiNaC::numeric(small(9), 10);
+      if (js.smooth_coulomb)
+        in[js.smooth_coulomb->get_name()] = at_rest ? ex(0) : ex(GiNaC::numeric(small(9), 10));
     }
     // An angle follower's sine and cosine: a point of the unit circle of their own (the same
     // rational parametrisation), as generic as the joints'.
@@ -131,6 +137,8 @@ class ExactStates {
   const SymbolTable& symbols_;
   std::unordered_map<std::string, ex> constants_;
   std::mt19937 rng_{20261213u};
+  bool rests_;
+  unsigned count_ = 0;
 };
 
 /// Reduced row echelon form, built one row at a time.
@@ -338,7 +346,7 @@ BaseParameters base_parameters_at(const StraightLineProgram& regressor, const Sy
   const size_t n = static_cast<size_t>(symbols.dof());
   const size_t columns = static_cast<size_t>(parameters.standard_size());
   ProgramEvaluator evaluate(regressor);
-  ExactStates states(symbols, lengths);
+  ExactStates states(symbols, lengths, parameters.has_friction_offsets());
   // The order in which columns are offered: per link the inertia entries with Iyy after Ixx and
   // Izz, then the first moments, then mz and m, then the rotor; friction last. Greedy in this
   // order keeps the parameters Khalil's grouping keeps (Izz1R = Izz1 + ..., XXR = Ixx - Iyy) and

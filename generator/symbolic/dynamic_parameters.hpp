@@ -2,7 +2,7 @@
 // Sec. 7.2.2), either as the robot file's exact values or as symbols that the generated
 // code reads from a parameter array (--symbolic-params).
 //
-// The standard parameter vector, P = 14 n entries:
+// The standard parameter vector, P = 14 n entries (15 n with friction offsets):
 //   per link i (1..n), 11 entries about the origin of link frame i, link-frame axes:
 //     m_i, mx_i, my_i, mz_i, Ixx_i, Ixy_i, Ixz_i, Iyy_i, Iyz_i, Izz_i, Im_i
 //   where (m, m l_C, I) are those of link i together with the rotor of joint i+1 that it carries
@@ -16,7 +16,7 @@
 //   then, when the robot file gives some joint a friction offset, per joint i Fo_i (the
 //   constant friction torque; zero where the file gives none).
 // With --symbolic-params, the lengths the robot file marks as symbols follow (the dynamics are
-// linear in the 14 n standard entries, not in these).
+// linear in the standard entries, not in these).
 #pragma once
 
 #include <ginac/ginac.h>

@@ -306,6 +306,12 @@ TEST_F_IF(model().regressor&& model().base_regressor&& model().base_parameters, 
     EXPECT_TRUE(close(Vector(yb * base), tau)) << "state " << s;
     stacked_y.middleRows(s * n_, n_) = y;
     stacked_yb.middleRows(s * n_, n_) = yb;
+    // And at rest, where the Coulomb torques vanish but not a friction offset.
+    const Vector rest = Vector::Zero(n_);
+    Matrix yb_rest(n_, b);
+    model().base_regressor(q.data(), rest.data(), qdd.data(), yb_rest.data());
+    EXPECT_TRUE(close(Vector(yb_rest * base), inverse_dynamics(q, rest, qdd)))
+        << "at rest, state " << s;
   }
   // Column scaling first, so that the rank does not depend on the units of the parameters.
   auto rank = [](Eigen::MatrixXd m) {

@@ -37,8 +37,8 @@ void instantiate_all() {
   T y[model::kDof * model::kNumStandardParams], base[model::kNumBaseParams];
   model::regressor(q, qd, qdd, y);
   model::base_regressor(q, qd, qdd, y);
-  T standard[model::kNumStandardParams] = {};
-  model::base_parameters(standard, base);
+  T all_params[model::kNumParams] = {};  // the standard vector, then any marked lengths
+  model::base_parameters(all_params, base);
 #ifdef DYNGEN_SYMBOLIC_PARAMS
   T params[model::kNumParams];
   model::default_parameters(params);

@@ -348,7 +348,8 @@ TEST(YamlLoaderForms, MergedBodiesAreCheckedUnlessOneOfThemIsKeptAsWritten) {
 }
 
 TEST(YamlLoaderForms, MotorSideFrictionIsCarriedThroughTheGear) {
-  // k_r = -50: the motor turns backwards, so qd > 0 meets the motor's T_c- (-0.03).
+  // k_r = -50: the Coulomb torques scale by |k_r| and keep the joint's direction (the Robotics
+  // Toolbox's Link.friction); the offset, a motor torque, by k_r.
   const RobotModel reversed = parse_robot_yaml(
       OneLink("{mass: 1, com: [0, 0, 0], inertia: {xx: 1, yy: 1, zz: 1}}\n"
               "    motor: {gear_ratio: -50, inertia: 1e-4}\n"
@@ -356,8 +357,8 @@ TEST(YamlLoaderForms, MotorSideFrictionIsCarriedThroughTheGear) {
       kFileName);
   const Friction& f = reversed.joints[0].friction;
   EXPECT_TRUE(Equal(f.viscous, numeric(5, 2)));            // k_r^2 B_m
-  EXPECT_TRUE(Equal(f.coulomb_positive, numeric(3, 2)));   // k_r T_c-
-  EXPECT_TRUE(Equal(f.coulomb_negative, numeric(-1, 1)));  // k_r T_c+
+  EXPECT_TRUE(Equal(f.coulomb_positive, 1));               // |k_r| T_c+
+  EXPECT_TRUE(Equal(f.coulomb_negative, numeric(-3, 2)));  // |k_r| T_c-
   ASSERT_TRUE(f.offset.has_value());
   EXPECT_TRUE(Equal(*f.offset, numeric(-1, 2)));  // k_r F_o
   const RobotModel symmetric =

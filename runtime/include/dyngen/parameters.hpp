@@ -38,7 +38,8 @@ BodyInertia carried_body(const Chain& chain, int i);
 /// the centre of mass to a point at -r from it (Steiner's theorem, Sec. 7.2.2).
 Eigen::Matrix3d steiner(const Eigen::Vector3d& r);
 
-/// The standard parameter vector (14 n entries) of `chain`.
+/// The standard parameter vector (14 n entries, and n friction offsets where
+/// Chain::has_friction_offsets) of `chain`.
 Eigen::VectorXd standard_parameters(const Chain& chain);
 
 }  // namespace dyngen

@@ -151,6 +151,15 @@ TrajectoryScaling scale_trajectory(const Model& model,
       const JointVector<Model> f2 = friction(model, (2.0 * s.qd).eval());
       b = f2 - f1;
       d += 2.0 * f1 - f2;
+      // A friction that is not of this form (a smooth Coulomb model: friction.smooth) would make
+      // the quadratic wrong: a third rate tells.
+      const JointVector<Model> f3 = friction(model, (3.0 * s.qd).eval());
+      const JointVector<Model> predicted = 3.0 * b + (2.0 * f1 - f2);
+      for (int i = 0; i < n; ++i)
+        if (std::abs(f3[i] - predicted[i]) > 1e-9 * (1.0 + std::abs(f3[i])))
+          throw std::invalid_argument(
+              "scale_trajectory: the friction is not F_v qd + a Coulomb torque constant in "
+              "|qd| (a smooth Coulomb friction?); use include_friction = false");
     }
     for (int i = 0; i < n; ++i) {
       if (std::isinf(limits[i])) continue;

@@ -1,4 +1,4 @@
-# expect: joint[shoulder].friction.smooth: a smooth Coulomb friction in a robot with coupled joints is not supported yet; use viscous and Coulomb friction there
+# expect: joints[0].friction.smooth: a smooth Coulomb friction in a robot with coupled joints is not supported yet; use viscous and Coulomb friction there
 name: arm
 gravity: [0, 0, -9.81]
 joints:
