@@ -233,11 +233,13 @@ endforeach()
 # structural zeros of a tree; the peer cross-checks (tests/peers) link the same model. yumi's 23
 # links would double its frame functions' compile time: its frames are the base, each arm's
 # first, middle and last link, each gripper's base and fingers.
+# The controller functions (forward dynamics, B^-1, the factor and its solve) are checked on a
+# tree by dual_arm_torso.yaml (every function, the factor's tree zeros included) and, on these
+# trees with their mimic joints coupled, by the _mimic variants: left out here for CI time.
 set(DYNGEN_TREE_FUNCTIONS
   forward_kinematics jacobian jacobian_dot_qd mass_matrix gravity inverse_dynamics coriolis_vector
   nonlinear_effects kinetic_energy potential_energy frame_poses frame_jacobians
-  frame_jacobians_local frame_jacobians_dot_qd inverse_dynamics_with_wrenches forward_dynamics
-  inverse_mass_matrix mass_matrix_factor mass_matrix_solve jacobian_dot)
+  frame_jacobians_local frame_jacobians_dot_qd inverse_dynamics_with_wrenches jacobian_dot)
 set(DYNGEN_TREE_FRAMES_yumi
   world yumi_body yumi_link_1_r yumi_link_4_r yumi_link_7_r gripper_r_base gripper_r_finger_r
   gripper_r_finger_l yumi_link_1_l yumi_link_4_l gripper_l_base gripper_l_finger_r
