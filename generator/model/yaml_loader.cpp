@@ -866,13 +866,11 @@ class RobotParser {
 
   /// rotor_model: full (Siciliano et al., Sec. 7.1.1) or reflected (k_r^2 I_m on b_ii alone).
   RotorModel rotor_model(const Field& field) const {
-    const std::string value = in_.scalar(field, "full or reflected");
-    if (value == "full") return RotorModel::kFull;
-    if (value == "reflected") return RotorModel::kReflected;
-    in_.fail(field,
-             "expected full (the rotor as a body on the previous link, Siciliano et al., "
-             "Sec. 7.1.1) or reflected (k_r^2 I_m on the diagonal of B alone), got " +
-                 in_quotes(value));
+    return in_.either(field, "full", "reflected",
+                      "full (the rotor as a body on the previous link, Siciliano et al., Sec. "
+                      "7.1.1) or reflected (k_r^2 I_m on the diagonal of B alone)") == "reflected"
+               ? RotorModel::kReflected
+               : RotorModel::kFull;
   }
 
   Motor motor(const Field& field) {
@@ -963,17 +961,11 @@ class RobotParser {
                                      "a mapping {form, amplitude, slope, shift}");
     SmoothCoulomb result;
     const Field form = keys.required("form", "sigmoid or tanh");
-    const std::string name = in_.scalar(form, "sigmoid or tanh");
-    if (name == "sigmoid") {
-      result.form = SmoothCoulomb::Form::kSigmoid;
-    } else if (name == "tanh") {
-      result.form = SmoothCoulomb::Form::kTanh;
-    } else {
-      in_.fail(form,
-               "expected sigmoid (a / (1 + exp(-b (qd + c))) - a / (1 + exp(-b c)), Gaz et "
-               "al.) or tanh (a tanh(b qd)), got " +
-                   in_quotes(name));
-    }
+    result.form = in_.either(form, "sigmoid", "tanh",
+                             "sigmoid (a / (1 + exp(-b (qd + c))) - a / (1 + exp(-b c)), Gaz et "
+                             "al.) or tanh (a tanh(b qd))") == "sigmoid"
+                      ? SmoothCoulomb::Form::kSigmoid
+                      : SmoothCoulomb::Form::kTanh;
     result.amplitude = in_.non_negative(keys.required("amplitude"), "N m or N").value;
     result.slope = in_.positive(keys.required("slope"), "s/rad or s/m").value;
     if (const std::optional<Field> shift = keys.optional("shift")) {
