@@ -17,6 +17,7 @@ option(DYNGEN_BUILD_TESTS "Build the dyngen test suite" ${PROJECT_IS_TOP_LEVEL})
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DyngenWarnings)
 include(DyngenAddModel)
+include(DyngenAddPythonModule)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -57,4 +58,4 @@ configure_package_config_file(cmake/dyngenConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/dyngenConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/dyngenConfig.cmake ${PROJECT_BINARY_DIR}/dyngenConfigVersion.cmake
-  cmake/DyngenAddModel.cmake DESTINATION ${DYNGEN_INSTALL_CMAKE_DIR})
+  cmake/DyngenAddModel.cmake cmake/DyngenAddPythonModule.cmake DESTINATION ${DYNGEN_INSTALL_CMAKE_DIR})

@@ -10,6 +10,8 @@
 #                    [FRAMES <frame>...|all|none]  # named frames of frame_poses, ... (--frames)
 #                    [OVERLAY <overlay.yaml>] # motors, friction, limits, payload (dyngen --overlay)
 #                    [EIGEN]                  # also <name>_eigen.hpp (links Eigen3::Eigen)
+#                    [PYTHON]                 # also <name>_python.cpp, the Python module's source
+#                                             # (dyngen_add_python_module builds it)
 #                    [SYMBOLIC_PARAMS]        # parameters as a `params` argument
 #                    [OPTIONS <dyngen option>...])  # passed to dyngen as they are
 #
@@ -24,7 +26,7 @@
 include_guard(GLOBAL)
 
 function(dyngen_add_model target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "EIGEN;SYMBOLIC_PARAMS"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "EIGEN;PYTHON;SYMBOLIC_PARAMS"
                         "ROBOT;NAME;NAMESPACE;OUTPUT_DIR;OVERLAY" "SCALAR;FUNCTIONS;FRAMES;OPTIONS")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "dyngen_add_model(${target}): unknown arguments ${arg_UNPARSED_ARGUMENTS}")
@@ -90,6 +92,10 @@ function(dyngen_add_model target)
     list(APPEND command --eigen)
     list(APPEND outputs "${output_dir}/${name}_eigen.hpp")
   endif()
+  if(arg_PYTHON)
+    list(APPEND command --python)
+    list(APPEND outputs "${output_dir}/${name}_python.cpp")
+  endif()
   if(arg_SCALAR)
     list(JOIN arg_SCALAR "," scalars)
     list(APPEND command --instantiate ${scalars})
@@ -129,5 +135,9 @@ function(dyngen_add_model target)
     endif()
     target_link_libraries(${target} ${scope} Eigen3::Eigen)
   endif()
-  set_target_properties(${target} PROPERTIES DYNGEN_HEADER "${output_dir}/${name}.hpp")
+  set_target_properties(${target} PROPERTIES DYNGEN_HEADER "${output_dir}/${name}.hpp"
+                                             DYNGEN_NAME "${name}")
+  if(arg_PYTHON)
+    set_target_properties(${target} PROPERTIES DYNGEN_PYTHON_SOURCE "${output_dir}/${name}_python.cpp")
+  endif()
 endfunction()

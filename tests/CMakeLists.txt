@@ -95,6 +95,7 @@ endif()
 
 # generated/ is current and generation is deterministic.
 add_subdirectory(golden)
+add_subdirectory(python)
 
 # dyngen used from another CMake project (tests/consumer/): through an installed package, as a
 # subdirectory, and regeneration when the robot file is touched.

@@ -25,6 +25,7 @@
 #include "emit/function_table.hpp"
 #include "emit/header_emitter.hpp"
 #include "emit/instantiation_emitter.hpp"
+#include "emit/python_module_emitter.hpp"
 #include "emit/report_emitter.hpp"
 #include "emit/template_renderer.hpp"
 #include "model/chain_assembly.hpp"
@@ -245,7 +246,7 @@ struct GenerateRequest {
   std::string robot_file, output_directory, template_directory, report_file, overlay_file;
   std::string model_name, cpp_namespace;
   bool quiet = false, symbolic_parameters = false, christoffel = false, eigen = false;
-  bool ignore_mimic = false;
+  bool python = false, ignore_mimic = false;
   std::vector<std::string> selected_functions, instantiated_scalars, frames;
   dyngen::model::UrdfOptions urdf;
 };
@@ -286,6 +287,10 @@ void add_generate_options(CLI::App& app, GenerateRequest& r) {
   app.add_flag("--eigen", r.eigen,
                "Also write <name>_eigen.hpp: every function with fixed-size Eigen signatures, for "
                "host code");
+  app.add_flag("--python", r.python,
+               "Also write <name>_python.cpp: the source of the Python module <name> (pybind11,\n"
+               "NumPy: every function over one state or a stack of states, the metadata, the\n"
+               "runtime's simulation and identification); build it with dyngen_add_python_module");
   app.add_option("--name", r.model_name,
                  "Name of the model instead of the robot file's `name`: <name>.hpp, "
                  "kRobotName, namespace dyngen_models::<name> (a C++ identifier)");
@@ -338,6 +343,8 @@ void check_generate_options(const GenerateRequest& r) {
                                                   r.template_directory + "\"");
   if (r.eigen && r.output_directory.empty())
     throw CLI::ValidationError("--eigen", "needs -o (the adaptor goes next to the header)");
+  if (r.python && r.output_directory.empty())
+    throw CLI::ValidationError("--python", "needs -o (the module source goes next to the header)");
   if (!r.model_name.empty() &&
       (!dyngen::model::is_identifier(r.model_name) || dyngen::model::is_cpp_keyword(r.model_name)))
     throw CLI::ValidationError(
@@ -359,6 +366,17 @@ void check_generate_options(const GenerateRequest& r) {
       throw CLI::ValidationError(
           "--functions", "unknown function \"" + f + "\"; expected some of " + function_list);
   }
+}
+
+/// Python's keywords, which are valid C++ identifiers but cannot name a module to import.
+bool is_python_keyword(const std::string& name) {
+  static const char* const kKeywords[] = {
+      "False",  "None",   "True",    "and",      "as",       "assert", "async",  "await",
+      "break",  "class",  "continue", "def",     "del",      "elif",   "else",   "except",
+      "finally", "for",   "from",    "global",   "if",       "import", "in",     "is",
+      "lambda", "nonlocal", "not",   "or",       "pass",     "raise",  "return", "try",
+      "while",  "with",   "yield"};
+  return std::find(std::begin(kKeywords), std::end(kKeywords), name) != std::end(kKeywords);
 }
 
 /// The files a run writes (header, adaptor, instantiations, report), and the emitted functions.
@@ -388,6 +406,15 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
     options.functions = r.selected_functions;
     dyngen::emit::GeneratedHeader header =
         dyngen::emit::generate_header(derivation, options, stage);
+    if (r.python) {
+      if (is_python_keyword(robot.name))
+        throw UsageError("--python: the model name \"" + robot.name +
+                         "\" is a Python keyword, which `import` cannot name; choose another "
+                         "with --name");
+      files.emplace_back(std::filesystem::path(r.output_directory) /
+                             dyngen::emit::python_module_file_name(robot),
+                         dyngen::emit::generate_python_module(robot, options, header));
+    }
     if (r.eigen)
       files.emplace_back(
           std::filesystem::path(r.output_directory) / dyngen::emit::eigen_adaptor_file_name(robot),

@@ -67,6 +67,13 @@ struct GeneratedHeader {
   std::string text;
   int dof = 0;  ///< kDof: the model's coordinates (a coupled robot's independent joints)
   std::vector<FunctionSummary> functions;
+  /// The sizes its extents stand for (base_params 0 unless it has the base parameters).
+  ExtentSizes sizes;
+  /// Which optional constants it declares: kBaseParamNames (with a regressor function),
+  /// kBaseParametersFollowLengths (those with marked lengths), kFrameNames, kLoopNames, kCoupling.
+  bool has_base_parameters = false, has_base_parameter_formulas = false, has_frames = false,
+       has_loops = false, has_coupling = false;
+  bool symbolic_parameters = false;  ///< --symbolic-params: the overloads taking `params`
 };
 
 /// Called once per finished stage with its name and wall-clock seconds.

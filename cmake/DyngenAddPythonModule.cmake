@@ -1,0 +1,75 @@
+# dyngen_add_python_module: generate a robot model at build time and build it as a Python
+# extension module (pybind11, NumPy), `import <name>`.
+#
+#   dyngen_add_python_module(<target> ROBOT <robot.yaml|robot.urdf>
+#                            [NAME <name>]          # the module and model name; default: the
+#                                                   # robot file's stem
+#                            [MODULE_DIR <dir>]     # where <name>.cpython-*.so goes; default:
+#                                                   # ${CMAKE_CURRENT_BINARY_DIR}
+#                            [NAMESPACE <ns>] [OUTPUT_DIR <dir>] [FUNCTIONS <function>...]
+#                            [FRAMES <frame>...|all|none] [OVERLAY <overlay.yaml>]
+#                            [SYMBOLIC_PARAMS] [OPTIONS <dyngen option>...])
+#
+# The model is generated as by dyngen_add_model (same arguments, which it forwards, with
+# PYTHON: dyngen --python), into <target>_model; the module compiles the generated
+# <name>_python.cpp against it and links dyngen::runtime. Put MODULE_DIR on PYTHONPATH, or
+# install the target's file, and run the interpreter dyngen_find_python() chose
+# (${Python3_EXECUTABLE}): the one the module is built for.
+#
+# dyngen_find_python() finds, once per directory, Python 3 with its development files and NumPy
+# and pybind11 (Debian: python3-dev python3-numpy pybind11-dev). Unless Python3_EXECUTABLE is
+# set, it takes the first of `python3` on PATH and /usr/bin/python3 that imports NumPy: a
+# python3 earlier on PATH (pyenv, a virtual environment) may lack NumPy, which Debian installs
+# for /usr/bin/python3.
+include_guard(GLOBAL)
+include("${CMAKE_CURRENT_LIST_DIR}/DyngenAddModel.cmake")
+
+macro(dyngen_find_python)
+  if(NOT TARGET pybind11::module)
+    if(NOT Python3_EXECUTABLE)
+      find_program(_dyngen_path_python NAMES python3 NO_CACHE)
+      foreach(_dyngen_python IN ITEMS ${_dyngen_path_python} /usr/bin/python3)
+        execute_process(COMMAND "${_dyngen_python}" -c "import numpy"
+                        RESULT_VARIABLE _dyngen_numpy OUTPUT_QUIET ERROR_QUIET)
+        if(_dyngen_numpy EQUAL 0)
+          set(Python3_EXECUTABLE "${_dyngen_python}" CACHE FILEPATH
+              "The Python interpreter dyngen's Python modules are built for (it has NumPy)")
+          break()
+        endif()
+      endforeach()
+      unset(_dyngen_path_python)
+      unset(_dyngen_python)
+      unset(_dyngen_numpy)
+    endif()
+    find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+    find_package(pybind11 2.6 CONFIG REQUIRED)
+  endif()
+endmacro()
+
+function(dyngen_add_python_module target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "ROBOT;NAME;MODULE_DIR" "")
+  if(NOT arg_ROBOT)
+    message(FATAL_ERROR "dyngen_add_python_module(${target}): ROBOT <robot.yaml|robot.urdf> is "
+                        "required")
+  endif()
+  set(name "${arg_NAME}")
+  if(NOT name)
+    get_filename_component(name "${arg_ROBOT}" NAME_WE)
+  endif()
+  dyngen_find_python()
+  dyngen_add_model(${target}_model ROBOT "${arg_ROBOT}" NAME ${name} PYTHON
+                   ${arg_UNPARSED_ARGUMENTS})
+  get_target_property(source ${target}_model DYNGEN_PYTHON_SOURCE)
+  # NO_EXTRAS: no link-time optimisation (it doubles the build of a large model for little);
+  # the module still gets hidden visibility and the interpreter's extension suffix.
+  pybind11_add_module(${target} MODULE NO_EXTRAS "${source}")
+  target_link_libraries(${target} PRIVATE ${target}_model dyngen::runtime Python3::NumPy)
+  set(module_dir "${arg_MODULE_DIR}")
+  if(NOT module_dir)
+    set(module_dir "${CMAKE_CURRENT_BINARY_DIR}")
+  endif()
+  get_filename_component(module_dir "${module_dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name}
+                                             LIBRARY_OUTPUT_DIRECTORY "${module_dir}"
+                                             DYNGEN_MODULE_DIR "${module_dir}")
+endfunction()

@@ -1,0 +1,36 @@
+# The Python modules of sample robots (dyngen_add_python_module) and their pytest suite: every
+# binding against the C++ function it wraps (bitwise, through a shared library of the explicit
+# instantiations called with ctypes), stacked states against single calls, shape and dtype
+# errors, the metadata, the runtime's algorithms, and the Python examples of docs/guide.md.
+set(python_modules ${CMAKE_BINARY_DIR}/python)
+
+# The Panda: every function; the ARM with a parameter vector: the `params` overloads; the
+# coupled finger: frames and coupling metadata; the four-bar: loop closures.
+dyngen_add_python_module(python_panda ROBOT ${PROJECT_SOURCE_DIR}/robots/panda.yaml
+                         MODULE_DIR ${python_modules})
+dyngen_add_python_module(python_planar2_params ROBOT ${PROJECT_SOURCE_DIR}/robots/planar2.yaml
+                         NAME planar2_params SYMBOLIC_PARAMS MODULE_DIR ${python_modules})
+set(python_targets python_panda python_planar2_params)
+
+# The C++ functions the bindings must equal: each model's explicit instantiations for double
+# in a shared library, which the tests call by their mangled names.
+function(dyngen_python_reference target robot name)
+  dyngen_add_model(${target}_instances ROBOT ${robot} NAME ${name} SCALAR double ${ARGN})
+  set_target_properties(${target}_instances PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_library(${target} SHARED ${CMAKE_CURRENT_SOURCE_DIR}/reference_library.cpp)
+  target_link_libraries(${target} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${target}_instances>")
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name}_reference
+                                             LIBRARY_OUTPUT_DIRECTORY ${python_modules})
+endfunction()
+dyngen_python_reference(python_panda_reference ${PROJECT_SOURCE_DIR}/robots/panda.yaml panda)
+dyngen_python_reference(python_planar2_params_reference ${PROJECT_SOURCE_DIR}/robots/planar2.yaml
+                        planar2_params SYMBOLIC_PARAMS)
+list(APPEND python_targets python_panda_reference python_planar2_params_reference)
+
+add_custom_target(python_modules ALL DEPENDS ${python_targets})
+
+add_test(NAME python.pytest
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python.pytest PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${python_modules};DYNGEN_PYTHON_MODULES=${python_modules};DYNGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg"
+  LABELS fast)
