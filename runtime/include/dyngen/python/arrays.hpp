@@ -112,19 +112,27 @@ class InputArray {
     if (PyArray_Check(object) && is_readable_in_place(reinterpret_cast<PyArrayObject*>(object))) {
       owner_ = py::reinterpret_borrow<py::object>(value);
     } else {
-      // None would convert to NaN, and so would pass for a number.
-      if (value.is_none()) throw_type_error(function, shape, value, batch);
-      if (PyArray_Check(object) &&
-          !PyArray_CanCastSafely(PyArray_TYPE(reinterpret_cast<PyArrayObject*>(object)),
+      // None would convert to NaN and a str to its number: neither passes for an array.
+      if (value.is_none() || PyUnicode_Check(object) || PyBytes_Check(object))
+        throw_type_error(function, shape, value, batch);
+      // As an array of its own type first (lists, tuples, scalars), then cast to float64 only
+      // where NumPy calls the cast safe: never from complex, strings or objects.
+      py::object given = py::reinterpret_borrow<py::object>(value);
+      if (!PyArray_Check(object)) {
+        PyObject* as_array = PyArray_FromAny(object, nullptr, 0, 0, 0, nullptr);
+        if (!as_array) {
+          PyErr_Clear();
+          throw_type_error(function, shape, value, batch);
+        }
+        given = py::reinterpret_steal<py::object>(as_array);
+      }
+      if (!PyArray_CanCastSafely(PyArray_TYPE(reinterpret_cast<PyArrayObject*>(given.ptr())),
                                  NPY_DOUBLE))
         throw_type_error(function, shape, value, batch);
-      // Safe casting only (no NPY_ARRAY_FORCECAST); PyArray_FromAny steals the descriptor.
-      PyObject* converted = PyArray_FromAny(object, PyArray_DescrFromType(NPY_DOUBLE), 0, 0,
+      // PyArray_FromAny steals the descriptor.
+      PyObject* converted = PyArray_FromAny(given.ptr(), PyArray_DescrFromType(NPY_DOUBLE), 0, 0,
                                             NPY_ARRAY_CARRAY_RO, nullptr);
-      if (!converted) {
-        PyErr_Clear();
-        throw_type_error(function, shape, value, batch);
-      }
+      if (!converted) throw py::error_already_set();
       owner_ = py::reinterpret_steal<py::object>(converted);
     }
     PyArrayObject* array = reinterpret_cast<PyArrayObject*>(owner_.ptr());
