@@ -64,6 +64,7 @@ function(dyngen_add_python_module target)
   # the module still gets hidden visibility and the interpreter's extension suffix.
   pybind11_add_module(${target} MODULE NO_EXTRAS "${source}")
   target_link_libraries(${target} PRIVATE ${target}_model dyngen::runtime Python3::NumPy)
+  target_compile_features(${target} PRIVATE cxx_std_17)
   set(module_dir "${arg_MODULE_DIR}")
   if(NOT module_dir)
     set(module_dir "${CMAKE_CURRENT_BINARY_DIR}")

@@ -5,6 +5,8 @@ add_library(dyngen::runtime ALIAS dyngen_runtime)
 target_include_directories(dyngen_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
+# Its headers are C++17 (std::optional, if constexpr): so is everything that includes them.
+target_compile_features(dyngen_runtime PUBLIC cxx_std_17)
 target_link_libraries(dyngen_runtime PUBLIC Eigen3::Eigen
                       PRIVATE $<BUILD_INTERFACE:dyngen_warnings> $<BUILD_INTERFACE:dyngen_optimisation>)
 # Eigen's headers parsed once for the library (rnea.cpp: 6.6 s, 3.8 s with the precompiled

@@ -1,12 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
-# docs/guide.md shows the programs in examples/ verbatim: each ```cpp block that follows a line
-# `<!-- example: examples/<file>.cpp -->` must equal that file, byte for byte, and every file in
-# examples/ must be shown. The programs themselves are built and run by the guide.example.* tests,
-# so the guide's code is code that compiles and works.
+# docs/guide.md shows the programs in examples/ verbatim: each ```cpp (or ```python) block that
+# follows a line `<!-- example: examples/<file> -->` must equal that file, byte for byte, and
+# every file in examples/ (*.cpp) and examples/python/ (*.py) must be shown. The programs
+# themselves are run by the guide.example.* tests and python.pytest, so the guide's code is code
+# that compiles and works.
 file(READ ${GUIDE} guide)
-file(GLOB examples RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/examples/*.cpp)
+file(GLOB examples RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/examples/*.cpp
+     ${SOURCE_DIR}/examples/python/*.py)
 set(shown)
-string(REGEX MATCHALL "<!-- example: [^ ]+ -->\n```cpp\n" markers "${guide}")
+string(REGEX MATCHALL "<!-- example: [^ ]+ -->\n```(cpp|python)\n" markers "${guide}")
 foreach(marker IN LISTS markers)
   string(REGEX REPLACE "<!-- example: ([^ ]+) -->.*" "\\1" file "${marker}")
   string(FIND "${guide}" "${marker}" start)
