@@ -20,6 +20,14 @@ set(DYNGEN_FIRMWARE_HEADER_DIR "${PROJECT_SOURCE_DIR}/generated" CACHE PATH
 file(GLOB DYNGEN_FIRMWARE_HEADERS CONFIGURE_DEPENDS ${DYNGEN_FIRMWARE_HEADER_DIR}/*.hpp)
 # The Eigen adaptors (dyngen --eigen) are for hosts, not firmware.
 list(FILTER DYNGEN_FIRMWARE_HEADERS EXCLUDE REGEX "_eigen\\.hpp$")
+# For the CI's 10 minutes the iiwa 14 is left out by default: a second 7-joint serial arm, with
+# the Panda's code paths, whose compile and qemu checks took 55 s of the suite's CPU time.
+# -DDYNGEN_FIRMWARE_SKIP= checks every header.
+set(DYNGEN_FIRMWARE_SKIP iiwa14 CACHE STRING
+    "Robots (header stems) the firmware tests leave out, semicolon-separated")
+foreach(skipped IN LISTS DYNGEN_FIRMWARE_SKIP)
+  list(FILTER DYNGEN_FIRMWARE_HEADERS EXCLUDE REGEX "/${skipped}\\.hpp$")
+endforeach()
 if(NOT DYNGEN_FIRMWARE_HEADERS)
   message(WARNING "firmware tests: no headers in ${DYNGEN_FIRMWARE_HEADER_DIR}")
   return()
