@@ -60,17 +60,19 @@ int main(int argc, char** argv) {
   constexpr long kCalls = 200000;
   double out[panda::kDof * panda::kDof];
   const double single_id = best_seconds([&] {
-    for (long k = 0; k < kCalls; ++k) {
-      panda::inverse_dynamics(q, qd, qdd, out);
-      clobber(out);
-    }
-  }) / kCalls;
+                             for (long k = 0; k < kCalls; ++k) {
+                               panda::inverse_dynamics(q, qd, qdd, out);
+                               clobber(out);
+                             }
+                           }) /
+                           kCalls;
   const double single_b = best_seconds([&] {
-    for (long k = 0; k < kCalls; ++k) {
-      panda::mass_matrix(q, out);
-      clobber(out);
-    }
-  }) / kCalls;
+                            for (long k = 0; k < kCalls; ++k) {
+                              panda::mass_matrix(q, out);
+                              clobber(out);
+                            }
+                          }) /
+                          kCalls;
   const double loop = best_seconds([&] {
     for (long k = 0; k < n; ++k)
       panda::inverse_dynamics(q + k * dof, qd + k * dof, qdd + k * dof, tau.data() + k * dof);
@@ -79,8 +81,7 @@ int main(int argc, char** argv) {
   std::FILE* o = std::fopen(argv[3], "wb");
   if (!o || std::fwrite(tau.data(), sizeof(double), tau.size(), o) != tau.size()) return 1;
   std::fclose(o);
-  std::printf(
-      "{\"inverse_dynamics_ns\": %.2f, \"mass_matrix_ns\": %.2f, \"loop_ms\": %.4f}\n",
-      single_id * 1e9, single_b * 1e9, loop * 1e3);
+  std::printf("{\"inverse_dynamics_ns\": %.2f, \"mass_matrix_ns\": %.2f, \"loop_ms\": %.4f}\n",
+              single_id * 1e9, single_b * 1e9, loop * 1e3);
   return 0;
 }

@@ -371,11 +371,10 @@ void check_generate_options(const GenerateRequest& r) {
 /// Python's keywords, which are valid C++ identifiers but cannot name a module to import.
 bool is_python_keyword(const std::string& name) {
   static const char* const kKeywords[] = {
-      "False",  "None",   "True",    "and",      "as",       "assert", "async",  "await",
-      "break",  "class",  "continue", "def",     "del",      "elif",   "else",   "except",
-      "finally", "for",   "from",    "global",   "if",       "import", "in",     "is",
-      "lambda", "nonlocal", "not",   "or",       "pass",     "raise",  "return", "try",
-      "while",  "with",   "yield"};
+      "False", "None",     "True",  "and",    "as",   "assert", "async",  "await",    "break",
+      "class", "continue", "def",   "del",    "elif", "else",   "except", "finally",  "for",
+      "from",  "global",   "if",    "import", "in",   "is",     "lambda", "nonlocal", "not",
+      "or",    "pass",     "raise", "return", "try",  "while",  "with",   "yield"};
   return std::find(std::begin(kKeywords), std::end(kKeywords), name) != std::end(kKeywords);
 }
 
@@ -411,9 +410,9 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
         throw UsageError("--python: the model name \"" + robot.name +
                          "\" is a Python keyword, which `import` cannot name; choose another "
                          "with --name");
-      files.emplace_back(std::filesystem::path(r.output_directory) /
-                             dyngen::emit::python_module_file_name(robot),
-                         dyngen::emit::generate_python_module(robot, options, header));
+      files.emplace_back(
+          std::filesystem::path(r.output_directory) / dyngen::emit::python_module_file_name(robot),
+          dyngen::emit::generate_python_module(robot, options, header));
     }
     if (r.eigen)
       files.emplace_back(

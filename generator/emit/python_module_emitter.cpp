@@ -95,7 +95,8 @@ std::string define_call(const FunctionSummary& f, const Signature& signature,
     (is_input ? inputs : outputs).push_back(shape_expression(a.name, extents));
     (is_input ? input_names : output_names).push_back(a.name);
     call.push_back(is_input ? fmt::format("in[{}]", in++) : fmt::format("out[{}]", out++));
-    shapes_doc += fmt::format("{}{} {}", shapes_doc.empty() ? "" : ", ", a.name, shape_doc(extents));
+    shapes_doc +=
+        fmt::format("{}{} {}", shapes_doc.empty() ? "" : ", ", a.name, shape_doc(extents));
   }
   std::string kernel_call = fmt::format("model::{}({})", f.name, fmt::join(call, ", "));
   if (!signature.scalar_result.empty()) {
@@ -107,9 +108,9 @@ std::string define_call(const FunctionSummary& f, const Signature& signature,
   const std::string result = output_names.size() == 1
                                  ? output_names.front()
                                  : fmt::format("({})", fmt::join(output_names, ", "));
-  std::string doc = fmt::format("{}({}) -> {}\n\n{}\n\nShapes for one state: {}.", f.name,
-                                fmt::join(input_names, ", "), result, table_doc(f.name),
-                                shapes_doc);
+  std::string doc =
+      fmt::format("{}({}) -> {}\n\n{}\n\nShapes for one state: {}.", f.name,
+                  fmt::join(input_names, ", "), result, table_doc(f.name), shapes_doc);
   if (signature.arguments.front().name == "params")
     doc += "\nparams: the parameter vector (param_names; params holds the robot file's values).";
   doc +=
@@ -121,8 +122,8 @@ std::string define_call(const FunctionSummary& f, const Signature& signature,
       "                                  dp::shapes({}),\n"
       "                                  dp::shapes({})}},\n"
       "             [](const double* const* in, double* const* out) {{ {}; }});\n",
-      inputs.size(), outputs.size(), f.name, doc, fmt::join(inputs, ", "),
-      fmt::join(outputs, ", "), kernel_call);
+      inputs.size(), outputs.size(), f.name, doc, fmt::join(inputs, ", "), fmt::join(outputs, ", "),
+      kernel_call);
 }
 
 /// The module attributes of the header's optional constants.
@@ -166,8 +167,8 @@ std::string algorithms(const GeneratedHeader& header) {
   };
   std::string text;
   // The unconstrained forward dynamics of a robot with loop closures is its open tree's.
-  if (has("mass_matrix") && has("nonlinear_effects") && has("jacobian") &&
-      has("kinetic_energy") && has("potential_energy") && !header.has_loops)
+  if (has("mass_matrix") && has("nonlinear_effects") && has("jacobian") && has("kinetic_energy") &&
+      has("potential_energy") && !header.has_loops)
     text += "  dp::add_simulation<model::Model>(m);\n";
   if (has("base_regressor"))
     text +=

@@ -36,7 +36,7 @@ foreach(mode IN ITEMS missing_file directory binary_file invalid_utf8 deep_xml_n
 endforeach()
 
 # The rest of the command-line contract: --help, usage errors, unwritable output, success.
-foreach(case IN ITEMS help usage output success select report frames)
+foreach(case IN ITEMS help usage output success select report frames python)
   add_test(NAME cli.${case}
     COMMAND ${CMAKE_COMMAND} -DDYNGEN=$<TARGET_FILE:dyngen> -DCASE=${case}
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_${case}

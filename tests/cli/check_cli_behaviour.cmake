@@ -43,6 +43,34 @@ elseif(CASE STREQUAL "usage")
   expect("NOT at EQUAL -1")
   file(GLOB written ${WORK_DIR}/*)
   expect("\"${written}\" STREQUAL \"\"")
+elseif(CASE STREQUAL "python")
+  # --python writes the module's source next to the header, atomically with it.
+  set(planar ${SOURCE_DIR}/robots/planar2.yaml)
+  execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/out --python -q
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 0")
+  file(GLOB written RELATIVE ${WORK_DIR}/out ${WORK_DIR}/out/* ${WORK_DIR}/out/.*)
+  list(SORT written)
+  expect("\"${written}\" STREQUAL \"planar2.hpp;planar2_python.cpp\"")
+  file(READ ${WORK_DIR}/out/planar2_python.cpp source)
+  foreach(part "PYBIND11_MODULE(planar2, m)" "SPDX-License-Identifier: BSD-3-Clause"
+               "model::inverse_dynamics(in[0], in[1], in[2], out[0])" "dp::add_simulation")
+    string(FIND "${source}" "${part}" at)
+    expect("NOT at EQUAL -1")
+  endforeach()
+  # Without -o it is a usage error; a model named as a Python keyword cannot be imported.
+  execute_process(COMMAND ${DYNGEN} ${planar} --report ${WORK_DIR}/r.md --python
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 2")
+  string(FIND "${err}" "--python: needs -o" at)
+  expect("NOT at EQUAL -1")
+  execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/keyword --python --name lambda
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect("status EQUAL 2")
+  string(FIND "${err}" "\"lambda\" is a Python keyword" at)
+  expect("NOT at EQUAL -1")
+  expect("NOT EXISTS ${WORK_DIR}/keyword/lambda.hpp")
+  expect("NOT EXISTS ${WORK_DIR}/r.md")
 elseif(CASE STREQUAL "output")
   file(WRITE ${WORK_DIR}/not_a_folder "x")
   execute_process(COMMAND ${DYNGEN} ${robot} -o ${WORK_DIR}/not_a_folder

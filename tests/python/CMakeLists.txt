@@ -11,6 +11,9 @@ dyngen_add_python_module(python_panda ROBOT ${PROJECT_SOURCE_DIR}/robots/panda.y
 dyngen_add_python_module(python_planar2_params ROBOT ${PROJECT_SOURCE_DIR}/robots/planar2.yaml
                          NAME planar2_params SYMBOLIC_PARAMS MODULE_DIR ${python_modules})
 set(python_targets python_panda python_planar2_params)
+foreach(module IN LISTS python_targets)
+  target_link_libraries(${module} PRIVATE dyngen_warnings)  # the bindings stay -Wall -Wextra clean
+endforeach()
 
 # The C++ functions the bindings must equal: each model's explicit instantiations for double
 # in a shared library, which the tests call by their mangled names.

@@ -118,9 +118,8 @@ Trajectory simulate_trajectory(py::handle q0, py::handle qd0, double duration, d
     Eigen::Map<JointVector<Model>>(qd_out + k * n) = s.qd;
     Eigen::Map<JointVector<Model>>(tau_out + k * n) = tau;
     if (k == steps) break;
-    s = method == Integrator::kRungeKutta4
-            ? detail::rk4_step(model, s, t, h, tau, torque_at)
-            : detail::semi_implicit_euler_step(model, s, h, tau);
+    s = method == Integrator::kRungeKutta4 ? detail::rk4_step(model, s, t, h, tau, torque_at)
+                                           : detail::semi_implicit_euler_step(model, s, h, tau);
   }
   return out;
 }
@@ -135,9 +134,8 @@ void add_simulation(py::module_& m) {
       .def_readonly("tau", &Trajectory::tau,
                     "(K + 1, n) torques: row k is applied over step k (the last: at the end)")
       .def_readonly("energy", &Trajectory::energy, "(K + 1,) kinetic + potential energy, J");
-  m.def("simulate", &simulate_trajectory<Model>, py::arg("q0"), py::arg("qd0"),
-        py::arg("duration"), py::arg("step"), py::arg("torque") = py::none(),
-        py::arg("integrator") = "rk4",
+  m.def("simulate", &simulate_trajectory<Model>, py::arg("q0"), py::arg("qd0"), py::arg("duration"),
+        py::arg("step"), py::arg("torque") = py::none(), py::arg("integrator") = "rk4",
         "simulate(q0, qd0, duration, step, torque=None, integrator='rk4') -> Trajectory\n\n"
         "Integrates the forward dynamics qdd = B^-1 (tau - C qd - F_v qd - f_s(qd) - g)\n"
         "(Siciliano et al., Sec. 7.6) from (q0, qd0) at t = 0 to t = duration in K =\n"
@@ -375,21 +373,21 @@ void add_manipulability(py::module_& m, bool dynamic) {
               return to_python(force_ellipsoid(Model(), q, rows));
             });
   if (!dynamic) return;
-  ellipsoid("dynamic_manipulability_ellipsoid",
-            "dynamic_manipulability_ellipsoid(q, task='position') -> Ellipsoid\n\nThe task "
-            "accelerations reachable at qd = 0 with unit-norm torques (Sec. 7.9); gravity "
-            "moves its centre.\n",
-            [](const JointVector<Model>& q, const auto& rows) {
-              try {
-                const auto e = dynamic_manipulability_ellipsoid(Model(), q, rows);
-                PyEllipsoid out = to_python(e);
-                out.shape = to_array_2d(e.shape);
-                return out;
-              } catch (const std::exception& e) {
-                throw py::value_error(std::string("dynamic_manipulability_ellipsoid(): ") +
-                                      e.what());
-              }
-            });
+  ellipsoid(
+      "dynamic_manipulability_ellipsoid",
+      "dynamic_manipulability_ellipsoid(q, task='position') -> Ellipsoid\n\nThe task "
+      "accelerations reachable at qd = 0 with unit-norm torques (Sec. 7.9); gravity "
+      "moves its centre.\n",
+      [](const JointVector<Model>& q, const auto& rows) {
+        try {
+          const auto e = dynamic_manipulability_ellipsoid(Model(), q, rows);
+          PyEllipsoid out = to_python(e);
+          out.shape = to_array_2d(e.shape);
+          return out;
+        } catch (const std::exception& e) {
+          throw py::value_error(std::string("dynamic_manipulability_ellipsoid(): ") + e.what());
+        }
+      });
 }
 
 }  // namespace dyngen::python

@@ -53,9 +53,8 @@ npy_intp common_states(const char* function, const std::array<ArrayShape, Inputs
       first = i;
     } else if (inputs[i].states() != states) {
       throw py::value_error(std::string(function) + "(): the stacked inputs disagree on N: " +
-                            shapes[first].name + " has " + std::to_string(states) +
-                            " states, " + shapes[i].name + " has " +
-                            std::to_string(inputs[i].states()));
+                            shapes[first].name + " has " + std::to_string(states) + " states, " +
+                            shapes[i].name + " has " + std::to_string(inputs[i].states()));
     }
   }
   return states;
