@@ -4,13 +4,15 @@
 # errors, the metadata, the runtime's algorithms, and the Python examples of docs/guide.md.
 set(python_modules ${CMAKE_BINARY_DIR}/python)
 
-# The Panda: every function; the ARM with a parameter vector: the `params` overloads; the
-# coupled finger: frames and coupling metadata; the four-bar: loop closures.
+# The Panda: every function; the planar arm with a parameter vector: the `params` overloads; the
+# four-bar: named frames (their stacked poses and Jacobians) and loop closures.
 dyngen_add_python_module(python_panda ROBOT ${PROJECT_SOURCE_DIR}/robots/panda.yaml
                          MODULE_DIR ${python_modules})
 dyngen_add_python_module(python_planar2_params ROBOT ${PROJECT_SOURCE_DIR}/robots/planar2.yaml
                          NAME planar2_params SYMBOLIC_PARAMS MODULE_DIR ${python_modules})
-set(python_targets python_panda python_planar2_params)
+dyngen_add_python_module(python_four_bar ROBOT ${PROJECT_SOURCE_DIR}/robots/four_bar.yaml
+                         MODULE_DIR ${python_modules})
+set(python_targets python_panda python_planar2_params python_four_bar)
 foreach(module IN LISTS python_targets)
   target_link_libraries(${module} PRIVATE dyngen_warnings)  # the bindings stay -Wall -Wextra clean
 endforeach()
@@ -28,7 +30,10 @@ endfunction()
 dyngen_python_reference(python_panda_reference ${PROJECT_SOURCE_DIR}/robots/panda.yaml panda)
 dyngen_python_reference(python_planar2_params_reference ${PROJECT_SOURCE_DIR}/robots/planar2.yaml
                         planar2_params SYMBOLIC_PARAMS)
-list(APPEND python_targets python_panda_reference python_planar2_params_reference)
+dyngen_python_reference(python_four_bar_reference ${PROJECT_SOURCE_DIR}/robots/four_bar.yaml
+                        four_bar)
+list(APPEND python_targets python_panda_reference python_planar2_params_reference
+     python_four_bar_reference)
 
 add_custom_target(python_modules ALL DEPENDS ${python_targets})
 

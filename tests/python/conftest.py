@@ -63,12 +63,18 @@ def panda():
 
 
 @pytest.fixture(scope="session")
+def four_bar():
+    import four_bar
+    return four_bar
+
+
+@pytest.fixture(scope="session")
 def planar2_params():
     import planar2_params
     return planar2_params
 
 
-MODULE_NAMES = ["panda", "planar2_params"]
+MODULE_NAMES = ["panda", "planar2_params", "four_bar"]
 
 
 @pytest.fixture(scope="session", params=MODULE_NAMES)

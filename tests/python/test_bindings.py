@@ -173,3 +173,18 @@ def test_regressor_times_parameters_is_inverse_dynamics(panda):
     Yb = panda.base_regressor(q, qd, qdd)
     np.testing.assert_allclose(Yb @ panda.base_parameters(panda.params),
                                panda.inverse_dynamics(q, qd, qdd), rtol=1e-10, atol=1e-10)
+
+
+def test_frames_and_loops_have_their_axes(four_bar):
+    m = four_bar
+    q = np.full(m.dof, 0.2)
+    frames = len(m.frame_names)
+    assert frames >= 2 and len(m.frame_link) == frames
+    assert m.frame_poses(q).shape == (frames, 4, 4)
+    assert m.frame_jacobians(q).shape == (frames, 6, m.dof)
+    np.testing.assert_array_equal(m.frame_poses(q)[:, 3], np.tile([0, 0, 0, 1], (frames, 1)))
+    rows = sum(m.loop_row_counts)
+    assert m.loop_residual(q).shape == (rows,) and m.loop_jacobian(q).shape == (rows, m.dof)
+    assert len(m.loop_names) == len(m.loop_row_counts) and len(m.actuated) >= 1
+    assert not hasattr(m, "simulate")  # the open tree's dynamics is not the closed chain's
+    assert hasattr(m, "manipulability")
