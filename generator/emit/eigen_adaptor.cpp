@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <map>
 #include <vector>
 
@@ -59,17 +58,12 @@ std::string generate_eigen_adaptor(const model::RobotModel& robot, const EmitOpt
   for (const FunctionSummary& f : header.functions)
     for (const Signature& signature : overload_signatures(f))
       functions += wrapper(f, signature, qualified);
-  const std::map<std::string, std::string> values{
-      {"version", DYNGEN_VERSION},
-      {"source", std::filesystem::path(robot.source_file).filename().string()},
-      {"sha256", robot.source_sha256},
-      {"name", robot.name},
-      {"dof", std::to_string(header.dof)},
-      {"header", header.file_name},
+  std::map<std::string, std::string> values = companion_file_values(robot, header);
+  values.insert({
       {"namespace_open", namespace_lines(qualified).first},
       {"namespace_close", namespace_lines(qualified).second},
       {"functions", functions},
-  };
+  });
   return render_template(options.template_directory, "model_eigen.hpp.in", values);
 }
 

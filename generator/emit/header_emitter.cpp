@@ -599,6 +599,18 @@ std::vector<Signature> all_overload_signatures(const FunctionSummary& f) {
   return overloads;
 }
 
+std::map<std::string, std::string> companion_file_values(const model::RobotModel& robot,
+                                                         const GeneratedHeader& header) {
+  return {
+      {"version", DYNGEN_VERSION},
+      {"source", std::filesystem::path(robot.source_file).filename().string()},
+      {"sha256", robot.source_sha256},
+      {"name", robot.name},
+      {"dof", std::to_string(header.dof)},
+      {"header", header.file_name},
+  };
+}
+
 const std::vector<std::string>& function_names() {
   static const std::vector<std::string> kNames = [] {
     std::vector<std::string> names;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -75,6 +76,11 @@ struct GeneratedHeader {
        has_loops = false, has_coupling = false;
   bool symbolic_parameters = false;  ///< --symbolic-params: the overloads taking `params`
 };
+
+/// The template values that every file generated next to `header` (the Eigen adaptor, the
+/// Python module) names its origin with: version, source, sha256, name, dof and header.
+std::map<std::string, std::string> companion_file_values(const model::RobotModel& robot,
+                                                         const GeneratedHeader& header);
 
 /// Called once per finished stage with its name and wall-clock seconds.
 using StageObserver = std::function<void(const std::string& stage, double seconds)>;

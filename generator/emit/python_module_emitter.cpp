@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <map>
 #include <vector>
 
@@ -198,19 +197,14 @@ std::string generate_python_module(const model::RobotModel& robot, const EmitOpt
   for (const FunctionSummary& f : header.functions)
     for (const Signature& signature : overload_signatures(f))
       functions += define_call(f, signature, header.sizes);
-  const std::map<std::string, std::string> values{
-      {"version", DYNGEN_VERSION},
-      {"source", std::filesystem::path(robot.source_file).filename().string()},
-      {"sha256", robot.source_sha256},
-      {"name", robot.name},
-      {"dof", std::to_string(header.dof)},
-      {"header", header.file_name},
+  std::map<std::string, std::string> values = companion_file_values(robot, header);
+  values.insert({
       {"namespace", qualified_namespace(robot, options)},
       {"symbolic_params", header.symbolic_parameters ? "true" : "false"},
       {"metadata", optional_metadata(header)},
       {"functions", functions},
       {"algorithms", algorithms(header)},
-  };
+  });
   return render_template(options.template_directory, "model_python.cpp.in", values);
 }
 
