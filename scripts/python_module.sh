@@ -15,11 +15,14 @@ usage() {
 [ $# -ge 1 ] || usage
 robot=$(realpath "$1")
 shift
-output="" name="" options=()
+output="" name="" overlay="" options=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -o|--output) [ $# -ge 2 ] || usage; output=$2; shift 2 ;;
     --name) [ $# -ge 2 ] || usage; name=$2; shift 2 ;;
+    # Paths as the caller means them (dyngen runs in the module's build folder).
+    --overlay) [ $# -ge 2 ] || usage; overlay=$(realpath "$2"); shift 2 ;;
+    --templates) [ $# -ge 2 ] || usage; options+=("$1" "$(realpath "$2")"); shift 2 ;;
     *) options+=("$1"); shift ;;
   esac
 done
@@ -42,7 +45,8 @@ cmake_minimum_required(VERSION 3.25)
 project(dyngen_python_module_$name LANGUAGES CXX)
 find_package(dyngen CONFIG REQUIRED)
 dyngen_add_python_module(module ROBOT "$robot" NAME $name OUTPUT_DIR "$output"
-                         MODULE_DIR "$output" OPTIONS ${options[*]:-})
+                         MODULE_DIR "$output" ${overlay:+OVERLAY "$overlay"}
+                         OPTIONS ${options[*]:-})
 CMAKE
 cmake -S "$project" -B "$project/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$build_dir/package" >&2

@@ -178,7 +178,7 @@ std::string algorithms(const GeneratedHeader& header) {
         "      },\n"
         "      model::kNumBaseParams, dp::joint_range<model::Model>());\n";
   if (has("jacobian"))
-    text += fmt::format("  dp::add_manipulability<model::Model>(m, {});\n",
+    text += fmt::format("  dp::add_manipulability<model::Model, {}>(m);\n",
                         has("mass_matrix") && has("gravity") ? "true" : "false");
   return text.empty() ? "  // (no runtime algorithms: the header has none of the functions they "
                         "need)\n"

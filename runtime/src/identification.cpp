@@ -42,6 +42,8 @@ IdentificationResult identify(const Eigen::MatrixXd& w, const Eigen::VectorXd& t
 }
 
 double condition_number(const Eigen::MatrixXd& w) {
+  // An empty W has no singular values (and JacobiSVD must not be asked for them).
+  if (w.size() == 0) return std::numeric_limits<double>::infinity();
   // Singular values only, of a tall W: a QR first, then Jacobi on the p x p factor. (BDCSVD,
   // meant for large square problems, costs more to compile than all the rest of this file.)
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(w);
@@ -119,6 +121,13 @@ Eigen::MatrixXd stack_regressor(const RegressorFunction& regressor, int columns,
 
 FourierTrajectory optimize_excitation(const RegressorFunction& regressor, int columns,
                                       const JointRange& range, const ExcitationOptions& options) {
+  if (options.harmonics < 1 || options.samples < 1 || options.iterations < 0 ||
+      !(std::isfinite(options.base_frequency) && options.base_frequency > 0))
+    throw std::invalid_argument(
+        "optimize_excitation: needs harmonics >= 1, samples >= 1, iterations >= 0 and a finite "
+        "base_frequency > 0, got " +
+        std::to_string(options.harmonics) + ", " + std::to_string(options.samples) + ", " +
+        std::to_string(options.iterations) + ", " + std::to_string(options.base_frequency));
   const int n = static_cast<int>(range.lower.size());
   std::mt19937 rng(options.seed);
   std::normal_distribution<double> normal(0.0, 1.0);

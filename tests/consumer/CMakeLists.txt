@@ -26,6 +26,14 @@ add_executable(check_compiled check_compiled.cpp)
 target_link_libraries(check_compiled PRIVATE arm_compiled dyngen::runtime)
 target_compile_features(check_compiled PRIVATE cxx_std_17)
 
+# The model as a Python module, through the package's dyngen_add_python_module (package mode:
+# run_consumer.cmake sets DYNGEN_CONSUMER_PYTHON; check_python.py tests it).
+if(DYNGEN_CONSUMER_PYTHON)
+  dyngen_add_python_module(arm_python ROBOT robot/arm.yaml NAME arm_py
+                           MODULE_DIR ${CMAKE_BINARY_DIR}/python)
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/python_interpreter.txt CONTENT "${Python3_EXECUTABLE}")
+endif()
+
 # Depends on no model: editing the robot file must not rebuild it.
 add_executable(unrelated unrelated.cpp)
 

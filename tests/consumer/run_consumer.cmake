@@ -38,6 +38,11 @@ function(run_checks)
     run(COMMAND ${build}/${program} OUTPUT out)
     message(STATUS "${out}")
   endforeach()
+  if(EXISTS ${build}/python_interpreter.txt)  # the Python module was built (package mode)
+    file(READ ${build}/python_interpreter.txt python)
+    run(COMMAND ${python} ${source}/check_python.py ${build}/python OUTPUT out)
+    message(STATUS "${out}")
+  endif()
 endfunction()
 
 if(MODE STREQUAL "touch")
@@ -155,7 +160,7 @@ if(MODE STREQUAL "package")
   endforeach()
   # Only the prefix: the consumer must not see dyngen's build or source tree.
   list(APPEND configure -DCMAKE_BUILD_TYPE=Release -DDYNGEN_CONSUMER_MODE=package
-       -DCMAKE_PREFIX_PATH=${prefix})
+       -DCMAKE_PREFIX_PATH=${prefix} -DDYNGEN_CONSUMER_PYTHON=ON)
 elseif(MODE STREQUAL "subdirectory")
   # The generator is compiled again here, as part of the consumer. A project that sets no build
   # type is a real configuration (dyngen must not impose Release on it: see the top-level

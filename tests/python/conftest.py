@@ -22,14 +22,23 @@ class CppFunction:
         self.returns_scalar = returns_scalar
         function.restype = ctypes.c_double if returns_scalar else None
 
+    GUARD = 16  # elements past each output buffer that the function must leave alone
+
     def __call__(self, inputs, output_shapes):
-        """The outputs of the C++ function for `inputs` (float64 arrays), as new arrays."""
+        """The outputs of the C++ function for `inputs` (float64 arrays), as new arrays. Each
+        output buffer has guard elements after it: a shape smaller than what the function
+        writes (a wrong shape recorded by the module) fails here instead of passing unseen."""
         arrays = [np.ascontiguousarray(a, dtype=np.float64) for a in inputs]
-        outputs = [np.full(shape, np.nan) for shape in output_shapes]
+        sizes = [int(np.prod(shape)) for shape in output_shapes]
+        buffers = [np.full(size + self.GUARD, -7.25) for size in sizes]
         pointer = ctypes.POINTER(ctypes.c_double)
-        arguments = [a.ctypes.data_as(pointer) for a in arrays + outputs]
+        arguments = [a.ctypes.data_as(pointer) for a in arrays + buffers]
         result = self.function(*arguments)
-        return [np.float64(result)] if self.returns_scalar else outputs
+        for buffer, size in zip(buffers, sizes):
+            assert np.all(buffer[size:] == -7.25), "the C++ function wrote past the shape"
+        if self.returns_scalar:
+            return [np.float64(result)]
+        return [b[:size].reshape(shape) for b, size, shape in zip(buffers, sizes, output_shapes)]
 
 
 def reference_functions(name):

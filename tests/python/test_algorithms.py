@@ -47,6 +47,8 @@ def test_euler_and_bad_simulation_arguments(panda):
         panda.simulate(READY, np.zeros(7), 1.0, 0.1, torque=np.zeros(3))
     with pytest.raises(ValueError, match=r"torque\(t, q, qd\)'s result: expected shape \(7,\)"):
         panda.simulate(READY, np.zeros(7), 1.0, 0.1, torque=lambda t, q, qd: np.zeros(2))
+    with pytest.raises(ValueError, match=r"steps: expected at most 2\^53"):
+        panda.simulate(READY, np.zeros(7), 1e10, 1e-10)
     with pytest.raises(ZeroDivisionError):  # the callable's own exception comes through
         panda.simulate(READY, np.zeros(7), 1.0, 0.1, torque=lambda t, q, qd: 1 / 0)
 
@@ -79,6 +81,29 @@ def test_fourier_trajectory_derivatives(panda):
     np.testing.assert_allclose((q_plus - q_minus) / (2 * h), qd, rtol=1e-8, atol=1e-8)
     with pytest.raises(ValueError, match="a and b must both be"):
         panda.FourierTrajectory(0.7, np.zeros(7), np.zeros((7, 3)), np.zeros((6, 3)))
+
+
+def test_degenerate_identification_arguments_are_value_errors(panda):
+    with pytest.raises(ValueError, match="W has no columns"):
+        panda.identify(np.zeros((3, 0)), np.zeros(3))
+    with pytest.raises(ValueError, match="need more samples"):
+        panda.identify(np.zeros((0, 3)), np.zeros(0))
+    assert panda.condition_number(np.zeros((0, 3))) == np.inf
+    for options in [dict(samples=0), dict(harmonics=0), dict(iterations=-1),
+                    dict(base_frequency=0.0), dict(base_frequency=float("nan"))]:
+        with pytest.raises(ValueError, match="optimize_excitation: needs harmonics >= 1"):
+            panda.optimize_excitation(**options)
+    with pytest.raises(ValueError, match="base_frequency: expected a finite number > 0"):
+        panda.FourierTrajectory(0.0, np.zeros(7), np.zeros((7, 1)), np.zeros((7, 1)))
+
+
+def test_trajectory_times_as_numpy_numbers(panda):
+    f = panda.FourierTrajectory(0.5, np.zeros(7), np.ones((7, 2)), np.ones((7, 2)))
+    reference = f.evaluate(0.5)[0]
+    for t in [np.float32(0.5), np.float64(0.5), np.array(0.5)]:
+        assert f.evaluate(t)[0].shape == (7,)
+        np.testing.assert_array_equal(f.evaluate(t)[0], reference)
+    assert f.evaluate(np.array([0.5, 1.0]))[0].shape == (2, 7)
 
 
 def test_identify_refuses_mismatched_and_rank_deficient_systems(panda):

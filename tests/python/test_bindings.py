@@ -31,6 +31,37 @@ def test_every_cpp_function_is_bound(module, references):
     assert bound == expected
 
 
+def expected_shapes(m, function):
+    """The shape of each argument of `function`, from the module's constants alone (an
+    independent statement of what function_shapes must say)."""
+    n = m.dof
+    frames = len(getattr(m, "frame_names", ()))
+    rows = sum(getattr(m, "loop_row_counts", ()))
+    shapes = {"q": (n,), "qd": (n,), "qdd": (n,), "tau": (n,), "g": (n,), "tau_f": (n,),
+              "c": (n,), "h": (n,), "D": (n,), "b": (n,), "x": (n,), "B": (n, n), "C": (n, n),
+              "Binv": (n, n), "L": (n, n), "dtau_dq": (n, n), "dtau_dqd": (n, n),
+              "dqdd_dq": (n, n), "dqdd_dqd": (n, n), "dqdd_dtau": (n, n), "J": (6, n),
+              "Jdot": (6, n), "pose": (4, 4), "out": (6,), "Gamma": (n, n, n), "energy": (),
+              "Y": (n, m.num_standard_params), "params": (m.num_params,)}
+    if hasattr(m, "num_base_params"):
+        shapes.update(Yb=(n, m.num_base_params), base=(m.num_base_params,))
+    if function == "forward_dynamics":
+        shapes["qdd"] = (n,)
+    if function.startswith("frame_") or function == "inverse_dynamics_with_wrenches":
+        shapes.update(poses=(frames, 4, 4), J=(frames, 6, n), out=(frames, 6),
+                      wrenches=(frames, 6))
+    if function.startswith("loop_"):
+        shapes.update(phi=(rows,), Jc=(rows, n), out=(rows,))
+    return shapes
+
+
+def test_shapes_follow_the_header_constants(module):
+    for name, inputs, outputs in overloads(module):
+        shapes = expected_shapes(module, name)
+        for argument, shape in inputs + outputs:
+            assert tuple(shape) == shapes[argument], (name, argument)
+
+
 def test_bindings_equal_the_cpp_functions_bitwise(module, references):
     rng = np.random.default_rng(20261222)
     checked = 0
@@ -45,7 +76,7 @@ def test_bindings_equal_the_cpp_functions_bitwise(module, references):
                 assert np.shape(g) == tuple(shape), (name, output)
                 assert np.array_equal(bits(g), bits(e)), (name, output)
             checked += 1
-    assert checked >= 3 * 20
+    assert checked == 3 * sum(len(shapes) for shapes in module.function_shapes.values()) >= 21
 
 
 def test_stacked_states_equal_single_calls(module):
@@ -122,6 +153,8 @@ def test_wrong_shapes_are_value_errors(panda, value, message):
 
 @pytest.mark.parametrize("value, what", [
     (np.zeros(7, dtype=complex), "an array of complex128"),
+    (np.zeros(7, dtype=bool), "an array of bool"),
+    (np.ma.masked_array(np.zeros(7), mask=[True] + [False] * 6), "a masked array of float64"),
     (np.array(["a"] * 7), "an array of <U1"),
     (np.array([object()] * 7), "an array of object"),
     ("0123456", "a str"),

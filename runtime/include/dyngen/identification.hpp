@@ -26,7 +26,7 @@ struct IdentificationResult {
 /// columns, or a rank-deficient W (the message says how many columns are independent).
 IdentificationResult identify(const Eigen::MatrixXd& w, const Eigen::VectorXd& tau);
 
-/// cond(W) = sigma_max / sigma_min (infinite for a rank-deficient W).
+/// cond(W) = sigma_max / sigma_min (infinite for a rank-deficient or empty W).
 double condition_number(const Eigen::MatrixXd& w);
 
 /// q_i(t) = q0_i + sum_l (a_il / (l wf)) sin(l wf t) - (b_il / (l wf)) cos(l wf t), periodic with
@@ -70,7 +70,8 @@ struct ExcitationOptions {
 
 /// A Fourier trajectory inside `range` whose stacked regressor has a low condition number:
 /// random search from a random start, accepting a perturbation of the coefficients when it
-/// lowers cond(W) (deterministic for a given seed).
+/// lowers cond(W) (deterministic for a given seed). Throws std::invalid_argument unless
+/// harmonics >= 1, samples >= 1, iterations >= 0 and base_frequency is finite and > 0.
 FourierTrajectory optimize_excitation(const RegressorFunction& regressor, int columns,
                                       const JointRange& range, const ExcitationOptions& options);
 

@@ -31,6 +31,7 @@
 #include <ios>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "dyngen/forward_dynamics.hpp"
@@ -119,64 +120,92 @@ State<Model> integrate_step(const Model& model, Integrator integrator, const Sta
 }
 
 /// The number of steps simulate() takes: N = ceil((t1 - t0) / h) (a ratio within 1e-9 of an
-/// integer counts as that integer, so 1.0 / 1e-3 is 1000 steps, not 1001), at least 1.
+/// integer counts as that integer, so 1.0 / 1e-3 is 1000 steps, not 1001), at least 1. Throws
+/// std::invalid_argument when N is not finite or above 2^53 (a step count a double and a long
+/// both hold exactly; no simulation that long can finish anyway).
 inline long simulation_steps(double t0, double t1, double h) {
   const double ratio = (t1 - t0) / h;
+  constexpr double kMaxSteps = 9007199254740992.0;  // 2^53
+  if (!(ratio <= kMaxSteps))                        // also NaN
+    throw std::invalid_argument("simulate: (t1 - t0) / h is " + std::to_string(ratio) +
+                                " steps: expected at most 2^53");
   const double nearest = std::round(ratio);
   const double steps =
       std::abs(ratio - nearest) <= 1e-9 * std::max(1.0, nearest) ? nearest : std::ceil(ratio);
   return std::max(1L, static_cast<long>(steps));
 }
 
-/// Integrates from `initial` at t0 to t1 and returns the state at t1. The steps are uniform,
-/// (t1 - t0) / N with N = simulation_steps(t0, t1, h) (so no step exceeds h and the last one ends
-/// exactly at t1); sample k is at t0 + k (t1 - t0) / N, computed from k (no accumulated rounding).
-/// `torque(t, q, qd)` gives the joint torques/forces; it is called once per step with the
-/// sample's state (that value is written to the CSV and applied over the step), plus 3 times per
-/// RK4 step at the stages.
-/// Writes to `csv` a header row "t,q1..qn,qd1..qdn,tau1..taun,energy" and one row per sample
-/// k = 0..N, energy = kinetic + potential (J); tau of the last row is torque(t1, q, qd), the torque
-/// at the final state. Numbers are written with 17 significant digits (doubles round-trip), the
-/// stream's own formatting is restored afterwards.
+/// Integrates from `initial` at t0 to t1 and returns the state at t1, calling
+/// `on_sample(k, t, state, tau)` at every sample k = 0..N. The steps are uniform, (t1 - t0) / N
+/// with N = simulation_steps(t0, t1, h) (so no step exceeds h and the last one ends exactly at
+/// t1); sample k is at t0 + k (t1 - t0) / N, computed from k (no accumulated rounding).
+/// `torque(t, q, qd)` gives the joint torques/forces; it is called once per sample with the
+/// sample's state (the value on_sample gets, applied over the step; at the last sample, the
+/// torque at the final state), plus 3 times per RK4 step at the stages.
 /// Throws std::invalid_argument unless t1 > t0 and h > 0 (both finite).
-template <class Model, class TorqueFn>
-State<Model> simulate(const Model& model, const State<Model>& initial, double t0, double t1,
-                      double h, TorqueFn&& torque, std::ostream& csv,
-                      Integrator integrator = Integrator::kRungeKutta4) {
+template <class Model, class TorqueFn, class SampleFn>
+State<Model> simulate_samples(const Model& model, const State<Model>& initial, double t0, double t1,
+                              double h, TorqueFn&& torque, SampleFn&& on_sample,
+                              Integrator integrator = Integrator::kRungeKutta4) {
   if (!(std::isfinite(t0) && std::isfinite(t1) && t1 > t0) || !(std::isfinite(h) && h > 0))
     throw std::invalid_argument("simulate: needs finite t0 < t1 and a step h > 0");
-  const int n = model.dof();
   const long steps = simulation_steps(t0, t1, h);
   const double step = (t1 - t0) / static_cast<double>(steps);
-
-  const std::ios_base::fmtflags flags = csv.flags();
-  const std::streamsize precision = csv.precision();
-  csv.unsetf(std::ios_base::floatfield);  // general format: shortest of fixed / scientific
-  csv.precision(17);
-
-  csv << 't';
-  for (const char* name : {"q", "qd", "tau"})
-    for (int i = 1; i <= n; ++i) csv << ',' << name << i;
-  csv << ",energy\n";
-
   State<Model> s = initial;
   for (long k = 0;; ++k) {
     const double t = k == steps ? t1 : t0 + static_cast<double>(k) * step;
     const JointVector<Model> tau = torque(t, s.q, s.qd);
-    csv << t;
-    for (int i = 0; i < n; ++i) csv << ',' << s.q[i];
-    for (int i = 0; i < n; ++i) csv << ',' << s.qd[i];
-    for (int i = 0; i < n; ++i) csv << ',' << tau[i];
-    csv << ',' << total_energy(model, s.q, s.qd) << '\n';
+    on_sample(k, t, s, tau);
     if (k == steps) break;
     s = integrator == Integrator::kRungeKutta4
             ? detail::rk4_step(model, s, t, step, tau, torque)
             : detail::semi_implicit_euler_step(model, s, step, tau);
   }
-
-  csv.flags(flags);
-  csv.precision(precision);
   return s;
+}
+
+/// simulate_samples() writing to `csv` a header row "t,q1..qn,qd1..qdn,tau1..taun,energy" and
+/// one row per sample k = 0..N, energy = kinetic + potential (J); tau of the last row is
+/// torque(t1, q, qd), the torque at the final state. Numbers are written with 17 significant
+/// digits (doubles round-trip), the stream's own formatting is restored afterwards.
+template <class Model, class TorqueFn>
+State<Model> simulate(const Model& model, const State<Model>& initial, double t0, double t1,
+                      double h, TorqueFn&& torque, std::ostream& csv,
+                      Integrator integrator = Integrator::kRungeKutta4) {
+  const int n = model.dof();
+  const std::ios_base::fmtflags flags = csv.flags();
+  const std::streamsize precision = csv.precision();
+  csv.unsetf(std::ios_base::floatfield);  // general format: shortest of fixed / scientific
+  csv.precision(17);
+  const auto restore = [&] {
+    csv.flags(flags);
+    csv.precision(precision);
+  };
+  try {
+    bool header = false;
+    const State<Model> last = simulate_samples(
+        model, initial, t0, t1, h, torque,
+        [&](long, double t, const State<Model>& s, const JointVector<Model>& tau) {
+          if (!header) {
+            csv << 't';
+            for (const char* name : {"q", "qd", "tau"})
+              for (int i = 1; i <= n; ++i) csv << ',' << name << i;
+            csv << ",energy\n";
+            header = true;
+          }
+          csv << t;
+          for (int i = 0; i < n; ++i) csv << ',' << s.q[i];
+          for (int i = 0; i < n; ++i) csv << ',' << s.qd[i];
+          for (int i = 0; i < n; ++i) csv << ',' << tau[i];
+          csv << ',' << total_energy(model, s.q, s.qd) << '\n';
+        },
+        integrator);
+    restore();
+    return last;
+  } catch (...) {
+    restore();
+    throw;
+  }
 }
 
 /// As above without the CSV: integrates from t0 to t1 and returns the final state.

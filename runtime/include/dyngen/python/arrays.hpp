@@ -5,11 +5,12 @@
 // and a call takes either that shape or a stack of N states, (N, 7), ...
 //
 // An input is used in place when it already is what the generated code reads (float64, aligned,
-// C-contiguous, native byte order); anything else that NumPy converts to float64 without losing
-// information (integers, float32, lists, tuples, strided views) is copied once into such an
-// array. What cannot be converted safely (complex, strings, objects, None) is a TypeError, a
-// wrong shape a ValueError; both name the function, the argument, the shape expected and what
-// was given. Outputs are new float64 arrays.
+// C-contiguous, native byte order); anything else that NumPy casts to float64 safely (integers,
+// float32, lists, tuples, strided views; integers beyond 2^53 round as NumPy rounds them) is
+// copied once into such an array. What NumPy cannot cast safely (complex, strings, objects,
+// None), booleans and masked arrays (whose mask the generated code would ignore) are a
+// TypeError, a wrong shape a ValueError; both name the function, the argument, the shape
+// expected and what was given. Outputs are new float64 arrays.
 //
 // This header uses NumPy's C API: include it from exactly one translation unit per module (the
 // generated <name>_python.cpp) and call import_numpy() first in PYBIND11_MODULE.
@@ -62,12 +63,14 @@ inline ArrayShape array3(const char* name, npy_intp a, npy_intp b, npy_intp c) {
   return {name, 3, {a, b, c}};
 }
 
-/// "(7,)", "(4, 4)", "()"; with `batched`, "(N, 7)". kAnyExtent prints as "m".
+/// "(7,)", "(4, 4)", "()"; with `batched`, "(N, 7)". A kAnyExtent prints as a letter of its
+/// own ("(m, p)").
 inline std::string shape_text(const ArrayShape& shape, bool batched = false) {
+  static const char* const kAnyNames[kMaxRank] = {"m", "p", "k"};
   std::string text = batched ? "(N" : "(";
   for (int k = 0; k < shape.rank; ++k) {
     if (batched || k) text += ", ";
-    text += shape.dims[k] == kAnyExtent ? std::string("m") : std::to_string(shape.dims[k]);
+    text += shape.dims[k] == kAnyExtent ? std::string(kAnyNames[k]) : std::to_string(shape.dims[k]);
   }
   return text + (shape.rank == 1 && !batched ? ",)" : ")");
 }
@@ -90,7 +93,8 @@ inline std::string shape_text(PyArrayObject* array) {
 inline std::string describe(py::handle value) {
   if (PyArray_Check(value.ptr())) {
     PyArray_Descr* descr = PyArray_DESCR(reinterpret_cast<PyArrayObject*>(value.ptr()));
-    return "an array of " + py::str(reinterpret_cast<PyObject*>(descr)).cast<std::string>();
+    return std::string(py::hasattr(value, "mask") ? "a masked array" : "an array") + " of " +
+           py::str(reinterpret_cast<PyObject*>(descr)).cast<std::string>();
   }
   if (value.is_none()) return "None";
   return "a " + py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
@@ -109,11 +113,15 @@ class InputArray {
   /// call in the messages.
   void read(const char* function, const ArrayShape& shape, py::handle value, bool batch) {
     PyObject* object = value.ptr();
-    if (PyArray_Check(object) && is_readable_in_place(reinterpret_cast<PyArrayObject*>(object))) {
+    // Exactly an ndarray: a subclass (a masked array) goes through the checks below.
+    if (PyArray_CheckExact(object) &&
+        is_readable_in_place(reinterpret_cast<PyArrayObject*>(object))) {
       owner_ = py::reinterpret_borrow<py::object>(value);
     } else {
-      // None would convert to NaN and a str to its number: neither passes for an array.
-      if (value.is_none() || PyUnicode_Check(object) || PyBytes_Check(object))
+      // None would convert to NaN and a str to its number: neither passes for an array. A
+      // masked array's mask would be dropped by the conversion.
+      if (value.is_none() || PyUnicode_Check(object) || PyBytes_Check(object) ||
+          (PyArray_Check(object) && py::hasattr(value, "mask")))
         throw_type_error(function, shape, value, batch);
       // As an array of its own type first (lists, tuples, scalars), then cast to float64 only
       // where NumPy calls the cast safe: never from complex, strings or objects.
@@ -126,8 +134,9 @@ class InputArray {
         }
         given = py::reinterpret_steal<py::object>(as_array);
       }
-      if (!PyArray_CanCastSafely(PyArray_TYPE(reinterpret_cast<PyArrayObject*>(given.ptr())),
-                                 NPY_DOUBLE))
+      // Booleans cast safely, but a truth value given for a joint value is a mistake.
+      const int type = PyArray_TYPE(reinterpret_cast<PyArrayObject*>(given.ptr()));
+      if (type == NPY_BOOL || !PyArray_CanCastSafely(type, NPY_DOUBLE))
         throw_type_error(function, shape, value, batch);
       // PyArray_FromAny steals the descriptor.
       PyObject* converted = PyArray_FromAny(given.ptr(), PyArray_DescrFromType(NPY_DOUBLE), 0, 0,
@@ -160,8 +169,8 @@ class InputArray {
   [[noreturn]] static void throw_type_error(const char* function, const ArrayShape& shape,
                                             py::handle value, bool batch) {
     throw py::type_error(std::string(function) + "(): " + shape.name +
-                         ": expected real numbers (float64, or a type NumPy converts to it "
-                         "exactly) of shape " +
+                         ": expected real numbers (float64, or a type NumPy casts to it "
+                         "safely) of shape " +
                          accepted_shapes(shape, batch) + ", got " + describe(value));
   }
 
@@ -184,29 +193,6 @@ inline py::object new_array(const ArrayShape& shape, npy_intp states = -1) {
 
 inline double* array_data(const py::object& array) {
   return static_cast<double*>(PyArray_DATA(reinterpret_cast<PyArrayObject*>(array.ptr())));
-}
-
-/// A read-only float64 array holding a copy of `values` (a model's limits and parameters:
-/// module constants that must not be changed through a view).
-inline py::object constant_array(const double* values, npy_intp n) {
-  py::object array = new_array(vector("", n));
-  std::copy(values, values + n, array_data(array));
-  PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(array.ptr()), NPY_ARRAY_WRITEABLE);
-  return array;
-}
-
-/// A tuple of the `n` strings (a model's joint, parameter and frame names).
-inline py::tuple names(const char* const* values, std::size_t n) {
-  py::tuple tuple(n);
-  for (std::size_t k = 0; k < n; ++k) tuple[k] = py::str(values[k]);
-  return tuple;
-}
-
-/// A tuple of the `n` integers (parents, actuated joints).
-inline py::tuple integers(const int* values, std::size_t n) {
-  py::tuple tuple(n);
-  for (std::size_t k = 0; k < n; ++k) tuple[k] = py::int_(values[k]);
-  return tuple;
 }
 
 }  // namespace dyngen::python

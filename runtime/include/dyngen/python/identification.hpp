@@ -34,9 +34,16 @@ JointRange joint_range() {
 /// (q, qd, qdd) of `trajectory` at t: a number gives (n,) arrays, an array of K times (K, n).
 inline py::tuple evaluate_trajectory(const FourierTrajectory& trajectory, py::handle t) {
   const npy_intp n = trajectory.dof();
-  const bool one = PyFloat_Check(t.ptr()) || PyLong_Check(t.ptr());
+  // One time: a Python or NumPy number, or a 0-d array.
+  PyObject* object = t.ptr();
+  const bool one =
+      PyFloat_Check(object) || PyLong_Check(object) || PyArray_IsScalar(object, Number) ||
+      (PyArray_Check(object) && PyArray_NDIM(reinterpret_cast<PyArrayObject*>(object)) == 0);
+  double single = 0;
+  if (one && (single = PyFloat_AsDouble(object)) == -1.0 && PyErr_Occurred())
+    throw py::error_already_set();
   const Eigen::VectorXd times =
-      one ? Eigen::VectorXd::Constant(1, t.cast<double>()) : any_vector("evaluate", "t", t);
+      one ? Eigen::VectorXd::Constant(1, single) : any_vector("evaluate", "t", t);
   const npy_intp samples = one ? -1 : times.size();
   py::object q = new_array(vector("", n), samples), qd = new_array(vector("", n), samples),
              qdd = new_array(vector("", n), samples);
@@ -68,6 +75,8 @@ inline void add_identification(py::module_& m, const RegressorFunction& regresso
       [](py::handle w, py::handle tau) {
         const Eigen::MatrixXd W = any_matrix("identify", "W", w);
         const Eigen::VectorXd t = any_vector("identify", "tau", tau);
+        if (W.cols() == 0)
+          throw py::value_error("identify(): W has no columns (no parameters to estimate)");
         if (t.size() != W.rows())
           throw py::value_error("identify(): tau has " + std::to_string(t.size()) +
                                 " entries, W has " + std::to_string(W.rows()) +
@@ -87,7 +96,8 @@ inline void add_identification(py::module_& m, const RegressorFunction& regresso
       "and tau = measured.reshape(-1). A ValueError for fewer rows than columns or a rank-\n"
       "deficient W.");
   m.def(
-      "condition_number", [](py::handle w) { return condition_number(any_matrix("cond", "W", w)); },
+      "condition_number",
+      [](py::handle w) { return condition_number(any_matrix("condition_number", "W", w)); },
       py::arg("W"), "condition_number(W) -> float: sigma_max / sigma_min (inf if rank deficient)");
 
   py::class_<FourierTrajectory>(
@@ -95,6 +105,11 @@ inline void add_identification(py::module_& m, const RegressorFunction& regresso
       "q_i(t) = q0_i + sum_l (a_il / (l wf)) sin(l wf t) - (b_il / (l wf)) cos(l wf t)\n"
       "(Swevers et al., IEEE T-RA 13(5), 1997), period 2 pi / wf.")
       .def(py::init([](double base_frequency, py::handle offset, py::handle a, py::handle b) {
+             if (!(std::isfinite(base_frequency) && base_frequency > 0))
+               throw py::value_error(
+                   "FourierTrajectory(): base_frequency: expected a finite number > 0 (rad/s), "
+                   "got " +
+                   std::to_string(base_frequency));
              FourierTrajectory trajectory;
              trajectory.base_frequency = base_frequency;
              trajectory.offset = any_vector("FourierTrajectory", "offset", offset);

@@ -42,8 +42,10 @@ constexpr const char* kTaskDoc =
     "task: the rows of the geometric Jacobian, 'full' (6), 'position' (3: the tool origin's\n"
     "velocity), 'orientation' (3) or 'planar' (2: x and y, for planar arms).";
 
-template <class Model>
-void add_manipulability(py::module_& m, bool dynamic) {
+/// manipulability(), velocity_ellipsoid() and force_ellipsoid(), and with Dynamic (the model has
+/// mass_matrix and gravity) dynamic_manipulability_ellipsoid().
+template <class Model, bool Dynamic>
+void add_manipulability(py::module_& m) {
   py::class_<PyEllipsoid>(m, "Ellipsoid", py::module_local(),
                           "centre + sum_i s_i semi_axes[i] axes[:, i] with sum_i s_i^2 = 1")
       .def_readonly("centre", &PyEllipsoid::centre, "(m,)")
@@ -95,22 +97,23 @@ void add_manipulability(py::module_& m, bool dynamic) {
             [](const JointVector<Model>& q, const auto& rows) {
               return to_python(force_ellipsoid(Model(), q, rows));
             });
-  if (!dynamic) return;
-  ellipsoid(
-      "dynamic_manipulability_ellipsoid",
-      "dynamic_manipulability_ellipsoid(q, task='position') -> Ellipsoid\n\nThe task "
-      "accelerations reachable at qd = 0 with unit-norm torques (Sec. 7.9); gravity "
-      "moves its centre.\n",
-      [](const JointVector<Model>& q, const auto& rows) {
-        try {
-          const auto e = dynamic_manipulability_ellipsoid(Model(), q, rows);
-          PyEllipsoid out = to_python(e);
-          out.shape = to_array_2d(e.shape);
-          return out;
-        } catch (const std::exception& e) {
-          throw py::value_error(std::string("dynamic_manipulability_ellipsoid(): ") + e.what());
-        }
-      });
+  if constexpr (Dynamic) {  // not compiled for a model without mass_matrix and gravity
+    ellipsoid(
+        "dynamic_manipulability_ellipsoid",
+        "dynamic_manipulability_ellipsoid(q, task='position') -> Ellipsoid\n\nThe task "
+        "accelerations reachable at qd = 0 with unit-norm torques (Sec. 7.9); gravity "
+        "moves its centre.\n",
+        [](const JointVector<Model>& q, const auto& rows) {
+          try {
+            const auto e = dynamic_manipulability_ellipsoid(Model(), q, rows);
+            PyEllipsoid out = to_python(e);
+            out.shape = to_array_2d(e.shape);
+            return out;
+          } catch (const std::exception& e) {
+            throw py::value_error(std::string("dynamic_manipulability_ellipsoid(): ") + e.what());
+          }
+        });
+  }
 }
 
 }  // namespace dyngen::python

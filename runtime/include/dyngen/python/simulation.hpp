@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "dyngen/python/arrays.hpp"
@@ -62,30 +63,31 @@ Trajectory simulate_trajectory(py::handle q0, py::handle qd0, double duration, d
                           integrator + "\"");
   const Integrator method =
       integrator == "rk4" ? Integrator::kRungeKutta4 : Integrator::kSemiImplicitEuler;
-  State<Model> s{joint_vector<Model>("simulate", "q0", q0),
-                 joint_vector<Model>("simulate", "qd0", qd0)};
+  const State<Model> initial{joint_vector<Model>("simulate", "q0", q0),
+                             joint_vector<Model>("simulate", "qd0", qd0)};
   const TorqueInput<Model> torque_at(torque);
-  const long steps = simulation_steps(0.0, duration, step);
-  const double h = duration / static_cast<double>(steps);
+  long steps = 0;
+  try {
+    steps = simulation_steps(0.0, duration, step);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("simulate(): ") + e.what());
+  }
   const npy_intp samples = steps + 1, n = Model::kDof;
   Trajectory out{new_array(vector("", samples)), new_array(matrix("", samples, n)),
                  new_array(matrix("", samples, n)), new_array(matrix("", samples, n)),
                  new_array(vector("", samples))};
   double *t_out = array_data(out.t), *q_out = array_data(out.q), *qd_out = array_data(out.qd),
          *tau_out = array_data(out.tau), *energy_out = array_data(out.energy);
-  for (long k = 0;; ++k) {
-    const double t = k == steps ? duration : static_cast<double>(k) * h;
-    const JointVector<Model> tau = torque_at(t, s.q, s.qd);
-    t_out[k] = t;
-    energy_out[k] = total_energy(model, s.q, s.qd);
-    Eigen::Map<JointVector<Model>>(q_out + k * n) = s.q;
-    Eigen::Map<JointVector<Model>>(qd_out + k * n) = s.qd;
-    Eigen::Map<JointVector<Model>>(tau_out + k * n) = tau;
-    if (k == steps) break;
-    s = method == Integrator::kRungeKutta4
-            ? dyngen::detail::rk4_step(model, s, t, h, tau, torque_at)
-            : dyngen::detail::semi_implicit_euler_step(model, s, h, tau);
-  }
+  simulate_samples(
+      model, initial, 0.0, duration, step, torque_at,
+      [&](long k, double t, const State<Model>& s, const JointVector<Model>& tau) {
+        t_out[k] = t;
+        energy_out[k] = total_energy(model, s.q, s.qd);
+        Eigen::Map<JointVector<Model>>(q_out + k * n) = s.q;
+        Eigen::Map<JointVector<Model>>(qd_out + k * n) = s.qd;
+        Eigen::Map<JointVector<Model>>(tau_out + k * n) = tau;
+      },
+      method);
   return out;
 }
 
