@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "emit/function_table.hpp"
@@ -70,12 +71,29 @@ std::string shape_doc(const std::vector<PythonExtent>& extents) {
   return text + (extents.size() == 1 ? ",)" : ")");
 }
 
-/// The function table's documentation of `name` without its comment markers.
+/// The header's constants as the module's attributes name them, longest first (kNumParams
+/// before kParams).
+const std::vector<std::pair<std::string, std::string>>& python_names() {
+  static const std::vector<std::pair<std::string, std::string>> kNames = {
+      {"kNumStandardParams", "num_standard_params"},
+      {"kNumBaseParams", "num_base_params"},
+      {"kBaseParamNames", "base_param_names"},
+      {"kNumParams", "num_params"},
+      {"kParamNames", "param_names"},
+      {"kParams", "params"}};
+  return kNames;
+}
+
+/// The function table's documentation of `name` without its comment markers, the header's
+/// constants named as the module's attributes.
 std::string table_doc(const std::string& name) {
   for (const FunctionSpec& spec : function_table()) {
     if (spec.name != name) continue;
     std::string doc = spec.doc;
     for (size_t at = 0; (at = doc.find("/// ", at)) != std::string::npos;) doc.erase(at, 4);
+    for (const auto& [cpp, python] : python_names())
+      for (size_t at = 0; (at = doc.find(cpp, at)) != std::string::npos; at += python.size())
+        doc.replace(at, cpp.size(), python);
     while (!doc.empty() && doc.back() == '\n') doc.pop_back();
     return doc;
   }
@@ -114,7 +132,7 @@ std::string define_call(const FunctionSummary& f, const Signature& signature,
     doc += "\nparams: the parameter vector (param_names; params holds the robot file's values).";
   doc +=
       "\nAny input may be a stack of N states, (N, ...), the others shared by all of them;\n"
-      "the outputs are then stacked too.";
+      "the outputs are then stacked too.\n";  // (a blank line between overloads)
   return fmt::format(
       "  dp::define(m,\n"
       "             dp::FunctionShape<{}, {}>{{\"{}\", R\"doc({})doc\",\n"
