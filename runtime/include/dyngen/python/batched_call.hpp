@@ -122,11 +122,20 @@ inline py::object evaluate(const BoundFunction& f, const py::handle* args) {
   return std::move(result);
 }
 
+/// An argument as given (any object: InputArray::read checks it), and a result, under the
+/// names pybind11 prints in its message for a call with the wrong arguments ("q: array_like").
+struct ArrayLike {
+  py::handle value;
+};
+struct Arrays {
+  py::object value;
+};
+
 namespace detail {
 
 template <std::size_t>
 struct AnyObject {
-  using type = py::handle;
+  using type = ArrayLike;
 };
 
 /// The callable pybind11 binds: one type per number of inputs, holding the function it calls.
@@ -135,9 +144,9 @@ struct Binding;
 template <std::size_t... I>
 struct Binding<std::index_sequence<I...>> {
   std::shared_ptr<const BoundFunction> f;
-  py::object operator()(typename AnyObject<I>::type... args) const {
-    const py::handle handles[] = {args..., py::handle()};  // (no zero-length array)
-    return evaluate(*f, handles);
+  Arrays operator()(typename AnyObject<I>::type... args) const {
+    const py::handle handles[] = {args.value..., py::handle()};  // (no zero-length array)
+    return {evaluate(*f, handles)};
   }
 };
 
@@ -182,3 +191,29 @@ void define(py::module_& module, const FunctionShape<Inputs, Outputs>& f, Kernel
 }
 
 }  // namespace dyngen::python
+
+namespace pybind11::detail {
+
+/// Any object loads as an ArrayLike (the binding reads it); an Arrays is returned as it is.
+template <>
+struct type_caster<dyngen::python::ArrayLike> {
+  PYBIND11_TYPE_CASTER(dyngen::python::ArrayLike, const_name("array_like"));
+  bool load(handle source, bool) {
+    value.value = source;
+    return true;
+  }
+  static handle cast(const dyngen::python::ArrayLike& a, return_value_policy, handle) {
+    return a.value.inc_ref();
+  }
+};
+
+template <>
+struct type_caster<dyngen::python::Arrays> {
+  PYBIND11_TYPE_CASTER(dyngen::python::Arrays, const_name("ndarray | tuple[ndarray, ...]"));
+  bool load(handle, bool) { return false; }  // a result only
+  static handle cast(const dyngen::python::Arrays& a, return_value_policy, handle) {
+    return a.value.inc_ref();
+  }
+};
+
+}  // namespace pybind11::detail
