@@ -16,8 +16,9 @@
 # install the target's file, and run the interpreter dyngen_find_python() chose
 # (${Python3_EXECUTABLE}): the one the module is built for.
 #
-# dyngen_find_python() finds, once per directory, Python 3 with its development files and NumPy
-# and pybind11 (Debian: python3-dev python3-numpy pybind11-dev). Unless Python3_EXECUTABLE is
+# dyngen_find_python([QUIET]) finds, once per directory, Python 3 with its development files and
+# NumPy and pybind11 (Debian: python3-dev python3-numpy pybind11-dev): an error if one is missing,
+# or with QUIET nothing (then test TARGET Python3::NumPy and TARGET pybind11::module). Unless Python3_EXECUTABLE is
 # set, it takes the first of `python3` on PATH and /usr/bin/python3 that imports NumPy: a
 # python3 earlier on PATH (pyenv, a virtual environment) may lack NumPy, which Debian installs
 # for /usr/bin/python3.
@@ -25,6 +26,11 @@ include_guard(GLOBAL)
 include("${CMAKE_CURRENT_LIST_DIR}/DyngenAddModel.cmake")
 
 macro(dyngen_find_python)
+  if("${ARGV0}" STREQUAL "QUIET")
+    set(_dyngen_python_required QUIET)
+  else()
+    set(_dyngen_python_required REQUIRED)
+  endif()
   # Each looked for unless this directory has it already: a project may have found pybind11
   # (or Python) itself, without NumPy.
   if(NOT TARGET Python3::NumPy OR NOT TARGET Python3::Module)
@@ -43,11 +49,14 @@ macro(dyngen_find_python)
       unset(_dyngen_python)
       unset(_dyngen_numpy)
     endif()
-    find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+    find_package(Python3 3.7 ${_dyngen_python_required}
+                 COMPONENTS Interpreter Development.Module NumPy)
   endif()
-  if(NOT TARGET pybind11::module)
-    find_package(pybind11 2.6 CONFIG REQUIRED)
+  # After Python 3 only: without it pybind11 looks for Python its old way, which fails hard.
+  if(NOT TARGET pybind11::module AND TARGET Python3::Module AND TARGET Python3::NumPy)
+    find_package(pybind11 2.6 CONFIG ${_dyngen_python_required})
   endif()
+  unset(_dyngen_python_required)
 endmacro()
 
 function(dyngen_add_python_module target)

@@ -103,6 +103,7 @@ set(DYNGEN_CONSUMER_ARGS -DDYNGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DGENERATOR=$
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 add_test(NAME consumer.find_package
   COMMAND ${CMAKE_COMMAND} -DMODE=package -DDYNGEN_BUILD_DIR=${PROJECT_BINARY_DIR}
+          -DPYTHON=${DYNGEN_PYTHON_TESTS}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_package ${DYNGEN_CONSUMER_ARGS})
 add_test(NAME consumer.touch_robot_regenerates
   COMMAND ${CMAKE_COMMAND} -DMODE=touch -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_package

@@ -159,8 +159,9 @@ if(MODE STREQUAL "package")
     endif()
   endforeach()
   # Only the prefix: the consumer must not see dyngen's build or source tree.
+  # PYTHON: tests/python found what a Python module needs (the consumer then builds one).
   list(APPEND configure -DCMAKE_BUILD_TYPE=Release -DDYNGEN_CONSUMER_MODE=package
-       -DCMAKE_PREFIX_PATH=${prefix} -DDYNGEN_CONSUMER_PYTHON=ON)
+       -DCMAKE_PREFIX_PATH=${prefix} -DDYNGEN_CONSUMER_PYTHON=${PYTHON})
 elseif(MODE STREQUAL "subdirectory")
   # The generator is compiled again here, as part of the consumer. A project that sets no build
   # type is a real configuration (dyngen must not impose Release on it: see the top-level

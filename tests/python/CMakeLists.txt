@@ -2,6 +2,39 @@
 # binding against the C++ function it wraps (bitwise, through a shared library of the explicit
 # instantiations called with ctypes), stacked states against single calls, shape and dtype
 # errors, the metadata, the runtime's algorithms, and the Python examples of docs/guide.md.
+#
+# scripts/packages.txt installs what they need, and CI runs them; without it (pybind11, the
+# Python headers, NumPy, pytest, matplotlib) they are left out, the configure says so, and the
+# CTest test python.missing_packages reports them as skipped.
+dyngen_find_python(QUIET)
+set(missing)
+if(NOT TARGET Python3::NumPy OR NOT TARGET Python3::Module)
+  list(APPEND missing "Python 3 with its headers and NumPy (python3-dev python3-numpy)")
+elseif(NOT TARGET pybind11::module)
+  list(APPEND missing "pybind11 (pybind11-dev)")
+else()
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, matplotlib"
+                  RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
+  if(NOT status EQUAL 0)
+    list(APPEND missing "pytest and matplotlib for ${Python3_EXECUTABLE} (python3-pytest "
+                        "python3-matplotlib)")
+  endif()
+endif()
+if(missing)
+  list(JOIN missing "" missing)
+  set(advice "Install the Debian packages listed in scripts/packages.txt (scripts/bootstrap.sh does).")
+  message(WARNING "The Python tests in tests/python need ${missing}, not found. They are left "
+                  "out (CTest reports python.missing_packages as skipped). ${advice}")
+  add_test(NAME python.missing_packages
+    COMMAND ${CMAKE_COMMAND} -E echo
+            "dyngen python tests SKIPPED: not found at configure time: ${missing}. ${advice}")
+  set_tests_properties(python.missing_packages PROPERTIES
+    SKIP_REGULAR_EXPRESSION "dyngen python tests SKIPPED" LABELS fast)
+  set(DYNGEN_PYTHON_TESTS OFF PARENT_SCOPE)
+  return()
+endif()
+set(DYNGEN_PYTHON_TESTS ON PARENT_SCOPE)
+
 set(python_modules ${CMAKE_BINARY_DIR}/python)
 
 # The Panda: every function; the planar arm with a parameter vector: the `params` overloads; the
