@@ -11,7 +11,7 @@
 #                    [OVERLAY <overlay.yaml>] # motors, friction, limits, payload (dyngen --overlay)
 #                    [EIGEN]                  # also <name>_eigen.hpp (links Eigen3::Eigen)
 #                    [PYTHON]                 # also <name>_python.cpp, the Python module's source
-#                                             # (dyngen_add_python_module builds it)
+#                                             # (dyngen_add_python_module builds it), and <name>.pyi
 #                    [SYMBOLIC_PARAMS]        # parameters as a `params` argument
 #                    [OPTIONS <dyngen option>...])  # passed to dyngen as they are
 #
@@ -94,7 +94,7 @@ function(dyngen_add_model target)
   endif()
   if(arg_PYTHON)
     list(APPEND command --python)
-    list(APPEND outputs "${output_dir}/${name}_python.cpp")
+    list(APPEND outputs "${output_dir}/${name}_python.cpp" "${output_dir}/${name}.pyi")
   endif()
   if(arg_SCALAR)
     list(JOIN arg_SCALAR "," scalars)
@@ -138,6 +138,7 @@ function(dyngen_add_model target)
   set_target_properties(${target} PROPERTIES DYNGEN_HEADER "${output_dir}/${name}.hpp"
                                              DYNGEN_NAME "${name}")
   if(arg_PYTHON)
-    set_target_properties(${target} PROPERTIES DYNGEN_PYTHON_SOURCE "${output_dir}/${name}_python.cpp")
+    set_target_properties(${target} PROPERTIES DYNGEN_PYTHON_SOURCE "${output_dir}/${name}_python.cpp"
+                                               DYNGEN_PYTHON_STUB "${output_dir}/${name}.pyi")
   endif()
 endfunction()

@@ -12,7 +12,8 @@
 #
 # The model is generated as by dyngen_add_model (same arguments, which it forwards, with
 # PYTHON: dyngen --python), into <target>_model; the module compiles the generated
-# <name>_python.cpp against it and links dyngen::runtime. Put MODULE_DIR on PYTHONPATH, or
+# <name>_python.cpp against it and links dyngen::runtime, and its type stubs <name>.pyi are
+# copied next to it. Put MODULE_DIR on PYTHONPATH, or
 # install the target's file, and run the interpreter dyngen_find_python() chose
 # (${Python3_EXECUTABLE}): the one the module is built for.
 #
@@ -86,4 +87,9 @@ function(dyngen_add_python_module target)
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name}
                                              LIBRARY_OUTPUT_DIRECTORY "${module_dir}"
                                              DYNGEN_MODULE_DIR "${module_dir}")
+  # The type stubs next to the module, where editors and type checkers look for them.
+  get_target_property(stub ${target}_model DYNGEN_PYTHON_STUB)
+  add_custom_command(TARGET ${target} POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different "${stub}" "${module_dir}/${name}.pyi"
+                     VERBATIM)
 endfunction()

@@ -290,7 +290,8 @@ void add_generate_options(CLI::App& app, GenerateRequest& r) {
   app.add_flag("--python", r.python,
                "Also write <name>_python.cpp: the source of the Python module <name> (pybind11,\n"
                "NumPy: every function over one state or a stack of states, the metadata, the\n"
-               "runtime's simulation and identification); build it with dyngen_add_python_module");
+               "runtime's simulation and identification), and <name>.pyi, its type stubs; build\n"
+               "it with dyngen_add_python_module");
   app.add_option("--name", r.model_name,
                  "Name of the model instead of the robot file's `name`: <name>.hpp, "
                  "kRobotName, namespace dyngen_models::<name> (a C++ identifier)");
@@ -413,6 +414,9 @@ GeneratedFiles generate_files(const GenerateRequest& r, const dyngen::model::Rob
       files.emplace_back(
           std::filesystem::path(r.output_directory) / dyngen::emit::python_module_file_name(robot),
           dyngen::emit::generate_python_module(robot, options, header));
+      files.emplace_back(
+          std::filesystem::path(r.output_directory) / dyngen::emit::python_stub_file_name(robot),
+          dyngen::emit::generate_python_stub(robot, options, header));
     }
     if (r.eigen)
       files.emplace_back(

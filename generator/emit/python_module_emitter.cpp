@@ -100,72 +100,125 @@ std::string table_doc(const std::string& name) {
   return "";
 }
 
-/// One overload's define() call: its shapes, docstring and the kernel that calls the header.
-std::string define_call(const FunctionSummary& f, const Signature& signature,
-                        const ExtentSizes& sizes) {
-  std::vector<std::string> inputs, outputs, input_names, output_names, call;
+/// One overload of a function as the module binds it: what the binding and the stub print.
+struct PythonOverload {
+  std::string name;
+  std::vector<std::string> inputs, outputs;              ///< argument names, C++ order
+  std::vector<std::string> input_shapes, output_shapes;  ///< dp::vector("q", model::kDof), ...
+  std::string kernel_call;  ///< the statement that calls the header (`in[0]`, `out[0]`, ...)
+  std::string doc;
+  bool scalar_result = false;
+};
+
+PythonOverload python_overload(const FunctionSummary& f, const Signature& signature,
+                               const ExtentSizes& sizes) {
+  PythonOverload o;
+  o.name = f.name;
+  std::vector<std::string> call;
   std::string shapes_doc;
   int in = 0, out = 0;
   for (const Argument& a : signature.arguments) {
     const std::vector<PythonExtent> extents = python_shape(a.shape, sizes);
     const bool is_input = a.direction == Direction::kIn;
-    (is_input ? inputs : outputs).push_back(shape_expression(a.name, extents));
-    (is_input ? input_names : output_names).push_back(a.name);
+    (is_input ? o.input_shapes : o.output_shapes).push_back(shape_expression(a.name, extents));
+    (is_input ? o.inputs : o.outputs).push_back(a.name);
     call.push_back(is_input ? fmt::format("in[{}]", in++) : fmt::format("out[{}]", out++));
     shapes_doc +=
         fmt::format("{}{} {}", shapes_doc.empty() ? "" : ", ", a.name, shape_doc(extents));
   }
-  std::string kernel_call = fmt::format("model::{}({})", f.name, fmt::join(call, ", "));
+  o.kernel_call = fmt::format("model::{}({})", f.name, fmt::join(call, ", "));
   if (!signature.scalar_result.empty()) {
-    outputs.push_back(shape_expression(signature.scalar_result, {}));
-    output_names.push_back(signature.scalar_result);
+    o.scalar_result = true;
+    o.output_shapes.push_back(shape_expression(signature.scalar_result, {}));
+    o.outputs.push_back(signature.scalar_result);
     shapes_doc += fmt::format(", {} () (a float)", signature.scalar_result);
-    kernel_call = fmt::format("out[{}][0] = {}", out, kernel_call);
+    o.kernel_call = fmt::format("out[{}][0] = {}", out, o.kernel_call);
   }
-  const std::string result = output_names.size() == 1
-                                 ? output_names.front()
-                                 : fmt::format("({})", fmt::join(output_names, ", "));
-  std::string doc =
-      fmt::format("{}({}) -> {}\n\n{}\n\nShapes for one state: {}.", f.name,
-                  fmt::join(input_names, ", "), result, table_doc(f.name), shapes_doc);
+  const std::string result =
+      o.outputs.size() == 1 ? o.outputs.front() : fmt::format("({})", fmt::join(o.outputs, ", "));
+  o.doc = fmt::format("{}({}) -> {}\n\n{}\n\nShapes for one state: {}.", f.name,
+                      fmt::join(o.inputs, ", "), result, table_doc(f.name), shapes_doc);
   if (signature.arguments.front().name == "params")
-    doc += "\nparams: the parameter vector (param_names; params holds the robot file's values).";
-  doc +=
+    o.doc += "\nparams: the parameter vector (param_names; params holds the robot file's values).";
+  o.doc +=
       "\nAny input may be a stack of N states, (N, ...), the others shared by all of them;\n"
-      "the outputs are then stacked too.\n";  // (a blank line between overloads)
+      "the outputs are then stacked too.";
+  return o;
+}
+
+/// The overload's define() call in PYBIND11_MODULE.
+std::string define_call(const PythonOverload& o) {
   return fmt::format(
       "  dp::define(m,\n"
-      "             dp::FunctionShape<{}, {}>{{\"{}\", R\"doc({})doc\",\n"
+      "             dp::FunctionShape<{}, {}>{{\"{}\", R\"doc({}\n)doc\",\n"
       "                                  dp::shapes({}),\n"
       "                                  dp::shapes({})}},\n"
       "             [](const double* const* in, double* const* out) {{ {}; }});\n",
-      inputs.size(), outputs.size(), f.name, doc, fmt::join(inputs, ", "), fmt::join(outputs, ", "),
-      kernel_call);
+      o.inputs.size(), o.outputs.size(), o.name, o.doc, fmt::join(o.input_shapes, ", "),
+      fmt::join(o.output_shapes, ", "), o.kernel_call);  // (the doc's last \n: a blank line
+                                                         // between overloads in help())
 }
 
-/// The module attributes of the header's optional constants.
-std::string optional_metadata(const GeneratedHeader& header) {
-  std::string text;
-  if (header.has_base_parameters)
-    text +=
+/// The overload's `def` in the stub (with @overload where the function has two).
+std::string stub_definition(const PythonOverload& o, bool overloaded) {
+  std::vector<std::string> parameters;
+  for (const std::string& input : o.inputs) parameters.push_back(input + ": ArrayLike");
+  std::string result = "NDArray";
+  if (o.scalar_result) result = "Union[np.float64, NDArray]";  // one state, or a stack
+  if (o.outputs.size() > 1)
+    result =
+        "Tuple[" +
+        fmt::format("{}", fmt::join(std::vector<std::string>(o.outputs.size(), "NDArray"), ", ")) +
+        "]";
+  std::string doc;
+  for (size_t at = 0, next; at < o.doc.size(); at = next + 1) {
+    next = o.doc.find('\n', at);
+    if (next == std::string::npos) next = o.doc.size();
+    const std::string line = o.doc.substr(at, next - at);
+    doc += (line.empty() ? "" : "    " + line) + "\n";
+  }
+  return fmt::format("{}def {}({}) -> {}:\n    r\"\"\"\n{}    \"\"\"\n\n",
+                     overloaded ? "@overload\n" : "", o.name, fmt::join(parameters, ", "), result,
+                     doc);
+}
+
+/// The header's optional constants: their module attributes, and their stub declarations.
+struct OptionalMetadata {
+  std::string binding, stub;
+};
+
+OptionalMetadata optional_metadata(const GeneratedHeader& header) {
+  OptionalMetadata m;
+  if (header.has_base_parameters) {
+    m.binding +=
         "  m.attr(\"num_base_params\") = model::kNumBaseParams;\n"
         "  m.attr(\"base_param_names\") = dp::names(model::kBaseParamNames, "
         "model::kNumBaseParams);\n";
-  if (header.has_base_parameter_formulas)
-    text +=
+    m.stub += "num_base_params: int\nbase_param_names: Tuple[str, ...]\n";
+  }
+  if (header.has_base_parameter_formulas) {
+    m.binding +=
         "  m.attr(\"base_parameters_follow_lengths\") = "
         "py::bool_(model::kBaseParametersFollowLengths);\n";
-  if (header.has_frames)
-    text +=
+    m.stub += "base_parameters_follow_lengths: bool\n";
+  }
+  if (header.has_frames) {
+    m.binding +=
         "  m.attr(\"frame_names\") = dp::names(model::kFrameNames, model::kNumFrames);\n"
         "  m.attr(\"frame_link\") = dp::integers(model::kFrameLink, model::kNumFrames);\n";
-  if (header.has_loops)
-    text +=
+    m.stub += "frame_names: Tuple[str, ...]\nframe_link: Tuple[int, ...]\n";
+  }
+  if (header.has_loops) {
+    m.binding +=
         "  m.attr(\"loop_names\") = dp::names(model::kLoopNames, model::kNumLoops);\n"
         "  m.attr(\"loop_row_counts\") = dp::integers(model::kLoopRowCounts, model::kNumLoops);\n"
         "  m.attr(\"actuated\") = dp::integers(model::kActuated, model::kNumActuated);\n";
-  if (header.has_coupling)
-    text +=
+    m.stub +=
+        "loop_names: Tuple[str, ...]\nloop_row_counts: Tuple[int, ...]\n"
+        "actuated: Tuple[int, ...]\n";
+  }
+  if (header.has_coupling) {
+    m.binding +=
         "  m.attr(\"tree_joint_names\") = dp::names(model::kTreeJointNames, "
         "model::kNumTreeJoints);\n"
         "  m.attr(\"tree_parent\") = dp::integers(model::kTreeParent, model::kNumTreeJoints);\n"
@@ -173,21 +226,39 @@ std::string optional_metadata(const GeneratedHeader& header) {
         "model::kDof).attr(\"reshape\")(model::kNumTreeJoints, model::kDof);\n"
         "  m.attr(\"coupling_offset\") = dp::constant_array(model::kCouplingOffset, "
         "model::kNumTreeJoints);\n";
-  return text;
+    m.stub +=
+        "tree_joint_names: Tuple[str, ...]\ntree_parent: Tuple[int, ...]\ncoupling: NDArray\n"
+        "coupling_offset: NDArray\n";
+  }
+  return m;
 }
 
 /// The runtime's algorithms the header's functions support (each needs some of them).
-std::string algorithms(const GeneratedHeader& header) {
+struct ModuleAlgorithms {
+  bool simulation = false, identification = false, manipulability = false,
+       dynamic_manipulability = false;
+};
+
+ModuleAlgorithms module_algorithms(const GeneratedHeader& header) {
   const auto has = [&](const char* name) {
     return std::any_of(header.functions.begin(), header.functions.end(),
                        [&](const FunctionSummary& f) { return f.name == name; });
   };
-  std::string text;
+  ModuleAlgorithms a;
   // The unconstrained forward dynamics of a robot with loop closures is its open tree's.
-  if (has("mass_matrix") && has("nonlinear_effects") && has("jacobian") && has("kinetic_energy") &&
-      has("potential_energy") && !header.has_loops)
-    text += "  dp::add_simulation<model::Model>(m);\n";
-  if (has("base_regressor"))
+  a.simulation = has("mass_matrix") && has("nonlinear_effects") && has("jacobian") &&
+                 has("kinetic_energy") && has("potential_energy") && !header.has_loops;
+  a.identification = has("base_regressor");
+  a.manipulability = has("jacobian");
+  a.dynamic_manipulability = a.manipulability && has("mass_matrix") && has("gravity");
+  return a;
+}
+
+/// The calls in PYBIND11_MODULE that add them (dyngen/python/simulation.hpp, ...).
+std::string algorithm_bindings(const ModuleAlgorithms& a) {
+  std::string text;
+  if (a.simulation) text += "  dp::add_simulation<model::Model>(m);\n";
+  if (a.identification)
     text +=
         "  dp::add_identification(\n"
         "      m,\n"
@@ -195,12 +266,81 @@ std::string algorithms(const GeneratedHeader& header) {
         "        model::base_regressor(q, qd, qdd, Yb);\n"
         "      },\n"
         "      model::kNumBaseParams, dp::joint_range<model::Model>());\n";
-  if (has("jacobian"))
+  if (a.manipulability)
     text += fmt::format("  dp::add_manipulability<model::Model, {}>(m);\n",
-                        has("mass_matrix") && has("gravity") ? "true" : "false");
+                        a.dynamic_manipulability ? "true" : "false");
   return text.empty() ? "  // (no runtime algorithms: the header has none of the functions they "
                         "need)\n"
                       : text;
+}
+
+/// Their declarations in the stub, as those files define them (python/test_stubs.py checks
+/// that the names and parameters agree with the module).
+std::string algorithm_stubs(const ModuleAlgorithms& a) {
+  std::string text;
+  if (a.simulation)
+    text +=
+        "class Trajectory:\n"
+        "    \"\"\"A simulated trajectory (simulate()): K + 1 samples.\"\"\"\n"
+        "    t: NDArray\n    q: NDArray\n    qd: NDArray\n    tau: NDArray\n"
+        "    energy: NDArray\n\n"
+        "def simulate(q0: ArrayLike, qd0: ArrayLike, duration: float, step: float,\n"
+        "             torque: Union[None, ArrayLike,\n"
+        "                           Callable[[float, NDArray, NDArray], ArrayLike]] = None,\n"
+        "             integrator: str = \"rk4\") -> Trajectory:\n"
+        "    \"\"\"RK4 or semi-implicit Euler over the forward dynamics "
+        "(help(simulate)).\"\"\"\n\n";
+  if (a.identification)
+    text +=
+        "class IdentificationResult:\n"
+        "    \"\"\"The least-squares estimate of identify() and its statistics.\"\"\"\n"
+        "    parameters: NDArray\n    standard_deviation: NDArray\n    condition_number: float\n"
+        "    residual_norm: float\n    sigma: float\n\n"
+        "def identify(W: ArrayLike, tau: ArrayLike) -> IdentificationResult:\n"
+        "    \"\"\"Least squares W pi = tau by a rank-revealing QR (help(identify)).\"\"\"\n\n"
+        "def condition_number(W: ArrayLike) -> float:\n"
+        "    \"\"\"sigma_max / sigma_min of W.\"\"\"\n\n"
+        "class FourierTrajectory:\n"
+        "    \"\"\"A finite Fourier series per joint (Swevers et al., 1997).\"\"\"\n"
+        "    base_frequency: float\n    offset: NDArray\n    a: NDArray\n    b: NDArray\n"
+        "    period: float\n"
+        "    def __init__(self, base_frequency: float, offset: ArrayLike, a: ArrayLike,\n"
+        "                 b: ArrayLike) -> None: ...\n"
+        "    def evaluate(self, t: ArrayLike) -> Tuple[NDArray, NDArray, NDArray]: ...\n\n"
+        "def optimize_excitation(harmonics: int = 5, base_frequency: float = 0.5,\n"
+        "                        samples: int = 200, iterations: int = 200, seed: int = 1,\n"
+        "                        margin: float = 0.05) -> FourierTrajectory:\n"
+        "    \"\"\"An exciting trajectory inside the limits (help(optimize_excitation)).\"\"\"\n\n";
+  if (a.manipulability) {
+    text +=
+        "class Ellipsoid:\n"
+        "    \"\"\"centre + sum_i s_i semi_axes[i] axes[:, i] with sum_i s_i^2 = 1.\"\"\"\n"
+        "    centre: NDArray\n    axes: NDArray\n    semi_axes: NDArray\n"
+        "    shape: Optional[NDArray]\n\n"
+        "def manipulability(q: ArrayLike, task: str = \"full\") -> Union[float, NDArray]:\n"
+        "    \"\"\"sqrt(det(J J^T)) of the task's rows of J, one state or a stack.\"\"\"\n\n"
+        "def velocity_ellipsoid(q: ArrayLike, task: str = \"position\") -> Ellipsoid:\n"
+        "    \"\"\"The task velocities of unit joint-velocity norm.\"\"\"\n\n"
+        "def force_ellipsoid(q: ArrayLike, task: str = \"position\") -> Ellipsoid:\n"
+        "    \"\"\"The task forces of unit joint-torque norm.\"\"\"\n\n";
+    if (a.dynamic_manipulability)
+      text +=
+          "def dynamic_manipulability_ellipsoid(q: ArrayLike,\n"
+          "                                     task: str = \"position\") -> Ellipsoid:\n"
+          "    \"\"\"The task accelerations reachable with unit-norm torques at qd = 0.\"\"\"\n\n";
+  }
+  return text;
+}
+
+/// Every overload of every function of the header, in the header's order.
+std::vector<std::pair<PythonOverload, bool>> python_overloads(const GeneratedHeader& header) {
+  std::vector<std::pair<PythonOverload, bool>> overloads;
+  for (const FunctionSummary& f : header.functions) {
+    const std::vector<Signature> signatures = overload_signatures(f);
+    for (const Signature& signature : signatures)
+      overloads.emplace_back(python_overload(f, signature, header.sizes), signatures.size() > 1);
+  }
+  return overloads;
 }
 
 }  // namespace
@@ -209,21 +349,36 @@ std::string python_module_file_name(const model::RobotModel& robot) {
   return robot.name + "_python.cpp";
 }
 
+std::string python_stub_file_name(const model::RobotModel& robot) { return robot.name + ".pyi"; }
+
 std::string generate_python_module(const model::RobotModel& robot, const EmitOptions& options,
                                    const GeneratedHeader& header) {
   std::string functions;
-  for (const FunctionSummary& f : header.functions)
-    for (const Signature& signature : overload_signatures(f))
-      functions += define_call(f, signature, header.sizes);
+  for (const auto& [overload, overloaded] : python_overloads(header))
+    functions += define_call(overload);
   std::map<std::string, std::string> values = companion_file_values(robot, header);
   values.insert({
       {"namespace", qualified_namespace(robot, options)},
       {"symbolic_params", header.symbolic_parameters ? "true" : "false"},
-      {"metadata", optional_metadata(header)},
+      {"metadata", optional_metadata(header).binding},
       {"functions", functions},
-      {"algorithms", algorithms(header)},
+      {"algorithms", algorithm_bindings(module_algorithms(header))},
   });
   return render_template(options.template_directory, "model_python.cpp.in", values);
+}
+
+std::string generate_python_stub(const model::RobotModel& robot, const EmitOptions& options,
+                                 const GeneratedHeader& header) {
+  std::string functions;
+  for (const auto& [overload, overloaded] : python_overloads(header))
+    functions += stub_definition(overload, overloaded);
+  std::map<std::string, std::string> values = companion_file_values(robot, header);
+  values.insert({
+      {"metadata", optional_metadata(header).stub},
+      {"functions", functions},
+      {"algorithms", algorithm_stubs(module_algorithms(header))},
+  });
+  return render_template(options.template_directory, "model_python.pyi.in", values);
 }
 
 }  // namespace dyngen::emit

@@ -44,14 +44,14 @@ elseif(CASE STREQUAL "usage")
   file(GLOB written ${WORK_DIR}/*)
   expect("\"${written}\" STREQUAL \"\"")
 elseif(CASE STREQUAL "python")
-  # --python writes the module's source next to the header, atomically with it.
+  # --python writes the module's source and its type stubs next to the header, atomically with it.
   set(planar ${SOURCE_DIR}/robots/planar2.yaml)
   execute_process(COMMAND ${DYNGEN} ${planar} -o ${WORK_DIR}/out --python -q
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   expect("status EQUAL 0")
   file(GLOB written RELATIVE ${WORK_DIR}/out ${WORK_DIR}/out/* ${WORK_DIR}/out/.*)
   list(SORT written)
-  expect("\"${written}\" STREQUAL \"planar2.hpp;planar2_python.cpp\"")
+  expect("\"${written}\" STREQUAL \"planar2.hpp;planar2.pyi;planar2_python.cpp\"")
   file(READ ${WORK_DIR}/out/planar2_python.cpp source)
   foreach(part "PYBIND11_MODULE(planar2, m)" "SPDX-License-Identifier: BSD-3-Clause"
                "model::inverse_dynamics(in[0], in[1], in[2], out[0])" "dp::add_simulation")

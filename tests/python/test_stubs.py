@@ -1,0 +1,74 @@
+# The type stubs (<name>.pyi, dyngen --python) say what the module has: the same public names,
+# each generated function's overloads with the module's argument names, the algorithms'
+# parameters as their docstrings' signatures give them, the classes' members.
+import ast
+import os
+import re
+
+import pytest
+
+from conftest import MODULE_DIR
+
+STUB_ONLY = {"ArrayLike", "NDArray", "_Arguments"}
+
+
+def stub_of(module):
+    path = os.path.join(MODULE_DIR, module.__name__ + ".pyi")
+    with open(path) as f:
+        return ast.parse(f.read(), path)
+
+
+def declarations(tree):
+    """{name: node list} of the stub's top-level functions (one node per overload), classes
+    and annotated constants."""
+    found = {}
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            found.setdefault(node.name, []).append(node)
+        elif isinstance(node, ast.AnnAssign):
+            found.setdefault(node.target.id, []).append(node)
+        elif isinstance(node, ast.Assign):
+            found.setdefault(node.targets[0].id, []).append(node)
+    return found
+
+
+def parameters(node):
+    return [a.arg for a in node.args.args if a.arg != "self"]
+
+
+def documented_parameters(function):
+    """The parameter names of a binding's docstring signature, `simulate(q0, qd0, ...) -> ...`."""
+    inside = re.match(r"\s*\w+\(([^)]*)\)", function.__doc__).group(1)  # may span lines
+    return [p.split("=")[0].strip() for p in inside.split(",") if p.strip()]
+
+
+def test_stub_declares_what_the_module_has(module):
+    stub = declarations(stub_of(module))
+    public = {n for n in dir(module) if not n.startswith("_")}
+    assert set(stub) - STUB_ONLY == public
+
+
+def test_generated_functions_have_the_module_overloads(module):
+    stub = declarations(stub_of(module))
+    for name, shapes in module.function_shapes.items():
+        expected = sorted([[argument for argument, _ in inputs] for inputs, _ in shapes])
+        assert sorted(parameters(node) for node in stub[name]) == expected, name
+        if len(shapes) > 1:
+            for node in stub[name]:
+                assert [d.id for d in node.decorator_list] == ["overload"], name
+
+
+def test_algorithms_and_classes_match_the_bindings(module):
+    stub = declarations(stub_of(module))
+    for name, nodes in stub.items():
+        if name in STUB_ONLY or name in module.function_shapes:
+            continue
+        value = getattr(module, name)
+        [node] = nodes
+        if isinstance(node, ast.FunctionDef):
+            assert parameters(node) == documented_parameters(value), name
+        elif isinstance(node, ast.ClassDef):
+            members = {n.target.id if isinstance(n, ast.AnnAssign) else n.name
+                       for n in node.body if isinstance(n, (ast.AnnAssign, ast.FunctionDef))}
+            members.discard("__init__")
+            assert members == {n for n in dir(value) if not n.startswith("_")}, name
