@@ -36,8 +36,9 @@ macro(dyngen_find_python)
   # (or Python) itself, without NumPy.
   if(NOT TARGET Python3::NumPy OR NOT TARGET Python3::Module)
     if(NOT Python3_EXECUTABLE)
+      # The interpreter the project gave pybind11 (its classic mode) comes first.
       find_program(_dyngen_path_python NAMES python3 NO_CACHE)
-      foreach(_dyngen_python IN ITEMS ${_dyngen_path_python} /usr/bin/python3)
+      foreach(_dyngen_python IN ITEMS ${PYTHON_EXECUTABLE} ${_dyngen_path_python} /usr/bin/python3)
         execute_process(COMMAND "${_dyngen_python}" -c "import numpy"
                         RESULT_VARIABLE _dyngen_numpy OUTPUT_QUIET ERROR_QUIET)
         if(_dyngen_numpy EQUAL 0)
@@ -56,6 +57,21 @@ macro(dyngen_find_python)
   # After Python 3 only: without it pybind11 looks for Python its old way, which fails hard.
   if(NOT TARGET pybind11::module AND TARGET Python3::Module AND TARGET Python3::NumPy)
     find_package(pybind11 2.6 CONFIG ${_dyngen_python_required})
+  endif()
+  # A pybind11 the project found earlier in its classic mode builds for PYTHON_EXECUTABLE: the
+  # module must be for the interpreter that has NumPy, or it would not import there.
+  if(TARGET pybind11::module AND PYTHON_EXECUTABLE AND Python3_EXECUTABLE)
+    file(REAL_PATH "${PYTHON_EXECUTABLE}" _dyngen_classic)
+    file(REAL_PATH "${Python3_EXECUTABLE}" _dyngen_numpy_python)
+    if(NOT _dyngen_classic STREQUAL _dyngen_numpy_python)
+      message(FATAL_ERROR
+              "dyngen_find_python: pybind11 was found for ${PYTHON_EXECUTABLE}, but the "
+              "interpreter with NumPy is ${Python3_EXECUTABLE}; find_package(Python3 COMPONENTS "
+              "Interpreter Development.Module NumPy) before pybind11, or set "
+              "-DPYTHON_EXECUTABLE=${Python3_EXECUTABLE}")
+    endif()
+    unset(_dyngen_classic)
+    unset(_dyngen_numpy_python)
   endif()
   unset(_dyngen_python_required)
 endmacro()
@@ -84,12 +100,14 @@ function(dyngen_add_python_module target)
     set(module_dir "${CMAKE_CURRENT_BINARY_DIR}")
   endif()
   get_filename_component(module_dir "${module_dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+  # "$<1:...>": the folder as given, also under a multi-config generator (no <config>/ in it).
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name}
-                                             LIBRARY_OUTPUT_DIRECTORY "${module_dir}"
+                                             LIBRARY_OUTPUT_DIRECTORY "$<1:${module_dir}>"
                                              DYNGEN_MODULE_DIR "${module_dir}")
   # The type stubs next to the module, where editors and type checkers look for them.
   get_target_property(stub ${target}_model DYNGEN_PYTHON_STUB)
   add_custom_command(TARGET ${target} POST_BUILD
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different "${stub}" "${module_dir}/${name}.pyi"
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different "${stub}"
+                             "$<TARGET_FILE_DIR:${target}>/${name}.pyi"
                      VERBATIM)
 endfunction()

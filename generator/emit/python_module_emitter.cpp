@@ -162,13 +162,13 @@ std::string define_call(const PythonOverload& o) {
 /// The overload's `def` in the stub (with @overload where the function has two).
 std::string stub_definition(const PythonOverload& o, bool overloaded) {
   std::vector<std::string> parameters;
-  for (const std::string& input : o.inputs) parameters.push_back(input + ": ArrayLike");
-  std::string result = "NDArray";
-  if (o.scalar_result) result = "Union[np.float64, NDArray]";  // one state, or a stack
+  for (const std::string& input : o.inputs) parameters.push_back(input + ": _ArrayLike");
+  std::string result = "_NDArray";
+  if (o.scalar_result) result = "Union[np.float64, _NDArray]";  // one state, or a stack
   if (o.outputs.size() > 1)
     result =
         "Tuple[" +
-        fmt::format("{}", fmt::join(std::vector<std::string>(o.outputs.size(), "NDArray"), ", ")) +
+        fmt::format("{}", fmt::join(std::vector<std::string>(o.outputs.size(), "_NDArray"), ", ")) +
         "]";
   std::string doc;
   for (size_t at = 0, next; at < o.doc.size(); at = next + 1) {
@@ -228,7 +228,7 @@ OptionalMetadata optional_metadata(const GeneratedHeader& header) {
         "model::kNumTreeJoints);\n";
     m.stub +=
         "tree_joint_names: Tuple[str, ...]\ntree_parent: Tuple[int, ...]\ncoupling: NDArray\n"
-        "coupling_offset: NDArray\n";
+        "coupling_offset: _NDArray\n";
   }
   return m;
 }
@@ -274,62 +274,91 @@ std::string algorithm_bindings(const ModuleAlgorithms& a) {
                       : text;
 }
 
+/// A stub class of read-only attributes (pybind11's def_readonly and def_property_readonly):
+/// `members` as "name: type" pairs, then any methods' text.
+std::string stub_class(const std::string& name, const std::string& doc,
+                       const std::vector<std::pair<std::string, std::string>>& members,
+                       const std::string& methods = "") {
+  std::string text = fmt::format("class {}:\n    \"\"\"{}\"\"\"\n", name, doc);
+  for (const auto& [member, type] : members)
+    text += fmt::format("    @property\n    def {}(self) -> {}: ...\n", member, type);
+  return text + methods + "\n";
+}
+
 /// Their declarations in the stub, as those files define them (python/test_stubs.py checks
 /// that the names and parameters agree with the module).
 std::string algorithm_stubs(const ModuleAlgorithms& a) {
   std::string text;
   if (a.simulation)
-    text +=
-        "class Trajectory:\n"
-        "    \"\"\"A simulated trajectory (simulate()): K + 1 samples.\"\"\"\n"
-        "    t: NDArray\n    q: NDArray\n    qd: NDArray\n    tau: NDArray\n"
-        "    energy: NDArray\n\n"
-        "def simulate(q0: ArrayLike, qd0: ArrayLike, duration: float, step: float,\n"
-        "             torque: Union[None, ArrayLike,\n"
-        "                           Callable[[float, NDArray, NDArray], ArrayLike]] = None,\n"
-        "             integrator: str = \"rk4\") -> Trajectory:\n"
-        "    \"\"\"RK4 or semi-implicit Euler over the forward dynamics "
-        "(help(simulate)).\"\"\"\n\n";
+    text += stub_class("Trajectory", "A simulated trajectory (simulate()): K + 1 samples.",
+                       {{"t", "_NDArray"},
+                        {"q", "_NDArray"},
+                        {"qd", "_NDArray"},
+                        {"tau", "_NDArray"},
+                        {"energy", "_NDArray"}}) +
+            "def simulate(q0: _ArrayLike, qd0: _ArrayLike, duration: float, step: float,\n"
+            "             torque: Union[None, _ArrayLike,\n"
+            "                           Callable[[float, _NDArray, _NDArray], _ArrayLike]] = "
+            "None,\n"
+            "             integrator: str = \"rk4\") -> Trajectory:\n"
+            "    \"\"\"RK4 or semi-implicit Euler over the forward dynamics "
+            "(help(simulate)).\"\"\"\n\n";
   if (a.identification)
     text +=
-        "class IdentificationResult:\n"
-        "    \"\"\"The least-squares estimate of identify() and its statistics.\"\"\"\n"
-        "    parameters: NDArray\n    standard_deviation: NDArray\n    condition_number: float\n"
-        "    residual_norm: float\n    sigma: float\n\n"
-        "def identify(W: ArrayLike, tau: ArrayLike) -> IdentificationResult:\n"
+        stub_class("IdentificationResult",
+                   "The least-squares estimate of identify() and its statistics.",
+                   {{"parameters", "_NDArray"},
+                    {"standard_deviation", "_NDArray"},
+                    {"condition_number", "float"},
+                    {"residual_norm", "float"},
+                    {"sigma", "float"}}) +
+        "def identify(W: _ArrayLike, tau: _ArrayLike) -> IdentificationResult:\n"
         "    \"\"\"Least squares W pi = tau by a rank-revealing QR (help(identify)).\"\"\"\n\n"
-        "def condition_number(W: ArrayLike) -> float:\n"
-        "    \"\"\"sigma_max / sigma_min of W.\"\"\"\n\n"
-        "class FourierTrajectory:\n"
-        "    \"\"\"A finite Fourier series per joint (Swevers et al., 1997).\"\"\"\n"
-        "    base_frequency: float\n    offset: NDArray\n    a: NDArray\n    b: NDArray\n"
-        "    period: float\n"
-        "    def __init__(self, base_frequency: float, offset: ArrayLike, a: ArrayLike,\n"
-        "                 b: ArrayLike) -> None: ...\n"
-        "    def evaluate(self, t: ArrayLike) -> Tuple[NDArray, NDArray, NDArray]: ...\n\n"
+        "def condition_number(W: _ArrayLike) -> float:\n"
+        "    \"\"\"sigma_max / sigma_min of W.\"\"\"\n\n" +
+        stub_class("FourierTrajectory", "A finite Fourier series per joint (Swevers et al., 1997).",
+                   {{"base_frequency", "float"},
+                    {"offset", "_NDArray"},
+                    {"a", "_NDArray"},
+                    {"b", "_NDArray"},
+                    {"period", "float"}},
+                   "    def __init__(self, base_frequency: float, offset: _ArrayLike,\n"
+                   "                 a: _ArrayLike, b: _ArrayLike) -> None: ...\n"
+                   "    def evaluate(self, t: _ArrayLike) -> Tuple[_NDArray, _NDArray, "
+                   "_NDArray]: ...\n") +
         "def optimize_excitation(harmonics: int = 5, base_frequency: float = 0.5,\n"
         "                        samples: int = 200, iterations: int = 200, seed: int = 1,\n"
         "                        margin: float = 0.05) -> FourierTrajectory:\n"
         "    \"\"\"An exciting trajectory inside the limits (help(optimize_excitation)).\"\"\"\n\n";
   if (a.manipulability) {
     text +=
-        "class Ellipsoid:\n"
-        "    \"\"\"centre + sum_i s_i semi_axes[i] axes[:, i] with sum_i s_i^2 = 1.\"\"\"\n"
-        "    centre: NDArray\n    axes: NDArray\n    semi_axes: NDArray\n"
-        "    shape: Optional[NDArray]\n\n"
-        "def manipulability(q: ArrayLike, task: str = \"full\") -> Union[float, NDArray]:\n"
+        stub_class("Ellipsoid", "centre + sum_i s_i semi_axes[i] axes[:, i] with sum_i s_i^2 = 1.",
+                   {{"centre", "_NDArray"},
+                    {"axes", "_NDArray"},
+                    {"semi_axes", "_NDArray"},
+                    {"shape", "Optional[_NDArray]"}}) +
+        "def manipulability(q: _ArrayLike, task: str = \"full\") -> Union[float, _NDArray]:\n"
         "    \"\"\"sqrt(det(J J^T)) of the task's rows of J, one state or a stack.\"\"\"\n\n"
-        "def velocity_ellipsoid(q: ArrayLike, task: str = \"position\") -> Ellipsoid:\n"
+        "def velocity_ellipsoid(q: _ArrayLike, task: str = \"position\") -> Ellipsoid:\n"
         "    \"\"\"The task velocities of unit joint-velocity norm.\"\"\"\n\n"
-        "def force_ellipsoid(q: ArrayLike, task: str = \"position\") -> Ellipsoid:\n"
+        "def force_ellipsoid(q: _ArrayLike, task: str = \"position\") -> Ellipsoid:\n"
         "    \"\"\"The task forces of unit joint-torque norm.\"\"\"\n\n";
     if (a.dynamic_manipulability)
       text +=
-          "def dynamic_manipulability_ellipsoid(q: ArrayLike,\n"
+          "def dynamic_manipulability_ellipsoid(q: _ArrayLike,\n"
           "                                     task: str = \"position\") -> Ellipsoid:\n"
           "    \"\"\"The task accelerations reachable with unit-norm torques at qd = 0.\"\"\"\n\n";
   }
   return text;
+}
+
+/// The `from typing import ...` line of a stub: the names its text uses.
+std::string typing_imports(const std::string& text) {
+  std::vector<std::string> used;
+  for (const char* name : {"Callable", "Dict", "List", "Optional", "Tuple", "Union"})
+    if (text.find(std::string(name) + "[") != std::string::npos) used.emplace_back(name);
+  if (text.find("@overload") != std::string::npos) used.emplace_back("overload");
+  return fmt::format("from typing import {}\n", fmt::join(used, ", "));
 }
 
 /// Every overload of every function of the header, in the header's order.
@@ -372,11 +401,15 @@ std::string generate_python_stub(const model::RobotModel& robot, const EmitOptio
   std::string functions;
   for (const auto& [overload, overloaded] : python_overloads(header))
     functions += stub_definition(overload, overloaded);
+  const std::string metadata = optional_metadata(header).stub;
+  const std::string algorithms = algorithm_stubs(module_algorithms(header));
   std::map<std::string, std::string> values = companion_file_values(robot, header);
   values.insert({
-      {"metadata", optional_metadata(header).stub},
+      // Dict, List and Tuple: the template's own declarations (function_shapes).
+      {"typing_imports", typing_imports("Dict[ List[ Tuple[ " + metadata + functions + algorithms)},
+      {"metadata", metadata},
       {"functions", functions},
-      {"algorithms", algorithm_stubs(module_algorithms(header))},
+      {"algorithms", algorithms},
   });
   return render_template(options.template_directory, "model_python.pyi.in", values);
 }

@@ -42,8 +42,10 @@ IdentificationResult identify(const Eigen::MatrixXd& w, const Eigen::VectorXd& t
 }
 
 double condition_number(const Eigen::MatrixXd& w) {
-  // An empty W has no singular values (and JacobiSVD must not be asked for them).
+  // An empty W has no singular values (and JacobiSVD must not be asked for them); one with a NaN
+  // or infinity has none JacobiSVD computes (it stops and leaves them unset).
   if (w.size() == 0) return std::numeric_limits<double>::infinity();
+  if (!w.allFinite()) return std::numeric_limits<double>::quiet_NaN();
   // Singular values only, of a tall W: a QR first, then Jacobi on the p x p factor. (BDCSVD,
   // meant for large square problems, costs more to compile than all the rest of this file.)
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(w);

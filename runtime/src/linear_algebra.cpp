@@ -32,6 +32,15 @@ Vector copy_of(const VectorRef& v, const char* what) {
   return Vector(v);
 }
 
+/// The bounded copy of a matrix to decompose by SVD: JacobiSVD stops at a non-finite entry and
+/// leaves its singular values unset, so a NaN or infinity is refused here instead.
+Matrix svd_input(const MatrixRef& a, const char* what) {
+  if (!a.allFinite())
+    throw std::domain_error(std::string("dyngen: ") + what +
+                            " has a non-finite entry (NaN or infinity)");
+  return copy_of(a, what);
+}
+
 /// The norm of a transmission-ratio direction, which must be a nonzero finite vector.
 double direction_norm(const VectorRef& u) {
   const double norm = u.norm();
@@ -82,7 +91,7 @@ Matrix damped_least_squares_inverse(const MatrixRef& J_in, double k2) {
 }
 
 Matrix svd_pseudo_inverse(const MatrixRef& J_in, double tolerance) {
-  const Svd svd(copy_of(J_in, "the Jacobian"), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Svd svd(svd_input(J_in, "the Jacobian"), Eigen::ComputeThinU | Eigen::ComputeThinV);
   Vector inv = svd.singularValues();
   for (Eigen::Index i = 0; i < inv.size(); ++i) inv(i) = inv(i) > tolerance ? 1.0 / inv(i) : 0.0;
   return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
@@ -101,14 +110,14 @@ Matrix null_space_projector(const MatrixRef& J_in, const MatrixRef& J_inv_in) {
 // ---- Singular values --------------------------------------------------------------------------
 
 double smallest_singular_value(const MatrixRef& J) {
-  const Svd svd(copy_of(J, "the Jacobian"));
+  const Svd svd(svd_input(J, "the Jacobian"));
   // JacobiSVD returns exactly min(m, n) values, sorted in decreasing order.
   const auto& sigma = svd.singularValues();
   return sigma(sigma.size() - 1);
 }
 
 void left_singular(const MatrixRef& J, Matrix& U, Vector& sigma) {
-  const Svd svd(copy_of(J, "the Jacobian"), Eigen::ComputeFullU);
+  const Svd svd(svd_input(J, "the Jacobian"), Eigen::ComputeFullU);
   U = svd.matrixU();
   sigma.setZero(J.rows());
   sigma.head(svd.singularValues().size()) = svd.singularValues();
@@ -154,7 +163,7 @@ double force_transmission_ratio(const MatrixRef& J_in, const VectorRef& u_in) {
 }
 
 SingularityAnalysis analyze_singularity(const MatrixRef& J, double threshold) {
-  const Svd svd(copy_of(J, "the Jacobian"), Eigen::ComputeFullU);
+  const Svd svd(svd_input(J, "the Jacobian"), Eigen::ComputeFullU);
   SingularityAnalysis out;
   out.singular_values = svd.singularValues();
   out.sigma_min = out.singular_values(out.singular_values.size() - 1);  // sorted, decreasing
@@ -200,7 +209,7 @@ DynamicEllipsoidTerms dynamic_manipulability_ellipsoid(const MatrixRef& J_in, co
   DynamicEllipsoidTerms e;
   e.centre = -(J * B_llt.solve(g));
   e.shape = BJp.transpose() * BJp;
-  const Svd svd(BJp, Eigen::ComputeFullV);
+  const Svd svd(svd_input(BJp, "B J^+"), Eigen::ComputeFullV);
   e.axes = svd.matrixV();
   e.semi_axes.resize(m);
   for (Eigen::Index i = 0; i < m; ++i) e.semi_axes[i] = 1.0 / svd.singularValues()[i];

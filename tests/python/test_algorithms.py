@@ -97,6 +97,23 @@ def test_degenerate_identification_arguments_are_value_errors(panda):
         panda.FourierTrajectory(0.0, np.zeros(7), np.zeros((7, 1)), np.zeros((7, 1)))
 
 
+def test_non_finite_states_are_refused_by_the_decompositions(panda):
+    with pytest.raises(ValueError, match="non-finite entry"):
+        panda.velocity_ellipsoid(np.full(7, np.nan))
+    with pytest.raises(ValueError, match="non-finite entry"):
+        panda.manipulability(np.full(7, np.inf))
+    assert np.isnan(panda.condition_number(np.array([[1.0, np.nan], [0.0, 1.0]])))
+
+
+def test_trajectory_times_follow_the_array_rules(panda):
+    f = panda.FourierTrajectory(0.5, np.zeros(7), np.ones((7, 2)), np.ones((7, 2)))
+    for t in [True, np.complex128(1 + 2j), np.array("1.5"), "1.5", None]:
+        with pytest.raises(TypeError, match=r"evaluate\(\): t: expected real numbers"):
+            f.evaluate(t)
+    with pytest.raises(ValueError, match=r"t: expected shape \(\) or \(N\)"):
+        f.evaluate(np.zeros((2, 2)))
+
+
 def test_trajectory_times_as_numpy_numbers(panda):
     f = panda.FourierTrajectory(0.5, np.zeros(7), np.ones((7, 2)), np.ones((7, 2)))
     reference = f.evaluate(0.5)[0]

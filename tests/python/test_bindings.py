@@ -81,7 +81,7 @@ def test_bindings_equal_the_cpp_functions_bitwise(module, references):
 
 def test_stacked_states_equal_single_calls(module):
     rng = np.random.default_rng(7)
-    states = 5
+    states = 70  # past kReleaseGilFrom = 64: the loop without the GIL
     for name, inputs, outputs in overloads(module):
         stacked = random_inputs(module, inputs, rng, states)
         got = as_list(getattr(module, name)(*stacked))
@@ -192,6 +192,8 @@ def test_metadata(panda):
     assert not panda.symbolic_params
     with pytest.raises(ValueError):  # the module's constants are read-only
         panda.params[0] = 1.0
+    with pytest.raises(ValueError):  # and stay so
+        panda.params.flags.writeable = True
     assert "tau = B(q) qdd" in panda.inverse_dynamics.__doc__
     assert "Shapes for one state: q (7,), qd (7,), qdd (7,), tau (7,)" in \
         panda.inverse_dynamics.__doc__

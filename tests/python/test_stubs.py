@@ -5,11 +5,11 @@ import ast
 import os
 import re
 
+import numpy as np
 import pytest
 
 from conftest import MODULE_DIR
 
-STUB_ONLY = {"ArrayLike", "NDArray", "_Arguments"}
 
 
 def stub_of(module):
@@ -45,7 +45,8 @@ def documented_parameters(function):
 def test_stub_declares_what_the_module_has(module):
     stub = declarations(stub_of(module))
     public = {n for n in dir(module) if not n.startswith("_")}
-    assert set(stub) - STUB_ONLY == public
+    # The stub's own aliases (_ArrayLike, _NDArray, _Arguments) are private.
+    assert {n for n in stub if not n.startswith("_")} == public
 
 
 def test_generated_functions_have_the_module_overloads(module):
@@ -61,7 +62,7 @@ def test_generated_functions_have_the_module_overloads(module):
 def test_algorithms_and_classes_match_the_bindings(module):
     stub = declarations(stub_of(module))
     for name, nodes in stub.items():
-        if name in STUB_ONLY or name in module.function_shapes:
+        if name.startswith("_") or name in module.function_shapes:
             continue
         value = getattr(module, name)
         [node] = nodes
@@ -72,3 +73,23 @@ def test_algorithms_and_classes_match_the_bindings(module):
                        for n in node.body if isinstance(n, (ast.AnnAssign, ast.FunctionDef))}
             members.discard("__init__")
             assert members == {n for n in dir(value) if not n.startswith("_")}, name
+
+
+def test_algorithms_take_the_stub_parameters_as_keywords(panda):
+    """The stub's parameter names are the bindings' keyword names (py::arg), not only the
+    docstrings'."""
+    stub = declarations(stub_of(panda))
+    q = np.zeros(7)
+    values = {"q0": q, "qd0": q, "duration": 0.01, "step": 0.01, "torque": None,
+              "integrator": "rk4", "W": np.eye(3, 2), "tau": np.zeros(3), "q": q,
+              "task": "position", "harmonics": 1, "base_frequency": 0.5, "samples": 10,
+              "iterations": 0, "seed": 1, "margin": 0.05}
+    for name in ["simulate", "identify", "condition_number", "optimize_excitation",
+                 "manipulability", "velocity_ellipsoid", "force_ellipsoid",
+                 "dynamic_manipulability_ellipsoid"]:
+        [node] = stub[name]
+        getattr(panda, name)(**{p: values[p] for p in parameters(node)})
+    assert declarations(stub_of(panda))["FourierTrajectory"]
+    f = panda.FourierTrajectory(base_frequency=0.5, offset=q, a=np.zeros((7, 1)),
+                                b=np.zeros((7, 1)))
+    assert f.evaluate(t=0.0)[0].shape == (7,)

@@ -26,7 +26,8 @@ struct IdentificationResult {
 /// columns, or a rank-deficient W (the message says how many columns are independent).
 IdentificationResult identify(const Eigen::MatrixXd& w, const Eigen::VectorXd& tau);
 
-/// cond(W) = sigma_max / sigma_min (infinite for a rank-deficient or empty W).
+/// cond(W) = sigma_max / sigma_min (infinite for a rank-deficient or empty W, NaN for a W with a
+/// NaN or infinite entry).
 double condition_number(const Eigen::MatrixXd& w);
 
 /// q_i(t) = q0_i + sum_l (a_il / (l wf)) sin(l wf t) - (b_il / (l wf)) cos(l wf t), periodic with

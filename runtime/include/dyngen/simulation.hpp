@@ -135,6 +135,14 @@ inline long simulation_steps(double t0, double t1, double h) {
   return std::max(1L, static_cast<long>(steps));
 }
 
+/// simulation_steps(t0, t1, h) after checking the interval: throws std::invalid_argument unless
+/// t1 > t0 and h > 0 (both finite), or for more than 2^53 steps.
+inline long checked_simulation_steps(double t0, double t1, double h) {
+  if (!(std::isfinite(t0) && std::isfinite(t1) && t1 > t0) || !(std::isfinite(h) && h > 0))
+    throw std::invalid_argument("simulate: needs finite t0 < t1 and a step h > 0");
+  return simulation_steps(t0, t1, h);
+}
+
 /// Integrates from `initial` at t0 to t1 and returns the state at t1, calling
 /// `on_sample(k, t, state, tau)` at every sample k = 0..N. The steps are uniform, (t1 - t0) / N
 /// with N = simulation_steps(t0, t1, h) (so no step exceeds h and the last one ends exactly at
@@ -147,9 +155,7 @@ template <class Model, class TorqueFn, class SampleFn>
 State<Model> simulate_samples(const Model& model, const State<Model>& initial, double t0, double t1,
                               double h, TorqueFn&& torque, SampleFn&& on_sample,
                               Integrator integrator = Integrator::kRungeKutta4) {
-  if (!(std::isfinite(t0) && std::isfinite(t1) && t1 > t0) || !(std::isfinite(h) && h > 0))
-    throw std::invalid_argument("simulate: needs finite t0 < t1 and a step h > 0");
-  const long steps = simulation_steps(t0, t1, h);
+  const long steps = checked_simulation_steps(t0, t1, h);
   const double step = (t1 - t0) / static_cast<double>(steps);
   State<Model> s = initial;
   for (long k = 0;; ++k) {
@@ -172,6 +178,7 @@ template <class Model, class TorqueFn>
 State<Model> simulate(const Model& model, const State<Model>& initial, double t0, double t1,
                       double h, TorqueFn&& torque, std::ostream& csv,
                       Integrator integrator = Integrator::kRungeKutta4) {
+  checked_simulation_steps(t0, t1, h);  // a bad interval writes nothing
   const int n = model.dof();
   const std::ios_base::fmtflags flags = csv.flags();
   const std::streamsize precision = csv.precision();
@@ -181,18 +188,14 @@ State<Model> simulate(const Model& model, const State<Model>& initial, double t0
     csv.flags(flags);
     csv.precision(precision);
   };
+  csv << 't';
+  for (const char* name : {"q", "qd", "tau"})
+    for (int i = 1; i <= n; ++i) csv << ',' << name << i;
+  csv << ",energy\n";
   try {
-    bool header = false;
     const State<Model> last = simulate_samples(
         model, initial, t0, t1, h, torque,
         [&](long, double t, const State<Model>& s, const JointVector<Model>& tau) {
-          if (!header) {
-            csv << 't';
-            for (const char* name : {"q", "qd", "tau"})
-              for (int i = 1; i <= n; ++i) csv << ',' << name << i;
-            csv << ",energy\n";
-            header = true;
-          }
           csv << t;
           for (int i = 0; i < n; ++i) csv << ',' << s.q[i];
           for (int i = 0; i < n; ++i) csv << ',' << s.qd[i];
@@ -202,7 +205,7 @@ State<Model> simulate(const Model& model, const State<Model>& initial, double t0
         integrator);
     restore();
     return last;
-  } catch (...) {
+  } catch (...) {  // a torque callback that throws: the stream's formatting is still restored
     restore();
     throw;
   }
@@ -213,9 +216,7 @@ template <class Model, class TorqueFn>
 State<Model> simulate(const Model& model, const State<Model>& initial, double t0, double t1,
                       double h, TorqueFn&& torque,
                       Integrator integrator = Integrator::kRungeKutta4) {
-  if (!(std::isfinite(t0) && std::isfinite(t1) && t1 > t0) || !(std::isfinite(h) && h > 0))
-    throw std::invalid_argument("simulate: needs finite t0 < t1 and a step h > 0");
-  const long steps = simulation_steps(t0, t1, h);
+  const long steps = checked_simulation_steps(t0, t1, h);
   const double step = (t1 - t0) / static_cast<double>(steps);
   State<Model> s = initial;
   for (long k = 0; k < steps; ++k)

@@ -129,6 +129,10 @@ class InputArray {
       if (!PyArray_Check(object)) {
         PyObject* as_array = PyArray_FromAny(object, nullptr, 0, 0, 0, nullptr);
         if (!as_array) {
+          // What NumPy says of a value it cannot read as an array (a ragged list) becomes our
+          // message; anything else (MemoryError, KeyboardInterrupt) goes on as it is.
+          if (!PyErr_ExceptionMatches(PyExc_TypeError) && !PyErr_ExceptionMatches(PyExc_ValueError))
+            throw py::error_already_set();
           PyErr_Clear();
           throw_type_error(function, shape, value, batch);
         }

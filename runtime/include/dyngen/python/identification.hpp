@@ -34,21 +34,14 @@ JointRange joint_range() {
 /// (q, qd, qdd) of `trajectory` at t: a number gives (n,) arrays, an array of K times (K, n).
 inline py::tuple evaluate_trajectory(const FourierTrajectory& trajectory, py::handle t) {
   const npy_intp n = trajectory.dof();
-  // One time: a Python or NumPy number, or a 0-d array.
-  PyObject* object = t.ptr();
-  const bool one =
-      PyFloat_Check(object) || PyLong_Check(object) || PyArray_IsScalar(object, Number) ||
-      (PyArray_Check(object) && PyArray_NDIM(reinterpret_cast<PyArrayObject*>(object)) == 0);
-  double single = 0;
-  if (one && (single = PyFloat_AsDouble(object)) == -1.0 && PyErr_Occurred())
-    throw py::error_already_set();
-  const Eigen::VectorXd times =
-      one ? Eigen::VectorXd::Constant(1, single) : any_vector("evaluate", "t", t);
-  const npy_intp samples = one ? -1 : times.size();
+  // One time (a number, a 0-d array) or a stack of them, read as every array argument is.
+  InputArray times;
+  times.read("evaluate", scalar("t"), t, true);
+  const npy_intp samples = times.states();
   py::object q = new_array(vector("", n), samples), qd = new_array(vector("", n), samples),
              qdd = new_array(vector("", n), samples);
-  for (Eigen::Index k = 0; k < times.size(); ++k)
-    trajectory.evaluate(times[k], array_data(q) + k * n, array_data(qd) + k * n,
+  for (npy_intp k = 0; k < (samples < 0 ? 1 : samples); ++k)
+    trajectory.evaluate(times.data()[k], array_data(q) + k * n, array_data(qd) + k * n,
                         array_data(qdd) + k * n);
   return py::make_tuple(q, qd, qdd);
 }

@@ -19,7 +19,9 @@ inline py::object constant_array(const double* values, npy_intp n) {
   py::object array = new_array(vector("", n));
   std::copy(values, values + n, array_data(array));
   PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(array.ptr()), NPY_ARRAY_WRITEABLE);
-  return array;
+  // A view of it: an array that owns its data may be made writeable again, a view of a
+  // read-only array may not.
+  return array.attr("view")();
 }
 
 /// A tuple of the `n` strings (a model's joint, parameter and frame names).
