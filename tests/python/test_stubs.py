@@ -4,6 +4,8 @@
 import ast
 import os
 import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -93,3 +95,24 @@ def test_algorithms_take_the_stub_parameters_as_keywords(panda):
     f = panda.FourierTrajectory(base_frequency=0.5, offset=q, a=np.zeros((7, 1)),
                                 b=np.zeros((7, 1)))
     assert f.evaluate(t=0.0)[0].shape == (7,)
+
+
+def test_stubs_and_their_use_type_check_strictly(tmp_path):
+    """mypy --strict accepts the stubs, and code that uses a module as the guide does."""
+    pytest.importorskip("mypy")
+    use = tmp_path / "use.py"
+    use.write_text(
+        "import numpy as np\nimport numpy.typing as npt\nimport panda\n"
+        "q = np.zeros(panda.dof)\n"
+        "tau: npt.NDArray[np.float64] = panda.inverse_dynamics(q, q, q)\n"
+        "B, h = panda.mass_matrix_and_nonlinear_effects(q, q)\n"
+        "trajectory = panda.simulate(q, q, duration=1.0, step=1e-3)\n"
+        "result = panda.identify(np.eye(3, 2), np.zeros(3))\n"
+        "sigma: float = result.sigma\n")
+    stubs = [os.path.join(MODULE_DIR, name + ".pyi")
+             for name in ["panda", "planar2_params", "four_bar"]]
+    done = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental",
+                           "--cache-dir", str(tmp_path / "cache"), *stubs, str(use)],
+                          capture_output=True, text=True, env={**os.environ,
+                                                               "MYPYPATH": MODULE_DIR})
+    assert done.returncode == 0, done.stdout + done.stderr
