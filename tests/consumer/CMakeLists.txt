@@ -31,6 +31,9 @@ target_compile_features(check_compiled PRIVATE cxx_std_17)
 if(DYNGEN_CONSUMER_PYTHON)
   dyngen_add_python_module(arm_python ROBOT robot/arm.yaml NAME arm_py
                            MODULE_DIR ${CMAKE_BINARY_DIR}/python)
+  # Built by its own target (run_consumer.cmake): the touch test's rebuilds leave it out, which
+  # keeps 10 s of compiling out of CI (its regeneration is the models' mechanism, tested there).
+  set_target_properties(arm_python PROPERTIES EXCLUDE_FROM_ALL ON)
   file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/python_interpreter.txt CONTENT "${Python3_EXECUTABLE}")
 endif()
 

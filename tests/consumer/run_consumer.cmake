@@ -175,6 +175,9 @@ else()
 endif()
 run(COMMAND ${configure})
 run(COMMAND ${CMAKE_COMMAND} --build ${build} ${build_targets} OUTPUT out)
+if(MODE STREQUAL "package" AND PYTHON)
+  run(COMMAND ${CMAKE_COMMAND} --build ${build} --target arm_python)
+endif()
 # The model is generated under the consumer's binary dir, never into its sources.
 foreach(header ${build}/dyngen/arm_model/arm.hpp ${build}/dyngen/arm_model/arm_eigen.hpp
                ${build}/dyngen/arm_compiled/arm_compiled_instances.hpp)
