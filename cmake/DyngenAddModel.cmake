@@ -135,8 +135,7 @@ function(dyngen_add_model target)
     endif()
     target_link_libraries(${target} ${scope} Eigen3::Eigen)
   endif()
-  set_target_properties(${target} PROPERTIES DYNGEN_HEADER "${output_dir}/${name}.hpp"
-                                             DYNGEN_NAME "${name}")
+  set_target_properties(${target} PROPERTIES DYNGEN_HEADER "${output_dir}/${name}.hpp")
   if(arg_PYTHON)
     set_target_properties(${target} PROPERTIES DYNGEN_PYTHON_SOURCE "${output_dir}/${name}_python.cpp"
                                                DYNGEN_PYTHON_STUB "${output_dir}/${name}.pyi")

@@ -102,8 +102,7 @@ function(dyngen_add_python_module target)
   get_filename_component(module_dir "${module_dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
   # "$<1:...>": the folder as given, also under a multi-config generator (no <config>/ in it).
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name}
-                                             LIBRARY_OUTPUT_DIRECTORY "$<1:${module_dir}>"
-                                             DYNGEN_MODULE_DIR "${module_dir}")
+                                             LIBRARY_OUTPUT_DIRECTORY "$<1:${module_dir}>")
   # The type stubs next to the module, where editors and type checkers look for them.
   get_target_property(stub ${target}_model DYNGEN_PYTHON_STUB)
   add_custom_command(TARGET ${target} POST_BUILD

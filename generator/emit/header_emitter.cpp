@@ -668,11 +668,6 @@ GeneratedHeader generate_header(symbolic::Derivation& derivation, const EmitOpti
   out.sizes = extent_sizes(derivation, {});
   if (base_parameters) out.sizes.base_params = derivation.base_parameters().names.size();
   out.has_base_parameters = base_parameters;
-  out.has_base_parameter_formulas = base_parameters && derivation.parameters().has_lengths();
-  out.has_frames = !derivation.chosen_frames().empty();
-  out.has_loops = !robot.loops.empty();
-  out.has_coupling = robot.is_coupled();
-  out.symbolic_parameters = options.symbolic_parameters;
   const std::map<std::string, std::string> values{
       {"version", DYNGEN_VERSION},
       {"source", std::filesystem::path(robot.source_file).filename().string()},

@@ -70,11 +70,8 @@ struct GeneratedHeader {
   std::vector<FunctionSummary> functions;
   /// The sizes its extents stand for (base_params 0 unless it has the base parameters).
   ExtentSizes sizes;
-  /// Which optional constants it declares: kBaseParamNames (with a regressor function),
-  /// kBaseParametersFollowLengths (those with marked lengths), kFrameNames, kLoopNames, kCoupling.
-  bool has_base_parameters = false, has_base_parameter_formulas = false, has_frames = false,
-       has_loops = false, has_coupling = false;
-  bool symbolic_parameters = false;  ///< --symbolic-params: the overloads taking `params`
+  /// Whether it declares kBaseParamNames (it has a function of the regressor family).
+  bool has_base_parameters = false;
 };
 
 /// The template values that every file generated next to `header` (the Eigen adaptor, the

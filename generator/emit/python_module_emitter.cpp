@@ -187,7 +187,7 @@ struct OptionalMetadata {
   std::string binding, stub;
 };
 
-OptionalMetadata optional_metadata(const GeneratedHeader& header) {
+OptionalMetadata optional_metadata(const model::RobotModel& robot, const GeneratedHeader& header) {
   OptionalMetadata m;
   if (header.has_base_parameters) {
     m.binding +=
@@ -196,19 +196,20 @@ OptionalMetadata optional_metadata(const GeneratedHeader& header) {
         "model::kNumBaseParams);\n";
     m.stub += "num_base_params: int\nbase_param_names: Tuple[str, ...]\n";
   }
-  if (header.has_base_parameter_formulas) {
+  // kBaseParametersFollowLengths: with marked lengths (parameters past the standard ones).
+  if (header.has_base_parameters && header.sizes.params > header.sizes.standard_params) {
     m.binding +=
         "  m.attr(\"base_parameters_follow_lengths\") = "
         "py::bool_(model::kBaseParametersFollowLengths);\n";
     m.stub += "base_parameters_follow_lengths: bool\n";
   }
-  if (header.has_frames) {
+  if (header.sizes.frames > 0) {
     m.binding +=
         "  m.attr(\"frame_names\") = dp::names(model::kFrameNames, model::kNumFrames);\n"
         "  m.attr(\"frame_link\") = dp::integers(model::kFrameLink, model::kNumFrames);\n";
     m.stub += "frame_names: Tuple[str, ...]\nframe_link: Tuple[int, ...]\n";
   }
-  if (header.has_loops) {
+  if (!robot.loops.empty()) {
     m.binding +=
         "  m.attr(\"loop_names\") = dp::names(model::kLoopNames, model::kNumLoops);\n"
         "  m.attr(\"loop_row_counts\") = dp::integers(model::kLoopRowCounts, model::kNumLoops);\n"
@@ -217,7 +218,7 @@ OptionalMetadata optional_metadata(const GeneratedHeader& header) {
         "loop_names: Tuple[str, ...]\nloop_row_counts: Tuple[int, ...]\n"
         "actuated: Tuple[int, ...]\n";
   }
-  if (header.has_coupling) {
+  if (robot.is_coupled()) {
     m.binding +=
         "  m.attr(\"tree_joint_names\") = dp::names(model::kTreeJointNames, "
         "model::kNumTreeJoints);\n"
@@ -239,7 +240,7 @@ struct ModuleAlgorithms {
        dynamic_manipulability = false;
 };
 
-ModuleAlgorithms module_algorithms(const GeneratedHeader& header) {
+ModuleAlgorithms module_algorithms(const model::RobotModel& robot, const GeneratedHeader& header) {
   const auto has = [&](const char* name) {
     return std::any_of(header.functions.begin(), header.functions.end(),
                        [&](const FunctionSummary& f) { return f.name == name; });
@@ -247,7 +248,7 @@ ModuleAlgorithms module_algorithms(const GeneratedHeader& header) {
   ModuleAlgorithms a;
   // The unconstrained forward dynamics of a robot with loop closures is its open tree's.
   a.simulation = has("mass_matrix") && has("nonlinear_effects") && has("jacobian") &&
-                 has("kinetic_energy") && has("potential_energy") && !header.has_loops;
+                 has("kinetic_energy") && has("potential_energy") && robot.loops.empty();
   a.identification = has("base_regressor");
   a.manipulability = has("jacobian");
   a.dynamic_manipulability = a.manipulability && has("mass_matrix") && has("gravity");
@@ -388,10 +389,10 @@ std::string generate_python_module(const model::RobotModel& robot, const EmitOpt
   std::map<std::string, std::string> values = companion_file_values(robot, header);
   values.insert({
       {"namespace", qualified_namespace(robot, options)},
-      {"symbolic_params", header.symbolic_parameters ? "true" : "false"},
-      {"metadata", optional_metadata(header).binding},
+      {"symbolic_params", options.symbolic_parameters ? "true" : "false"},
+      {"metadata", optional_metadata(robot, header).binding},
       {"functions", functions},
-      {"algorithms", algorithm_bindings(module_algorithms(header))},
+      {"algorithms", algorithm_bindings(module_algorithms(robot, header))},
   });
   return render_template(options.template_directory, "model_python.cpp.in", values);
 }
@@ -401,8 +402,8 @@ std::string generate_python_stub(const model::RobotModel& robot, const EmitOptio
   std::string functions;
   for (const auto& [overload, overloaded] : python_overloads(header))
     functions += stub_definition(overload, overloaded);
-  const std::string metadata = optional_metadata(header).stub;
-  const std::string algorithms = algorithm_stubs(module_algorithms(header));
+  const std::string metadata = optional_metadata(robot, header).stub;
+  const std::string algorithms = algorithm_stubs(module_algorithms(robot, header));
   std::map<std::string, std::string> values = companion_file_values(robot, header);
   values.insert({
       // Dict, List and Tuple: the template's own declarations (function_shapes).
